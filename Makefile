@@ -1,0 +1,30 @@
+# shimmy_sym — every target bootstraps its own virtualenv (.venv) first.
+PYTHON ?= python3
+VENV   := .venv
+PY     := $(VENV)/bin/python
+STAMP  := $(VENV)/.installed
+# Hash seed fixed only as a belt-and-braces measure: outputs are checked to be seed independent.
+export PYTHONHASHSEED := 0
+
+.PHONY: derive test bench clean-cache
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	$(PY) -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+## make derive: regenerate generated/ (evaluators, C code, LaTeX, checks, errata, manifest)
+derive: $(STAMP)
+	$(PY) -m derivations.run_all --out generated
+
+## make test: run the whole test suite (slow tests included)
+test: $(STAMP)
+	$(PY) -m pytest -q
+
+## make bench: benchmarks, ratios measured against baselines in the same run
+bench: $(STAMP)
+	$(PY) benchmarks/bench_hurwitz.py
+
+clean-cache:
+	rm -rf $${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym

@@ -1,0 +1,1 @@
+"""Derivation scripts run by ``make derive`` (``python -m derivations.run_all``)."""

@@ -1,0 +1,30 @@
+"""Write generated/CHECKS.md (all comparison tables) and generated/ERRATA.md (the disagreements)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from ._common import header, print_table, write_text
+
+SCRIPT = "derivations/run_all.py"
+
+
+def write_checks_and_errata(out: Path, results) -> list[Path]:
+    tables = [header(SCRIPT, "<!--").replace("\n", " -->\n")]
+    tables.append("# Derived vs printed\n\nEvery check compares a result derived by the pipeline with the "
+                  "formula printed in the book (OCR seed).\n\n")
+    errata = [header(SCRIPT, "<!--").replace("\n", " -->\n"),
+              "# Errata: where the derivation and the print disagree\n\n"
+              "Each entry gives the printed form, the derived form and the evidence that decides. "
+              "A disagreement is a finding: the derivation is never adjusted toward the print.\n\n"]
+    n_err = 0
+    for script, title, checks in results:
+        tables.append(print_table(title, checks) + "\n")
+        for c in checks:
+            if not c.ok:
+                n_err += 1
+                errata.append(f"## {c.equation} ({script})\n\n- note: {c.note}\n"
+                              f"- printed: `{c.printed}`\n- derived: `{c.derived}`\n"
+                              f"- evidence: {c.evidence or 'no published number depends on it'}\n\n")
+    if n_err == 0:
+        errata.append("No disagreement found.\n")
+    return [write_text(out / "CHECKS.md", "".join(tables)), write_text(out / "ERRATA.md", "".join(errata))]

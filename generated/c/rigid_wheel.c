@@ -1,0 +1,250 @@
+// GENERATED FILE - DO NOT EDIT. Written by derivations/derive_models.py (make derive).
+// sympy 1.14.0, casadi 3.8.2.
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) rigid_wheel_map_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_copy CASADI_PREFIX(copy)
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_f1 CASADI_PREFIX(f1)
+#define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_sq CASADI_PREFIX(sq)
+#define casadi_zeros CASADI_PREFIX(zeros)
+
+/* Symbol visibility in DLLs */
+#ifndef CASADI_SYMBOL_EXPORT
+  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
+    #if defined(STATIC_LINKED)
+      #define CASADI_SYMBOL_EXPORT
+    #else
+      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
+    #endif
+  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
+  #else
+    #define CASADI_SYMBOL_EXPORT
+  #endif
+#endif
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+void casadi_copy(const casadi_real* x, casadi_int n, casadi_real* y) {
+  casadi_int i;
+  if (y) {
+    if (x) {
+      for (i=0; i<n; ++i) *y++ = *x++;
+    } else {
+      for (i=0; i<n; ++i) *y++ = 0.;
+    }
+  }
+}
+
+/* Configuration this file was compiled with */
+CASADI_SYMBOL_EXPORT void rigid_wheel_map_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+CASADI_SYMBOL_EXPORT int rigid_wheel_map_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int rigid_wheel_map_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {1, 1024, 1};
+static const casadi_int casadi_s1[3] = {4, 1024, 1};
+static const casadi_int casadi_s2[3] = {3, 1024, 1};
+
+static const casadi_real casadi_zeros[1024] = 
+  {0.};
+
+/* rigid_wheel:(I_star,m_B,e,V,k,c_psi,c_y)->(coefficients[4],hurwitz[3]) */
+static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a0, a1, a2, a3, a4, a5, a6;
+  a0=arg[0]? arg[0][0] : 0;
+  a1=arg[1]? arg[1][0] : 0;
+  a2=arg[2]? arg[2][0] : 0;
+  a3=casadi_sq(a2);
+  a4=(a1*a3);
+  a0=(a0+a4);
+  if (res[0]!=0) res[0][0]=a0;
+  a4=arg[4]? arg[4][0] : 0;
+  a1=(a2*a1);
+  a5=arg[3]? arg[3][0] : 0;
+  a1=(a1*a5);
+  a4=(a4+a1);
+  if (res[0]!=0) res[0][1]=a4;
+  a1=arg[5]? arg[5][0] : 0;
+  a6=arg[6]? arg[6][0] : 0;
+  a3=(a6*a3);
+  a1=(a1+a3);
+  if (res[0]!=0) res[0][2]=a1;
+  a6=(a6*a2);
+  a6=(a6*a5);
+  if (res[0]!=0) res[0][3]=a6;
+  if (res[1]!=0) res[1][0]=a4;
+  a5=(a4*a1);
+  a2=(a0*a6);
+  a5=(a5-a2);
+  if (res[1]!=0) res[1][1]=a5;
+  a4=(a4*a1);
+  a4=(a4*a6);
+  a6=casadi_sq(a6);
+  a0=(a0*a6);
+  a4=(a4-a0);
+  if (res[1]!=0) res[1][2]=a4;
+  return 0;
+}
+
+/* map1024_rigid_wheel:(I_star[1x1024],m_B[1x1024],e[1x1024],V[1x1024],k[1x1024],c_psi[1x1024],c_y[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<1024; ++i) {
+    if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=1;
+    if (arg1[1]) arg1[1]+=1;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (arg1[6]) arg1[6]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=3;
+  }
+  return 0;
+}
+
+/* rigid_wheel_map:(I_star[1x1024],m_B[1x1024],e[1x1024],V[1x1024],k[1x1024],c_psi[1x1024],c_y[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+2, *w7=w+7, *w8=w+4103;
+  const casadi_real **arg1=arg+7, *wr0, *wr1, *wr2, *wr3, *wr4, *wr5, *wr6;
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  wr5 = arg[5] ? arg[5] : casadi_zeros;
+  wr6 = arg[6] ? arg[6] : casadi_zeros;
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  arg1[2]=wr2;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=wr5;
+  arg1[6]=wr6;
+  res1[0]=w7;
+  res1[1]=w8;
+  if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w7, 4096, res[0]);
+  casadi_copy(w8, 3072, res[1]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_map_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_map_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real rigid_wheel_map_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* rigid_wheel_map_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "I_star";
+    case 1: return "m_B";
+    case 2: return "e";
+    case 3: return "V";
+    case 4: return "k";
+    case 5: return "c_psi";
+    case 6: return "c_y";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* rigid_wheel_map_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "coefficients";
+    case 1: return "hurwitz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* rigid_wheel_map_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    case 1: return casadi_s0;
+    case 2: return casadi_s0;
+    case 3: return casadi_s0;
+    case 4: return casadi_s0;
+    case 5: return casadi_s0;
+    case 6: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* rigid_wheel_map_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s2;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 7175;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 7175*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,168 @@
+"""Loading and calling the generated evaluators (no sympy here).
+
+``make derive`` writes, per model variant, a serialised casadi Function
+(``generated/<key>.casadi``), the C source of its vectorised map
+(``generated/c/<key>.c``) and metadata (``generated/<key>.json``).
+
+At first use the C source is compiled once into a cache outside the
+repository (``$SHIMMY_SYM_CACHE``, else ``$XDG_CACHE_HOME/shimmy_sym``, else
+``~/.cache/shimmy_sym``), keyed by the hash of the source, and called
+zero-copy through ``casadi.Function.buffer()``.  Without a C compiler (or
+with ``SHIMMY_SYM_NO_COMPILE=1``) the casadi virtual machine evaluates the
+same Function.
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+import json
+import os
+import shutil
+import subprocess
+import tempfile
+from pathlib import Path
+
+import casadi as ca
+import numpy as np
+
+__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "Evaluator", "evaluator"]
+
+
+def generated_dir() -> Path:
+    """Folder with the generated files (``$SHIMMY_SYM_GENERATED`` or the repository's ``generated/``)."""
+    env = os.environ.get("SHIMMY_SYM_GENERATED")
+    path = Path(env) if env else Path(__file__).resolve().parent.parent / "generated"
+    if not (path / "MANIFEST.json").is_file():
+        raise FileNotFoundError(f"no generated evaluators in {path}: run 'make derive'")
+    return path
+
+
+def cache_dir() -> Path:
+    """Compilation cache, outside the repository."""
+    env = os.environ.get("SHIMMY_SYM_CACHE")
+    if env:
+        return Path(env)
+    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
+    return Path(base) / "shimmy_sym"
+
+
+def read_generated_text(path: Path) -> str:
+    """Text of a generated file without its ``#`` header lines."""
+    lines = path.read_text().splitlines(keepends=True)
+    return "".join(line for line in lines if not line.startswith("#"))
+
+
+@functools.lru_cache(maxsize=None)
+def load_metadata(key: str) -> dict:
+    """Metadata written by ``derivations/derive_models.py`` for one model variant."""
+    path = generated_dir() / f"{key}.json"
+    if not path.is_file():
+        raise ValueError(f"no generated model {key!r} in {path.parent}")
+    return json.loads(path.read_text())
+
+
+def available_keys() -> list[str]:
+    """Model variant keys listed in the manifest."""
+    manifest = json.loads((generated_dir() / "MANIFEST.json").read_text())
+    return list(manifest["models"])
+
+
+def _compiler() -> str | None:
+    if os.environ.get("SHIMMY_SYM_NO_COMPILE", "") not in ("", "0"):
+        return None
+    return shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
+
+
+def _compile(source_path: Path, fname: str) -> ca.Function | None:
+    cc = _compiler()
+    if cc is None:
+        return None
+    source = source_path.read_bytes()
+    digest = hashlib.sha256(source + cc.encode()).hexdigest()[:16]
+    target = cache_dir() / f"{fname}-{digest}.so"
+    if not target.is_file():
+        target.parent.mkdir(parents=True, exist_ok=True)
+        with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
+            tmp_so = Path(tmp) / target.name
+            try:
+                subprocess.run([cc, "-O2", "-shared", "-fPIC", "-o", str(tmp_so), str(source_path), "-lm"],
+                               check=True, capture_output=True)
+            except (subprocess.CalledProcessError, OSError):
+                return None
+            os.replace(tmp_so, target)  # atomic: parallel first uses do not see half-written files
+    return ca.external(fname, str(target))
+
+
+class Evaluator:
+    """Vectorised evaluation of one generated casadi Function.
+
+    Parameters
+    ----------
+    key : str
+        Model variant key, e.g. ``"yaw_lateral"``.
+    compiled : bool or None
+        ``None`` (default): compiled if a C compiler is available, else the
+        casadi VM.  ``False`` forces the VM.  ``True`` requires compilation.
+    """
+
+    def __init__(self, key: str, compiled: bool | None = None):
+        meta = load_metadata(key)
+        gdir = generated_dir()
+        self.key = key
+        self.block = int(meta["block"])
+        self.n_inputs = len(meta["parameters"])
+        self.out_sizes = [int(meta["order"]) + 1, int(meta["order"])]
+        scalar = ca.Function.deserialize(read_generated_text(gdir / meta["function"]))
+        fn = None
+        if compiled is not False:
+            fn = _compile(gdir / meta["c_source"], meta["mapped_name"])
+            if fn is None and compiled:
+                raise RuntimeError("no working C compiler found for the compiled evaluator")
+        self.compiled = fn is not None
+        self.function = fn if fn is not None else scalar.map(meta["mapped_name"], "serial", self.block, [], [])
+        self._buffer, self._trigger = self.function.buffer()
+
+    def __call__(self, columns: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
+        """Evaluate at ``N`` points.
+
+        Parameters
+        ----------
+        columns : list of ndarray
+            One contiguous float64 array of length ``N`` per input, in input order.
+
+        Returns
+        -------
+        coefficients : ndarray, shape (N, n+1)
+        hurwitz : ndarray, shape (N, n)
+        """
+        N = columns[0].size
+        B = self.block
+        outs = [np.empty((N, k)) for k in self.out_sizes]
+        full = N // B * B
+        buf, trig = self._buffer, self._trigger
+        for start in range(0, full, B):
+            for i, col in enumerate(columns):
+                buf.set_arg(i, memoryview(col[start:start + B]))
+            for j, out in enumerate(outs):
+                buf.set_res(j, memoryview(out[start:start + B]))
+            trig()
+        if full < N:  # last partial block through padded scratch arrays
+            rest = N - full
+            pads = [np.full(B, col[-1]) for col in columns]
+            for pad, col in zip(pads, columns):
+                pad[:rest] = col[full:]
+            scratch = [np.empty((B, k)) for k in self.out_sizes]
+            for i, pad in enumerate(pads):
+                buf.set_arg(i, memoryview(pad))
+            for j, s in enumerate(scratch):
+                buf.set_res(j, memoryview(s))
+            trig()
+            for out, s in zip(outs, scratch):
+                out[full:] = s[:rest]
+        return outs[0], outs[1]
+
+
+@functools.lru_cache(maxsize=None)
+def evaluator(key: str, compiled: bool | None = None) -> Evaluator:
+    """Cached :class:`Evaluator` for a model variant."""
+    return Evaluator(key, compiled)

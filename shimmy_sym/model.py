@@ -1,0 +1,223 @@
+"""The user-facing model object: validated, broadcasting numeric evaluators plus lazy symbolics.
+
+Numeric methods (``coefficients``, ``hurwitz``, ``is_stable``, ``eigenvalues``)
+call the generated evaluators and never import sympy.  Symbolic attributes
+(``char_poly``, ``equations``, ``conditions``) import sympy on first use.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .evaluators import available_keys, evaluator, load_metadata
+from .parameters import ParameterSpec
+
+__all__ = ["Model", "model", "models", "path_to_time", "time_to_path"]
+
+
+def _key(name: str, tyre: str | None) -> str:
+    keys = available_keys()
+    names = sorted({k.split("-")[0] for k in keys})
+    if not isinstance(name, str) or name not in names:
+        raise ValueError(f"unknown model {name!r}; choose one of {names}")
+    tyres = [k.split("-", 1)[1] for k in keys if k.startswith(name + "-")]
+    if not tyres:
+        if tyre is not None:
+            raise ValueError(f"model {name!r} has no tyre option (got tyre={tyre!r})")
+        return name
+    tyre = tyre or load_metadata(f"{name}-{tyres[0]}").get("default_tyre", tyres[0])
+    if tyre not in tyres:
+        raise ValueError(f"tyre must be one of {sorted(tyres)} for model {name!r}, got {tyre!r}")
+    return f"{name}-{tyre}"
+
+
+def models() -> list[str]:
+    """Names of the built-in models, e.g. ``['rigid_wheel', 'trailing_wheel', 'yaw_lateral']``."""
+    return sorted({k.split("-")[0] for k in available_keys()})
+
+
+def model(name: str, tyre: str | None = None) -> "Model":
+    """A built-in model by name.
+
+    Parameters
+    ----------
+    name : {"trailing_wheel", "rigid_wheel", "yaw_lateral"}
+    tyre : {"straight_tangent", "single_point"}, optional
+        Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).
+    """
+    return Model(_key(name, tyre))
+
+
+def path_to_time(p, V):
+    """Convert a root in ``p`` (per unit non-dimensional distance, (6.12)) to ``s_`` (non-dimensional time, (6.40)).
+
+    ``exp(p s/a_o) = exp(p V t / a_o)`` gives ``s_ = V_ p`` with ``V_`` of (6.10)/(6.40),
+    so a path frequency ``omega_s_`` corresponds to the time frequency ``omega_ = V_ omega_s_``.
+    """
+    return np.asarray(V) * np.asarray(p)
+
+
+def time_to_path(s, V):
+    """Inverse of :func:`path_to_time`: ``p = s_ / V_``."""
+    return np.asarray(s) / np.asarray(V)
+
+
+class Model:
+    """A linear shimmy model with generated evaluators.
+
+    Use :func:`model` to construct.  All numeric methods take the parameters
+    as keyword arguments (defaults from :attr:`parameters`); arrays broadcast
+    against each other, e.g.
+    ``m.is_stable(e=np.linspace(-1, 5, 601)[:, None], V=np.linspace(0.1, 20, 400))``.
+
+    Attributes
+    ----------
+    key : str
+        Variant key (``"trailing_wheel-single_point"``).
+    name, tyre : str
+    order : int
+        Degree n of the characteristic polynomial.
+    variable : str
+        Variable of the polynomial: ``"p"`` (per unit non-dimensional distance,
+        (6.12)-(6.13)), ``"s_"`` (non-dimensional time, (6.40)-(6.41)) or ``"s"``
+        (time [rad/s], (6.31)).
+    """
+
+    def __init__(self, key: str):
+        self._meta = load_metadata(key)
+        self.key = key
+        self.name = self._meta["name"]
+        self.tyre = self._meta["tyre"]
+        self.order = int(self._meta["order"])
+        self.variable = self._meta["variable"]
+        self.variable_meaning = self._meta["variable_meaning"]
+        self.title = self._meta["title"]
+        self.parameter_specs = {p["name"]: ParameterSpec(**p) for p in self._meta["parameters"]}
+
+    def __repr__(self):
+        return f"<shimmy_sym model {self.key!r}: order {self.order} in {self.variable}>"
+
+    # ------------------------------------------------------------------ parameters
+    @property
+    def parameters(self) -> dict:
+        """Parameter name -> book default (``None``: required, no book value)."""
+        return {n: s.default for n, s in self.parameter_specs.items()}
+
+    def _columns(self, params: dict):
+        """Validate, fill defaults, broadcast; return flat float64 columns and the shape."""
+        unknown = sorted(set(params) - set(self.parameter_specs))
+        if unknown:
+            raise ValueError(f"unknown parameter(s) {unknown} for model {self.key!r}; "
+                             f"parameters are {list(self.parameter_specs)}")
+        values = []
+        for name, spec in self.parameter_specs.items():
+            if name in params:
+                value = params[name]
+            elif spec.default is not None:
+                value = spec.default
+            else:
+                raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
+                                 f"{self.key!r}; allowed range: {spec.allowed}")
+            try:
+                arr = np.asarray(value, dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
+            if spec.domain == "positive" and np.any(arr <= 0):
+                raise ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got min {arr.min()}")
+            if spec.domain == "nonnegative" and np.any(arr < 0):
+                raise ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got min {arr.min()}")
+            values.append(arr)
+        try:
+            shape = np.broadcast_shapes(*(v.shape for v in values))
+        except ValueError:
+            raise ValueError("parameter arrays do not broadcast: shapes "
+                             + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
+        cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
+        return cols, shape
+
+    def _evaluate(self, params):
+        cols, shape = self._columns(params)
+        coeffs, minors = evaluator(self.key)(cols)
+        return coeffs.reshape(shape + (self.order + 1,)), minors.reshape(shape + (self.order,))
+
+    # ------------------------------------------------------------------ numerics
+    def coefficients(self, **params) -> np.ndarray:
+        """Coefficients ``a_0..a_n`` [..., n+1], highest power first, normalised as printed ((6.13), (6.42), (6.31))."""
+        return self._evaluate(params)[0]
+
+    def hurwitz(self, **params) -> np.ndarray:
+        """Hurwitz determinants ``H_1..H_n`` [..., n] of (6.16)/(6.45), evaluated nested (a_i first)."""
+        return self._evaluate(params)[1]
+
+    def is_stable(self, **params) -> np.ndarray:
+        """Asymptotic stability by the Hurwitz criterion, bool [...].
+
+        Stable iff ``a_0 H_1, a_0^2 H_2, ...`` are all positive, i.e. all minors of
+        the polynomial scaled to positive ``a_0`` are positive.  ``a_0 = 0`` (a
+        root at infinity, order drop) counts as not stable.
+        """
+        coeffs, minors = self._evaluate(params)
+        sign = np.sign(coeffs[..., :1])
+        powers = np.arange(1, self.order + 1)
+        return np.all(minors * sign**powers > 0, axis=-1) & (sign[..., 0] != 0)
+
+    def eigenvalues(self, **params) -> np.ndarray:
+        """Roots of the characteristic polynomial, complex [..., n], in :attr:`variable`.
+
+        Sorted by decreasing real part (ties: increasing imaginary part).  For
+        ``trailing_wheel`` they are path-Laplace roots ``p``; convert with
+        :func:`path_to_time`.
+        """
+        coeffs = self.coefficients(**params)
+        shape = coeffs.shape[:-1]
+        c = coeffs.reshape(-1, self.order + 1)
+        if np.any(c[:, 0] == 0):
+            raise ValueError("leading coefficient a_0 is zero: the polynomial drops order")
+        n = self.order
+        comp = np.zeros((c.shape[0], n, n))
+        comp[:, 0, :] = -c[:, 1:] / c[:, :1]
+        comp[:, np.arange(1, n), np.arange(n - 1)] = 1.0
+        roots = np.linalg.eigvals(comp)
+        order = np.lexsort((roots.imag, -roots.real), axis=-1)
+        roots = np.take_along_axis(roots, order, axis=-1)
+        return roots.reshape(shape + (n,))
+
+    # ------------------------------------------------------------------ symbolics (lazy)
+    def _derived(self):
+        from .symbolic.pipeline import derive
+        return derive(self.name, self.tyre)
+
+    @property
+    def char_poly(self):
+        """Characteristic polynomial (sympy Poly in :attr:`variable`; non-dimensional except rigid_wheel)."""
+        return self._derived().char_poly
+
+    @property
+    def equations(self):
+        """Dimensional equations of motion as ``(book number, sympy.Eq)`` pairs."""
+        return self._derived().definition.equations
+
+    @property
+    def conditions(self):
+        """Stability conditions (:class:`~shimmy_sym.symbolic.pipeline.Condition`), reduced as in the text."""
+        return self._derived().conditions
+
+    def latex(self, name: str = "char_poly") -> str:
+        """LaTeX of a derived result without importing sympy.
+
+        Parameters
+        ----------
+        name : str
+            ``"char_poly"``, ``"a0"``..``"an"``, ``"H1"``..``"Hn"`` (nested, in the
+            a_i), ``"H1_expanded"``..., ``"equations"`` or ``"conditions"``.
+        """
+        table = self._meta["latex"]
+        if name not in table:
+            raise ValueError(f"no LaTeX entry {name!r}; available: {sorted(table)}")
+        return table[name]
+
+    def _repr_latex_(self):
+        return "$" + self.latex("char_poly") + "$"

@@ -1,0 +1,89 @@
+"""sympy -> casadi translation and generation of the evaluator files in ``generated/``.
+
+Evaluators are built in *nested* form: the coefficients ``a_i(params)`` are
+casadi expressions of the parameters, and the Hurwitz minors are the generic
+minors of :func:`~shimmy_sym.symbolic.pipeline.generic_hurwitz_minors`
+evaluated on those coefficient expressions (never expanded in the parameters).
+"""
+from __future__ import annotations
+
+import casadi as ca
+import sympy as sp
+
+from .pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
+
+__all__ = ["to_casadi", "evaluator_function", "mapped_function", "c_source", "BLOCK"]
+
+#: points per call of the mapped (vectorised) evaluator; the runtime pads the last block
+BLOCK = 1024
+
+
+def to_casadi(expr, symbols: dict, cache: dict | None = None):
+    """Translate a sympy expression into a casadi SX expression.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+        Built from Add, Mul, Pow, numbers and the symbols in ``symbols``.
+    symbols : dict
+        sympy Symbol -> casadi SX.
+    cache : dict, optional
+        Memo of already translated sub-expressions (shared structure stays shared).
+    """
+    cache = {} if cache is None else cache
+    if expr in cache:
+        return cache[expr]
+    if expr.is_Symbol:
+        if expr not in symbols:
+            raise ValueError(f"symbol {expr} has no casadi counterpart")
+        out = symbols[expr]
+    elif expr.is_Integer or expr.is_Rational or expr.is_Float:
+        out = ca.SX(float(expr))
+    elif expr.is_Add:
+        out = ca.SX(0)
+        for arg in expr.args:
+            out = out + to_casadi(arg, symbols, cache)
+    elif expr.is_Mul:
+        out = ca.SX(1)
+        for arg in expr.args:
+            out = out * to_casadi(arg, symbols, cache)
+    elif expr.is_Pow:
+        base, ex = expr.args
+        b = to_casadi(base, symbols, cache)
+        if ex.is_Integer:
+            k = int(ex)
+            out = ca.constpow(b, abs(k)) if abs(k) > 1 else b
+            out = 1 / out if k < 0 else out
+        else:
+            out = ca.power(b, to_casadi(ex, symbols, cache))
+    else:
+        raise ValueError(f"cannot translate {type(expr).__name__} ({expr}) to casadi")
+    cache[expr] = out
+    return out
+
+
+def evaluator_function(derived: DerivedModel, name: str) -> ca.Function:
+    """Scalar casadi Function ``(params...) -> (coefficients[n+1], hurwitz[n])``, nested form."""
+    defn = derived.definition
+    names = [p.name for p in defn.parameters]
+    inputs = [ca.SX.sym(n) for n in names]
+    symbols = {defn.symbols[n]: x for n, x in zip(names, inputs)}
+    cache: dict = {}
+    coeffs = [to_casadi(c, symbols, cache) for c in derived.coefficients]
+    a = coefficient_symbols(derived.order)
+    a_map = dict(zip(a, coeffs))
+    minors = [to_casadi(h, a_map, {}) for h in generic_hurwitz_minors(derived.order)]
+    return ca.Function(name, inputs, [ca.vertcat(*coeffs), ca.vertcat(*minors)],
+                       names, ["coefficients", "hurwitz"])
+
+
+def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:
+    """Serial map of ``f`` over ``block`` points (inputs 1 x block, outputs k x block)."""
+    return f.map(f"{f.name()}_map", "serial", block, [], [])
+
+
+def c_source(f: ca.Function) -> str:
+    """C source of a casadi Function (casadi's code generator, no header file)."""
+    cg = ca.CodeGenerator(f.name() + ".c", {"with_header": False, "verbose": False})
+    cg.add(f)
+    return cg.dump()
