@@ -1,0 +1,80 @@
+"""Laws that must hold everywhere (hypothesis): Hurwitz = eigenvalues, generated = sympy, broadcasting."""
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import assume, given, settings, strategies as st
+
+import shimmy_sym as ss
+from shimmy_sym.symbolic.pipeline import derive
+
+finite = dict(allow_nan=False, allow_infinity=False)
+RANGES = {"e": (-3, 8), "V": (0.05, 30), "k": (0, 2), "kappa": (0, 2), "c_psi": (-1, 4), "c_y": (0, 6),
+          "beta": (-0.5, 0.5), "f": (-1, 3), "k_y": (0, 1), "C_gyr": (-0.05, 0.1), "zeta": (0.5, 1.5),
+          "m": (0.1, 3), "sigma": (0.5, 6), "t": (0, 1), "a": (0, 1.5),
+          "I_star": (-1, 5), "m_B": (0, 20)}
+RIGID = {"e": (-1, 1), "V": (0.5, 40), "k": (0, 50), "c_psi": (-100, 1e4), "c_y": (1, 1e5)}
+VARIANTS = [("trailing_wheel", "straight_tangent"), ("trailing_wheel", "single_point"),
+            ("rigid_wheel", None), ("yaw_lateral", None)]
+
+
+def params_for(m, draw):
+    ranges = RIGID if m.name == "rigid_wheel" else RANGES
+    return {n: draw(st.floats(*(ranges.get(n) or RANGES[n]), **finite)) for n in m.parameters}
+
+
+@pytest.mark.parametrize("name,tyre", VARIANTS)
+@settings(max_examples=150, deadline=None)
+@given(data=st.data())
+def test_hurwitz_verdict_equals_eigenvalue_verdict(name, tyre, data):
+    m = ss.model(name, tyre)
+    p = params_for(m, data.draw)
+    coeffs = m.coefficients(**p)
+    assume(abs(coeffs[0]) > 1e-9 * np.max(np.abs(coeffs)))  # a_0 = 0: order drop, eigenvalues undefined
+    roots = m.eigenvalues(**p)
+    scale = max(1.0, np.max(np.abs(roots)))
+    margin = np.max(roots.real) / scale
+    if abs(margin) < 1e-7:  # too close to the boundary for either verdict to be trusted
+        return
+    assert bool(m.is_stable(**p)) == bool(margin < 0)
+
+
+@pytest.mark.parametrize("name,tyre", VARIANTS)
+@settings(max_examples=60, deadline=None)
+@given(data=st.data())
+def test_generated_evaluator_equals_sympy(name, tyre, data):
+    m = ss.model(name, tyre)
+    d = derive(name, tyre)
+    p = params_for(m, data.draw)
+    subs = {d.definition.symbols[n]: sp.Float(v, 30) for n, v in p.items()}
+    coeffs = [float(c.xreplace(subs)) for c in d.coefficients]
+    minors = [float(sp.expand(h.xreplace(subs))) for h in d.minors]
+    got_c, got_h = m.coefficients(**p), m.hurwitz(**p)
+    scale_c = max(abs(x) for x in coeffs)
+    np.testing.assert_allclose(got_c, coeffs, rtol=1e-12, atol=1e-12 * scale_c)
+    # minors: tolerance relative to the size of their terms (products of coefficients), not of their value
+    for k, (g, h) in enumerate(zip(got_h, minors), start=1):
+        term_scale = scale_c ** k
+        assert abs(g - h) <= 1e-12 * max(abs(h), term_scale)
+
+
+def test_broadcasting_shapes():
+    m = ss.model("trailing_wheel")
+    e = np.linspace(-1, 5, 601)[:, None]
+    V = np.linspace(0.1, 20, 400)
+    assert m.is_stable(e=e, V=V).shape == (601, 400)
+    assert m.coefficients(e=e, V=V).shape == (601, 400, 4)
+    assert m.hurwitz(e=e, V=V, k=0.1).shape == (601, 400, 3)
+    assert m.eigenvalues(e=e[:5], V=V[:3]).shape == (5, 3, 3)
+    assert m.is_stable(e=0.5, V=2.0).shape == ()
+    # the broadcast result equals point-wise evaluation
+    grid = m.hurwitz(e=e[::100], V=V[::100])
+    assert np.array_equal(grid[2, 3], m.hurwitz(e=float(e[200, 0]), V=float(V[300])))
+
+
+def test_block_padding_edge_sizes():
+    """Results do not depend on how points fall into the evaluator's blocks."""
+    m = ss.model("yaw_lateral")
+    V = np.linspace(0.1, 30, 2 * 1024 + 7)
+    full = m.hurwitz(V=V, e=0.5, c_y=2, beta=0.2)
+    for n in (1, 1023, 1024, 1025):
+        np.testing.assert_array_equal(m.hurwitz(V=V[:n], e=0.5, c_y=2, beta=0.2), full[:n])
