@@ -67,6 +67,10 @@ def available_keys() -> list[str]:
     return list(manifest["models"])
 
 
+#: compiler flags of the cached libraries (no -ffast-math: results must equal the VM's)
+CFLAGS = ("-O3", "-shared", "-fPIC")
+
+
 def _compiler() -> str | None:
     if os.environ.get("SHIMMY_SYM_NO_COMPILE", "") not in ("", "0"):
         return None
@@ -78,14 +82,14 @@ def _compile(source_path: Path, fname: str) -> ca.Function | None:
     if cc is None:
         return None
     source = source_path.read_bytes()
-    digest = hashlib.sha256(source + cc.encode()).hexdigest()[:16]
+    digest = hashlib.sha256(source + cc.encode() + " ".join(CFLAGS).encode()).hexdigest()[:16]
     target = cache_dir() / f"{fname}-{digest}.so"
     if not target.is_file():
         target.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
             tmp_so = Path(tmp) / target.name
             try:
-                subprocess.run([cc, "-O2", "-shared", "-fPIC", "-o", str(tmp_so), str(source_path), "-lm"],
+                subprocess.run([cc, *CFLAGS, "-o", str(tmp_so), str(source_path), "-lm"],
                                check=True, capture_output=True)
             except (subprocess.CalledProcessError, OSError):
                 return None
