@@ -91,7 +91,6 @@ def main():
     lim = stiff_tyre_limit([c.subs({zeta_s: 1, beta_s: 0, f_d: 0, ky_d: 0, kappa_d: 0}) for c in dim], CFa,
                            **{str(sigma_d): 0, str(a_d): 0, str(CMa): 0})
     lim = [sp.expand(c.subs({sigma_d: 0, a_d: 0, CMa: 0})) for c in lim]
-    lim = [c for c in lim]
     while lim and lim[0] == 0:
         lim.pop(0)
     r = derive("rigid_wheel")
@@ -110,8 +109,8 @@ def main():
     checks.append(Check("(6.50)", any(equal(x, P.eq_6_50()) for x in roots),
                         f"H4 = 0 at c_psi = 0 solved for c_y: {roots}"))
     b = P.eq_6_50()
-    ec = [x for x in sp.solve(sp.diff(b, e), e) if equal(sp.simplify(sp.sign(x - a - sigma)), 1) or True]
-    ec = [x for x in ec if float((x - a - sigma).subs({m: 0.5, a: 1, sigma: 3})) > 0]
+    # stationary points of (6.50) in e; keep the one in its range e > a + sigma
+    ec = [x for x in sp.solve(sp.diff(b, e), e) if float((x - a - sigma).subs({m: 0.5, a: 1, sigma: 3})) > 0]
     cycrit = sp.simplify(b.subs(e, ec[0]))
     p51, p53 = P.eq_6_51_53()
     checks.append(Check("(6.51)", equal(cycrit, p51), f"min over e > a + sigma of (6.50): {cycrit}"))

@@ -62,7 +62,7 @@ def test_compiled_equals_vm(tmp_path, monkeypatch):
 def test_latex_strings():
     import shimmy_sym as ss
     m = ss.model("trailing_wheel")
-    assert m.latex("H2") == "a_{0} a_{3} - a_{1} a_{2}" or "a_{1} a_{2}" in m.latex("H2")
+    assert "a_{1} a_{2}" in m.latex("H2") and "a_{0} a_{3}" in m.latex("H2")  # (6.16)
     assert r"\underline{\sigma}" in m.latex("a0")
     with pytest.raises(ValueError, match="no LaTeX entry 'H7'"):
         m.latex("H7")

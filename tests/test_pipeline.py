@@ -59,8 +59,6 @@ def test_path_and_time_variables_trailing_wheel():
     dim, s = characteristic_polynomial(defn, nondimensional=False)
     p = dict(e=0.7, V=3.0, k=0.2, kappa=0.1, c_psi=0.3, C_gyr=0.02)
     full = dict(ss.model("trailing_wheel").parameters, **p)
-    subs = {k: v.xreplace({d.free_symbols.pop() if False else r: 1 for r in defn.references})
-            for k, v in defn.nondimensional.items() for d in [v]}
     subs = {k: v.xreplace({r: 1 for r in defn.references}) for k, v in defn.nondimensional.items()}
     values = {defn.symbols[n]: v for n, v in full.items()}
     num = [complex(cf.xreplace(subs).xreplace({r: 1 for r in defn.references}).xreplace(values)) for cf in dim]
