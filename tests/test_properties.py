@@ -73,8 +73,10 @@ def test_broadcasting_shapes():
 
 def test_block_padding_edge_sizes():
     """Results do not depend on how points fall into the evaluator's blocks."""
+    from shimmy_sym.evaluators import evaluator
     m = ss.model("yaw_lateral")
-    V = np.linspace(0.1, 30, 2 * 1024 + 7)
+    B = evaluator(m.key).block
+    V = np.linspace(0.1, 30, 2 * B + 7)
     full = m.hurwitz(V=V, e=0.5, c_y=2, beta=0.2)
-    for n in (1, 1023, 1024, 1025):
+    for n in (1, B - 1, B, B + 1):
         np.testing.assert_array_equal(m.hurwitz(V=V[:n], e=0.5, c_y=2, beta=0.2), full[:n])

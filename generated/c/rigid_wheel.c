@@ -67,11 +67,11 @@ CASADI_SYMBOL_EXPORT void rigid_wheel_map_casadi_version(int* major, int* minor,
 CASADI_SYMBOL_EXPORT int rigid_wheel_map_casadi_int_size(void) { return (int) sizeof(casadi_int); }
 CASADI_SYMBOL_EXPORT int rigid_wheel_map_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
-static const casadi_int casadi_s0[3] = {1, 1024, 1};
-static const casadi_int casadi_s1[3] = {4, 1024, 1};
-static const casadi_int casadi_s2[3] = {3, 1024, 1};
+static const casadi_int casadi_s0[3] = {1, 8192, 1};
+static const casadi_int casadi_s1[3] = {4, 8192, 1};
+static const casadi_int casadi_s2[3] = {3, 8192, 1};
 
-static const casadi_real casadi_zeros[1024] = 
+static const casadi_real casadi_zeros[8192] = 
   {0.};
 
 /* rigid_wheel:(I_star,m_B,e,V,k,c_psi,c_y)->(coefficients[4],hurwitz[3]) */
@@ -112,7 +112,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* map1024_rigid_wheel:(I_star[1x1024],m_B[1x1024],e[1x1024],V[1x1024],k[1x1024],c_psi[1x1024],c_y[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+/* map8192_rigid_wheel:(I_star[1x8192],m_B[1x8192],e[1x8192],V[1x8192],k[1x8192],c_psi[1x8192],c_y[1x8192])->(coefficients[4x8192],hurwitz[3x8192]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -121,7 +121,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   for (i=0; i<7; ++i) arg1[i]=arg[i];
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
-  for (i=0; i<1024; ++i) {
+  for (i=0; i<8192; ++i) {
     if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
@@ -136,9 +136,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* rigid_wheel_map:(I_star[1x1024],m_B[1x1024],e[1x1024],V[1x1024],k[1x1024],c_psi[1x1024],c_y[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+/* rigid_wheel_map:(I_star[1x8192],m_B[1x8192],e[1x8192],V[1x8192],k[1x8192],c_psi[1x8192],c_y[1x8192])->(coefficients[4x8192],hurwitz[3x8192]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w7=w+7, *w8=w+4103;
+  casadi_real **res1=res+2, *w7=w+7, *w8=w+32775;
   const casadi_real **arg1=arg+7, *wr0, *wr1, *wr2, *wr3, *wr4, *wr5, *wr6;
   wr0 = arg[0] ? arg[0] : casadi_zeros;
   wr1 = arg[1] ? arg[1] : casadi_zeros;
@@ -157,8 +157,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w7;
   res1[1]=w8;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  casadi_copy(w7, 4096, res[0]);
-  casadi_copy(w8, 3072, res[1]);
+  casadi_copy(w7, 32768, res[0]);
+  casadi_copy(w8, 24576, res[1]);
   return 0;
 }
 
@@ -235,7 +235,7 @@ CASADI_SYMBOL_EXPORT int rigid_wheel_map_work(casadi_int *sz_arg, casadi_int* sz
   if (sz_arg) *sz_arg = 21;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7175;
+  if (sz_w) *sz_w = 57351;
   return 0;
 }
 
@@ -243,7 +243,7 @@ CASADI_SYMBOL_EXPORT int rigid_wheel_map_work_bytes(casadi_int *sz_arg, casadi_i
   if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7175*sizeof(casadi_real);
+  if (sz_w) *sz_w = 57351*sizeof(casadi_real);
   return 0;
 }
 

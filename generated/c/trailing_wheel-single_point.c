@@ -67,11 +67,11 @@ CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_map_casadi_version(int* ma
 CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_map_casadi_int_size(void) { return (int) sizeof(casadi_int); }
 CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_map_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
-static const casadi_int casadi_s0[3] = {1, 1024, 1};
-static const casadi_int casadi_s1[3] = {4, 1024, 1};
-static const casadi_int casadi_s2[3] = {3, 1024, 1};
+static const casadi_int casadi_s0[3] = {1, 8192, 1};
+static const casadi_int casadi_s1[3] = {4, 8192, 1};
+static const casadi_int casadi_s2[3] = {3, 8192, 1};
 
-static const casadi_real casadi_zeros[1024] = 
+static const casadi_real casadi_zeros[8192] = 
   {0.};
 
 /* trailing_wheel_single_point:(a,sigma,t,e,V,k,kappa,c_psi,C_gyr)->(coefficients[4],hurwitz[3]) */
@@ -135,7 +135,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* map1024_trailing_wheel_single_point:(a[1x1024],sigma[1x1024],t[1x1024],e[1x1024],V[1x1024],k[1x1024],kappa[1x1024],c_psi[1x1024],C_gyr[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+/* map8192_trailing_wheel_single_point:(a[1x8192],sigma[1x8192],t[1x8192],e[1x8192],V[1x8192],k[1x8192],kappa[1x8192],c_psi[1x8192],C_gyr[1x8192])->(coefficients[4x8192],hurwitz[3x8192]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -144,7 +144,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   for (i=0; i<9; ++i) arg1[i]=arg[i];
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
-  for (i=0; i<1024; ++i) {
+  for (i=0; i<8192; ++i) {
     if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
@@ -161,9 +161,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* trailing_wheel_single_point_map:(a[1x1024],sigma[1x1024],t[1x1024],e[1x1024],V[1x1024],k[1x1024],kappa[1x1024],c_psi[1x1024],C_gyr[1x1024])->(coefficients[4x1024],hurwitz[3x1024]) */
+/* trailing_wheel_single_point_map:(a[1x8192],sigma[1x8192],t[1x8192],e[1x8192],V[1x8192],k[1x8192],kappa[1x8192],c_psi[1x8192],C_gyr[1x8192])->(coefficients[4x8192],hurwitz[3x8192]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w09=w+11, *w10=w+4107;
+  casadi_real **res1=res+2, *w09=w+11, *w10=w+32779;
   const casadi_real **arg1=arg+9, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
   wr01 = arg[1] ? arg[1] : casadi_zeros;
@@ -186,8 +186,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w09;
   res1[1]=w10;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  casadi_copy(w09, 4096, res[0]);
-  casadi_copy(w10, 3072, res[1]);
+  casadi_copy(w09, 32768, res[0]);
+  casadi_copy(w10, 24576, res[1]);
   return 0;
 }
 
@@ -268,7 +268,7 @@ CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_map_work(casadi_int *sz_arg
   if (sz_arg) *sz_arg = 27;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 7179;
+  if (sz_w) *sz_w = 57355;
   return 0;
 }
 
@@ -276,7 +276,7 @@ CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_map_work_bytes(casadi_int *
   if (sz_arg) *sz_arg = 27*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 7179*sizeof(casadi_real);
+  if (sz_w) *sz_w = 57355*sizeof(casadi_real);
   return 0;
 }
 

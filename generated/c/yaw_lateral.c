@@ -67,11 +67,11 @@ CASADI_SYMBOL_EXPORT void yaw_lateral_map_casadi_version(int* major, int* minor,
 CASADI_SYMBOL_EXPORT int yaw_lateral_map_casadi_int_size(void) { return (int) sizeof(casadi_int); }
 CASADI_SYMBOL_EXPORT int yaw_lateral_map_casadi_real_size(void) { return (int) sizeof(casadi_real); }
 
-static const casadi_int casadi_s0[3] = {1, 1024, 1};
-static const casadi_int casadi_s1[3] = {6, 1024, 1};
-static const casadi_int casadi_s2[3] = {5, 1024, 1};
+static const casadi_int casadi_s0[3] = {1, 8192, 1};
+static const casadi_int casadi_s1[3] = {6, 8192, 1};
+static const casadi_int casadi_s2[3] = {5, 8192, 1};
 
-static const casadi_real casadi_zeros[1024] = 
+static const casadi_real casadi_zeros[8192] = 
   {0.};
 
 /* yaw_lateral:(a,sigma,t,e,V,k,kappa,c_psi,c_y,m,beta,zeta,f,k_y)->(coefficients[6],hurwitz[5]) */
@@ -444,7 +444,7 @@ static int casadi_f2(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* map1024_yaw_lateral:(a[1x1024],sigma[1x1024],t[1x1024],e[1x1024],V[1x1024],k[1x1024],kappa[1x1024],c_psi[1x1024],c_y[1x1024],m[1x1024],beta[1x1024],zeta[1x1024],f[1x1024],k_y[1x1024])->(coefficients[6x1024],hurwitz[5x1024]) */
+/* map8192_yaw_lateral:(a[1x8192],sigma[1x8192],t[1x8192],e[1x8192],V[1x8192],k[1x8192],kappa[1x8192],c_psi[1x8192],c_y[1x8192],m[1x8192],beta[1x8192],zeta[1x8192],f[1x8192],k_y[1x8192])->(coefficients[6x8192],hurwitz[5x8192]) */
 static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_int i;
   casadi_real* *res1;
@@ -453,7 +453,7 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   for (i=0; i<14; ++i) arg1[i]=arg[i];
   res1 = res+2;
   for (i=0; i<2; ++i) res1[i]=res[i];
-  for (i=0; i<1024; ++i) {
+  for (i=0; i<8192; ++i) {
     if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
     if (arg1[0]) arg1[0]+=1;
     if (arg1[1]) arg1[1]+=1;
@@ -475,9 +475,9 @@ static int casadi_f1(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   return 0;
 }
 
-/* yaw_lateral_map:(a[1x1024],sigma[1x1024],t[1x1024],e[1x1024],V[1x1024],k[1x1024],kappa[1x1024],c_psi[1x1024],c_y[1x1024],m[1x1024],beta[1x1024],zeta[1x1024],f[1x1024],k_y[1x1024])->(coefficients[6x1024],hurwitz[5x1024]) */
+/* yaw_lateral_map:(a[1x8192],sigma[1x8192],t[1x8192],e[1x8192],V[1x8192],k[1x8192],kappa[1x8192],c_psi[1x8192],c_y[1x8192],m[1x8192],beta[1x8192],zeta[1x8192],f[1x8192],k_y[1x8192])->(coefficients[6x8192],hurwitz[5x8192]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
-  casadi_real **res1=res+2, *w14=w+25, *w15=w+6169;
+  casadi_real **res1=res+2, *w14=w+25, *w15=w+49177;
   const casadi_real **arg1=arg+14, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09, *wr10;
   const casadi_real *wr11, *wr12, *wr13;
   wr00 = arg[0] ? arg[0] : casadi_zeros;
@@ -511,8 +511,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   res1[0]=w14;
   res1[1]=w15;
   if (casadi_f1(arg1, res1, iw, w, 0)) return 1;
-  casadi_copy(w14, 6144, res[0]);
-  casadi_copy(w15, 5120, res[1]);
+  casadi_copy(w14, 49152, res[0]);
+  casadi_copy(w15, 40960, res[1]);
   return 0;
 }
 
@@ -603,7 +603,7 @@ CASADI_SYMBOL_EXPORT int yaw_lateral_map_work(casadi_int *sz_arg, casadi_int* sz
   if (sz_arg) *sz_arg = 42;
   if (sz_res) *sz_res = 6;
   if (sz_iw) *sz_iw = 0;
-  if (sz_w) *sz_w = 11289;
+  if (sz_w) *sz_w = 90137;
   return 0;
 }
 
@@ -611,7 +611,7 @@ CASADI_SYMBOL_EXPORT int yaw_lateral_map_work_bytes(casadi_int *sz_arg, casadi_i
   if (sz_arg) *sz_arg = 42*sizeof(const casadi_real*);
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
-  if (sz_w) *sz_w = 11289*sizeof(casadi_real);
+  if (sz_w) *sz_w = 90137*sizeof(casadi_real);
   return 0;
 }
 

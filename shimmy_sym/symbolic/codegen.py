@@ -15,7 +15,7 @@ from .pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 __all__ = ["to_casadi", "evaluator_function", "mapped_function", "c_source", "BLOCK"]
 
 #: points per call of the mapped (vectorised) evaluator; the runtime pads the last block
-BLOCK = 1024
+BLOCK = 8192
 
 
 def to_casadi(expr, symbols: dict, cache: dict | None = None):
