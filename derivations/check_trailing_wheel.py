@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import sympy as sp
 
-from shimmy_sym.symbolic.pipeline import derive, low_speed_limit, special_case
+from shimmy_sym.symbolic.pipeline import derive, low_speed_limit, reduced_conditions, special_case
 
 from . import printed as P
 from ._common import Check, equal, print_table
@@ -30,8 +30,6 @@ def main():
     checks.append(Check("(6.18)", equal(coeffs[3], P.eq_6_13()[3]), "a3"))
     H2 = sp.expand(special_case(d.minors[1], C_gyr=0))
     checks.append(Check("(6.19)", equal(H2, P.eq_6_19()), "H2 = a1 a2 - a0 a3"))
-    conds = derive("trailing_wheel", "straight_tangent").conditions
-    from shimmy_sym.symbolic.pipeline import reduced_conditions
     red = reduced_conditions(coeffs)
     gov = [c.name for c in red if c.status == "governing"]
     always = [c.name for c in red if c.status == "always"]
