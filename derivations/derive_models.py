@@ -13,7 +13,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from shimmy_sym.symbolic.codegen import BLOCK, c_source, evaluator_function, mapped_function
+from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function, mapped_function
 from shimmy_sym.symbolic.models import LATEX_NAMES, TYRES
 from shimmy_sym.symbolic.pipeline import derive, generic_hurwitz_minors, coefficient_symbols
 
@@ -54,9 +54,15 @@ def write_variant(name, tyre, out: Path) -> list[Path]:
     key = d.definition.key
     fn = evaluator_function(d, key.replace("-", "_"))
     mapped = mapped_function(fn, BLOCK)
+    small = fn.map(f"{fn.name()}_map{SMALL_BLOCK}", "serial", SMALL_BLOCK, [], [])
     files = [
         write_text(out / f"{key}.casadi", header(SCRIPT) + fn.serialize() + "\n"),
-        write_text(out / "c" / f"{key}.c", header(SCRIPT, "//") + c_source(mapped)),
+        write_text(out / "c" / f"{key}.c", header(SCRIPT, "//") + c_source(mapped, small)),
+    ]
+    bfn = boundary_function(d, key.replace("-", "_") + "_boundary")
+    files += [
+        write_text(out / f"{key}.boundary.casadi", header(SCRIPT) + bfn.serialize() + "\n"),
+        write_text(out / "c" / f"{key}.boundary.c", header(SCRIPT, "//") + c_source(bfn)),
     ]
     meta = {
         "_header": header(SCRIPT, "").strip(),
@@ -66,6 +72,9 @@ def write_variant(name, tyre, out: Path) -> list[Path]:
         "parameters": [asdict(p) for p in d.definition.parameters],
         "function": f"{key}.casadi", "c_source": f"c/{key}.c",
         "mapped_name": mapped.name(), "block": BLOCK,
+        "small_mapped_name": small.name(), "small_block": SMALL_BLOCK,
+        "boundary_function": f"{key}.boundary.casadi", "boundary_c_source": f"c/{key}.boundary.c",
+        "boundary_name": bfn.name(),
         "coefficients": [str(c) for c in d.coefficients],
         "conditions": [{"name": c.name, "status": c.status, "reason": c.reason} for c in d.conditions],
         "latex": latex_entries(d),

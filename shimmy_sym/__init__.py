@@ -11,6 +11,16 @@ Numeric evaluation never imports sympy; the symbolic side
 (:mod:`shimmy_sym.symbolic`) is imported lazily by the attributes that need it.
 """
 from .model import Model, model, models, path_to_time, time_to_path
+from .tracing import Boundary, trace, unstable_count
 
-__all__ = ["Model", "model", "models", "path_to_time", "time_to_path"]
+__all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
+           "stability_chart"]
+
+
+def __getattr__(name):
+    # matplotlib is imported only when a chart is asked for
+    if name == "stability_chart":
+        from .charts import stability_chart
+        return stability_chart
+    raise AttributeError(f"module 'shimmy_sym' has no attribute {name!r}")
 __version__ = "0.1.0"

@@ -25,7 +25,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "Evaluator", "evaluator"]
+__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "Evaluator", "evaluator",
+           "BoundaryEvaluator", "boundary_evaluator"]
 
 
 def generated_dir() -> Path:
@@ -83,7 +84,7 @@ def _compile(source_path: Path, fname: str) -> ca.Function | None:
         return None
     source = source_path.read_bytes()
     digest = hashlib.sha256(source + cc.encode() + " ".join(CFLAGS).encode()).hexdigest()[:16]
-    target = cache_dir() / f"{fname}-{digest}.so"
+    target = cache_dir() / f"{source_path.stem}-{digest}.so"  # one library per source, any of its functions
     if not target.is_file():
         target.parent.mkdir(parents=True, exist_ok=True)
         with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
@@ -124,10 +125,21 @@ class Evaluator:
                 raise RuntimeError("no working C compiler found for the compiled evaluator")
         self.compiled = fn is not None
         self.function = fn if fn is not None else scalar.map(meta["mapped_name"], "serial", self.block, [], [])
-        self._buffer, self._trigger = self.function.buffer()
+        self.small_block = int(meta["small_block"])
+        small = None
+        if self.compiled:
+            small = _compile(gdir / meta["c_source"], meta["small_mapped_name"])  # same cached library
+        self.small_function = small if small is not None else \
+            scalar.map(meta["small_mapped_name"], "serial", self.small_block, [], [])
+        self._buffers = [(self.block,) + tuple(self.function.buffer()),
+                         (self.small_block,) + tuple(self.small_function.buffer())]
 
     def __call__(self, columns: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """Evaluate at ``N`` points.
+
+        Full blocks of :attr:`block` points go through the large map, the
+        remainder through the small map (padded to a multiple of
+        :attr:`small_block`), all zero-copy.
 
         Parameters
         ----------
@@ -140,29 +152,31 @@ class Evaluator:
         hurwitz : ndarray, shape (N, n)
         """
         N = columns[0].size
-        B = self.block
         outs = [np.empty((N, k)) for k in self.out_sizes]
-        full = N // B * B
-        buf, trig = self._buffer, self._trigger
-        for start in range(0, full, B):
-            for i, col in enumerate(columns):
-                buf.set_arg(i, memoryview(col[start:start + B]))
-            for j, out in enumerate(outs):
-                buf.set_res(j, memoryview(out[start:start + B]))
-            trig()
-        if full < N:  # last partial block through padded scratch arrays
-            rest = N - full
+        start = 0
+        for B, buf, trig in self._buffers:
+            full = start + (N - start) // B * B
+            for s in range(start, full, B):
+                for i, col in enumerate(columns):
+                    buf.set_arg(i, memoryview(col[s:s + B]))
+                for j, out in enumerate(outs):
+                    buf.set_res(j, memoryview(out[s:s + B]))
+                trig()
+            start = full
+        if start < N:  # last partial small block through padded scratch arrays
+            B, buf, trig = self._buffers[-1]
+            rest = N - start
             pads = [np.full(B, col[-1]) for col in columns]
             for pad, col in zip(pads, columns):
-                pad[:rest] = col[full:]
+                pad[:rest] = col[start:]
             scratch = [np.empty((B, k)) for k in self.out_sizes]
             for i, pad in enumerate(pads):
                 buf.set_arg(i, memoryview(pad))
-            for j, s in enumerate(scratch):
-                buf.set_res(j, memoryview(s))
+            for j, sc in enumerate(scratch):
+                buf.set_res(j, memoryview(sc))
             trig()
-            for out, s in zip(outs, scratch):
-                out[full:] = s[:rest]
+            for out, sc in zip(outs, scratch):
+                out[start:] = sc[:rest]
         return outs[0], outs[1]
 
 
@@ -170,3 +184,57 @@ class Evaluator:
 def evaluator(key: str, compiled: bool | None = None) -> Evaluator:
     """Cached :class:`Evaluator` for a model variant."""
     return Evaluator(key, compiled)
+
+
+class BoundaryEvaluator:
+    """Single-point evaluation of the boundary functions and their gradients, for Newton steps.
+
+    Calls the generated ``<key>.boundary`` Function (compiled when possible)
+    through ``casadi.Function.buffer()``: the parameter vector :attr:`point`
+    and the outputs are numpy arrays bound once to the buffer, so a call is
+    ``point[:] = ...; evaluator()`` with no allocation or conversion.
+
+    Attributes
+    ----------
+    point : ndarray, shape (P,)
+        Parameter values in input order; write into it, then call.
+    coefficients : ndarray, shape (n+1,)
+    g : ndarray, shape (2,)
+        ``[a_n, H_{n-1}]``.
+    dg : ndarray, shape (2, P)
+        Gradients of ``g``.
+    """
+
+    def __init__(self, key: str, compiled: bool | None = None):
+        meta = load_metadata(key)
+        gdir = generated_dir()
+        self.key = key
+        n = int(meta["order"])
+        P = len(meta["parameters"])
+        fn = None
+        if compiled is not False:
+            fn = _compile(gdir / meta["boundary_c_source"], meta["boundary_name"])
+            if fn is None and compiled:
+                raise RuntimeError("no working C compiler found for the compiled evaluator")
+        if fn is None:
+            fn = ca.Function.deserialize(read_generated_text(gdir / meta["boundary_function"]))
+        self.compiled = fn.class_name() == "External"
+        self.function = fn
+        self.point = np.zeros(P)
+        self.coefficients = np.zeros(n + 1)
+        self.g = np.zeros(2)
+        self._dg = np.zeros(2 * P)  # casadi writes column-major
+        self.dg = self._dg.reshape(P, 2).T
+        self._buffer, self._trigger = fn.buffer()
+        self._buffer.set_arg(0, memoryview(self.point))
+        for j, out in enumerate((self.coefficients, self.g, self._dg)):
+            self._buffer.set_res(j, memoryview(out))
+
+    def __call__(self):
+        self._trigger()
+
+
+@functools.lru_cache(maxsize=None)
+def boundary_evaluator(key: str, compiled: bool | None = None) -> BoundaryEvaluator:
+    """Cached :class:`BoundaryEvaluator` for a model variant (not thread safe: one shared buffer)."""
+    return BoundaryEvaluator(key, compiled)

@@ -24,9 +24,14 @@
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_sq CASADI_PREFIX(sq)
 #define casadi_zeros CASADI_PREFIX(zeros)
 
@@ -70,6 +75,9 @@ CASADI_SYMBOL_EXPORT int rigid_wheel_map_casadi_real_size(void) { return (int) s
 static const casadi_int casadi_s0[3] = {1, 8192, 1};
 static const casadi_int casadi_s1[3] = {4, 8192, 1};
 static const casadi_int casadi_s2[3] = {3, 8192, 1};
+static const casadi_int casadi_s3[3] = {1, 128, 1};
+static const casadi_int casadi_s4[3] = {4, 128, 1};
+static const casadi_int casadi_s5[3] = {3, 128, 1};
 
 static const casadi_real casadi_zeros[8192] = 
   {0.};
@@ -244,6 +252,141 @@ CASADI_SYMBOL_EXPORT int rigid_wheel_map_work_bytes(casadi_int *sz_arg, casadi_i
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 57351*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_rigid_wheel:(I_star[1x128],m_B[1x128],e[1x128],V[1x128],k[1x128],c_psi[1x128],c_y[1x128])->(coefficients[4x128],hurwitz[3x128]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+7;
+  for (i=0; i<7; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=1;
+    if (arg1[1]) arg1[1]+=1;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (arg1[6]) arg1[6]+=1;
+    if (res1[0]) res1[0]+=4;
+    if (res1[1]) res1[1]+=3;
+  }
+  return 0;
+}
+
+/* rigid_wheel_map128:(I_star[1x128],m_B[1x128],e[1x128],V[1x128],k[1x128],c_psi[1x128],c_y[1x128])->(coefficients[4x128],hurwitz[3x128]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+2, *w7=w+7, *w8=w+519;
+  const casadi_real **arg1=arg+7, *wr0, *wr1, *wr2, *wr3, *wr4, *wr5, *wr6;
+  wr0 = arg[0] ? arg[0] : casadi_zeros;
+  wr1 = arg[1] ? arg[1] : casadi_zeros;
+  wr2 = arg[2] ? arg[2] : casadi_zeros;
+  wr3 = arg[3] ? arg[3] : casadi_zeros;
+  wr4 = arg[4] ? arg[4] : casadi_zeros;
+  wr5 = arg[5] ? arg[5] : casadi_zeros;
+  wr6 = arg[6] ? arg[6] : casadi_zeros;
+  arg1[0]=wr0;
+  arg1[1]=wr1;
+  arg1[2]=wr2;
+  arg1[3]=wr3;
+  arg1[4]=wr4;
+  arg1[5]=wr5;
+  arg1[6]=wr6;
+  res1[0]=w7;
+  res1[1]=w8;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w7, 512, res[0]);
+  casadi_copy(w8, 384, res[1]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void rigid_wheel_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_map128_n_in(void) { return 7;}
+
+CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_map128_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real rigid_wheel_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* rigid_wheel_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "I_star";
+    case 1: return "m_B";
+    case 2: return "e";
+    case 3: return "V";
+    case 4: return "k";
+    case 5: return "c_psi";
+    case 6: return "c_y";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* rigid_wheel_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "coefficients";
+    case 1: return "hurwitz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* rigid_wheel_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s3;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* rigid_wheel_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 903;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int rigid_wheel_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 21*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 903*sizeof(casadi_real);
   return 0;
 }
 

@@ -24,9 +24,14 @@
 #define casadi_f0 CASADI_PREFIX(f0)
 #define casadi_f1 CASADI_PREFIX(f1)
 #define casadi_f2 CASADI_PREFIX(f2)
+#define casadi_f3 CASADI_PREFIX(f3)
+#define casadi_f4 CASADI_PREFIX(f4)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_s4 CASADI_PREFIX(s4)
+#define casadi_s5 CASADI_PREFIX(s5)
 #define casadi_sq CASADI_PREFIX(sq)
 #define casadi_zeros CASADI_PREFIX(zeros)
 
@@ -70,6 +75,9 @@ CASADI_SYMBOL_EXPORT int yaw_lateral_map_casadi_real_size(void) { return (int) s
 static const casadi_int casadi_s0[3] = {1, 8192, 1};
 static const casadi_int casadi_s1[3] = {6, 8192, 1};
 static const casadi_int casadi_s2[3] = {5, 8192, 1};
+static const casadi_int casadi_s3[3] = {1, 128, 1};
+static const casadi_int casadi_s4[3] = {6, 128, 1};
+static const casadi_int casadi_s5[3] = {5, 128, 1};
 
 static const casadi_real casadi_zeros[8192] = 
   {0.};
@@ -612,6 +620,177 @@ CASADI_SYMBOL_EXPORT int yaw_lateral_map_work_bytes(casadi_int *sz_arg, casadi_i
   if (sz_res) *sz_res = 6*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 90137*sizeof(casadi_real);
+  return 0;
+}
+
+/* map128_yaw_lateral:(a[1x128],sigma[1x128],t[1x128],e[1x128],V[1x128],k[1x128],kappa[1x128],c_psi[1x128],c_y[1x128],m[1x128],beta[1x128],zeta[1x128],f[1x128],k_y[1x128])->(coefficients[6x128],hurwitz[5x128]) */
+static int casadi_f4(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_int i;
+  casadi_real* *res1;
+  const casadi_real* *arg1;
+  arg1 = arg+14;
+  for (i=0; i<14; ++i) arg1[i]=arg[i];
+  res1 = res+2;
+  for (i=0; i<2; ++i) res1[i]=res[i];
+  for (i=0; i<128; ++i) {
+    if (casadi_f2(arg1, res1, iw, w, 0)) return 1;
+    if (arg1[0]) arg1[0]+=1;
+    if (arg1[1]) arg1[1]+=1;
+    if (arg1[2]) arg1[2]+=1;
+    if (arg1[3]) arg1[3]+=1;
+    if (arg1[4]) arg1[4]+=1;
+    if (arg1[5]) arg1[5]+=1;
+    if (arg1[6]) arg1[6]+=1;
+    if (arg1[7]) arg1[7]+=1;
+    if (arg1[8]) arg1[8]+=1;
+    if (arg1[9]) arg1[9]+=1;
+    if (arg1[10]) arg1[10]+=1;
+    if (arg1[11]) arg1[11]+=1;
+    if (arg1[12]) arg1[12]+=1;
+    if (arg1[13]) arg1[13]+=1;
+    if (res1[0]) res1[0]+=6;
+    if (res1[1]) res1[1]+=5;
+  }
+  return 0;
+}
+
+/* yaw_lateral_map128:(a[1x128],sigma[1x128],t[1x128],e[1x128],V[1x128],k[1x128],kappa[1x128],c_psi[1x128],c_y[1x128],m[1x128],beta[1x128],zeta[1x128],f[1x128],k_y[1x128])->(coefficients[6x128],hurwitz[5x128]) */
+static int casadi_f3(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real **res1=res+2, *w14=w+25, *w15=w+793;
+  const casadi_real **arg1=arg+14, *wr00, *wr01, *wr02, *wr03, *wr04, *wr05, *wr06, *wr07, *wr08, *wr09, *wr10;
+  const casadi_real *wr11, *wr12, *wr13;
+  wr00 = arg[0] ? arg[0] : casadi_zeros;
+  wr01 = arg[1] ? arg[1] : casadi_zeros;
+  wr02 = arg[2] ? arg[2] : casadi_zeros;
+  wr03 = arg[3] ? arg[3] : casadi_zeros;
+  wr04 = arg[4] ? arg[4] : casadi_zeros;
+  wr05 = arg[5] ? arg[5] : casadi_zeros;
+  wr06 = arg[6] ? arg[6] : casadi_zeros;
+  wr07 = arg[7] ? arg[7] : casadi_zeros;
+  wr08 = arg[8] ? arg[8] : casadi_zeros;
+  wr09 = arg[9] ? arg[9] : casadi_zeros;
+  wr10 = arg[10] ? arg[10] : casadi_zeros;
+  wr11 = arg[11] ? arg[11] : casadi_zeros;
+  wr12 = arg[12] ? arg[12] : casadi_zeros;
+  wr13 = arg[13] ? arg[13] : casadi_zeros;
+  arg1[0]=wr00;
+  arg1[1]=wr01;
+  arg1[2]=wr02;
+  arg1[3]=wr03;
+  arg1[4]=wr04;
+  arg1[5]=wr05;
+  arg1[6]=wr06;
+  arg1[7]=wr07;
+  arg1[8]=wr08;
+  arg1[9]=wr09;
+  arg1[10]=wr10;
+  arg1[11]=wr11;
+  arg1[12]=wr12;
+  arg1[13]=wr13;
+  res1[0]=w14;
+  res1[1]=w15;
+  if (casadi_f4(arg1, res1, iw, w, 0)) return 1;
+  casadi_copy(w14, 768, res[0]);
+  casadi_copy(w15, 640, res[1]);
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int yaw_lateral_map128(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f3(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int yaw_lateral_map128_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void yaw_lateral_map128_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void yaw_lateral_map128_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void yaw_lateral_map128_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int yaw_lateral_map128_n_in(void) { return 14;}
+
+CASADI_SYMBOL_EXPORT casadi_int yaw_lateral_map128_n_out(void) { return 2;}
+
+CASADI_SYMBOL_EXPORT casadi_real yaw_lateral_map128_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* yaw_lateral_map128_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "a";
+    case 1: return "sigma";
+    case 2: return "t";
+    case 3: return "e";
+    case 4: return "V";
+    case 5: return "k";
+    case 6: return "kappa";
+    case 7: return "c_psi";
+    case 8: return "c_y";
+    case 9: return "m";
+    case 10: return "beta";
+    case 11: return "zeta";
+    case 12: return "f";
+    case 13: return "k_y";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* yaw_lateral_map128_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "coefficients";
+    case 1: return "hurwitz";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* yaw_lateral_map128_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s3;
+    case 1: return casadi_s3;
+    case 2: return casadi_s3;
+    case 3: return casadi_s3;
+    case 4: return casadi_s3;
+    case 5: return casadi_s3;
+    case 6: return casadi_s3;
+    case 7: return casadi_s3;
+    case 8: return casadi_s3;
+    case 9: return casadi_s3;
+    case 10: return casadi_s3;
+    case 11: return casadi_s3;
+    case 12: return casadi_s3;
+    case 13: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* yaw_lateral_map128_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s4;
+    case 1: return casadi_s5;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int yaw_lateral_map128_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 42;
+  if (sz_res) *sz_res = 6;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 1433;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int yaw_lateral_map128_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 42*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 6*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 1433*sizeof(casadi_real);
   return 0;
 }
 

@@ -12,10 +12,14 @@ import sympy as sp
 
 from .pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 
-__all__ = ["to_casadi", "evaluator_function", "mapped_function", "c_source", "BLOCK"]
+__all__ = ["to_casadi", "evaluator_function", "boundary_function", "mapped_function", "c_source", "BLOCK",
+           "SMALL_BLOCK"]
 
-#: points per call of the mapped (vectorised) evaluator; the runtime pads the last block
+#: points per call of the mapped (vectorised) evaluator
 BLOCK = 8192
+#: block of the second map, used for the remainder and small batches (tracer seeds), so
+#: a short call costs at most SMALL_BLOCK - 1 padded points instead of BLOCK - 1
+SMALL_BLOCK = 128
 
 
 def to_casadi(expr, symbols: dict, cache: dict | None = None):
@@ -73,8 +77,32 @@ def evaluator_function(derived: DerivedModel, name: str) -> ca.Function:
     a = coefficient_symbols(derived.order)
     a_map = dict(zip(a, coeffs))
     minors = [to_casadi(h, a_map, {}) for h in generic_hurwitz_minors(derived.order)]
-    return ca.Function(name, inputs, [ca.vertcat(*coeffs), ca.vertcat(*minors)],
+    return ca.Function(name, inputs, [ca.densify(ca.vertcat(*coeffs)), ca.densify(ca.vertcat(*minors))],
                        names, ["coefficients", "hurwitz"])
+
+
+def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
+    """Scalar casadi Function for boundary tracing, ``p[P] -> (coefficients, g, dg)``.
+
+    ``g = [a_n, H_{n-1}]`` are the divergent and oscillatory boundary functions
+    (:func:`~shimmy_sym.symbolic.pipeline.hurwitz_minors`, nested form) and
+    ``dg`` (2 x P) their gradients with respect to every parameter, by casadi's
+    algorithmic differentiation of the nested expression graph.  One vector
+    input keeps the zero-copy call of a single point to one ``set_arg``.
+    """
+    defn = derived.definition
+    names = [p.name for p in defn.parameters]
+    x = ca.SX.sym("p", len(names))
+    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
+    cache: dict = {}
+    coeffs = [to_casadi(c, symbols, cache) for c in derived.coefficients]
+    n = derived.order
+    a_map = dict(zip(coefficient_symbols(n), coeffs))
+    h_last = to_casadi(generic_hurwitz_minors(n)[n - 2], a_map, {})
+    g = ca.vertcat(coeffs[n], h_last)
+    # densify: the buffer interface writes only structural non-zeros
+    return ca.Function(name, [x], [ca.densify(ca.vertcat(*coeffs)), ca.densify(g), ca.densify(ca.jacobian(g, x))],
+                       ["p"], ["coefficients", "g", "dg"])
 
 
 def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:
@@ -82,8 +110,9 @@ def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:
     return f.map(f"{f.name()}_map", "serial", block, [], [])
 
 
-def c_source(f: ca.Function) -> str:
-    """C source of a casadi Function (casadi's code generator, no header file)."""
+def c_source(f: ca.Function, *more: ca.Function) -> str:
+    """C source of one or more casadi Functions in one file (casadi's code generator, no header file)."""
     cg = ca.CodeGenerator(f.name() + ".c", {"with_header": False, "verbose": False})
-    cg.add(f)
+    for fn in (f, *more):
+        cg.add(fn)
     return cg.dump()

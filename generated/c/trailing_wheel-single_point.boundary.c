@@ -1,0 +1,270 @@
+// GENERATED FILE - DO NOT EDIT. Written by derivations/derive_models.py (make derive).
+// sympy 1.14.0, casadi 3.8.2.
+/* How to prefix internal symbols */
+#ifdef CASADI_CODEGEN_PREFIX
+  #define CASADI_NAMESPACE_CONCAT(NS, ID) _CASADI_NAMESPACE_CONCAT(NS, ID)
+  #define _CASADI_NAMESPACE_CONCAT(NS, ID) NS ## ID
+  #define CASADI_PREFIX(ID) CASADI_NAMESPACE_CONCAT(CODEGEN_PREFIX, ID)
+#else
+  #define CASADI_PREFIX(ID) trailing_wheel_single_point_boundary_ ## ID
+#endif
+
+#include <math.h>
+
+#ifndef casadi_real
+#define casadi_real double
+#endif
+
+#ifndef casadi_int
+#define casadi_int long long int
+#endif
+
+/* Add prefix to internal symbols */
+#define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_s0 CASADI_PREFIX(s0)
+#define casadi_s1 CASADI_PREFIX(s1)
+#define casadi_s2 CASADI_PREFIX(s2)
+#define casadi_s3 CASADI_PREFIX(s3)
+#define casadi_sq CASADI_PREFIX(sq)
+
+/* Symbol visibility in DLLs */
+#ifndef CASADI_SYMBOL_EXPORT
+  #if defined(_WIN32) || defined(__WIN32__) || defined(__CYGWIN__)
+    #if defined(STATIC_LINKED)
+      #define CASADI_SYMBOL_EXPORT
+    #else
+      #define CASADI_SYMBOL_EXPORT __declspec(dllexport)
+    #endif
+  #elif defined(__GNUC__) && defined(GCC_HASCLASSVISIBILITY)
+    #define CASADI_SYMBOL_EXPORT __attribute__ ((visibility ("default")))
+  #else
+    #define CASADI_SYMBOL_EXPORT
+  #endif
+#endif
+
+casadi_real casadi_sq(casadi_real x) { return x*x;}
+
+/* Configuration this file was compiled with */
+CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_casadi_version(int* major, int* minor, int* patch) {
+  *major = 3;
+  *minor = 8;
+  *patch = 2;
+}
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_casadi_int_size(void) { return (int) sizeof(casadi_int); }
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_casadi_real_size(void) { return (int) sizeof(casadi_real); }
+
+static const casadi_int casadi_s0[3] = {9, 1, 1};
+static const casadi_int casadi_s1[3] = {4, 1, 1};
+static const casadi_int casadi_s2[3] = {2, 1, 1};
+static const casadi_int casadi_s3[3] = {2, 9, 1};
+
+/* trailing_wheel_single_point_boundary:(p[9])->(coefficients[4],g[2],dg[2x9]) */
+static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
+  casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
+  casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
+  a00=arg[0]? arg[0][0] : 0;
+  a01=arg[0]? arg[0][4] : 0;
+  a02=casadi_sq(a01);
+  a03=(a00*a02);
+  a04=arg[0]? arg[0][1] : 0;
+  a05=(a04*a02);
+  a03=(a03+a05);
+  if (res[0]!=0) res[0][0]=a03;
+  a05=arg[0]? arg[0][6] : 0;
+  a06=(a00*a05);
+  a06=(a02+a06);
+  a07=(a05*a04);
+  a06=(a06+a07);
+  a07=arg[0]? arg[0][8] : 0;
+  a08=arg[0]? arg[0][3] : 0;
+  a09=(a07*a08);
+  a10=(a09*a02);
+  a06=(a06+a10);
+  a10=arg[0]? arg[0][5] : 0;
+  a11=(a00*a10);
+  a12=(a11*a01);
+  a06=(a06+a12);
+  a12=(a10*a01);
+  a13=(a12*a04);
+  a06=(a06+a13);
+  if (res[0]!=0) res[0][1]=a06;
+  a13=casadi_sq(a08);
+  a13=(a05+a13);
+  a14=(a07*a02);
+  a13=(a13+a14);
+  a14=arg[0]? arg[0][7] : 0;
+  a15=(a14*a00);
+  a13=(a13+a15);
+  a15=(a14*a04);
+  a13=(a13+a15);
+  a15=arg[0]? arg[0][2] : 0;
+  a16=(a08*a15);
+  a13=(a13+a16);
+  a16=(a10*a01);
+  a13=(a13+a16);
+  if (res[0]!=0) res[0][2]=a13;
+  a16=(a14+a08);
+  a16=(a16+a15);
+  if (res[0]!=0) res[0][3]=a16;
+  if (res[1]!=0) res[1][0]=a16;
+  a17=(a06*a13);
+  a18=(a03*a16);
+  a17=(a17-a18);
+  if (res[1]!=0) res[1][1]=a17;
+  a17=0.;
+  if (res[2]!=0) res[2][0]=a17;
+  a18=(a14*a06);
+  a19=(a02*a16);
+  a18=(a18-a19);
+  a19=(a01*a13);
+  a20=(a10*a19);
+  a18=(a18+a20);
+  a20=(a05*a13);
+  a18=(a18+a20);
+  if (res[2]!=0) res[2][1]=a18;
+  if (res[2]!=0) res[2][2]=a17;
+  a14=(a14*a06);
+  a18=(a02*a16);
+  a14=(a14-a18);
+  a12=(a12*a13);
+  a14=(a14+a12);
+  a05=(a05*a13);
+  a14=(a14+a05);
+  if (res[2]!=0) res[2][3]=a14;
+  a14=1.;
+  if (res[2]!=0) res[2][4]=a14;
+  a05=(a08*a06);
+  a05=(a05-a03);
+  if (res[2]!=0) res[2][5]=a05;
+  if (res[2]!=0) res[2][6]=a14;
+  a15=(a15*a06);
+  a05=(2.*a08);
+  a05=(a05*a06);
+  a15=(a15+a05);
+  a05=(a02*a13);
+  a12=(a07*a05);
+  a15=(a15+a12);
+  a15=(a15-a03);
+  if (res[2]!=0) res[2][7]=a15;
+  if (res[2]!=0) res[2][8]=a17;
+  a15=(a10*a06);
+  a12=(a04*a13);
+  a10=(a10*a12);
+  a15=(a15+a10);
+  a11=(a11*a13);
+  a15=(a15+a11);
+  a11=(2.*a01);
+  a07=(a07*a06);
+  a10=(a04*a16);
+  a16=(a00*a16);
+  a10=(a10+a16);
+  a07=(a07-a10);
+  a09=(a09*a13);
+  a07=(a07+a09);
+  a07=(a07+a13);
+  a11=(a11*a07);
+  a15=(a15+a11);
+  if (res[2]!=0) res[2][9]=a15;
+  if (res[2]!=0) res[2][10]=a17;
+  a15=(a01*a06);
+  a01=(a01*a12);
+  a15=(a15+a01);
+  a19=(a00*a19);
+  a15=(a15+a19);
+  if (res[2]!=0) res[2][11]=a15;
+  if (res[2]!=0) res[2][12]=a17;
+  a15=(a04*a13);
+  a15=(a06+a15);
+  a13=(a00*a13);
+  a15=(a15+a13);
+  if (res[2]!=0) res[2][13]=a15;
+  if (res[2]!=0) res[2][14]=a14;
+  a04=(a04*a06);
+  a00=(a00*a06);
+  a04=(a04+a00);
+  a04=(a04-a03);
+  if (res[2]!=0) res[2][15]=a04;
+  if (res[2]!=0) res[2][16]=a17;
+  a02=(a02*a06);
+  a08=(a08*a05);
+  a02=(a02+a08);
+  if (res[2]!=0) res[2][17]=a02;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem){
+  return casadi_f0(arg, res, iw, w, mem);
+}
+
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_checkout(void) {
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_release(int mem) {
+}
+
+CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_incref(void) {
+}
+
+CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_decref(void) {
+}
+
+CASADI_SYMBOL_EXPORT casadi_int trailing_wheel_single_point_boundary_n_in(void) { return 1;}
+
+CASADI_SYMBOL_EXPORT casadi_int trailing_wheel_single_point_boundary_n_out(void) { return 3;}
+
+CASADI_SYMBOL_EXPORT casadi_real trailing_wheel_single_point_boundary_default_in(casadi_int i) {
+  switch (i) {
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* trailing_wheel_single_point_boundary_name_in(casadi_int i) {
+  switch (i) {
+    case 0: return "p";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const char* trailing_wheel_single_point_boundary_name_out(casadi_int i) {
+  switch (i) {
+    case 0: return "coefficients";
+    case 1: return "g";
+    case 2: return "dg";
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* trailing_wheel_single_point_boundary_sparsity_in(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s0;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT const casadi_int* trailing_wheel_single_point_boundary_sparsity_out(casadi_int i) {
+  switch (i) {
+    case 0: return casadi_s1;
+    case 1: return casadi_s2;
+    case 2: return casadi_s3;
+    default: return 0;
+  }
+}
+
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1;
+  if (sz_res) *sz_res = 3;
+  if (sz_iw) *sz_iw = 0;
+  if (sz_w) *sz_w = 0;
+  return 0;
+}
+
+CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
+  if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
+  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
+  if (sz_w) *sz_w = 0*sizeof(casadi_real);
+  return 0;
+}
+
+

@@ -1,0 +1,213 @@
+"""Boundary tracer against brute force, the book's numbers, and bad input."""
+import numpy as np
+import pytest
+
+import shimmy_sym as ss
+from shimmy_sym.tracing import crossing_frequency
+
+RNG_SEED = 20261213
+
+
+def bisect_stability_changes(m, xname, xv, yname, ylo, yhi, fixed, n=3000):
+    """Brute force: every change of is_stable along the line x = xv, located by bisection to 1e-15."""
+    ys = np.linspace(ylo, yhi, n)
+    st = m.is_stable(**{xname: xv, yname: ys}, **fixed)
+    out = []
+    for i in np.nonzero(st[:-1] != st[1:])[0]:
+        lo, hi = ys[i], ys[i + 1]
+        for _ in range(60):
+            mid = 0.5 * (lo + hi)
+            if m.is_stable(**{xname: xv, yname: mid}, **fixed) == st[i]:
+                lo = mid
+            else:
+                hi = mid
+        out.append(0.5 * (lo + hi))
+    return np.array(out)
+
+
+def random_case(name, rng):
+    """A random configuration per model (damped, so boundaries are regular curves)."""
+    u = rng.uniform
+    if name == "trailing_wheel-straight_tangent":
+        return (ss.model("trailing_wheel"), ("V", 0.05, 20), ("e", -1, 5),
+                dict(k=u(0, .5), kappa=u(0, .5), c_psi=u(0, 1), sigma=u(1, 4), C_gyr=u(0, .05)))
+    if name == "trailing_wheel-single_point":
+        return (ss.model("trailing_wheel", "single_point"), ("V", 0.05, 20), ("e", -1, 5),
+                dict(k=u(0, .5), kappa=u(0, .5), c_psi=u(0, 1)))
+    if name == "yaw_lateral":
+        return (ss.model("yaw_lateral"), ("e", -1, 5), ("V", 0.2, 30),
+                dict(c_y=u(.5, 6), beta=u(0, .3), k=u(.01, .4), kappa=u(0, 1), c_psi=u(0, 2), f=u(-.5, 1)))
+    return (ss.model("rigid_wheel"), ("e", -0.3, 0.5), ("V", 0.5, 40),
+            dict(I_star=u(.1, 1), m_B=u(1, 20), k=u(0, 5), c_psi=u(0, 2000), c_y=u(1e4, 1e5)))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["trailing_wheel-straight_tangent", "trailing_wheel-single_point",
+                                  "yaw_lateral", "rigid_wheel"])
+def test_tracer_matches_bisection_on_random_configurations(name):
+    """Every is_stable change on vertical lines lies on a traced curve (1e-6), and every traced
+    crossing is a change of the number of unstable roots (no spurious branch, e.g. a real pair ±r)."""
+    rng = np.random.default_rng(RNG_SEED)
+    checked = 0
+    for _ in range(10):
+        m, x, y, fixed = random_case(name, rng)
+        curves = ss.trace(m, x=x, y=y, **fixed)
+        for xv in np.linspace(x[1], x[2], 7)[1:-1]:
+            traced = np.concatenate([b.crossings(x[0], xv) for b in curves]) if curves else np.array([])
+            for c in bisect_stability_changes(m, x[0], xv, y[0], y[1], y[2], fixed):
+                assert traced.size and np.min(np.abs(traced - c)) < 1e-6, (fixed, xv, c, traced)
+                checked += 1
+            dy = 1e-5 * (y[2] - y[1])
+            for c in traced:
+                if y[1] + dy < c < y[2] - dy:
+                    below = ss.unstable_count(m, **{x[0]: xv, y[0]: c - dy}, **fixed)
+                    above = ss.unstable_count(m, **{x[0]: xv, y[0]: c + dy}, **fixed)
+                    assert below != above, (fixed, xv, c)
+    assert checked >= 10
+
+
+def test_points_are_on_the_curves_and_frequency_is_the_crossing_pair():
+    m = ss.model("yaw_lateral")
+    fixed = dict(c_y=2, beta=0.2, k=0.25, kappa=1.0)
+    for b in ss.trace(m, x=("e", -1, 5), y=("V", 0.2, 30), **fixed):
+        a = m.coefficients(e=b.x, V=b.y, **fixed)
+        H = m.hurwitz(e=b.x, V=b.y, **fixed)
+        scale = np.abs(a).max(axis=-1)
+        g = a[:, 5] / scale if b.kind == "divergent" else H[:, 3] / scale ** 4
+        assert np.max(np.abs(g)) <= 1e-10
+        if b.kind == "oscillatory":
+            roots = m.eigenvalues(e=b.x[::10], V=b.y[::10], **fixed)
+            nearest = np.min(np.abs(roots - 1j * b.omega[::10, None]), axis=-1)
+            assert np.max(nearest) < 1e-7
+            assert np.allclose(b.omega_s, b.omega / b.y)
+
+
+def test_crossing_frequency_formula_against_roots():
+    """omega^2 = a_n H_{n-3}/H_{n-2} at H_{n-1} = 0, for n = 3 this is (6.22)."""
+    m = ss.model("trailing_wheel")
+    for b in ss.trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2, kappa=0.3):
+        if b.kind == "oscillatory":
+            a = m.coefficients(V=b.x, e=b.y, k=0.2, kappa=0.3)
+            # (6.22): omega_s^2 = a3/a1 = (e + t + c_psi) / (V^2 + sigma (k V + kappa))
+            printed = (b.y + 0.5) / (b.x ** 2 + 3 * (0.2 * b.x + 0.3))
+            assert np.allclose(b.omega_s ** 2, printed, rtol=1e-9)
+            assert np.allclose(crossing_frequency(a, m.hurwitz(V=b.x, e=b.y, k=0.2, kappa=0.3)), a[:, 3] / a[:, 1])
+
+
+def test_undamped_boundaries_are_the_lines_of_6_20():
+    """(6.20): without damping the boundaries are e = sigma + a (oscillatory) and e = -t (divergent)."""
+    m = ss.model("trailing_wheel")
+    curves = ss.trace(m, x=("V", 0.05, 20), y=("e", -1, 5), sigma=3, t=0.5)
+    kinds = sorted(b.kind for b in curves)
+    assert kinds == ["divergent", "oscillatory"]
+    for b in curves:
+        level = 4.0 if b.kind == "oscillatory" else -0.5
+        assert np.allclose(b.y, level, atol=1e-10)
+        assert b.x.min() == pytest.approx(0.05) and b.x.max() == pytest.approx(20)
+
+
+def test_low_speed_limit_and_detachment_6_21():
+    """(6.21): as V -> 0 the boundary tends to the roots of kappa + sigma c_psi + (e + t)(e - a) = 0;
+    the area detaches from the e axis when sigma c_psi + kappa > (t - a)^2/4 + t a = 0.5625."""
+    m = ss.model("trailing_wheel")
+    kappa = 0.3
+    curves = ss.trace(m, x=("V", 1e-4, 4), y=("e", -1, 3), k=0.1, kappa=kappa)
+    ends = np.sort(np.concatenate([b.crossings("V", 1e-4) for b in curves if b.kind == "oscillatory"]))
+    expected = np.sort(np.roots([1, 0.5 - 1, kappa - 0.5]))  # e^2 + (t - a) e + kappa - t a
+    assert np.allclose(ends, expected, atol=1e-3)  # V = 1e-4 instead of 0: O(V) shift
+    attached = ss.trace(m, x=("V", 1e-4, 4), y=("e", -1, 3), k=0.1, kappa=0.55)
+    detached = ss.trace(m, x=("V", 1e-4, 4), y=("e", -1, 3), k=0.1, kappa=0.58)
+    assert any(b.crossings("V", 1e-3).size for b in attached if b.kind == "oscillatory")
+    assert not any(b.crossings("V", 1e-3).size for b in detached if b.kind == "oscillatory")
+    assert any(b.kind == "oscillatory" for b in detached)  # the area itself remains
+
+
+def test_table_6_1_speeds_from_traced_fig_6_7():
+    """Table 6.1 (Fig. 6.7, c_y = 2, beta_gyr = 0.2, e = 0.5): V = 1.24, 4.45, 9.60, 28.50 and
+    omega = 0.50, 0.84, 2.40, 4.50.  Damping k = 0.25, kappa = 1.0 is not printed (see ERRATA.md);
+    speeds to 2 %, frequencies to 1 % (printed to two decimals)."""
+    m = ss.model("yaw_lateral")
+    fixed = dict(c_y=2, beta=0.2, k=0.25, kappa=1.0)
+    curves = ss.trace(m, x=("e", -1, 5), y=("V", 0.2, 30), **fixed)
+    speeds = np.sort(np.concatenate([b.crossings("e", 0.5) for b in curves if b.kind == "oscillatory"]))
+    assert np.allclose(speeds, [1.24, 4.45, 9.60, 28.50], rtol=0.02)
+    a = m.coefficients(e=0.5, V=speeds, **fixed)
+    omega = np.sqrt(crossing_frequency(a, m.hurwitz(e=0.5, V=speeds, **fixed)))
+    assert np.allclose(omega, [0.50, 0.84, 2.40, 4.50], rtol=0.01)
+
+
+def test_fig_6_8_points_a_b_and_mode_frequencies():
+    """Fig. 6.8 (no damping, beta_gyr = 0.2, e = 0): A at V = 9.05, B at V = 11.2 (Figs 6.22-6.23);
+    at V = 6 mode 1 has omega = 0.66 (lambda = 57a) and mode 2 omega = 2.99.  c_y is not printed:
+    c_y = 4 is the lateral stiffness level whose curve passes A (three further numbers checked)."""
+    m = ss.model("yaw_lateral")
+    fixed = dict(c_y=4, beta=0.2)
+    curves = ss.trace(m, x=("e", -1, 5), y=("V", 0.5, 30), **fixed)
+    speeds = np.sort(np.concatenate([b.crossings("e", 0.0) for b in curves if b.kind == "oscillatory"]))
+    assert speeds == pytest.approx([9.05, 11.2], rel=0.005)
+    roots = m.eigenvalues(e=0, V=6, **fixed)
+    omegas = np.sort(np.abs(roots[np.abs(roots.imag) > 0].imag))[::2]
+    assert omegas == pytest.approx([0.66, 2.99], abs=0.005)
+    # lambda = 2 pi V / omega is not independent of omega: the printed 57a is consistent with any
+    # omega in [0.655, 0.665], i.e. lambda in [56.69, 57.55]
+    assert 2 * np.pi * 6 / 0.665 <= 2 * np.pi * 6 / omegas[0] <= 2 * np.pi * 6 / 0.655
+
+
+def test_critical_lateral_stiffness_6_51_6_53():
+    """(6.50)-(6.53), c_psi = 0, no damping or gyro: the stable area above the H4 = 0 curve starts at
+    c_y,crit = m (a + sigma + t + 2 i_z) at e_c = a + sigma + i_z, i_z = 1/sqrt(m)."""
+    m = ss.model("yaw_lateral")
+    curves = ss.trace(m, x=("e", 4.2, 8), y=("c_y", 2.5, 6), h_max=0.002, V=5)
+    iz = 1 / np.sqrt(0.5)
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    ymin = min(b.y.min() for b in osc)
+    at = [b for b in osc if b.y.min() == ymin][0]
+    assert ymin == pytest.approx(0.5 * (1 + 3 + 0.5 + 2 * iz), rel=1e-5)
+    assert at.x[np.argmin(at.y)] == pytest.approx(1 + 3 + iz, abs=5e-3)
+
+
+def test_finer_seed_grid_finds_no_new_branch():
+    m = ss.model("yaw_lateral")
+    fixed = dict(c_y=2, beta=0.2, k=0.25, kappa=1.0)
+    coarse = ss.trace(m, x=("e", -1, 5), y=("V", 0.2, 30), **fixed)
+    fine = ss.trace(m, x=("e", -1, 5), y=("V", 0.2, 30), seed_grid=161, **fixed)
+    assert sorted((b.kind, b.closed) for b in coarse) == sorted((b.kind, b.closed) for b in fine)
+    for b in coarse:
+        match = [f for f in fine if f.kind == b.kind and np.allclose(np.sort(f.crossings("e", 0.5)),
+                                                                       np.sort(b.crossings("e", 0.5)))]
+        assert match
+
+
+def test_closed_loop_is_closed_once():
+    m = ss.model("trailing_wheel")
+    curves = ss.trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.25, c_psi=1)
+    assert len(curves) == 1 and curves[0].closed
+    b = curves[0]
+    assert (b.x[0], b.y[0]) == (b.x[-1], b.y[-1])
+    assert len(b.crossings("e", 1.0)) == 2
+
+
+def test_unstable_count_matches_hurwitz():
+    m = ss.model("yaw_lateral")
+    e, V = np.meshgrid(np.linspace(-1, 5, 40), np.linspace(0.2, 30, 40))
+    n = ss.unstable_count(m, e=e, V=V, c_y=2, beta=0.2, k=0.25, kappa=1.0)
+    assert n.shape == e.shape
+    assert np.array_equal(n == 0, m.is_stable(e=e, V=V, c_y=2, beta=0.2, k=0.25, kappa=1.0))
+    assert n.max() >= 2
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(x=("V", 5, 1), y=("e", -1, 5)), "lo < hi"),
+    (dict(x=("V", 1, 1), y=("e", -1, 5)), "lo < hi"),
+    (dict(x=("speed", 1, 5), y=("e", -1, 5)), "unknown parameter 'speed'"),
+    (dict(x=("V", 1, 5), y=("e", -1, 5), e=0.3), "given twice"),
+    (dict(x=("V", 1, 5), y=("V", 2, 6)), "different parameters"),
+    (dict(x=("V", 0, 5), y=("e", -1, 5)), "V > 0"),
+    (dict(x=("V", 1, 5), y=("e", -1, float("nan"))), "finite"),
+    (dict(x=("V", 1, 5), y=("e", -1, 5), sigma=-1), "sigma"),
+    (dict(x=("V", 1, 5), y=("e", -1, 5), bogus=1), "bogus"),
+    (dict(x="V", y=("e", -1, 5)), "tuple"),
+])
+def test_bad_boxes_and_parameters(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        ss.trace(ss.model("trailing_wheel"), **kwargs)
