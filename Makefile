@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 # Hash seed fixed only as a belt-and-braces measure: outputs are checked to be seed independent.
 export PYTHONHASHSEED := 0
 
-.PHONY: derive test bench clean-cache
+.PHONY: derive test bench figures clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -22,9 +22,14 @@ derive: $(STAMP)
 test: $(STAMP)
 	$(PY) -m pytest -q
 
+## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
+figures: $(STAMP)
+	MPLBACKEND=Agg $(PY) -m shimmy_sym.figures --out docs/figures --gallery docs/figures.md
+
 ## make bench: benchmarks, ratios measured against baselines in the same run
 bench: $(STAMP)
 	$(PY) benchmarks/bench_hurwitz.py
+	$(PY) benchmarks/bench_tracing.py
 
 clean-cache:
 	rm -rf $${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym

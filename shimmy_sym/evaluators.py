@@ -131,15 +131,24 @@ class Evaluator:
             small = _compile(gdir / meta["c_source"], meta["small_mapped_name"])  # same cached library
         self.small_function = small if small is not None else \
             scalar.map(meta["small_mapped_name"], "serial", self.small_block, [], [])
-        self._buffers = [(self.block,) + tuple(self.function.buffer()),
-                         (self.small_block,) + tuple(self.small_function.buffer())]
+        self._big = self.function.buffer()
+        # the small map's buffer is bound once to persistent scratch arrays: short calls (tracer
+        # seeds, Newton batches) copy in and out instead of re-binding every argument
+        SB = self.small_block
+        self._small_in = [np.zeros(SB) for _ in range(self.n_inputs)]
+        self._small_out = [np.zeros((SB, k)) for k in self.out_sizes]
+        self._small, self._small_trigger = self.small_function.buffer()
+        for i, arr in enumerate(self._small_in):
+            self._small.set_arg(i, memoryview(arr))
+        for j, arr in enumerate(self._small_out):
+            self._small.set_res(j, memoryview(arr))
 
     def __call__(self, columns: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """Evaluate at ``N`` points.
 
-        Full blocks of :attr:`block` points go through the large map, the
-        remainder through the small map (padded to a multiple of
-        :attr:`small_block`), all zero-copy.
+        Full blocks of :attr:`block` points go through the large map, bound
+        zero-copy to the caller's arrays; the remainder goes through the small
+        map in blocks of :attr:`small_block` (the last one padded).
 
         Parameters
         ----------
@@ -153,30 +162,24 @@ class Evaluator:
         """
         N = columns[0].size
         outs = [np.empty((N, k)) for k in self.out_sizes]
-        start = 0
-        for B, buf, trig in self._buffers:
-            full = start + (N - start) // B * B
-            for s in range(start, full, B):
-                for i, col in enumerate(columns):
-                    buf.set_arg(i, memoryview(col[s:s + B]))
-                for j, out in enumerate(outs):
-                    buf.set_res(j, memoryview(out[s:s + B]))
-                trig()
-            start = full
-        if start < N:  # last partial small block through padded scratch arrays
-            B, buf, trig = self._buffers[-1]
-            rest = N - start
-            pads = [np.full(B, col[-1]) for col in columns]
-            for pad, col in zip(pads, columns):
-                pad[:rest] = col[start:]
-            scratch = [np.empty((B, k)) for k in self.out_sizes]
-            for i, pad in enumerate(pads):
-                buf.set_arg(i, memoryview(pad))
-            for j, sc in enumerate(scratch):
-                buf.set_res(j, memoryview(sc))
+        B = self.block
+        full = N // B * B
+        buf, trig = self._big
+        for s in range(0, full, B):
+            for i, col in enumerate(columns):
+                buf.set_arg(i, memoryview(col[s:s + B]))
+            for j, out in enumerate(outs):
+                buf.set_res(j, memoryview(out[s:s + B]))
             trig()
-            for out, sc in zip(outs, scratch):
-                out[start:] = sc[:rest]
+        SB = self.small_block
+        for s in range(full, N, SB):
+            e = min(s + SB, N)
+            for scratch, col in zip(self._small_in, columns):
+                scratch[:e - s] = col[s:e]
+                scratch[e - s:] = col[e - 1]  # padding: a valid point
+            self._small_trigger()
+            for out, scratch in zip(outs, self._small_out):
+                out[s:e] = scratch[:e - s]
         return outs[0], outs[1]
 
 
@@ -203,6 +206,8 @@ class BoundaryEvaluator:
         ``[a_n, H_{n-1}]``.
     dg : ndarray, shape (2, P)
         Gradients of ``g``.
+    scale : ndarray, shape (2,)
+        ``[max|a_i|, max|a_i|^(n-1)]``: residual scales of ``g`` (relative accuracy).
     """
 
     def __init__(self, key: str, compiled: bool | None = None):
@@ -225,9 +230,10 @@ class BoundaryEvaluator:
         self.g = np.zeros(2)
         self._dg = np.zeros(2 * P)  # casadi writes column-major
         self.dg = self._dg.reshape(P, 2).T
+        self.scale = np.zeros(2)
         self._buffer, self._trigger = fn.buffer()
         self._buffer.set_arg(0, memoryview(self.point))
-        for j, out in enumerate((self.coefficients, self.g, self._dg)):
+        for j, out in enumerate((self.coefficients, self.g, self._dg, self.scale)):
             self._buffer.set_res(j, memoryview(out))
 
     def __call__(self):

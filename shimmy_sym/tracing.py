@@ -124,7 +124,7 @@ class Boundary:
                 ev.point[i_other] = z
                 ev()
                 g, dg = ev.g.item(which), ev.dg[which, i_other]
-                scale = float(np.max(np.abs(ev.coefficients))) ** (1 if which == 0 else self._model.order - 1)
+                scale = ev.scale.item(which)
                 if dg == 0:
                     break
                 z -= g / dg
@@ -169,6 +169,11 @@ def validate_plane(model, x, y, fixed: dict):
     Raises ``ValueError`` for a malformed or empty box, an unknown parameter,
     the same parameter on both axes, or an axis parameter also given in ``fixed``.
     """
+    return _validate(model, x, y, fixed)[:3]
+
+
+def _validate(model, x, y, fixed: dict):
+    """:func:`validate_plane` plus the full parameter vector (defaults filled, box corner on the axes)."""
     x = _parse_axis(model, x, "x")
     y = _parse_axis(model, y, "y")
     if x[0] == y[0]:
@@ -176,11 +181,11 @@ def validate_plane(model, x, y, fixed: dict):
     for name, _, _ in (x, y):
         if name in fixed:
             raise ValueError(f"parameter {name!r} is given twice: as an axis and as a fixed value")
-    model._columns({**fixed, x[0]: x[1], y[0]: y[1]})  # unknown names, missing values, domains
     for name, value in fixed.items():
         if np.ndim(value) != 0:
             raise ValueError(f"fixed parameter {name!r} must be a scalar for tracing, got shape {np.shape(value)}")
-    return x, y, dict(fixed)
+    cols, _ = model._columns({**fixed, x[0]: x[1], y[0]: y[1]})  # unknown names, missing values, domains
+    return x, y, dict(fixed), np.array([c[0] for c in cols])
 
 
 # ----------------------------------------------------------------------------- root counts
@@ -227,21 +232,21 @@ def crossing_frequency(coefficients, minors):
 class _Plane:
     """Box-normalised view of one model's boundary functions: z = (u, v) in [0, 1]^2."""
 
-    def __init__(self, model, x, y, fixed):
+    def __init__(self, model, x, y, base):
         self.model = model
         names = list(model.parameter_specs)
         self.names = names
         self.ix, self.iy = names.index(x[0]), names.index(y[0])
         self.x0, self.dx = x[1], x[2] - x[1]
         self.y0, self.dy = y[1], y[2] - y[1]
-        cols, _ = model._columns({**fixed, x[0]: x[1], y[0]: y[1]})
-        self.base = np.array([c[0] for c in cols])
+        self.base = np.array(base, dtype=float)
         self.n = model.order
         self.ev = boundary_evaluator(model.key)
         self.ev.point[:] = self.base  # the evaluator is shared: the tracer rewrites it per plane
         self.degree = (1, self.n - 1)
         self.evaluations = 0
         self._const = {}
+        self._grid = {}
 
     def to_xy(self, z):
         z = np.asarray(z)
@@ -286,18 +291,22 @@ class _Plane:
         p[self.iy] = self.y0 + v * self.dy
         ev()
         self.evaluations += 1
-        c = ev.coefficients.tolist()
-        amax = max(max(c), -min(c))
         dg = ev._dg  # column-major 2 x P
         return (ev.g.item(which), dg.item(which + 2 * self.ix) * self.dx,
-                dg.item(which + 2 * self.iy) * self.dy, amax ** self.degree[which])
+                dg.item(which + 2 * self.iy) * self.dy, ev.scale.item(which))
+
+    def grid_values(self, nx, ny):
+        """(u, v, a, H) on the seed grid, evaluated once for both boundary kinds."""
+        if (nx, ny) not in self._grid:
+            u = np.linspace(0.0, 1.0, nx)
+            v = np.linspace(0.0, 1.0, ny)
+            self._grid[(nx, ny)] = (u, v) + self.grid(u, v)
+        return self._grid[(nx, ny)]
 
 
 def _seed_grid(plane, which, nx, ny):
     """Grid-edge sign changes of g, located by vectorised regula falsi; returns points (m, 2)."""
-    u = np.linspace(0.0, 1.0, nx)
-    v = np.linspace(0.0, 1.0, ny)
-    a, H = plane.grid(u, v)
+    u, v, a, H = plane.grid_values(nx, ny)
     g = a[..., plane.n] if which == 0 else H[..., plane.n - 2]
     pos = g >= 0
     seeds = []
@@ -351,9 +360,9 @@ def _valid_oscillatory(a, H, n):
 
 
 class _Tracer:
-    H_MAX = 0.03        # largest step, box units
+    H_MAX = 0.05        # largest step, box units
     H_MIN = 1e-9
-    ANGLE_MAX = 0.12    # largest tangent turn per step [rad]
+    ANGLE_MAX = 0.2     # largest tangent turn per step [rad]: chord sag <= step * 0.025
     MAX_POINTS = 20000
 
     def __init__(self, plane, which, h_max=None):
@@ -364,27 +373,31 @@ class _Tracer:
     def newton(self, zp, t):
         """Correct predictor zp onto g = 0 in the hyperplane through zp normal to t.
 
-        Iterates until ``|g| <= RESIDUAL_TOL * scale``, then takes one more
-        (quadratically convergent) step, so points sit on the curve to rounding
-        even where the coefficient scale is much larger than ``g``'s terms.
+        Iterates until ``|g| <= RESIDUAL_TOL * scale`` *and* the last step was
+        below 1e-7 box units (quadratic convergence leaves an error ~1e-14),
+        so points sit on the curve to rounding even where the coefficient
+        scale is much larger than ``g``'s terms.
         """
         u, v = zp
         tu, tv = t
-        polished = False
+        last_step = math.inf
         for it in range(10):
             g, gu, gv, scale = self.plane.point(u, v, self.which)
             if not math.isfinite(g):
                 return None, it, None
-            converged = abs(g) <= RESIDUAL_TOL * scale
-            if converged and polished:
+            # converged: residual at tolerance and the last Newton step so small that the
+            # quadratic error left (~ step^2) is at rounding level
+            if abs(g) <= RESIDUAL_TOL * scale and last_step < 1e-7:
                 return (u, v), it, (gu, gv)
             c = tu * (u - zp[0]) + tv * (v - zp[1])
             det = gu * tv - gv * tu
             if det == 0.0:
                 return None, it, None
-            u += (-g * tv + c * gv) / det
-            v += (g * tu - gu * c) / det
-            polished = converged
+            du = (-g * tv + c * gv) / det
+            dv = (g * tu - gu * c) / det
+            u += du
+            v += dv
+            last_step = abs(du) + abs(dv)
         return None, 10, None
 
     def project(self, z):
@@ -554,13 +567,13 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> m = model("trailing_wheel")
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
-    x, y, fixed = validate_plane(model, x, y, fixed)
+    x, y, fixed, base = _validate(model, x, y, fixed)
     nx, ny = (int(seed_grid), int(seed_grid)) if np.isscalar(seed_grid) else map(int, seed_grid)
     if nx < 3 or ny < 3:
         raise ValueError(f"seed_grid must have at least 3 nodes per axis, got {seed_grid!r}")
     if h_max is not None and not (0 < float(h_max) <= 0.5):
         raise ValueError(f"h_max must be in (0, 0.5] (box units), got {h_max!r}")
-    plane = _Plane(model, x, y, fixed)
+    plane = _Plane(model, x, y, base)
     n = model.order
     out = []
     for which, kind in ((0, "divergent"), (1, "oscillatory")):

@@ -57,6 +57,16 @@ def test_compiled_equals_vm(tmp_path, monkeypatch):
     cols = [np.ascontiguousarray(rng.uniform(0.1, 2.0, 3000)) for _ in range(vm.n_inputs)]
     for x, y in zip(vm(cols), cc(cols)):
         np.testing.assert_allclose(x, y, rtol=1e-13, atol=0)
+    # the tracer's single-point boundary function (values and gradients)
+    from shimmy_sym.evaluators import BoundaryEvaluator
+    bvm = BoundaryEvaluator("yaw_lateral", compiled=False)
+    bcc = BoundaryEvaluator("yaw_lateral", compiled=True)
+    assert bcc.compiled and not bvm.compiled
+    for ev in (bvm, bcc):
+        ev.point[:] = [c[0] for c in cols]
+        ev()
+    for name in ("coefficients", "g", "dg", "scale"):
+        np.testing.assert_allclose(getattr(bvm, name), getattr(bcc, name), rtol=1e-13, atol=0)
 
 
 def test_latex_strings():

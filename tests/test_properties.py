@@ -75,8 +75,34 @@ def test_block_padding_edge_sizes():
     """Results do not depend on how points fall into the evaluator's blocks."""
     from shimmy_sym.evaluators import evaluator
     m = ss.model("yaw_lateral")
-    B = evaluator(m.key).block
+    ev = evaluator(m.key)
+    B, SB = ev.block, ev.small_block
     V = np.linspace(0.1, 30, 2 * B + 7)
     full = m.hurwitz(V=V, e=0.5, c_y=2, beta=0.2)
-    for n in (1, B - 1, B, B + 1):
+    for n in (1, SB - 1, SB, SB + 1, B - 1, B, B + 1, B + SB + 3):
         np.testing.assert_array_equal(m.hurwitz(V=V[:n], e=0.5, c_y=2, beta=0.2), full[:n])
+
+
+@pytest.mark.parametrize("name,tyre", VARIANTS)
+@settings(max_examples=40, deadline=None)
+@given(data=st.data())
+def test_boundary_gradients_equal_sympy_derivatives(name, tyre, data):
+    """The tracer's generated g = [a_n, H_{n-1}] and their gradients equal sympy's (nested, differentiated)."""
+    from shimmy_sym.evaluators import boundary_evaluator
+    m = ss.model(name, tyre)
+    d = derive(name, tyre)
+    p = params_for(m, data.draw)
+    ev = boundary_evaluator(m.key)
+    ev.point[:] = [p[n] for n in m.parameter_specs]
+    ev()
+    syms = [d.definition.symbols[n] for n in m.parameter_specs]
+    subs = {s: sp.Float(p[n], 30) for s, n in zip(syms, m.parameter_specs)}
+    g_exprs = [d.coefficients[-1], d.minors[-2]]
+    scale = max(abs(float(c.xreplace(subs))) for c in d.coefficients)
+    for i, (expr, deg) in enumerate(zip(g_exprs, (1, d.order - 1))):
+        assert abs(ev.g[i] - float(expr.xreplace(subs))) <= 1e-11 * scale ** deg
+        for j, s in enumerate(syms):
+            exact = float(sp.diff(expr, s).xreplace(subs))
+            # derivative terms: products of coefficients and coefficient derivatives
+            assert abs(ev.dg[i, j] - exact) <= 1e-10 * max(1.0, abs(exact), scale ** deg)
+    assert ev.scale[1] == pytest.approx(scale ** (d.order - 1), rel=1e-12)

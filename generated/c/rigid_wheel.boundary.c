@@ -21,6 +21,8 @@
 
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -44,6 +46,24 @@
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void rigid_wheel_boundary_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
@@ -58,10 +78,10 @@ static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {2, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 7, 1};
 
-/* rigid_wheel_boundary:(p[7])->(coefficients[4],g[2],dg[2x7]) */
+/* rigid_wheel_boundary:(p[7])->(coefficients[4],g[2],dg[2x7],scale[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
-  casadi_real a12, a13, a14;
+  casadi_real a12, a13, a14, a15;
   a00=arg[0]? arg[0][0] : 0;
   a01=arg[0]? arg[0][1] : 0;
   a02=arg[0]? arg[0][2] : 0;
@@ -102,8 +122,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][4]=a13;
   a13=(2.*a02);
   a14=(a08*a04);
-  a10=(a01*a10);
-  a14=(a14-a10);
+  a15=(a01*a10);
+  a14=(a14-a15);
   a13=(a13*a14);
   a01=(a01*a12);
   a13=(a13+a01);
@@ -126,6 +146,16 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a02=(a02*a01);
   a03=(a03-a02);
   if (res[2]!=0) res[2][13]=a03;
+  a00=casadi_fabs(a00);
+  a04=casadi_fabs(a04);
+  a00=casadi_fmax(a00,a04);
+  a07=casadi_fabs(a07);
+  a00=casadi_fmax(a00,a07);
+  a10=casadi_fabs(a10);
+  a00=casadi_fmax(a00,a10);
+  if (res[3]!=0) res[3][0]=a00;
+  a00=casadi_sq(a00);
+  if (res[3]!=0) res[3][1]=a00;
   return 0;
 }
 
@@ -148,7 +178,7 @@ CASADI_SYMBOL_EXPORT void rigid_wheel_boundary_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_boundary_n_in(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_boundary_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int rigid_wheel_boundary_n_out(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_real rigid_wheel_boundary_default_in(casadi_int i) {
   switch (i) {
@@ -168,6 +198,7 @@ CASADI_SYMBOL_EXPORT const char* rigid_wheel_boundary_name_out(casadi_int i) {
     case 0: return "coefficients";
     case 1: return "g";
     case 2: return "dg";
+    case 3: return "scale";
     default: return 0;
   }
 }
@@ -184,13 +215,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* rigid_wheel_boundary_sparsity_out(casadi_
     case 0: return casadi_s1;
     case 1: return casadi_s2;
     case 2: return casadi_s3;
+    case 3: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int rigid_wheel_boundary_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -198,7 +230,7 @@ CASADI_SYMBOL_EXPORT int rigid_wheel_boundary_work(casadi_int *sz_arg, casadi_in
 
 CASADI_SYMBOL_EXPORT int rigid_wheel_boundary_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;

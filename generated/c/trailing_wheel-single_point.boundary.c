@@ -21,6 +21,8 @@
 
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -44,6 +46,24 @@
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
@@ -58,7 +78,7 @@ static const casadi_int casadi_s1[3] = {4, 1, 1};
 static const casadi_int casadi_s2[3] = {2, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 9, 1};
 
-/* trailing_wheel_single_point_boundary:(p[9])->(coefficients[4],g[2],dg[2x9]) */
+/* trailing_wheel_single_point_boundary:(p[9])->(coefficients[4],g[2],dg[2x9],scale[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a00, a01, a02, a03, a04, a05, a06, a07, a08, a09, a10, a11;
   casadi_real a12, a13, a14, a15, a16, a17, a18, a19, a20;
@@ -156,8 +176,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a11=(2.*a01);
   a07=(a07*a06);
   a10=(a04*a16);
-  a16=(a00*a16);
-  a10=(a10+a16);
+  a18=(a00*a16);
+  a10=(a10+a18);
   a07=(a07-a10);
   a09=(a09*a13);
   a07=(a07+a09);
@@ -175,8 +195,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   if (res[2]!=0) res[2][12]=a17;
   a15=(a04*a13);
   a15=(a06+a15);
-  a13=(a00*a13);
-  a15=(a15+a13);
+  a19=(a00*a13);
+  a15=(a15+a19);
   if (res[2]!=0) res[2][13]=a15;
   if (res[2]!=0) res[2][14]=a14;
   a04=(a04*a06);
@@ -189,6 +209,16 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a08=(a08*a05);
   a02=(a02+a08);
   if (res[2]!=0) res[2][17]=a02;
+  a03=casadi_fabs(a03);
+  a06=casadi_fabs(a06);
+  a03=casadi_fmax(a03,a06);
+  a13=casadi_fabs(a13);
+  a03=casadi_fmax(a03,a13);
+  a16=casadi_fabs(a16);
+  a03=casadi_fmax(a03,a16);
+  if (res[3]!=0) res[3][0]=a03;
+  a03=casadi_sq(a03);
+  if (res[3]!=0) res[3][1]=a03;
   return 0;
 }
 
@@ -211,7 +241,7 @@ CASADI_SYMBOL_EXPORT void trailing_wheel_single_point_boundary_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int trailing_wheel_single_point_boundary_n_in(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int trailing_wheel_single_point_boundary_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int trailing_wheel_single_point_boundary_n_out(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_real trailing_wheel_single_point_boundary_default_in(casadi_int i) {
   switch (i) {
@@ -231,6 +261,7 @@ CASADI_SYMBOL_EXPORT const char* trailing_wheel_single_point_boundary_name_out(c
     case 0: return "coefficients";
     case 1: return "g";
     case 2: return "dg";
+    case 3: return "scale";
     default: return 0;
   }
 }
@@ -247,13 +278,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* trailing_wheel_single_point_boundary_spar
     case 0: return casadi_s1;
     case 1: return casadi_s2;
     case 2: return casadi_s3;
+    case 3: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -261,7 +293,7 @@ CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_work(casadi_int *s
 
 CASADI_SYMBOL_EXPORT int trailing_wheel_single_point_boundary_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;

@@ -21,6 +21,8 @@
 
 /* Add prefix to internal symbols */
 #define casadi_f0 CASADI_PREFIX(f0)
+#define casadi_fabs CASADI_PREFIX(fabs)
+#define casadi_fmax CASADI_PREFIX(fmax)
 #define casadi_s0 CASADI_PREFIX(s0)
 #define casadi_s1 CASADI_PREFIX(s1)
 #define casadi_s2 CASADI_PREFIX(s2)
@@ -44,6 +46,24 @@
 
 casadi_real casadi_sq(casadi_real x) { return x*x;}
 
+casadi_real casadi_fabs(casadi_real x) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>0 ? x : -x;
+#else
+  return fabs(x);
+#endif
+}
+
+casadi_real casadi_fmax(casadi_real x, casadi_real y) {
+/* Pre-c99 compatibility */
+#if __STDC_VERSION__ < 199901L
+  return x>y ? x : y;
+#else
+  return fmax(x, y);
+#endif
+}
+
 /* Configuration this file was compiled with */
 CASADI_SYMBOL_EXPORT void yaw_lateral_boundary_casadi_version(int* major, int* minor, int* patch) {
   *major = 3;
@@ -58,7 +78,7 @@ static const casadi_int casadi_s1[3] = {6, 1, 1};
 static const casadi_int casadi_s2[3] = {2, 1, 1};
 static const casadi_int casadi_s3[3] = {2, 14, 1};
 
-/* yaw_lateral_boundary:(p[14])->(coefficients[6],g[2],dg[2x14]) */
+/* yaw_lateral_boundary:(p[14])->(coefficients[6],g[2],dg[2x14],scale[2]) */
 static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw, casadi_real* w, int mem) {
   casadi_real a000, a001, a002, a003, a004, a005, a006, a007, a008, a009, a010, a011;
   casadi_real a012, a013, a014, a015, a016, a017, a018, a019, a020, a021, a022, a023;
@@ -72,7 +92,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   casadi_real a108, a109, a110, a111, a112, a113, a114, a115, a116, a117, a118, a119;
   casadi_real a120, a121, a122, a123, a124, a125, a126, a127, a128, a129, a130, a131;
   casadi_real a132, a133, a134, a135, a136, a137, a138, a139, a140, a141, a142, a143;
-  casadi_real a144, a145, a146, a147;
+  casadi_real a144, a145, a146, a147, a148, a149, a150, a151, a152, a153;
   a000=arg[0]? arg[0][9] : 0;
   a001=arg[0]? arg[0][1] : 0;
   a002=(a000*a001);
@@ -428,18 +448,18 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a135=(2.*a023);
   a135=(a135*a139);
   a141=(a141-a135);
-  a058=(a058*a123);
-  a135=(a002*a058);
-  a141=(a141+a135);
-  a135=(a000*a141);
-  a139=(a028*a135);
-  a103=(a103-a139);
+  a135=(a058*a123);
+  a139=(a002*a135);
+  a141=(a141+a139);
   a139=(a000*a141);
-  a145=(a024*a139);
+  a145=(a028*a139);
   a103=(a103-a145);
   a145=(a000*a141);
-  a146=(a010*a145);
-  a103=(a103+a146);
+  a146=(a024*a145);
+  a103=(a103-a146);
+  a146=(a000*a141);
+  a147=(a010*a146);
+  a103=(a103+a147);
   if (res[2]!=0) res[2][1]=a103;
   if (res[2]!=0) res[2][2]=a131;
   a100=(a100*a143);
@@ -494,110 +514,110 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a100=(a100+a027);
   a103=(a004*a103);
   a103=(2.*a103);
-  a099=(a099*a138);
-  a103=(a103-a099);
-  a002=(2.*a002);
-  a002=(a002*a133);
-  a103=(a103-a002);
-  a023=(a023*a058);
-  a103=(a103+a023);
-  a023=(a000*a103);
-  a100=(a100+a023);
+  a138=(a099*a138);
+  a103=(a103-a138);
+  a138=(2.*a002);
+  a138=(a138*a133);
+  a103=(a103-a138);
+  a135=(a023*a135);
+  a103=(a103+a135);
+  a135=(a000*a103);
+  a100=(a100+a135);
   if (res[2]!=0) res[2][3]=a100;
   a100=(a022*a005);
   if (res[2]!=0) res[2][4]=a100;
   a100=(a005*a143);
-  a023=(a003*a100);
-  a058=(a030*a143);
-  a002=(a022*a058);
-  a023=(a023-a002);
+  a135=(a003*a100);
+  a138=(a030*a143);
+  a133=(a022*a138);
+  a135=(a135-a133);
   a102=(a102*a143);
-  a023=(a023+a102);
+  a135=(a135+a102);
   a102=(a000*a134);
-  a002=(a005*a102);
-  a133=(a020*a002);
-  a099=(a015*a133);
-  a023=(a023-a099);
+  a133=(a005*a102);
+  a027=(a020*a133);
+  a033=(a015*a027);
+  a135=(a135-a033);
   a081=(a030*a081);
-  a023=(a023-a081);
+  a135=(a135-a081);
   a081=(a000*a134);
-  a099=(a005*a081);
-  a023=(a023+a099);
-  a099=(a003*a134);
-  a138=(a024*a099);
-  a023=(a023+a138);
-  a138=(a000*a141);
-  a027=(a020*a138);
-  a033=(a010*a027);
-  a023=(a023-a033);
-  a135=(a030*a135);
-  a023=(a023-a135);
-  a135=(a000*a141);
-  a033=(a024*a135);
-  a023=(a023+a033);
-  a004=(a004*a140);
-  a144=(a144-a004);
-  a123=(2.*a123);
-  a123=(a123*a132);
-  a144=(a144-a123);
+  a033=(a005*a081);
+  a135=(a135+a033);
+  a033=(a003*a134);
+  a041=(a024*a033);
+  a135=(a135+a041);
+  a041=(a000*a141);
+  a075=(a020*a041);
+  a007=(a010*a075);
+  a135=(a135-a007);
+  a139=(a030*a139);
+  a135=(a135-a139);
+  a139=(a000*a141);
+  a007=(a024*a139);
+  a135=(a135+a007);
+  a140=(a004*a140);
+  a144=(a144-a140);
+  a140=(2.*a123);
+  a140=(a140*a132);
+  a144=(a144-a140);
   a144=(a144+a130);
   a130=(a005*a144);
-  a123=(a022*a130);
-  a023=(a023+a123);
-  if (res[2]!=0) res[2][5]=a023;
-  a023=(a022*a005);
-  if (res[2]!=0) res[2][6]=a023;
-  a023=(a020*a143);
-  a123=(a010*a023);
-  a132=(a022*a123);
-  a004=(a030*a143);
-  a140=(a022*a004);
-  a132=(a132-a140);
-  a140=(a010*a143);
-  a033=(a022*a140);
-  a132=(a132-a033);
-  a033=(a005*a143);
-  a041=(a003*a033);
-  a132=(a132+a041);
-  a041=(a028*a143);
-  a075=(a022*a041);
-  a132=(a132+a075);
-  a075=(a003*a134);
-  a007=(a020*a075);
-  a008=(a010*a007);
-  a132=(a132+a008);
+  a140=(a022*a130);
+  a135=(a135+a140);
+  if (res[2]!=0) res[2][5]=a135;
+  a135=(a022*a005);
+  if (res[2]!=0) res[2][6]=a135;
+  a135=(a020*a143);
+  a140=(a010*a135);
+  a132=(a022*a140);
+  a007=(a030*a143);
+  a008=(a022*a007);
+  a132=(a132-a008);
+  a008=(a010*a143);
+  a136=(a022*a008);
+  a132=(a132-a136);
+  a136=(a005*a143);
+  a147=(a003*a136);
+  a132=(a132+a147);
+  a147=(a028*a143);
+  a148=(a022*a147);
+  a132=(a132+a148);
+  a148=(a003*a134);
+  a149=(a020*a148);
+  a150=(a010*a149);
+  a132=(a132+a150);
   a137=(a030*a137);
   a132=(a132-a137);
   a137=(a003*a134);
-  a008=(a010*a137);
-  a132=(a132-a008);
-  a008=(a000*a134);
-  a136=(a005*a008);
-  a132=(a132+a136);
-  a099=(a028*a099);
-  a132=(a132+a099);
-  a099=(a000*a141);
-  a136=(a020*a099);
-  a146=(a010*a136);
-  a132=(a132-a146);
-  a139=(a030*a139);
-  a132=(a132-a139);
-  a139=(a000*a141);
-  a146=(a010*a139);
-  a132=(a132-a146);
-  a135=(a028*a135);
-  a132=(a132+a135);
-  a135=(2.*a024);
-  a146=(a022*a143);
-  a147=(a003*a134);
-  a146=(a146+a147);
-  a147=(a000*a141);
-  a146=(a146+a147);
-  a135=(a135*a146);
-  a132=(a132+a135);
-  a135=(a005*a144);
-  a146=(a022*a135);
-  a132=(a132+a146);
+  a150=(a010*a137);
+  a132=(a132-a150);
+  a150=(a000*a134);
+  a151=(a005*a150);
+  a132=(a132+a151);
+  a033=(a028*a033);
+  a132=(a132+a033);
+  a033=(a000*a141);
+  a151=(a020*a033);
+  a152=(a010*a151);
+  a132=(a132-a152);
+  a145=(a030*a145);
+  a132=(a132-a145);
+  a145=(a000*a141);
+  a152=(a010*a145);
+  a132=(a132-a152);
+  a139=(a028*a139);
+  a132=(a132+a139);
+  a139=(2.*a024);
+  a152=(a022*a143);
+  a153=(a003*a134);
+  a152=(a152+a153);
+  a153=(a000*a141);
+  a152=(a152+a153);
+  a139=(a139*a152);
+  a132=(a132+a139);
+  a139=(a005*a144);
+  a152=(a022*a139);
+  a132=(a132+a152);
   if (res[2]!=0) res[2][7]=a132;
   a132=(a128-a126);
   a132=(a132+a125);
@@ -659,10 +679,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a116=(a116+a066);
   a081=(a028*a081);
   a116=(a116+a081);
-  a008=(a024*a008);
-  a116=(a116+a008);
-  a008=(a000*a134);
-  a081=(a026*a008);
+  a150=(a024*a150);
+  a116=(a116+a150);
+  a150=(a000*a134);
+  a081=(a026*a150);
   a116=(a116+a081);
   a081=(a022*a134);
   a116=(a116+a081);
@@ -754,10 +774,10 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a121=(a121+a048);
   a021=(a021*a143);
   a121=(a121+a021);
-  a008=(a005*a008);
-  a121=(a121+a008);
-  a008=(a001*a134);
-  a021=(a003*a008);
+  a150=(a005*a150);
+  a121=(a121+a150);
+  a150=(a001*a134);
+  a021=(a003*a150);
   a121=(a121+a021);
   a021=(a001*a141);
   a048=(a000*a021);
@@ -785,21 +805,21 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a129=(a020*a047);
   a096=(a010*a129);
   a068=(a068-a096);
-  a123=(a024*a123);
-  a068=(a068+a123);
-  a058=(a028*a058);
-  a068=(a068-a058);
-  a004=(a024*a004);
-  a068=(a068-a004);
   a140=(a024*a140);
-  a068=(a068-a140);
+  a068=(a068+a140);
+  a138=(a028*a138);
+  a068=(a068-a138);
+  a007=(a024*a007);
+  a068=(a068-a007);
+  a008=(a024*a008);
+  a068=(a068-a008);
   a116=(a006*a116);
   a068=(a068+a116);
   a116=(a030*a143);
-  a140=(a010*a116);
-  a068=(a068+a140);
-  a041=(a024*a041);
-  a068=(a068+a041);
+  a008=(a010*a116);
+  a068=(a068+a008);
+  a147=(a024*a147);
+  a068=(a068+a147);
   a038=(a026*a038);
   a068=(a068+a038);
   a038=(a025*a143);
@@ -808,8 +828,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068+a038);
   a016=(a005*a016);
   a038=(a010*a016);
-  a041=(a015*a038);
-  a068=(a068+a041);
+  a147=(a015*a038);
+  a068=(a068+a147);
   a102=(a005*a102);
   a068=(a068+a102);
   a098=(a012*a098);
@@ -832,8 +852,8 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a068=(a068-a102);
   a130=(a028*a130);
   a068=(a068+a130);
-  a135=(a024*a135);
-  a068=(a068+a135);
+  a139=(a024*a139);
+  a068=(a068+a139);
   a048=(a026*a048);
   a068=(a068+a048);
   if (res[2]!=0) res[2][17]=a068;
@@ -929,11 +949,11 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a118=(a030*a118);
   a038=(a020*a118);
   a112=(a112-a038);
-  a133=(a028*a133);
-  a112=(a112-a133);
+  a027=(a028*a027);
+  a112=(a112-a027);
   a091=(a000*a091);
-  a133=(a003*a091);
-  a038=(a010*a133);
+  a027=(a003*a091);
+  a038=(a010*a027);
   a112=(a112+a038);
   a090=(a005*a090);
   a038=(a020*a090);
@@ -966,18 +986,18 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a103=(a103+a057);
   a118=(a015*a118);
   a103=(a103-a118);
-  a089=(a089*a002);
+  a089=(a089*a133);
   a103=(a103-a089);
   a083=(a083*a090);
   a103=(a103+a083);
   a092=(a030*a092);
   a083=(a010*a092);
   a103=(a103-a083);
-  a079=(a079*a075);
+  a079=(a079*a148);
   a103=(a103+a079);
-  a052=(a052*a138);
+  a052=(a052*a041);
   a103=(a103-a052);
-  a050=(a050*a099);
+  a050=(a050*a033);
   a103=(a103-a050);
   a011=(a000*a011);
   a103=(a103+a011);
@@ -1002,7 +1022,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119-a129);
   a019=(a020*a019);
   a119=(a119+a019);
-  a113=(a113*a023);
+  a113=(a113*a135);
   a119=(a119+a113);
   a113=(a005*a143);
   a003=(a003*a113);
@@ -1015,14 +1035,14 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119+a109);
   a095=(a095*a016);
   a119=(a119+a095);
-  a133=(a015*a133);
-  a119=(a119+a133);
+  a027=(a015*a027);
+  a119=(a119+a027);
   a038=(a015*a038);
   a119=(a119+a038);
   a020=(a020*a092);
   a119=(a119-a020);
-  a007=(a024*a007);
-  a119=(a119+a007);
+  a149=(a024*a149);
+  a119=(a119+a149);
   a076=(a005*a076);
   a119=(a119-a076);
   a137=(a024*a137);
@@ -1031,15 +1051,15 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a119=(a119+a108);
   a120=(a015*a120);
   a119=(a119+a120);
-  a027=(a028*a027);
-  a119=(a119-a027);
-  a136=(a024*a136);
-  a119=(a119-a136);
+  a075=(a028*a075);
+  a119=(a119-a075);
+  a151=(a024*a151);
+  a119=(a119-a151);
   a015=(a015*a039);
   a119=(a119+a015);
-  a139=(a024*a139);
-  a119=(a119-a139);
-  a139=(2.*a010);
+  a145=(a024*a145);
+  a119=(a119-a145);
+  a145=(2.*a010);
   a009=(a009*a142);
   a078=(a078*a134);
   a009=(a009+a078);
@@ -1049,9 +1069,9 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a009=(a009+a042);
   a032=(a032*a141);
   a009=(a009+a032);
-  a139=(a139*a009);
-  a119=(a119+a139);
-  a030=(a030*a145);
+  a145=(a145*a009);
+  a119=(a119+a145);
+  a030=(a030*a146);
   a119=(a119+a030);
   a098=(a022*a098);
   a119=(a119+a098);
@@ -1064,7 +1084,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a115=(a115-a010);
   a028=(a028*a100);
   a115=(a115+a028);
-  a024=(a024*a033);
+  a024=(a024*a136);
   a115=(a115+a024);
   a122=(a026*a122);
   a115=(a115+a122);
@@ -1090,7 +1110,7 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a115=(a115+a064);
   a062=(a062*a134);
   a115=(a115+a062);
-  a026=(a026*a008);
+  a026=(a026*a150);
   a115=(a115+a026);
   a025=(a025*a134);
   a115=(a115+a025);
@@ -1107,6 +1127,21 @@ static int casadi_f0(const casadi_real** arg, casadi_real** res, casadi_int* iw,
   a005=(a005*a141);
   a115=(a115+a005);
   if (res[2]!=0) res[2][27]=a115;
+  a002=casadi_fabs(a002);
+  a004=casadi_fabs(a004);
+  a002=casadi_fmax(a002,a004);
+  a023=casadi_fabs(a023);
+  a002=casadi_fmax(a002,a023);
+  a058=casadi_fabs(a058);
+  a002=casadi_fmax(a002,a058);
+  a099=casadi_fabs(a099);
+  a002=casadi_fmax(a002,a099);
+  a123=casadi_fabs(a123);
+  a002=casadi_fmax(a002,a123);
+  if (res[3]!=0) res[3][0]=a002;
+  a002=casadi_sq(a002);
+  a002=casadi_sq(a002);
+  if (res[3]!=0) res[3][1]=a002;
   return 0;
 }
 
@@ -1129,7 +1164,7 @@ CASADI_SYMBOL_EXPORT void yaw_lateral_boundary_decref(void) {
 
 CASADI_SYMBOL_EXPORT casadi_int yaw_lateral_boundary_n_in(void) { return 1;}
 
-CASADI_SYMBOL_EXPORT casadi_int yaw_lateral_boundary_n_out(void) { return 3;}
+CASADI_SYMBOL_EXPORT casadi_int yaw_lateral_boundary_n_out(void) { return 4;}
 
 CASADI_SYMBOL_EXPORT casadi_real yaw_lateral_boundary_default_in(casadi_int i) {
   switch (i) {
@@ -1149,6 +1184,7 @@ CASADI_SYMBOL_EXPORT const char* yaw_lateral_boundary_name_out(casadi_int i) {
     case 0: return "coefficients";
     case 1: return "g";
     case 2: return "dg";
+    case 3: return "scale";
     default: return 0;
   }
 }
@@ -1165,13 +1201,14 @@ CASADI_SYMBOL_EXPORT const casadi_int* yaw_lateral_boundary_sparsity_out(casadi_
     case 0: return casadi_s1;
     case 1: return casadi_s2;
     case 2: return casadi_s3;
+    case 3: return casadi_s2;
     default: return 0;
   }
 }
 
 CASADI_SYMBOL_EXPORT int yaw_lateral_boundary_work(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1;
-  if (sz_res) *sz_res = 3;
+  if (sz_res) *sz_res = 4;
   if (sz_iw) *sz_iw = 0;
   if (sz_w) *sz_w = 0;
   return 0;
@@ -1179,7 +1216,7 @@ CASADI_SYMBOL_EXPORT int yaw_lateral_boundary_work(casadi_int *sz_arg, casadi_in
 
 CASADI_SYMBOL_EXPORT int yaw_lateral_boundary_work_bytes(casadi_int *sz_arg, casadi_int* sz_res, casadi_int *sz_iw, casadi_int *sz_w) {
   if (sz_arg) *sz_arg = 1*sizeof(const casadi_real*);
-  if (sz_res) *sz_res = 3*sizeof(casadi_real*);
+  if (sz_res) *sz_res = 4*sizeof(casadi_real*);
   if (sz_iw) *sz_iw = 0*sizeof(casadi_int);
   if (sz_w) *sz_w = 0*sizeof(casadi_real);
   return 0;

@@ -82,12 +82,13 @@ def evaluator_function(derived: DerivedModel, name: str) -> ca.Function:
 
 
 def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
-    """Scalar casadi Function for boundary tracing, ``p[P] -> (coefficients, g, dg)``.
+    """Scalar casadi Function for boundary tracing, ``p[P] -> (coefficients, g, dg, scale)``.
 
     ``g = [a_n, H_{n-1}]`` are the divergent and oscillatory boundary functions
     (:func:`~shimmy_sym.symbolic.pipeline.hurwitz_minors`, nested form) and
     ``dg`` (2 x P) their gradients with respect to every parameter, by casadi's
-    algorithmic differentiation of the nested expression graph.  One vector
+    algorithmic differentiation of the nested expression graph; ``scale`` =
+    ``[max|a_i|, max|a_i|^(n-1)]`` are the residual scales of the two.  One vector
     input keeps the zero-copy call of a single point to one ``set_arg``.
     """
     defn = derived.definition
@@ -100,9 +101,12 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     a_map = dict(zip(coefficient_symbols(n), coeffs))
     h_last = to_casadi(generic_hurwitz_minors(n)[n - 2], a_map, {})
     g = ca.vertcat(coeffs[n], h_last)
+    amax = ca.mmax(ca.fabs(ca.vertcat(*coeffs)))
+    scale = ca.vertcat(amax, amax ** (n - 1))  # residual scales of a_n and H_{n-1} (homogeneous degrees)
     # densify: the buffer interface writes only structural non-zeros
-    return ca.Function(name, [x], [ca.densify(ca.vertcat(*coeffs)), ca.densify(g), ca.densify(ca.jacobian(g, x))],
-                       ["p"], ["coefficients", "g", "dg"])
+    return ca.Function(name, [x], [ca.densify(ca.vertcat(*coeffs)), ca.densify(g), ca.densify(ca.jacobian(g, x)),
+                                   ca.densify(scale)],
+                       ["p"], ["coefficients", "g", "dg", "scale"])
 
 
 def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:

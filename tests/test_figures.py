@@ -1,0 +1,52 @@
+"""The chapter's figures: every number the gallery checks against the text agrees with the model,
+except the findings reported as disagreements (with their evidence)."""
+from pathlib import Path
+
+import pytest
+
+from shimmy_sym import figures
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="module")
+def results():
+    return {r.number: r for r in figures.build(quiet=True)}
+
+
+@pytest.mark.slow
+def test_every_figure_builds_with_its_checks(results):
+    assert set(results) == set(figures.FIGURES)
+    for number, r in results.items():
+        for c in r.checks:
+            assert c.ok or c.known_disagreement, (number, c)
+
+
+@pytest.mark.slow
+def test_reported_disagreements_are_the_known_ones(results):
+    known = [(n, c.what) for n, r in results.items() for c in r.checks if c.known_disagreement]
+    # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes) - see docs/figures.md
+    assert known == [("6.2", "single point, k = 0.6: unstable area")]
+    assert not results["6.2"].checks[0].ok
+
+
+@pytest.mark.slow
+def test_book_numbers_in_figures(results):
+    """Table 6.1 (Fig. 6.7), points A/B (Fig. 6.8), the Example (Figs 6.3-6.4) are among the checks."""
+    assert sum("Table 6.1" in c.what for c in results["6.7"].checks) == 4
+    assert any("point A" in c.what for c in results["6.8"].checks)
+    assert any("Example" in c.what for c in results["6.3"].checks + results["6.4"].checks)
+
+
+def test_gallery_lists_every_figure():
+    text = (ROOT / "docs" / "figures.md").read_text()
+    for number in figures.FIGURES:
+        stem = f"fig_{number.replace('.', '_')}"
+        assert f"## Fig. {number} " in text
+        assert (ROOT / "docs" / "figures" / f"{stem}.png").is_file()
+        assert (ROOT / "docs" / "figures" / f"{stem}.svg").is_file()
+
+
+def test_unknown_figure_is_a_clear_error():
+    with pytest.raises(ValueError, match="unknown figure '6.99'"):
+        figures.build(["6.99"], quiet=True)
