@@ -451,22 +451,46 @@ class _Tracer:
             z[other] -= g / d
         return None
 
+    def _through_singular_point(self, z, znew, grad, grad_new):
+        """True if the chord z -> znew passes a point where grad g nearly vanishes (branch crossing)."""
+        mid = (0.5 * (z[0] + znew[0]), 0.5 * (z[1] + znew[1]))
+        _, gu, gv, _ = self.plane.point(mid[0], mid[1], self.which)
+        return math.hypot(gu, gv) < 0.2 * min(math.hypot(*grad), math.hypot(*grad_new))
+
     def branch(self, z0, grad0, direction):
-        """Continue from z0 in one direction; returns (points, closed)."""
-        t = self._tangent(grad0)
-        t = (direction * t[0], direction * t[1])
+        """Continue from z0 in one direction; returns (points, closed).
+
+        The tangent is the gradient rotated by +-90 degrees with a sign fixed
+        along the branch, so it stays consistent on a regular curve.  A step
+        whose new tangent points backwards has jumped to another arm (a
+        hairpin) and is retried shorter - unless the chord passes a singular
+        point (two branches crossing, grad g -> 0), where the curve is followed
+        straight through and the sign rule flips.
+        """
+        sign = float(direction)
+        gu, gv = grad0
+        nrm = math.hypot(gu, gv)
+        t = (-sign * gv / nrm, sign * gu / nrm)
+        grad = grad0
         pts = [z0]
         z = z0
         h = 0.25 * self.h_max
         arc = 0.0
         while len(pts) < self.MAX_POINTS:
             zp = (z[0] + h * t[0], z[1] + h * t[1])
-            znew, iters, grad = self.newton(zp, t)
-            if znew is not None:
-                tnew = self._tangent(grad, t)
-                turn = math.acos(max(-1.0, min(1.0, tnew[0] * t[0] + tnew[1] * t[1])))
+            znew, iters, grad_new = self.newton(zp, t)
+            ok = znew is not None and iters <= 6
+            if ok:
+                nrm = math.hypot(*grad_new)
+                tnew = (-sign * grad_new[1] / nrm, sign * grad_new[0] / nrm)
+                cos = tnew[0] * t[0] + tnew[1] * t[1]
+                new_sign = sign
+                if cos < 0 and self._through_singular_point(z, znew, grad, grad_new):
+                    new_sign, tnew, cos = -sign, (-tnew[0], -tnew[1]), -cos
+                turn = math.acos(max(-1.0, min(1.0, cos)))
                 step = math.hypot(znew[0] - z[0], znew[1] - z[1])
-            if znew is None or turn > self.ANGLE_MAX or step > 2 * h or iters > 6:
+                ok = cos > 0 and turn <= self.ANGLE_MAX and step <= 2 * h
+            if not ok:
                 h *= 0.5
                 if h < self.H_MIN:
                     return pts, False  # singular point the corrector cannot pass
@@ -488,7 +512,7 @@ class _Tracer:
                         pts.append(z0)
                         return pts, True
             pts.append(znew)
-            z, t = znew, tnew
+            z, t, grad, sign = znew, tnew, grad_new, new_sign
             if iters <= 3 and turn < 0.3 * self.ANGLE_MAX:
                 h = min(1.5 * h, self.h_max)
         return pts, False
