@@ -546,7 +546,8 @@ def _modes_figure(number, name, point):
         axs[0, 0].plot(r[:, 0], -r[:, 2] / np.hypot(r[:, 2], r[:, 3]), color=style, label=f"mode {mode}")
         axs[0, 1].plot(r[:, 0], r[:, 3], color=style)
         axs[1, 0].plot(r[:, 0], r[:, 4], color=style)
-        axs[1, 1].plot(r[:, 0], r[:, 5], color=style)
+        # a real mode shape has phase 0 or 180 deg: unwrap so rounding does not flip it to -180
+        axs[1, 1].plot(r[:, 0], np.degrees(np.unwrap(np.radians(r[:, 5]))), color=style)
     axs[0, 0].set_ylabel("damping ratio [-]")
     axs[0, 1].set_ylabel(r"frequency $\underline{\omega}$ [-]")
     axs[1, 0].set_ylabel(r"$|\bar{y}/(a\psi)|$ [-]")
