@@ -13,7 +13,7 @@ from pathlib import Path
 
 import sympy as sp
 
-from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function, mapped_function
+from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, laplace_function, c_source, evaluator_function, mapped_function
 from shimmy_sym.symbolic.models import LATEX_NAMES, TYRES
 from shimmy_sym.symbolic.pipeline import derive, generic_hurwitz_minors, coefficient_symbols
 
@@ -64,6 +64,13 @@ def write_variant(name, tyre, out: Path) -> list[Path]:
         write_text(out / f"{key}.boundary.casadi", header(SCRIPT) + bfn.serialize() + "\n"),
         write_text(out / "c" / f"{key}.boundary.c", header(SCRIPT, "//") + c_source(bfn)),
     ]
+    laplace = None
+    if name != "rigid_wheel":  # its matrix keeps m_A, eliminated only from the determinant (6.29)-(6.31)
+        lfn, degrees = laplace_function(d, key.replace("-", "_") + "_laplace")
+        files.append(write_text(out / f"{key}.laplace.casadi", header(SCRIPT) + lfn.serialize() + "\n"))
+        laplace = {"function": f"{key}.laplace.casadi", "degrees": degrees,
+                   "unknowns": [str(u.func) for u in d.definition.unknowns],
+                   "equations": [num for num, _ in d.definition.equations]}
     meta = {
         "_header": header(SCRIPT, "").strip(),
         "key": key, "name": name, "tyre": tyre, "default_tyre": TYRES[0] if tyre else None,
@@ -75,6 +82,7 @@ def write_variant(name, tyre, out: Path) -> list[Path]:
         "small_mapped_name": small.name(), "small_block": SMALL_BLOCK,
         "boundary_function": f"{key}.boundary.casadi", "boundary_c_source": f"c/{key}.boundary.c",
         "boundary_name": bfn.name(),
+        "laplace": laplace,
         "coefficients": [str(c) for c in d.coefficients],
         "conditions": [{"name": c.name, "status": c.status, "reason": c.reason} for c in d.conditions],
         "latex": latex_entries(d),

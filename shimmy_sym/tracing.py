@@ -76,7 +76,7 @@ class Boundary:
     residual: float = 0.0
     x_range: tuple = (0.0, 1.0)
     y_range: tuple = (0.0, 1.0)
-    _model: object = field(default=None, repr=False, compare=False)
+    _plane: object = field(default=None, repr=False, compare=False)
 
     def __len__(self):
         return len(self.x)
@@ -108,30 +108,26 @@ class Boundary:
         idx = np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
         w = d[idx] / (d[idx] - d[idx + 1])
         guesses = b[idx] + w * (b[idx + 1] - b[idx])
-        if self._model is None or len(guesses) == 0:
+        plane = self._plane
+        if plane is None or len(guesses) == 0:
             return np.sort(np.concatenate([on, guesses]))
         which = 0 if self.kind == "divergent" else 1
-        ev = boundary_evaluator(self._model.key)
-        names = list(self._model.parameter_specs)
-        cols, _ = self._model._columns({**self.fixed, name: value, other: float(guesses[0])})
-        i_other = names.index(other)
+        along_x = name == self.x_name      # the line fixes x: Newton in y
+        fixed_norm = (value - (plane.x0 if along_x else plane.y0)) / (plane.dx if along_x else plane.dy)
+        lo_other, span_other = (plane.y0, plane.dy) if along_x else (plane.x0, plane.dx)
         out = []
         for guess, i in zip(guesses, idx):
-            ev.point[:] = [c[0] for c in cols]
-            z = float(guess)
-            polished = False
+            z = (float(guess) - lo_other) / span_other
+            last = math.inf
             for _ in range(30):
-                ev.point[i_other] = z
-                ev()
-                g, dg = ev.g.item(which), ev.dg[which, i_other]
-                scale = ev.scale.item(which)
-                if dg == 0:
+                u, v = (fixed_norm, z) if along_x else (z, fixed_norm)
+                g, gu, gv, scale = plane.point(u, v, which)
+                dz = gv if along_x else gu
+                if (abs(g) <= RESIDUAL_TOL * scale and last < 1e-7) or dz == 0:
                     break
-                z -= g / dg
-                if abs(g) <= RESIDUAL_TOL * scale:
-                    if polished:
-                        break
-                    polished = True  # one more quadratic step: down to rounding
+                last = abs(g / dz)
+                z -= g / dz
+            z = lo_other + z * span_other
             # Newton must stay on this segment's branch: within one chord length of the guess
             chord = math.hypot((a[i + 1] - a[i]) / ra, (b[i + 1] - b[i]) / rb)
             out.append(z if abs(z - guess) <= chord * rb else float(guess))
@@ -230,19 +226,27 @@ def crossing_frequency(coefficients, minors):
 
 # ----------------------------------------------------------------------------- tracer
 class _Plane:
-    """Box-normalised view of one model's boundary functions: z = (u, v) in [0, 1]^2."""
+    """Box-normalised view of one model's boundary functions: z = (u, v) in [0, 1]^2.
 
-    def __init__(self, model, x, y, base):
+    The chart coordinates (x, y) are model parameters (linear map, the fast
+    path) or, with ``transform``, any quantities from which a function
+    ``transform(X, Y) -> (N, P)`` array gives the model's parameter vectors
+    (dimensional charts: SI axes, non-dimensional model); its derivatives are
+    taken by central differences.
+    """
+
+    def __init__(self, model, x, y, base, transform=None):
         self.model = model
         names = list(model.parameter_specs)
         self.names = names
-        self.ix, self.iy = names.index(x[0]), names.index(y[0])
+        self.transform = transform
+        if transform is None:
+            self.ix, self.iy = names.index(x[0]), names.index(y[0])
         self.x0, self.dx = x[1], x[2] - x[1]
         self.y0, self.dy = y[1], y[2] - y[1]
         self.base = np.array(base, dtype=float)
         self.n = model.order
         self.ev = boundary_evaluator(model.key)
-        self.ev.point[:] = self.base  # the evaluator is shared: the tracer rewrites it per plane
         self.degree = (1, self.n - 1)
         self.evaluations = 0
         self._const = {}
@@ -252,13 +256,20 @@ class _Plane:
         z = np.asarray(z)
         return self.x0 + z[..., 0] * self.dx, self.y0 + z[..., 1] * self.dy
 
+    def param_vectors(self, z):
+        """Model parameter vectors (N, P) at points z (N, 2)."""
+        xs, ys = self.to_xy(np.asarray(z, dtype=float).reshape(-1, 2))
+        if self.transform is not None:
+            return np.asarray(self.transform(xs, ys), dtype=float).reshape(len(xs), -1)
+        out = np.repeat(self.base[None, :], len(xs), axis=0)
+        out[:, self.ix] = xs
+        out[:, self.iy] = ys
+        return out
+
     def params(self, z):
-        """Full parameter columns for points z [..., 2]."""
-        xs, ys = self.to_xy(z)
-        cols = {n: v for n, v in zip(self.names, self.base)}
-        cols[self.names[self.ix]] = xs
-        cols[self.names[self.iy]] = ys
-        return cols
+        """Full parameter columns (name -> array) for points z [..., 2]."""
+        P = self.param_vectors(z)
+        return {n: P[:, i] for i, n in enumerate(self.names)}
 
     def grid(self, u, v):
         """Coefficients and minors on the grid nodes (vectorised evaluator)."""
@@ -269,17 +280,21 @@ class _Plane:
     def batch(self, z):
         z = np.asarray(z, dtype=float)
         shape = z.shape[:-1]
-        cols = []
-        xs, ys = self.to_xy(z.reshape(-1, 2))
-        if xs.size not in self._const:
-            self._const = {xs.size: [np.full(xs.size, b) for b in self.base]}
-        for i, col in enumerate(self._const[xs.size]):
-            if i == self.ix:
-                cols.append(np.ascontiguousarray(xs))
-            elif i == self.iy:
-                cols.append(np.ascontiguousarray(ys))
-            else:
-                cols.append(col)
+        if self.transform is not None:
+            P = self.param_vectors(z)
+            cols = [np.ascontiguousarray(P[:, i]) for i in range(P.shape[1])]
+        else:
+            cols = []
+            xs, ys = self.to_xy(z.reshape(-1, 2))
+            if xs.size not in self._const:
+                self._const = {xs.size: [np.full(xs.size, b) for b in self.base]}
+            for i, col in enumerate(self._const[xs.size]):
+                if i == self.ix:
+                    cols.append(np.ascontiguousarray(xs))
+                elif i == self.iy:
+                    cols.append(np.ascontiguousarray(ys))
+                else:
+                    cols.append(col)
         a, H = evaluator(self.model.key)(cols)
         return a.reshape(shape + (self.n + 1,)), H.reshape(shape + (self.n,))
 
@@ -287,6 +302,11 @@ class _Plane:
         """g, dg/du, dg/dv and the residual scale at one point (zero-copy compiled call)."""
         ev = self.ev
         p = ev.point
+        if self.transform is not None:
+            return self._point_transformed(u, v, which)
+        if getattr(ev, "owner", None) is not self:  # the evaluator is shared between planes
+            p[:] = self.base
+            ev.owner = self
         p[self.ix] = self.x0 + u * self.dx
         p[self.iy] = self.y0 + v * self.dy
         ev()
@@ -294,6 +314,18 @@ class _Plane:
         dg = ev._dg  # column-major 2 x P
         return (ev.g.item(which), dg.item(which + 2 * self.ix) * self.dx,
                 dg.item(which + 2 * self.iy) * self.dy, ev.scale.item(which))
+
+    def _point_transformed(self, u, v, which, delta=1e-6):
+        ev = self.ev
+        ev.owner = None
+        P = self.param_vectors(np.array([[u, v], [u + delta, v], [u - delta, v], [u, v + delta], [u, v - delta]]))
+        dPu = (P[1] - P[2]) / (2 * delta)
+        dPv = (P[3] - P[4]) / (2 * delta)
+        ev.point[:] = P[0]
+        ev()
+        self.evaluations += 1
+        grad = ev.dg[which]
+        return ev.g.item(which), float(grad @ dPu), float(grad @ dPv), ev.scale.item(which)
 
     def grid_values(self, nx, ny):
         """(u, v, a, H) on the seed grid, evaluated once for both boundary kinds."""
@@ -592,13 +624,29 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
     x, y, fixed, base = _validate(model, x, y, fixed)
-    nx, ny = (int(seed_grid), int(seed_grid)) if np.isscalar(seed_grid) else map(int, seed_grid)
+    nx, ny = _grid_size(seed_grid)
+    _check_h_max(h_max)
+    return _trace_plane(_Plane(model, x, y, base), x, y, fixed, nx, ny, h_max)
+
+
+def _grid_size(seed_grid):
+    try:
+        nx, ny = (int(seed_grid), int(seed_grid)) if np.isscalar(seed_grid) else map(int, seed_grid)
+    except (TypeError, ValueError):
+        raise ValueError(f"seed_grid must be an int or a pair of ints, got {seed_grid!r}") from None
     if nx < 3 or ny < 3:
         raise ValueError(f"seed_grid must have at least 3 nodes per axis, got {seed_grid!r}")
+    return nx, ny
+
+
+def _check_h_max(h_max):
     if h_max is not None and not (0 < float(h_max) <= 0.5):
         raise ValueError(f"h_max must be in (0, 0.5] (box units), got {h_max!r}")
-    plane = _Plane(model, x, y, base)
-    n = model.order
+
+
+def _trace_plane(plane, x, y, fixed, nx, ny, h_max):
+    """Seed, trace and classify every boundary of one plane (see :func:`trace`)."""
+    n = plane.n
     out = []
     for which, kind in ((0, "divergent"), (1, "oscillatory")):
         seeds = _seed_grid(plane, which, nx, ny)
@@ -659,4 +707,4 @@ def _make_boundary(plane, pts, kind, closed, x, y, fixed):
     return Boundary(kind=kind, x=np.asarray(xs), y=np.asarray(ys), omega=omega, omega_s=omega_s,
                     closed=bool(closed), x_name=x[0], y_name=y[0], fixed=dict(fixed),
                     residual=float(np.max(np.abs(g))) if len(g) else 0.0,
-                    x_range=(x[1], x[2]), y_range=(y[1], y[2]), _model=plane.model)
+                    x_range=(x[1], x[2]), y_range=(y[1], y[2]), _plane=plane)

@@ -12,7 +12,7 @@ import sympy as sp
 
 from .pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 
-__all__ = ["to_casadi", "evaluator_function", "boundary_function", "mapped_function", "c_source", "BLOCK",
+__all__ = ["to_casadi", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
            "SMALL_BLOCK"]
 
 #: points per call of the mapped (vectorised) evaluator
@@ -107,6 +107,25 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     return ca.Function(name, [x], [ca.densify(ca.vertcat(*coeffs)), ca.densify(g), ca.densify(ca.jacobian(g, x)),
                                    ca.densify(scale)],
                        ["p"], ["coefficients", "g", "dg", "scale"])
+
+
+def laplace_function(derived: DerivedModel, name: str):
+    """casadi Function ``p[P] -> (M_0, ..., M_d)`` of the model's matrix polynomial, and its column degrees.
+
+    See :func:`~shimmy_sym.symbolic.pipeline.matrix_polynomial`.
+    """
+    from .pipeline import matrix_polynomial
+    defn = derived.definition
+    names = [p.name for p in defn.parameters]
+    x = ca.SX.sym("p", len(names))
+    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
+    mats, degrees = matrix_polynomial(defn)
+    cache: dict = {}
+    outs = []
+    for M in mats:
+        rows = [ca.horzcat(*[to_casadi(M[i, j], symbols, cache) for j in range(M.cols)]) for i in range(M.rows)]
+        outs.append(ca.densify(ca.vertcat(*rows)))
+    return ca.Function(name, [x], outs, ["p"], [f"M{k}" for k in range(len(mats))]), degrees
 
 
 def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:

@@ -41,6 +41,7 @@ __all__ = [
     "low_speed_limit",
     "stiff_tyre_limit",
     "derive",
+    "matrix_polynomial",
 ]
 
 
@@ -315,3 +316,46 @@ def derive(name: str, tyre: str | None = None) -> DerivedModel:
     defn = definition(name, tyre)
     coeffs, var = characteristic_polynomial(defn)
     return DerivedModel(defn, coeffs, var, hurwitz_minors(coeffs), reduced_conditions(coeffs))
+
+
+def matrix_polynomial(defn: ModelDefinition):
+    """The model's Laplace matrix in its own variable as ``M(x) = sum_k M_k x^k`` (non-dimensional).
+
+    The dimensional matrix gets the substitution (6.10)/(6.40) with the
+    reference quantities set to one (rows and columns of the non-dimensional
+    system), and the time Laplace variable replaced by the model's variable
+    (``p`` or ``s_``).  This is the input of the state-space form
+    (:meth:`shimmy_sym.model.Model.state_space`).
+
+    Returns
+    -------
+    matrices : list of sympy.Matrix
+        ``[M_0, ..., M_d]``.
+    degrees : list of int
+        Highest power of the variable in each column (0: an algebraic unknown such as a force).
+
+    Raises
+    ------
+    ValueError
+        If the matrix contains symbols other than the public parameters (e.g.
+        ``rigid_wheel``'s m_A, eliminated only from the determinant).
+    """
+    from .models import s_time
+    M, s = laplace_matrix(defn.equations, defn.unknowns, s=s_time)
+    var = defn.variable
+    if defn.nondimensional is not None:
+        ones = {r: 1 for r in defn.references}
+        # s first (its substitution is written in dimensional symbols), then (6.10)/(6.40)
+        M = M.subs(s, defn.laplace_substitution).xreplace(defn.nondimensional).xreplace(ones)
+    else:
+        M = M.subs(s, var)
+    M = M.applyfunc(lambda x: sp.expand(x))
+    stray = M.free_symbols - set(defn.symbols.values()) - {var}
+    if stray:
+        raise ValueError(f"model {defn.key!r}: the Laplace matrix contains {sorted(map(str, stray))}, which are not "
+                         "public parameters (eliminated only from the characteristic polynomial)")
+    d = max(sp.Poly(x, var).degree() if x != 0 else 0 for x in M)
+    mats = [M.applyfunc(lambda x, k=k: sp.Poly(x, var).coeff_monomial(var**k) if x != 0 else 0) for k in range(d + 1)]
+    degrees = [max((sp.Poly(M[i, j], var).degree() if M[i, j] != 0 else 0) for i in range(M.rows))
+               for j in range(M.cols)]
+    return mats, degrees

@@ -1,0 +1,226 @@
+"""Stability boundaries of a dimensional configuration, with SI axes and SI results.
+
+:func:`trace_dimensional` traces in a plane of two *physical* quantities
+(e.g. speed in km/h and caster in m) of a :class:`~shimmy_sym.units.Parameters`
+set: every point of the SI box is mapped to the model's non-dimensional
+parameters by (6.10)/(6.40), so the chart stays exact also when a reference
+quantity changes across it (``I = I_z + m e^2``: at constant physical
+damping ``k`` the non-dimensional ``k_`` falls with the caster, and the speed
+scale changes, the reinterpretation the text describes after Fig. 6.4).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .model import Model, model as get_model
+from .tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
+from .units import QUANTITIES, Parameters, parse_quantity
+
+__all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point"]
+
+
+@dataclass
+class DimensionalBoundary:
+    """A traced boundary in SI units.
+
+    Attributes
+    ----------
+    kind : {"oscillatory", "divergent"}
+    closed : bool
+    x_name, y_name : str
+        Quantities of the axes (:data:`~shimmy_sym.units.QUANTITIES`).
+    x, y : ndarray
+        Points [SI units of the quantities].
+    speed : ndarray
+        Forward speed along the curve [m/s] (``speed_kmh`` in km/h).
+    omega : ndarray
+        Time frequency of the crossing pair [rad/s] (``frequency`` in Hz).
+    omega_s : ndarray
+        Path frequency [rad/m]; ``wavelength = 2 pi / omega_s`` [m].
+    boundary : Boundary
+        The same curve with the model's non-dimensional frequencies.
+    """
+
+    kind: str
+    closed: bool
+    x_name: str
+    y_name: str
+    x: np.ndarray
+    y: np.ndarray
+    speed: np.ndarray
+    omega: np.ndarray
+    omega_s: np.ndarray
+    boundary: Boundary
+
+    @property
+    def speed_kmh(self):
+        return 3.6 * self.speed
+
+    @property
+    def frequency(self):
+        return self.omega / (2 * np.pi)
+
+    @property
+    def wavelength(self):
+        with np.errstate(divide="ignore"):
+            return 2 * np.pi / self.omega_s
+
+    def __len__(self):
+        return len(self.x)
+
+    def crossings(self, name: str, value) -> np.ndarray:
+        """The other coordinate where the curve crosses ``name = value`` (SI or a string with unit)."""
+        return self.boundary.crossings(name, _si(name, value))
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict in SI units (frequency [Hz], wavelength [m] included)."""
+        return {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
+                "x": self.x.tolist(), "y": self.y.tolist(), "speed_m_s": self.speed.tolist(),
+                "omega_rad_s": self.omega.tolist(), "frequency_hz": self.frequency.tolist(),
+                "omega_s_rad_m": self.omega_s.tolist(), "wavelength_m": self.wavelength.tolist()}
+
+
+def _si(name, value):
+    if isinstance(value, str) or isinstance(value, (tuple, dict)):
+        return parse_quantity(name, value)
+    return float(value)
+
+
+def _axis(axis, label):
+    if not (isinstance(axis, (tuple, list)) and len(axis) == 3):
+        raise ValueError(f"{label} must be (quantity, lo, hi), got {axis!r}")
+    name, lo, hi = axis
+    if name not in QUANTITIES:
+        raise ValueError(f"unknown quantity {name!r} for {label}; known: {sorted(QUANTITIES)}")
+    lo, hi = _si(name, lo), _si(name, hi)
+    if not lo < hi:
+        raise ValueError(f"{label} range of {name!r} must have lo < hi, got [{lo}, {hi}] (SI)")
+    if QUANTITIES[name].positive and lo <= 0:
+        raise ValueError(f"{label} range of {name!r} must be > 0, got lo = {lo}")
+    return name, lo, hi
+
+
+def _model_of(model, tyre):
+    m = model if isinstance(model, Model) else get_model(model, tyre)
+    if m.name not in ("trailing_wheel", "yaw_lateral"):
+        raise ValueError(f"dimensional tracing supports trailing_wheel and yaw_lateral; {m.name!r} is already "
+                         "dimensional (use ss.trace with SI values)")
+    return m
+
+
+def _transform(params: Parameters, m: Model, xname, yname, overrides):
+    names = list(m.parameter_specs)
+    defaults = m.parameters
+
+    def transform(X, Y):
+        nd = params.nondimensional(m.name, {**overrides, xname: X, yname: Y})
+        cols = []
+        for n in names:
+            value = nd.get(n, defaults[n])
+            if value is None:
+                raise ValueError(f"model {m.key!r} needs {n!r}; give the quantity it comes from")
+            cols.append(np.broadcast_to(np.asarray(value, dtype=float), X.shape))
+        return np.stack(cols, axis=-1)
+
+    return transform
+
+
+def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41, 41), h_max=None,
+                      **overrides) -> list[DimensionalBoundary]:
+    """Trace the stability boundaries of a dimensional configuration in a plane of two quantities.
+
+    Parameters
+    ----------
+    params : Parameters
+        The configuration (SI).
+    model : str or Model
+        ``"trailing_wheel"`` or ``"yaw_lateral"``.
+    x, y : tuple (quantity, lo, hi)
+        Axes: quantity names of :data:`~shimmy_sym.units.QUANTITIES`, limits in SI or as strings with
+        unit (``("V", "10 km/h", "150 km/h")``).
+    tyre : str, optional
+        Tyre model of ``trailing_wheel``.
+    seed_grid, h_max
+        As for :func:`~shimmy_sym.tracing.trace`.
+    **overrides
+        Quantities replacing those of ``params`` (SI or strings with unit).
+
+    Returns
+    -------
+    list of DimensionalBoundary
+    """
+    m = _model_of(model, tyre)
+    x = _axis(x, "x")
+    y = _axis(y, "y")
+    if x[0] == y[0]:
+        raise ValueError(f"x and y must be different quantities, both are {x[0]!r}")
+    over = {k: _si(k, v) for k, v in overrides.items()}
+    for k in over:
+        if k not in QUANTITIES:
+            raise ValueError(f"unknown quantity {k!r}; known: {sorted(QUANTITIES)}")
+        if k in (x[0], y[0]):
+            raise ValueError(f"quantity {k!r} is given twice: as an axis and as a fixed value")
+    transform = _transform(params, m, x[0], y[0], over)
+    corners = transform(np.array([x[1], x[2], x[1], x[2]]), np.array([y[1], y[1], y[2], y[2]]))
+    if x[0] not in _used(m, params, over, x[0]) or y[0] not in _used(m, params, over, y[0]):
+        unused = [q for q in (x[0], y[0]) if q not in _used(m, params, over, q)]
+        raise ValueError(f"quantity {unused[0]!r} does not enter model {m.key!r}")
+    m._columns({n: corners[:, i] for i, n in enumerate(m.parameter_specs)})  # domains, e.g. V > 0
+    nx, ny = _grid_size(seed_grid)
+    _check_h_max(h_max)
+    plane = _Plane(m, x, y, corners[0], transform=transform)
+    curves = _trace_plane(plane, x, y, over, nx, ny, h_max)
+    return [_to_si(b, params, m, plane, over) for b in curves]
+
+
+def _used(m, params, over, quantity):
+    """Quantities that change the model's parameters (perturbation test)."""
+    base = params.nondimensional(m.name, over)
+    value = over.get(quantity, params.values.get(quantity, 1.0))
+    bumped = params.nondimensional(m.name, {**over, quantity: value * 1.01 + 1e-3})
+    changed = set(k for k in set(base) | set(bumped)
+                  if not np.allclose(np.asarray(base.get(k, np.nan)), np.asarray(bumped.get(k, np.nan)),
+                                     equal_nan=True))
+    return {quantity} if changed else set()
+
+
+def _to_si(b: Boundary, params: Parameters, m: Model, plane, over) -> DimensionalBoundary:
+    quantities = {**params.values, **over, b.x_name: b.x, b.y_name: b.y}
+    e = quantities.get("e", 0.0)
+    scales = params.replace(**{k: v for k, v in over.items()}).scales(m.name, e) if over else params.scales(m.name, e)
+    speed = np.asarray(quantities["V"], dtype=float) * np.ones_like(b.x)
+    omega = b.omega / scales["time"]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        omega_s = np.where(speed > 0, omega / speed, 0.0)
+    return DimensionalBoundary(kind=b.kind, closed=b.closed, x_name=b.x_name, y_name=b.y_name, x=b.x, y=b.y,
+                               speed=speed, omega=omega, omega_s=omega_s, boundary=b)
+
+
+def operating_point(params: Parameters, model, tyre=None, **overrides) -> dict:
+    """Eigenvalues of a dimensional operating point, in SI: the least damped oscillatory mode.
+
+    Returns
+    -------
+    dict
+        ``stable`` (bool), ``growth`` (real part [1/s]), ``omega`` [rad/s], ``frequency`` [Hz],
+        ``omega_s`` [rad/m], ``wavelength`` [m], ``speed`` [m/s], ``nondimensional`` (the model's parameters).
+    """
+    m = _model_of(model, tyre)
+    over = {k: _si(k, v) for k, v in overrides.items()}
+    nd = params.nondimensional(m.name, over)
+    nd = {k: float(v) for k, v in nd.items() if k in m.parameter_specs}
+    roots = m.eigenvalues(**nd)
+    if m.variable == "p":           # path roots: time roots s_ = V_ p (6.40)
+        roots = roots * nd["V"]
+    osc = roots[np.abs(roots.imag) > 1e-12 * np.maximum(np.abs(roots), 1e-300)]
+    values = {**params.values, **over}
+    scales = params.replace(**over).scales(m.name, values.get("e", 0.0)) if over else params.scales(m.name)
+    V = values["V"]
+    lead = osc[np.argmax(osc.real)] if osc.size else roots[0]
+    omega = abs(lead.imag) / scales["time"]
+    return {"stable": bool(m.is_stable(**nd)), "growth": float(np.max(roots.real) / scales["time"]),
+            "omega": float(omega), "frequency": float(omega / (2 * np.pi)), "omega_s": float(omega / V),
+            "wavelength": float(2 * np.pi * V / omega) if omega > 0 else float("inf"), "speed": float(V),
+            "nondimensional": nd}
