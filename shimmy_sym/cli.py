@@ -1,4 +1,4 @@
-"""Command line interface ``shimmy``: stability charts and boundary curves of the built-in models.
+"""Command line interface ``shimmy``: stability charts, boundary curves and LaTeX of the models.
 
 Examples
 --------
@@ -7,31 +7,37 @@ Examples
     shimmy chart yaw_lateral --x e=-1:5 --y V=0.2:30 --set k=0.25 kappa=1 beta=0.2 c_y=2 -o chart.png
     shimmy chart trailing_wheel --x V=0.05:20 --y e=-1:5 --set k=0,0.1,0.2,0.3 -o fig_6_2.png
     shimmy boundary trailing_wheel --x V=0.05:20 --y e=-1:5 --set k=0.2 --json
+    shimmy chart trailing_wheel --params examples/caster_wheel.toml --dimensional \\
+        --x V=5km/h:150km/h --y e=-0.1:0.5 -o caster.png
+    shimmy latex yaw_lateral -o conditions.tex
 """
 from __future__ import annotations
 
 import argparse
 import json
+import re
 import sys
 
 import numpy as np
 
-from .evaluators import load_metadata
+from .evaluators import generated_dir, load_metadata
 from .model import _key, model, models
 
-__all__ = ["main", "build_parser"]
+__all__ = ["main", "build_parser", "latex_document"]
 
 SYMBOLS = """\
-parameters (non-dimensional as in (6.10) and (6.40); rigid_wheel is dimensional, SI):
+model parameters (non-dimensional as in (6.10) and (6.40); rigid_wheel is dimensional, SI):
 {table}
+
+with --dimensional, --x/--y/--set take physical quantities instead (SI, or a number with its
+unit such as 120km/h): {quantities}
 """
 
 
 def _parameter_table() -> str:
     rows = []
     for name in models():
-        key = _key(name, None)
-        meta = load_metadata(key)
+        meta = load_metadata(_key(name, None))
         rows.append(f"  {name}:")
         for p in meta["parameters"]:
             default = "required" if p["default"] is None else f"default {p['default']:g}"
@@ -39,12 +45,31 @@ def _parameter_table() -> str:
     return "\n".join(rows)
 
 
+def _epilog() -> str:
+    from .units import QUANTITIES
+    q = ", ".join(f"{k} [{v.unit}]" for k, v in QUANTITIES.items())
+    return SYMBOLS.format(table=_parameter_table(), quantities=q)
+
+
+_NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
+
+
+def _value(text: str):
+    """A number, or a number with unit (kept as a string for the dimensional parser)."""
+    text = text.strip()
+    if re.fullmatch(_NUM, text):
+        return float(text)
+    if re.fullmatch(rf"({_NUM})\s*\S.*", text):
+        return text
+    raise ValueError(text)
+
+
 def _axis(text: str):
     """``NAME=LO:HI`` -> (name, lo, hi)."""
     try:
         name, rng = text.split("=", 1)
         lo, hi = rng.split(":", 1)
-        return name.strip(), float(lo), float(hi)
+        return name.strip(), _value(lo), _value(hi)
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected NAME=LO:HI (e.g. V=0.05:20), got {text!r}") from None
 
@@ -53,7 +78,7 @@ def _setting(text: str):
     """``NAME=VALUE`` or ``NAME=V1,V2,...`` (levels) -> (name, value or list)."""
     try:
         name, value = text.split("=", 1)
-        values = [float(v) for v in value.split(",")]
+        values = [_value(v) for v in value.split(",")]
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected NAME=VALUE or NAME=V1,V2,... (e.g. k=0.25), got {text!r}") from None
     return name.strip(), values[0] if len(values) == 1 else values
@@ -68,11 +93,20 @@ def _fixed(settings) -> dict:
     return out
 
 
+def _numeric(d: dict, what: str) -> dict:
+    for k, v in d.items():
+        for item in (v if isinstance(v, list) else [v]):
+            if isinstance(item, str):
+                raise ValueError(f"{what} {k}={item!r}: units are only accepted with --dimensional")
+    return d
+
+
 def build_parser() -> argparse.ArgumentParser:
+    fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
-        prog="shimmy", formatter_class=argparse.RawDescriptionHelpFormatter,
+        prog="shimmy", formatter_class=fmt,
         description="Stability charts and boundaries of wheel shimmy models (Pacejka, Tyre and Vehicle "
-                    "Dynamics, ch. 6).", epilog=SYMBOLS.format(table=_parameter_table()))
+                    "Dynamics, ch. 6).", epilog=_epilog())
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def common(p):
@@ -87,65 +121,148 @@ def build_parser() -> argparse.ArgumentParser:
         p.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
                        help="values of the other parameters, e.g. k=0.25 kappa=1 (steer damping k_, tread-width "
                             "damping kappa*_, steer stiffness c_psi_, lateral stiffness c_y_, gyroscopic beta_gyr ...);"
-                            " unset ones take the book defaults listed below")
+                            " unset ones take the book defaults listed below (or the --params file)")
+        p.add_argument("--params", metavar="FILE", default=None,
+                       help="TOML parameter file with units (see examples/*.toml); its quantities are converted "
+                            "to the model's non-dimensional groups (6.10)/(6.40); --set overrides them")
+        p.add_argument("--dimensional", action="store_true",
+                       help="with --params: --x, --y and --set are physical quantities (SI or value+unit), "
+                            "results in m/s, Hz, rad/m, m")
         p.add_argument("--seed-grid", type=int, default=41, metavar="N",
                        help="nodes per axis of the tracer's seed grid (default 41)")
+        p.add_argument("--quiet", action="store_true", help="no progress bar or messages")
 
     chart = sub.add_parser("chart", help="draw a stability chart (shaded unstable areas, traced boundaries)",
-                           formatter_class=argparse.RawDescriptionHelpFormatter,
-                           epilog=SYMBOLS.format(table=_parameter_table()))
+                           formatter_class=fmt, epilog=_epilog())
     common(chart)
     chart.add_argument("-o", "--output", required=True, metavar="FILE",
                        help="image file; the format follows the suffix (.png, .svg, .pdf)")
     chart.add_argument("--frequency", choices=["path", "time"], default="path",
                        help="frequency written along oscillatory boundaries: path frequency omega_s_ = a omega_s "
-                            "((6.22), Figs 6.2-6.3) or time frequency omega_ (Table 6.1)")
+                            "((6.22), Figs 6.2-6.3) or time frequency omega_ (Table 6.1); Hz with --dimensional")
     chart.add_argument("--no-shade", action="store_true", help="do not shade unstable areas")
     chart.add_argument("--resolution", type=int, default=160, help="grid nodes per axis of the shading")
     chart.add_argument("--title", default=None, help="chart title")
 
-    boundary = sub.add_parser("boundary", help="trace the stability boundaries and print them",
-                              formatter_class=argparse.RawDescriptionHelpFormatter,
-                              epilog=SYMBOLS.format(table=_parameter_table()))
+    boundary = sub.add_parser("boundary", help="trace the stability boundaries and print or save them",
+                              formatter_class=fmt, epilog=_epilog())
     common(boundary)
     boundary.add_argument("--json", action="store_true",
                           help="print JSON: a list of {kind, closed, x, y, omega, omega_s, x_name, y_name} "
                                "(omega: time frequency of the crossing pair, omega_s: path frequency)")
-    boundary.add_argument("-o", "--output", default=None, metavar="FILE", help="write to FILE instead of stdout")
+    boundary.add_argument("-o", "--output", default=None, metavar="FILE",
+                          help="write to FILE instead of stdout; FILE.csv gives one row per point, FILE.json JSON")
+
+    latex = sub.add_parser("latex", help="standalone LaTeX document of a model's equations and derived conditions",
+                           formatter_class=fmt)
+    latex.add_argument("model", metavar="MODEL", help=f"model name: {', '.join(models())}")
+    latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
+    latex.add_argument("--quiet", action="store_true", help="no messages")
     return parser
 
 
-def _run(args) -> int:
+def latex_document(name: str) -> str:
+    """A standalone LaTeX document (amsmath) of the model's equations, polynomial, minors and conditions.
+
+    Parameters
+    ----------
+    name : str
+        Model name (``"trailing_wheel"`` covers both tyre models).
+    """
+    if name not in models():
+        raise ValueError(f"unknown model {name!r}; choose one of {models()}")
+    body = (generated_dir() / "latex" / f"{name}.tex").read_text()
+    return ("\\documentclass[a4paper,10pt]{article}\n\\usepackage[margin=2cm]{geometry}\n"
+            "\\usepackage{amsmath,amssymb}\n\\allowdisplaybreaks\n"
+            f"\\title{{shimmy\\_sym: derived stability conditions of \\texttt{{{name.replace('_', '-')}}}}}\n"
+            "\\date{}\n\\begin{document}\n\\maketitle\n" + body + "\n\\end{document}\n")
+
+
+def _load(args):
+    """Model, fixed values and (optional) Parameters of a chart/boundary request."""
     m = model(args.model, args.tyre)
     fixed = _fixed(args.set)
+    params = None
+    if args.params:
+        from .units import load_parameters
+        header, params = load_parameters(args.params)
+        if header.get("model") and header["model"] != m.name:
+            raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
+    if args.dimensional:
+        if params is None:
+            raise ValueError("--dimensional needs --params FILE (the reference quantities a, C_Falpha, I)")
+        return m, fixed, params
+    _numeric(fixed, "--set")
+    _numeric({args.x[0]: [args.x[1], args.x[2]], args.y[0]: [args.y[1], args.y[2]]}, "--x/--y")
+    if params is not None:
+        if m.name == "rigid_wheel":
+            raise ValueError("rigid_wheel is dimensional already; give its SI values with --set")
+        nd = {k: float(v) for k, v in params.nondimensional(m.name).items() if k in m.parameter_specs}
+        for k in (args.x[0], args.y[0]):
+            nd.pop(k, None)
+        nd.update(fixed)
+        fixed = nd
+    return m, fixed, None
+
+
+def _run(args) -> int:
+    if args.command == "latex":
+        text = latex_document(args.model)
+        if args.output:
+            with open(args.output, "w") as fh:
+                fh.write(text)
+            if not args.quiet:
+                print(f"wrote {args.output}")
+        else:
+            print(text)
+        return 0
+    m, fixed, params = _load(args)
     if args.command == "chart":
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from .charts import stability_chart
-        ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
-                             frequency=args.frequency, seed_grid=args.seed_grid, **fixed)
+        from .charts import dimensional_chart, stability_chart
+        if params is not None:
+            ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
+                                   seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
+        else:
+            ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
+                                 frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
         if args.title:
             ax.set_title(args.title)
         ax.figure.savefig(args.output, dpi=120, bbox_inches="tight")
         plt.close(ax.figure)
-        print(f"wrote {args.output}")
+        if not args.quiet:
+            print(f"wrote {args.output}")
         return 0
-    levels = [k for k, v in fixed.items() if np.ndim(v)]
+    levels = [k for k, v in fixed.items() if isinstance(v, list)]
     if levels:
         raise ValueError(f"boundary takes one value per parameter; {levels[0]!r} has a list")
-    from .tracing import trace
-    curves = trace(m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
-    if args.json:
+    if params is not None:
+        from .dimensional import trace_dimensional
+        curves = trace_dimensional(params, m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
+    else:
+        from .tracing import trace
+        curves = trace(m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
+    if args.output and args.output.lower().endswith(".csv"):
+        from .tracing import write_boundaries
+        write_boundaries(curves, args.output)
+        if not args.quiet:
+            print(f"wrote {args.output}")
+        return 0
+    if args.json or (args.output and args.output.lower().endswith(".json")):
         text = json.dumps([b.to_dict() for b in curves])
     else:
         lines = [f"{len(curves)} boundaries of {m.key} in ({args.x[0]}, {args.y[0]})"]
         for b in curves:
+            freq = ""
+            if b.kind == "oscillatory":
+                freq = (f", f in [{b.frequency.min():.3g}, {b.frequency.max():.3g}] Hz" if params is not None
+                        else f", omega_s in [{b.omega_s.min():.3g}, {b.omega_s.max():.3g}]")
             lines.append(f"  {b.kind:<11} {'closed' if b.closed else 'open  '} {len(b):5d} points, "
                          f"{b.x_name} in [{b.x.min():.4g}, {b.x.max():.4g}], {b.y_name} in [{b.y.min():.4g}, "
-                         f"{b.y.max():.4g}]" + (f", omega_s in [{b.omega_s.min():.3g}, {b.omega_s.max():.3g}]"
-                                               if b.kind == "oscillatory" else ""))
+                         f"{b.y.max():.4g}]" + freq)
         text = "\n".join(lines)
     if args.output:
         with open(args.output, "w") as fh:
@@ -156,12 +273,18 @@ def _run(args) -> int:
 
 
 def main(argv=None) -> int:
-    """Entry point of the ``shimmy`` console script."""
+    """Entry point of the ``shimmy`` console script.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        Arguments (default: ``sys.argv[1:]``).
+    """
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
         return _run(args)
-    except ValueError as exc:  # bad parameter values: a one-line message, no traceback
+    except ValueError as exc:  # bad parameter values or files: a one-line message, no traceback
         parser.exit(2, f"shimmy: error: {exc}\n")
 
 

@@ -612,13 +612,31 @@ FIGURES = {"6.2": fig_6_2, "6.3": fig_6_3, "6.4": fig_6_4, "6.6": fig_6_6, "6.7"
 
 
 def build(numbers=None, out: Path | None = None, quiet=False):
-    """Build the figures (all by default); write PNG + SVG into ``out`` if given; return the results."""
+    """Build the figures (all by default); write PNG + SVG into ``out`` if given; return the results.
+
+    Parameters
+    ----------
+    numbers : list of str, optional
+        Figure numbers such as ``"6.7"`` (default: all of :data:`FIGURES`).
+    out : Path, optional
+        Folder for ``fig_6_*.png`` and ``.svg``.
+    quiet : bool
+        No progress bar (tqdm) and no per-figure summary.
+    """
     plt = _plt()
     results = []
-    for num in numbers or FIGURES:
+    numbers = list(numbers or FIGURES)
+    for num in numbers:
         if num not in FIGURES:
             raise ValueError(f"unknown figure {num!r}; available: {list(FIGURES)}")
+    bar = None
+    if not quiet and len(numbers) > 1:
+        from tqdm.auto import tqdm
+        bar = tqdm(total=len(numbers), desc="figures", leave=False)
+    for num in numbers:
         res = FIGURES[num]()
+        if bar is not None:
+            bar.update()
         if out is not None:
             out.mkdir(parents=True, exist_ok=True)
             stem = out / f"fig_{num.replace('.', '_')}"
@@ -627,8 +645,11 @@ def build(numbers=None, out: Path | None = None, quiet=False):
         plt.close(res.figure)
         if not quiet:
             bad = sum(not c.ok for c in res.checks)
-            print(f"Fig. {num}: {len(res.checks)} checks, {bad} failed")
+            msg = f"Fig. {num}: {len(res.checks)} checks, {bad} disagree"
+            bar.write(msg) if bar is not None else print(msg)
         results.append(res)
+    if bar is not None:
+        bar.close()
     return results
 
 
@@ -670,8 +691,9 @@ def main(argv=None):
     parser.add_argument("--out", type=Path, default=Path("docs/figures"), help="folder for PNG and SVG files")
     parser.add_argument("--gallery", type=Path, default=Path("docs/figures.md"), help="gallery page to write")
     parser.add_argument("figures", nargs="*", help="figure numbers (default: all), e.g. 6.2 6.7")
+    parser.add_argument("--quiet", action="store_true", help="no progress bar or per-figure lines")
     args = parser.parse_args(argv)
-    results = build(args.figures or None, args.out)
+    results = build(args.figures or None, args.out, quiet=args.quiet)
     if not args.figures:
         write_gallery(results, args.gallery, figdir=Path(args.out).relative_to(args.gallery.parent).as_posix()
                       if args.out.is_relative_to(args.gallery.parent) else str(args.out))

@@ -7,6 +7,7 @@ call the generated evaluators and never import sympy.  Symbolic attributes
 from __future__ import annotations
 
 import math
+import re
 
 import numpy as np
 
@@ -184,6 +185,128 @@ class Model:
         order = np.lexsort((roots.imag, -roots.real), axis=-1)
         roots = np.take_along_axis(roots, order, axis=-1)
         return roots.reshape(shape + (n,))
+
+    # ------------------------------------------------------------------ state space
+    def _matrix_polynomial(self, params):
+        info = self._meta.get("laplace")
+        if not info:
+            raise ValueError(f"state_space is not available for {self.key!r}: its order follows from the "
+                             "non-holonomic constraint (6.29) and its matrix keeps m_A (eliminated only from the "
+                             "determinant)")
+        if not hasattr(self, "_laplace_fn"):
+            import casadi as ca
+            from .evaluators import generated_dir, read_generated_text
+            self._laplace_fn = ca.Function.deserialize(read_generated_text(generated_dir() / info["function"]))
+        for name, value in params.items():
+            if np.ndim(value) != 0:
+                raise ValueError(f"state_space takes scalar parameters; {name!r} has shape {np.shape(value)}")
+        cols, _ = self._columns(params)
+        vec = np.array([c[0] for c in cols])
+        return [np.array(M.full()) for M in self._laplace_fn.call([vec])]
+
+    def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
+        """A state-space realisation ``x' = A x + B u``, ``y = C x + D u`` of the linear model.
+
+        Built from the model's own equations: the transfer functions from each
+        input to each motion variable are ``adj(M)[j, r] / det M`` of the
+        non-dimensional Laplace matrix ``M`` ((6.12); (6.37)-(6.39)); per input
+        a controllable canonical form whose ``A`` is the companion matrix of
+        the characteristic polynomial (so ``eig(A)`` are exactly its roots).
+
+        Parameters
+        ----------
+        inputs : list of str, optional
+            Equation numbers (as in :attr:`equations`, e.g. ``"6.1"``) whose
+            right-hand side gets an external input (a non-dimensional moment or
+            force).  Default: every dynamic equation of the mechanism
+            (``(6.1)`` for the trailing wheel, ``(6.37)`` and ``(6.38)`` for yaw_lateral).
+        time : bool
+            ``True`` (default): derivatives with respect to non-dimensional time
+            (6.40).  ``False``: with respect to the model's own variable (path
+            ``s/a_o`` for the trailing wheel, (6.12)).
+        control : bool
+            Return a ``control.StateSpace`` (python-control must be installed:
+            ``pip install 'shimmy_sym[control]'``).
+        **params
+            Scalar parameter values.
+
+        Returns
+        -------
+        (A, B, C, D) : tuple of ndarray
+            ``n m`` states for ``m`` inputs (one canonical block per input);
+            outputs: the motion variables listed in ``output_names`` of
+            :meth:`state_space_names`.
+        """
+        info = self._meta.get("laplace") or {}
+        mats = self._matrix_polynomial(params)
+        degrees = info["degrees"]
+        labels = info["equations"]
+        unknowns = info["unknowns"]
+        if inputs is None:
+            top = mats[-1]
+            inputs = [labels[i] for i in range(top.shape[0]) if np.any(top[i] != 0)]
+        if isinstance(inputs, str):
+            inputs = [inputs]
+        bad = [r for r in inputs if r not in labels]
+        if bad:
+            raise ValueError(f"unknown input equation {bad[0]!r}; equations are {labels}")
+        rows = [labels.index(r) for r in inputs]
+        outputs = [j for j, d in enumerate(degrees) if d >= 1]
+        coeffs = self.coefficients(**params)
+        n = self.order
+        if coeffs[0] == 0:
+            raise ValueError("leading coefficient a_0 is zero: the polynomial drops order")
+        a = coeffs / coeffs[0]
+        # sample points on a circle of the roots' scale: numerators N = P(x) [M(x)^-1]_{j r}
+        roots = self.eigenvalues(**params)
+        radius = max(1.0, float(np.max(np.abs(roots)))) * 1.5
+        xs = radius * np.exp(2j * np.pi * (np.arange(n + 1) + 0.25) / (n + 1))
+        P = np.polyval(a, xs)
+        vals = np.empty((n + 1, len(outputs), len(rows)), dtype=complex)
+        for k, x in enumerate(xs):
+            Mx = sum(M * x ** i for i, M in enumerate(mats))
+            sol = np.linalg.solve(Mx, np.eye(Mx.shape[0])[:, rows])
+            vals[k] = sol[outputs] * P[k]
+        V = np.vander(xs, n + 1)   # highest power first
+        num = np.linalg.solve(V, vals.reshape(n + 1, -1)).real.reshape(n + 1, len(outputs), len(rows))
+        m = len(rows)
+        A = np.zeros((n * m, n * m))
+        B = np.zeros((n * m, m))
+        C = np.zeros((len(outputs), n * m))
+        D = np.zeros((len(outputs), m))
+        comp = np.zeros((n, n))
+        comp[:-1, 1:] = np.eye(n - 1)
+        comp[-1, :] = -a[::-1][:-1]          # x_n' = -a_n x_1 - ... - a_1 x_n
+        for r in range(m):
+            blk = slice(r * n, (r + 1) * n)
+            A[blk, blk] = comp
+            B[r * n + n - 1, r] = 1.0
+            for j in range(len(outputs)):
+                nj = num[:, j, r]             # degree <= n, highest first
+                d = nj[0]
+                rem = nj[1:] - d * a[1:]      # N = d P + R, deg R < n
+                D[j, r] = d
+                C[j, blk] = rem[::-1]         # controllable form: C = [r_0 ... r_{n-1}] (lowest power first)
+        if time and self.variable == "p":
+            Vnd = float(params.get("V"))
+            A, B = A * Vnd, B * Vnd
+        if control:
+            try:
+                import control as ct
+            except ImportError:
+                raise ValueError("control=True needs python-control: pip install 'shimmy_sym[control]'") from None
+            # python-control signal names may not contain '.': u_6_1 is the input of equation (6.1)
+            return ct.ss(A, B, C, D, inputs=["u_" + re.sub(r"\W", "_", str(r)) for r in inputs],
+                         outputs=[unknowns[j] for j in outputs])
+        return A, B, C, D
+
+    def state_space_names(self, inputs=None) -> dict:
+        """Names of the inputs (equation numbers) and outputs (motion variables) of :meth:`state_space`."""
+        info = self._meta.get("laplace")
+        if not info:
+            raise ValueError(f"state_space is not available for {self.key!r}")
+        outputs = [u for u, d in zip(info["unknowns"], info["degrees"]) if d >= 1]
+        return {"outputs": outputs, "equations": info["equations"]}
 
     # ------------------------------------------------------------------ symbolics (lazy)
     def _derived(self):

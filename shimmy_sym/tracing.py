@@ -30,7 +30,7 @@ import numpy as np
 from .evaluators import boundary_evaluator, evaluator
 
 __all__ = ["Boundary", "trace", "unstable_count", "unstable_modes", "crossing_frequency",
-           "validate_plane"]
+           "validate_plane", "write_boundaries"]
 
 #: Newton tolerance on |g| relative to the coefficient scale (max|a_i|)^degree
 RESIDUAL_TOL = 1e-12
@@ -708,3 +708,34 @@ def _make_boundary(plane, pts, kind, closed, x, y, fixed):
                     closed=bool(closed), x_name=x[0], y_name=y[0], fixed=dict(fixed),
                     residual=float(np.max(np.abs(g))) if len(g) else 0.0,
                     x_range=(x[1], x[2]), y_range=(y[1], y[2]), _plane=plane)
+
+
+def write_boundaries(curves, path) -> None:
+    """Write traced boundaries to ``.json`` (a list of ``to_dict()``) or ``.csv`` (one row per point).
+
+    CSV columns: ``curve, kind, closed`` and then the columns of ``to_dict()``
+    that hold one value per point (x, y, frequencies ...).
+
+    Parameters
+    ----------
+    curves : list of Boundary or DimensionalBoundary
+    path : str or Path
+        Output file; the suffix chooses the format.
+    """
+    import csv
+    import json
+    from pathlib import Path
+    path = Path(path)
+    dicts = [c.to_dict() for c in curves]
+    if path.suffix.lower() == ".json":
+        path.write_text(json.dumps(dicts))
+        return
+    if path.suffix.lower() != ".csv":
+        raise ValueError(f"boundary file must end in .json or .csv, got {path.name!r}")
+    columns = [k for k, v in (dicts[0].items() if dicts else []) if isinstance(v, list)]
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["curve", "kind", "closed"] + columns)
+        for i, d in enumerate(dicts):
+            for row in zip(*(d[c] for c in columns)):
+                w.writerow([i, d["kind"], int(d["closed"])] + [repr(float(v)) for v in row])

@@ -417,6 +417,11 @@ def load_parameters(path) -> tuple[dict, Parameters]:
     if "parameters" not in data or not isinstance(data["parameters"], dict):
         raise ValueError(f"{path}: missing table [parameters]")
     header = {k: data[k] for k in ("name", "model", "tyre", "description") if k in data}
+    for key, value in data["parameters"].items():
+        if isinstance(value, (int, float)) and not isinstance(value, bool) and key in QUANTITIES:
+            q = QUANTITIES[key]
+            raise ValueError(f"{path}: key {key!r}: {value!r} has no unit; write it with its unit, e.g. "
+                             f"{key} = \"{value} {q.unit}\" (accepted: {', '.join(UNITS[q.dimension])})")
     try:
         params = Parameters(bool(data.get("inertia_includes_caster", False)), str(data.get("name", path.stem)),
                             **data["parameters"])
