@@ -91,14 +91,22 @@ def write_variant(name, tyre, out: Path) -> list[Path]:
     return files
 
 
+def tex_text(text: str) -> str:
+    """Plain text for LaTeX text mode (escape the characters that would start math or break the run)."""
+    for ch, rep in (("\\", r"\textbackslash{}"), ("_", r"\_"), ("&", r"\&"), ("%", r"\%"), ("#", r"\#"),
+                    ("^", r"\^{}"), ("$", r"\$")):
+        text = text.replace(ch, rep)
+    return text
+
+
 def latex_document(name, variants) -> str:
     parts = [header(SCRIPT, "%"), f"% Derived stability conditions of model {name}.\n"]
     for tyre in variants:
         d = derive(name, tyre)
         L = latex_entries(d)
-        parts.append(f"\\section*{{{d.definition.title}}}\n")
+        parts.append(f"\\section*{{{tex_text(d.definition.title)}}}\n")
         parts.append("Equations of motion:\n\\begin{gather*}\n" + L["equations"] + "\n\\end{gather*}\n")
-        parts.append(f"Characteristic equation in ${tex(d.variable)}$ ({d.definition.variable_meaning}):\n"
+        parts.append(f"Characteristic equation in ${tex(d.variable)}$ ({tex_text(d.definition.variable_meaning)}):\n"
                      f"\\[ {L['char_poly']} \\]\n\\begin{{align*}}\n")
         parts.append(" \\\\\n".join(f"a_{{{i}}} &= {L[f'a{i}']}" for i in range(d.order + 1)))
         parts.append("\n\\end{align*}\nHurwitz determinants (nested in the $a_i$):\n\\begin{align*}\n")

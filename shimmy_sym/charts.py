@@ -16,7 +16,14 @@ DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the
 
 
 def axis_label(model, name: str) -> str:
-    """Axis label with the book symbol and unit, e.g. ``$\\underline{V}$ [-]``."""
+    r"""Axis label with the book symbol and unit, e.g. ``$\underline{V}$ [-]``.
+
+    Parameters
+    ----------
+    model : Model
+    name : str
+        Parameter name.
+    """
     spec = model.parameter_specs[name]
     return f"${spec.latex}$ {spec.unit}"
 

@@ -102,6 +102,7 @@ def _numeric(d: dict, what: str) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The argparse parser of ``shimmy`` (subcommands chart, boundary, latex)."""
     fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
         prog="shimmy", formatter_class=fmt,

@@ -71,7 +71,15 @@ class DimensionalBoundary:
         return len(self.x)
 
     def crossings(self, name: str, value) -> np.ndarray:
-        """The other coordinate where the curve crosses ``name = value`` (SI or a string with unit)."""
+        """The other coordinate where the curve crosses ``name = value`` (SI or a string with unit).
+
+        Parameters
+        ----------
+        name : str
+            Axis quantity held fixed.
+        value : float or str
+            Its value, SI or with unit (``"60 km/h"``).
+        """
         return self.boundary.crossings(name, _si(name, value))
 
     def to_dict(self) -> dict:
@@ -200,6 +208,16 @@ def _to_si(b: Boundary, params: Parameters, m: Model, plane, over) -> Dimensiona
 
 def operating_point(params: Parameters, model, tyre=None, **overrides) -> dict:
     """Eigenvalues of a dimensional operating point, in SI: the least damped oscillatory mode.
+
+
+    Parameters
+    ----------
+    params : Parameters
+    model : str or Model
+        ``"trailing_wheel"`` or ``"yaw_lateral"``.
+    tyre : str, optional
+    **overrides
+        Quantities replacing those of ``params`` (SI or with unit).
 
     Returns
     -------

@@ -55,7 +55,13 @@ def read_generated_text(path: Path) -> str:
 
 @functools.lru_cache(maxsize=None)
 def load_metadata(key: str) -> dict:
-    """Metadata written by ``derivations/derive_models.py`` for one model variant."""
+    """Metadata written by ``derivations/derive_models.py`` for one model variant.
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    """
     path = generated_dir() / f"{key}.json"
     if not path.is_file():
         raise ValueError(f"no generated model {key!r} in {path.parent}")
@@ -185,7 +191,15 @@ class Evaluator:
 
 @functools.lru_cache(maxsize=None)
 def evaluator(key: str, compiled: bool | None = None) -> Evaluator:
-    """Cached :class:`Evaluator` for a model variant."""
+    """Cached :class:`Evaluator` for a model variant.
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    compiled : bool or None
+        As for :class:`Evaluator`.
+    """
     return Evaluator(key, compiled)
 
 
@@ -196,6 +210,14 @@ class BoundaryEvaluator:
     through ``casadi.Function.buffer()``: the parameter vector :attr:`point`
     and the outputs are numpy arrays bound once to the buffer, so a call is
     ``point[:] = ...; evaluator()`` with no allocation or conversion.
+
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    compiled : bool or None
+        ``None``: compiled if possible; ``False``: casadi VM; ``True``: require compilation.
 
     Attributes
     ----------
@@ -242,5 +264,13 @@ class BoundaryEvaluator:
 
 @functools.lru_cache(maxsize=None)
 def boundary_evaluator(key: str, compiled: bool | None = None) -> BoundaryEvaluator:
-    """Cached :class:`BoundaryEvaluator` for a model variant (not thread safe: one shared buffer)."""
+    """Cached :class:`BoundaryEvaluator` for a model variant (not thread safe: one shared buffer).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    compiled : bool or None
+        As for :class:`BoundaryEvaluator`.
+    """
     return BoundaryEvaluator(key, compiled)

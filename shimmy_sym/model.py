@@ -55,12 +55,27 @@ def path_to_time(p, V):
 
     ``exp(p s/a_o) = exp(p V t / a_o)`` gives ``s_ = V_ p`` with ``V_`` of (6.10)/(6.40),
     so a path frequency ``omega_s_`` corresponds to the time frequency ``omega_ = V_ omega_s_``.
+
+    Parameters
+    ----------
+    p : array_like
+        Roots or frequencies per unit non-dimensional distance.
+    V : array_like
+        Non-dimensional speed V_ of (6.10)/(6.40).
     """
     return np.asarray(V) * np.asarray(p)
 
 
 def time_to_path(s, V):
-    """Inverse of :func:`path_to_time`: ``p = s_ / V_``."""
+    """Inverse of :func:`path_to_time`: ``p = s_ / V_``.
+
+    Parameters
+    ----------
+    s : array_like
+        Roots or frequencies in non-dimensional time (6.40).
+    V : array_like
+        Non-dimensional speed V_.
+    """
     return np.asarray(s) / np.asarray(V)
 
 
@@ -146,11 +161,23 @@ class Model:
 
     # ------------------------------------------------------------------ numerics
     def coefficients(self, **params) -> np.ndarray:
-        """Coefficients ``a_0..a_n`` [..., n+1], highest power first, normalised as printed ((6.13), (6.42), (6.31))."""
+        """Coefficients ``a_0..a_n`` [..., n+1], highest power first, normalised as printed ((6.13), (6.42), (6.31)).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
+        """
         return self._evaluate(params)[0]
 
     def hurwitz(self, **params) -> np.ndarray:
-        """Hurwitz determinants ``H_1..H_n`` [..., n] of (6.16)/(6.45), evaluated nested (a_i first)."""
+        """Hurwitz determinants ``H_1..H_n`` [..., n] of (6.16)/(6.45), evaluated nested (a_i first).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
+        """
         return self._evaluate(params)[1]
 
     def is_stable(self, **params) -> np.ndarray:
@@ -159,6 +186,11 @@ class Model:
         Stable iff ``a_0 H_1, a_0^2 H_2, ...`` are all positive, i.e. all minors of
         the polynomial scaled to positive ``a_0`` are positive.  ``a_0 = 0`` (a
         root at infinity, order drop) counts as not stable.
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
         coeffs, minors = self._evaluate(params)
         sign = np.sign(coeffs[..., :1])
@@ -171,6 +203,11 @@ class Model:
         Sorted by decreasing real part (ties: increasing imaginary part).  For
         ``trailing_wheel`` they are path-Laplace roots ``p``; convert with
         :func:`path_to_time`.
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
         coeffs = self.coefficients(**params)
         shape = coeffs.shape[:-1]
@@ -301,7 +338,13 @@ class Model:
         return A, B, C, D
 
     def state_space_names(self, inputs=None) -> dict:
-        """Names of the inputs (equation numbers) and outputs (motion variables) of :meth:`state_space`."""
+        """Names of the inputs (equation numbers) and outputs (motion variables) of :meth:`state_space`.
+
+        Parameters
+        ----------
+        inputs : list of str, optional
+            Not used; kept for symmetry with :meth:`state_space`.
+        """
         info = self._meta.get("laplace")
         if not info:
             raise ValueError(f"state_space is not available for {self.key!r}")

@@ -62,6 +62,8 @@ class Boundary:
         Values of all other parameters.
     residual : float
         Largest ``|g| / (max_i |a_i|)^deg`` over the points (``g = a_n`` or ``H_{n-1}``).
+    x_range, y_range : tuple
+        The box of the trace.
     """
 
     kind: str
@@ -93,6 +95,13 @@ class Boundary:
         Found between traced points, then refined by Newton on the exact
         boundary function with ``name`` held at ``value`` (the generated
         gradients), so the result is accurate to rounding, not to the step size.
+
+        Parameters
+        ----------
+        name : str
+            The chart parameter held fixed (``x_name`` or ``y_name``).
+        value : float
+            Its value.
         """
         if name == self.x_name:
             a, b, other = self.x, self.y, self.y_name
@@ -164,6 +173,14 @@ def validate_plane(model, x, y, fixed: dict):
 
     Raises ``ValueError`` for a malformed or empty box, an unknown parameter,
     the same parameter on both axes, or an axis parameter also given in ``fixed``.
+
+    Parameters
+    ----------
+    model : Model
+    x, y : tuple (name, lo, hi)
+        Chart parameters and ranges.
+    fixed : dict
+        Values of the other parameters.
     """
     return _validate(model, x, y, fixed)[:3]
 
@@ -190,6 +207,12 @@ def unstable_modes(model, **params):
 
     A root counts as unstable when its real part exceeds ``1e-10 |root|``
     (roots on the imaginary axis to rounding are neutral).
+
+    Parameters
+    ----------
+    model : Model
+    **params
+        Parameter values by name; arrays broadcast.
     """
     roots = model.eigenvalues(**params)
     tol = 1e-10 * np.maximum(np.abs(roots), 1e-300)
@@ -203,6 +226,12 @@ def unstable_count(model, **params) -> np.ndarray:
 
     Used to shade chart regions by how many modes are unstable; arrays
     broadcast like :meth:`~shimmy_sym.model.Model.is_stable`.
+
+    Parameters
+    ----------
+    model : Model
+    **params
+        Parameter values by name; arrays broadcast.
     """
     pairs, real = unstable_modes(model, **params)
     return 2 * pairs + real
@@ -213,6 +242,13 @@ def crossing_frequency(coefficients, minors):
 
     ``ω² = a_n H_{n-3} / H_{n-2}`` (``H_0 = 1``; for n = 2, ``a_2 / a_0``);
     for n = 3 this is (6.22), ``ω_s² = a_3 / a_1``.
+
+    Parameters
+    ----------
+    coefficients : array_like, shape (..., n+1)
+        ``a_0..a_n``.
+    minors : array_like, shape (..., n)
+        ``H_1..H_n``.
     """
     a = np.asarray(coefficients)
     H = np.asarray(minors)

@@ -30,7 +30,20 @@ __all__ = ["QUANTITIES", "UNITS", "Quantity", "Parameters", "parse_quantity", "l
 
 @dataclass(frozen=True)
 class Quantity:
-    """A physical quantity of a configuration: meaning, SI unit, dimension key, allowed range."""
+    """A physical quantity of a configuration: meaning, SI unit, dimension key, allowed range.
+
+    Attributes
+    ----------
+    name : str
+        Key in files and keyword arguments.
+    description : str
+    unit : str
+        SI unit.
+    dimension : str
+        Key of :data:`UNITS` (the accepted units).
+    positive : bool
+        Must be > 0.
+    """
 
     name: str
     description: str
@@ -211,7 +224,13 @@ class Parameters:
         return self.values[key]
 
     def replace(self, **quantities) -> "Parameters":
-        """A copy with some quantities changed (same input forms as the constructor)."""
+        """A copy with some quantities changed (same input forms as the constructor).
+
+        Parameters
+        ----------
+        **quantities
+            Quantities to change.
+        """
         merged = dict(self.values)
         merged.update(quantities)
         return Parameters(self.inertia_includes_caster, self.name, **merged)
@@ -232,7 +251,14 @@ class Parameters:
         return self._need("a")[0]
 
     def inertia(self, model: str = "trailing_wheel", e=None):
-        """Yaw inertia of the non-dimensionalisation [kg m^2]: I (6.10) or I_z (6.40); I_z + m e^2 if chosen."""
+        """Yaw inertia of the non-dimensionalisation [kg m^2]: I (6.10) or I_z (6.40); I_z + m e^2 if chosen.
+
+        Parameters
+        ----------
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+            Caster [m] for ``I = I_z + m e^2`` (default: the set's ``e``).
+        """
         if model == "yaw_lateral":
             return self._need("I_z")[0]
         if self.inertia_includes_caster:
@@ -245,6 +271,12 @@ class Parameters:
         """Reference scales: length a_o [m], speed a_o/T [m/s], time T = sqrt(I/(C_Falpha a_o)) [s].
 
         ``V = V_ * speed``, ``omega = omega_ / T``, ``omega_s = omega_s_ / a_o``.
+
+        Parameters
+        ----------
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+            Caster [m], used when the inertia includes the caster.
         """
         C, = self._need("C_Falpha")
         a = self.a_ref
@@ -254,27 +286,70 @@ class Parameters:
 
     # ------------------------------------------------------------------ conversions of results
     def speed(self, V_nd, model="trailing_wheel", e=None):
-        """Speed [m/s] of a non-dimensional V_ ((6.10): V = V_ sqrt(C_Falpha a^3 / I))."""
+        """Speed [m/s] of a non-dimensional V_ ((6.10): V = V_ sqrt(C_Falpha a^3 / I)).
+
+        Parameters
+        ----------
+        V_nd : array_like
+            Non-dimensional speed.
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+            Caster [m] (inertia including the caster).
+        """
         return np.asarray(V_nd) * self.scales(model, e)["speed"]
 
     def speed_kmh(self, V_nd, model="trailing_wheel", e=None):
-        """Speed [km/h] of a non-dimensional V_."""
+        """Speed [km/h] of a non-dimensional V_.
+
+        Parameters
+        ----------
+        V_nd : array_like
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+        """
         return 3.6 * self.speed(V_nd, model, e)
 
     def path_frequency(self, omega_s_nd):
-        """Path frequency omega_s [rad/m] of omega_s_ = a_o omega_s."""
+        """Path frequency omega_s [rad/m] of omega_s_ = a_o omega_s.
+
+        Parameters
+        ----------
+        omega_s_nd : array_like
+            Non-dimensional path frequency.
+        """
         return np.asarray(omega_s_nd) / self.a_ref
 
     def wavelength(self, omega_s_nd):
-        """Wavelength lambda = 2 pi / omega_s [m]."""
+        """Wavelength lambda = 2 pi / omega_s [m].
+
+        Parameters
+        ----------
+        omega_s_nd : array_like
+            Non-dimensional path frequency.
+        """
         return 2 * np.pi / self.path_frequency(omega_s_nd)
 
     def time_frequency(self, omega_nd, model="trailing_wheel", e=None):
-        """Time frequency omega [rad/s] of a non-dimensional omega_ ((6.40))."""
+        """Time frequency omega [rad/s] of a non-dimensional omega_ ((6.40)).
+
+        Parameters
+        ----------
+        omega_nd : array_like
+            Non-dimensional time frequency.
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+        """
         return np.asarray(omega_nd) / self.scales(model, e)["time"]
 
     def hz(self, omega_nd, model="trailing_wheel", e=None):
-        """Frequency n = omega / (2 pi) [Hz] of a non-dimensional omega_."""
+        """Frequency n = omega / (2 pi) [Hz] of a non-dimensional omega_.
+
+        Parameters
+        ----------
+        omega_nd : array_like
+        model : {"trailing_wheel", "yaw_lateral"}
+        e : float or array, optional
+        """
         return self.time_frequency(omega_nd, model, e) / (2 * np.pi)
 
     # ------------------------------------------------------------------ to the model's parameters
@@ -401,6 +476,11 @@ def load_parameters(path) -> tuple[dict, Parameters]:
     ``inertia_includes_caster`` and a table ``[parameters]`` whose values carry
     their units, e.g. ``C_Falpha = "70000 N/rad"`` or ``V = {value = 120, unit = "km/h"}``.
     Errors name the file, the key and the unit expected.
+
+    Parameters
+    ----------
+    path : str or Path
+        The TOML file.
     """
     import tomllib
     path = Path(path)

@@ -16,15 +16,18 @@ def test_console_script_is_declared():
     assert scripts.get("shimmy") == "shimmy_sym.cli:main"
 
 
-@pytest.mark.parametrize("argv", [["--help"], ["chart", "--help"], ["boundary", "--help"]])
+@pytest.mark.parametrize("argv", [["--help"], ["chart", "--help"], ["boundary", "--help"], ["latex", "--help"]])
 def test_help_explains_options_with_book_symbols(argv, capsys):
     with pytest.raises(SystemExit) as exc:
         main(argv)
     assert exc.value.code == 0
     out = capsys.readouterr().out
+    if argv[0] == "latex":
+        assert "MODEL" in out and "--output" in out
+        return
     assert "(6.10)" in out and "kappa" in out and "c_psi" in out
     if argv[0] != "--help":
-        for option in ("--x", "--y", "--set", "--tyre"):
+        for option in ("--x", "--y", "--set", "--tyre", "--params", "--dimensional", "--quiet"):
             assert option in out
 
 
@@ -77,3 +80,72 @@ def test_malformed_axis_is_an_argparse_error(capsys):
         main(["boundary", "trailing_wheel", "--x", "V=1-5", "--y", "e=-1:5"])
     assert exc.value.code == 2
     assert "NAME=LO:HI" in capsys.readouterr().err
+
+
+ROOT = __import__("pathlib").Path(__file__).resolve().parent.parent
+
+
+def test_params_file_gives_the_fixed_values(capsys):
+    """--params converts the file's quantities to (6.10); the result equals tracing with those values."""
+    assert main(["boundary", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"),
+                 "--x", "V=0.05:20", "--y", "e=-1:5", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    curves = ss.trace(ss.model("trailing_wheel"), x=("V", 0.05, 20), y=("e", -1, 5), kappa=0.3,
+                      k=57.51 / np.sqrt(5.4 * 70000 * 0.14))
+    assert [d["kind"] for d in data] == [b.kind for b in curves]
+    assert np.allclose(data[-1]["y"], curves[-1].y)
+
+
+def test_dimensional_boundary_csv(tmp_path):
+    out = tmp_path / "b.csv"
+    assert main(["boundary", "yaw_lateral", "--params", str(ROOT / "examples" / "nose_gear.toml"), "--dimensional",
+                 "--x", "V=5:100", "--y", "e=-0.05:0.3", "-o", str(out), "--quiet"]) == 0
+    lines = out.read_text().splitlines()
+    assert lines[0] == "curve,kind,closed,x,y,speed_m_s,omega_rad_s,frequency_hz,omega_s_rad_m,wavelength_m"
+    assert len(lines) > 10
+
+
+def test_dimensional_chart_with_units_and_levels(tmp_path):
+    out = tmp_path / "c.png"
+    assert main(["chart", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"), "--dimensional",
+                 "--x", "V=5km/h:150km/h", "--y", "e=-0.1:0.5", "--set", "k=20,60", "-o", str(out),
+                 "--resolution", "30", "--quiet"]) == 0
+    assert out.read_bytes()[:4] == b"\x89PNG"
+
+
+def test_latex_document(tmp_path):
+    import shutil
+    out = tmp_path / "conditions.tex"
+    assert main(["latex", "yaw_lateral", "-o", str(out), "--quiet"]) == 0
+    text = out.read_text()
+    assert text.startswith("\\documentclass") and text.rstrip().endswith("\\end{document}")
+    assert "H_{4}" in text and "(6.37)" in text
+    # without TeX: braces balance and no math-only character is left in text mode
+    assert text.count("{") == text.count("}")
+    import re
+    prose = re.sub(r"\\begin\{(gather|align)\*\}.*?\\end\{\1\*\}", "", text, flags=re.S)
+    prose = re.sub(r"\\\[.*?\\\]", "", prose, flags=re.S)
+    prose = re.sub(r"\$[^$]*\$", "", prose)
+    prose = "\n".join(line for line in prose.splitlines() if not line.startswith("%"))
+    assert not re.search(r"(?<!\\)[_^]", prose), re.findall(r".{20}(?<!\\)[_^].{20}", prose)[:3]
+    if shutil.which("pdflatex") is None:
+        pytest.skip("pdflatex not installed: compilation not tested")
+    r = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", out.name], cwd=tmp_path,
+                       capture_output=True, text=True, timeout=120)
+    assert r.returncode == 0, r.stdout[-2000:]
+    assert (tmp_path / "conditions.pdf").is_file()
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["boundary", "trailing_wheel", "--params", "nope.toml", "--x", "V=1:5", "--y", "e=-1:5"], "not found"),
+    (["boundary", "trailing_wheel", "--params", str(ROOT / "examples" / "nose_gear.toml"), "--x", "V=1:5",
+      "--y", "e=-1:5"], "does not match"),
+    (["boundary", "trailing_wheel", "--dimensional", "--x", "V=1:5", "--y", "e=-1:5"], "needs --params"),
+    (["boundary", "trailing_wheel", "--x", "V=1km/h:5", "--y", "e=-1:5"], "only accepted with --dimensional"),
+    (["latex", "wheel"], "unknown model 'wheel'"),
+])
+def test_file_and_unit_errors(argv, message, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    assert message in capsys.readouterr().err

@@ -67,7 +67,14 @@ def to_casadi(expr, symbols: dict, cache: dict | None = None):
 
 
 def evaluator_function(derived: DerivedModel, name: str) -> ca.Function:
-    """Scalar casadi Function ``(params...) -> (coefficients[n+1], hurwitz[n])``, nested form."""
+    """Scalar casadi Function ``(params...) -> (coefficients[n+1], hurwitz[n])``, nested form.
+
+    Parameters
+    ----------
+    derived : DerivedModel
+    name : str
+        Name of the casadi Function.
+    """
     defn = derived.definition
     names = [p.name for p in defn.parameters]
     inputs = [ca.SX.sym(n) for n in names]
@@ -90,6 +97,12 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     algorithmic differentiation of the nested expression graph; ``scale`` =
     ``[max|a_i|, max|a_i|^(n-1)]`` are the residual scales of the two.  One vector
     input keeps the zero-copy call of a single point to one ``set_arg``.
+
+    Parameters
+    ----------
+    derived : DerivedModel
+    name : str
+        Name of the casadi Function.
     """
     defn = derived.definition
     names = [p.name for p in defn.parameters]
@@ -113,6 +126,12 @@ def laplace_function(derived: DerivedModel, name: str):
     """casadi Function ``p[P] -> (M_0, ..., M_d)`` of the model's matrix polynomial, and its column degrees.
 
     See :func:`~shimmy_sym.symbolic.pipeline.matrix_polynomial`.
+
+    Parameters
+    ----------
+    derived : DerivedModel
+    name : str
+        Name of the casadi Function.
     """
     from .pipeline import matrix_polynomial
     defn = derived.definition
@@ -129,12 +148,26 @@ def laplace_function(derived: DerivedModel, name: str):
 
 
 def mapped_function(f: ca.Function, block: int = BLOCK) -> ca.Function:
-    """Serial map of ``f`` over ``block`` points (inputs 1 x block, outputs k x block)."""
+    """Serial map of ``f`` over ``block`` points (inputs 1 x block, outputs k x block).
+
+    Parameters
+    ----------
+    f : casadi.Function
+    block : int
+        Points per call.
+    """
     return f.map(f"{f.name()}_map", "serial", block, [], [])
 
 
 def c_source(f: ca.Function, *more: ca.Function) -> str:
-    """C source of one or more casadi Functions in one file (casadi's code generator, no header file)."""
+    """C source of one or more casadi Functions in one file (casadi's code generator, no header file).
+
+    Parameters
+    ----------
+    f : casadi.Function
+    *more : casadi.Function
+        Further functions in the same file.
+    """
     cg = ca.CodeGenerator(f.name() + ".c", {"with_header": False, "verbose": False})
     for fn in (f, *more):
         cg.add(fn)

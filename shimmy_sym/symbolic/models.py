@@ -184,7 +184,13 @@ for _s in NONDIMENSIONAL_SPECS.values():
 
 
 def parameter_symbol(name: str) -> sp.Symbol:
-    """The sympy symbol of a non-dimensional parameter by its public name (e.g. ``"sigma"``)."""
+    """The sympy symbol of a non-dimensional parameter by its public name (e.g. ``"sigma"``).
+
+    Parameters
+    ----------
+    name : str
+        Public parameter name.
+    """
     if name not in _ND:
         raise ValueError(f"unknown non-dimensional parameter {name!r}; known: {sorted(_ND)}")
     return _ND[name]
@@ -362,7 +368,14 @@ _FACTORIES = {"trailing_wheel": trailing_wheel, "rigid_wheel": rigid_wheel, "yaw
 
 
 def definition(name: str, tyre: str | None = None) -> ModelDefinition:
-    """Model definition by registry name (``tyre`` only for ``trailing_wheel``)."""
+    """Model definition by registry name (``tyre`` only for ``trailing_wheel``).
+
+    Parameters
+    ----------
+    name : {"trailing_wheel", "rigid_wheel", "yaw_lateral"}
+    tyre : str, optional
+        Tyre model of ``trailing_wheel``.
+    """
     if name not in _FACTORIES:
         raise ValueError(f"unknown model {name!r}; choose one of {sorted(_FACTORIES)}")
     if name == "trailing_wheel":

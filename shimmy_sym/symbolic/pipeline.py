@@ -152,12 +152,24 @@ def _normalise(coeffs, defn):
 
 
 def coefficient_symbols(n: int):
-    """Symbols ``a_0 .. a_n`` of a generic n-th order polynomial."""
+    """Symbols ``a_0 .. a_n`` of a generic n-th order polynomial.
+
+    Parameters
+    ----------
+    n : int
+        Order.
+    """
     return sp.symbols(f"a_0:{n + 1}", real=True)
 
 
 def hurwitz_matrix(coefficients):
-    """Hurwitz matrix ``H[i, j] = a_{2i - j}`` (1-based, zero outside 0..n), cf. (6.16), (6.45)."""
+    """Hurwitz matrix ``H[i, j] = a_{2i - j}`` (1-based, zero outside 0..n), cf. (6.16), (6.45).
+
+    Parameters
+    ----------
+    coefficients : list of sympy.Expr
+        ``a_0..a_n``.
+    """
     n = len(coefficients) - 1
 
     def el(i, j):
@@ -169,7 +181,13 @@ def hurwitz_matrix(coefficients):
 
 @functools.lru_cache(maxsize=None)
 def generic_hurwitz_minors(n: int):
-    """Leading principal minors H_1..H_n in terms of ``a_0..a_n`` (computed once per order)."""
+    """Leading principal minors H_1..H_n in terms of ``a_0..a_n`` (computed once per order).
+
+    Parameters
+    ----------
+    n : int
+        Order.
+    """
     a = coefficient_symbols(n)
     H = hurwitz_matrix(a)
     return tuple(sp.expand(H[:k, :k].det(method="berkowitz")) for k in range(1, n + 1))
@@ -182,6 +200,13 @@ def hurwitz_minors(coefficients, expand: bool = False):
     generic minors without expanding (nested form); ``expand=True`` multiplies
     everything out in the parameters (only for comparison: ~85x more terms for H4
     of the fifth-order model).
+
+    Parameters
+    ----------
+    coefficients : list of sympy.Expr
+        ``a_0..a_n``.
+    expand : bool
+        Multiply the minors out in the parameters (slow, large) instead of the nested form.
     """
     n = len(coefficients) - 1
     a = coefficient_symbols(n)
@@ -197,6 +222,16 @@ class Condition:
     ``status`` is ``"governing"`` (must be checked), ``"always"`` (holds on the
     whole parameter domain, proved from the symbol assumptions) or ``"implied"``
     (follows from the governing ones, see ``reason``).
+
+    Attributes
+    ----------
+    name : str
+        ``"a3"``, ``"H2"``, ...
+    expr : sympy.Expr
+        The expression that must be positive.
+    status : {"governing", "always", "implied"}
+    reason : str
+        Why a condition is not governing.
     """
 
     name: str
@@ -219,6 +254,12 @@ def reduced_conditions(coefficients):
     Hurwitz conditions (the remaining ``a_i > 0``, ``H_n = a_n H_{n-1}``...) are
     then implied.  Conditions that hold identically under the symbols'
     assumptions (e.g. a_1 of (6.13)) are marked ``"always"``.
+
+
+    Parameters
+    ----------
+    coefficients : list of sympy.Expr
+        ``a_0..a_n`` with ``a_0 > 0``.
 
     Returns
     -------
@@ -251,6 +292,14 @@ def special_case(exprs, subs=None, **values):
 
     Keyword names match a symbol's public name (``"k"`` also matches the
     dimensional rigid-wheel symbol ``k_rigid``); ``subs`` maps symbols directly.
+
+    Parameters
+    ----------
+    exprs : list of sympy.Expr
+    subs : dict, optional
+        Symbol -> value.
+    **values
+        Parameter name -> value.
     """
     def public(sym):
         return sym.name[:-len("_rigid")] if sym.name.endswith("_rigid") else sym.name
@@ -266,6 +315,12 @@ def low_speed_limit(expr, V):
     """Leading term of ``expr`` as ``V -> 0+`` (the limit condition (6.21)).
 
     Returns ``(order, coefficient)`` with ``expr ~ coefficient * V**order``.
+
+    Parameters
+    ----------
+    expr : sympy.Expr
+    V : sympy.Symbol
+        The speed.
     """
     expr = sp.expand(sp.cancel(expr))
     num, den = sp.fraction(sp.together(expr))
@@ -281,6 +336,15 @@ def stiff_tyre_limit(coefficients, stiffness, **zeros):
 
     Sets the tyre lengths given in ``zeros`` to zero and keeps the leading
     coefficient in ``stiffness`` of each polynomial coefficient.
+
+    Parameters
+    ----------
+    coefficients : list of sympy.Expr
+        Dimensional coefficients.
+    stiffness : sympy.Symbol
+        The cornering stiffness C_Falpha.
+    **zeros
+        Symbols set to zero in the limit (e.g. a, sigma, t).
     """
     coeffs = [sp.expand(c.subs(zeros)) for c in coefficients]
     degree = max(sp.Poly(c, stiffness).degree() for c in coeffs if c != 0)
@@ -289,7 +353,19 @@ def stiff_tyre_limit(coefficients, stiffness, **zeros):
 
 @dataclass
 class DerivedModel:
-    """Everything the pipeline derives for one model definition."""
+    """Everything the pipeline derives for one model definition.
+
+    Attributes
+    ----------
+    definition : ModelDefinition
+    coefficients : list of sympy.Expr
+        ``a_0..a_n`` normalised as printed.
+    variable : sympy.Symbol
+        Variable of the polynomial.
+    minors : list of sympy.Expr
+        Hurwitz minors (nested form).
+    conditions : list of Condition
+    """
 
     definition: ModelDefinition
     coefficients: list
@@ -311,7 +387,15 @@ class DerivedModel:
 
 @functools.lru_cache(maxsize=None)
 def derive(name: str, tyre: str | None = None) -> DerivedModel:
-    """Run the whole pipeline for a registered model (cached)."""
+    """Run the whole pipeline for a registered model (cached).
+
+    Parameters
+    ----------
+    name : str
+        Model name.
+    tyre : str, optional
+        Tyre model of ``trailing_wheel``.
+    """
     from .models import definition
     defn = definition(name, tyre)
     coeffs, var = characteristic_polynomial(defn)
@@ -326,6 +410,11 @@ def matrix_polynomial(defn: ModelDefinition):
     system), and the time Laplace variable replaced by the model's variable
     (``p`` or ``s_``).  This is the input of the state-space form
     (:meth:`shimmy_sym.model.Model.state_space`).
+
+
+    Parameters
+    ----------
+    defn : ModelDefinition
 
     Returns
     -------
