@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 # Hash seed fixed only as a belt-and-braces measure: outputs are checked to be seed independent.
 export PYTHONHASHSEED := 0
 
-.PHONY: derive test bench figures clean-cache
+.PHONY: derive test bench figures docs clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,6 +25,10 @@ test: $(STAMP)
 ## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
 figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m shimmy_sym.figures --out docs/figures --gallery docs/figures.md
+
+## make docs: the API reference docs/api.md from the docstrings
+docs: $(STAMP)
+	$(PY) -m shimmy_sym._apidoc docs/api.md
 
 ## make bench: benchmarks, ratios measured against baselines in the same run
 bench: $(STAMP)

@@ -67,3 +67,12 @@ def test_public_callable_is_documented(qualname, obj):
         documented |= documented_parameters(doc, "Attributes")
     missing = [p.name for p in params if p.name not in documented and not p.name.startswith("_")]
     assert not missing, f"{qualname}: parameters {missing} are not in its 'Parameters' section"
+
+
+def test_api_reference_is_current():
+    """docs/api.md is generated from the docstrings (make docs); it must match them."""
+    from pathlib import Path
+
+    from shimmy_sym._apidoc import api_reference
+    path = Path(__file__).resolve().parent.parent / "docs" / "api.md"
+    assert path.read_text() == api_reference(), "docs/api.md is stale: run 'make docs'"

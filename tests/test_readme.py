@@ -1,0 +1,74 @@
+"""The commands of README.md's set-up and quick start, and the code of docs/user_guide.md, run as written."""
+import os
+import re
+import shlex
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def blocks(path, lang):
+    return re.findall(rf"```{lang}\n(.*?)```", (ROOT / path).read_text(), flags=re.S)
+
+
+def commands(path):
+    out = []
+    for block in blocks(path, "sh"):
+        for line in block.splitlines():
+            line = line.split("  #")[0].strip()
+            if line:
+                out.append(line)
+    return out
+
+
+@pytest.fixture
+def workdir(tmp_path, monkeypatch):
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
+    monkeypatch.chdir(tmp_path)
+    import matplotlib
+    matplotlib.use("Agg")
+    return tmp_path
+
+
+def test_readme_has_exactly_the_two_setup_commands():
+    setup = blocks("README.md", "sh")[0]
+    lines = [l.split("#")[0].strip() for l in setup.splitlines() if l.strip()]
+    assert lines == ["make derive", "make test"]
+    # both targets exist and bootstrap the virtualenv (dry run)
+    dry = subprocess.run(["make", "-n", "-B", "derive", "test"], cwd=ROOT, capture_output=True, text=True)
+    assert dry.returncode == 0, dry.stderr
+    assert "-m venv" in dry.stdout and "pip install" in dry.stdout
+    assert "derivations.run_all" in dry.stdout and "pytest" in dry.stdout
+    # .ci/run calls the README's test command
+    assert "make test" in (ROOT / ".ci" / "run").read_text()
+
+
+@pytest.mark.parametrize("line", [c for c in commands("README.md") if c.startswith(".venv/bin/shimmy")])
+def test_readme_cli_commands_run(line, workdir):
+    args = shlex.split(line)[1:]
+    r = subprocess.run([sys.executable, "-m", "shimmy_sym.cli", *args, "--quiet"], capture_output=True, text=True,
+                       env={**os.environ, "MPLBACKEND": "Agg"})
+    assert r.returncode == 0, r.stderr
+    out = args[args.index("-o") + 1]
+    assert (workdir / out).stat().st_size > 0
+
+
+@pytest.mark.parametrize("path, index", [("README.md", i) for i in range(len(blocks("README.md", "python")))] +
+                         [("docs/user_guide.md", i) for i in range(len(blocks("docs/user_guide.md", "python")))])
+def test_python_blocks_run(path, index, workdir, capsys):
+    code = blocks(path, "python")[index]
+    exec(compile(code, f"{path}[{index}]", "exec"), {"__name__": "__readme__"})
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
+def test_quick_start_prints_table_6_1(workdir, capsys):
+    code = blocks("README.md", "python")[0]
+    exec(compile(code, "README quick start", "exec"), {"__name__": "__readme__"})
+    out = capsys.readouterr().out
+    speeds = [float(x) for x in re.findall(r"\d+\.\d+", out.splitlines()[-1])]
+    assert [round(v, 2) for v in speeds] == [1.22, 4.43, 9.61, 28.46]
