@@ -183,14 +183,44 @@ def hurwitz_matrix(coefficients):
 def generic_hurwitz_minors(n: int):
     """Leading principal minors H_1..H_n in terms of ``a_0..a_n`` (computed once per order).
 
+    Fraction-free (Bareiss) elimination of the Hurwitz matrix over the
+    polynomial ring ZZ[a_0..a_n]: after step k the pivot *is* the k-th leading
+    principal minor, so one elimination gives all of them, with exact
+    polynomial divisions (n = 10 in ~3 s; cofactor/Berkowitz expansion takes
+    minutes).
+
     Parameters
     ----------
     n : int
-        Order.
+        Order (>= 1).
     """
-    a = coefficient_symbols(n)
-    H = hurwitz_matrix(a)
-    return tuple(sp.expand(H[:k, :k].det(method="berkowitz")) for k in range(1, n + 1))
+    if int(n) != n or n < 1:
+        raise ValueError(f"order must be a positive integer, got {n!r}")
+    syms = coefficient_symbols(n)
+    ring, *gens = sp.ring([str(x) for x in syms], sp.ZZ)
+
+    def el(i, j):
+        idx = 2 * (i + 1) - (j + 1)
+        return gens[idx] if 0 <= idx <= n else ring(0)
+
+    M = [[el(i, j) for j in range(n)] for i in range(n)]
+    minors = []
+    previous = ring(1)
+    for k in range(n):
+        pivot = M[k][k]
+        minors.append(pivot)
+        if k == n - 1:
+            break
+        if pivot == 0:  # cannot happen: H_k is a non-zero polynomial for every k
+            raise ArithmeticError(f"zero pivot at step {k} of the generic Hurwitz matrix")
+        for i in range(k + 1, n):
+            for j in range(k + 1, n):
+                numerator = M[i][j] * pivot - M[i][k] * M[k][j]
+                quotient, remainder = divmod(numerator, previous)
+                assert remainder == 0, "Bareiss division must be exact"
+                M[i][j] = quotient
+        previous = pivot
+    return tuple(p.as_expr(*syms) for p in minors)
 
 
 def hurwitz_minors(coefficients, expand: bool = False):
