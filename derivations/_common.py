@@ -12,11 +12,8 @@ __all__ = ["header", "Check", "print_table", "write_text", "equal"]
 
 def header(script: str, comment: str = "#") -> str:
     """'Do not edit' header naming the script and tool versions (no timestamp)."""
-    lines = [
-        f"GENERATED FILE - DO NOT EDIT. Written by {script} (make derive).",
-        f"sympy {sp.__version__}, casadi {casadi.__version__}.",
-    ]
-    return "".join(f"{comment} {line}\n" for line in lines)
+    from shimmy_sym.symbolic.generate import header as _header
+    return _header(script, comment)
 
 
 def write_text(path: Path, text: str) -> Path:

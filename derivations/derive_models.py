@@ -7,15 +7,11 @@ nested form), ``c/<key>.c`` (C source of its vectorised map), ``<key>.json``
 """
 from __future__ import annotations
 
-import json
-from dataclasses import asdict
 from pathlib import Path
 
-import sympy as sp
-
-from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, laplace_function, c_source, evaluator_function, mapped_function
-from shimmy_sym.symbolic.models import LATEX_NAMES, TYRES
-from shimmy_sym.symbolic.pipeline import derive, generic_hurwitz_minors, coefficient_symbols
+from shimmy_sym.symbolic.generate import latex_entries, tex, tex_text, variant_files
+from shimmy_sym.symbolic.models import TYRES
+from shimmy_sym.symbolic.pipeline import derive
 
 from ._common import header, write_text
 
@@ -23,80 +19,9 @@ SCRIPT = "derivations/derive_models.py"
 VARIANTS = [("trailing_wheel", t) for t in TYRES] + [("rigid_wheel", None), ("yaw_lateral", None)]
 
 
-def tex(expr) -> str:
-    return sp.latex(expr, symbol_names=LATEX_NAMES)
-
-
-def latex_entries(d) -> dict:
-    """LaTeX of the polynomial, coefficients, minors and governing conditions."""
-    v = d.variable
-    n = d.order
-    a = coefficient_symbols(n)
-    names = {ai: f"a_{{{i}}}" for i, ai in enumerate(a)}
-    out = {"char_poly": " + ".join(f"a_{{{i}}} {tex(v**(n - i)) if n - i else ''}".strip()
-                                   for i in range(n + 1)) + " = 0"}
-    for i, c in enumerate(d.coefficients):
-        out[f"a{i}"] = tex(c)
-    for k, h in enumerate(generic_hurwitz_minors(n), start=1):
-        out[f"H{k}"] = sp.latex(h, symbol_names=names)
-        if n <= 3:  # expanded forms are only readable for low order
-            out[f"H{k}_expanded"] = tex(sp.factor(sp.expand(h.xreplace(dict(zip(a, d.coefficients))))))
-    out["equations"] = r" \\ ".join(f"{tex(eq.lhs)} = {tex(eq.rhs)} \\quad ({num})"
-                                    for num, eq in d.definition.equations)
-    gov = [c for c in d.conditions if c.status == "governing"]
-    out["conditions"] = r",\quad ".join(
-        (f"{c.name[0]}_{{{c.name[1:]}}} > 0") for c in gov)
-    return out
-
-
 def write_variant(name, tyre, out: Path) -> list[Path]:
-    d = derive(name, tyre)
-    key = d.definition.key
-    fn = evaluator_function(d, key.replace("-", "_"))
-    mapped = mapped_function(fn, BLOCK)
-    small = fn.map(f"{fn.name()}_map{SMALL_BLOCK}", "serial", SMALL_BLOCK, [], [])
-    files = [
-        write_text(out / f"{key}.casadi", header(SCRIPT) + fn.serialize() + "\n"),
-        write_text(out / "c" / f"{key}.c", header(SCRIPT, "//") + c_source(mapped, small)),
-    ]
-    bfn = boundary_function(d, key.replace("-", "_") + "_boundary")
-    files += [
-        write_text(out / f"{key}.boundary.casadi", header(SCRIPT) + bfn.serialize() + "\n"),
-        write_text(out / "c" / f"{key}.boundary.c", header(SCRIPT, "//") + c_source(bfn)),
-    ]
-    laplace = None
-    if name != "rigid_wheel":  # its matrix keeps m_A, eliminated only from the determinant (6.29)-(6.31)
-        lfn, degrees = laplace_function(d, key.replace("-", "_") + "_laplace")
-        files.append(write_text(out / f"{key}.laplace.casadi", header(SCRIPT) + lfn.serialize() + "\n"))
-        laplace = {"function": f"{key}.laplace.casadi", "degrees": degrees,
-                   "unknowns": [str(u.func) for u in d.definition.unknowns],
-                   "equations": [num for num, _ in d.definition.equations]}
-    meta = {
-        "_header": header(SCRIPT, "").strip(),
-        "key": key, "name": name, "tyre": tyre, "default_tyre": TYRES[0] if tyre else None,
-        "title": d.definition.title, "citation": d.definition.citation,
-        "order": d.order, "variable": str(d.variable), "variable_meaning": d.definition.variable_meaning,
-        "parameters": [asdict(p) for p in d.definition.parameters],
-        "function": f"{key}.casadi", "c_source": f"c/{key}.c",
-        "mapped_name": mapped.name(), "block": BLOCK,
-        "small_mapped_name": small.name(), "small_block": SMALL_BLOCK,
-        "boundary_function": f"{key}.boundary.casadi", "boundary_c_source": f"c/{key}.boundary.c",
-        "boundary_name": bfn.name(),
-        "laplace": laplace,
-        "coefficients": [str(c) for c in d.coefficients],
-        "conditions": [{"name": c.name, "status": c.status, "reason": c.reason} for c in d.conditions],
-        "latex": latex_entries(d),
-    }
-    files.append(write_text(out / f"{key}.json", json.dumps(meta, indent=1, sort_keys=True) + "\n"))
-    return files
-
-
-def tex_text(text: str) -> str:
-    """Plain text for LaTeX text mode (escape the characters that would start math or break the run)."""
-    for ch, rep in (("\\", r"\textbackslash{}"), ("_", r"\_"), ("&", r"\&"), ("%", r"\%"), ("#", r"\#"),
-                    ("^", r"\^{}"), ("$", r"\$")):
-        text = text.replace(ch, rep)
-    return text
+    files = variant_files(derive(name, tyre), SCRIPT, default_tyre=TYRES[0] if tyre else None)
+    return [write_text(out / rel, text) for rel, text in files.items()]
 
 
 def latex_document(name, variants) -> str:

@@ -111,7 +111,9 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", required=True, metavar="COMMAND")
 
     def common(p):
-        p.add_argument("model", metavar="MODEL", help=f"model name: {', '.join(models())}")
+        p.add_argument("model", metavar="MODEL",
+                       help=f"model name ({', '.join(models())}) or a user model path/to/file.py:factory "
+                            "(a function returning shimmy_sym.symbolic.define.define_model(...))")
         p.add_argument("--tyre", default=None,
                        help="tyre model of trailing_wheel: straight_tangent (default, (5.125-127)) or single_point "
                             "(a = 0, relaxation length sigma + a, (5.130-132))")
@@ -179,9 +181,19 @@ def latex_document(name: str) -> str:
             "\\date{}\n\\begin{document}\n\\maketitle\n" + body + "\n\\end{document}\n")
 
 
+def _model_of(spec: str, tyre):
+    """A built-in model name, or ``path/to/file.py:factory`` for a user model."""
+    if ":" in spec or spec.endswith(".py"):
+        if tyre is not None:
+            raise ValueError("--tyre applies to built-in models; choose the tyre inside the factory")
+        from .symbolic.define import load_factory
+        return load_factory(spec)
+    return model(spec, tyre)
+
+
 def _load(args):
     """Model, fixed values and (optional) Parameters of a chart/boundary request."""
-    m = model(args.model, args.tyre)
+    m = _model_of(args.model, args.tyre)
     fixed = _fixed(args.set)
     params = None
     if args.params:

@@ -25,7 +25,8 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "Evaluator", "evaluator",
+__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "register_model", "model_dir",
+           "Evaluator", "evaluator",
            "BoundaryEvaluator", "boundary_evaluator"]
 
 
@@ -53,15 +54,53 @@ def read_generated_text(path: Path) -> str:
     return "".join(line for line in lines if not line.startswith("#"))
 
 
-@functools.lru_cache(maxsize=None)
+#: user models (shimmy_sym.symbolic.define.build): key -> (metadata, folder of their files)
+_USER_MODELS: dict = {}
+
+
+def register_model(key: str, meta: dict, folder) -> None:
+    """Make a user model's generated files known to the numeric side.
+
+    Parameters
+    ----------
+    key : str
+        Unique key (``name@hash``).
+    meta : dict
+        Its metadata (the ``<key>.json`` written with the files).
+    folder : Path
+        Folder of its files (in the user's cache, not ``generated/``).
+    """
+    _USER_MODELS[key] = (meta, Path(folder))
+
+
+def model_dir(key: str) -> Path:
+    """Folder with the generated files of a model variant (user cache or ``generated/``).
+
+    Parameters
+    ----------
+    key : str
+    """
+    if key in _USER_MODELS:
+        return _USER_MODELS[key][1]
+    return generated_dir()
+
+
 def load_metadata(key: str) -> dict:
-    """Metadata written by ``derivations/derive_models.py`` for one model variant.
+    """Metadata written by ``derivations/derive_models.py`` (or by ``build``) for one model variant.
 
     Parameters
     ----------
     key : str
         Model variant key.
     """
+    if key in _USER_MODELS:
+        return _USER_MODELS[key][0]
+    return _load_generated_metadata(key)
+
+
+@functools.lru_cache(maxsize=None)
+def _load_generated_metadata(key: str) -> dict:
+    """Cached metadata of a built-in variant from ``generated/``."""
     path = generated_dir() / f"{key}.json"
     if not path.is_file():
         raise ValueError(f"no generated model {key!r} in {path.parent}")
@@ -118,7 +157,7 @@ class Evaluator:
 
     def __init__(self, key: str, compiled: bool | None = None):
         meta = load_metadata(key)
-        gdir = generated_dir()
+        gdir = model_dir(key)
         self.key = key
         self.block = int(meta["block"])
         self.n_inputs = len(meta["parameters"])
@@ -229,12 +268,12 @@ class BoundaryEvaluator:
     dg : ndarray, shape (2, P)
         Gradients of ``g``.
     scale : ndarray, shape (2,)
-        ``[max|a_i|, max|a_i|^(n-1)]``: residual scales of ``g`` (relative accuracy).
+        Residual scales of ``g`` from the root scale (see ``codegen.boundary_function``).
     """
 
     def __init__(self, key: str, compiled: bool | None = None):
         meta = load_metadata(key)
-        gdir = generated_dir()
+        gdir = model_dir(key)
         self.key = key
         n = int(meta["order"])
         P = len(meta["parameters"])

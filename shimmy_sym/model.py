@@ -232,8 +232,8 @@ class Model:
                              "determinant)")
         if not hasattr(self, "_laplace_fn"):
             import casadi as ca
-            from .evaluators import generated_dir, read_generated_text
-            self._laplace_fn = ca.Function.deserialize(read_generated_text(generated_dir() / info["function"]))
+            from .evaluators import model_dir, read_generated_text
+            self._laplace_fn = ca.Function.deserialize(read_generated_text(model_dir(self.key) / info["function"]))
         for name, value in params.items():
             if np.ndim(value) != 0:
                 raise ValueError(f"state_space takes scalar parameters; {name!r} has shape {np.shape(value)}")
@@ -353,8 +353,12 @@ class Model:
 
     # ------------------------------------------------------------------ symbolics (lazy)
     def _derived(self):
-        from .symbolic.pipeline import derive
-        return derive(self.name, self.tyre)
+        if not hasattr(self, "_derived_cache"):
+            from .symbolic.define import definition_for
+            from .symbolic.pipeline import derive, derive_definition
+            user = definition_for(self.key)
+            self._derived_cache = derive_definition(user) if user is not None else derive(self.name, self.tyre)
+        return self._derived_cache
 
     @property
     def char_poly(self):

@@ -32,7 +32,8 @@ from .evaluators import boundary_evaluator, evaluator
 __all__ = ["Boundary", "trace", "unstable_count", "unstable_modes", "crossing_frequency",
            "validate_plane", "write_boundaries"]
 
-#: Newton tolerance on |g| relative to the coefficient scale (max|a_i|)^degree
+#: Newton tolerance on |g| relative to its scale |a_0|^k rho^(k(k+1)/2), rho = max_i |a_i/a_0|^(1/i)
+#: (k = 1 for a_n with rho^n, k = n - 1 for H_{n-1}); see codegen.boundary_function
 RESIDUAL_TOL = 1e-12
 
 
@@ -398,7 +399,8 @@ def _seed_grid(plane, which, nx, ny):
     lo, hi, glo, ghi = lo[ok], hi[ok], glo[ok], ghi[ok]
     # Illinois regula falsi on all edges at once
     side = np.zeros(len(lo))
-    for _ in range(30):
+    previous = None
+    for _ in range(60):
         w = glo / (glo - ghi)
         w = np.where(np.isfinite(w), np.clip(w, 0.0, 1.0), 0.5)
         mid = lo + w[:, None] * (hi - lo)
@@ -414,9 +416,11 @@ def _seed_grid(plane, which, nx, ny):
         glo_new = np.where(~left & (side == -1), glo_new / 2, glo_new)
         side = np.where(left, 1, -1)
         glo, ghi = glo_new, ghi_new
-        scale = np.max(np.abs(a), axis=-1) ** (1 if which == 0 else plane.n - 1)
-        if np.all(np.abs(gm) <= 1e-9 * scale):  # Newton polishes from here
+        # converged in position (box units): a residual test would be fooled by badly scaled
+        # coefficients (SI user models); Newton polishes from here
+        if previous is not None and np.max(np.abs(mid - previous)) < 1e-12:
             return mid
+        previous = mid
     return 0.5 * (lo + hi)
 
 
@@ -651,8 +655,10 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     list of Boundary
         Divergent boundaries (``a_n = 0``) first, then oscillatory ones
         (``H_{n-1} = 0`` with an imaginary crossing pair).  Every point has
-        ``|g| <= 1e-12 (max_i |a_i|)^deg`` after Newton (``deg`` = 1 for
-        ``a_n``, n-1 for ``H_{n-1}``).
+        ``|g| <= 1e-12 scale`` after Newton, plus one more Newton step (the
+        scale ``|a_0|^k rho^(k(k+1)/2)`` with the root scale
+        ``rho = max_i |a_i/a_0|^(1/i)``, k = 1 for ``a_n``, n-1 for ``H_{n-1}``,
+        so badly scaled SI polynomials are treated like non-dimensional ones).
 
     Examples
     --------

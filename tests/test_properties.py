@@ -105,4 +105,9 @@ def test_boundary_gradients_equal_sympy_derivatives(name, tyre, data):
             exact = float(sp.diff(expr, s).xreplace(subs))
             # derivative terms: products of coefficients and coefficient derivatives
             assert abs(ev.dg[i, j] - exact) <= 1e-10 * max(1.0, abs(exact), scale ** deg)
-    assert ev.scale[1] == pytest.approx(scale ** (d.order - 1), rel=1e-12)
+    a = [abs(float(c.xreplace(subs))) for c in d.coefficients]
+    assume(a[0] > 1e-9 * max(a))  # a_0 = 0: order drop, no root scale
+    n = d.order
+    rho = max((a[i] / a[0]) ** (1 / i) for i in range(1, n + 1))
+    assert ev.scale[0] == pytest.approx(a[0] * rho ** n, rel=1e-12)
+    assert ev.scale[1] == pytest.approx(a[0] ** (n - 1) * rho ** (n * (n - 1) / 2), rel=1e-12)

@@ -94,8 +94,9 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     ``g = [a_n, H_{n-1}]`` are the divergent and oscillatory boundary functions
     (:func:`~shimmy_sym.symbolic.pipeline.hurwitz_minors`, nested form) and
     ``dg`` (2 x P) their gradients with respect to every parameter, by casadi's
-    algorithmic differentiation of the nested expression graph; ``scale`` =
-    ``[max|a_i|, max|a_i|^(n-1)]`` are the residual scales of the two.  One vector
+    algorithmic differentiation of the nested expression graph; ``scale`` are
+    their residual scales ``|a_0| rho^n`` and ``|a_0|^(n-1) rho^(n(n-1)/2)`` with
+    the root scale ``rho = max_i |a_i/a_0|^(1/i)``.  One vector
     input keeps the zero-copy call of a single point to one ``set_arg``.
 
     Parameters
@@ -114,8 +115,13 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     a_map = dict(zip(coefficient_symbols(n), coeffs))
     h_last = to_casadi(generic_hurwitz_minors(n)[n - 2], a_map, {})
     g = ca.vertcat(coeffs[n], h_last)
-    amax = ca.mmax(ca.fabs(ca.vertcat(*coeffs)))
-    scale = ca.vertcat(amax, amax ** (n - 1))  # residual scales of a_n and H_{n-1} (homogeneous degrees)
+    # Residual scales from the root scale rho = max_i |a_i/a_0|^(1/i): with a_i = a_0 rho^i b_i (|b_i| <= 1),
+    # a_n = a_0 rho^n b_n and H_k(a) = a_0^k rho^(k(k+1)/2) H_k(b), so g / scale is O(1) however the
+    # polynomial is scaled (SI units, rad/s roots).
+    a0 = ca.fmax(ca.fabs(coeffs[0]), 1e-300)
+    rho = ca.mmax(ca.vertcat(*[(ca.fabs(coeffs[i]) / a0) ** (1.0 / i) for i in range(1, n + 1)]))
+    rho = ca.fmax(rho, 1e-300)
+    scale = ca.vertcat(a0 * rho ** n, a0 ** (n - 1) * rho ** ((n - 1) * n / 2))
     # densify: the buffer interface writes only structural non-zeros
     return ca.Function(name, [x], [ca.densify(ca.vertcat(*coeffs)), ca.densify(g), ca.densify(ca.jacobian(g, x)),
                                    ca.densify(scale)],

@@ -93,6 +93,8 @@ class ModelDefinition:
         Reference quantities that must cancel from the non-dimensional result.
     citation : str
         Book equations implemented.
+    unique_key : str or None
+        Key of a user model built by :func:`~shimmy_sym.symbolic.define.build` (name and definition hash).
     """
 
     name: str
@@ -109,10 +111,13 @@ class ModelDefinition:
     leading_coefficient: sp.Expr
     references: list = field(default_factory=list)
     citation: str = ""
+    unique_key: str | None = None
 
     @property
     def key(self) -> str:
-        """Registry key, e.g. ``trailing_wheel-single_point``."""
+        """Registry key, e.g. ``trailing_wheel-single_point`` (user models: ``name@hash``)."""
+        if self.unique_key:
+            return self.unique_key
         return self.name if self.tyre is None else f"{self.name}-{self.tyre}"
 
 
@@ -272,7 +277,8 @@ def trailing_wheel(tyre: str = "straight_tangent") -> ModelDefinition:
         Cgyr_d: C_gyr * I_d / (a_o * CFa),  # (6.24)
     }
     sigma_r = sigma if tyre == "straight_tangent" else sigma + a
-    return ModelDefinition(
+    from .define import define_model  # the public API: the book's models take no private shortcut
+    return define_model(
         name="trailing_wheel", tyre=tyre,
         title=f"Trailing wheel with yaw freedom, {tyre.replace('_', ' ')} tyre (Sec. 6.2)",
         equations=eqs, unknowns=[psi, ybar, Mgyr, *tyre_unknowns],
@@ -307,13 +313,14 @@ def rigid_wheel() -> ModelDefinition:
                        + k * d(psi, TIME) + c_psi * psi, -Fy * e)),  # M_z = 0 (6.30)
         ("6.29", sp.Eq(psi - (d(y, TIME) - e * d(psi, TIME)) / V, 0)),
     ]
-    return ModelDefinition(
+    from .define import define_model  # the public API: the book's models take no private shortcut
+    return define_model(
         name="rigid_wheel", tyre=None,
         title="Yaw and lateral freedom with rigid wheel/tyre, third order (Sec. 6.3)",
         equations=eqs, unknowns=[psi, y, Fy], parameters=specs, symbols=sym,
         nondimensional=None, laplace_substitution=s_time, variable=s_time,
         variable_meaning="s: time Laplace variable [rad/s] (6.31)",
-        leading_coefficient=I_star + m_B * e**2, references=[],
+        leading_coefficient=I_star + m_B * e**2, references=[], auxiliary=[m_A],
         citation="(6.25)-(6.34)")
 
 
@@ -353,7 +360,8 @@ def yaw_lateral() -> ModelDefinition:
         cy_d: c_y * CFa / a_o, m_d: m * Iz_d / a_o**2,
         ky_d: k_y * sp.sqrt(Iz_d * CFa * a_o) / a_o**2,
     }
-    return ModelDefinition(
+    from .define import define_model  # the public API: the book's models take no private shortcut
+    return define_model(
         name="yaw_lateral", tyre=None,
         title="Yaw and lateral freedom, elastic tyre, fifth order (Sec. 6.3)",
         equations=eqs, unknowns=[psi, y, ybar, *tyre_unknowns],

@@ -41,6 +41,7 @@ __all__ = [
     "low_speed_limit",
     "stiff_tyre_limit",
     "derive",
+    "derive_definition",
     "matrix_polynomial",
 ]
 
@@ -136,7 +137,10 @@ def characteristic_polynomial(defn: ModelDefinition, nondimensional: bool = True
 
 def _normalise(coeffs, defn):
     """Scale so that a_0 equals the printed leading coefficient; check what is left."""
-    factor = sp.cancel(coeffs[0] / defn.leading_coefficient)
+    if defn.leading_coefficient is None:  # user models: the determinant as it is
+        factor = sp.Integer(1)
+    else:
+        factor = sp.cancel(coeffs[0] / defn.leading_coefficient)
     if factor == 0 or factor.has(defn.variable):
         raise ValueError(f"{defn.key}: cannot normalise to a_0 = {defn.leading_coefficient}")
     # The sign of det M is a matter of how the equations are arranged; dividing by
@@ -427,8 +431,19 @@ def derive(name: str, tyre: str | None = None) -> DerivedModel:
         Tyre model of ``trailing_wheel``.
     """
     from .models import definition
-    defn = definition(name, tyre)
+    return derive_definition(definition(name, tyre))
+
+
+def derive_definition(defn: ModelDefinition) -> DerivedModel:
+    """Run the whole pipeline on a model definition (the book's or a user's, same path).
+
+    Parameters
+    ----------
+    defn : ModelDefinition
+    """
     coeffs, var = characteristic_polynomial(defn)
+    if len(coeffs) < 2:
+        raise ValueError(f"model {defn.name!r}: the characteristic polynomial has degree 0 (no dynamics)")
     return DerivedModel(defn, coeffs, var, hurwitz_minors(coeffs), reduced_conditions(coeffs))
 
 
