@@ -73,9 +73,8 @@ def parameter(name: str, default: float | None = None, unit: str = "[-]", descri
     spec = ParameterSpec(name=name, latex=latex or name, description=description or name, unit=unit,
                          default=default, domain=domain)
     symbol = sp.Symbol(name, **_ASSUME[domain])
-    if symbol in _SPECS and _SPECS[symbol] != spec:
-        # same name and assumptions, other spec: a fresh symbol keeps both models correct
-        symbol = sp.Dummy(name, **_ASSUME[domain])
+    # sympy symbols are identified by name and assumptions: the spec of the latest parameter() call is the
+    # one define_model() uses, so declare a model's parameters and define it in one go (as a factory does)
     _SPECS[symbol] = spec
     LATEX_NAMES[symbol] = spec.latex
     return symbol
