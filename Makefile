@@ -25,6 +25,7 @@ test: $(STAMP)
 ## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
 figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m shimmy_sym.figures --out docs/figures --gallery docs/figures.md
+	MPLBACKEND=Agg $(PY) examples/landing_gear_study.py --out docs
 
 ## make docs: the API reference docs/api.md from the docstrings
 docs: $(STAMP)
@@ -34,6 +35,7 @@ docs: $(STAMP)
 bench: $(STAMP)
 	$(PY) benchmarks/bench_hurwitz.py
 	$(PY) benchmarks/bench_tracing.py
+	$(PY) benchmarks/bench_orders.py
 
 clean-cache:
 	rm -rf $${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym

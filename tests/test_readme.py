@@ -58,7 +58,8 @@ def test_readme_cli_commands_run(line, workdir):
 
 
 @pytest.mark.parametrize("path, index", [("README.md", i) for i in range(len(blocks("README.md", "python")))] +
-                         [("docs/user_guide.md", i) for i in range(len(blocks("docs/user_guide.md", "python")))])
+                         [("docs/user_guide.md", i) for i in range(len(blocks("docs/user_guide.md", "python")))] +
+                         [("docs/user_models.md", i) for i in range(len(blocks("docs/user_models.md", "python")))])
 def test_python_blocks_run(path, index, workdir, capsys):
     code = blocks(path, "python")[index]
     exec(compile(code, f"{path}[{index}]", "exec"), {"__name__": "__readme__"})
