@@ -158,7 +158,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     latex = sub.add_parser("latex", help="standalone LaTeX document of a model's equations and derived conditions",
                            formatter_class=fmt)
-    latex.add_argument("model", metavar="MODEL", help=f"model name: {', '.join(models())}")
+    latex.add_argument("model", metavar="MODEL", nargs="?", default=None,
+                       help=f"model name: {', '.join(models())} (default: the model of --params)")
+    latex.add_argument("--params", metavar="FILE", default=None,
+                       help="TOML parameter file; its 'model' key names the model when MODEL is omitted")
     latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
     latex.add_argument("--quiet", action="store_true", help="no messages")
     return parser
@@ -220,7 +223,17 @@ def _load(args):
 
 def _run(args) -> int:
     if args.command == "latex":
-        text = latex_document(args.model)
+        name = args.model
+        if args.params:
+            from .units import load_parameters
+            header, _ = load_parameters(args.params)
+            if name is None:
+                name = header.get("model")
+            elif header.get("model") and header["model"] != name:
+                raise ValueError(f"{args.params}: model {header['model']!r} does not match {name!r}")
+        if name is None:
+            raise ValueError("give MODEL or a --params file with a 'model' key")
+        text = latex_document(name)
         if args.output:
             with open(args.output, "w") as fh:
                 fh.write(text)

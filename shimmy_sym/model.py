@@ -337,6 +337,39 @@ class Model:
                          outputs=[unknowns[j] for j in outputs])
         return A, B, C, D
 
+    def mode_shapes(self, **params) -> list:
+        """Eigenvalues with their mode shapes (eigenvectors of the model's own Laplace matrix).
+
+        For every root ``x`` of the characteristic polynomial the null vector of
+        ``M(x)`` (non-dimensional, as in :meth:`state_space`) gives the complex
+        amplitudes of all unknowns; they are scaled so that the largest motion
+        variable has amplitude 1 and phase 0.  Ratios such as ``ybar / psi``
+        (Table 6.1, Figs 6.18-6.19) follow directly.
+
+        Parameters
+        ----------
+        **params
+            Scalar parameter values.
+
+        Returns
+        -------
+        list of dict
+            In the order of :meth:`eigenvalues`: ``{"root": complex, "shape": {unknown: complex}}``.
+        """
+        info = self._meta.get("laplace") or {}
+        mats = self._matrix_polynomial(params)
+        roots = self.eigenvalues(**params)
+        motion = [j for j, d in enumerate(info["degrees"]) if d >= 1]
+        out = []
+        for x in np.atleast_1d(roots):
+            Mx = sum(M * x ** i for i, M in enumerate(mats))
+            _, _, vh = np.linalg.svd(Mx)
+            v = vh[-1].conj()
+            big = v[motion][np.argmax(np.abs(v[motion]))]
+            v = v / big
+            out.append({"root": complex(x), "shape": {info["unknowns"][j]: complex(v[j]) for j in range(len(v))}})
+        return out
+
     def state_space_names(self, inputs=None) -> dict:
         """Names of the inputs (equation numbers) and outputs (motion variables) of :meth:`state_space`.
 

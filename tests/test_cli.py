@@ -143,9 +143,15 @@ def test_latex_document(tmp_path):
     (["boundary", "trailing_wheel", "--dimensional", "--x", "V=1:5", "--y", "e=-1:5"], "needs --params"),
     (["boundary", "trailing_wheel", "--x", "V=1km/h:5", "--y", "e=-1:5"], "only accepted with --dimensional"),
     (["latex", "wheel"], "unknown model 'wheel'"),
+    (["latex"], "give MODEL or a --params file"),
 ])
 def test_file_and_unit_errors(argv, message, capsys):
     with pytest.raises(SystemExit) as exc:
         main(argv)
     assert exc.value.code == 2
     assert message in capsys.readouterr().err
+
+
+def test_latex_takes_the_model_of_a_parameter_file(capsys):
+    assert main(["latex", "--params", str(ROOT / "examples" / "nose_gear.toml")]) == 0
+    assert "fifth order" in capsys.readouterr().out

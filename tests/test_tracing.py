@@ -211,3 +211,25 @@ def test_unstable_count_matches_hurwitz():
 def test_bad_boxes_and_parameters(kwargs, match):
     with pytest.raises(ValueError, match=match):
         ss.trace(ss.model("trailing_wheel"), **kwargs)
+
+
+def test_table_6_1_amplitude_ratios_from_mode_shapes():
+    """Table 6.1 |ybar/(a psi)| = 0.45, 0.14, 2.51, 1.64 at the four boundary speeds (a = 1), from the
+    eigenvectors of the model's own Laplace matrix; 1 % or half a unit of the printed last digit.
+    Text: the lateral displacement lags the yaw angle by about 135 deg at the two lower speeds and by
+    about 90 deg at the two higher ones.  The model gives 146, 131 and 108, 110 deg: the lower pair agrees
+    within 15 deg, the higher pair lags clearly less (the qualitative statement), but 18-20 deg more than 90."""
+    m = ss.model("yaw_lateral")
+    fixed = dict(c_y=2, beta=0.2, k=0.25, kappa=1.0)
+    curves = ss.trace(m, x=("e", -1, 5), y=("V", 0.2, 30), **fixed)
+    speeds = np.sort(np.concatenate([b.crossings("e", 0.5) for b in curves if b.kind == "oscillatory"]))
+    ratios, lags = [], []
+    for V in speeds:
+        mode = [d for d in m.mode_shapes(e=0.5, V=V, **fixed) if d["root"].imag > 0 and abs(d["root"].real) < 1e-8][0]
+        r = mode["shape"]["ybar"] / mode["shape"]["psi"]
+        ratios.append(abs(r))
+        lags.append(-np.degrees(np.angle(r)))
+    for got, printed, half_unit in zip(ratios, [0.45, 0.14, 2.51, 1.64], [0.005] * 4):
+        assert abs(got - printed) <= max(0.01 * printed, half_unit)
+    assert all(abs(lag - 135) < 15 for lag in lags[:2])
+    assert max(lags[2:]) < min(lags[:2])

@@ -135,6 +135,14 @@ def test_landing_gear_seventh_order():
     assert np.allclose(np.sort_complex(np.linalg.eigvals(A[:7, :7])), np.sort_complex(m.eigenvalues(V=50.0)),
                        rtol=1e-8)
     assert "H_{6}" in m.latex("conditions") or m.latex("H6")
+    modes = m.mode_shapes(V=50.0)
+    assert len(modes) == 7 and set(modes[0]["shape"]) >= {"y", "psi", "phi"}
+    # each shape is a null vector of the Laplace matrix at its root
+    mats = m._matrix_polynomial({"V": 50.0})
+    for mode in modes:
+        Mx = sum(M * mode["root"] ** i for i, M in enumerate(mats))
+        v = np.array(list(mode["shape"].values()))
+        assert np.linalg.norm(Mx @ v) <= 1e-8 * np.linalg.norm(Mx) * np.linalg.norm(v)
     t0 = time.perf_counter()
     again = D.build(landing_gear())
     assert again.key == m.key and time.perf_counter() - t0 < 2.0   # cached: no re-derivation
