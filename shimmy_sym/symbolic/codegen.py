@@ -88,6 +88,13 @@ def evaluator_function(derived: DerivedModel, name: str) -> ca.Function:
                        names, ["coefficients", "hurwitz"])
 
 
+def _vector_input(derived: DerivedModel):
+    """One casadi vector input ``p`` holding every parameter, and the sympy -> casadi symbol map."""
+    names = [p.name for p in derived.definition.parameters]
+    x = ca.SX.sym("p", len(names))
+    return x, {derived.definition.symbols[n]: x[i] for i, n in enumerate(names)}
+
+
 def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     """Scalar casadi Function for boundary tracing, ``p[P] -> (coefficients, g, dg, scale)``.
 
@@ -105,10 +112,7 @@ def boundary_function(derived: DerivedModel, name: str) -> ca.Function:
     name : str
         Name of the casadi Function.
     """
-    defn = derived.definition
-    names = [p.name for p in defn.parameters]
-    x = ca.SX.sym("p", len(names))
-    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
+    x, symbols = _vector_input(derived)
     cache: dict = {}
     coeffs = [to_casadi(c, symbols, cache) for c in derived.coefficients]
     n = derived.order
@@ -140,11 +144,8 @@ def laplace_function(derived: DerivedModel, name: str):
         Name of the casadi Function.
     """
     from .pipeline import matrix_polynomial
-    defn = derived.definition
-    names = [p.name for p in defn.parameters]
-    x = ca.SX.sym("p", len(names))
-    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
-    mats, degrees = matrix_polynomial(defn)
+    x, symbols = _vector_input(derived)
+    mats, degrees = matrix_polynomial(derived.definition)
     cache: dict = {}
     outs = []
     for M in mats:
