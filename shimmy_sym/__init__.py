@@ -12,9 +12,10 @@ Numeric evaluation never imports sympy; the symbolic side
 """
 from .model import Model, model, models, path_to_time, time_to_path
 from .tracing import Boundary, trace, unstable_count
+from .energy import mode_phasors, zero_energy_circle
 
 __all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
-           "stability_chart"]
+           "stability_chart", "zero_energy_circle", "mode_phasors"]
 
 
 def __getattr__(name):
