@@ -25,8 +25,8 @@ import numpy as np
 
 __all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors"]
 
-#: tyre models with a frequency response here (Von Schlippe and the exact string: issue 4, later)
-TYRE_MODELS = ("straight_tangent", "single_point")
+#: tyre models with a frequency response here (the exact stretched string: later)
+TYRE_MODELS = ("straight_tangent", "single_point", "von_schlippe")
 
 
 def _check_lengths(a, sigma, t):
@@ -44,7 +44,7 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe"}
     omega_s : float or array
         Path frequency [1/a_o] (``2 pi / lambda``), > 0.
     a, sigma, t : float
@@ -57,6 +57,8 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
     w = np.asarray(omega_s, dtype=float)
     if not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError(f"omega_s (path frequency 2 pi/lambda) must be finite and > 0, got {omega_s!r}")
+    if tyre == "von_schlippe":
+        return _von_schlippe_response(w, a, sigma, t)
     offset, relax = (a, sigma) if tyre == "straight_tangent" else (0.0, sigma + a)
     den = 1 + 1j * relax * w
     A = (1 - 1j * offset * w) / den        # alpha' per psi, from (6.7) with d/ds -> i omega_s
@@ -64,12 +66,29 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
     return A, B, -t * A, -t * B            # F_y = C_Falpha alpha' (6.2), M_z' = -C_Malpha alpha' (6.4)
 
 
+def _von_schlippe_response(w, a, sigma, t):
+    """Von Schlippe: leading point with the lag (6.7), trailing point on the road path of the leading point
+    one contact length 2a earlier (delay e^(-2 a i w)), straight contact line; forces normalised to C_Falpha
+    and t: F_y = C_Falpha (v1 + v2) / (2 (sigma + a)), M_z = -t C_Falpha (v2 - v1) / (2 a)."""
+    if np.any(np.asarray(a) <= 0):
+        raise ValueError("the Von Schlippe model needs a half contact length a > 0")
+    den = 1j * w + 1 / sigma
+    out = []
+    for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):          # responses per psi and per ybar
+        v1 = (psi_in * (1 - 1j * a * w) - 1j * w * y_in) / den
+        y1 = y_in + a * psi_in + v1                          # road position of the leading point
+        v2 = y1 * np.exp(-2j * a * w) - (y_in - a * psi_in)  # trailing point, one contact length later
+        out.append(((v1 + v2) / (2 * (sigma + a)), t * (v1 - v2) / (2 * a)))
+    (A, C), (B, D) = out
+    return A, B, C, D
+
+
 def work_per_cycle(tyre: str, eta, xi, wavelength, a=1.0, sigma=3.0, t=0.5):
     """Work per cycle ``W / (a_m^2 C_Falpha)`` done by F_y and M_z' on the wheel, (6.69) (> 0: energy flows in).
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe"}
     eta : float or array
         Amplitude ratio of ybar to psi [a_o per rad], (6.67)-(6.68).
     xi : float or array
@@ -94,7 +113,7 @@ def zero_energy_circle(tyre: str, wavelength, a=1.0, sigma=3.0, t=0.5):
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe"}
     wavelength : float or array
         Wavelength lambda [a_o], > 0.
     a, sigma, t : float

@@ -638,10 +638,59 @@ def fig_6_19():
                         "V = 0.5 ... 10.", "As Fig. 6.17.", _mode_checks(rows, 2))
 
 
+def fig_6_20():
+    from .energy import zero_energy_circle
+    plt = _plt()
+    fig, ax = plt.subplots(figsize=(7, 6))
+    th = np.linspace(0, 2 * np.pi, 400)
+    lams = (6.0, 12.0, 24.0, 60.0)
+    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--")}
+    checks = []
+    through = []
+    for tyre, (col, ls) in styles.items():
+        for lam in lams:
+            xc, yc, r = zero_energy_circle(tyre, lam)
+            ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, ls=ls, lw=0.9,
+                    label=tyre.replace("_", " ") if lam == lams[0] else None)
+            if tyre == "straight_tangent":
+                ax.annotate(f"λ={lam:g}a", (xc, yc - r), fontsize=7, xytext=(0, -9), textcoords="offset points")
+            through.append(abs(np.hypot(-4 - xc, yc) - r))
+    checks.append(Check("every circle passes through (-(sigma + a), 0)", "all thin-tyre models (text of 6.4.1)",
+                        f"max distance {max(through):.1e} over 12 circles", max(through) < 1e-10))
+    st_t = [abs(np.hypot(0.5 - xc, yc) - r) for xc, yc, r in (zero_energy_circle("straight_tangent", L) for L in lams)]
+    checks.append(Check("straight tangent circles pass through (t, 0)", "text under (6.75)",
+                        f"max distance {max(st_t):.1e}", max(st_t) < 1e-10))
+    dev = [float(np.hypot(*(np.array(zero_energy_circle("von_schlippe", L)[:2])
+                            - np.array(zero_energy_circle("straight_tangent", L)[:2])))) for L in lams]
+    checks.append(Check("straight tangent vs Von Schlippe", "deviate more when the wavelength becomes smaller",
+                        "centre distance " + ", ".join(f"{d:.2f}" for d in dev) + " at lambda = 6, 12, 24, 60 a",
+                        dev == sorted(dev, reverse=True)))
+    ax.plot([-4, 0.5], [0, 0], "ko", ms=3)
+    ax.set_aspect("equal")
+    ax.set_xlim(-9, 5)
+    ax.set_ylim(-12, 8)
+    ax.axhline(0, color="0.7", lw=0.5)
+    ax.axvline(0, color="0.7", lw=0.5)
+    ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
+    ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("Fig. 6.20: zero-energy circles (inside: energy flows in)")
+    return FigureResult(
+        "6.20", "Zero-energy circles of three tyre models",
+        "Mode shape plot (amplitude ratio eta, phase xi) with Besselink's zero energy circles for different "
+        "wavelengths and tyre model approximations, indicating mode shapes for which shimmy begins to show up "
+        "(instability occurs if at a particular value of the motion wavelength lambda the phasor end point gets "
+        "inside the corresponding circle). At smaller wavelengths the circle belonging to the straight tangent "
+        "approximation begins to appreciably deviate from the exact or Von Schlippe representation.",
+        fig, "a = 1, sigma = 3, t = 0.5; lambda = 6, 12, 24, 60 a; circles from the tyre frequency responses "
+        "(shimmy_sym.energy); Von Schlippe with forces normalised to C_Falpha and t.",
+        "The wavelengths are chosen; the exact string is not drawn yet.", checks)
+
+
 FIGURES = {"6.2": fig_6_2, "6.3": fig_6_3, "6.4": fig_6_4, "6.6": fig_6_6, "6.7": fig_6_7, "6.8": fig_6_8,
            "6.9": fig_6_9, "6.10": fig_6_10, "6.11": fig_6_11, "6.12": fig_6_12, "6.13": fig_6_13,
            "6.14": fig_6_14, "6.15": fig_6_15, "6.16": fig_6_16, "6.17": fig_6_17, "6.18": fig_6_18,
-           "6.19": fig_6_19}
+           "6.19": fig_6_19, "6.20": fig_6_20}
 
 
 def build(numbers=None, out: Path | None = None, quiet=False):

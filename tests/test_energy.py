@@ -86,7 +86,8 @@ def test_inside_equals_unstable_undamped_yaw_lateral(e, V, c_y, beta, c_psi, f, 
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: ss.zero_energy_circle("von_schlippe", 10), "tyre must be one of"),
+    (lambda: ss.zero_energy_circle("exact_string", 10), "tyre must be one of"),
+    (lambda: ss.zero_energy_circle("von_schlippe", 10, a=0), "a > 0"),
     (lambda: ss.zero_energy_circle("straight_tangent", 0), "wavelength must be finite and > 0"),
     (lambda: ss.zero_energy_circle("straight_tangent", 10, sigma=-1), "sigma must be > 0"),
     (lambda: ss.mode_phasors(ss.model("rigid_wheel"), I_star=1, m_B=1, e=0.1, V=1, c_y=1), "needs a model with a tyre"),
@@ -94,3 +95,23 @@ def test_inside_equals_unstable_undamped_yaw_lateral(e, V, c_y, beta, c_psi, f, 
 def test_bad_energy_requests(call, match):
     with pytest.raises(ValueError, match=match):
         call()
+
+
+def test_von_schlippe_response_checks():
+    """Von Schlippe (normalised forces): steady state (w -> 0) = straight tangent; agreement at long and departure
+    at short wavelengths; all circles pass through (-(sigma + a), 0) (text of 6.4.1: every thin-tyre model);
+    the aligning-moment response to a pure yaw oscillation about the wheel centre dips near lambda = 12a for
+    sigma = 3a (kinematic shimmy, chapter 5)."""
+    from shimmy_sym.energy import tyre_response
+    w = np.array([1e-4, 1e-2])
+    vs, st_ = np.array(tyre_response("von_schlippe", w)), np.array(tyre_response("straight_tangent", w))
+    assert np.max(np.abs(vs - st_)[:, 0]) < 1e-6
+    dev = [math.dist(ss.zero_energy_circle("von_schlippe", lam)[:2], ss.zero_energy_circle("straight_tangent", lam)[:2])
+           for lam in (200.0, 30.0, 12.0, 6.0)]
+    assert dev == sorted(dev) and dev[0] < 0.05 and dev[-1] > 1.0
+    for lam in (5.0, 12.0, 40.0, 300.0):
+        xc, yc, r = ss.zero_energy_circle("von_schlippe", lam)
+        assert math.hypot(-4 - xc, yc) == pytest.approx(r, abs=1e-10)
+    lams = np.linspace(4, 40, 721)
+    M_psi = tyre_response("von_schlippe", 2 * np.pi / lams)[2]
+    assert lams[np.argmin(np.abs(M_psi))] == pytest.approx(12, abs=1.0)
