@@ -66,6 +66,23 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
     return A, B, -t * A, -t * B            # F_y = C_Falpha alpha' (6.2), M_z' = -C_Malpha alpha' (6.4)
 
 
+def _responses_at(tyre, p, a, sigma, t):
+    """Tyre responses at a complex path Laplace variable p (d/ds -> p); p = i omega_s is the harmonic case."""
+    if tyre == "von_schlippe":
+        out = []
+        for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):
+            v = (psi_in * (1 - a * p) - p * y_in) / (p + 1 / sigma)
+            y1 = y_in + a * psi_in + v
+            v2 = y1 * np.exp(-2 * a * p) - (y_in - a * psi_in)
+            out.append(((v + v2) / (2 * (sigma + a)), t * (v - v2) / (2 * a)))
+        (A, C), (B, D) = out
+        return A, B, C, D
+    offset, relax = (a, sigma) if tyre == "straight_tangent" else (0.0, sigma + a)
+    A = (1 - offset * p) / (1 + relax * p)
+    B = -p / (1 + relax * p)
+    return A, B, -t * A, -t * B
+
+
 def _von_schlippe_response(w, a, sigma, t):
     """Von Schlippe: leading point with the lag (6.7), trailing point on the road path of the leading point
     one contact length 2a earlier (delay e^(-2 a i w)), straight contact line; forces normalised to C_Falpha
@@ -140,10 +157,17 @@ def mode_phasors(model, **params) -> list:
 
     ``eta e^(i xi) = ybar / psi`` of the mode (lengths in a_o), from :meth:`~shimmy_sym.model.Model.mode_shapes`;
     the wavelength is ``2 pi V_ / omega_`` (time roots) or ``2 pi / omega_s_`` (path roots); the circle is
-    that of the model's tyre (straight tangent or single point) with the model's a, sigma, t.  For an
-    undamped model ``inside`` agrees with the sign of the eigenvalue's real part (energy argument of 6.4.1)
-    as long as every other force is conservative: with both a c.g. offset f and gyroscopic coupling
-    beta_gyr the coupling of (6.37)-(6.38) leaves a non-skew term f m beta V psi' and the test does not apply.
+    that of the model's tyre (straight tangent or single point) with the model's a, sigma, t.
+
+    ``inside`` is the book's construction: the harmonic work (6.69) at the mode's wavelength is positive.
+    It is exact *on* the stability boundary (there W = 0 and Re = 0 together) and agrees with the sign of
+    the real part near it, but a strongly damped or growing mode is not harmonic and may lie inside yet
+    decay (e.g. yaw_lateral at e = -0.75, V = 1, c_y = 1: inside, damping ratio 0.5).
+    ``energy_inflow`` evaluates the same work on the actual motion ``e^(lambda t)`` (tyre responses at the
+    complex root): for an undamped model with positive mechanical energy (c_psi, c_y >= 0) the mechanical
+    energy obeys ``2 Re(lambda) <E> = <P_tyre>``, so it agrees with the sign of the real part everywhere -
+    provided every other force is conservative (with both a c.g. offset f and gyroscopic coupling beta_gyr
+    the coupling of (6.37)-(6.38) leaves a non-skew term f m beta V psi').
 
     Parameters
     ----------
@@ -156,7 +180,7 @@ def mode_phasors(model, **params) -> list:
     -------
     list of dict
         Per oscillatory mode (positive frequency), least damped first: ``root``, ``eta``, ``xi`` [rad],
-        ``wavelength`` [a_o], ``inside`` (bool), ``circle`` (x_c, y_c, radius).
+        ``wavelength`` [a_o], ``inside`` (bool), ``energy_inflow`` (bool), ``circle`` (x_c, y_c, radius).
     """
     if model.name not in ("trailing_wheel", "yaw_lateral"):
         raise ValueError(f"mode_phasors needs a model with a tyre, ybar and psi (trailing_wheel, yaw_lateral); "
@@ -178,6 +202,10 @@ def mode_phasors(model, **params) -> list:
             wavelength = 2 * math.pi * float(p["V"]) / root.imag
         xc, yc, radius = zero_energy_circle(tyre, wavelength, a=p["a"], sigma=p["sigma"], t=p["t"])
         inside = bool(math.hypot(r.real - xc, r.imag - yc) < radius)
+        # exact test at the mode's own complex root: mean tyre power on the growing/decaying motion
+        p_path = root if model.variable == "p" else root / float(p["V"])
+        A, B, C, D = _responses_at(tyre, p_path, p["a"], p["sigma"], p["t"])
+        power = float(np.real((A + B * r) * np.conj(p_path * r) + (C + D * r) * np.conj(p_path)))
         out.append({"root": root, "eta": abs(r), "xi": math.atan2(r.imag, r.real), "wavelength": wavelength,
-                    "inside": inside, "circle": (float(xc), float(yc), float(radius))})
+                    "inside": inside, "energy_inflow": power > 0, "circle": (float(xc), float(yc), float(radius))})
     return out

@@ -64,7 +64,8 @@ def test_inside_equals_unstable_undamped_trailing_wheel(e, V, sigma, t, tyre):
     for p in ph:
         growth = p["root"].real / abs(p["root"])
         if abs(growth) > 1e-7:
-            assert p["inside"] == (growth > 0)
+            assert p["energy_inflow"] == (growth > 0)
+            assert p["inside"] == (growth > 0)   # one mode, ybar = -e psi: the circle test is exact here
 
 
 @settings(max_examples=60, deadline=None)
@@ -82,7 +83,18 @@ def test_inside_equals_unstable_undamped_yaw_lateral(e, V, c_y, beta, c_psi, f, 
     for p in ss.mode_phasors(m, e=e, V=V, c_y=c_y, beta=beta, c_psi=c_psi, f=f):
         growth = p["root"].real / abs(p["root"])
         if abs(growth) > 1e-7:
-            assert p["inside"] == (growth > 0)
+            assert p["energy_inflow"] == (growth > 0)      # exact: work on the actual motion e^(lambda t)
+        if 1e-7 < abs(growth) < 0.01:
+            assert p["inside"] == (growth > 0)             # the circle (harmonic work) near the boundary
+
+
+def test_circle_test_is_exact_only_near_the_boundary():
+    """Found by the property test: a strongly damped mode can lie inside its circle (harmonic work > 0) and
+    still decay; the work on the actual decaying motion is negative."""
+    m = ss.model("yaw_lateral")
+    mode = [p for p in ss.mode_phasors(m, e=-0.75, V=1.0, c_y=1.0) if p["inside"]][0]
+    assert mode["root"].real < 0 and not mode["energy_inflow"]
+    assert -mode["root"].real / abs(mode["root"]) > 0.4
 
 
 @pytest.mark.parametrize("call, match", [
