@@ -197,29 +197,42 @@ class Evaluator:
 
         Parameters
         ----------
-        columns : list of ndarray
-            One contiguous float64 array of length ``N`` per input, in input order.
+        columns : list of ndarray or float
+            One contiguous float64 array of length ``N`` per input, in input order; a float stands
+            for a constant column.
 
         Returns
         -------
         coefficients : ndarray, shape (N, n+1)
         hurwitz : ndarray, shape (N, n)
         """
-        N = columns[0].size
+        # a column may be a Python float: a constant, written once per call instead of once per block
+        const = [not isinstance(col, np.ndarray) for col in columns]
+        N = next((col.size for col, c in zip(columns, const) if not c), 1)
         outs = [np.empty((N, k)) for k in self.out_sizes]
         B = self.block
         full = N // B * B
         buf, trig = self._big
+        if full:
+            fixed = {i: np.full(B, float(col)) for i, col in enumerate(columns) if const[i]}
+            for i, arr in fixed.items():
+                buf.set_arg(i, memoryview(arr))
         for s in range(0, full, B):
             for i, col in enumerate(columns):
-                buf.set_arg(i, memoryview(col[s:s + B]))
+                if not const[i]:
+                    buf.set_arg(i, memoryview(col[s:s + B]))
             for j, out in enumerate(outs):
                 buf.set_res(j, memoryview(out[s:s + B]))
             trig()
         SB = self.small_block
+        if full < N:
+            for scratch, col, c in zip(self._small_in, columns, const):
+                if c:
+                    scratch[:] = float(col)
+        varying = [(scratch, col) for scratch, col, c in zip(self._small_in, columns, const) if not c]
         for s in range(full, N, SB):
             e = min(s + SB, N)
-            for scratch, col in zip(self._small_in, columns):
+            for scratch, col in varying:
                 scratch[:e - s] = col[s:e]
                 scratch[e - s:] = col[e - 1]  # padding: a valid point
             self._small_trigger()

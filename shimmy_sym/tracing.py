@@ -321,33 +321,26 @@ class _Plane:
             P = self.param_vectors(z)
             cols = [np.ascontiguousarray(P[:, i]) for i in range(P.shape[1])]
         else:
-            cols = []
             xs, ys = self.to_xy(z.reshape(-1, 2))
-            if xs.size not in self._const:
-                self._const = {xs.size: [np.full(xs.size, b) for b in self.base]}
-            for i, col in enumerate(self._const[xs.size]):
-                if i == self.ix:
-                    cols.append(np.ascontiguousarray(xs))
-                elif i == self.iy:
-                    cols.append(np.ascontiguousarray(ys))
-                else:
-                    cols.append(col)
+            # fixed parameters as floats: the evaluator writes them once per call
+            cols = [float(b) for b in self.base]
+            cols[self.ix] = np.ascontiguousarray(xs)
+            cols[self.iy] = np.ascontiguousarray(ys)
         a, H = evaluator(self.model.key)(cols)
         return a.reshape(shape + (self.n + 1,)), H.reshape(shape + (self.n,))
 
     def point(self, u, v, which):
         """g, dg/du, dg/dv and the residual scale at one point (zero-copy compiled call)."""
         ev = self.ev
-        p = ev.point
         if self.transform is not None:
             return self._point_transformed(u, v, which)
+        p = ev.point
         if getattr(ev, "owner", None) is not self:  # the evaluator is shared between planes
             p[:] = self.base
             ev.owner = self
         p[self.ix] = self.x0 + u * self.dx
         p[self.iy] = self.y0 + v * self.dy
-        ev()
-        self.evaluations += 1
+        ev._trigger()
         dg = ev._dg  # column-major 2 x P
         return (ev.g.item(which), dg.item(which + 2 * self.ix) * self.dx,
                 dg.item(which + 2 * self.iy) * self.dy, ev.scale.item(which))
@@ -373,26 +366,68 @@ class _Plane:
         return self._grid[(nx, ny)]
 
 
-def _seed_grid(plane, which, nx, ny):
-    """Grid-edge sign changes of g, located by vectorised regula falsi; returns points (m, 2)."""
-    u, v, a, H = plane.grid_values(nx, ny)
-    g = a[..., plane.n] if which == 0 else H[..., plane.n - 2]
+def _sign_change_edges(u, v, g):
+    """Edges of a grid (nodes u x v, values g) whose end values differ in sign: (lo, hi, glo, ghi)."""
     pos = g >= 0
-    seeds = []
-    # vertical grid edges (u fixed, v between nodes) and horizontal ones
-    iu, iv = np.nonzero(pos[:, :-1] != pos[:, 1:])
-    lo = np.stack([u[iu], v[iv]], axis=-1)
-    hi = np.stack([u[iu], v[iv + 1]], axis=-1)
-    glo, ghi = g[iu, iv], g[iu, iv + 1]
-    seeds.append((lo, hi, glo, ghi))
-    iu, iv = np.nonzero(pos[:-1, :] != pos[1:, :])
-    lo = np.stack([u[iu], v[iv]], axis=-1)
-    hi = np.stack([u[iu + 1], v[iv]], axis=-1)
-    seeds.append((lo, hi, g[iu, iv], g[iu + 1, iv]))
-    lo = np.concatenate([s[0] for s in seeds])
-    hi = np.concatenate([s[1] for s in seeds])
-    glo = np.concatenate([s[2] for s in seeds])
-    ghi = np.concatenate([s[3] for s in seeds])
+    iu, iv = np.nonzero(pos[:, :-1] != pos[:, 1:])      # edges along v
+    parts = [(np.stack([u[iu], v[iv]], axis=-1), np.stack([u[iu], v[iv + 1]], axis=-1), g[iu, iv], g[iu, iv + 1])]
+    iu, iv = np.nonzero(pos[:-1, :] != pos[1:, :])      # edges along u
+    parts.append((np.stack([u[iu], v[iv]], axis=-1), np.stack([u[iu + 1], v[iv]], axis=-1), g[iu, iv], g[iu + 1, iv]))
+    return tuple(np.concatenate([p[i] for p in parts]) for i in range(4))
+
+
+#: refinement of grid cells that may hide a small closed curve: subdivisions per axis, most cells refined
+REFINE, MAX_REFINED_CELLS = 6, 600
+#: seeds closer than this (box units) to a traced curve belong to it
+COVER = 2e-3
+
+
+def _suspect_cells(g):
+    """Cells without a sign change where g is small against its curvature: a closed curve may hide inside.
+
+    A quadratic g deviates from its bilinear interpolation inside a cell by at most d2/8 (d2: second
+    difference over one grid step, the larger of both axes, at the corners); cells whose corners are all
+    of one sign and within that reach of zero (with a safety factor 2) are refined.
+    """
+    d2 = np.zeros_like(g)
+    d2[1:-1, :] = np.maximum(d2[1:-1, :], np.abs(g[2:, :] - 2 * g[1:-1, :] + g[:-2, :]))
+    d2[:, 1:-1] = np.maximum(d2[:, 1:-1], np.abs(g[:, 2:] - 2 * g[:, 1:-1] + g[:, :-2]))
+    corners = np.stack([g[:-1, :-1], g[1:, :-1], g[:-1, 1:], g[1:, 1:]])
+    curv = np.stack([d2[:-1, :-1], d2[1:, :-1], d2[:-1, 1:], d2[1:, 1:]]).max(axis=0)
+    same = (np.all(corners > 0, axis=0) | np.all(corners < 0, axis=0))
+    near = np.min(np.abs(corners), axis=0) <= 0.25 * curv
+    cells = np.argwhere(same & near)
+    if len(cells) > MAX_REFINED_CELLS:  # keep the most suspicious ones
+        score = (np.min(np.abs(corners), axis=0) / np.maximum(curv, 1e-300))[cells[:, 0], cells[:, 1]]
+        cells = cells[np.argsort(score)[:MAX_REFINED_CELLS]]
+    return cells
+
+
+def _seed_grid(plane, which, nx, ny, cells=None):
+    """Grid-edge sign changes of g, located by vectorised regula falsi; returns points (m, 2).
+
+    Without ``cells``: the coarse grid.  With ``cells`` (indices from :func:`_suspect_cells`): a
+    REFINE x REFINE subgrid in each of those cells, evaluated in one batch.
+    """
+    u, v, a, H = plane.grid_values(nx, ny)
+    if cells is None:
+        g = a[..., plane.n] if which == 0 else H[..., plane.n - 2]
+        lo, hi, glo, ghi = _sign_change_edges(u, v, g)
+    else:
+        t = np.linspace(0.0, 1.0, REFINE + 1)
+        du, dv = u[1] - u[0], v[1] - v[0]
+        su = u[cells[:, 0]][:, None] + t[None, :] * du          # (cells, R+1)
+        sv = v[cells[:, 1]][:, None] + t[None, :] * dv
+        Z = np.stack(np.broadcast_arrays(su[:, :, None], sv[:, None, :]), axis=-1)   # (cells, R+1, R+1, 2)
+        aa, HH = plane.batch(Z.reshape(-1, 2))
+        gg = (aa[:, plane.n] if which == 0 else HH[:, plane.n - 2]).reshape(Z.shape[:-1])
+        pos = gg >= 0
+        c, i, j = np.nonzero(pos[:, :, :-1] != pos[:, :, 1:])      # subgrid edges along v
+        c2, i2, j2 = np.nonzero(pos[:, :-1, :] != pos[:, 1:, :])   # along u
+        lo = np.concatenate([Z[c, i, j], Z[c2, i2, j2]])
+        hi = np.concatenate([Z[c, i, j + 1], Z[c2, i2 + 1, j2]])
+        glo = np.concatenate([gg[c, i, j], gg[c2, i2, j2]])
+        ghi = np.concatenate([gg[c, i, j + 1], gg[c2, i2 + 1, j2]])
     if lo.shape[0] == 0:
         return lo
     ok = np.isfinite(glo) & np.isfinite(ghi)
@@ -417,8 +452,8 @@ def _seed_grid(plane, which, nx, ny):
         side = np.where(left, 1, -1)
         glo, ghi = glo_new, ghi_new
         # converged in position (box units): a residual test would be fooled by badly scaled
-        # coefficients (SI user models); Newton polishes from here
-        if previous is not None and np.max(np.abs(mid - previous)) < 1e-12:
+        # coefficients (SI user models); 1e-8 is far below the cover distance, Newton polishes from here
+        if previous is not None and np.max(np.abs(mid - previous)) < 1e-8:
             return mid
         previous = mid
     return 0.5 * (lo + hi)
@@ -453,9 +488,10 @@ class _Tracer:
         u, v = zp
         tu, tv = t
         last_step = math.inf
+        point, which = self.plane.point, self.which
         for it in range(10):
-            g, gu, gv, scale = self.plane.point(u, v, self.which)
-            if not math.isfinite(g):
+            g, gu, gv, scale = point(u, v, which)
+            if g != g or g in (math.inf, -math.inf):
                 return None, it, None
             # converged: residual at tolerance and the last Newton step so small that the
             # quadratic error left (~ step^2) is at rounding level
@@ -591,22 +627,16 @@ class _Tracer:
 
 
 def _segment_distance(points, polylines):
-    """Distance of each point (m, 2) to the nearest segment of any polyline."""
-    best = np.full(len(points), np.inf)
-    for P in polylines:
-        if len(P) < 2:
-            d = np.linalg.norm(points - P[0], axis=-1)
-            best = np.minimum(best, d)
-            continue
-        A, B = P[:-1], P[1:]
-        AB = B - A
-        L2 = np.maximum(np.sum(AB * AB, axis=-1), 1e-300)
-        AP = points[:, None, :] - A[None]
-        s = np.clip(np.sum(AP * AB[None], axis=-1) / L2, 0.0, 1.0)
-        closest = A[None] + s[..., None] * AB[None]
-        d = np.linalg.norm(points[:, None, :] - closest, axis=-1).min(axis=1)
-        best = np.minimum(best, d)
-    return best
+    """Distance of each point (m, 2) to the nearest segment of any polyline (one vectorised pass)."""
+    segs = [(P[:-1], P[1:]) if len(P) > 1 else (P, P) for P in polylines]
+    A = np.concatenate([a for a, _ in segs])
+    B = np.concatenate([b for _, b in segs])
+    ax, ay, bx, by = A[:, 0], A[:, 1], B[:, 0] - A[:, 0], B[:, 1] - A[:, 1]
+    L2 = np.maximum(bx * bx + by * by, 1e-300)
+    px, py = points[:, 0:1], points[:, 1:2]
+    s = np.clip(((px - ax) * bx + (py - ay) * by) / L2, 0.0, 1.0)
+    dx, dy = px - (ax + s * bx), py - (ay + s * by)
+    return np.sqrt(np.min(dx * dx + dy * dy, axis=1))
 
 
 def _split_valid(pts, valid, closed):
@@ -643,8 +673,9 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
         parameter's domain, e.g. ``V > 0``).
     seed_grid : (int, int), optional
         Nodes of the coarse seed grid per axis (default 41 x 41).  Curves are
-        seeded where ``a_n`` or ``H_{n-1}`` changes sign along a grid edge; a
-        closed curve that fits inside one grid cell is only found by a finer grid.
+        seeded where ``a_n`` or ``H_{n-1}`` changes sign along a grid edge, and
+        in refined cells where g nears zero without a sign change and no traced
+        curve passes (closed curves smaller than a cell).
     h_max : float, optional
         Largest continuation step in box units (default 0.03).
     **fixed
@@ -691,42 +722,62 @@ def _trace_plane(plane, x, y, fixed, nx, ny, h_max):
     n = plane.n
     out = []
     for which, kind in ((0, "divergent"), (1, "oscillatory")):
-        seeds = _seed_grid(plane, which, nx, ny)
-        if len(seeds) == 0:
-            continue
-        if which == 1:  # seeds on a real pair ±r are not boundary points
-            a, H = plane.batch(seeds)
-            seeds = seeds[_valid_oscillatory(a, H, n)]
         tracer = _Tracer(plane, which, h_max)
         polylines = []
-        remaining = seeds
-        cover = 2e-3
-        while len(remaining):
-            z0 = remaining[0]
-            remaining = remaining[1:]
-            proj = tracer.project(tuple(z0))
-            if proj is None:
+        seeds = _seed_grid(plane, which, nx, ny)
+        out += _trace_seeds(plane, tracer, which, kind, seeds, polylines, x, y, fixed)
+        # second pass: cells where g comes close to zero without a sign change and no traced curve passes
+        # nearby may hide a closed curve smaller than a cell; refine them
+        u, v, a, H = plane.grid_values(nx, ny)
+        cells = _suspect_cells(a[..., n] if which == 0 else H[..., n - 2])
+        if len(cells) and polylines:
+            centres = np.stack([u[cells[:, 0]] + 0.5 * (u[1] - u[0]), v[cells[:, 1]] + 0.5 * (v[1] - v[0])], axis=-1)
+            reach = 1.5 * math.hypot(u[1] - u[0], v[1] - v[0])
+            cells = cells[_segment_distance(centres, polylines) > reach]
+        if len(cells):
+            seeds = _seed_grid(plane, which, nx, ny, cells)
+            out += _trace_seeds(plane, tracer, which, kind, seeds, polylines, x, y, fixed)
+    return out
+
+
+def _trace_seeds(plane, tracer, which, kind, seeds, polylines, x, y, fixed):
+    """Trace every branch through the seeds not yet covered by ``polylines`` (which grows)."""
+    n = plane.n
+    out = []
+    if len(seeds) == 0:
+        return out
+    if which == 1:  # seeds on a real pair ±r are not boundary points
+        a, H = plane.batch(seeds)
+        seeds = seeds[_valid_oscillatory(a, H, n)]
+    remaining = seeds
+    if len(remaining) and polylines:
+        remaining = remaining[_segment_distance(remaining, polylines) >= COVER]
+    while len(remaining):
+        z0 = remaining[0]
+        remaining = remaining[1:]
+        proj = tracer.project(tuple(z0))
+        if proj is None:
+            continue
+        z0, grad0 = proj
+        if polylines and _segment_distance(np.array([z0]), polylines)[0] < COVER:
+            continue
+        fwd, closed = tracer.branch(z0, grad0, +1)
+        if closed:
+            pts = np.array(fwd)
+        else:
+            bwd, _ = tracer.branch(z0, grad0, -1)
+            pts = np.array(bwd[::-1] + fwd[1:])
+        polylines.append(pts)
+        if len(remaining):
+            remaining = remaining[_segment_distance(remaining, [pts]) >= COVER]
+        pieces = [(pts, closed)]
+        if which == 1:
+            a, H = plane.batch(pts)
+            pieces = _split_valid(pts, _valid_oscillatory(a, H, n), closed)
+        for piece, is_closed in pieces:
+            if len(piece) < 2:
                 continue
-            z0, grad0 = proj
-            if polylines and _segment_distance(np.array([z0]), polylines)[0] < cover:
-                continue
-            fwd, closed = tracer.branch(z0, grad0, +1)
-            if closed:
-                pts = np.array(fwd)
-            else:
-                bwd, _ = tracer.branch(z0, grad0, -1)
-                pts = np.array(bwd[::-1] + fwd[1:])
-            polylines.append(pts)
-            if len(remaining):
-                remaining = remaining[_segment_distance(remaining, [pts]) >= cover]
-            pieces = [(pts, closed)]
-            if which == 1:
-                a, H = plane.batch(pts)
-                pieces = _split_valid(pts, _valid_oscillatory(a, H, n), closed)
-            for piece, is_closed in pieces:
-                if len(piece) < 2:
-                    continue
-                out.append(_make_boundary(plane, piece, kind, is_closed, x, y, fixed))
+            out.append(_make_boundary(plane, piece, kind, is_closed, x, y, fixed))
     return out
 
 

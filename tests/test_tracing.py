@@ -233,3 +233,16 @@ def test_table_6_1_amplitude_ratios_from_mode_shapes():
         assert abs(got - printed) <= max(0.01 * printed, half_unit)
     assert all(abs(lag - 135) < 15 for lag in lags[:2])
     assert max(lags[2:]) < min(lags[:2])
+
+
+def test_closed_curve_smaller_than_a_seed_cell_is_found():
+    """c_psi = 1, k = 0.588: the unstable island spans V in [3.12, 3.24], e in [1.20, 1.23], less than one cell
+    (0.5 x 0.15) of the default 41 x 41 seed grid; the refinement of cells where H_2 nears zero without a sign
+    change finds it, like a 801 x 801 seed grid does."""
+    m = ss.model("trailing_wheel")
+    box = dict(x=("V", 0.05, 20), y=("e", -1, 5))
+    coarse = [b for b in ss.trace(m, **box, k=0.588, c_psi=1) if b.kind == "oscillatory"]
+    fine = [b for b in ss.trace(m, **box, k=0.588, c_psi=1, seed_grid=801) if b.kind == "oscillatory"]
+    assert len(coarse) == len(fine) == 1 and coarse[0].closed
+    assert np.ptp(coarse[0].x) < 0.5 and np.ptp(coarse[0].y) < 0.15
+    assert np.allclose(np.sort(coarse[0].crossings("e", 1.215)), np.sort(fine[0].crossings("e", 1.215)), atol=1e-9)
