@@ -10,6 +10,8 @@ Examples
     shimmy chart trailing_wheel --params examples/caster_wheel.toml --dimensional \\
         --x V=5km/h:150km/h --y e=-0.1:0.5 -o caster.png
     shimmy latex yaw_lateral -o conditions.tex
+    shimmy energy yaw_lateral --set V=6 c_y=4 beta=0.2
+    shimmy energy --circle von_schlippe --wavelength 6 12 60
 """
 from __future__ import annotations
 
@@ -156,6 +158,24 @@ def build_parser() -> argparse.ArgumentParser:
     boundary.add_argument("-o", "--output", default=None, metavar="FILE",
                           help="write to FILE instead of stdout; FILE.csv gives one row per point, FILE.json JSON")
 
+    energy = sub.add_parser("energy", help="zero-energy circles (6.74)-(6.75) and the mode phasors of a model (6.4.1)",
+                            description="Energy flow of Sec. 6.4.1: Besselink's zero-energy circles (6.74)-(6.75) "
+                                        "in the (x_p, y_p) = eta (cos xi, sin xi) plane of (6.72), and the mode "
+                                        "phasors of a model (inside the circle: energy flows in, (6.69)).",
+                            formatter_class=fmt, epilog=_epilog())
+    energy.add_argument("model", metavar="MODEL", nargs="?", default=None,
+                        help="trailing_wheel or yaw_lateral: print every oscillatory mode's phasor (eta, xi), "
+                             "wavelength and whether it lies inside its zero-energy circle")
+    energy.add_argument("--tyre", default=None, help="tyre model of trailing_wheel")
+    energy.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+                        help="model parameters (V is required), e.g. V=6 c_y=4 beta=0.2")
+    energy.add_argument("--circle", metavar="TYRE", default=None,
+                        help="instead of a model: the circle of straight_tangent, single_point or von_schlippe")
+    energy.add_argument("--wavelength", type=float, nargs="+", default=None, metavar="LAMBDA",
+                        help="wavelengths lambda [a] for --circle")
+    energy.add_argument("--json", action="store_true", help="print JSON")
+    energy.add_argument("--quiet", action="store_true", help="no messages")
+
     latex = sub.add_parser("latex", help="standalone LaTeX document of a model's equations and derived conditions",
                            formatter_class=fmt)
     latex.add_argument("model", metavar="MODEL", nargs="?", default=None,
@@ -221,7 +241,46 @@ def _load(args):
     return m, fixed, None
 
 
+def _energy(args) -> int:
+    from .energy import mode_phasors, zero_energy_circle
+    if args.circle:
+        if not args.wavelength:
+            raise ValueError("--circle needs --wavelength LAMBDA [LAMBDA ...] (in units of a)")
+        fixed = _numeric(_fixed(args.set), "--set")
+        lengths = {k: fixed.pop(k) for k in ("a", "sigma", "t") if k in fixed}
+        if fixed:
+            raise ValueError(f"--circle takes only a, sigma, t in --set, got {sorted(fixed)}")
+        rows = []
+        for lam in args.wavelength:
+            xc, yc, r = zero_energy_circle(args.circle, lam, **lengths)
+            rows.append({"wavelength": lam, "x_c": float(xc), "y_c": float(yc), "radius": float(r)})
+        if args.json:
+            print(json.dumps(rows))
+        else:
+            for row in rows:
+                print(f"lambda = {row['wavelength']:g} a: centre ({row['x_c']:.4f}, {row['y_c']:.4f}) a, "
+                      f"radius {row['radius']:.4f} a")
+        return 0
+    if args.model is None:
+        raise ValueError("give MODEL (with --set V=...) or --circle TYRE --wavelength ...")
+    m = model(args.model, args.tyre)
+    fixed = _numeric(_fixed(args.set), "--set")
+    phasors = mode_phasors(m, **fixed)
+    if args.json:
+        print(json.dumps([{"root": [p["root"].real, p["root"].imag], "eta": p["eta"], "xi": p["xi"],
+                           "wavelength": p["wavelength"], "inside": p["inside"], "energy_inflow": p["energy_inflow"],
+                           "circle": list(p["circle"])} for p in phasors]))
+    else:
+        for p in phasors:
+            print(f"root {p['root']:.4f}: eta = {p['eta']:.4f} a, xi = {np.degrees(p['xi']):.1f} deg, "
+                  f"lambda = {p['wavelength']:.2f} a, {'inside' if p['inside'] else 'outside'} its circle, "
+                  f"energy {'flows in' if p['energy_inflow'] else 'flows out'}")
+    return 0
+
+
 def _run(args) -> int:
+    if args.command == "energy":
+        return _energy(args)
     if args.command == "latex":
         name = args.model
         if args.params:

@@ -16,7 +16,8 @@ def test_console_script_is_declared():
     assert scripts.get("shimmy") == "shimmy_sym.cli:main"
 
 
-@pytest.mark.parametrize("argv", [["--help"], ["chart", "--help"], ["boundary", "--help"], ["latex", "--help"]])
+@pytest.mark.parametrize("argv", [["--help"], ["chart", "--help"], ["boundary", "--help"], ["latex", "--help"],
+                                  ["energy", "--help"]])
 def test_help_explains_options_with_book_symbols(argv, capsys):
     with pytest.raises(SystemExit) as exc:
         main(argv)
@@ -24,6 +25,9 @@ def test_help_explains_options_with_book_symbols(argv, capsys):
     out = capsys.readouterr().out
     if argv[0] == "latex":
         assert "MODEL" in out and "--output" in out
+        return
+    if argv[0] == "energy":
+        assert "(6.74)" in out and "--circle" in out and "--wavelength" in out
         return
     assert "(6.10)" in out and "kappa" in out and "c_psi" in out
     if argv[0] != "--help":
@@ -155,3 +159,16 @@ def test_file_and_unit_errors(argv, message, capsys):
 def test_latex_takes_the_model_of_a_parameter_file(capsys):
     assert main(["latex", "--params", str(ROOT / "examples" / "nose_gear.toml")]) == 0
     assert "fifth order" in capsys.readouterr().out
+
+
+def test_energy_command(capsys):
+    assert main(["energy", "yaw_lateral", "--set", "V=6", "c_y=4", "beta=0.2", "--json"]) == 0
+    data = json.loads(capsys.readouterr().out)
+    assert sorted(round(d["wavelength"], 1) for d in data) == [12.6, 57.5]        # Figs 6.22-6.23 at V = 6
+    assert main(["energy", "--circle", "straight_tangent", "--wavelength", "12", "--json"]) == 0
+    row = json.loads(capsys.readouterr().out)[0]
+    xc, yc, r = ss.zero_energy_circle("straight_tangent", 12.0)
+    assert (row["x_c"], row["y_c"], row["radius"]) == pytest.approx((xc, yc, r))
+    with pytest.raises(SystemExit) as exc:
+        main(["energy", "--circle", "straight_tangent"])
+    assert exc.value.code == 2 and "needs --wavelength" in capsys.readouterr().err
