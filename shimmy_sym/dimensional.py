@@ -197,7 +197,7 @@ def _used(m, params, over, quantity):
 def _to_si(b: Boundary, params: Parameters, m: Model, plane, over) -> DimensionalBoundary:
     quantities = {**params.values, **over, b.x_name: b.x, b.y_name: b.y}
     e = quantities.get("e", 0.0)
-    scales = params.replace(**{k: v for k, v in over.items()}).scales(m.name, e) if over else params.scales(m.name, e)
+    scales = params.replace(**over).scales(m.name, e)
     speed = np.asarray(quantities["V"], dtype=float) * np.ones_like(b.x)
     omega = b.omega / scales["time"]
     with np.errstate(divide="ignore", invalid="ignore"):
@@ -234,7 +234,7 @@ def operating_point(params: Parameters, model, tyre=None, **overrides) -> dict:
         roots = roots * nd["V"]
     osc = roots[np.abs(roots.imag) > 1e-12 * np.maximum(np.abs(roots), 1e-300)]
     values = {**params.values, **over}
-    scales = params.replace(**over).scales(m.name, values.get("e", 0.0)) if over else params.scales(m.name)
+    scales = params.replace(**over).scales(m.name, values.get("e", 0.0))
     V = values["V"]
     lead = osc[np.argmax(osc.real)] if osc.size else roots[0]
     omega = abs(lead.imag) / scales["time"]

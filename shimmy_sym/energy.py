@@ -51,23 +51,25 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
         Half contact length, relaxation length, pneumatic trail [a_o].
     """
     if tyre not in TYRE_MODELS:
-        raise ValueError(f"tyre must be one of {TYRE_MODELS} (Von Schlippe and exact string are not available "
+        raise ValueError(f"tyre must be one of {TYRE_MODELS} (the exact string is not available "
                          f"yet), got {tyre!r}")
     _check_lengths(a, sigma, t)
     w = np.asarray(omega_s, dtype=float)
     if not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError(f"omega_s (path frequency 2 pi/lambda) must be finite and > 0, got {omega_s!r}")
-    if tyre == "von_schlippe":
-        return _von_schlippe_response(w, a, sigma, t)
-    offset, relax = (a, sigma) if tyre == "straight_tangent" else (0.0, sigma + a)
-    den = 1 + 1j * relax * w
-    A = (1 - 1j * offset * w) / den        # alpha' per psi, from (6.7) with d/ds -> i omega_s
-    B = -1j * w / den                      # alpha' per ybar
-    return A, B, -t * A, -t * B            # F_y = C_Falpha alpha' (6.2), M_z' = -C_Malpha alpha' (6.4)
+    if tyre == "von_schlippe" and np.any(np.asarray(a) <= 0):
+        raise ValueError("the Von Schlippe model needs a half contact length a > 0")
+    return _responses_at(tyre, 1j * w, a, sigma, t)   # harmonic motion: d/ds -> i omega_s
 
 
 def _responses_at(tyre, p, a, sigma, t):
-    """Tyre responses at a complex path Laplace variable p (d/ds -> p); p = i omega_s is the harmonic case."""
+    """Tyre responses at a complex path Laplace variable p (d/ds -> p); p = i omega_s is the harmonic case.
+
+    Straight tangent / single point: alpha' from the lag (6.7).  Von Schlippe: leading point with the lag
+    (6.7), trailing point on the road path of the leading point one contact length 2a earlier (e^(-2 a p)),
+    straight contact line, forces normalised to C_Falpha and t: F_y = C_Falpha (v1 + v2) / (2 (sigma + a)),
+    M_z = t C_Falpha (v1 - v2) / (2 a).
+    """
     if tyre == "von_schlippe":
         out = []
         for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):
@@ -81,23 +83,6 @@ def _responses_at(tyre, p, a, sigma, t):
     A = (1 - offset * p) / (1 + relax * p)
     B = -p / (1 + relax * p)
     return A, B, -t * A, -t * B
-
-
-def _von_schlippe_response(w, a, sigma, t):
-    """Von Schlippe: leading point with the lag (6.7), trailing point on the road path of the leading point
-    one contact length 2a earlier (delay e^(-2 a i w)), straight contact line; forces normalised to C_Falpha
-    and t: F_y = C_Falpha (v1 + v2) / (2 (sigma + a)), M_z = -t C_Falpha (v2 - v1) / (2 a)."""
-    if np.any(np.asarray(a) <= 0):
-        raise ValueError("the Von Schlippe model needs a half contact length a > 0")
-    den = 1j * w + 1 / sigma
-    out = []
-    for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):          # responses per psi and per ybar
-        v1 = (psi_in * (1 - 1j * a * w) - 1j * w * y_in) / den
-        y1 = y_in + a * psi_in + v1                          # road position of the leading point
-        v2 = y1 * np.exp(-2j * a * w) - (y_in - a * psi_in)  # trailing point, one contact length later
-        out.append(((v1 + v2) / (2 * (sigma + a)), t * (v1 - v2) / (2 * a)))
-    (A, C), (B, D) = out
-    return A, B, C, D
 
 
 def work_per_cycle(tyre: str, eta, xi, wavelength, a=1.0, sigma=3.0, t=0.5):

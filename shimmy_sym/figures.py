@@ -555,16 +555,14 @@ def fig_6_17():
 
 def _modes_along_speed(point, speeds):
     """Real part, frequency, |ybar/(a psi)| and phase of both oscillatory modes along V (non-dimensional)."""
-    from derivations._numeric import mode_ratio  # sympy: only in the documentation build
     yl = model("yaw_lateral")
     rows = []
     for V in speeds:
-        params = dict(a=1, sigma=3, t=0.5, k=0, kappa=0, beta=0, zeta=1, k_y=0, V=V, f=point["e"], **point, **F_E)
-        roots = yl.eigenvalues(**{k: v for k, v in params.items() if k in yl.parameter_specs})
-        osc = roots[roots.imag > 1e-9]
-        osc = osc[np.argsort(osc.imag)]
-        for i, r in enumerate(osc[:2]):
-            ratio = mode_ratio("yaw_lateral", params, r)
+        modes = [m for m in yl.mode_shapes(V=V, f=point["e"], **point, **F_E) if m["root"].imag > 1e-9]
+        modes.sort(key=lambda m: m["root"].imag)
+        for i, mode in enumerate(modes[:2]):
+            r = mode["root"]
+            ratio = mode["shape"]["ybar"] / mode["shape"]["psi"]
             rows.append((V, i + 1, r.real, r.imag, abs(ratio), math.degrees(np.angle(ratio))))
     return np.array(rows)
 

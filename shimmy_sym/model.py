@@ -79,6 +79,11 @@ def time_to_path(s, V):
     return np.asarray(s) / np.asarray(V)
 
 
+def _at(mats, x):
+    """The matrix polynomial sum_k M_k x^k at one point."""
+    return sum(M * x ** k for k, M in enumerate(mats))
+
+
 class Model:
     """A linear shimmy model with generated evaluators.
 
@@ -301,7 +306,7 @@ class Model:
         P = np.polyval(a, xs)
         vals = np.empty((n + 1, len(outputs), len(rows)), dtype=complex)
         for k, x in enumerate(xs):
-            Mx = sum(M * x ** i for i, M in enumerate(mats))
+            Mx = _at(mats, x)
             sol = np.linalg.solve(Mx, np.eye(Mx.shape[0])[:, rows])
             vals[k] = sol[outputs] * P[k]
         V = np.vander(xs, n + 1)   # highest power first
@@ -362,7 +367,7 @@ class Model:
         motion = [j for j, d in enumerate(info["degrees"]) if d >= 1]
         out = []
         for x in np.atleast_1d(roots):
-            Mx = sum(M * x ** i for i, M in enumerate(mats))
+            Mx = _at(mats, x)
             _, _, vh = np.linalg.svd(Mx)
             v = vh[-1].conj()
             big = v[motion][np.argmax(np.abs(v[motion]))]

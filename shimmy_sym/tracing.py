@@ -285,8 +285,6 @@ class _Plane:
         self.n = model.order
         self.ev = boundary_evaluator(model.key)
         self.degree = (1, self.n - 1)
-        self.evaluations = 0
-        self._const = {}
         self._grid = {}
 
     def to_xy(self, z):
@@ -353,7 +351,6 @@ class _Plane:
         dPv = (P[3] - P[4]) / (2 * delta)
         ev.point[:] = P[0]
         ev()
-        self.evaluations += 1
         grad = ev.dg[which]
         return ev.g.item(which), float(grad @ dPu), float(grad @ dPv), ev.scale.item(which)
 

@@ -353,13 +353,6 @@ class Parameters:
         return self.time_frequency(omega_nd, model, e) / (2 * np.pi)
 
     # ------------------------------------------------------------------ to the model's parameters
-    def _trail(self):
-        if "t" in self.values:
-            return self.values["t"]
-        if "C_Malpha" in self.values:
-            return self.values["C_Malpha"] / self._need("C_Falpha")[0]
-        return None
-
     def nondimensional(self, model: str, overrides: dict | None = None) -> dict:
         """The model's non-dimensional parameters ((6.10) trailing_wheel, (6.40) yaw_lateral).
 
