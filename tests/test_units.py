@@ -111,6 +111,10 @@ def test_round_trip_dimensional_nondimensional_dimensional(data):
             assert back[key] == pytest.approx(value, rel=1e-12, abs=1e-12 * max(1.0, abs(value)))
 
 
+def test_top_level_names():
+    assert ss.Parameters is Parameters and ss.load_parameters is load_parameters
+
+
 def test_gyroscopic_groups_6_35_6_36():
     p = Parameters(a="0.1 m", C_Falpha="1e5 N/rad", I_z="2 kg m^2", m="50 kg", I_p="0.4 kg m^2", r="0.3 m", h="1 m")
     nd = p.nondimensional("yaw_lateral")
