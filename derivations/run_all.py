@@ -9,11 +9,11 @@ import json
 import time
 from pathlib import Path
 
-from . import derive_models, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy
+from . import derive_models, derive_delay, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay
 from ._common import header, write_text
 from .errata import write_checks_and_errata
 
-CHECK_SCRIPTS = [check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy]
+CHECK_SCRIPTS = [check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay]
 
 
 def run(out: Path) -> dict:
@@ -22,6 +22,9 @@ def run(out: Path) -> dict:
     files = derive_models.main(out)
     manifest["scripts"]["derivations/derive_models.py"] = sorted(str(f.relative_to(out)) for f in files)
     manifest["models"] = [name if tyre is None else f"{name}-{tyre}" for name, tyre in derive_models.VARIANTS]
+    files = derive_delay.main(out)
+    manifest["scripts"]["derivations/derive_delay.py"] = sorted(str(f.relative_to(out)) for f in files)
+    manifest["delay_models"] = [f"trailing_wheel-{t}-{f}" for t, f in derive_delay.VARIANTS]
     results = []
     for script in CHECK_SCRIPTS:
         title, checks = script.main()

@@ -70,7 +70,12 @@ def _shade(ax, X, Y, pairs, real, alpha):
 def _draw_curves(ax, curves, *, color, linestyle, label, first, frequency_labels, frequency, n_labels, fmt="{:.2g}"):
     for i, b in enumerate(curves):
         style = "--" if b.kind == "divergent" and linestyle == "-" else linestyle
-        ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.2, label=label if (label and i == 0 and first) else None)
+        lab = label if (label and i == 0 and first) else None
+        if getattr(b, "stability", None) is None:
+            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.2, label=lab)
+        else:  # D-subdivision: thick where the curve bounds a stable region, thin dotted elsewhere
+            ax.plot(b.x, b.y, color=color, linestyle=":", linewidth=0.5)
+            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color=color, linestyle=style, linewidth=1.6, label=lab)
         if b.kind == "oscillatory" and frequency_labels:
             values = b.omega_s if frequency == "path" else b.omega
             for j in _label_positions(b, n_labels):
@@ -97,12 +102,15 @@ def _progress(items, enabled, desc):
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="k", linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, **fixed):
+                    progress=False, level_labels=True, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     Parameters
     ----------
-    model : Model
+    model : Model or DelayModel
+        A delay model (Von Schlippe, exact string) is traced by D-subdivision and shaded by the
+        argument-principle root count; its curves are drawn thick where they bound a stable region
+        and thin dotted where they only separate unstable regions.
     x, y : tuple (name, lo, hi)
         Chart parameters and ranges, as for :func:`~shimmy_sym.tracing.trace`.
     ax : matplotlib Axes, optional
@@ -132,6 +140,8 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
         Seed grid of the tracer.
     progress : bool
         Show a progress bar (tqdm) over the levels.
+    level_labels : bool
+        Write the level value next to each level's boundaries.
     **fixed
         Other parameters.  One of them may be a list of levels, e.g.
         ``k=[0, 0.1, 0.2]``: one set of boundaries per level, each labelled.
@@ -162,7 +172,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
         found[level] = curves
         _draw_curves(ax, curves, color=color, linestyle=linestyle, label=label, first=n == 0,
                      frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels)
-        if swept:
+        if swept and level_labels:
             _level_label(ax, curves, f"${model.parameter_specs[swept].latex}={level:g}$", color, frequency_labels)
     ax.boundaries = found
     ax.set_xlim(float(xlo), float(xhi))

@@ -20,7 +20,7 @@ import numpy as np
 
 from .charts import stability_chart
 from .model import model
-from .tracing import crossing_frequency, trace
+from .tracing import crossing_frequency, trace, unstable_count
 
 __all__ = ["FigureResult", "Check", "FIGURES", "build", "write_gallery", "main"]
 
@@ -108,9 +108,13 @@ TW_BOX = dict(x=("V", 0.05, 20), y=("e", -1, 5))
 def fig_6_2():
     plt = _plt()
     st, sp = model("trailing_wheel"), model("trailing_wheel", "single_point")
+    vs = model("trailing_wheel", tyre="von_schlippe")
     fig, ax = plt.subplots(figsize=(7, 5))
     levels = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
-    stability_chart(st, ax=ax, k=levels, label="straight tangent", **TW_BOX)
+    # as in the book: the Von Schlippe areas shaded, the approximations as lines
+    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision)", color="0.25", resolution=90,
+                    frequency_labels=False, level_labels=False, **TW_BOX)
+    stability_chart(st, ax=ax, k=levels, shade=False, color="C3", label="straight tangent", **TW_BOX)
     stability_chart(sp, ax=ax, k=levels, shade=False, color="C0", linestyle=":", frequency_labels=False,
                     label="single point", **TW_BOX)
     stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color="C2", linestyle="-.", frequency_labels=False,
@@ -153,15 +157,58 @@ def fig_6_2():
                         f"{special:.4f}; fitted e = {slope:.4f} V {icpt:+.4f}, max deviation {resid:.1e}",
                         _close(special, 0.47, abs_=0.005) and abs(icpt + 0.5) < 0.01 and resid < 0.01,
                         "contour of a 300 x 300 grid (e step 0.02): straightness to 0.01"))
+    checks += _von_schlippe_checks(st, sp, vs)
     return FigureResult(
         "6.2", "Trailing wheel: tyre models and steer damping",
         "Areas of instability for the trailing wheel system of Fig.6.1 without steer stiffness at different "
         "levels of viscous steer damping. Consequences of using different tyre models can be observed.",
         fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the dash-dot curve), "
-        "k = 0 ... 0.6; grey: straight tangent unstable areas (darker = less damping), dotted blue: single point; "
-        "orange dashed: iso path-frequency curves omega_s = sqrt(a2/a0) (damping free, (6.22)).",
-        "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6). The Von Schlippe curves are a later issue.",
+        "k = 0 ... 0.6; grey areas and black lines: Von Schlippe model (normalised forces, D-subdivision; thin "
+        "dotted where a curve only separates unstable regions), red: straight tangent with its path "
+        "frequencies, dotted blue: single point; orange dashed: iso path-frequency curves omega_s = sqrt(a2/a0) "
+        "(damping free, (6.22)).",
+        "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6); Von Schlippe with the normalised "
+        "force law (C_Falpha, t = 0.5 as the approximations).",
         checks)
+
+
+VS_GRID = dict(V=np.linspace(0.05, 20, 100)[None, :], e=np.linspace(-1, 5, 100)[:, None])
+
+
+def _unstable_area(m, **p):
+    """Fraction of the Fig. 6.2 box (100 x 100 grid) that is unstable."""
+    return float(np.mean(unstable_count(m, **VS_GRID, **p) > 0))
+
+
+def _von_schlippe_checks(st, sp, vs):
+    """The text's comparison of the tyre models (below Fig. 6.2), measured on the unstable areas."""
+    checks = []
+    for k in (0.1, 0.3, 0.5):
+        A_st, A_vs, A_sp = (_unstable_area(m, k=k) for m in (st, vs, sp))
+        checks.append(Check(f"unstable area at k = {k}: straight tangent vs Von Schlippe",
+                            "tangent 'somewhat too strong'", f"box fractions {A_st:.3f} / {A_vs:.3f}", A_st > A_vs))
+        ok = A_vs > A_sp
+        checks.append(Check(f"unstable area at k = {k}: single point vs Von Schlippe", "single point 'too stable'",
+                            f"box fractions {A_sp:.3f} / {A_vs:.3f}", ok,
+                            "" if ok else "not at this light damping: the single point's area is larger (it "
+                            "reaches further right, e 0.4-2.3); 'too stable' holds from k = 0.3 on",
+                            known_disagreement=not ok))
+    # deviations are appreciable at low speed (high path frequency), small at high speed
+    dev = {}
+    for V in (1.0, 15.0):
+        e = np.linspace(-1, 5, 6001)
+        s_st, s_vs = unstable_count(st, V=V, e=e, k=0.3) > 0, unstable_count(vs, V=V, e=e, k=0.3) > 0
+        dev[V] = float(np.mean(s_st != s_vs) * 6.0)
+    checks.append(Check("tangent vs Von Schlippe, k = 0.3: e-range where the verdicts differ",
+                        "appreciable deviations at low V", f"V = 1: {dev[1.0]:.3f} a, V = 15: {dev[15.0]:.3f} a",
+                        dev[1.0] > 3 * dev[15.0]))
+    # kappa* = 0.3 improves the straight tangent model (k = 0.5)
+    ref = unstable_count(vs, **VS_GRID, k=0.5) > 0
+    miss = [float(np.mean((unstable_count(st, **VS_GRID, k=0.5, kappa=kap) > 0) != ref)) for kap in (0.0, 0.3)]
+    checks.append(Check("k = 0.5: straight tangent with kappa* = 0.3 vs Von Schlippe", "'a better result'",
+                        f"box fraction where the verdict differs from Von Schlippe: kappa* = 0: {miss[0]:.3f}, "
+                        f"0.3: {miss[1]:.3f}", miss[1] < miss[0]))
+    return checks
 
 
 def fig_6_3():
@@ -171,6 +218,9 @@ def fig_6_3():
     stability_chart(st, ax=ax, k=0, shade=False, color="0.5", frequency_labels=False,
                     label=r"$\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
     stability_chart(st, ax=ax, kappa=0.3, k=[0, 0.1, 0.2, 0.25, 0.3], label=r"$\underline{\kappa}^*=0.3$", **TW_BOX)
+    vs = model("trailing_wheel", tyre="von_schlippe")
+    stability_chart(vs, ax=ax, k=[0.1, 0.2, 0.3], shade=False, color="C0", linestyle="--", frequency_labels=False,
+                    level_labels=False, label=r"Von Schlippe, $\underline{\kappa}^*=0$", **TW_BOX)
     ax.plot([5.6], [0.0], "k*", ms=8)
     ax.annotate("Example: V = 5.6, e = 0", (5.6, 0.0), xytext=(6, -12), textcoords="offset points", fontsize=7)
     ax.legend(loc="upper right", fontsize=7)
@@ -182,12 +232,22 @@ def fig_6_3():
     checks.append(Check("(6.21) boundary at V -> 0, kappa* = 0.3",
                         "roots of kappa* + (e + t)(e - a) = 0: " + ", ".join(f"{x:.3f}" for x in expected),
                         ", ".join(f"{x:.3f}" for x in ends), len(ends) == 2 and np.allclose(ends, expected, atol=2e-3)))
+    # not a claim of the text (which names k = 0.5 only, checked in Fig. 6.2): measured and reported
+    found = []
+    for k in (0.1, 0.2, 0.3):
+        ref = unstable_count(vs, **VS_GRID, k=k) > 0
+        miss = [float(np.mean((unstable_count(st, **VS_GRID, k=k, kappa=kap) > 0) != ref)) for kap in (0.0, 0.3)]
+        found.append(f"k = {k}: {miss[0]:.3f} -> {miss[1]:.3f}")
     return FigureResult(
         "6.3", "Trailing wheel: tread-width damping",
         "Areas of instability for the trailing wheel system of Fig. 6.1 without steer stiffness. Influence of "
         "tread width damping at different levels of viscous steer damping.",
-        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = 0 ... 0.3 (grey line: kappa* = k = 0).",
-        "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen.", checks)
+        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = 0 ... 0.3 (grey line: kappa* = k = 0); "
+        "blue dashed: Von Schlippe model (kappa* = 0) at k = 0.1, 0.2, 0.3.",
+        "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
+        "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "
+        "the tangent model) is " + ", ".join(found) + ": at these light damping levels kappa* = 0.3 does not "
+        "improve the tangent model (at k = 0.5 it does, Fig. 6.2).", checks)
 
 
 def _boundary_damping(st, V, e, **fixed):

@@ -38,15 +38,25 @@ def models() -> list[str]:
     return sorted({k.split("-")[0] for k in available_keys()})
 
 
-def model(name: str, tyre: str | None = None) -> "Model":
+def model(name: str, tyre: str | None = None, tyre_forces: str | None = None):
     """A built-in model by name.
 
     Parameters
     ----------
     name : {"trailing_wheel", "rigid_wheel", "yaw_lateral"}
-    tyre : {"straight_tangent", "single_point"}, optional
-        Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).
+    tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}, optional
+        Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).  The two tyres with memory
+        give a :class:`~shimmy_sym.delay.DelayModel` (characteristic quasi-polynomial with the delay
+        ``e^{-2 a p}``; same parameter names).
+    tyre_forces : {"normalised", "string"}, optional
+        Force law of the memory tyres (default ``"normalised"``: C_Falpha and t as given; ``"string"``:
+        the physical string's own trail, t not a parameter).
     """
+    from .delay import DELAY_TYRES, delay_model
+    if tyre in DELAY_TYRES:
+        return delay_model(name, tyre, tyre_forces or "normalised")
+    if tyre_forces is not None:
+        raise ValueError(f"tyre_forces applies to the tyres with memory {DELAY_TYRES} only, got tyre={tyre!r}")
     return Model(_key(name, tyre))
 
 

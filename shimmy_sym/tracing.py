@@ -62,7 +62,11 @@ class Boundary:
     fixed : dict
         Values of all other parameters.
     residual : float
-        Largest ``|g| / (max_i |a_i|)^deg`` over the points (``g = a_n`` or ``H_{n-1}``).
+        Largest ``|g| / (max_i |a_i|)^deg`` over the points (``g = a_n`` or ``H_{n-1}``); for delay
+        models the largest normalised residual of ``F(i omega_s) = 0``.
+    stability : ndarray of bool or None
+        Delay models (D-subdivision): True where one side of the curve has no unstable root (a true
+        stability boundary), False where it separates unstable regions.  ``None`` for polynomial models.
     x_range, y_range : tuple
         The box of the trace.
     """
@@ -79,6 +83,7 @@ class Boundary:
     residual: float = 0.0
     x_range: tuple = (0.0, 1.0)
     y_range: tuple = (0.0, 1.0)
+    stability: np.ndarray | None = None
     _plane: object = field(default=None, repr=False, compare=False)
 
     def __len__(self):
@@ -86,9 +91,12 @@ class Boundary:
 
     def to_dict(self) -> dict:
         """JSON-ready dict ``{kind, closed, x, y, omega, omega_s, x_name, y_name}``."""
-        return {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
-                "x": self.x.tolist(), "y": self.y.tolist(), "omega": self.omega.tolist(),
-                "omega_s": self.omega_s.tolist()}
+        out = {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
+               "x": self.x.tolist(), "y": self.y.tolist(), "omega": self.omega.tolist(),
+               "omega_s": self.omega_s.tolist()}
+        if self.stability is not None:
+            out["stability"] = [bool(s) for s in self.stability]
+        return out
 
     def crossings(self, name: str, value: float) -> np.ndarray:
         """Where the curve crosses ``name = value`` (``name`` = x or y): the other coordinate, sorted.
@@ -121,6 +129,10 @@ class Boundary:
         plane = self._plane
         if plane is None or len(guesses) == 0:
             return np.sort(np.concatenate([on, guesses]))
+        if getattr(plane, "is_delay_plane", False):   # D-subdivision curve: Newton in (other, omega_s)
+            ws = self.omega_s[idx] + w * (self.omega_s[idx + 1] - self.omega_s[idx])
+            refined = plane.refine(name == self.x_name, value, guesses, ws, self.kind)
+            return np.sort(np.concatenate([on, refined]))
         which = 0 if self.kind == "divergent" else 1
         along_x = name == self.x_name      # the line fixes x: Newton in y
         fixed_norm = (value - (plane.x0 if along_x else plane.y0)) / (plane.dx if along_x else plane.dy)
@@ -215,6 +227,8 @@ def unstable_modes(model, **params):
     **params
         Parameter values by name; arrays broadcast.
     """
+    if getattr(model, "is_delay", False):
+        return model.unstable_modes(**params)
     roots = model.eigenvalues(**params)
     tol = 1e-10 * np.maximum(np.abs(roots), 1e-300)
     rhp = roots.real > tol
@@ -234,6 +248,8 @@ def unstable_count(model, **params) -> np.ndarray:
     **params
         Parameter values by name; arrays broadcast.
     """
+    if getattr(model, "is_delay", False):
+        return model.unstable_count(**params)
     pairs, real = unstable_modes(model, **params)
     return 2 * pairs + real
 
@@ -663,8 +679,10 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
 
     Parameters
     ----------
-    model : Model
-        From :func:`shimmy_sym.model`.
+    model : Model or DelayModel
+        From :func:`shimmy_sym.model`.  A delay model (``tyre="von_schlippe"`` or
+        ``"exact_string"``) is traced by D-subdivision
+        (:func:`~shimmy_sym.dsubdivision.trace_delay`; ``seed_grid`` does not apply).
     x, y : tuple (name, lo, hi)
         The chart parameters and their ranges (``lo < hi``, inside the
         parameter's domain, e.g. ``V > 0``).
@@ -693,6 +711,10 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> m = model("trailing_wheel")
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
+    if getattr(model, "is_delay", False):   # quasi-polynomial: D-subdivision
+        from .dsubdivision import trace_delay
+        _check_h_max(h_max)
+        return trace_delay(model, x, y, h_max=h_max, **fixed)
     x, y, fixed, base = _validate(model, x, y, fixed)
     nx, ny = _grid_size(seed_grid)
     _check_h_max(h_max)

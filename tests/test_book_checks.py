@@ -11,7 +11,13 @@ AGREE = ["(6.13)", "(6.17)", "(6.18)", "(6.19)", "(6.15)-(6.19) reduction", "(6.
          "(6.60) e1", "(6.61) e2", "(6.62) e3", "Table 6.1",
          # Sec. 6.4.1 energy flow, derived from the tyre equations (derivations/check_energy.py)
          "(6.70)", "(6.71)", "(6.72)-(6.73)", "(6.74)", "(6.75)", "text under (6.75)", "ss.zero_energy_circle",
-         "Exercise 6.2"]
+         "Exercise 6.2",
+         # tyres with memory (derivations/check_delay.py)
+         "(6.13) from Von Schlippe, tangent limit (normalised forces)",
+         "(6.13) from Von Schlippe, tangent limit (string forces)",
+         "(6.18) steady state, von_schlippe (normalised)", "(6.18) steady state, von_schlippe (string)",
+         "(6.18) steady state, exact_string (normalised)", "(6.18) steady state, exact_string (string)",
+         "string trail t(sigma = 3a)"]
 # Findings recorded in generated/ERRATA.md: zeta_h^2 where (6.42) prints zeta_h (a2, a4; equal at zeta_h = 1)
 # and the sign of the gyroscopic term of a3 (decided by Table 6.1).
 DISAGREE = ["(6.42) a2", "(6.42) a3", "(6.42) a4"]

@@ -5,10 +5,7 @@ import re
 
 import pytest
 
-MODULES = ["shimmy_sym", "shimmy_sym.model", "shimmy_sym.tracing", "shimmy_sym.charts", "shimmy_sym.units",
-           "shimmy_sym.dimensional", "shimmy_sym.energy", "shimmy_sym.cli", "shimmy_sym.figures", "shimmy_sym.evaluators",
-           "shimmy_sym.parameters", "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen",
-           "shimmy_sym.symbolic.models", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.generate"]
+from shimmy_sym._apidoc import MODULES  # one list: the API reference and this test cover the same modules
 
 
 def public_callables():

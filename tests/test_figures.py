@@ -25,8 +25,10 @@ def test_every_figure_builds_with_its_checks(results):
 @pytest.mark.slow
 def test_reported_disagreements_are_the_known_ones(results):
     known = [(n, c.what) for n, r in results.items() for c in r.checks if c.known_disagreement]
-    # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes) - see docs/figures.md
-    assert known == [("6.2", "single point, k = 0.6: unstable area")]
+    # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes), and at k = 0.1 the single point is not
+    # 'too stable' against Von Schlippe (its area is larger) - see docs/figures.md
+    assert known == [("6.2", "single point, k = 0.6: unstable area"),
+                     ("6.2", "unstable area at k = 0.1: single point vs Von Schlippe")]
     assert not results["6.2"].checks[0].ok
 
 

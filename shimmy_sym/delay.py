@@ -1,0 +1,351 @@
+"""Trailing wheel with tyre memory (Von Schlippe, exact string): quasi-polynomial numerics, no sympy.
+
+``make derive`` (``derivations/derive_delay.py``) writes, per variant, the coefficients ``c_jk`` of the
+characteristic quasi-polynomial ``Q(p) = sum_jk c_jk p^k E^j``, ``E = e^{-2 a p}`` (path variable p of
+(6.12)), as a casadi Function of the parameters with its Jacobian.  The entire characteristic function
+is ``F(p) = Q(p) / p^m`` (``m = p_power``).  Here:
+
+* :meth:`DelayModel.characteristic_function` - ``F`` at any complex p;
+* :meth:`DelayModel.unstable_count` - right-half-plane zeros by the argument principle along the
+  imaginary axis: for a retarded quasi-polynomial of leading degree ``d`` without zeros on the axis,
+  ``N = d/2 - (1/pi) [arg F(i w)]_{w=0}^{inf}`` (the large right half circle adds ``d pi``); the phase
+  is followed on an adaptively refined grid up to a frequency beyond which the leading term dominates
+  (then the rest of the phase is known), and N must come out an integer;
+* :meth:`DelayModel.rightmost_roots` - roots right of a vertical line by vectorised Newton from a grid
+  of starting points, checked against the argument-principle count (an independent reference for the
+  D-subdivision boundaries of :func:`shimmy_sym.dsubdivision.trace_delay`).
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import casadi as ca
+import numpy as np
+
+from .evaluators import generated_dir, load_metadata, read_generated_text
+from .parameters import ParameterSpec
+
+__all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayModel", "delay_model"]
+
+DELAY_TYRES = ("von_schlippe", "exact_string")
+TYRE_FORCES = ("normalised", "string")
+
+
+def delay_model(name: str, tyre: str, tyre_forces: str = "normalised") -> "DelayModel":
+    """The trailing wheel with a memory tyre (use ``ss.model("trailing_wheel", tyre=...)``).
+
+    Parameters
+    ----------
+    name : {"trailing_wheel"}
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+        ``"normalised"``: forces scaled to the chosen C_Falpha and trail t (compares with the
+        straight-tangent model at t = 0.5); ``"string"``: the physical string's own trail
+        ``t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2`` (t is then not a parameter).
+    """
+    if name != "trailing_wheel":
+        raise ValueError(f"tyre={tyre!r} is available for the trailing_wheel model only, got {name!r}")
+    if tyre not in DELAY_TYRES:
+        raise ValueError(f"tyre must be one of {DELAY_TYRES}, got {tyre!r}")
+    if tyre_forces not in TYRE_FORCES:
+        raise ValueError(f"tyre_forces must be one of {TYRE_FORCES}, got {tyre_forces!r}")
+    return _cached_model(f"{name}-{tyre}-{tyre_forces}")
+
+
+@functools.lru_cache(maxsize=None)
+def _cached_model(key):
+    return DelayModel(key)
+
+
+class DelayModel:
+    """Trailing wheel with the Von Schlippe or exact-string tyre: a model with a quasi-polynomial.
+
+    Parameters are those of the straight-tangent trailing wheel (``a > 0`` here; no ``t`` with
+    ``tyre_forces="string"``); arrays broadcast.  Roots are path-Laplace roots p (6.12).
+
+    Attributes
+    ----------
+    key, name, tyre, tyre_forces : str
+    order : int
+        Leading degree d of the entire characteristic function ``Q / p^m``.
+    variable : str
+        ``"p"``.
+    """
+
+    is_delay = True
+
+    def __init__(self, key: str):
+        meta = load_metadata(key)
+        self._meta = meta
+        self.key = key
+        self.name, self.tyre, self.tyre_forces = meta["name"], meta["tyre"], meta["tyre_forces"]
+        self.title = meta["title"]
+        self.variable = "p"
+        self.variable_meaning = meta["variable_meaning"]
+        self.parameter_specs = {p["name"]: ParameterSpec(**p) for p in meta["parameters"]}
+        self.shape = tuple(meta["shape"])           # (J + 1, K + 1)
+        self.p_power = int(meta["p_power"])
+        self.order = int(meta["order"]) - self.p_power
+        self._fn = ca.Function.deserialize(read_generated_text(generated_dir() / meta["function"]))
+        self._maps = {}
+
+    def __repr__(self):
+        return f"<shimmy_sym delay model {self.key!r}: quasi-polynomial, leading degree {self.order} in p>"
+
+    @property
+    def parameters(self) -> dict:
+        """Parameter name -> default."""
+        return {n: s.default for n, s in self.parameter_specs.items()}
+
+    from .model import Model as _Model
+    _columns = _Model._columns
+    del _Model
+
+    # ------------------------------------------------------------------ coefficients
+    def _coefficient_arrays(self, P, jacobian=False):
+        """c (N, J+1, K+1) [and dc (N, J+1, K+1, n_params)] at parameter vectors P (N, n_params)."""
+        P = np.atleast_2d(np.asarray(P, dtype=float))
+        N = P.shape[0]
+        f = self._fn if N == 1 else self._maps.setdefault(N, self._fn.map(N))
+        c, dc = f(P.T)
+        J1, K1 = self.shape
+        c = np.asarray(c).T.reshape(N, J1, K1)
+        if not jacobian:
+            return c
+        dc = np.asarray(dc)  # (J1*K1, N*n_params), blocks per point
+        n_par = P.shape[1]
+        dc = dc.reshape(J1 * K1, N, n_par).transpose(1, 0, 2).reshape(N, J1, K1, n_par)
+        return c, dc
+
+    def _params_matrix(self, params):
+        cols, shape = self._columns(params)
+        return np.stack(cols, axis=-1), shape
+
+    def coefficients(self, **params) -> np.ndarray:
+        """Quasi-polynomial coefficients ``c_jk`` [..., J+1, K+1] (``Q = sum c_jk p^k e^{-2 a p j}``).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
+        """
+        P, shape = self._params_matrix(params)
+        return self._coefficient_arrays(P).reshape(shape + self.shape)
+
+    # ------------------------------------------------------------------ the characteristic function
+    def _F(self, c, a, p):
+        """F(p) = Q(p) / p^m for coefficient sets c (N, J+1, K+1), half lengths a (N,), points p (N, W)."""
+        J1, K1 = self.shape
+        p = np.asarray(p, dtype=complex)
+        out = np.zeros(p.shape, dtype=complex)
+        E = np.exp(-2.0 * a[:, None] * p)
+        Ej = np.ones_like(p)
+        for j in range(J1):
+            poly = np.zeros_like(p)
+            for k in range(K1 - 1, -1, -1):
+                poly = poly * p + c[:, j, k][:, None]
+            out += poly * Ej
+            Ej = Ej * E
+        return out / p ** self.p_power if self.p_power else out
+
+    def _dF(self, c, a, p):
+        """dF/dp (same shapes as :meth:`_F`)."""
+        J1, K1 = self.shape
+        p = np.asarray(p, dtype=complex)
+        m = self.p_power
+        out = np.zeros(p.shape, dtype=complex)
+        E = np.exp(-2.0 * a[:, None] * p)
+        for j in range(J1):
+            Ej = E ** j
+            for k in range(K1):
+                ck = c[:, j, k][:, None]
+                if not np.any(ck):
+                    continue
+                out += ck * Ej * p ** (k - m) * ((k - m) / p - 2.0 * a[:, None] * j)
+        return out
+
+    def _F_at_zero(self, c, a):
+        """F(0) = coefficient of p^m in Q's Taylor series (E = sum (-2 a j p)^r / r!)."""
+        m = self.p_power
+        J1, _ = self.shape
+        out = np.zeros(c.shape[0])
+        for j in range(J1):
+            for k in range(m + 1):
+                r = m - k
+                out += c[:, j, k] * (-2.0 * a * j) ** r / math.factorial(r)
+        return out
+
+    def characteristic_function(self, p, **params) -> np.ndarray:
+        """``F(p) = Q(p) / p^m`` at complex ``p`` for one parameter set (zeros = characteristic roots).
+
+        Parameters
+        ----------
+        p : complex or array
+            Path-Laplace variable (6.12).
+        **params
+            Scalar parameter values.
+        """
+        P, shape = self._params_matrix(params)
+        if shape != ():
+            raise ValueError("characteristic_function takes scalar parameters")
+        c = self._coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        pp = np.asarray(p, dtype=complex)
+        return self._F(c, a, pp.reshape(1, -1)).reshape(pp.shape)
+
+    # ------------------------------------------------------------------ argument principle
+    def _tail_frequency(self, c):
+        """Omega beyond which the leading term dominates: |rest| <= |lead|/2 for w >= Omega."""
+        J1, K1 = self.shape
+        lead = np.abs(c[:, 0, K1 - 1])
+        rest = np.abs(c).sum(axis=(1, 2)) - lead
+        return 2.0 * np.maximum(1.0, rest / lead)
+
+    def _counts(self, P):
+        """Right-half-plane zero counts and the real-root parity for parameter vectors P (N, n)."""
+        c = self._coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        d = self.order
+        K1 = self.shape[1]
+        omega_tail = self._tail_frequency(c)
+        # base grid: fine linear part (delay term period pi/a), geometric beyond
+        w_lin = np.linspace(0.0, 1.0, 401)[None, :] * np.minimum(omega_tail, 40.0)[:, None]
+        ratio = np.maximum(omega_tail / 40.0, 1.0)
+        w_geo = 40.0 * ratio[:, None] ** np.linspace(0.0, 1.0, 121)[None, 1:]
+        w = np.concatenate([w_lin, np.where(omega_tail[:, None] > 40.0, w_geo, w_lin[:, -1:])], axis=1)
+        w[:, 0] = 0.0
+        F0 = self._F_at_zero(c, a)
+        Fw = np.empty(w.shape, dtype=complex)
+        Fw[:, 0] = F0
+        Fw[:, 1:] = self._F(c, a, 1j * w[:, 1:])
+        # phase steps; steps above 0.3 rad are bisected (all points at once) until every piece is small
+        darg = np.angle(Fw[:, 1:] / np.where(Fw[:, :-1] == 0, 1e-300, Fw[:, :-1]))
+        big = np.abs(darg) > 0.3
+        total = np.where(big, 0.0, darg).sum(axis=1)
+        pid, col = np.nonzero(big)
+        w0, w1, f0, f1 = w[pid, col], w[pid, col + 1], Fw[pid, col], Fw[pid, col + 1]
+        for _ in range(48):
+            if not len(pid):
+                break
+            wm = 0.5 * (w0 + w1)
+            fm = self._F(c[pid], a[pid], 1j * wm[:, None])[:, 0]
+            left = np.angle(fm / np.where(f0 == 0, 1e-300, f0))
+            right = np.angle(f1 / np.where(fm == 0, 1e-300, fm))
+            done_l, done_r = np.abs(left) <= 0.3, np.abs(right) <= 0.3
+            np.add.at(total, pid[done_l], left[done_l])
+            np.add.at(total, pid[done_r], right[done_r])
+            pid = np.concatenate([pid[~done_l], pid[~done_r]])
+            w0, w1 = np.concatenate([w0[~done_l], wm[~done_r]]), np.concatenate([wm[~done_l], w1[~done_r]])
+            f0, f1 = np.concatenate([f0[~done_l], fm[~done_r]]), np.concatenate([fm[~done_l], f1[~done_r]])
+        if len(pid):   # a zero on the axis to rounding: take the remaining steps as they are
+            np.add.at(total, pid, np.angle(f1 / np.where(f0 == 0, 1e-300, f0)))
+        # tail: phase of the leading term c_0K (i w)^d at w -> inf, reached within (-pi/2, pi/2)
+        lead = c[:, 0, K1 - 1]
+        end = np.angle(lead * 1j ** d)
+        total = total + np.angle(np.exp(1j * (end - np.angle(Fw[:, -1]))))
+        N = d / 2.0 - total / math.pi     # an integer up to rounding unless a zero sits on the axis
+        counts = np.rint(N).astype(int)
+        odd_real = np.sign(F0) != np.sign(lead.real)   # odd number of real positive roots
+        return counts, odd_real
+
+    def unstable_count(self, **params) -> np.ndarray:
+        """Number of characteristic roots with positive real part, int [...] (argument principle).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        P, shape = self._params_matrix(params)
+        return self._counts(P)[0].reshape(shape)
+
+    def unstable_modes(self, **params):
+        """``(oscillatory_pairs, real_roots)`` estimates for chart shading, int arrays [...].
+
+        ``real_roots`` is 1 where the number of real positive roots is odd (``F(0)`` and the leading
+        coefficient differ in sign: a divergent instability), else 0.
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        P, shape = self._params_matrix(params)
+        n, odd = self._counts(P)
+        real = odd.astype(int)
+        return ((n - real) // 2).reshape(shape), real.reshape(shape)
+
+    def is_stable(self, **params) -> np.ndarray:
+        """True where no characteristic root lies in the closed right half plane, bool [...].
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        return self.unstable_count(**params) == 0
+
+    # ------------------------------------------------------------------ roots
+    def rightmost_roots(self, re_min=-1.0, im_max=None, starts=(24, 80), **params) -> np.ndarray:
+        """Characteristic roots with ``Re p > re_min`` and ``Im p >= 0``, sorted by decreasing real part.
+
+        Vectorised Newton on F from a grid of starting points in the rectangle
+        ``[re_min, R] x [0, im_max]`` (R, im_max from the root bound of the leading term); roots closer
+        than 1e-7 are merged.  The count of roots with Re p > 0 is checked against
+        :meth:`unstable_count` (``RuntimeError`` if they differ, so a miss cannot pass silently; not
+        checked when a root lies within 1e-6 of the imaginary axis, where the count is ambiguous).
+
+        Parameters
+        ----------
+        re_min : float
+            Left edge of the search rectangle.
+        im_max : float, optional
+            Top of the rectangle (default: the tail frequency where the leading term dominates).
+        starts : (int, int)
+            Starting points along the real and imaginary directions.
+        **params
+            Scalar parameter values.
+        """
+        P, shape = self._params_matrix(params)
+        if shape != ():
+            raise ValueError("rightmost_roots takes scalar parameters")
+        c = self._coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        bound = float(self._tail_frequency(c)[0])
+        top = float(im_max) if im_max is not None else bound
+        re = np.linspace(re_min, bound, starts[0])
+        im = np.concatenate([np.linspace(0.0, min(top, 40.0), starts[1]),
+                             np.geomspace(40.0, top, 20)[1:] if top > 40.0 else []])
+        z = (re[:, None] + 1j * im[None, :]).ravel()[None, :]
+        with np.errstate(all="ignore"):
+            active = np.arange(z.shape[1])
+            for _ in range(60):   # Newton on the starts still moving
+                za = z[:, active]
+                step = self._F(c, a, za) / self._dF(c, a, za)
+                step = np.where(np.isfinite(step), step, 0.0)
+                z[:, active] = za - step
+                moving = np.abs(step[0]) > 1e-13 * np.maximum(1.0, np.abs(za[0]))
+                active = active[moving & (np.abs(za[0]) < 1e6)]
+                if not len(active):
+                    break
+            ok = np.isfinite(z) & (np.abs(self._F(c, a, z)) <= 1e-9 * np.maximum(1.0, np.abs(z) ** self.order)
+                                   * np.abs(c).max())
+        z = z[ok]
+        z = z[(z.real > re_min) & (z.imag > -1e-9) & (np.abs(z) > 1e-9)]
+        z = np.where(np.abs(z.imag) < 1e-9, z.real + 0j, z)
+        roots = []
+        for r in z[np.argsort(-z.real)]:
+            if all(abs(r - q) > 1e-7 * max(1.0, abs(q)) for q in roots):
+                roots.append(r)
+        roots = np.array(roots, dtype=complex)
+        if not len(roots):
+            return roots
+        scale = np.maximum(1.0, np.abs(roots))
+        n_rhp = int(np.sum(np.where(roots.imag > 0, 2, 1)[roots.real > 1e-9 * scale]))
+        expected = int(self._counts(P)[0][0])
+        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale))   # the count is ambiguous there
+        if n_rhp != expected and not near_axis:
+            raise RuntimeError(f"rightmost_roots found {n_rhp} right-half-plane roots, the argument principle "
+                               f"counts {expected}: increase starts or im_max")
+        return roots

@@ -1,0 +1,324 @@
+"""Tyre models with memory: the trailing wheel with the Von Schlippe and the exact stretched-string tyre.
+
+Equations written once, dimensional and in time like the other models (:mod:`.models`), with the
+string's memory as delayed arguments (``../shared/notes/tyre-models.md`` §3, re-derived here):
+
+* leading contact point: the lag (6.7), ``dv1/ds + v1/sigma = psi - a dpsi/ds - dybar/ds``;
+* road position of the leading point ``y1 = ybar + a psi + v1``; the contact points stick to the road,
+  so the trailing point is where the leading point was one contact length ``2a`` earlier:
+  ``v2(t) = y1(t - 2a/V) - (ybar - a psi)``;
+* **Von Schlippe**: straight contact line between the two points.  Forces of the string with free
+  parts of length sigma either side, ``F_y = c_c (sigma + a)(v1 + v2)``,
+  ``M_z' = c_c (sigma^2 + a sigma + a^2/3)(v1 - v2)``; with ``C_Falpha = 2 c_c (sigma + a)^2`` (steady
+  state) ``F_y = C_Falpha (v1 + v2) / (2 (sigma + a))``.  ``tyre_forces="normalised"`` (default) writes
+  ``M_z' = C_Malpha (v1 - v2) / (2a)`` so the steady-state trail is the chosen ``t``;
+  ``tyre_forces="string"`` keeps the string's own trail ``t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2``
+  (0.771 a for sigma = 3a) and ``t`` is then not a parameter;
+* **exact string** (Stepan 1997): the whole curved contact line,
+  ``v(x, t) = y1(t - (a - x)/V) - ybar - x psi``, ``F_y = c_c [sigma (v1 + v2) + int v dx]``,
+  ``M_z' = c_c [sigma (sigma + a)(v1 - v2) + int x v dx]`` (a distributed delay); ``"normalised"``
+  scales ``M_z'`` by ``t / t_string`` (same steady state as the other models), ``"string"`` does not.
+
+The Laplace transform turns ``f(t - d)`` into ``F e^{-d s}`` (``e^{-2 a s / V}`` is kept as the symbol E
+from the start, so the determinant is one of polynomials), so the characteristic equation is the
+**quasi-polynomial** ``Q(p) = sum_{j,k} c_jk p^k E^j`` with ``E = e^{-2 a p}`` in the path variable p
+of (6.12) (non-dimensional (6.10)).  The exact string's integrals bring ``1/p`` and ``1/p^2``; they are
+cleared by multiplying with ``p^m`` (``p_power``), so the entire characteristic function is
+``Q(p) / p^m``.  Every model here is of retarded type (``deg_p`` of the delayed terms below that of the
+undelayed one), so only finitely many roots lie right of any vertical line.
+"""
+from __future__ import annotations
+
+import functools
+from dataclasses import dataclass
+
+import sympy as sp
+
+from .models import (CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T,
+                     P_V, TIME, _fun, _nd, a_d, a_o, cpsi_d, e_d, k_d, kappa_d, p_dist, s_time, sigma_d, V_d)
+from ..parameters import ParameterSpec
+
+__all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
+           "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]
+
+#: tyre models with memory (the string's contact line remembers the path)
+DELAY_TYRES = ("von_schlippe", "exact_string")
+#: force laws: normalised to the chosen C_Falpha and t, or the physical string's own
+TYRE_FORCES = ("normalised", "string")
+
+#: ``E = e^{-2 a p}``: the delay factor of one contact length in the quasi-polynomial
+delay_symbol = sp.Symbol("E")
+LATEX_NAMES[delay_symbol] = r"e^{-2 \underline{a} p}"
+
+_x = sp.Symbol("x", real=True)  # position along the contact patch, -a <= x <= a
+
+
+def string_trail(a, sigma):
+    """Pneumatic trail of the stretched string with a straight contact line, ``a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2``.
+
+    Steady state of the Von Schlippe and the exact string models (both have a straight contact line at
+    constant slip): ``C_Malpha / C_Falpha``.
+
+    Parameters
+    ----------
+    a, sigma : float or sympy.Expr
+        Half contact length and relaxation length (same unit).
+    """
+    return a * (sigma**2 + a * sigma + a**2 / 3) / (sigma + a)**2
+
+
+@dataclass
+class DelayDefinition:
+    """A linear model with delayed arguments, as :func:`derive_quasi_polynomial` consumes it.
+
+    Attributes
+    ----------
+    name, tyre, tyre_forces, title, citation : str
+    equations : list of (str, sympy.Eq)
+        Book/notes equation label and dimensional time-domain equation; unknowns may appear
+        delayed, ``f(TIME - d)``, or inside ``Integral(g(x) f(TIME - h(x)), (x, lo, hi))``.
+    unknowns : list
+        Applied functions of :data:`TIME`.
+    parameters : list of ParameterSpec
+    symbols : dict
+        Public parameter name -> symbol.
+    nondimensional : dict
+        (6.10) solved for the dimensional quantities.
+    leading_coefficient : sympy.Expr
+        Normalisation: coefficient of the highest power of p in the undelayed part (sigma V^2, as (6.13)).
+    """
+
+    name: str
+    tyre: str
+    tyre_forces: str
+    title: str
+    equations: list
+    unknowns: list
+    parameters: list
+    symbols: dict
+    nondimensional: dict
+    leading_coefficient: sp.Expr
+    citation: str = ""
+
+    @property
+    def key(self) -> str:
+        """Registry key, e.g. ``trailing_wheel-von_schlippe-normalised``."""
+        return f"{self.name}-{self.tyre}-{self.tyre_forces}"
+
+
+def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> DelayDefinition:
+    """Trailing wheel of Fig. 6.1, (6.1), (6.3)-(6.10), (6.23), with a tyre model that has memory.
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+        Force law (see the module docstring).
+    """
+    if tyre not in DELAY_TYRES:
+        raise ValueError(f"tyre must be one of {DELAY_TYRES}, got {tyre!r}")
+    if tyre_forces not in TYRE_FORCES:
+        raise ValueError(f"tyre_forces must be one of {TYRE_FORCES}, got {tyre_forces!r}")
+    d = sp.Derivative
+    psi, ybar, Mgyr = _fun("psi", r"\psi"), _fun("ybar", r"\bar{y}"), _fun("M_gyr", "M_{z,gyr}")
+    Fy, Mz, v1, v2, y1 = (_fun("F_y", "F_{y}"), _fun("M_z", "M_{z}"), _fun("v_1", "v_{1}"),
+                          _fun("v_2", "v_{2}"), _fun("y_1", "y_{1}"))
+    c_c = CFa / (2 * (sigma_d + a_d)**2)          # string stiffness per length from C_Falpha (steady state)
+    t_string = string_trail(a_d, sigma_d)
+    delayed_y1 = y1.func(TIME - 2 * a_d / V_d)   # leading point's road position one contact length ago
+    if tyre == "von_schlippe":
+        F_law = CFa * (v1 + v2) / (2 * (sigma_d + a_d))
+        M_string = c_c * (sigma_d**2 + a_d * sigma_d + a_d**2 / 3) * (v1 - v2)
+        M_law = CMa * (v1 - v2) / (2 * a_d) if tyre_forces == "normalised" else M_string
+        force_label = "VS"
+    else:
+        v_x = y1.func(TIME - (a_d - _x) / V_d) - ybar - _x * psi   # deflection inside the patch
+        F_law = c_c * (sigma_d * (v1 + v2) + sp.Integral(v_x, (_x, -a_d, a_d)))
+        M_string = c_c * (sigma_d * (sigma_d + a_d) * (v1 - v2) + sp.Integral(_x * v_x, (_x, -a_d, a_d)))
+        M_law = M_string * CMa / (CFa * t_string) if tyre_forces == "normalised" else M_string
+        force_label = "string"
+    eqs = [
+        ("6.1", sp.Eq(I_d * d(psi, TIME, 2) + k_d * d(psi, TIME) + cpsi_d * psi, -Fy * e_d + Mz + Mgyr)),
+        (f"F_y ({force_label})", sp.Eq(Fy, F_law)),
+        ("6.3-6.5", sp.Eq(Mz, M_law - kappa_d * d(psi, TIME) / V_d)),
+        ("6.7", sp.Eq(d(v1, TIME) / V_d + v1 / sigma_d, psi - a_d * d(psi, TIME) / V_d - d(ybar, TIME) / V_d)),
+        ("y1", sp.Eq(y1, ybar + a_d * psi + v1)),
+        ("v2 (delay 2a)", sp.Eq(v2, delayed_y1 - ybar + a_d * psi)),
+        ("6.9", sp.Eq(ybar, -e_d * psi)),
+        ("6.23", sp.Eq(Mgyr, -Cgyr_d * V_d * d(Fy, TIME))),
+    ]
+    p_a = ParameterSpec(P_A.name, P_A.latex, P_A.description, P_A.unit, P_A.default, "positive")
+    specs = [p_a, P_SIGMA, P_T, P_E, P_V, P_K, P_KAPPA, P_CPSI, P_CGYR]
+    if tyre_forces == "string":
+        specs = [s for s in specs if s.name != "t"]
+    sym = {p.name: _nd(p) for p in specs}
+    a, sigma, e, V = (_nd(s) for s in (P_A, P_SIGMA, P_E, P_V))
+    nondim = {
+        a_d: a * a_o, sigma_d: sigma * a_o, e_d: e * a_o, V_d: V * sp.sqrt(CFa * a_o**3 / I_d),
+        kappa_d: _nd(P_KAPPA) * CFa * a_o**2, k_d: _nd(P_K) * sp.sqrt(I_d * CFa * a_o),
+        cpsi_d: _nd(P_CPSI) * CFa * a_o, Cgyr_d: _nd(P_CGYR) * I_d / (a_o * CFa),
+    }
+    nondim[CMa] = (_nd(P_T) * a_o * CFa) if tyre_forces == "normalised" else string_trail(a, sigma) * a_o * CFa
+    name = tyre.replace("_", " ").title().replace("Von", "Von").replace("Exact", "exact")
+    return DelayDefinition(
+        name="trailing_wheel", tyre=tyre, tyre_forces=tyre_forces,
+        title=f"Trailing wheel with yaw freedom, {name} tyre ({tyre_forces} forces) (Sec. 6.2)",
+        equations=eqs, unknowns=[psi, ybar, Mgyr, Fy, Mz, v1, v2, y1], parameters=specs, symbols=sym,
+        nondimensional=nondim, leading_coefficient=sigma * V**2,
+        citation="(6.1), (6.3)-(6.10), (6.23); tyre: notes/tyre-models.md 3")
+
+
+def _transform(expr, unknowns, X, s):
+    """Laplace transform (zero initial state) of a linear expression with delayed/distributed unknowns."""
+    funcs = {u.func: X[i] for i, u in enumerate(unknowns)}
+
+    def delayed(f_app):
+        arg = f_app.args[0]
+        lag = sp.simplify(TIME - arg)
+        if lag.has(TIME):
+            raise ValueError(f"argument of {f_app} is not TIME minus a constant delay")
+        return funcs[f_app.func] * sp.exp(-lag * s)
+
+    def apply(e):
+        repl = {}
+        for dv in sorted(e.atoms(sp.Derivative), key=lambda v: -v.derivative_count):
+            if dv.expr not in unknowns:
+                raise ValueError(f"derivative {dv} is not of a listed unknown")
+            repl[dv] = s**dv.derivative_count * funcs[dv.expr.func]
+        e = e.xreplace(repl)
+        repl = {}
+        for f_app in e.atoms(sp.core.function.AppliedUndef):
+            if f_app.func not in funcs:
+                raise ValueError(f"unknown function {f_app} not among the unknowns")
+            repl[f_app] = funcs[f_app.func] if f_app.args[0] == TIME else delayed(f_app)
+        return e.xreplace(repl)
+
+    repl = {}
+    for integral in expr.atoms(sp.Integral):
+        (var, lo, hi), = integral.limits
+        inner = sp.expand(apply(integral.function))
+        repl[integral] = sp.integrate(inner, (var, lo, hi), conds="none")
+    return sp.expand(apply(expr.xreplace(repl)))
+
+
+def quasi_laplace_matrix(defn: DelayDefinition, s=s_time):
+    """``M(s) X = 0`` of a linear system with delayed arguments (entries contain ``exp(-d s)``).
+
+    Parameters
+    ----------
+    defn : DelayDefinition
+    s : sympy.Symbol
+        Time Laplace variable.
+    """
+    X = [sp.Dummy(f"X{j}") for j in range(len(defn.unknowns))]
+    rows = []
+    for label, eq in defn.equations:
+        expr = _exp_to_delay(_transform(eq.lhs - eq.rhs, defn.unknowns, X, s), 2 * a_d * s / V_d)
+        row = [sp.expand(sp.diff(expr, x)) for x in X]
+        if any(c.has(*X) for c in row) or sp.expand(expr - sum(c * x for c, x in zip(row, X))) != 0:
+            raise ValueError(f"equation ({label}) is not linear and homogeneous in the unknowns")
+        rows.append(row)
+    return sp.Matrix(rows)
+
+
+@dataclass
+class QuasiPolynomial:
+    """Characteristic quasi-polynomial ``Q(p) = sum c_jk p^k E^j``, ``E = e^{-2 a p}``, of a delay model.
+
+    Attributes
+    ----------
+    definition : DelayDefinition
+    coefficients : dict
+        ``(j, k) -> c_jk`` (sympy expressions in the non-dimensional parameters).
+    p_power : int
+        m: the entire characteristic function is ``Q(p) / p^m`` (m > 0 where distributed delays
+        brought ``1/p`` terms).
+    order : int
+        Degree in p of the undelayed part ``j = 0`` (the retarded type's leading degree).
+    """
+
+    definition: DelayDefinition
+    coefficients: dict
+    p_power: int
+    order: int
+
+    @property
+    def expression(self) -> sp.Expr:
+        """``Q(p)`` with ``E`` as a symbol."""
+        return sp.Add(*(c * p_dist**k * delay_symbol**j for (j, k), c in sorted(self.coefficients.items())))
+
+    def characteristic_function(self) -> sp.Expr:
+        """The entire characteristic function ``Q(p) / p^m`` with ``E = exp(-2 a p)`` written out."""
+        a = self.definition.symbols["a"]
+        return self.expression.subs(delay_symbol, sp.exp(-2 * a * p_dist)) / p_dist**self.p_power
+
+    @property
+    def delay_power(self) -> int:
+        """Highest power of E."""
+        return max(j for j, _ in self.coefficients)
+
+
+def _exp_to_delay(expr, unit):
+    """Replace ``exp(-j unit)`` (integer j; unit = 2 a s / V) by ``E**j``; fail on any other exponential."""
+    repl = {}
+    for ex in expr.atoms(sp.exp):
+        j = sp.simplify(-ex.args[0] / unit)
+        if not j.is_Integer:
+            raise ValueError(f"exponential {ex} is not a power of exp(-2 a s / V)")
+        repl[ex] = delay_symbol**int(j)
+    return expr.xreplace(repl)
+
+
+@functools.lru_cache(maxsize=None)
+def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> QuasiPolynomial:
+    """Derive the characteristic quasi-polynomial of the trailing wheel with a memory tyre.
+
+    ``det M(s)`` of the dimensional matrix, (6.10) substituted, ``s = p V / a_o`` (6.12), ``exp(-2ap)``
+    replaced by E, denominators cleared, normalised so the undelayed leading coefficient is ``sigma V^2``.
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+    """
+    return quasi_polynomial_of(trailing_wheel_delay(tyre, tyre_forces))
+
+
+def quasi_polynomial_of(defn: DelayDefinition) -> QuasiPolynomial:
+    """The pipeline of :func:`derive_quasi_polynomial` for any :class:`DelayDefinition` (e.g. a modified one).
+
+    Parameters
+    ----------
+    defn : DelayDefinition
+    """
+    M = quasi_laplace_matrix(defn)
+    det = M.det(method="berkowitz")
+    scale = V_d / a_o                       # s = p V / a_o, dimensional V
+    det = det.xreplace({s_time: p_dist * scale})
+    det = sp.expand(det.xreplace(defn.nondimensional))
+    det = sp.powsimp(sp.expand(det), force=True)
+    num, den = sp.fraction(sp.cancel(sp.together(det)))
+    num_poly = sp.Poly(sp.expand(num), p_dist, delay_symbol)
+    den_poly = sp.Poly(sp.expand(den), p_dist)
+    # den = (p^m) * (something without RHP roots); only the power of p matters for the roots
+    m = min(k for (k,) in den_poly.monoms())
+    rest = sp.factor(sp.cancel(den / p_dist**m))
+    if rest.has(p_dist):
+        raise ValueError(f"{defn.key}: denominator {rest} depends on p beyond p^m")  # not expected here
+    terms = {}
+    for (k, j), c in zip(num_poly.monoms(), num_poly.coeffs()):
+        terms[(j, k)] = c
+    order = max(k for (j, k) in terms if j == 0)
+    if any(k >= order for (j, k) in terms if j > 0):  # noqa: E501 (retarded: delayed terms of lower degree)
+        raise ValueError(f"{defn.key}: not of retarded type")
+    factor = sp.cancel(terms[(0, order)] / defn.leading_coefficient)
+    allowed = set(defn.symbols.values())
+    coeffs = {}
+    for key, c in terms.items():
+        c = sp.expand(sp.cancel(sp.powsimp(sp.expand(c / factor), force=True)))
+        extra = c.free_symbols - allowed
+        if extra:
+            raise ValueError(f"{defn.key}: coefficient {key} depends on {sorted(map(str, extra))}")
+        if c != 0:
+            coeffs[key] = c
+    return QuasiPolynomial(definition=defn, coefficients=coeffs, p_power=m, order=order)

@@ -1,0 +1,134 @@
+"""Trailing wheel with the Von Schlippe and exact-string tyres: quasi-polynomial, root counts,
+D-subdivision boundaries (notes/tyre-models.md 3; Figs 6.2-6.3)."""
+import numpy as np
+import pytest
+from hypothesis import given, settings, strategies as st
+
+import shimmy_sym as ss
+from shimmy_sym.dsubdivision import trace_delay
+
+VS = ss.model("trailing_wheel", tyre="von_schlippe")
+EX = ss.model("trailing_wheel", tyre="exact_string")
+ST = ss.model("trailing_wheel")
+BOX = dict(x=("V", 0.05, 20), y=("e", -1, 5))
+
+
+def test_names_and_parameters():
+    assert VS.tyre == "von_schlippe" and VS.tyre_forces == "normalised"
+    assert list(VS.parameters) == list(ST.parameters)            # same names as the tangent model
+    string = ss.model("trailing_wheel", tyre="von_schlippe", tyre_forces="string")
+    assert "t" not in string.parameters                           # the string fixes its own trail
+    assert ss.model("trailing_wheel", tyre="exact_string").p_power == 2
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(tyre="von_schlippe", tyre_forces="rubber"), "tyre_forces must be one of"),
+    (dict(tyre="straight_tangent", tyre_forces="string"), "tyre_forces applies to the tyres with memory"),
+    (dict(tyre="brush"), "tyre must be one of"),
+])
+def test_bad_model_options(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        ss.model("trailing_wheel", **kwargs)
+
+
+@pytest.mark.parametrize("params, match", [
+    (dict(V=0.0), "'V' must be > 0"), (dict(V=1.0, a=0.0), "'a' must be > 0"),
+    (dict(V=1.0, sigma=-1.0), "'sigma' must be > 0"), (dict(V=float("nan")), "must be finite"),
+    (dict(V=1.0, t=0.5, bogus=1), "unknown parameter"),
+])
+def test_bad_parameters(params, match):
+    with pytest.raises(ValueError, match=match):
+        VS.unstable_count(**params)
+
+
+def test_string_variant_rejects_t():
+    with pytest.raises(ValueError, match="unknown parameter"):
+        ss.model("trailing_wheel", tyre="von_schlippe", tyre_forces="string").unstable_count(V=1.0, t=0.5)
+
+
+def test_characteristic_function_vanishes_at_rightmost_roots():
+    p = dict(V=4.0, e=1.0, k=0.1)
+    roots = VS.rightmost_roots(**p)
+    F = VS.characteristic_function(roots, **p)
+    assert np.max(np.abs(F)) < 1e-9 * np.max(np.abs(VS.coefficients(**p)))
+
+
+def test_long_wavelength_limit_roots_approach_the_tangent_model():
+    """At high speed the shimmy mode has a long wavelength: Von Schlippe and tangent roots agree (text: the
+    deviations are appreciable at low V, where the path frequency is high)."""
+    p = dict(V=30.0, e=2.0, k=0.05)
+    vs = VS.rightmost_roots(**p)[0]
+    stt = ST.eigenvalues(**p)
+    stt = stt[np.argmin(np.abs(stt - vs))]
+    assert abs(vs - stt) < 0.05 * abs(stt)
+
+
+@settings(max_examples=40, deadline=None)
+@given(V=st.floats(0.1, 20), e=st.floats(-1, 5), k=st.floats(0, 0.6), kappa=st.floats(0, 0.4),
+       c_psi=st.floats(0, 1), sigma=st.floats(1, 5), a=st.floats(0.3, 1.5))
+def test_argument_principle_equals_newton_roots(V, e, k, kappa, c_psi, sigma, a):
+    """Two independent root counts: the phase of F(i w) and vectorised Newton (rightmost_roots raises if
+    its right-half-plane roots disagree with the argument principle)."""
+    p = dict(V=V, e=e, k=k, kappa=kappa, c_psi=c_psi, sigma=sigma, a=a)
+    roots = VS.rightmost_roots(**p)
+    assert bool(VS.is_stable(**p)) == bool(len(roots) == 0 or roots[0].real < 0) or abs(roots[0].real) < 1e-6
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("model", [VS, EX], ids=["von_schlippe", "exact_string"])
+def test_d_subdivision_boundaries_vs_brute_force(model):
+    """On random configurations and lines V = const, every change of the rightmost root's sign (brute force
+    on a fine e-grid, Newton roots) lies at a traced crossing with stability flag, and vice versa."""
+    rng = np.random.default_rng(7)
+    for _ in range(3):
+        fixed = dict(k=rng.uniform(0.05, 0.5), kappa=rng.uniform(0, 0.3), c_psi=rng.uniform(0, 0.5))
+        curves = trace_delay(model, **BOX, **fixed)
+        for V in rng.uniform(0.5, 19, 2):
+            e = np.linspace(-1, 5, 121)
+            stable = np.array([len(r) == 0 or r[0].real < 0
+                               for r in (model.rightmost_roots(V=V, e=x, **fixed) for x in e)])
+            changes = 0.5 * (e[:-1] + e[1:])[np.diff(stable.astype(int)) != 0]
+            traced = []
+            for b in curves:
+                for c in b.crossings("V", V):
+                    j = np.argmin(np.abs(b.y - c) + np.abs(b.x - V))
+                    if b.stability[j]:
+                        traced.append(c)
+            traced = np.sort(traced)
+            assert len(traced) == len(changes), (fixed, V, traced, changes)
+            assert np.all(np.abs(traced - changes) <= 0.5 * (e[1] - e[0]) + 1e-9)
+
+
+def test_boundary_points_have_roots_on_the_axis():
+    curves = ss.trace(VS, **BOX, k=0.2)
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    assert osc and all(b.residual < 1e-9 for b in curves)
+    b = osc[0]
+    for j in range(0, len(b), max(1, len(b) // 5)):
+        F = VS.characteristic_function(1j * b.omega_s[j], V=b.x[j], e=b.y[j], k=0.2)
+        assert abs(F) < 1e-8 * np.abs(VS.coefficients(V=b.x[j], e=b.y[j], k=0.2)).max()
+        assert np.isclose(b.omega[j], b.omega_s[j] * b.x[j])
+    d = b.to_dict()
+    assert len(d["stability"]) == len(b)
+
+
+def test_crossings_are_refined_to_rounding():
+    curves = ss.trace(VS, **BOX, k=0.1)
+    es = np.concatenate([b.crossings("V", 8.0) for b in curves if b.kind == "oscillatory"])
+    assert len(es) == 2
+    for e in es:
+        r = VS.rightmost_roots(V=8.0, e=e, k=0.1)
+        assert abs(r[0].real) < 1e-12
+
+
+def test_divergent_boundary_is_the_steady_state_line():
+    """F(0) = e + t + c_psi (6.18) for every tyre model: the divergent boundary is e = -(t + c_psi)."""
+    curves = [b for b in ss.trace(VS, **BOX, k=0.1, c_psi=0.2) if b.kind == "divergent"]
+    assert len(curves) == 1 and np.allclose(curves[0].y, -0.7, atol=1e-10)
+
+
+def test_chart_accepts_delay_models():
+    import matplotlib
+    matplotlib.use("Agg")
+    ax = ss.stability_chart(VS, resolution=20, k=0.3, **BOX)
+    assert ax.boundaries[None]
