@@ -314,7 +314,7 @@ def _stability_flags(model, plane, pts2, delta=2e-3):
     return (np.minimum(plus, minus) == 0) & (np.maximum(plus, minus) > 0)
 
 
-def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=80, seed_grid=7, h_max=None, **fixed) -> list:
+def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9, h_max=None, **fixed) -> list:
     """D-subdivision boundaries of a :class:`~shimmy_sym.delay.DelayModel` in a parameter box.
 
     Parameters
@@ -329,7 +329,9 @@ def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=80, seed_grid=7, h_max
     n_omega : int
         Frequencies of the seed sweep (geometric from ``2e-3 omega_max``).
     seed_grid : int
-        Newton starts per axis of the box at each seed frequency.
+        Newton starts per axis of the box at each seed frequency.  Narrow tongues (e.g. the exact string at
+        zero damping and V < 0.2) may need more seeds; the chart shading (argument principle) does not
+        depend on them.
     h_max : float, optional
         Largest continuation step in box units (default 0.02).
     **fixed

@@ -23,10 +23,10 @@ import math
 
 import numpy as np
 
-__all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors"]
+__all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors", "energy_balance"]
 
-#: tyre models with a frequency response here (the exact stretched string: later)
-TYRE_MODELS = ("straight_tangent", "single_point", "von_schlippe")
+#: tyre models with a frequency response here
+TYRE_MODELS = ("straight_tangent", "single_point", "von_schlippe", "exact_string")
 
 
 def _check_lengths(a, sigma, t):
@@ -44,21 +44,20 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point", "von_schlippe"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}
     omega_s : float or array
         Path frequency [1/a_o] (``2 pi / lambda``), > 0.
     a, sigma, t : float
         Half contact length, relaxation length, pneumatic trail [a_o].
     """
     if tyre not in TYRE_MODELS:
-        raise ValueError(f"tyre must be one of {TYRE_MODELS} (the exact string is not available "
-                         f"yet), got {tyre!r}")
+        raise ValueError(f"tyre must be one of {TYRE_MODELS}, got {tyre!r}")
     _check_lengths(a, sigma, t)
     w = np.asarray(omega_s, dtype=float)
     if not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError(f"omega_s (path frequency 2 pi/lambda) must be finite and > 0, got {omega_s!r}")
-    if tyre == "von_schlippe" and np.any(np.asarray(a) <= 0):
-        raise ValueError("the Von Schlippe model needs a half contact length a > 0")
+    if tyre in ("von_schlippe", "exact_string") and np.any(np.asarray(a) <= 0):
+        raise ValueError(f"the {tyre} model needs a half contact length a > 0")
     return _responses_at(tyre, 1j * w, a, sigma, t)   # harmonic motion: d/ds -> i omega_s
 
 
@@ -70,6 +69,23 @@ def _responses_at(tyre, p, a, sigma, t):
     straight contact line, forces normalised to C_Falpha and t: F_y = C_Falpha (v1 + v2) / (2 (sigma + a)),
     M_z = t C_Falpha (v1 - v2) / (2 a).
     """
+    if tyre == "exact_string":
+        # whole contact line v(x) = y1 e^{-(a - x) p} - ybar - x psi; string forces, moment scaled to trail t
+        E = np.exp(-2 * a * p)
+        cc = 1.0 / (2 * (sigma + a) ** 2)                      # c_c / C_Falpha (steady state)
+        t_string = a * (sigma ** 2 + a * sigma + a ** 2 / 3) / (sigma + a) ** 2
+        out = []
+        for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):
+            v = (psi_in * (1 - a * p) - p * y_in) / (p + 1 / sigma)
+            y1 = y_in + a * psi_in + v
+            v2 = y1 * E - (y_in - a * psi_in)
+            int_v = y1 * (1 - E) / p - 2 * a * y_in
+            int_xv = y1 * (a * (1 + E) / p - (1 - E) / p ** 2) - 2 * a ** 3 / 3 * psi_in
+            F = cc * (sigma * (v + v2) + int_v)
+            M = cc * (sigma * (sigma + a) * (v - v2) + int_xv) * t / t_string
+            out.append((F, M))
+        (A, C), (B, D) = out
+        return A, B, C, D
     if tyre == "von_schlippe":
         out = []
         for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):
@@ -90,7 +106,7 @@ def work_per_cycle(tyre: str, eta, xi, wavelength, a=1.0, sigma=3.0, t=0.5):
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point", "von_schlippe"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}
     eta : float or array
         Amplitude ratio of ybar to psi [a_o per rad], (6.67)-(6.68).
     xi : float or array
@@ -115,7 +131,7 @@ def zero_energy_circle(tyre: str, wavelength, a=1.0, sigma=3.0, t=0.5):
 
     Parameters
     ----------
-    tyre : {"straight_tangent", "single_point", "von_schlippe"}
+    tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}
     wavelength : float or array
         Wavelength lambda [a_o], > 0.
     a, sigma, t : float
@@ -194,3 +210,90 @@ def mode_phasors(model, **params) -> list:
         out.append({"root": root, "eta": abs(r), "xi": math.atan2(r.imag, r.real), "wavelength": wavelength,
                     "inside": inside, "energy_inflow": power > 0, "circle": (float(xc), float(yc), float(radius))})
     return out
+
+
+def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
+    """Energy flow of Sec. 6.4.2 along a simulated trajectory of the linear trailing wheel, (6.76)-(6.83).
+
+    The motion is integrated from the model's own state-space realisation in the path coordinate
+    (:meth:`~shimmy_sym.model.Model.state_space` with ``time=False``, outputs psi, ybar, F_y, v1), together
+    with the four energy integrals as quadrature states (per ``C_Falpha a_o``, s in units of a_o):
+
+    * driving energy ``dE = F_y psi ds`` (6.80),
+    * excitation work ``dW = (F_y dybar/ds + M_z dpsi/ds) ds`` (6.78),
+    * tyre potential energy ``dU = (F_y (psi - dybar/ds) - M_z dpsi/ds - F_y alpha') ds`` (6.79),
+    * dissipation ``dD = F_y alpha' ds`` (6.76)-(6.77),
+
+    with ``alpha' = v1/sigma`` (6.6) and ``M_z = -t F_y - kappa* dpsi/ds`` ((6.3)-(6.5)).  The balance
+    (6.81) ``E = W + U + D`` holds by construction of (6.79); what the trajectory tests is the rest:
+    with the lag (6.7), ``dU/ds = d/ds(sigma alpha'^2 / 2) + (a + t) alpha' dpsi/ds``, so over a cycle
+    ``U = (a + t) oint alpha' dpsi`` (``U_closed_form``), which is **not** zero unless alpha' and psi are in
+    phase (the text before (6.82) says U = 0 over a cycle; see docs/energy.md); and ``W`` equals the work
+    of the steer damping ``(k V + kappa*) oint psi'^2 ds`` plus the change of the wheel's own energy.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")`` (straight tangent or single point; C_gyr = 0).
+    distance : float
+        Travelled distance s/a_o to simulate, > 0.
+    psi0 : float
+        Initial yaw angle [rad] (other states zero) unless ``x0`` is given.
+    x0 : array, optional
+        Initial state of the realisation.
+    **params
+        Scalar parameter values.
+
+    Returns
+    -------
+    dict
+        ``s`` (samples), ``E``, ``W``, ``U``, ``D`` (cumulative, arrays), ``residual`` (max |E - W - U - D| /
+        max |E|), ``U_closed_form`` (the expression above, array), ``damper_work`` (array),
+        ``mechanical_energy`` (``V^2 psi'^2/2 + c_psi psi^2/2``, array).
+    """
+    from scipy.integrate import solve_ivp
+    if model.name != "trailing_wheel" or getattr(model, "is_delay", False):
+        raise ValueError(f"energy_balance needs the trailing_wheel with straight_tangent or single_point tyre, "
+                         f"got {model.key!r}")
+    if not (np.isfinite(distance) and distance > 0):
+        raise ValueError(f"distance must be a finite travelled distance > 0 [a_o], got {distance!r}")
+    p = {n: (params[n] if n in params else s.default) for n, s in model.parameter_specs.items()}
+    if p.get("C_gyr", 0.0):
+        raise ValueError("energy_balance covers C_gyr = 0 (the gyroscopic couple is not a tyre force of 6.4.2)")
+    A, _, C, _ = model.state_space(time=False, **params)
+    sigma = p["sigma"] + (p["a"] if model.tyre == "single_point" else 0.0)   # relaxation length of the lag
+    a = p["a"] if model.tyre != "single_point" else 0.0
+    t, kap, V, k, c_psi = p["t"], p["kappa"], p["V"], p["k"], p["c_psi"]
+    CA = C @ A
+    n = A.shape[0]
+
+    def outputs(x):
+        psi, ybar, F, v1 = C @ x
+        dpsi, dybar = CA[0] @ x, CA[1] @ x
+        alpha = v1 / sigma
+        M = -t * F - kap * dpsi
+        return psi, ybar, F, alpha, dpsi, dybar, M
+
+    def rhs(s, z):
+        x = z[:n]
+        psi, ybar, F, alpha, dpsi, dybar, M = outputs(x)
+        return np.concatenate([A @ x, [F * psi, F * dybar + M * dpsi, F * (psi - dybar) - M * dpsi - F * alpha,
+                                       F * alpha, (k * V + kap) * dpsi ** 2, (a + t) * alpha * dpsi]])
+
+    if x0 is None:
+        # psi = psi0 at rest: solve C[0] x = psi0 with psi' = ybar' = v1 = 0 (least squares on the realisation)
+        rows = np.vstack([C[0], CA[0], C[3]])
+        x0 = np.linalg.lstsq(rows, np.array([psi0, 0.0, 0.0]), rcond=None)[0]
+    z0 = np.concatenate([np.asarray(x0, dtype=float), np.zeros(6)])
+    s = np.linspace(0.0, float(distance), 4001)
+    sol = solve_ivp(rhs, (0.0, float(distance)), z0, method="DOP853", rtol=1e-12, atol=1e-15, t_eval=s)
+    X = sol.y[:n]
+    E, W, U, D, damper, cross = sol.y[n:]
+    alpha = (C[3] @ X) / sigma
+    dpsi = CA[0] @ X
+    psi = C[0] @ X
+    U_closed = 0.5 * sigma * (alpha ** 2 - alpha[0] ** 2) + cross
+    mech = 0.5 * V ** 2 * dpsi ** 2 + 0.5 * c_psi * psi ** 2
+    scale = max(np.max(np.abs(E)), 1e-300)
+    return {"s": sol.t, "E": E, "W": W, "U": U, "D": D, "residual": float(np.max(np.abs(E - W - U - D)) / scale),
+            "U_closed_form": U_closed, "damper_work": damper, "mechanical_energy": mech}

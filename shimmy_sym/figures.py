@@ -702,7 +702,8 @@ def fig_6_20():
     fig, ax = plt.subplots(figsize=(7, 6))
     th = np.linspace(0, 2 * np.pi, 400)
     lams = (6.0, 12.0, 24.0, 60.0)
-    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--")}
+    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
+              "exact_string": ("C2", "-.")}
     checks = []
     through = []
     for tyre, (col, ls) in styles.items():
@@ -714,7 +715,7 @@ def fig_6_20():
                 ax.annotate(f"λ={lam:g}a", (xc, yc - r), fontsize=7, xytext=(0, -9), textcoords="offset points")
             through.append(abs(np.hypot(-4 - xc, yc) - r))
     checks.append(Check("every circle passes through (-(sigma + a), 0)", "all thin-tyre models (text of 6.4.1)",
-                        f"max distance {max(through):.1e} over 12 circles", max(through) < 1e-10))
+                        f"max distance {max(through):.1e} over {len(through)} circles", max(through) < 1e-10))
     st_t = [abs(np.hypot(0.5 - xc, yc) - r) for xc, yc, r in (zero_energy_circle("straight_tangent", L) for L in lams)]
     checks.append(Check("straight tangent circles pass through (t, 0)", "text under (6.75)",
                         f"max distance {max(st_t):.1e}", max(st_t) < 1e-10))
@@ -741,14 +742,179 @@ def fig_6_20():
         "inside the corresponding circle). At smaller wavelengths the circle belonging to the straight tangent "
         "approximation begins to appreciably deviate from the exact or Von Schlippe representation.",
         fig, "a = 1, sigma = 3, t = 0.5; lambda = 6, 12, 24, 60 a; circles from the tyre frequency responses "
-        "(shimmy_sym.energy); Von Schlippe with forces normalised to C_Falpha and t.",
-        "The wavelengths are chosen; the exact string is not drawn yet.", checks)
+        "(shimmy_sym.energy); Von Schlippe and exact string with forces normalised to C_Falpha and t.",
+        "The wavelengths are chosen.", checks)
+
+
+def fig_6_2_low_speed():
+    from .dsubdivision import trace_delay
+    plt = _plt()
+    ex, vs, st = model("trailing_wheel", tyre="exact_string"), model("trailing_wheel", tyre="von_schlippe"), \
+        model("trailing_wheel")
+    box = dict(x=("V", 0.1, 2.0), y=("e", -1, 5))
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    checks = []
+    for ax, k in zip(axs, (0.0, 0.02)):
+        from .charts import _shade
+        X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))
+        _shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
+        curves = trace_delay(ex, **box, omega_max=80, n_omega=300, seed_grid=11, k=k)
+        for b in curves:
+            ax.plot(b.x, b.y, color="C3", lw=0.4, ls=":")
+            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color="C3", lw=1.0)
+        ax.set_xlim(0.1, 2.0)
+        ax.set_ylim(-1, 5)
+        ax.set_xlabel(r"$\underline{V}$ [-]")
+        ax.set_ylabel(r"$\underline{e}$ [-]")
+        ax.set_title(f"exact string, k = {k:g} (grey: unstable)", fontsize=9)
+        V = np.linspace(0.1, 2.0, 4000)
+        stable = {name: unstable_count(m, V=V, e=3.0, k=k) == 0 for name, m in (("exact", ex), ("VS", vs), ("tangent", st))}
+        windows = {n: int(np.sum(np.diff(s.astype(int)) == 1) + int(s[0])) for n, s in stable.items()}
+        text = ", ".join(f"{n}: {w}" for n, w in windows.items())
+        if k == 0.0:
+            checks.append(Check("k = 0, e = 3, V = 0.1-2: stable speed ranges", "alternating stable and unstable "
+                                "ranges with the exact theory (Stepan 1997); none for the tangent model (6.20)",
+                                text, windows["exact"] >= 5 and windows["tangent"] == 0,
+                                "Von Schlippe shows the same alternation"))
+        else:
+            cr = np.sort(np.concatenate([b.crossings("e", 3.0) for b in curves if b.kind == "oscillatory"]))
+            ch = V[:-1][np.diff(unstable_count(ex, V=V, e=3.0, k=k)) != 0]
+            ok = len(cr) == len(ch) and np.allclose(cr, ch, atol=2 * (V[1] - V[0]))
+            checks.append(Check(f"k = {k}: stable speed ranges along e = 3", "fewer with a little damping", text,
+                                windows["exact"] < 5))
+            checks.append(Check("D-subdivision crossings vs root counts along e = 3", "the same speeds",
+                                f"{len(cr)} traced, {len(ch)} count changes", ok))
+    fig.suptitle("Low speed (V < 2): exact stretched string, unstable areas and D-subdivision boundaries")
+    fig.tight_layout()
+    return FigureResult(
+        "6.2b", "Low-speed detail of Fig. 6.2 with the exact string",
+        "The text under Fig. 6.2: at small values of V (< ca. 2), at very low damping, alternative stable and "
+        "unstable ranges appear to arise when the exact theory is applied (Stepan 1997).", fig,
+        "a = 1, sigma = 3, t = 0.5 (exact string with the moment normalised to t), c_psi = kappa* = 0; "
+        "k = 0 and 0.02; shading by the argument-principle root count, red: D-subdivision stability boundaries.",
+        "Damping levels and the line e = 3 chosen.", checks)
+
+
+def fig_6_21():
+    from .energy import mode_phasors
+    plt = _plt()
+    yl = model("yaw_lateral")
+    A, B = points_a_b()
+    speeds = (2.0, 4.0, 6.0, 8.0)
+    th = np.linspace(0, 2 * np.pi, 300)
+    fig, axs = plt.subplots(1, 2, figsize=(10, 5))
+    checks = []
+    for ax, (name, pt, boundary_mode) in zip(axs, (("A", A, 1), ("B", B, 2))):
+        on, off, shapes = [], [], []
+        for n, V in enumerate(speeds):
+            modes = sorted(mode_phasors(yl, V=V, f=pt["e"], **pt, **F_E), key=lambda m: m["root"].imag)
+            for idx, md in enumerate(modes, start=1):
+                xc, yc, r = md["circle"]
+                x, y = md["eta"] * math.cos(md["xi"]), md["eta"] * math.sin(md["xi"])
+                col = f"C{n}"
+                if idx == boundary_mode:
+                    ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, lw=0.8,
+                            label=f"V = {V:g}, λ = {md['wavelength']:.1f} a")
+                    on.append(abs(math.hypot(x - xc, y - yc) - r) / r)
+                    shapes.append(md["eta"] * np.exp(1j * md["xi"]))
+                    ax.plot([0, x], [0, y], color=col, lw=1.5)
+                    ax.plot([x], [y], "o", color=col, ms=4)
+                else:
+                    off.append(math.hypot(x - xc, y - yc) / r)   # outside: > 1 (its own circle, not drawn)
+                    ax.plot([x], [y], "x", color=col, ms=5)
+        checks.append(Check(f"case {name}: mode {boundary_mode} on the zero-energy circles", "phasor end point remains "
+                            "on the (changing) circles", f"max |distance - radius| / radius = {max(on):.1e}",
+                            max(on) < 1e-6))
+        checks.append(Check(f"case {name}: the other mode", "outside the circles (stable)",
+                            f"min distance / radius = {min(off):.3f}", min(off) > 1.0))
+        if name == "A":
+            spread = float(np.max(np.abs(np.array(shapes) - shapes[0])) / abs(shapes[0]))
+            checks.append(Check("case A: mode 1 shape", "remains unchanged when the speed is varied",
+                                f"relative change over V = 2 ... 8: {spread:.1e}", spread < 1e-6))
+        ax.plot([-4], [0], "ko", ms=3)
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.axvline(0, color="0.7", lw=0.5)
+        ax.set_aspect("equal")
+        ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
+        ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
+        ax.set_title(f"case {name} (c_psi = {pt['c_psi']:.3f}): mode {boundary_mode} (o), other mode (x)", fontsize=9)
+        ax.legend(fontsize=7, loc="lower left")
+    fig.suptitle("Fig. 6.21: zero-energy circles and mode phasors for cases A and B of Fig. 6.17")
+    fig.tight_layout()
+    return FigureResult(
+        "6.21", "Zero-energy circles for cases A and B",
+        "Zero energy circles for the cases A and B of Fig.6.17 indicating the mode shape of mode 1 at the "
+        "boundary of stability in case A and the same for mode 2 in case B.", fig,
+        "Fig. 6.17's system (f = e = 1, straight tangent, no damping, no gyroscopic coupling), points A and B "
+        "of Figs 6.18-6.19; phasors from the eigenvectors (Model.mode_shapes), circles of each mode's wavelength.",
+        "Speeds V = 2, 4, 6, 8 chosen; the other mode's own circle is not drawn (its distance is checked).", checks)
+
+
+def fig_tyre_responses():
+    from .energy import tyre_response
+    plt = _plt()
+    lam = np.geomspace(3, 300, 1500)
+    w = 2 * np.pi / lam
+    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
+              "exact_string": ("C2", "-.")}
+    fig, axs = plt.subplots(2, 3, figsize=(12, 7))
+    resp = {tyre: tyre_response(tyre, w) for tyre in styles}
+    st_kappa = resp["straight_tangent"][2] - 0.3 * 1j * w          # + M_z* of (6.5) with kappa* = 0.3
+    for row, (label, idx) in enumerate(((r"$F_y/(C_{F\alpha}\psi)$", 0), (r"$M_z/(C_{F\alpha} a\psi)$", 2))):
+        for tyre, (col, ls) in styles.items():
+            H = resp[tyre][idx]
+            axs[row, 0].semilogx(lam, np.abs(H), color=col, ls=ls, label=tyre.replace("_", " "))
+            axs[row, 1].semilogx(lam, np.degrees(np.unwrap(np.angle(H))), color=col, ls=ls)
+            axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
+        if idx == 2:
+            axs[row, 0].semilogx(lam, np.abs(st_kappa), color="C1", lw=0.8, label=r"tangent + $\kappa^*=0.3$")
+            axs[row, 2].plot(st_kappa.real, st_kappa.imag, color="C1", lw=0.8)
+        axs[row, 0].set_ylabel("amplitude " + label)
+        axs[row, 1].set_ylabel("phase [deg]")
+        axs[row, 2].set_xlabel("Re")
+        axs[row, 2].set_ylabel("Im " + label)
+        axs[row, 2].set_aspect("equal", adjustable="datalim")
+    for ax in axs[:, :2].ravel():
+        ax.set_xlabel(r"wavelength $\lambda/a$")
+    axs[0, 0].legend(fontsize=7)
+    axs[1, 0].legend(fontsize=7)
+    fig.suptitle("Tyre responses to a yaw oscillation about the wheel centre (sigma = 3a, t = 0.5a)")
+    fig.tight_layout()
+    checks = []
+    long = max(abs(resp[t][i][-1] - resp["straight_tangent"][i][-1]) for t in styles for i in (0, 2))
+    checks.append(Check("long wavelengths (lambda = 300 a)", "all thin-tyre models agree",
+                        f"max difference {long:.1e} (per C_Falpha)", long < 5e-3))
+    steady = [tyre_response(t, 1e-6)[i] for t in styles for i in (0, 2)]
+    checks.append(Check("steady state (lambda -> inf)", "F_y = C_Falpha psi, M_z = -t C_Falpha psi",
+                        f"max deviation {max(abs(s - (1 if k % 2 == 0 else -0.5)) for k, s in enumerate(steady)):.1e}",
+                        max(abs(s - (1 if k % 2 == 0 else -0.5)) for k, s in enumerate(steady)) < 1e-4))
+    for tyre in ("von_schlippe", "exact_string"):
+        M = np.abs(resp[tyre][2])
+        dip = float(lam[np.argmin(np.where(lam < 40, M, np.inf))])
+        checks.append(Check(f"{tyre}: aligning-moment dip", "near lambda = 12a for sigma = 3a (kinematic shimmy)",
+                            f"lambda = {dip:.2f} a, |M_z| = {M.min():.3f}", 10.0 <= dip <= 14.0))
+    dev = float(np.max(np.abs(resp["exact_string"][2] - resp["von_schlippe"][2])[lam >= 6]) / 0.5)
+    checks.append(Check("Von Schlippe vs exact string", "'almost exact'",
+                        f"max |M_z difference| / (t C_Falpha) for lambda >= 6a: {dev:.3f}", dev < 0.05))
+    sel = (lam >= 8) & (lam <= 40)
+    err0 = float(np.max(np.abs(resp["straight_tangent"][2] - resp["exact_string"][2])[sel]))
+    err1 = float(np.max(np.abs(st_kappa - resp["exact_string"][2])[sel]))
+    checks.append(Check("straight tangent + kappa* = 0.3 (C_Mphi = 0.6 a C_Malpha)",
+                        "improved aligning torque response (text under Fig. 6.2, Fig. 5.27)",
+                        f"max |M_z error| vs exact string for lambda = 8-40 a: {err0:.3f} -> {err1:.3f}", err1 < err0))
+    return FigureResult(
+        "5.27", "Tyre frequency responses (the chapter's reference to Figs 5.23-5.27)",
+        "Side force and aligning torque responses of the four tyre models to a yaw oscillation of the wheel "
+        "about its centre, against wavelength: amplitude, phase and Nyquist form.", fig,
+        "a = 1, sigma = 3, t = 0.5; shimmy_sym.energy.tyre_response (Von Schlippe and exact string normalised to "
+        "C_Falpha and t).", "Wavelength range 3-300 a chosen.", checks)
 
 
 FIGURES = {"6.2": fig_6_2, "6.3": fig_6_3, "6.4": fig_6_4, "6.6": fig_6_6, "6.7": fig_6_7, "6.8": fig_6_8,
            "6.9": fig_6_9, "6.10": fig_6_10, "6.11": fig_6_11, "6.12": fig_6_12, "6.13": fig_6_13,
            "6.14": fig_6_14, "6.15": fig_6_15, "6.16": fig_6_16, "6.17": fig_6_17, "6.18": fig_6_18,
-           "6.19": fig_6_19, "6.20": fig_6_20}
+           "6.19": fig_6_19, "6.20": fig_6_20, "6.21": fig_6_21, "5.27": fig_tyre_responses,
+           "6.2b": fig_6_2_low_speed}
 
 
 def build(numbers=None, out: Path | None = None, quiet=False):

@@ -127,3 +127,39 @@ def test_von_schlippe_response_checks():
     lams = np.linspace(4, 40, 721)
     M_psi = tyre_response("von_schlippe", 2 * np.pi / lams)[2]
     assert lams[np.argmin(np.abs(M_psi))] == pytest.approx(12, abs=1.0)
+
+
+# ----------------------------------------------------------------------------- Sec. 6.4.2 energy balance
+def _boundary_cycle(e, V=5.0):
+    import shimmy_sym as ss
+    m = ss.model("trailing_wheel")
+    curves = ss.trace(m, x=("V", 0.05, 20), y=("k", 0.0, 1.0), e=e)
+    k = float(np.concatenate([b.crossings("V", V) for b in curves if b.kind == "oscillatory"])[0])
+    a = m.coefficients(V=V, e=e, k=k)
+    return m, k, 2 * np.pi / np.sqrt(a[3] / a[1])     # wavelength from (6.22)
+
+
+@pytest.mark.parametrize("e", [0.0, 2.0, 3.0])
+def test_energy_balance_along_a_periodic_trajectory(e):
+    """(6.76)-(6.81) integrated along the simulated motion on the stability boundary (a periodic orbit):
+    the balance closes to 1e-8 relative, the excitation work per cycle equals the damper's, and the
+    potential-energy term per cycle is (a + t) oint alpha' dpsi - not zero (text before (6.82))."""
+    from shimmy_sym.energy import energy_balance
+    m, k, lam = _boundary_cycle(e)
+    r = energy_balance(m, 10 * lam, V=5.0, e=e, k=k)
+    assert r["residual"] < 1e-8
+    i = np.searchsorted(r["s"], 9 * lam)
+    cyc = {key: r[key][-1] - r[key][i] for key in ("E", "W", "U", "D", "damper_work", "U_closed_form")}
+    assert abs(cyc["W"] - cyc["damper_work"]) <= 1e-6 * abs(cyc["E"])       # periodic: wheel energy returns
+    assert abs(cyc["U"] - cyc["U_closed_form"]) <= 1e-8 * abs(cyc["E"])
+    assert abs(r["mechanical_energy"][-1] / r["mechanical_energy"][i] - 1) < 1e-6
+    assert abs(cyc["U"]) > 0.05 * abs(cyc["E"])    # finding: U over a cycle is 10-18 % of E here, not 0
+
+
+def test_energy_balance_bad_input():
+    import shimmy_sym as ss
+    from shimmy_sym.energy import energy_balance
+    with pytest.raises(ValueError, match="distance must be"):
+        energy_balance(ss.model("trailing_wheel"), -1.0, V=5.0)
+    with pytest.raises(ValueError, match="straight_tangent or single_point"):
+        energy_balance(ss.model("yaw_lateral"), 10.0, V=5.0)
