@@ -83,7 +83,61 @@ def main():
     checks.append(Check("Exercise 6.2", ok_ex,
                         f"k = kappa* = 0: W = {sp.factor(W_ex)} = -(K/V^2) H2, K = pi a_m^2 C_Fa w/(1 + sigma^2 w^2)"
                         " > 0, so H2 > 0 <=> W < 0"))
-    return "Sec. 6.4.1 energy flow (derivations/check_energy.py)", checks
+    checks += energy_balance_checks(th, a, sigma, t, w, eta, xi, am, C, alpha_derived, psi, ybar)
+    return "Sec. 6.4 energy flow (derivations/check_energy.py)", checks
+
+
+def energy_balance_checks(th, a, sigma, t, w, eta, xi, am, C, alpha, psi, ybar):
+    """Sec. 6.4.2: (6.76)-(6.83) for the straight-tangent tyre, and the claim U = 0 over a cycle."""
+    checks = []
+    s = sp.Symbol("s", real=True)
+    f_psi, f_y, f_a = (sp.Function(n, real=True)(s) for n in ("psi", "ybar", "alpha"))
+    F, M = C * f_a, -t * C * f_a                                   # (6.2), (6.4)
+    dE = F * f_psi                                                 # (6.80)
+    dW = F * f_y.diff(s) + M * f_psi.diff(s)                       # (6.78)
+    dU = F * (-f_y.diff(s) + f_psi) - M * f_psi.diff(s) - F * f_a  # (6.79)
+    dD = F * f_a                                                   # (6.76)-(6.77)
+    checks.append(Check("(6.81)", equal(dE - (dW + dU + dD), 0),
+                        "dE = dW + dU + dD holds identically with (6.76), (6.78)-(6.80) (any motion)"))
+    alpha0 = sp.Symbol("alpha_0", real=True)
+    steady = {f_psi: alpha0, f_a: alpha0, f_y: 0}
+    ok683 = equal(dW.subs(steady).doit(), 0) and equal((dE - C * alpha0**2).subs(steady).doit(), 0) \
+        and equal((dD - C * alpha0**2).subs(steady), 0)
+    checks.append(Check("(6.83)", ok683, "steady side slip psi = alpha' = alpha: W = 0, E = D = F_y^2/C_Falpha s"))
+    # the lag (6.7), sigma alpha'' + alpha' = psi - a psi' - ybar', turns (6.79) into
+    #   dU/ds = C sigma alpha' alpha'' + C (a + t) alpha' psi'   (not an exact differential)
+    lag = {f_y.diff(s): f_psi - a * f_psi.diff(s) - sigma * f_a.diff(s) - f_a}
+    dU_lag = sp.expand(dU.subs(lag))
+    closed = C * sigma * f_a * f_a.diff(s) + C * (a + t) * f_a * f_psi.diff(s)
+    checks.append(Check("(6.79) with the lag (6.7)", equal(dU_lag - closed, 0),
+                        "dU/ds = d/ds(C sigma alpha'^2/2) + C (a + t) alpha' dpsi/ds along every motion of the "
+                        "straight-tangent tyre"))
+    # over one cycle of the harmonic motion (6.67)-(6.68): U = C (a + t) oint alpha' dpsi
+    U_cycle = sp.simplify(sp.integrate(sp.expand(sp.expand_trig(C * (a + t) * alpha * sp.diff(psi, th))),
+                                       (th, 0, 2 * sp.pi)))
+    from shimmy_sym.energy import energy_balance
+    import numpy as np
+    import shimmy_sym as ss
+    m = ss.model("trailing_wheel")
+    found = []
+    for e_val in (0.0, 2.0, 3.0):
+        curves = ss.trace(m, x=("V", 0.05, 20), y=("k", 0.0, 1.0), e=e_val)
+        k_b = float(np.concatenate([b.crossings("V", 5.0) for b in curves if b.kind == "oscillatory"])[0])
+        co = m.coefficients(V=5.0, e=e_val, k=k_b)
+        lam = 2 * np.pi / np.sqrt(co[3] / co[1])
+        r = energy_balance(m, 10 * lam, V=5.0, e=e_val, k=k_b)
+        i = np.searchsorted(r["s"], 9 * lam)
+        E_c, U_c = r["E"][-1] - r["E"][i], r["U"][-1] - r["U"][i]
+        found.append(f"e = {e_val:g}, k = {k_b:.4f}: U/E = {U_c / E_c:+.3f}")
+    checks.append(Check("text before (6.82): U = 0 over a cycle", equal(U_cycle, 0),
+                        "finding: with (6.79) and the straight-tangent tyre the potential term does not vanish over "
+                        "a cycle unless alpha' is in phase with psi (or a + t = 0); so E = W + U + D, not (6.82)",
+                        printed="U = 0 over one cycle, E = W + D (6.82)",
+                        derived=f"U = C (a + t) oint alpha' dpsi = {sp.factor(U_cycle)}",
+                        evidence="simulated periodic motions on the stability boundary of the trailing wheel "
+                                 "(V = 5, sigma = 3, t = 0.5; energy_balance, quadrature to 1e-12): "
+                                 + "; ".join(found) + ". No published number depends on it."))
+    return checks
 
 
 if __name__ == "__main__":

@@ -1,6 +1,7 @@
 """Derive the trailing wheel with tyre memory (Von Schlippe, exact string) and write its evaluators.
 
-Outputs per variant ``<key>`` (``trailing_wheel-<tyre>-<tyre_forces>``): ``<key>.quasi.casadi``
+Outputs per variant ``<key>`` (``trailing_wheel-<tyre>-<tyre_forces>``): ``<key>.quasi.casadi`` (and its C
+source ``c/<key>.quasi.c``, compiled at first use)
 (casadi Function ``p[P] -> (c, dc)``: the coefficients ``c_jk`` of the quasi-polynomial
 ``Q = sum c_jk p^k E^j``, ``E = exp(-2 a p)``, flattened row-major over (j, k), and their Jacobian
 with respect to the parameters) and ``<key>.json`` (metadata); ``latex/trailing_wheel_delay.tex``.
@@ -14,7 +15,7 @@ from pathlib import Path
 import casadi as ca
 import sympy as sp
 
-from shimmy_sym.symbolic.codegen import to_casadi
+from shimmy_sym.symbolic.codegen import c_source, to_casadi
 from shimmy_sym.symbolic.delay import DELAY_TYRES, TYRE_FORCES, delay_symbol, derive_quasi_polynomial
 from shimmy_sym.symbolic.generate import tex, tex_text
 from shimmy_sym.symbolic.models import p_dist
@@ -53,7 +54,8 @@ def variant_files(tyre: str, forces: str) -> dict:
         "citation": defn.citation, "variable": "p",
         "variable_meaning": "p: Laplace variable per unit non-dimensional distance s/a_o (6.12)",
         "parameters": [asdict(p) for p in defn.parameters],
-        "function": f"{key}.quasi.casadi", "shape": list(shape), "order": q.order, "p_power": q.p_power,
+        "function": f"{key}.quasi.casadi", "c_source": f"c/{key}.quasi.c", "c_name": fn.name(),
+        "shape": list(shape), "order": q.order, "p_power": q.p_power,
         "delay": "E = exp(-2 a p)",
         "coefficients": {f"{j},{k}": str(c) for (j, k), c in sorted(q.coefficients.items())},
         "latex": {"quasi_polynomial": latex_q + " = 0",
@@ -62,6 +64,7 @@ def variant_files(tyre: str, forces: str) -> dict:
                                             for num, eq in defn.equations)},
     }
     return {f"{key}.quasi.casadi": header(SCRIPT) + fn.serialize() + "\n",
+            f"c/{key}.quasi.c": header(SCRIPT, "//") + c_source(fn),
             f"{key}.json": json.dumps(meta, indent=1, sort_keys=True) + "\n"}, meta
 
 

@@ -117,8 +117,12 @@ def build_parser() -> argparse.ArgumentParser:
                        help=f"model name ({', '.join(models())}) or a user model path/to/file.py:factory "
                             "(a function returning shimmy_sym.symbolic.define.define_model(...))")
         p.add_argument("--tyre", default=None,
-                       help="tyre model of trailing_wheel: straight_tangent (default, (5.125-127)) or single_point "
-                            "(a = 0, relaxation length sigma + a, (5.130-132))")
+                       help="tyre model of trailing_wheel: straight_tangent (default, (5.125-127)), single_point "
+                            "(a = 0, relaxation length sigma + a, (5.130-132)), or with memory: von_schlippe, "
+                            "exact_string (quasi-polynomial with the delay e^(-2ap); D-subdivision boundaries)")
+        p.add_argument("--tyre-forces", default=None, choices=["normalised", "string"],
+                       help="force law of von_schlippe/exact_string: normalised to C_Falpha and t (default) or the "
+                            "physical string's own trail (t is then not a parameter)")
         p.add_argument("--x", type=_axis, required=True, metavar="NAME=LO:HI",
                        help="abscissa parameter and range, e.g. V=0.05:20 (V_ = V sqrt(I/(C_Fa a^3)), (6.10))")
         p.add_argument("--y", type=_axis, required=True, metavar="NAME=LO:HI",
@@ -170,7 +174,8 @@ def build_parser() -> argparse.ArgumentParser:
     energy.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
                         help="model parameters (V is required), e.g. V=6 c_y=4 beta=0.2")
     energy.add_argument("--circle", metavar="TYRE", default=None,
-                        help="instead of a model: the circle of straight_tangent, single_point or von_schlippe")
+                        help="instead of a model: the circle of straight_tangent, single_point, von_schlippe or "
+                             "exact_string")
     energy.add_argument("--wavelength", type=float, nargs="+", default=None, metavar="LAMBDA",
                         help="wavelengths lambda [a] for --circle")
     energy.add_argument("--json", action="store_true", help="print JSON")
@@ -204,19 +209,19 @@ def latex_document(name: str) -> str:
             "\\date{}\n\\begin{document}\n\\maketitle\n" + body + "\n\\end{document}\n")
 
 
-def _model_of(spec: str, tyre):
+def _model_of(spec: str, tyre, tyre_forces=None):
     """A built-in model name, or ``path/to/file.py:factory`` for a user model."""
     if ":" in spec or spec.endswith(".py"):
-        if tyre is not None:
-            raise ValueError("--tyre applies to built-in models; choose the tyre inside the factory")
+        if tyre is not None or tyre_forces is not None:
+            raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
         from .symbolic.define import load_factory
         return load_factory(spec)
-    return model(spec, tyre)
+    return model(spec, tyre, tyre_forces)
 
 
 def _load(args):
     """Model, fixed values and (optional) Parameters of a chart/boundary request."""
-    m = _model_of(args.model, args.tyre)
+    m = _model_of(args.model, args.tyre, args.tyre_forces)
     fixed = _fixed(args.set)
     params = None
     if args.params:
@@ -227,6 +232,9 @@ def _load(args):
     if args.dimensional:
         if params is None:
             raise ValueError("--dimensional needs --params FILE (the reference quantities a, C_Falpha, I)")
+        if getattr(m, "is_delay", False):
+            raise ValueError(f"--dimensional is not available for the tyre model {m.tyre!r} (D-subdivision works "
+                             "in the non-dimensional groups (6.10)); leave out --dimensional")
         return m, fixed, params
     _numeric(fixed, "--set")
     _numeric({args.x[0]: [args.x[1], args.x[2]], args.y[0]: [args.y[1], args.y[2]]}, "--x/--y")

@@ -23,7 +23,7 @@ import math
 import casadi as ca
 import numpy as np
 
-from .evaluators import generated_dir, load_metadata, read_generated_text
+from .evaluators import _compile, generated_dir, load_metadata, read_generated_text
 from .parameters import ParameterSpec
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayModel", "delay_model"]
@@ -87,7 +87,10 @@ class DelayModel:
         self.shape = tuple(meta["shape"])           # (J + 1, K + 1)
         self.p_power = int(meta["p_power"])
         self.order = int(meta["order"]) - self.p_power
-        self._fn = ca.Function.deserialize(read_generated_text(generated_dir() / meta["function"]))
+        gdir = generated_dir()
+        scalar = ca.Function.deserialize(read_generated_text(gdir / meta["function"]))
+        compiled = _compile(gdir / meta["c_source"], meta["c_name"]) if "c_source" in meta else None
+        self._fn = compiled if compiled is not None else scalar   # compiled C, else the casadi VM
         self._maps = {}
 
     def __repr__(self):
@@ -105,18 +108,25 @@ class DelayModel:
     # ------------------------------------------------------------------ coefficients
     def _coefficient_arrays(self, P, jacobian=False):
         """c (N, J+1, K+1) [and dc (N, J+1, K+1, n_params)] at parameter vectors P (N, n_params)."""
-        P = np.atleast_2d(np.asarray(P, dtype=float))
-        N = P.shape[0]
-        f = self._fn if N == 1 else self._maps.setdefault(N, self._fn.map(N))
-        c, dc = f(P.T)
+        P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
+        N, n_par = P.shape
         J1, K1 = self.shape
-        c = np.asarray(c).T.reshape(N, J1, K1)
+        if N not in self._maps:
+            if len(self._maps) > 32:
+                self._maps.clear()
+            self._maps[N] = self._fn.map(N).buffer()
+        buf, trigger = self._maps[N]
+        # casadi buffers are column-major: (n_par, N) input is P row by row; outputs likewise
+        c = np.empty((N, J1 * K1))
+        dc = np.empty((N, n_par, J1 * K1))
+        buf.set_arg(0, memoryview(P))
+        buf.set_res(0, memoryview(c))
+        buf.set_res(1, memoryview(dc))
+        trigger()
+        c = c.reshape(N, J1, K1)
         if not jacobian:
             return c
-        dc = np.asarray(dc)  # (J1*K1, N*n_params), blocks per point
-        n_par = P.shape[1]
-        dc = dc.reshape(J1 * K1, N, n_par).transpose(1, 0, 2).reshape(N, J1, K1, n_par)
-        return c, dc
+        return c, dc.transpose(0, 2, 1).reshape(N, J1, K1, n_par)
 
     def _params_matrix(self, params):
         cols, shape = self._columns(params)

@@ -111,7 +111,10 @@ def _axis(axis, label):
 
 
 def _model_of(model, tyre):
-    m = model if isinstance(model, Model) else get_model(model, tyre)
+    m = model if isinstance(model, Model) or getattr(model, "is_delay", False) else get_model(model, tyre)
+    if getattr(m, "is_delay", False):
+        raise ValueError(f"dimensional tracing is not available for the tyre model {m.tyre!r} (D-subdivision works "
+                         "in the non-dimensional groups (6.10)): trace it with ss.trace")
     if m.name not in ("trailing_wheel", "yaw_lateral"):
         raise ValueError(f"dimensional tracing supports trailing_wheel and yaw_lateral; {m.name!r} is already "
                          "dimensional (use ss.trace with SI values)")

@@ -183,6 +183,9 @@ def mode_phasors(model, **params) -> list:
         Per oscillatory mode (positive frequency), least damped first: ``root``, ``eta``, ``xi`` [rad],
         ``wavelength`` [a_o], ``inside`` (bool), ``energy_inflow`` (bool), ``circle`` (x_c, y_c, radius).
     """
+    if getattr(model, "is_delay", False):
+        raise ValueError(f"mode_phasors needs a model with eigenvectors (a polynomial model); {model.key!r} has a "
+                         "quasi-polynomial: use the zero-energy circles of its tyre (zero_energy_circle)")
     if model.name not in ("trailing_wheel", "yaw_lateral"):
         raise ValueError(f"mode_phasors needs a model with a tyre, ybar and psi (trailing_wheel, yaw_lateral); "
                          f"got {model.name!r}")

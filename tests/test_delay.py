@@ -132,3 +132,28 @@ def test_chart_accepts_delay_models():
     matplotlib.use("Agg")
     ax = ss.stability_chart(VS, resolution=20, k=0.3, **BOX)
     assert ax.boundaries[None]
+
+
+def test_cli_chart_and_boundary_with_von_schlippe(tmp_path, capsys):
+    import json
+    from shimmy_sym.cli import main
+    out = tmp_path / "vs.png"
+    assert main(["chart", "trailing_wheel", "--tyre", "von_schlippe", "--x", "V=0.05:20", "--y", "e=-1:5",
+                 "--set", "k=0.3", "--resolution", "30", "-o", str(out), "--quiet"]) == 0
+    assert out.stat().st_size > 0
+    assert main(["boundary", "trailing_wheel", "--tyre", "exact_string", "--tyre-forces", "string",
+                 "--x", "V=2:20", "--y", "e=-1:5", "--set", "k=0.3", "--json", "--quiet"]) == 0
+    curves = json.loads(capsys.readouterr().out)
+    assert {c["kind"] for c in curves} == {"oscillatory", "divergent"} and all("stability" in c for c in curves)
+
+
+def test_delay_models_refuse_what_they_do_not_support():
+    from shimmy_sym.energy import mode_phasors
+    with pytest.raises(ValueError, match="quasi-polynomial"):
+        mode_phasors(VS, V=5.0)
+    with pytest.raises(ValueError, match="dimensional tracing is not available"):
+        from shimmy_sym.dimensional import trace_dimensional
+        from shimmy_sym.units import load_parameters
+        from pathlib import Path
+        _, params = load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
+        trace_dimensional(params, VS, x=("V", 1.0, 30.0), y=("e", -0.05, 0.1))
