@@ -74,13 +74,21 @@ def _responses_at(tyre, p, a, sigma, t):
         E = np.exp(-2 * a * p)
         cc = 1.0 / (2 * (sigma + a) ** 2)                      # c_c / C_Falpha (steady state)
         t_string = a * (sigma ** 2 + a * sigma + a ** 2 / 3) / (sigma + a) ** 2
+        # patch integrals int e^{-(a-x)p} dx = (1 - E)/p and int x e^{-(a-x)p} dx = a(1 + E)/p - (1 - E)/p^2;
+        # Taylor series in z = 2ap where |z| is small (the closed forms cancel catastrophically there)
+        z = 2 * a * p
+        small = np.abs(z) < 1e-2
+        with np.errstate(all="ignore"):
+            I0 = np.where(small, 2 * a * (1 - z / 2 + z ** 2 / 6 - z ** 3 / 24 + z ** 4 / 120), (1 - E) / p)
+            I1 = np.where(small, 4 * a ** 2 * (z / 12 - z ** 2 / 24 + z ** 3 / 80 - z ** 4 / 360),
+                          a * (1 + E) / p - (1 - E) / p ** 2)
         out = []
         for psi_in, y_in in ((1.0, 0.0), (0.0, 1.0)):
             v = (psi_in * (1 - a * p) - p * y_in) / (p + 1 / sigma)
             y1 = y_in + a * psi_in + v
             v2 = y1 * E - (y_in - a * psi_in)
-            int_v = y1 * (1 - E) / p - 2 * a * y_in
-            int_xv = y1 * (a * (1 + E) / p - (1 - E) / p ** 2) - 2 * a ** 3 / 3 * psi_in
+            int_v = y1 * I0 - 2 * a * y_in
+            int_xv = y1 * I1 - 2 * a ** 3 / 3 * psi_in
             F = cc * (sigma * (v + v2) + int_v)
             M = cc * (sigma * (sigma + a) * (v - v2) + int_xv) * t / t_string
             out.append((F, M))

@@ -98,7 +98,7 @@ def test_circle_test_is_exact_only_near_the_boundary():
 
 
 @pytest.mark.parametrize("call, match", [
-    (lambda: ss.zero_energy_circle("exact_string", 10), "tyre must be one of"),
+    (lambda: ss.zero_energy_circle("brush_string", 10), "tyre must be one of"),
     (lambda: ss.zero_energy_circle("von_schlippe", 10, a=0), "a > 0"),
     (lambda: ss.zero_energy_circle("straight_tangent", 0), "wavelength must be finite and > 0"),
     (lambda: ss.zero_energy_circle("straight_tangent", 10, sigma=-1), "sigma must be > 0"),
@@ -163,3 +163,17 @@ def test_energy_balance_bad_input():
         energy_balance(ss.model("trailing_wheel"), -1.0, V=5.0)
     with pytest.raises(ValueError, match="straight_tangent or single_point"):
         energy_balance(ss.model("yaw_lateral"), 10.0, V=5.0)
+
+
+def test_exact_string_responses_limits():
+    """Exact string (notes 3): steady state F = C psi, M = -t C psi; long wavelengths equal to Von Schlippe;
+    circles through (-(sigma + a), 0)."""
+    from shimmy_sym.energy import tyre_response
+    A, B, C, D = tyre_response("exact_string", 1e-7)
+    assert abs(A - 1) < 1e-5 and abs(C + 0.5) < 1e-5 and abs(B) < 1e-5
+    lam = np.array([200.0, 60.0, 12.0])
+    vs, ex = tyre_response("von_schlippe", 2 * np.pi / lam), tyre_response("exact_string", 2 * np.pi / lam)
+    assert np.max(np.abs(np.array(vs) - np.array(ex))[:, 0]) < 1e-4
+    for L in (6.0, 12.0, 40.0):
+        xc, yc, r = ss.zero_energy_circle("exact_string", L)
+        assert abs(math.hypot(-4 - xc, yc) - r) < 1e-10
