@@ -9,11 +9,11 @@ import json
 import time
 from pathlib import Path
 
-from . import derive_models, derive_delay, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay
+from . import derive_models, derive_delay, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear
 from ._common import header, write_text
 from .errata import write_checks_and_errata
 
-CHECK_SCRIPTS = [check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay]
+CHECK_SCRIPTS = [check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear]
 
 
 def run(out: Path) -> dict:

@@ -14,9 +14,10 @@ from .model import Model, model, models, path_to_time, time_to_path
 from .tracing import Boundary, trace, unstable_count
 from .energy import mode_phasors, zero_energy_circle
 from .units import Parameters, load_parameters
+from .nonlinear import limit_cycles, simulate
 
 __all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
-           "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters"]
+           "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
 
 
 def __getattr__(name):

@@ -1,0 +1,242 @@
+"""Periodic orbits (limit cycles) of the non-linear trailing wheel by single shooting with casadi, continued
+in a parameter, with Floquet multipliers.
+
+The path-domain equations of :func:`shimmy_sym.nonlinear.simulate` (smooth friction law: viscous damping,
+brush or smooth tyre, dry friction regularised as ``K tanh(psi'/epsilon)``) are written as a casadi
+expression; over one period T (in a_o) the flow ``Phi(x0, T)`` comes from a CVODES integrator with exact
+sensitivities.  Unknowns ``(psi(0), alpha'(0), T)`` with the phase condition ``psi'(0) = 0`` (start at the
+largest yaw angle); residual ``Phi(x0, T) - x0``, solved by casadi's Newton rootfinder.  The Floquet
+multipliers are the eigenvalues of the monodromy matrix ``dPhi/dx0`` (one is 1: the phase); the orbit is
+stable when the others lie inside the unit circle.
+"""
+from __future__ import annotations
+
+import functools
+import math
+
+import casadi as ca
+import numpy as np
+
+from .nonlinear import _geometry, _split_params, limit_cycles
+
+__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits"]
+
+
+class PeriodicOrbit(dict):
+    """A limit cycle found by shooting: ``psi_amplitude``, ``alpha_amplitude`` [rad], ``omega`` (path
+    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0`` and ``params``."""
+
+
+#: parameters of the cached casadi functions, in order (besides the period T)
+_PAR = ("V", "k", "kappa", "c_psi", "e", "t", "a", "sigma", "alpha_sl", "K", "epsilon")
+
+
+@functools.lru_cache(maxsize=None)
+def _functions(tyre_model: str, ch: str, friction: bool):
+    """(shooting residual + Jacobian, flow, monodromy) casadi Functions, built once per structure.
+
+    ``tyre_model``: "linear" or "nonlinear"; the numeric parameters are inputs (``_PAR``), so one set of
+    functions serves a whole continuation.
+    """
+    x = ca.SX.sym("x", 3)
+    q = ca.SX.sym("q", len(_PAR) + 1)       # T, then _PAR
+    T = q[0]
+    V, k, kappa, c_psi, e, t, a, sigma, alpha_sl, K, eps = (q[i + 1] for i in range(len(_PAR)))
+    psi, dpsi, al = x[0], x[1], x[2]
+    if tyre_model == "linear":
+        fstar = (e + t) * al
+    else:
+        u = al / alpha_sl
+        if ch == "smooth":
+            F = alpha_sl * ca.tanh(u)
+            M = -t * al / (1 + u * u) ** 2
+        else:
+            au = ca.fabs(u)
+            F = ca.if_else(au <= 1, al * (1 - au + u * u / 3), ca.sign(al) * alpha_sl / 3)
+            M = ca.if_else(au <= 1, -t * al * (1 - au) ** 3, 0)
+        fstar = e * F - M
+    friction_moment = K * ca.tanh(dpsi / eps) if friction else 0
+    rhs = ca.vertcat(dpsi, (-(k * V + kappa) * dpsi - c_psi * psi - fstar - friction_moment) / V ** 2,
+                     (psi + (e - a) * dpsi - al) / sigma)
+    opts = {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 20000, "show_eval_warnings": False,
+            "verbose": False, "print_stats": False, "disable_internal_warnings": True}
+    flow = ca.integrator("flow", "cvodes", {"x": x, "p": q, "ode": T * rhs}, 0.0, 1.0, opts)
+    z = ca.MX.sym("z", 3)           # psi(0), alpha'(0), T
+    par = ca.MX.sym("par", len(_PAR))
+    x0 = ca.vertcat(z[0], 0, z[1])
+    res = flow(x0=x0, p=ca.vertcat(z[2], par))["xf"] - x0
+    G = ca.Function("G", [z, par], [res, ca.jacobian(res, z)])
+    xm = ca.MX.sym("x0", 3)
+    Tm = ca.MX.sym("T")
+    xT = flow(x0=xm, p=ca.vertcat(Tm, par))["xf"]
+    mono = ca.Function("mono", [xm, Tm, par], [ca.jacobian(xT, xm)])
+    return G, flow, mono
+
+
+def _par_vector(model, p, alpha_sl, K, epsilon):
+    a, sigma = _geometry(model, p)
+    vals = dict(p, a=a, sigma=sigma, alpha_sl=alpha_sl or 1.0, K=K, epsilon=epsilon)
+    return np.array([float(vals[n]) for n in _PAR])
+
+
+class _Quiet:
+    """Silence the C-level output of a failing CVODES run (the Python exception still reports it)."""
+
+    def __enter__(self):
+        import os
+        import sys
+        sys.stdout.flush()
+        sys.stderr.flush()
+        self._saved = [os.dup(1), os.dup(2)]
+        self._null = os.open(os.devnull, os.O_WRONLY)
+        os.dup2(self._null, 1)
+        os.dup2(self._null, 2)
+        return self
+
+    def __exit__(self, *exc):
+        import os
+        os.dup2(self._saved[0], 1)
+        os.dup2(self._saved[1], 2)
+        for fd in (*self._saved, self._null):
+            os.close(fd)
+        return False
+
+
+def _damped_newton(G, z, iters=40):
+    """Newton on the shooting residual with step halving (period kept positive); (z, residual)."""
+    def value(zz):
+        try:
+            r, J = G(ca.DM(zz))  # G: z -> (residual, Jacobian)
+        except RuntimeError:          # the integrator failed (e.g. a blown-up trial step)
+            return None, None
+        return np.array(r).ravel(), np.array(J)
+    r, J = value(z)
+    if r is None:
+        return None, math.inf
+    norm = float(np.max(np.abs(r)))
+    for _ in range(iters):
+        if norm < 1e-11:
+            break
+        try:
+            step = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            return None, norm
+        # trust region: at most 30 % change of the amplitude and the period per step
+        lam = min(1.0, 0.3 * abs(z[0]) / max(abs(step[0]), 1e-300), 0.3 * z[2] / max(abs(step[2]), 1e-300))
+        while lam > 1e-4:
+            trial = z + lam * step
+            if trial[2] > 0:
+                rt, Jt = value(trial)
+                if rt is not None and float(np.max(np.abs(rt))) < (1 - 0.25 * lam) * norm + 1e-14:
+                    z, r, J, norm = trial, rt, Jt, float(np.max(np.abs(rt)))
+                    break
+            lam *= 0.5
+        else:
+            return z, norm
+    return z, norm
+
+
+def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
+    """One limit cycle by shooting, started from ``guess`` or from the largest harmonic-balance cycle.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")``.
+    guess : dict, optional
+        ``psi_amplitude``, ``omega`` (and optionally ``alpha0``, ``period``) of a nearby cycle.
+    epsilon : float
+        Regularisation of the dry friction ``K tanh(psi'/epsilon)`` (no play: ``delta`` must be 0).
+    **params
+        Linear and non-linear parameters as for :func:`shimmy_sym.nonlinear.limit_cycles`.
+    """
+    p, alpha_sl, K, delta, ch = _split_params(model, params)
+    if delta:
+        raise ValueError("periodic_orbit needs a smooth system: play (delta > 0) is not supported, use simulate")
+    a, sigma = _geometry(model, p)
+    if guess is None:
+        cycles = limit_cycles(model, **params)
+        if not cycles:
+            raise ValueError("no limit cycle by harmonic balance to start from; give a guess")
+        guess = cycles[-1]
+    w = guess["omega"]
+    H = (1 + (p["e"] - a) * 1j * w) / (1 + sigma * 1j * w)    # alpha'/psi of the harmonic motion, (6.11)
+    z0 = [guess["psi_amplitude"], guess.get("alpha0", guess["psi_amplitude"] * H.real),
+          guess.get("period", 2 * math.pi / w)]
+    G, flow, mono_fn = _functions("nonlinear" if alpha_sl else "linear", ch, bool(K))
+    par = _par_vector(model, p, alpha_sl, K, epsilon)
+    with _Quiet():
+        zs, resid = _damped_newton(lambda zz: G(zz, par), np.array(z0, dtype=float))
+    if zs is None or resid > 1e-8 or abs(zs[0]) < 1e-3 * abs(z0[0]):    # not the trivial psi = 0
+        raise RuntimeError(f"shooting did not converge (residual {resid:.1e}) from psi_o = {z0[0]:.4g}")
+    mono = np.array(mono_fn(ca.DM([zs[0], 0.0, zs[1]]), zs[2], par))
+    mult = np.linalg.eigvals(mono)
+    nontrivial = np.delete(mult, np.argmin(np.abs(mult - 1)))
+    traj = _sample(flow, par, zs, 200)   # amplitudes from samples along the orbit
+    return PeriodicOrbit(psi_amplitude=0.5 * float(np.ptp(traj[0])), alpha_amplitude=0.5 * float(np.ptp(traj[2])),
+                         omega=2 * math.pi / zs[2], period=float(zs[2]), multipliers=mult,
+                         stable=bool(np.all(np.abs(nontrivial) < 1)), x0=np.array([zs[0], 0.0, zs[1]]),
+                         alpha0=float(zs[1]), params=dict(params), residual=resid)
+
+
+def _sample(flow, par, zs, n):
+    """States at n + 1 equally spaced instants of one period (n flows over T/n)."""
+    xs = [np.array([zs[0], 0.0, zs[1]])]
+    q = np.concatenate([[zs[2] / n], par])
+    for _ in range(n):
+        xs.append(np.array(flow(x0=xs[-1], p=q)["xf"]).ravel())
+    return np.array(xs).T
+def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params) -> list:
+    """Follow a limit cycle in one parameter (natural continuation with a secant predictor).
+
+    Starts at ``values[0]`` from the largest harmonic-balance cycle there, then uses the previous orbits as
+    guesses; stops (with the orbits found so far) when shooting fails, e.g. where the cycle shrinks into the
+    Hopf point or folds.
+
+    Parameters
+    ----------
+    model : Model
+    name : str
+        The continuation parameter (e.g. ``"k"`` or ``"V"``).
+    values : array_like
+        Its values, in order.
+    epsilon : float
+        Friction regularisation (see :func:`periodic_orbit`).
+    progress : bool
+        tqdm progress bar.
+    **params
+        The other parameters.
+
+    Returns
+    -------
+    list of PeriodicOrbit
+        One per value reached, with ``value``.
+    """
+    values = list(np.asarray(values, dtype=float))
+    out = []
+    it = values
+    if progress:
+        from tqdm.auto import tqdm
+        it = tqdm(values, desc=f"continuation in {name}", leave=False)
+    for v in it:
+        guess = None
+        if len(out) >= 2:
+            a, b = out[-2], out[-1]
+            f = (v - b["value"]) / (b["value"] - a["value"])
+            guess = {"psi_amplitude": b["x0"][0] + f * (b["x0"][0] - a["x0"][0]),
+                     "alpha0": b["alpha0"] + f * (b["alpha0"] - a["alpha0"]),
+                     "period": b["period"] + f * (b["period"] - a["period"]), "omega": b["omega"]}
+        # with fewer than two orbits the start is the harmonic-balance cycle (guess None): near the Hopf point a
+        # constant predictor would slide onto the trivial solution psi = 0
+        try:
+            orbit = periodic_orbit(model, guess=guess, epsilon=epsilon, **{**params, name: v})
+        except (RuntimeError, ValueError):
+            if guess is None:
+                break
+            try:   # the secant guess failed: restart from harmonic balance
+                orbit = periodic_orbit(model, epsilon=epsilon, **{**params, name: v})
+            except (RuntimeError, ValueError):
+                break
+        orbit["value"] = v
+        out.append(orbit)
+    return out
