@@ -915,6 +915,8 @@ FIGURES = {"6.2": fig_6_2, "6.3": fig_6_3, "6.4": fig_6_4, "6.6": fig_6_6, "6.7"
            "6.14": fig_6_14, "6.15": fig_6_15, "6.16": fig_6_16, "6.17": fig_6_17, "6.18": fig_6_18,
            "6.19": fig_6_19, "6.20": fig_6_20, "6.21": fig_6_21, "5.27": fig_tyre_responses,
            "6.2b": fig_6_2_low_speed}
+from .figures_nonlinear import NONLINEAR_FIGURES  # noqa: E402 (Sec. 6.5; uses Check/FigureResult from here)
+FIGURES.update(NONLINEAR_FIGURES)
 
 
 def build(numbers=None, out: Path | None = None, quiet=False):

@@ -31,7 +31,7 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
-           "limit_cycles", "simulate", "Trajectory", "NONLINEAR_PARAMETERS"]
+           "limit_cycles", "simulate", "Trajectory", "NONLINEAR_PARAMETERS", "unbalance_sweep"]
 
 TYRE_CHARACTERISTICS = ("brush", "smooth")
 #: the non-linear parameters and their defaults (0 / None: the element is absent)
@@ -364,7 +364,7 @@ class Trajectory:
 
 
 def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", epsilon=1e-3, n_out=20001,
-             **params) -> Trajectory:
+             unbalance=0.0, wheel_radius=None, phi0=None, **params) -> Trajectory:
     """Time-domain (path-domain) simulation of the non-linear third-order trailing wheel.
 
     ``V^2 psi'' = -(k V + kappa*) psi' - c_psi psi - (e F(alpha') - M(alpha')) - m_f``,
@@ -391,11 +391,22 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         Regularisation of the tanh law [rad per a_o].
     n_out : int
         Output samples.
+    unbalance : float
+        Wheel unbalance: a yaw moment ``unbalance * V^2 * sin(s / wheel_radius)`` (centrifugal, rotating
+        with the wheel; non-dimensional like c_psi per V^2), 0: none.
+    wheel_radius : float, optional
+        Wheel radius r/a_o (needed with unbalance): the forcing path frequency is 1/r.
+    phi0 : float, optional
+        Initial position of the friction element (with play; default: the middle of the clearance).
     **params
         As for :func:`limit_cycles` (linear and non-linear parameters).
     """
     from scipy.integrate import solve_ivp
     p, alpha_sl, K, delta, ch = _split_params(model, params)
+    if unbalance and not (wheel_radius is not None and np.isfinite(wheel_radius) and wheel_radius > 0):
+        raise ValueError(f"unbalance needs wheel_radius r/a_o > 0, got {wheel_radius!r}")
+    if not np.isfinite(unbalance):
+        raise ValueError(f"unbalance must be finite, got {unbalance!r}")
     if not (np.isfinite(distance) and distance > 0):
         raise ValueError(f"distance must be finite and > 0 [a_o], got {distance!r}")
     if friction not in ("event", "tanh"):
@@ -412,9 +423,14 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
             return (e + t) * al
         return float(e * tyre_force(al, alpha_sl, ch) - aligning_torque(al, alpha_sl, t, ch))
 
+    U = float(unbalance) * V2
+    inv_r = 1.0 / wheel_radius if unbalance else 0.0
+    clock = [0.0]      # the current distance, for the forcing (set by the right-hand sides and events)
+
     def other(x):
         """Moment on the wheel without friction (V^2 psi'' = other - m_f)."""
-        return -damp * x[1] - c_psi * x[0] - tyre_moment(x[2])
+        force = U * math.sin(clock[0] * inv_r) if U else 0.0
+        return -damp * x[1] - c_psi * x[0] - tyre_moment(x[2]) + force
 
     def lag(x):
         return (x[0] + (e - a) * x[1] - x[2]) / sigma
@@ -422,28 +438,33 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
     s_out = np.linspace(0.0, float(distance), int(n_out))
     if friction == "tanh" or K == 0:
         def rhs(s, x):
+            clock[0] = s
             mf = K * math.tanh(x[1] / epsilon) if K else 0.0
             return [x[1], (other(x) - mf) / V2, lag(x)]
         sol = solve_ivp(rhs, (0.0, float(distance)), [psi0, dpsi0, alpha0], method="LSODA", rtol=1e-10,
                         atol=1e-13, t_eval=s_out)
         X = sol.y
         mf = K * np.tanh(X[1] / epsilon) if K else np.zeros_like(X[1])
-        return Trajectory(sol.t, X[0], X[1], X[2], mf, np.array(["smooth"] * len(sol.t)), dict(params))
-    return _simulate_events(p, psi0, dpsi0, alpha0, float(distance), s_out, K, delta, other, lag, V2, params)
+        out = Trajectory(sol.t, X[0], X[1], X[2], mf, np.array(["smooth"] * len(sol.t)), dict(params))
+        out.final_state = np.array([X[0, -1], X[1, -1], X[2, -1], X[0, -1]])
+        return out
+    return _simulate_events(p, psi0, dpsi0, alpha0, float(distance), s_out, K, delta, other, lag, V2, params,
+                            clock, phi0)
 
 
-def _simulate_events(p, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, lag, V2, params):
+def _simulate_events(p, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, lag, V2, params, clock, phi0=None):
     """Hybrid stick-slip simulation; state x = (psi, psi', alpha', phi) with phi the friction element."""
     from scipy.integrate import solve_ivp
     tol = dict(rtol=1e-10, atol=1e-13)
     # with play the friction element starts in the middle of the clearance
-    x = np.array([psi0, dpsi0, alpha0, psi0], dtype=float)
+    x = np.array([psi0, dpsi0, alpha0, psi0 if phi0 is None else phi0], dtype=float)
+    clock[0] = 0.0
     mode = _initial_mode(x, K, delta, other)
     s = 0.0
     segs = []
     n_switch = stalled = 0
     while s < distance and n_switch < 200000:
-        rhs, events = _mode_system(mode, K, delta, other, lag, V2)
+        rhs, events = _mode_system(mode, K, delta, other, lag, V2, clock)
         sol = solve_ivp(rhs, (s, distance), x, events=events, dense_output=True, method="LSODA", **tol)
         segs.append((s, sol.t[-1], sol.sol, mode))
         if sol.status != 1:
@@ -456,6 +477,7 @@ def _simulate_events(p, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, l
                                "point; try friction='tanh'")
         s = s_new
         x = np.array(sol.y_events[which][0], dtype=float)
+        clock[0] = s
         mode, x = _switch(mode, which, x, K, delta, other)
         n_switch += 1
     # sample the pieces
@@ -469,12 +491,19 @@ def _simulate_events(p, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, l
         psi[sel], dpsi[sel], alpha[sel] = X[0], X[1], X[2]
         if m == "stick":
             dpsi[sel] = 0.0
-            fr[sel] = [other(X[:, i]) for i in range(X.shape[1])]   # the friction carries the rest
+            fr[sel] = [_at(clock, sv, other, X[:, i]) for i, sv in enumerate(s_out[sel])]   # friction carries the rest
         else:
             fr[sel] = {"slide+": K, "slide-": -K, "gap": 0.0}[m]
         md[sel] = m
     keep = s_out <= segs[-1][1]
-    return Trajectory(s_out[keep], psi[keep], dpsi[keep], alpha[keep], fr[keep], md[keep].astype(str), dict(params))
+    out = Trajectory(s_out[keep], psi[keep], dpsi[keep], alpha[keep], fr[keep], md[keep].astype(str), dict(params))
+    out.final_state = x            # (psi, psi', alpha', phi) at the end, for continued runs
+    return out
+
+
+def _at(clock, s, f, x):
+    clock[0] = s
+    return f(x)
 
 
 def _initial_mode(x, K, delta, other):
@@ -490,8 +519,23 @@ def _initial_mode(x, K, delta, other):
     return "slide+" if m > 0 else "slide-"
 
 
-def _mode_system(mode, K, delta, other, lag, V2):
-    """Right-hand side and terminal events of one friction mode."""
+def _mode_system(mode, K, delta, other, lag, V2, clock):
+    """Right-hand side and terminal events of one friction mode (every function sets the forcing clock)."""
+    base = _mode_functions(mode, K, delta, other, lag, V2)
+    rhs, events = base
+
+    def timed(f):
+        def g(s, x):
+            clock[0] = s
+            return f(s, x)
+        for attr in ("terminal", "direction"):
+            if hasattr(f, attr):
+                setattr(g, attr, getattr(f, attr))
+        return g
+    return timed(rhs), [timed(ev) for ev in events]
+
+
+def _mode_functions(mode, K, delta, other, lag, V2):
     if mode == "stick":
         def rhs(s, x):
             return [0.0, 0.0, lag(x), 0.0]
@@ -563,3 +607,53 @@ def _switch(mode, which, x, K, delta, other):
     if abs(m) <= K and m * side > 0:
         return "stick", x
     return "gap", x
+
+
+def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi0=1e-3, progress=False,
+                    **params) -> list:
+    """Response to wheel unbalance along a quasi-static speed sweep (Figs 6.30-6.31 analogue).
+
+    Each speed starts from the final state of the previous one (so sweeping up and down shows the
+    hysteresis).  Per speed: the envelope of the amplitude over the last third (``psi_max``, ``psi_min``:
+    largest and smallest local peak of ``|psi|``) and whether the motion is synchronous (single frequency: the peak amplitudes vary by
+    less than 5 %) or a beat (two frequencies).
+
+    Parameters
+    ----------
+    model : Model
+    speeds : array_like
+        V_ values in sweep order.
+    unbalance : float
+        Unbalance coefficient (moment ``unbalance V^2 sin(s/r)``).
+    wheel_radius : float
+        r/a_o.
+    distance : float
+        Distance simulated per speed [a_o].
+    psi0 : float
+        Initial yaw angle of the first run.
+    progress : bool
+        tqdm progress bar.
+    **params
+        Linear and non-linear parameters (not V).
+    """
+    speeds = [float(v) for v in np.asarray(speeds, dtype=float)]
+    state = np.array([psi0, 0.0, 0.0, psi0])
+    it = speeds
+    if progress:
+        from tqdm.auto import tqdm
+        it = tqdm(speeds, desc="unbalance sweep", leave=False)
+    out = []
+    for V in it:
+        tr = simulate(model, state[0], distance, dpsi0=state[1], alpha0=state[2], phi0=state[3], n_out=30001,
+                      unbalance=unbalance, wheel_radius=wheel_radius, **{**params, "V": V})
+        state = tr.final_state
+        sel = tr.s >= tr.s[-1] * 2 / 3
+        x = np.abs(tr.psi[sel])          # peaks of |psi|: the amplitude, also for a beat
+        peaks = x[1:-1][(x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:])]
+        if len(peaks) < 2:
+            hi = lo = 0.5 * float(np.ptp(x))
+        else:
+            hi, lo = float(peaks.max()), float(peaks.min())
+        out.append({"V": V, "psi_max": hi, "psi_min": lo, "synchronous": bool(hi - lo <= 0.05 * max(hi, 1e-12)),
+                    "forcing_omega": 1.0 / wheel_radius})
+    return out

@@ -1,0 +1,319 @@
+"""Figures of Sec. 6.5 (non-linear shimmy), built by ``make figures`` with the chapter's others.
+
+The text prints V = 6.66, sigma = 3, e = 0, kappa* = 0 (Figs 6.26-6.27) and K = 0.0035 (Fig. 6.27); the
+tyre's sliding slip angle, the damping levels, the play and the unbalance are not printed and are chosen
+(stated in each figure's parameters): brush tyre with alpha_sl = 0.3 rad (about 17 deg).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .model import model
+from .nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
+
+__all__ = ["NONLINEAR_FIGURES"]
+
+BASE = dict(V=6.66, e=0.0, kappa=0.0)
+ALPHA_SL = 0.3
+K_627 = 0.0035
+
+
+def _tools():
+    from .figures import Check, FigureResult, _plt, _close
+    return Check, FigureResult, _plt(), _close
+
+
+def _hb_branches(m, ks, **p):
+    """Limit amplitudes along damping levels: list of (k, amplitude, stable)."""
+    rows = []
+    for k in ks:
+        for c in limit_cycles(m, k=float(k), **p):
+            rows.append((float(k), c["psi_amplitude"], c["stable"]))
+    return np.array(rows) if rows else np.zeros((0, 3))
+
+
+def _k_crit(m, V, e, **fixed):
+    from .tracing import trace
+    curves = trace(m, x=("V", 0.05, 25.0), y=("k", 0.0, 1.5), e=e, **fixed)
+    return float(np.concatenate([b.crossings("V", V) for b in curves if b.kind == "oscillatory"])[0])
+
+
+def fig_6_25():
+    Check, FigureResult, plt, _ = _tools()
+    m = model("trailing_wheel")
+    psis = np.geomspace(1e-3, 0.6, 120)
+    from . import nonlinear as nl
+    cases = [("linear", dict(k=0.15)), ("non-linear tyre", dict(k=0.15, alpha_sl=ALPHA_SL)),
+             ("+ dry friction", dict(k=0.0, alpha_sl=ALPHA_SL, K=K_627)),
+             ("+ play", dict(k=0.1, alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
+    fig, axs = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
+    checks, expected = [], {"linear": [], "non-linear tyre": [True], "+ dry friction": [False, True],
+                            "+ play": [True, False, True]}
+    for ax, (name, extra) in zip(axs.ravel(), cases):
+        p, asl, K, d, ch = nl._split_params(m, {**BASE, **extra})
+        H, _, _ = nl._hb_H2(m, p, asl, K, d, ch, psis)
+        ax.semilogx(psis, np.sign(H) * np.log10(1 + np.abs(H)), "k-", lw=1)
+        ax.axhline(0, color="0.6", lw=0.6)
+        cyc = limit_cycles(m, **BASE, **extra)
+        for c in cyc:
+            ax.plot(c["psi_amplitude"], 0, "o", mfc="C2" if c["stable"] else "white", mec="C2", ms=7)
+        ax.set_title(f"{name}: " + (", ".join(("stable" if c["stable"] else "unstable") + f" {c['psi_amplitude']:.3g}"
+                                              for c in cyc) or "no limit cycle"), fontsize=8)
+        ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$")
+        stab = [c["stable"] for c in cyc]
+        checks.append(Check(f"{name}: limit cycles by harmonic balance", "linear: none; tyre: one stable; friction: "
+                            "stable centre, unstable + stable cycle; play: three", str(stab), stab == expected[name]))
+    for ax in axs[1]:
+        ax.set_xlabel(r"yaw amplitude $\psi_o$ [rad]")
+    fig.suptitle("Fig. 6.25: four systems - H_2 of the equivalent linear system vs amplitude (H_2 > 0: decays; "
+                 "zeros: limit cycles, filled = stable)", fontsize=9)
+    fig.tight_layout()
+    return FigureResult("6.25", "Four cases: stability and limit cycles",
+                        "Linear and non-linear systems considered and their autonomous motion properties in terms of "
+                        "stability and possible limit-cycles.", fig,
+                        "V = 6.66, sigma = 3, e = 0, kappa* = 0; brush tyre alpha_sl = 0.3; k = 0.15 (linear, tyre), "
+                        "k = 0, K = 0.0035 (friction), k = 0.1, K = 0.001, delta = 0.002 (play).",
+                        "alpha_sl, the damping levels and the play are chosen (not printed).", checks)
+
+
+def fig_6_26():
+    Check, FigureResult, plt, _close = _tools()
+    from .periodic import continue_orbits
+    m = model("trailing_wheel")
+    kc = _k_crit(m, 6.66, 0.0)
+    ks = np.linspace(0.02, 0.32, 31)
+    panels = [("non-linear tyre", dict(alpha_sl=ALPHA_SL)), ("+ dry friction K = 0.001", dict(alpha_sl=ALPHA_SL, K=0.001)),
+              ("+ play delta = 0.002", dict(alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
+    fig, axs = plt.subplots(1, 3, figsize=(12, 4), sharey=True)
+    checks = []
+    for ax, (name, extra) in zip(axs, panels):
+        rows = _hb_branches(m, ks, **BASE, **extra)
+        for stable, style in ((True, "o"), (False, "x")):
+            sel = rows[:, 2] == stable if len(rows) else []
+            if len(rows):
+                ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else "C3", ms=3,
+                        label=f"harmonic balance, {'stable' if stable else 'unstable'}")
+        ax.axvline(kc, color="0.5", ls=":", lw=0.8)
+        ax.set_title(name, fontsize=9)
+        ax.set_xlabel(r"steer damping $\underline{k}$")
+        if "play" not in name:
+            sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
+            ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
+        if not extra.get("K"):
+            orbs = continue_orbits(m, "k", np.linspace(kc - 0.005, 0.03, 30), **BASE, **extra)
+            ax.plot([o["value"] for o in orbs], [o["psi_amplitude"] for o in orbs], "-", color="C1", lw=1,
+                    label="continuation (shooting)")
+            sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
+                       if any(abs(r[0] - k) < 1e-9 for r in rows)]
+            small = [r for r in rows if r[0] > kc - 0.02]
+            checks.append(Check("non-linear tyre: limit amplitude -> 0 at the linear boundary", f"k_crit = {kc:.4f} "
+                                "(linear analysis)", f"largest k with a cycle {rows[:, 0].max():.3f}, its amplitude "
+                                f"{min(r[1] for r in small):.2e}" if small else "none", len(small) > 0 and rows[:, 0].max() < kc))
+            checks.append(Check("harmonic balance vs simulation, k >= 0.15 (weakly non-linear)", "within a few percent",
+                                "max " + f"{max(sim_err):.3f}" if sim_err else "n/a", bool(sim_err) and max(sim_err) < 0.05))
+            cont_err = max(abs(o["psi_amplitude"] - nl_amp) / o["psi_amplitude"] for o, nl_amp in
+                           ((o, limit_cycles(m, k=o["value"], **BASE, **extra)[0]["psi_amplitude"]) for o in orbs[::5]))
+            checks.append(Check("continuation vs harmonic balance", "stated difference",
+                                f"max relative difference {cont_err:.3f} (grows as the damping falls)", cont_err < 0.2))
+        elif not extra.get("delta"):
+            from . import nonlinear as nl
+            centre = []
+            for k in ks:
+                pp, asl, K, d, ch = nl._split_params(m, {**BASE, **extra, "k": float(k)})
+                centre.append(float(nl._hb_H2(m, pp, asl, K, d, ch, np.array([1e-4]))[0][0]))
+            checks.append(Check("dry friction: centre position stable", "a finite disturbance is needed",
+                                f"H_2 > 0 at psi_o = 1e-4 for all {len(ks)} damping levels: {min(centre) > 0}; "
+                                f"unstable branch present: {bool(np.any(rows[:, 2] == 0))}",
+                                min(centre) > 0 and bool(np.any(rows[:, 2] == 0))))
+        else:
+            n3 = max((int(np.sum(rows[:, 0] == k)) for k in ks), default=0)
+            checks.append(Check("play: up to three limit cycles", "small stable, unstable, large stable (case 2)",
+                                f"max {n3} cycles at one damping level", n3 == 3))
+    axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
+    axs[0].legend(fontsize=7)
+    fig.suptitle("Fig. 6.26: limit amplitudes vs damping (V = 6.66, sigma = 3, e = 0, kappa* = 0; dotted: linear k_crit)",
+                 fontsize=9)
+    fig.tight_layout()
+    return FigureResult("6.26", "Limit amplitude vs damping",
+                        "Limit amplitudes as a function of damping for increasing number of non-linear elements: "
+                        "non-linear tyre, dry friction and play (V = 6.66, sigma = 3, e = 0, kappa* = 0).", fig,
+                        "brush tyre alpha_sl = 0.3; K = 0.001 (middle), the same with delta = 0.002 (right); "
+                        "Fig. 6.27's K = 0.0035 leaves a stable cycle only below k = 0.03 here.",
+                        "alpha_sl, K and delta are chosen.", checks)
+
+
+def fig_6_27():
+    Check, FigureResult, plt, _ = _tools()
+    from .periodic import periodic_orbit
+    m = model("trailing_wheel")
+    p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
+    cyc = limit_cycles(m, **p)
+    fig = plt.figure(figsize=(7, 6))
+    ax = fig.add_subplot(projection="3d")
+    small = cyc[0]["psi_amplitude"]
+    ends = []
+    for psi0, col in ((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3")):
+        tr = simulate(m, psi0, 3000, n_out=6001, **p)
+        ax.plot(tr.psi, tr.dpsi, tr.alpha, color=col, lw=0.5)
+        ends.append((psi0, tr.mode[-1], tr.amplitude(0.1)))
+    for c, style in zip(cyc, ("--", "-")):
+        o = periodic_orbit(m, guess=c, epsilon=1e-3, **p)
+        from .periodic import _functions, _par_vector, _sample
+        from .nonlinear import _split_params
+        pp, asl, K, d, ch = _split_params(m, p)
+        _, flow, _ = _functions("nonlinear", ch, True)
+        X = _sample(flow, _par_vector(m, pp, asl, K, 1e-3), [o["x0"][0], o["alpha0"], o["period"]], 200)
+        ax.plot(X[0], X[1], X[2], "k" + style, lw=1.5)
+    # rest positions: alpha' = psi (the lag at rest) and |f*(psi)| <= K
+    psi = np.linspace(-0.05, 0.05, 2001)
+    fstar = -(aligning_torque(psi, ALPHA_SL, 0.5))
+    rest = psi[np.abs(fstar) <= K_627]
+    ax.plot(rest, 0 * rest, rest, "g-", lw=3)
+    ax.set_xlabel(r"$\psi$")
+    ax.set_ylabel(r"$d\psi/d\underline{s}$")
+    ax.set_zlabel(r"$\alpha'$")
+    ax.set_title("Fig. 6.27: trajectories (blue: inside the tube -> rest, red: outside -> stable cycle)", fontsize=8)
+    checks = [Check("start inside the unstable cycle (tube)", "a rest position is attained",
+                    f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
+                    ends[0][1] == "stick" and ends[1][1] == "stick"),
+              Check("start outside the tube", "the stable limit cycle is reached",
+                    f"amplitudes {ends[2][2]:.4f}, {ends[3][2]:.4f} (harmonic balance {cyc[1]['psi_amplitude']:.4f})",
+                    abs(ends[2][2] - ends[3][2]) < 1e-3 * ends[3][2] and ends[2][2] > 0),
+              Check("rest positions", "a line piece around the centre", f"|psi| <= {rest.max():.4f} rad",
+                    0 < rest.max() < small)]
+    return FigureResult("6.27", "Trajectories with dry friction: the separatrix tube",
+                        "Solutions in the three-dimensional state space. System with non-linear tyre and dry friction "
+                        "(V = 6.66, sigma = 3, e = 0, kappa* = k = delta = 0, K = 0.0035). Line piece for possible rest "
+                        "positions, unstable and stable limit-cycle. Tube shaped separatrix.", fig,
+                        "brush tyre alpha_sl = 0.3; event-based stick-slip; limit cycles by shooting (tanh, eps = 1e-3).",
+                        "alpha_sl chosen; initial yaw angles 0.7, 0.9, 1.2 and 2 x the unstable amplitude.", checks)
+
+
+def fig_6_28():
+    Check, FigureResult, plt, _ = _tools()
+    m = model("trailing_wheel")
+    p = dict(**BASE, k=0.1, alpha_sl=ALPHA_SL, K=0.001, delta=0.002)
+    cyc = limit_cycles(m, **p)
+    fig, ax = plt.subplots(figsize=(7, 5))
+    amps = []
+    for psi0, col in ((0.004, "C0"), (0.008, "C0"), (0.012, "C3"), (0.1, "C3")):
+        tr = simulate(m, psi0, 5000, n_out=20001, **p)
+        ax.plot(tr.psi, tr.dpsi, color=col, lw=0.4)
+        amps.append(tr.amplitude(0.1))
+    th = np.linspace(0, 2 * np.pi, 200)
+    for c in cyc:
+        ax.plot(c["psi_amplitude"] * np.sin(th), c["psi_amplitude"] * c["omega"] * np.cos(th), "k--" if not c["stable"]
+                else "k-", lw=1)
+    ax.set_xlabel(r"$\psi$ [rad]")
+    ax.set_ylabel(r"$d\psi/d\underline{s}$")
+    ax.set_title("Fig. 6.28: three limit cycles with play (black: harmonic balance, dashed unstable)", fontsize=9)
+    stab = [c["stable"] for c in cyc]
+    checks = [Check("limit cycles with play (case 2)", "small stable, unstable, large stable", str(stab),
+                    stab == [True, False, True]),
+              Check("simulation from inside / outside the unstable cycle", "small cycle reached automatically; a "
+                    "disturbance over the 'nose' reaches the large one", ", ".join(f"{a:.4f}" for a in amps),
+                    amps[0] < cyc[1]["psi_amplitude"] < amps[3] and abs(amps[0] - amps[1]) < 0.1 * amps[0])]
+    return FigureResult("6.28", "Three limit cycles with play",
+                        "Limit-cycles and trajectories for the system with non-linear tyre, dry friction and play in "
+                        "the wheel bearings (Case 2 of Fig.6.26).", fig,
+                        "V = 6.66, sigma = 3, e = 0, kappa* = 0, k = 0.1, K = 0.001, delta = 0.002, alpha_sl = 0.3.",
+                        "Case 2's values are not printed: chosen so that three cycles exist.", checks)
+
+
+def fig_6_29():
+    Check, FigureResult, plt, _ = _tools()
+    from .tracing import trace
+    m = model("trailing_wheel")
+    speeds = np.linspace(0.3, 20, 50)
+    fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
+    checks = []
+    for ax, e in zip(axs, (0.0, 3.0)):
+        curves = trace(m, x=("V", 0.05, 25), y=("e", -1, 5), k=0.1, kappa=0.3)
+        bounds = np.sort(np.concatenate([b.crossings("e", e) for b in curves if b.kind == "oscillatory"]))
+        for K, col in ((0.0, "k"), (0.002, "C3")):
+            rows = [(V, c["psi_amplitude"], c["stable"]) for V in speeds
+                    for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
+            if rows:
+                R = np.array(rows)
+                for st, mk in ((1, "."), (0, "x")):
+                    sel = R[:, 2] == st
+                    ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,
+                            label=f"K = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
+            if K == 0:
+                visc = np.array(rows) if rows else np.zeros((0, 3))
+            else:
+                fric = np.array(rows) if rows else np.zeros((0, 3))
+        for b in bounds:
+            ax.axvline(b, color="0.5", ls=":", lw=0.8)
+        ax.set_title(f"e = {e:g}, k = 0.1, kappa* = 0.3 (dotted: linear boundaries)", fontsize=9)
+        ax.set_xlabel(r"$\underline{V}$")
+        # just inside each linear boundary (1e-3 of V) the harmonic-balance amplitude is small
+        inside = []
+        for b in bounds:
+            for dV in (1e-3, -1e-3):
+                cyc = limit_cycles(m, V=float(b + dV), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, psi_range=(1e-7, 1.0))
+                inside += [c["psi_amplitude"] for c in cyc if c["stable"]]
+        checks.append(Check(f"e = {e:g}: viscous limit amplitude at the linear boundaries",
+                            "shimmy arises beyond the critical speed / dies out at the higher boundary",
+                            f"boundaries V = {', '.join(f'{b:.3f}' for b in bounds)}; amplitude 1e-3 inside: "
+                            + ", ".join(f"{a:.4f}" for a in inside), bool(inside) and max(inside) < 0.01))
+        if len(fric):
+            stable_speeds = fric[fric[:, 2] == 1, 0]
+            checks.append(Check(f"e = {e:g}: dry friction", "smaller area of self-excitation",
+                                f"stable cycles up to V = {stable_speeds.max():.2f} (viscous only: "
+                                f"{visc[visc[:, 2] == 1, 0].max():.2f})", stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max()))
+    axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
+    axs[1].legend(fontsize=7)
+    fig.suptitle("Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction (sigma = 3, cf. Fig. 6.3)",
+                 fontsize=9)
+    fig.tight_layout()
+    return FigureResult("6.29", "Limit amplitude vs speed",
+                        "Boundary of area of self-excitation representing the course of limit-amplitudes of steer "
+                        "angle psi as function of speed for system with non-linear tyre and viscous damping (left and "
+                        "right) and dry friction (right) (sigma = 3, cf. Fig.6.3).", fig,
+                        "k = 0.1, kappa* = 0.3 (Fig. 6.3), e = 0 and 3, alpha_sl = 0.3, K = 0 and 0.002.",
+                        "e, K, alpha_sl chosen.", checks)
+
+
+def fig_6_30():
+    Check, FigureResult, plt, _ = _tools()
+    m = model("trailing_wheel")
+    p = dict(e=0.0, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=0.002)
+    speeds = np.linspace(1.0, 6.0, 11)
+    up = unbalance_sweep(m, speeds, 2e-3, 5.0, distance=1500, **p)
+    down = unbalance_sweep(m, speeds[::-1], 2e-3, 5.0, distance=1500, psi0=0.0, **p)
+    free = [(V, c["psi_amplitude"]) for V in np.linspace(0.5, 6.0, 23) for c in limit_cycles(m, V=float(V), **p)
+            if c["stable"]]
+    fig, ax = plt.subplots(figsize=(7, 4.5))
+    for rows, col, lab in ((up, "C3", "speed up"), (down, "C0", "speed down")):
+        V = [r["V"] for r in rows]
+        ax.fill_between(V, [r["psi_min"] for r in rows], [r["psi_max"] for r in rows], color=col, alpha=0.25)
+        ax.plot(V, [r["psi_max"] for r in rows], "o-", color=col, ms=3, label=lab)
+        for r in rows:
+            if r["synchronous"]:
+                ax.plot(r["V"], r["psi_max"], "s", mfc="none", mec=col, ms=7)
+    if free:
+        ax.plot(*zip(*free), "k.", ms=4, label="free limit cycle (area of self-excitation)")
+    ax.set_xlabel(r"$\underline{V}$")
+    ax.set_ylabel("yaw amplitude [rad] (band: beat envelope; squares: synchronous)")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig. 6.30 analogue: third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
+    sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
+    beat = [r["V"] for r in up if not r["synchronous"]]
+    diff = max(abs(u["psi_max"] - d["psi_max"]) for u, d in zip(up, down[::-1]))
+    checks = [Check("synchronous range", "single frequency (the wheel's) near the free shimmy frequency",
+                    f"V = {', '.join(f'{v:g}' for v in sync)}", len(sync) >= 2),
+              Check("beat range", "two frequencies when detuned", f"V = {', '.join(f'{v:g}' for v in beat)}", len(beat) >= 2),
+              Check("hysteresis", "up and down sweeps differ", f"max difference of the upper envelope {diff:.3f} rad",
+                    diff > 0.01)]
+    return FigureResult("6.30", "Response to wheel unbalance (third-order analogue)",
+                        "The response of the tenth-order system, representing a light truck with non-linear tyre and "
+                        "dry friction, to wheel unbalance moment. (Here: the third-order trailing wheel.)", fig,
+                        "e = 0, k = 0.1, kappa* = 0.3, alpha_sl = 0.3, K = 0.002; unbalance moment 2e-3 V^2 sin(s/r), "
+                        "r = 5 a; each speed 1500 a from the previous final state.",
+                        "The book's 10th-order truck model is not given; the unbalance, radius and speeds are chosen.",
+                        checks)
+
+
+NONLINEAR_FIGURES = {"6.25": fig_6_25, "6.26": fig_6_26, "6.27": fig_6_27, "6.28": fig_6_28, "6.29": fig_6_29,
+                     "6.30": fig_6_30}
