@@ -37,6 +37,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_tracing.py
 	$(PY) benchmarks/bench_orders.py
 	$(PY) benchmarks/bench_delay.py
+	$(PY) benchmarks/bench_nonlinear.py
 
 clean-cache:
 	rm -rf $${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym

@@ -14,7 +14,6 @@ import sympy as sp
 
 from shimmy_sym.symbolic.delay import (DELAY_TYRES, TYRE_FORCES, derive_quasi_polynomial, quasi_polynomial_of,
                                        string_trail, trailing_wheel_delay)
-from shimmy_sym.symbolic.models import p_dist
 from shimmy_sym.symbolic.pipeline import derive
 
 from ._common import Check, equal, print_table

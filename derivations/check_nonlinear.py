@@ -55,7 +55,6 @@ def main():
                         "delta/psi_o = 0.1, 0.3, 0.5, 0.8)"))
     NF, NM, r = brush_describing()
     from shimmy_sym.nonlinear import describing_tyre
-    import numpy as np
     worst = 0.0
     for A in (0.01, 0.05, 0.1, 0.149):
         num = describing_tyre(A, 0.15, e=0.7, t=0.5)

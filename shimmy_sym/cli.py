@@ -104,7 +104,7 @@ def _numeric(d: dict, what: str) -> dict:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argparse parser of ``shimmy`` (subcommands chart, boundary, latex)."""
+    """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate)."""
     fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
         prog="shimmy", formatter_class=fmt,
@@ -189,6 +189,34 @@ def build_parser() -> argparse.ArgumentParser:
                        help="TOML parameter file; its 'model' key names the model when MODEL is omitted")
     latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
     latex.add_argument("--quiet", action="store_true", help="no messages")
+
+    nl_help = ("model parameters and the non-linear ones (Sec. 6.5): alpha_sl (sliding slip angle [rad]), K (dry "
+               "friction, like c_psi), delta (half the play [rad]); e.g. V=6.66 k=0.1 alpha_sl=0.3 K=0.001")
+    lc = sub.add_parser("limit-cycles", help="limit cycles of the non-linear trailing wheel by harmonic balance "
+                        "(6.84)-(6.91)", formatter_class=fmt)
+    lc.add_argument("model", metavar="MODEL", help="trailing_wheel")
+    lc.add_argument("--tyre", default=None, help="straight_tangent (default) or single_point")
+    lc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    lc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"],
+                    help="degressive tyre characteristic (brush: notes 5; smooth: tanh / rational)")
+    lc.add_argument("--json", action="store_true",
+                    help="print JSON: [{psi_amplitude, alpha_amplitude, omega, stable}] sorted by amplitude")
+    lc.add_argument("--quiet", action="store_true", help="no messages")
+
+    sim = sub.add_parser("simulate", help="simulate the non-linear trailing wheel and plot the trajectory",
+                         formatter_class=fmt)
+    sim.add_argument("model", metavar="MODEL", help="trailing_wheel")
+    sim.add_argument("--tyre", default=None, help="straight_tangent (default) or single_point")
+    sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    sim.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
+    sim.add_argument("--psi0", type=float, required=True, help="initial yaw angle [rad]")
+    sim.add_argument("--distance", type=float, default=3000.0, help="distance travelled s/a_o (default 3000)")
+    sim.add_argument("--friction", choices=["event", "tanh"], default="event",
+                     help="dry friction: exact stick-slip events (default) or K tanh(psi'/epsilon)")
+    sim.add_argument("-o", "--output", default=None, metavar="FILE",
+                     help="image of psi(s) and the phase portrait (.png, .svg, .pdf); without it a summary is printed")
+    sim.add_argument("--json", action="store_true", help="print JSON {s, psi, alpha, amplitude} (every 10th sample)")
+    sim.add_argument("--quiet", action="store_true", help="no messages")
     return parser
 
 
@@ -286,9 +314,57 @@ def _energy(args) -> int:
     return 0
 
 
+def _nonlinear(args) -> int:
+    from .nonlinear import limit_cycles, simulate
+    m = model(args.model, args.tyre)
+    fixed = _numeric(_fixed(args.set), "--set")
+    for name, value in fixed.items():
+        if isinstance(value, list):
+            raise ValueError(f"--set {name}: give one value (levels are for charts)")
+    if args.command == "limit-cycles":
+        cycles = limit_cycles(m, characteristic=args.characteristic, **fixed)
+        if args.json:
+            print(json.dumps([{k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
+                              for c in cycles]))
+        elif not cycles:
+            print("no limit cycle (harmonic balance) in psi_o = 1e-4 ... 1 rad")
+        else:
+            for c in cycles:
+                print(f"psi_o = {c['psi_amplitude']:.5f} rad, alpha'_o = {c['alpha_amplitude']:.5f} rad, "
+                      f"omega_s = {c['omega']:.5f} (lambda = {2 * np.pi / c['omega']:.1f} a), "
+                      f"{'stable' if c['stable'] else 'unstable'}")
+        return 0
+    tr = simulate(m, args.psi0, args.distance, friction=args.friction, characteristic=args.characteristic, **fixed)
+    amp = tr.amplitude(0.1)
+    if args.json:
+        print(json.dumps({"s": tr.s[::10].tolist(), "psi": tr.psi[::10].tolist(), "alpha": tr.alpha[::10].tolist(),
+                          "amplitude": amp}))
+    if args.output:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
+        a1.plot(tr.s, tr.psi, lw=0.6)
+        a1.set_xlabel("s/a_o")
+        a1.set_ylabel("psi [rad]")
+        a2.plot(tr.psi, tr.dpsi, lw=0.5)
+        a2.set_xlabel("psi [rad]")
+        a2.set_ylabel("dpsi/ds")
+        fig.suptitle(f"trailing wheel, {' '.join(f'{k}={v:g}' for k, v in fixed.items())}, psi0 = {args.psi0:g}")
+        fig.tight_layout()
+        fig.savefig(args.output)
+        if not args.quiet:
+            print(f"wrote {args.output}")
+    if not args.json and not args.quiet:
+        print(f"settled amplitude (last 10 %): {amp:.5f} rad; final friction state: {tr.mode[-1]}")
+    return 0
+
+
 def _run(args) -> int:
     if args.command == "energy":
         return _energy(args)
+    if args.command in ("limit-cycles", "simulate"):
+        return _nonlinear(args)
     if args.command == "latex":
         name = args.model
         if args.params:

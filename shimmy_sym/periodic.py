@@ -24,7 +24,13 @@ __all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits"]
 
 class PeriodicOrbit(dict):
     """A limit cycle found by shooting: ``psi_amplitude``, ``alpha_amplitude`` [rad], ``omega`` (path
-    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0`` and ``params``."""
+    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0`` and ``params``.
+
+    Parameters
+    ----------
+    *args, **kwargs
+        As for ``dict``.
+    """
 
 
 #: parameters of the cached casadi functions, in order (besides the period T)

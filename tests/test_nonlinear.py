@@ -172,3 +172,18 @@ def test_public_names():
     assert tr.s.shape == tr.psi.shape == tr.alpha.shape
     cyc = ss.limit_cycles(TW, V=6.66, k=0.2, alpha_sl=ALPHA_SL)
     assert set(cyc[0]) >= {"psi_amplitude", "alpha_amplitude", "omega", "stable"}
+
+
+def test_cli_limit_cycles_and_simulate(tmp_path, capsys):
+    import json
+    from shimmy_sym.cli import main
+    assert main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "e=0", "k=0.1", "alpha_sl=0.3", "K=0.001",
+                 "delta=0.002", "--json"]) == 0
+    cycles = json.loads(capsys.readouterr().out)
+    assert [c["stable"] for c in cycles] == [True, False, True]
+    out = tmp_path / "traj.png"
+    assert main(["simulate", "trailing_wheel", "--set", "V=6.66", "k=0.2", "alpha_sl=0.3", "--psi0", "0.01",
+                 "--distance", "500", "-o", str(out), "--quiet"]) == 0
+    assert out.stat().st_size > 0
+    assert main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "K=-1"]) == 2
+    assert "K (dry-friction moment" in capsys.readouterr().err
