@@ -177,11 +177,13 @@ def describing_friction(psi_amplitude, omega_s, V, K, delta=0.0):
     return k_star, c_star
 
 
-def _split_params(model, params):
+def _split_params(model, params, fifth_order=False):
     """(linear parameters, alpha_sl, K, delta, characteristic) with validation of the non-linear ones."""
-    if model.name != "trailing_wheel" or getattr(model, "is_delay", False):
+    allowed = ("trailing_wheel", "yaw_lateral") if fifth_order else ("trailing_wheel",)
+    if model.name not in allowed or getattr(model, "is_delay", False):
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
-                         f"or single_point tyre), got {model.key!r}")
+                         f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
+                         f"got {model.key!r}")
     p = dict(params)
     characteristic = p.pop("characteristic", "brush")
     _check_characteristic(characteristic)
@@ -205,6 +207,8 @@ def _split_params(model, params):
         raise ValueError("parameter 'V' (speed V_ of (6.10)) is required")
     if full.get("C_gyr", 0.0):
         raise ValueError("non-linear shimmy here covers C_gyr = 0")
+    if model.name == "yaw_lateral" and delta > 0:
+        raise ValueError("play (delta > 0) is implemented for the trailing_wheel only")
     return full, (float(alpha_sl) if alpha_sl is not None else None), K, delta, characteristic
 
 
@@ -286,10 +290,17 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     equivalent linear system (the model's generated evaluator with ``t -> C* - e``, ``c_psi -> c_psi + c*``,
     ``k -> k + k*``), refined by bisection.  A cycle is stable where ``dH_2/dpsi_o > 0`` (text under (6.91)).
 
+    The fifth-order ``yaw_lateral`` model (6.35)-(6.40) works the same way with ``H_4``: its tyre force and
+    moment get separate describing functions ``N_F``, ``N_M`` (equivalent ``C_Falpha N_F``, ``C_Malpha N_M``,
+    so the groups of (6.40) are rescaled: ``V/sqrt(N_F)``, ``t N_M/N_F``, ``c/N_F``, ``k/sqrt(N_F)``), and
+    alpha'_o/psi_o comes from the eigenvector of the equivalent system at the crossing pair (fixed-point
+    iteration); ``omega`` is then the path frequency ``omega_ / V``.  Dry friction ``K`` acts on the yaw rate;
+    play is not available there.
+
     Parameters
     ----------
     model : Model
-        ``ss.model("trailing_wheel")`` (or ``tyre="single_point"``).
+        ``ss.model("trailing_wheel")`` (or ``tyre="single_point"``), or ``ss.model("yaw_lateral")``.
     psi_range : (float, float)
         Amplitudes searched [rad].
     n_grid : int
@@ -305,6 +316,8 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
         Sorted by amplitude: ``psi_amplitude`` [rad], ``alpha_amplitude`` [rad], ``omega`` (path frequency
         omega_s, 1/a_o), ``stable`` (bool), ``dH2`` (slope).
     """
+    if model.name == "yaw_lateral":
+        return _limit_cycles_fifth(model, psi_range, n_grid, params)
     p, alpha_sl, K, delta, ch = _split_params(model, params)
     lo, hi = psi_range
     if not (0 < lo < hi):
@@ -324,6 +337,68 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     for i in range(len(psi0)):
         out.append({"psi_amplitude": float(psi0[i]), "alpha_amplitude": float(alpha0[i]), "omega": float(w[i]),
                     "stable": bool(slope[i] > 0), "dH2": float(slope[i])})
+    return out
+
+
+def _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, omega):
+    """Equivalent linear yaw_lateral parameters at amplitudes (psi0, alpha0) and time frequency omega_."""
+    NF = describing_tyre(alpha0, alpha_sl, e=1.0, t=0.0, characteristic=ch) if alpha_sl else 1.0
+    NM = describing_tyre(alpha0, alpha_sl, e=0.0, t=1.0, characteristic=ch) if alpha_sl else 1.0
+    k_star = 4 * K / (math.pi * omega * psi0) if K > 0 else 0.0      # (6.85), non-dimensional time (6.40)
+    r = math.sqrt(NF)
+    q = dict(p)
+    q.update(V=p["V"] / r, t=p["t"] * NM / NF, c_psi=p["c_psi"] / NF, c_y=p["c_y"] / NF, kappa=p["kappa"] / NF,
+             k=(p["k"] + k_star) / r, k_y=p["k_y"] / r)
+    return q, r
+
+
+def _fifth_H4(model, p, alpha_sl, K, ch, psi0):
+    """H_4 (sign-normalised) of the equivalent system, path frequency and alpha'_o at amplitude psi0."""
+    from .tracing import crossing_frequency
+    alpha0, omega = psi0, None
+    n = model.order
+    for _ in range(30):          # fixed point: alpha'_o from the mode shape of the equivalent system
+        w_guess = omega if omega else 0.5
+        q, r = _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, w_guess)
+        a, H = model.coefficients(**q), model.hurwitz(**q)
+        w2 = float(crossing_frequency(a, H))
+        if not w2 > 0:
+            return math.nan, math.nan, alpha0
+        omega_eq = math.sqrt(w2)
+        omega_new = omega_eq * r                        # back to the original time unit of (6.40)
+        modes = model.mode_shapes(**q)
+        best = min(modes, key=lambda md: abs(md["root"] - 1j * omega_eq))
+        sh = best["shape"]
+        ratio = abs(sh["alpha_t"] / sh["psi"]) if abs(sh["psi"]) > 0 else math.nan
+        new = ratio * psi0
+        done = omega is not None and abs(new - alpha0) <= 1e-12 * max(alpha0, 1e-300) and \
+            abs(omega_new - omega) <= 1e-12 * omega_new
+        alpha0, omega = new, omega_new
+        if done or not math.isfinite(alpha0):
+            break
+    q, r = _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, omega)
+    a, H = model.coefficients(**q), model.hurwitz(**q)
+    return float(H[n - 2] * np.sign(a[0]) ** (n - 1)), omega / p["V"], alpha0
+
+
+def _limit_cycles_fifth(model, psi_range, n_grid, params):
+    p, alpha_sl, K, delta, ch = _split_params(model, params, fifth_order=True)
+    lo, hi = psi_range
+    if not (0 < lo < hi):
+        raise ValueError(f"psi_range must satisfy 0 < lo < hi, got {psi_range!r}")
+    psis = np.geomspace(lo, hi, int(n_grid))
+    vals = np.array([_fifth_H4(model, p, alpha_sl, K, ch, x)[0] for x in psis])
+    out = []
+    for i in np.nonzero(np.isfinite(vals[:-1]) & np.isfinite(vals[1:]) & (np.sign(vals[:-1]) != np.sign(vals[1:])))[0]:
+        def f(logpsi):
+            return np.array([_fifth_H4(model, p, alpha_sl, K, ch, math.exp(x))[0] for x in np.atleast_1d(logpsi)])
+        x = float(np.exp(_illinois(f, np.log(psis[i:i + 1]), np.log(psis[i + 1:i + 2]), vals[i:i + 1],
+                                   vals[i + 1:i + 2], iters=30, rtol=1e-10))[0])
+        _, w, alpha0 = _fifth_H4(model, p, alpha_sl, K, ch, x)
+        h = 1e-4 * x
+        slope = (_fifth_H4(model, p, alpha_sl, K, ch, x + h)[0] - _fifth_H4(model, p, alpha_sl, K, ch, x - h)[0]) / (2 * h)
+        out.append({"psi_amplitude": x, "alpha_amplitude": float(alpha0), "omega": float(w), "stable": bool(slope > 0),
+                    "dH2": float(slope)})
     return out
 
 

@@ -187,3 +187,20 @@ def test_cli_limit_cycles_and_simulate(tmp_path, capsys):
     assert out.stat().st_size > 0
     assert main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "K=-1"]) == 2
     assert "K (dry-friction moment" in capsys.readouterr().err
+
+
+def test_fifth_order_harmonic_balance_reduces_to_the_hopf_point():
+    """yaw_lateral (Fig. 6.8 system, c_y = 4, beta_gyr = 0.2, e = 0): H_4 = 0 of the equivalent system; the
+    limit cycle shrinks to zero at point A (V = 9.051, mode 1 stabilises) with the linear crossing frequency."""
+    from shimmy_sym.tracing import crossing_frequency
+    yl = ss.model("yaw_lateral")
+    p = dict(c_y=4.0, beta=0.2, e=0.0)
+    curves = ss.trace(yl, x=("V", 6.0, 10.0), y=("c_y", 3.5, 4.5), beta=0.2, e=0.0)
+    V_A = float(np.concatenate([b.crossings("c_y", 4.0) for b in curves if b.kind == "oscillatory"])[0])
+    near = nl.limit_cycles(yl, V=V_A - 0.01, alpha_sl=ALPHA_SL, n_grid=60, **p)
+    assert len(near) == 1 and near[0]["stable"] and near[0]["psi_amplitude"] < 0.005
+    w_lin = math.sqrt(float(crossing_frequency(yl.coefficients(V=V_A, **p), yl.hurwitz(V=V_A, **p))))
+    assert near[0]["omega"] * V_A == pytest.approx(w_lin, rel=1e-2)
+    far = nl.limit_cycles(yl, V=6.0, alpha_sl=ALPHA_SL, n_grid=60, **p)
+    assert len(far) == 1 and far[0]["psi_amplitude"] > 10 * near[0]["psi_amplitude"]
+    assert nl.limit_cycles(yl, V=V_A + 0.01, alpha_sl=ALPHA_SL, n_grid=60, **p) == []
