@@ -9,7 +9,7 @@ import json
 import time
 from pathlib import Path
 
-from . import derive_models, derive_delay, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear
+from . import derive_models, derive_delay, derive_mechanism, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear
 from ._common import header, write_text
 from .errata import write_checks_and_errata
 
@@ -25,6 +25,8 @@ def run(out: Path) -> dict:
     files = derive_delay.main(out)
     manifest["scripts"]["derivations/derive_delay.py"] = sorted(str(f.relative_to(out)) for f in files)
     manifest["delay_models"] = [f"trailing_wheel-{t}-{f}" for t, f in derive_delay.VARIANTS]
+    files = derive_mechanism.main(out)
+    manifest["scripts"]["derivations/derive_mechanism.py"] = sorted(str(f.relative_to(out)) for f in files)
     results = []
     for script in CHECK_SCRIPTS:
         title, checks = script.main()

@@ -454,7 +454,10 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
     Parameters
     ----------
     model : Model
-        ``ss.model("trailing_wheel")``.
+        ``ss.model("trailing_wheel")``; or ``ss.model("yaw_lateral")`` (fifth order, (6.35)-(6.40), from the
+        generated mechanism ``generated/yaw_lateral.mechanism.casadi``: states psi, psi', y, y', v1 in the
+        time of (6.40); dry friction there only with ``friction="tanh"``, no play, no unbalance; the result
+        is reported against the distance ``s = V_ t_``).
     psi0 : float
         Initial yaw angle [rad].
     distance : float
@@ -477,6 +480,8 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         As for :func:`limit_cycles` (linear and non-linear parameters).
     """
     from scipy.integrate import solve_ivp
+    if model.name == "yaw_lateral":
+        return _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, params)
     p, alpha_sl, K, delta, ch = _split_params(model, params)
     if unbalance and not (wheel_radius is not None and np.isfinite(wheel_radius) and wheel_radius > 0):
         raise ValueError(f"unbalance needs wheel_radius r/a_o > 0, got {wheel_radius!r}")
@@ -731,4 +736,46 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
             hi, lo = float(peaks.max()), float(peaks.min())
         out.append({"V": V, "psi_max": hi, "psi_min": lo, "synchronous": bool(hi - lo <= 0.05 * max(hi, 1e-12)),
                     "forcing_omega": 1.0 / wheel_radius})
+    return out
+
+
+def _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, params):
+    """Non-linear yaw_lateral: the generated mechanism with the degressive tyre and tanh friction."""
+    import casadi as ca
+    from scipy.integrate import solve_ivp
+    from .evaluators import generated_dir, read_generated_text
+    p, alpha_sl, K, delta, ch = _split_params(model, params, fifth_order=True)
+    if K > 0 and friction != "tanh":
+        raise ValueError("dry friction in the fifth-order simulation needs friction='tanh' (event-based "
+                         "stick-slip is implemented for the trailing_wheel)")
+    if not (np.isfinite(distance) and distance > 0):
+        raise ValueError(f"distance must be finite and > 0 [a_o], got {distance!r}")
+    fn = ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
+    pv = np.array([p[n] for n in model.parameter_specs], dtype=float)
+    t = p["t"]
+    V = p["V"]
+
+    def tyre(al):
+        if alpha_sl is None:
+            return al, -t * al
+        return float(tyre_force(al, alpha_sl, ch)), float(aligning_torque(al, alpha_sl, t, ch))
+
+    def rhs(_, x):
+        al = x[4] / p["sigma"]
+        F, M = tyre(al)
+        dx = np.array(fn(x, [F, M], pv)[0]).ravel()
+        if K:
+            dx[1] -= K * math.tanh(x[1] / (epsilon * V))      # K tanh(dpsi/ds / epsilon), dpsi/ds = psi'/V
+        return dx
+
+    T_end = float(distance) / V                      # s = V_ t_
+    tt = np.linspace(0.0, T_end, int(n_out))
+    sol = solve_ivp(rhs, (0.0, T_end), [psi0, dpsi0 * V, 0.0, 0.0, 0.0], method="LSODA", rtol=1e-10,
+                    atol=1e-13, t_eval=tt)
+    X = sol.y
+    alpha = X[4] / p["sigma"]
+    fr = K * np.tanh(X[1] / (epsilon * V)) if K else np.zeros_like(alpha)
+    out = Trajectory(sol.t * V, X[0], X[1] / V, alpha, fr, np.array(["smooth"] * len(sol.t)), dict(params))
+    out.final_state = X[:, -1]
+    out.y = X[2]
     return out

@@ -204,3 +204,29 @@ def test_fifth_order_harmonic_balance_reduces_to_the_hopf_point():
     far = nl.limit_cycles(yl, V=6.0, alpha_sl=ALPHA_SL, n_grid=60, **p)
     assert len(far) == 1 and far[0]["psi_amplitude"] > 10 * near[0]["psi_amplitude"]
     assert nl.limit_cycles(yl, V=V_A + 0.01, alpha_sl=ALPHA_SL, n_grid=60, **p) == []
+
+
+def test_fifth_order_mechanism_linearises_to_the_model():
+    """The generated mechanism (derivations/derive_mechanism.py) with linear tyre inputs has exactly the
+    characteristic roots of yaw_lateral (f, beta, zeta, k_y, kappa all non-zero)."""
+    import casadi as ca
+    from shimmy_sym.evaluators import generated_dir, read_generated_text
+    yl = ss.model("yaw_lateral")
+    fn = ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
+    P = dict(V=6.0, c_y=4.0, beta=0.2, e=0.3, f=0.2, k=0.1, k_y=0.05, kappa=0.1, zeta=1.2)
+    full = {n: (P[n] if n in P else s.default) for n, s in yl.parameter_specs.items()}
+    x = ca.SX.sym("x", 5)
+    al = x[4] / full["sigma"]
+    dx = fn(x, ca.vertcat(al, -full["t"] * al), np.array(list(full.values())))[0]
+    A = np.array(ca.Function("A", [x], [ca.jacobian(dx, x)])(np.zeros(5)))
+    assert np.allclose(np.sort_complex(np.linalg.eigvals(A)), np.sort_complex(yl.eigenvalues(**P)), atol=1e-12)
+
+
+@pytest.mark.slow
+def test_fifth_order_simulation_vs_harmonic_balance():
+    """Measured: settled amplitude 0.1265 vs harmonic balance 0.1196 at V = 6 (6 %), Fig. 6.8 system."""
+    yl = ss.model("yaw_lateral")
+    p = dict(V=6.0, c_y=4.0, beta=0.2, e=0.0, alpha_sl=ALPHA_SL)
+    hb = nl.limit_cycles(yl, n_grid=60, **p)
+    tr = nl.simulate(yl, 0.01, 6000, **p)
+    assert len(hb) == 1 and tr.amplitude(0.1) == pytest.approx(hb[0]["psi_amplitude"], rel=0.08)
