@@ -100,7 +100,7 @@ def fig_6_26():
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
             ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
         if not extra.get("K"):
-            orbs = continue_orbits(m, "k", np.linspace(kc - 0.005, 0.03, 30), **BASE, **extra)
+            orbs = continue_orbits(m, "k", np.linspace(kc - 0.005, 0.03, 20), **BASE, **extra)
             ax.plot([o["value"] for o in orbs], [o["psi_amplitude"] for o in orbs], "-", color="C1", lw=1,
                     label="continuation (shooting)")
             sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
@@ -224,7 +224,7 @@ def fig_6_29():
     Check, FigureResult, plt, _ = _tools()
     from .tracing import trace
     m = model("trailing_wheel")
-    speeds = np.linspace(0.3, 20, 50)
+    speeds = np.linspace(0.3, 20, 28)
     fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     checks = []
     for ax, e in zip(axs, (0.0, 3.0)):
@@ -282,7 +282,7 @@ def fig_6_30():
     speeds = np.linspace(1.0, 6.0, 11)
     up = unbalance_sweep(m, speeds, 2e-3, 5.0, distance=1500, **p)
     down = unbalance_sweep(m, speeds[::-1], 2e-3, 5.0, distance=1500, psi0=0.0, **p)
-    free = [(V, c["psi_amplitude"]) for V in np.linspace(0.5, 6.0, 23) for c in limit_cycles(m, V=float(V), **p)
+    free = [(V, c["psi_amplitude"]) for V in np.linspace(0.5, 6.0, 12) for c in limit_cycles(m, V=float(V), **p)
             if c["stable"]]
     fig, ax = plt.subplots(figsize=(7, 4.5))
     for rows, col, lab in ((up, "C3", "speed up"), (down, "C0", "speed down")):

@@ -163,7 +163,11 @@ def test_bad_simulation_requests():
     with pytest.raises(ValueError, match="no play"):
         nl.simulate(TW, 0.01, 10.0, V=6.66, K=0.01, delta=0.01, friction="tanh")
     with pytest.raises(ValueError, match="third-order trailing_wheel"):
-        nl.limit_cycles(ss.model("yaw_lateral"), V=6.0)
+        nl.limit_cycles(ss.model("rigid_wheel"), V=6.0)
+    with pytest.raises(ValueError, match="play .* trailing_wheel only"):
+        nl.limit_cycles(ss.model("yaw_lateral"), V=6.0, K=0.01, delta=0.01)
+    with pytest.raises(ValueError, match="friction='tanh'"):
+        nl.simulate(ss.model("yaw_lateral"), 0.01, 10.0, V=6.0, K=0.01)
 
 
 def test_public_names():
@@ -185,8 +189,9 @@ def test_cli_limit_cycles_and_simulate(tmp_path, capsys):
     assert main(["simulate", "trailing_wheel", "--set", "V=6.66", "k=0.2", "alpha_sl=0.3", "--psi0", "0.01",
                  "--distance", "500", "-o", str(out), "--quiet"]) == 0
     assert out.stat().st_size > 0
-    assert main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "K=-1"]) == 2
-    assert "K (dry-friction moment" in capsys.readouterr().err
+    with pytest.raises(SystemExit) as exc:
+        main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "K=-1"])
+    assert exc.value.code == 2 and "K (dry-friction moment" in capsys.readouterr().err
 
 
 def test_fifth_order_harmonic_balance_reduces_to_the_hopf_point():
