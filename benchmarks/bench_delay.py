@@ -87,13 +87,16 @@ def main():
         et = np.max(np.abs(tr - ref)) if tr.shape == ref.shape else float("inf")
         eg = np.max(np.abs(gr - ref)) if gr.shape == ref.shape else float("inf")
         err_t.append(et)
-        err_g.append(eg)
-        print(f"  V = {V:<6g}{', '.join(f'{x:.9f}' for x in ref):<34}{et:14.2e}{eg:14.2e}")
+        if np.isfinite(eg):
+            err_g.append(eg)
+        grid_text = f"{eg:14.2e}" if np.isfinite(eg) else f"{'found ' + str(len(gr)) + ' of ' + str(len(ref)):>14}"
+        print(f"  V = {V:<6g}{', '.join(f'{x:.9f}' for x in ref):<34}{et:14.2e}{grid_text}")
     print(f"  {'method':<44}{'time [s]':>10}")
     print(f"  {'trace (D-subdivision, warm, best of 3)':<44}{t_trace:10.3f}")
     print(f"  {'40 x 40 rightmost roots + contour':<44}{t_grid:10.3f}")
-    print(f"  speed-up: {t_grid / t_trace:.1f}x; accuracy gain: {max(err_g) / max(max(err_t), 1e-16):.1e}x "
-          "(trace error floored at 1e-16)")
+    gain = (f"{max(err_g) / max(max(err_t), 1e-16):.1e}x on the lines where the grid found every crossing"
+            if err_g else "n/a (the grid missed crossings on every line)")
+    print(f"  speed-up: {t_grid / t_trace:.1f}x; accuracy gain: {gain}")
 
 
 if __name__ == "__main__":
