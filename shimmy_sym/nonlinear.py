@@ -31,7 +31,8 @@ from dataclasses import dataclass
 import numpy as np
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
-           "limit_cycles", "simulate", "Trajectory", "NONLINEAR_PARAMETERS", "unbalance_sweep"]
+           "limit_cycles", "simulate", "Trajectory", "NONLINEAR_PARAMETERS", "unbalance_sweep",
+           "initial_condition_sweep"]
 
 TYRE_CHARACTERISTICS = ("brush", "smooth")
 #: the non-linear parameters and their defaults (0 / None: the element is absent)
@@ -778,4 +779,38 @@ def _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, para
     out = Trajectory(sol.t * V, X[0], X[1] / V, alpha, fr, np.array(["smooth"] * len(sol.t)), dict(params))
     out.final_state = X[:, -1]
     out.y = X[2]
+    return out
+
+
+def initial_condition_sweep(model, psi0_values, distance=3000.0, progress=False, **params) -> list:
+    """Settled amplitude from each initial yaw angle: which attractor (rest or which limit cycle) it reaches.
+
+    Parameters
+    ----------
+    model : Model
+    psi0_values : array_like
+        Initial yaw angles [rad] (other states zero).
+    distance : float
+        Distance simulated from each [a_o].
+    progress : bool
+        tqdm progress bar.
+    **params
+        As for :func:`simulate`.
+
+    Returns
+    -------
+    list of dict
+        ``psi0``, ``amplitude`` (last 10 % of the run), ``final_mode`` (friction state at the end; "stick" = at
+        rest), ``final_psi``.
+    """
+    values = [float(v) for v in np.atleast_1d(np.asarray(psi0_values, dtype=float))]
+    it = values
+    if progress:
+        from tqdm.auto import tqdm
+        it = tqdm(values, desc="initial conditions", leave=False)
+    out = []
+    for psi0 in it:
+        tr = simulate(model, psi0, distance, **params)
+        out.append({"psi0": psi0, "amplitude": tr.amplitude(0.1), "final_mode": str(tr.mode[-1]),
+                    "final_psi": float(tr.psi[-1])})
     return out

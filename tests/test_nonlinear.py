@@ -235,3 +235,12 @@ def test_fifth_order_simulation_vs_harmonic_balance():
     hb = nl.limit_cycles(yl, n_grid=60, **p)
     tr = nl.simulate(yl, 0.01, 6000, **p)
     assert len(hb) == 1 and tr.amplitude(0.1) == pytest.approx(hb[0]["psi_amplitude"], rel=0.08)
+
+
+def test_initial_condition_sweep_finds_the_separatrix():
+    """Fig. 6.27 system: starts below the unstable cycle come to rest, above it reach the stable cycle."""
+    p = dict(k=0.0, alpha_sl=ALPHA_SL, K=0.0035, **FIG_6_26)
+    unstable, stable = (c["psi_amplitude"] for c in nl.limit_cycles(TW, **p))
+    rows = nl.initial_condition_sweep(TW, [0.5 * unstable, 0.8 * unstable, 1.3 * unstable, 2 * unstable], 3000, **p)
+    assert [r["final_mode"] == "stick" for r in rows] == [True, True, False, False]
+    assert rows[2]["amplitude"] == pytest.approx(rows[3]["amplitude"], rel=1e-3)
