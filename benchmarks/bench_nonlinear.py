@@ -19,7 +19,7 @@ import numpy as np
 
 import shimmy_sym as ss
 from shimmy_sym import nonlinear as nl
-from shimmy_sym.periodic import _par_vector, continue_orbits
+from shimmy_sym.periodic import _par_vector, continue_orbits, ode
 
 P = dict(V=6.66, e=0.0, kappa=0.0, k=0.1, alpha_sl=0.3)
 
@@ -30,9 +30,10 @@ def main():
     distance = 200 * 2 * math.pi / omega
     x0 = np.array([0.05, 0.0, 0.0])
     p, asl, K, d, ch = nl._split_params(m, P)
-    # casadi: a dedicated integrator with the benchmark's tolerances (same equations as periodic._functions)
+    # casadi: an integrator with the benchmark's tolerances
     par = _par_vector(m, p, asl, K, 1e-3)
-    flow_bench = ca.integrator("bench", "cvodes", _dae(ch), 0.0, 1.0,
+    x, q, rhs = ode("nonlinear", ch, False)                     # the equations of shimmy_sym.periodic
+    flow_bench = ca.integrator("bench", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0,
                                {"abstol": 1e-12, "reltol": 1e-10, "max_num_steps": 10 ** 7})
     flow_bench(x0=x0, p=np.concatenate([[1.0], par]))           # warm-up
     t0 = time.perf_counter()
@@ -67,20 +68,6 @@ def main():
           f"ratio {t_cont / t_hb:.1f}x)")
     print(f"  amplitude difference continuation vs harmonic balance: {min(diffs):.4f} (near the Hopf point) ... "
           f"{max(diffs):.3f} (k = {ks[len(diffs) - 1]:.2f})")
-
-
-def _dae(ch):
-    """The same right-hand side as shimmy_sym.periodic._functions (brush tyre, no friction), time-scaled."""
-    x = ca.SX.sym("x", 3)
-    q = ca.SX.sym("q", 12)
-    T, V, k, kappa, c_psi, e, t, a, sigma, alpha_sl = (q[i] for i in range(10))
-    u = x[2] / alpha_sl
-    au = ca.fabs(u)
-    F = ca.if_else(au <= 1, x[2] * (1 - au + u * u / 3), ca.sign(x[2]) * alpha_sl / 3)
-    M = ca.if_else(au <= 1, -t * x[2] * (1 - au) ** 3, 0)
-    rhs = ca.vertcat(x[1], (-(k * V + kappa) * x[1] - c_psi * x[0] - (e * F - M)) / V ** 2,
-                     (x[0] + (e - a) * x[1] - x[2]) / sigma)
-    return {"x": x, "p": q, "ode": T * rhs}
 
 
 if __name__ == "__main__":

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from .tracing import Boundary, _validate
+from .tracing import Boundary, _segment_distance, _validate
 
 __all__ = ["trace_delay", "OMEGA_MAX"]
 
@@ -264,19 +264,7 @@ def _near(points, curves, tol):
     """True for points closer than tol (box units) to a segment of any traced polyline."""
     if not curves:
         return np.zeros(len(points), bool)
-    A = np.concatenate([c[:-1] for c in curves if len(c) > 1] or [np.zeros((0, points.shape[1]))])
-    B = np.concatenate([c[1:] for c in curves if len(c) > 1] or [np.zeros((0, points.shape[1]))])
-    if len(A) == 0:
-        return np.zeros(len(points), bool)
-    D = B - A
-    L2 = np.maximum(np.sum(D * D, axis=1), 1e-300)
-    out = np.zeros(len(points), bool)
-    for i in range(0, len(points), 256):
-        P = points[i:i + 256, None, :]
-        s = np.clip(np.sum((P - A) * D, axis=-1) / L2, 0.0, 1.0)
-        d = np.linalg.norm(P - (A + s[..., None] * D), axis=-1)
-        out[i:i + 256] = d.min(axis=1) < tol
-    return out
+    return _segment_distance(points, curves) < tol
 
 
 def _trace_all(cont, seeds, near_tol):

@@ -157,12 +157,7 @@ def fig_6_27():
         ax.plot(tr.psi, tr.dpsi, tr.alpha, color=col, lw=0.5)
         ends.append((psi0, tr.mode[-1], tr.amplitude(0.1)))
     for c, style in zip(cyc, ("--", "-")):
-        o = periodic_orbit(m, guess=c, epsilon=1e-3, **p)
-        from .periodic import _functions, _par_vector, _sample
-        from .nonlinear import _split_params
-        pp, asl, K, d, ch = _split_params(m, p)
-        _, flow, _ = _functions("nonlinear", ch, True)
-        X = _sample(flow, _par_vector(m, pp, asl, K, 1e-3), [o["x0"][0], o["alpha0"], o["period"]], 200)
+        X = periodic_orbit(m, guess=c, epsilon=1e-3, **p)["trajectory"]
         ax.plot(X[0], X[1], X[2], "k" + style, lw=1.5)
     # rest positions: alpha' = psi (the lag at rest) and |f*(psi)| <= K
     psi = np.linspace(-0.05, 0.05, 2001)

@@ -25,18 +25,17 @@ amplitude psi_o, with the frequency from ``p = i omega_s`` (6.90) and the ratio 
 """
 from __future__ import annotations
 
+import functools
 import math
 from dataclasses import dataclass
 
 import numpy as np
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
-           "limit_cycles", "simulate", "Trajectory", "NONLINEAR_PARAMETERS", "unbalance_sweep",
+           "limit_cycles", "simulate", "Trajectory", "unbalance_sweep",
            "initial_condition_sweep"]
 
 TYRE_CHARACTERISTICS = ("brush", "smooth")
-#: the non-linear parameters and their defaults (0 / None: the element is absent)
-NONLINEAR_PARAMETERS = {"alpha_sl": None, "K": 0.0, "delta": 0.0}
 
 # Gauss-Legendre nodes for the first-harmonic integrals (exact for the piecewise polynomials of the brush model)
 _GL_X, _GL_W = np.polynomial.legendre.leggauss(48)
@@ -52,6 +51,14 @@ def _check_characteristic(characteristic):
         raise ValueError(f"characteristic must be one of {TYRE_CHARACTERISTICS}, got {characteristic!r}")
 
 
+def _slip(alpha, alpha_sl, characteristic):
+    """Validated (alpha', u = alpha'/alpha_sl) of the tyre laws."""
+    _check_alpha_sl(alpha_sl)
+    _check_characteristic(characteristic)
+    a = np.asarray(alpha, dtype=float)
+    return a, a / alpha_sl
+
+
 def tyre_force(alpha, alpha_sl, characteristic="brush"):
     """Degressive side force ``F_y / C_Falpha`` [rad] at transient slip angle alpha' [rad].
 
@@ -63,10 +70,7 @@ def tyre_force(alpha, alpha_sl, characteristic="brush"):
         Sliding slip angle [rad] (brush: full sliding from here on), > 0.
     characteristic : {"brush", "smooth"}
     """
-    _check_alpha_sl(alpha_sl)
-    _check_characteristic(characteristic)
-    a = np.asarray(alpha, dtype=float)
-    u = a / alpha_sl
+    a, u = _slip(alpha, alpha_sl, characteristic)
     if characteristic == "smooth":
         return alpha_sl * np.tanh(u)
     au = np.abs(u)
@@ -86,10 +90,7 @@ def aligning_torque(alpha, alpha_sl, t=0.5, characteristic="brush"):
         Pneumatic trail t/a_o at small slip (6.10).
     characteristic : {"brush", "smooth"}
     """
-    _check_alpha_sl(alpha_sl)
-    _check_characteristic(characteristic)
-    a = np.asarray(alpha, dtype=float)
-    u = a / alpha_sl
+    a, u = _slip(alpha, alpha_sl, characteristic)
     if characteristic == "smooth":
         return -t * a / (1 + u * u) ** 2
     au = np.abs(u)
@@ -740,18 +741,24 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
     return out
 
 
+@functools.lru_cache(maxsize=None)
+def _mechanism():
+    """The generated yaw_lateral mechanism (derivations/derive_mechanism.py), loaded once."""
+    import casadi as ca
+    from .evaluators import generated_dir, read_generated_text
+    return ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
+
+
 def _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, params):
     """Non-linear yaw_lateral: the generated mechanism with the degressive tyre and tanh friction."""
-    import casadi as ca
     from scipy.integrate import solve_ivp
-    from .evaluators import generated_dir, read_generated_text
     p, alpha_sl, K, delta, ch = _split_params(model, params, fifth_order=True)
     if K > 0 and friction != "tanh":
         raise ValueError("dry friction in the fifth-order simulation needs friction='tanh' (event-based "
                          "stick-slip is implemented for the trailing_wheel)")
     if not (np.isfinite(distance) and distance > 0):
         raise ValueError(f"distance must be finite and > 0 [a_o], got {distance!r}")
-    fn = ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
+    fn = _mechanism()
     pv = np.array([p[n] for n in model.parameter_specs], dtype=float)
     t = p["t"]
     V = p["V"]

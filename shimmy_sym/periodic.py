@@ -19,12 +19,13 @@ import numpy as np
 
 from .nonlinear import _geometry, _split_params, limit_cycles
 
-__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits"]
+__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode"]
 
 
 class PeriodicOrbit(dict):
     """A limit cycle found by shooting: ``psi_amplitude``, ``alpha_amplitude`` [rad], ``omega`` (path
-    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0`` and ``params``.
+    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0``, ``params`` and
+    ``trajectory`` (psi, psi', alpha' at 201 instants of one period).
 
     Parameters
     ----------
@@ -37,12 +38,17 @@ class PeriodicOrbit(dict):
 _PAR = ("V", "k", "kappa", "c_psi", "e", "t", "a", "sigma", "alpha_sl", "K", "epsilon")
 
 
-@functools.lru_cache(maxsize=None)
-def _functions(tyre_model: str, ch: str, friction: bool):
-    """(shooting residual + Jacobian, flow, monodromy) casadi Functions, built once per structure.
+def ode(tyre_model: str, ch: str, friction: bool):
+    """Time-scaled right-hand side ``(x, q, T * f(x))`` with ``q = (T, *_PAR)`` (the equations of
+    :func:`shimmy_sym.nonlinear.simulate`, smooth friction law), as casadi SX.
 
-    ``tyre_model``: "linear" or "nonlinear"; the numeric parameters are inputs (``_PAR``), so one set of
-    functions serves a whole continuation.
+    Parameters
+    ----------
+    tyre_model : {"linear", "nonlinear"}
+    ch : {"brush", "smooth"}
+        Tyre characteristic (non-linear tyre).
+    friction : bool
+        Include ``K tanh(psi'/epsilon)``.
     """
     x = ca.SX.sym("x", 3)
     q = ca.SX.sym("q", len(_PAR) + 1)       # T, then _PAR
@@ -64,9 +70,20 @@ def _functions(tyre_model: str, ch: str, friction: bool):
     friction_moment = K * ca.tanh(dpsi / eps) if friction else 0
     rhs = ca.vertcat(dpsi, (-(k * V + kappa) * dpsi - c_psi * psi - fstar - friction_moment) / V ** 2,
                      (psi + (e - a) * dpsi - al) / sigma)
+    return x, q, T * rhs
+
+
+@functools.lru_cache(maxsize=None)
+def _functions(tyre_model: str, ch: str, friction: bool):
+    """(shooting residual + Jacobian, flow, monodromy) casadi Functions, built once per structure.
+
+    ``tyre_model``: "linear" or "nonlinear"; the numeric parameters are inputs (``_PAR``), so one set of
+    functions serves a whole continuation.
+    """
+    x, q, rhs = ode(tyre_model, ch, friction)
     opts = {"abstol": 1e-12, "reltol": 1e-11, "max_num_steps": 20000, "show_eval_warnings": False,
             "verbose": False, "print_stats": False, "disable_internal_warnings": True}
-    flow = ca.integrator("flow", "cvodes", {"x": x, "p": q, "ode": T * rhs}, 0.0, 1.0, opts)
+    flow = ca.integrator("flow", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0, opts)
     z = ca.MX.sym("z", 3)           # psi(0), alpha'(0), T
     par = ca.MX.sym("par", len(_PAR))
     x0 = ca.vertcat(z[0], 0, z[1])
@@ -182,7 +199,7 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
     return PeriodicOrbit(psi_amplitude=0.5 * float(np.ptp(traj[0])), alpha_amplitude=0.5 * float(np.ptp(traj[2])),
                          omega=2 * math.pi / zs[2], period=float(zs[2]), multipliers=mult,
                          stable=bool(np.all(np.abs(nontrivial) < 1)), x0=np.array([zs[0], 0.0, zs[1]]),
-                         alpha0=float(zs[1]), params=dict(params), residual=resid)
+                         alpha0=float(zs[1]), params=dict(params), residual=resid, trajectory=traj)
 
 
 def _sample(flow, par, zs, n):

@@ -640,16 +640,16 @@ class _Tracer:
 
 
 def _segment_distance(points, polylines):
-    """Distance of each point (m, 2) to the nearest segment of any polyline (one vectorised pass)."""
+    """Distance of each point (m, d) to the nearest segment of any polyline (one vectorised pass, any d)."""
     segs = [(P[:-1], P[1:]) if len(P) > 1 else (P, P) for P in polylines]
     A = np.concatenate([a for a, _ in segs])
-    B = np.concatenate([b for _, b in segs])
-    ax, ay, bx, by = A[:, 0], A[:, 1], B[:, 0] - A[:, 0], B[:, 1] - A[:, 1]
-    L2 = np.maximum(bx * bx + by * by, 1e-300)
-    px, py = points[:, 0:1], points[:, 1:2]
-    s = np.clip(((px - ax) * bx + (py - ay) * by) / L2, 0.0, 1.0)
-    dx, dy = px - (ax + s * bx), py - (ay + s * by)
-    return np.sqrt(np.min(dx * dx + dy * dy, axis=1))
+    D = np.concatenate([b for _, b in segs]) - A
+    L2 = np.maximum(np.sum(D * D, axis=1), 1e-300)
+    # per coordinate on (m, segments) arrays: no (m, segments, d) temporaries
+    dot = sum((points[:, k:k + 1] - A[:, k]) * D[:, k] for k in range(points.shape[1]))
+    s = np.clip(dot / L2, 0.0, 1.0)
+    d2 = sum((points[:, k:k + 1] - (A[:, k] + s * D[:, k])) ** 2 for k in range(points.shape[1]))
+    return np.sqrt(np.min(d2, axis=1))
 
 
 def _split_valid(pts, valid, closed):

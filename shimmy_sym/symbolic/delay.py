@@ -159,7 +159,7 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
         cpsi_d: _nd(P_CPSI) * CFa * a_o, Cgyr_d: _nd(P_CGYR) * I_d / (a_o * CFa),
     }
     nondim[CMa] = (_nd(P_T) * a_o * CFa) if tyre_forces == "normalised" else string_trail(a, sigma) * a_o * CFa
-    name = tyre.replace("_", " ").title().replace("Von", "Von").replace("Exact", "exact")
+    name = {"von_schlippe": "Von Schlippe", "exact_string": "exact string"}[tyre]
     return DelayDefinition(
         name="trailing_wheel", tyre=tyre, tyre_forces=tyre_forces,
         title=f"Trailing wheel with yaw freedom, {name} tyre ({tyre_forces} forces) (Sec. 6.2)",
