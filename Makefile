@@ -24,7 +24,7 @@ test: $(STAMP)
 
 ## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
 figures: $(STAMP)
-	MPLBACKEND=Agg $(PY) -m shimmy_sym.figures --out docs/figures --gallery docs/figures.md
+	MPLBACKEND=Agg $(PY) -m book.figures --out docs/figures --gallery docs/figures.md
 	MPLBACKEND=Agg $(PY) examples/landing_gear_study.py --out docs
 
 ## make docs: the API reference docs/api.md from the docstrings

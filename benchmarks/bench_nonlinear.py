@@ -2,7 +2,7 @@
 
 1. Simulation of 200 shimmy cycles of the trailing wheel with the brush tyre and viscous damping
    (V = 6.66, e = 0, k = 0.1, alpha_sl = 0.3; path frequency ~0.06): casadi CVODES integrator (the
-   function of shimmy_sym.periodic, compiled expression graph) vs scipy solve_ivp (LSODA, the right-hand
+   function of shimmy_sym.nonlinear.periodic, compiled expression graph) vs scipy solve_ivp (LSODA, the right-hand
    side of shimmy_sym.nonlinear.simulate), both rtol 1e-10 / atol 1e-12, final state only; the two final
    states are compared.
 2. The limit-amplitude-vs-damping curve of Fig. 6.26 (left, 31 levels k = 0.03 ... 0.27): harmonic balance
@@ -18,8 +18,8 @@ import casadi as ca
 import numpy as np
 
 import shimmy_sym as ss
-from shimmy_sym import nonlinear as nl
-from shimmy_sym.periodic import _par_vector, continue_orbits, ode
+from shimmy_sym.nonlinear import analysis as nl
+from shimmy_sym.nonlinear.periodic import _par_vector, continue_orbits, ode
 
 P = dict(V=6.66, e=0.0, kappa=0.0, k=0.1, alpha_sl=0.3)
 
@@ -32,7 +32,7 @@ def main():
     p, asl, K, d, ch = nl._split_params(m, P)
     # casadi: an integrator with the benchmark's tolerances
     par = _par_vector(m, p, asl, K, 1e-3)
-    x, q, rhs = ode("nonlinear", ch, False)                     # the equations of shimmy_sym.periodic
+    x, q, rhs = ode("nonlinear", ch, False)                     # the equations of shimmy_sym.nonlinear.periodic
     flow_bench = ca.integrator("bench", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0,
                                {"abstol": 1e-12, "reltol": 1e-10, "max_num_steps": 10 ** 7})
     flow_bench(x0=x0, p=np.concatenate([[1.0], par]))           # warm-up

@@ -16,7 +16,7 @@ from shimmy_sym.symbolic.delay import (DELAY_TYRES, TYRE_FORCES, derive_quasi_po
                                        string_trail, trailing_wheel_delay)
 from shimmy_sym.symbolic.pipeline import derive
 
-from ._common import Check, equal, print_table
+from derivations._common import Check, equal, print_table
 
 SCRIPT = "derivations/check_delay.py"
 

@@ -15,7 +15,7 @@ import sympy as sp
 
 from shimmy_sym.symbolic.pipeline import derive
 
-from ._common import Check, equal, print_table
+from derivations._common import Check, equal, print_table
 
 SCRIPT = "derivations/check_nonlinear.py"
 

@@ -5,7 +5,7 @@ import sympy as sp
 
 from shimmy_sym.symbolic.pipeline import derive, special_case
 
-from ._common import Check, equal, print_table
+from derivations._common import Check, equal, print_table
 
 SCRIPT = "derivations/check_rigid_wheel.py"
 

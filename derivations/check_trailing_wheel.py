@@ -5,8 +5,8 @@ import sympy as sp
 
 from shimmy_sym.symbolic.pipeline import derive, low_speed_limit, reduced_conditions, special_case
 
-from . import printed as P
-from ._common import Check, equal, print_table
+from derivations import printed as P
+from derivations._common import Check, equal, print_table
 
 SCRIPT = "derivations/check_trailing_wheel.py"
 

@@ -9,9 +9,9 @@ from shimmy_sym.symbolic.models import CFa, CMa, Iz_d, a_d, cpsi_d, cy_d, e_d, k
 from shimmy_sym.symbolic.pipeline import characteristic_polynomial, derive, hurwitz_minors, special_case, \
     stiff_tyre_limit
 
-from . import printed as P
-from ._common import Check, equal, print_table
-from ._numeric import crossings, mode_ratio, numeric_coefficients
+from derivations import printed as P
+from derivations._common import Check, equal, print_table
+from derivations._numeric import crossings, mode_ratio, numeric_coefficients
 
 SCRIPT = "derivations/check_yaw_lateral.py"
 TABLE_DAMPING = {"k": 0.25, "kappa": 1.0}  # not printed; chosen so Table 6.1 reproduces (see ERRATA.md)

@@ -20,7 +20,7 @@ from shimmy_sym.symbolic.delay import DELAY_TYRES, TYRE_FORCES, delay_symbol, de
 from shimmy_sym.symbolic.generate import tex, tex_text
 from shimmy_sym.symbolic.models import p_dist
 
-from ._common import header, write_text
+from derivations._common import header, write_text
 
 SCRIPT = "derivations/derive_delay.py"
 VARIANTS = [(t, f) for t in DELAY_TYRES for f in TYRE_FORCES]

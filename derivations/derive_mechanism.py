@@ -18,7 +18,7 @@ import sympy as sp
 from shimmy_sym.symbolic.codegen import to_casadi
 from shimmy_sym.symbolic.models import CFa, TIME, Iz_d, a_o, yaw_lateral
 
-from ._common import header, write_text
+from derivations._common import header, write_text
 
 SCRIPT = "derivations/derive_mechanism.py"
 

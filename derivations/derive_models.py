@@ -13,7 +13,7 @@ from shimmy_sym.symbolic.generate import latex_entries, tex, tex_text, variant_f
 from shimmy_sym.symbolic.models import TYRES
 from shimmy_sym.symbolic.pipeline import derive
 
-from ._common import header, write_text
+from derivations._common import header, write_text
 
 SCRIPT = "derivations/derive_models.py"
 VARIANTS = [("trailing_wheel", t) for t in TYRES] + [("rigid_wheel", None), ("yaw_lateral", None)]

@@ -3,7 +3,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from ._common import header, print_table, write_text
+from derivations._common import header, print_table, write_text
 
 SCRIPT = "derivations/run_all.py"
 

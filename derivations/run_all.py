@@ -9,9 +9,9 @@ import json
 import time
 from pathlib import Path
 
-from . import derive_models, derive_delay, derive_mechanism, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear
-from ._common import header, write_text
-from .errata import write_checks_and_errata
+from derivations import derive_models, derive_delay, derive_mechanism, check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear
+from derivations._common import header, write_text
+from derivations.errata import write_checks_and_errata
 
 CHECK_SCRIPTS = [check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear]
 

@@ -10,11 +10,11 @@ False
 Numeric evaluation never imports sympy; the symbolic side
 (:mod:`shimmy_sym.symbolic`) is imported lazily by the attributes that need it.
 """
-from .model import Model, model, models, path_to_time, time_to_path
-from .tracing import Boundary, trace, unstable_count
-from .energy import mode_phasors, zero_energy_circle
-from .units import Parameters, load_parameters
-from .nonlinear import limit_cycles, simulate
+from shimmy_sym.numeric.polynomial import Model, model, models, path_to_time, time_to_path
+from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
+from shimmy_sym.energy import mode_phasors, zero_energy_circle
+from shimmy_sym.units import Parameters, load_parameters
+from shimmy_sym.nonlinear import limit_cycles, simulate
 
 __all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
            "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
@@ -23,7 +23,7 @@ __all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary
 def __getattr__(name):
     # matplotlib is imported only when a chart is asked for
     if name == "stability_chart":
-        from .charts import stability_chart
+        from shimmy_sym.plotting.charts import stability_chart
         return stability_chart
     raise AttributeError(f"module 'shimmy_sym' has no attribute {name!r}")
 __version__ = "0.1.0"

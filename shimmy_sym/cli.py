@@ -22,8 +22,8 @@ import sys
 
 import numpy as np
 
-from .evaluators import generated_dir, load_metadata
-from .model import _key, model, models
+from shimmy_sym.numeric.loader import generated_dir, load_metadata
+from shimmy_sym.numeric.polynomial import _key, model, models
 
 __all__ = ["main", "build_parser", "latex_document"]
 
@@ -48,7 +48,7 @@ def _parameter_table() -> str:
 
 
 def _epilog() -> str:
-    from .units import QUANTITIES
+    from shimmy_sym.units import QUANTITIES
     q = ", ".join(f"{k} [{v.unit}]" for k, v in QUANTITIES.items())
     return SYMBOLS.format(table=_parameter_table(), quantities=q)
 
@@ -242,7 +242,7 @@ def _model_of(spec: str, tyre, tyre_forces=None):
     if ":" in spec or spec.endswith(".py"):
         if tyre is not None or tyre_forces is not None:
             raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
-        from .symbolic.define import load_factory
+        from shimmy_sym.symbolic.define import load_factory
         return load_factory(spec)
     return model(spec, tyre, tyre_forces)
 
@@ -253,7 +253,7 @@ def _load(args):
     fixed = _fixed(args.set)
     params = None
     if args.params:
-        from .units import load_parameters
+        from shimmy_sym.units import load_parameters
         header, params = load_parameters(args.params)
         if header.get("model") and header["model"] != m.name:
             raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
@@ -278,7 +278,7 @@ def _load(args):
 
 
 def _energy(args) -> int:
-    from .energy import mode_phasors, zero_energy_circle
+    from shimmy_sym.energy import mode_phasors, zero_energy_circle
     if args.circle:
         if not args.wavelength:
             raise ValueError("--circle needs --wavelength LAMBDA [LAMBDA ...] (in units of a)")
@@ -315,7 +315,7 @@ def _energy(args) -> int:
 
 
 def _nonlinear(args) -> int:
-    from .nonlinear import limit_cycles, simulate
+    from shimmy_sym.nonlinear import limit_cycles, simulate
     m = model(args.model, args.tyre)
     fixed = _numeric(_fixed(args.set), "--set")
     for name, value in fixed.items():
@@ -368,7 +368,7 @@ def _run(args) -> int:
     if args.command == "latex":
         name = args.model
         if args.params:
-            from .units import load_parameters
+            from shimmy_sym.units import load_parameters
             header, _ = load_parameters(args.params)
             if name is None:
                 name = header.get("model")
@@ -391,7 +391,7 @@ def _run(args) -> int:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from .charts import dimensional_chart, stability_chart
+        from shimmy_sym.plotting.charts import dimensional_chart, stability_chart
         if params is not None:
             ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                    seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
@@ -409,13 +409,13 @@ def _run(args) -> int:
     if levels:
         raise ValueError(f"boundary takes one value per parameter; {levels[0]!r} has a list")
     if params is not None:
-        from .dimensional import trace_dimensional
+        from shimmy_sym.dimensional import trace_dimensional
         curves = trace_dimensional(params, m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
     else:
-        from .tracing import trace
+        from shimmy_sym.stability.tracing import trace
         curves = trace(m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
     if args.output and args.output.lower().endswith(".csv"):
-        from .tracing import write_boundaries
+        from shimmy_sym.stability.tracing import write_boundaries
         write_boundaries(curves, args.output)
         if not args.quiet:
             print(f"wrote {args.output}")

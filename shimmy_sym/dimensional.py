@@ -14,9 +14,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .model import Model, model as get_model
-from .tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
-from .units import QUANTITIES, Parameters, parse_quantity
+from shimmy_sym.numeric.polynomial import Model, model as get_model
+from shimmy_sym.stability.tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
+from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
 __all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point"]
 
@@ -154,7 +154,7 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
     tyre : str, optional
         Tyre model of ``trailing_wheel``.
     seed_grid, h_max
-        As for :func:`~shimmy_sym.tracing.trace`.
+        As for :func:`~shimmy_sym.stability.tracing.trace`.
     **overrides
         Quantities replacing those of ``params`` (SI or strings with unit).
 

@@ -164,7 +164,7 @@ def mode_phasors(model, **params) -> list:
     """Mode-shape phasors ``(eta, xi)`` of the oscillatory modes of a model, and whether each lies inside
     its zero-energy circle (Figs 6.21-6.23).
 
-    ``eta e^(i xi) = ybar / psi`` of the mode (lengths in a_o), from :meth:`~shimmy_sym.model.Model.mode_shapes`;
+    ``eta e^(i xi) = ybar / psi`` of the mode (lengths in a_o), from :meth:`~shimmy_sym.numeric.polynomial.Model.mode_shapes`;
     the wavelength is ``2 pi V_ / omega_`` (time roots) or ``2 pi / omega_s_`` (path roots); the circle is
     that of the model's tyre (straight tangent or single point) with the model's a, sigma, t.
 
@@ -227,7 +227,7 @@ def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
     """Energy flow of Sec. 6.4.2 along a simulated trajectory of the linear trailing wheel, (6.76)-(6.83).
 
     The motion is integrated from the model's own state-space realisation in the path coordinate
-    (:meth:`~shimmy_sym.model.Model.state_space` with ``time=False``, outputs psi, ybar, F_y, v1), together
+    (:meth:`~shimmy_sym.numeric.polynomial.Model.state_space` with ``time=False``, outputs psi, ybar, F_y, v1), together
     with the four energy integrals as quadrature states (per ``C_Falpha a_o``, s in units of a_o):
 
     * driving energy ``dE = F_y psi ds`` (6.80),

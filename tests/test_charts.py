@@ -7,7 +7,7 @@ import numpy as np  # noqa: E402
 import pytest  # noqa: E402
 
 import shimmy_sym as ss  # noqa: E402
-from shimmy_sym.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR  # noqa: E402
+from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR  # noqa: E402
 
 
 def _fill_colors(ax):

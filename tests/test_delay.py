@@ -5,7 +5,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import shimmy_sym as ss
-from shimmy_sym.dsubdivision import trace_delay
+from shimmy_sym.stability.dsubdivision import trace_delay
 
 VS = ss.model("trailing_wheel", tyre="von_schlippe")
 EX = ss.model("trailing_wheel", tyre="exact_string")

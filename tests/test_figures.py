@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from shimmy_sym import figures
+from book import figures
 
 ROOT = Path(__file__).resolve().parent.parent
 

@@ -45,7 +45,7 @@ def test_numeric_side_never_imports_sympy():
 
 
 def test_compiled_equals_vm(tmp_path, monkeypatch):
-    from shimmy_sym.evaluators import Evaluator, _compiler
+    from shimmy_sym.numeric.loader import Evaluator, _compiler
     if _compiler() is None:
         pytest.skip("no C compiler")
     monkeypatch.setenv("SHIMMY_SYM_CACHE", str(tmp_path))
@@ -58,7 +58,7 @@ def test_compiled_equals_vm(tmp_path, monkeypatch):
     for x, y in zip(vm(cols), cc(cols)):
         np.testing.assert_allclose(x, y, rtol=1e-13, atol=0)
     # the tracer's single-point boundary function (values and gradients)
-    from shimmy_sym.evaluators import BoundaryEvaluator
+    from shimmy_sym.numeric.loader import BoundaryEvaluator
     bvm = BoundaryEvaluator("yaw_lateral", compiled=False)
     bcc = BoundaryEvaluator("yaw_lateral", compiled=True)
     assert bcc.compiled and not bvm.compiled

@@ -7,7 +7,7 @@ import pytest
 
 import shimmy_sym as ss
 from shimmy_sym import nonlinear as nl
-from shimmy_sym.periodic import continue_orbits, periodic_orbit
+from shimmy_sym.nonlinear.periodic import continue_orbits, periodic_orbit
 
 TW = ss.model("trailing_wheel")
 FIG_6_26 = dict(V=6.66, e=0.0, kappa=0.0)      # sigma = 3 (default); alpha_sl chosen (not printed)
@@ -197,7 +197,7 @@ def test_cli_limit_cycles_and_simulate(tmp_path, capsys):
 def test_fifth_order_harmonic_balance_reduces_to_the_hopf_point():
     """yaw_lateral (Fig. 6.8 system, c_y = 4, beta_gyr = 0.2, e = 0): H_4 = 0 of the equivalent system; the
     limit cycle shrinks to zero at point A (V = 9.051, mode 1 stabilises) with the linear crossing frequency."""
-    from shimmy_sym.tracing import crossing_frequency
+    from shimmy_sym.stability.tracing import crossing_frequency
     yl = ss.model("yaw_lateral")
     p = dict(c_y=4.0, beta=0.2, e=0.0)
     curves = ss.trace(yl, x=("V", 6.0, 10.0), y=("c_y", 3.5, 4.5), beta=0.2, e=0.0)
@@ -215,7 +215,7 @@ def test_fifth_order_mechanism_linearises_to_the_model():
     """The generated mechanism (derivations/derive_mechanism.py) with linear tyre inputs has exactly the
     characteristic roots of yaw_lateral (f, beta, zeta, k_y, kappa all non-zero)."""
     import casadi as ca
-    from shimmy_sym.evaluators import generated_dir, read_generated_text
+    from shimmy_sym.numeric.loader import generated_dir, read_generated_text
     yl = ss.model("yaw_lateral")
     fn = ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
     P = dict(V=6.0, c_y=4.0, beta=0.2, e=0.3, f=0.2, k=0.1, k_y=0.05, kappa=0.1, zeta=1.2)

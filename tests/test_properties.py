@@ -73,7 +73,7 @@ def test_broadcasting_shapes():
 
 def test_block_padding_edge_sizes():
     """Results do not depend on how points fall into the evaluator's blocks."""
-    from shimmy_sym.evaluators import evaluator
+    from shimmy_sym.numeric.loader import evaluator
     m = ss.model("yaw_lateral")
     ev = evaluator(m.key)
     B, SB = ev.block, ev.small_block
@@ -88,7 +88,7 @@ def test_block_padding_edge_sizes():
 @given(data=st.data())
 def test_boundary_gradients_equal_sympy_derivatives(name, tyre, data):
     """The tracer's generated g = [a_n, H_{n-1}] and their gradients equal sympy's (nested, differentiated)."""
-    from shimmy_sym.evaluators import boundary_evaluator
+    from shimmy_sym.numeric.loader import boundary_evaluator
     m = ss.model(name, tyre)
     d = derive(name, tyre)
     p = params_for(m, data.draw)

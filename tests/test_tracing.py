@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 import shimmy_sym as ss
-from shimmy_sym.tracing import crossing_frequency
+from shimmy_sym.stability.tracing import crossing_frequency
 
 RNG_SEED = 20261213
 

@@ -2,6 +2,6 @@
 
 Importing this package imports sympy; the numeric package does not.
 """
-from . import models, pipeline
+from shimmy_sym.symbolic import models, pipeline
 
 __all__ = ["models", "pipeline"]

@@ -10,7 +10,7 @@ from __future__ import annotations
 import casadi as ca
 import sympy as sp
 
-from .pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
+from shimmy_sym.symbolic.pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 
 __all__ = ["to_casadi", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
            "SMALL_BLOCK"]
@@ -143,7 +143,7 @@ def laplace_function(derived: DerivedModel, name: str):
     name : str
         Name of the casadi Function.
     """
-    from .pipeline import matrix_polynomial
+    from shimmy_sym.symbolic.pipeline import matrix_polynomial
     x, symbols = _vector_input(derived)
     mats, degrees = matrix_polynomial(derived.definition)
     cache: dict = {}

@@ -16,8 +16,8 @@ A user writes the equations once, with the helpers here::
 
 ``build`` runs the unchanged pipeline (Laplace matrix, determinant, nested Hurwitz minors, reduced
 conditions), generates the casadi evaluators and their C code into the user's cache
-(``shimmy_sym.evaluators.cache_dir()/models``, keyed by a hash of the definition, so a second
-``build`` of the same model loads in milliseconds) and returns a :class:`~shimmy_sym.model.Model`:
+(``shimmy_sym.numeric.loader.cache_dir()/models``, keyed by a hash of the definition, so a second
+``build`` of the same model loads in milliseconds) and returns a :class:`~shimmy_sym.numeric.polynomial.Model`:
 ``coefficients``, ``hurwitz``, ``is_stable``, ``eigenvalues``, ``state_space``, ``char_poly``,
 ``latex``, ``ss.trace``, ``ss.stability_chart`` all work on it.  The book's models are built by the
 same :func:`define_model` (``shimmy_sym.symbolic.models``).
@@ -35,8 +35,8 @@ from pathlib import Path
 import casadi
 import sympy as sp
 
-from ..parameters import DOMAINS, ParameterSpec
-from .models import LATEX_NAMES, TIME, ModelDefinition, _straight_tangent_tyre, s_time
+from shimmy_sym.numeric.parameters import DOMAINS, ParameterSpec
+from shimmy_sym.symbolic.models import LATEX_NAMES, TIME, ModelDefinition, _straight_tangent_tyre, s_time
 
 __all__ = ["TIME", "parameter", "state", "tyre", "TyreBlock", "define_model", "build", "load_factory"]
 
@@ -261,7 +261,7 @@ _BUILT: dict = {}
 
 
 def _digest(defn: ModelDefinition) -> str:
-    from .. import __version__
+    from shimmy_sym import __version__
     parts = [defn.name, str(defn.tyre), sp.srepr([eq for _, eq in defn.equations]), sp.srepr(defn.unknowns),
              json.dumps([vars(p) if not hasattr(p, "__dataclass_fields__") else
                          {k: getattr(p, k) for k in p.__dataclass_fields__} for p in defn.parameters], sort_keys=True),
@@ -290,10 +290,10 @@ def build(defn: ModelDefinition, directory=None):
     Model
         The same class as ``ss.model(...)``.
     """
-    from ..evaluators import cache_dir, register_model
-    from ..model import Model
-    from .generate import variant_files
-    from .pipeline import derive_definition
+    from shimmy_sym.numeric.loader import cache_dir, register_model
+    from shimmy_sym.numeric.polynomial import Model
+    from shimmy_sym.symbolic.generate import variant_files
+    from shimmy_sym.symbolic.pipeline import derive_definition
     if not isinstance(defn, ModelDefinition):
         raise ValueError(f"build() takes the result of define_model(), got {type(defn).__name__}")
     digest = _digest(defn)
@@ -347,7 +347,7 @@ def load_factory(spec: str):
     if not hasattr(module, func):
         raise ValueError(f"{path} has no function {func!r}")
     out = getattr(module, func)()
-    from ..model import Model
+    from shimmy_sym.numeric.polynomial import Model
     if isinstance(out, Model):
         return out
     return build(out)

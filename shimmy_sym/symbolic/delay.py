@@ -34,9 +34,9 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from .models import (CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T,
+from shimmy_sym.symbolic.models import (CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T,
                      P_V, TIME, _fun, _nd, a_d, a_o, cpsi_d, e_d, k_d, kappa_d, p_dist, s_time, sigma_d, V_d)
-from ..parameters import ParameterSpec
+from shimmy_sym.numeric.parameters import ParameterSpec
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
            "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]

@@ -12,10 +12,10 @@ from dataclasses import asdict
 import casadi
 import sympy as sp
 
-from .codegen import BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function, laplace_function, \
+from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function, laplace_function, \
     mapped_function
-from .models import LATEX_NAMES
-from .pipeline import coefficient_symbols, generic_hurwitz_minors, matrix_polynomial
+from shimmy_sym.symbolic.models import LATEX_NAMES
+from shimmy_sym.symbolic.pipeline import coefficient_symbols, generic_hurwitz_minors, matrix_polynomial
 
 __all__ = ["header", "tex", "tex_text", "latex_entries", "variant_files"]
 

@@ -18,7 +18,7 @@ from dataclasses import dataclass, field
 
 import sympy as sp
 
-from ..parameters import ParameterSpec
+from shimmy_sym.numeric.parameters import ParameterSpec
 
 __all__ = [
     "ModelDefinition",
@@ -277,7 +277,7 @@ def trailing_wheel(tyre: str = "straight_tangent") -> ModelDefinition:
         Cgyr_d: C_gyr * I_d / (a_o * CFa),  # (6.24)
     }
     sigma_r = sigma if tyre == "straight_tangent" else sigma + a
-    from .define import define_model  # the public API: the book's models take no private shortcut
+    from shimmy_sym.symbolic.define import define_model  # the public API: the book's models take no private shortcut
     return define_model(
         name="trailing_wheel", tyre=tyre,
         title=f"Trailing wheel with yaw freedom, {tyre.replace('_', ' ')} tyre (Sec. 6.2)",
@@ -313,7 +313,7 @@ def rigid_wheel() -> ModelDefinition:
                        + k * d(psi, TIME) + c_psi * psi, -Fy * e)),  # M_z = 0 (6.30)
         ("6.29", sp.Eq(psi - (d(y, TIME) - e * d(psi, TIME)) / V, 0)),
     ]
-    from .define import define_model  # the public API: the book's models take no private shortcut
+    from shimmy_sym.symbolic.define import define_model  # the public API: the book's models take no private shortcut
     return define_model(
         name="rigid_wheel", tyre=None,
         title="Yaw and lateral freedom with rigid wheel/tyre, third order (Sec. 6.3)",
@@ -360,7 +360,7 @@ def yaw_lateral() -> ModelDefinition:
         cy_d: c_y * CFa / a_o, m_d: m * Iz_d / a_o**2,
         ky_d: k_y * sp.sqrt(Iz_d * CFa * a_o) / a_o**2,
     }
-    from .define import define_model  # the public API: the book's models take no private shortcut
+    from shimmy_sym.symbolic.define import define_model  # the public API: the book's models take no private shortcut
     return define_model(
         name="yaw_lateral", tyre=None,
         title="Yaw and lateral freedom, elastic tyre, fifth order (Sec. 6.3)",

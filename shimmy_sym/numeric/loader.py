@@ -33,7 +33,7 @@ __all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "reg
 def generated_dir() -> Path:
     """Folder with the generated files (``$SHIMMY_SYM_GENERATED`` or the repository's ``generated/``)."""
     env = os.environ.get("SHIMMY_SYM_GENERATED")
-    path = Path(env) if env else Path(__file__).resolve().parent.parent / "generated"
+    path = Path(env) if env else Path(__file__).resolve().parents[2] / "generated"
     if not (path / "MANIFEST.json").is_file():
         raise FileNotFoundError(f"no generated evaluators in {path}: run 'make derive'")
     return path

@@ -17,7 +17,7 @@ import math
 import casadi as ca
 import numpy as np
 
-from .nonlinear import _geometry, _split_params, limit_cycles
+from shimmy_sym.nonlinear.analysis import _geometry, _split_params, limit_cycles
 
 __all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode"]
 

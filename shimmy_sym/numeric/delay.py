@@ -13,7 +13,7 @@ is ``F(p) = Q(p) / p^m`` (``m = p_power``).  Here:
   (then the rest of the phase is known), and N must come out an integer;
 * :meth:`DelayModel.rightmost_roots` - roots right of a vertical line by vectorised Newton from a grid
   of starting points, checked against the argument-principle count (an independent reference for the
-  D-subdivision boundaries of :func:`shimmy_sym.dsubdivision.trace_delay`).
+  D-subdivision boundaries of :func:`shimmy_sym.stability.dsubdivision.trace_delay`).
 """
 from __future__ import annotations
 
@@ -23,8 +23,8 @@ import math
 import casadi as ca
 import numpy as np
 
-from .evaluators import _compile, generated_dir, load_metadata, read_generated_text
-from .parameters import ParameterSpec
+from shimmy_sym.numeric.loader import _compile, generated_dir, load_metadata, read_generated_text
+from shimmy_sym.numeric.parameters import ParameterSpec
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayModel", "delay_model"]
 
@@ -101,7 +101,7 @@ class DelayModel:
         """Parameter name -> default."""
         return {n: s.default for n, s in self.parameter_specs.items()}
 
-    from .model import Model as _Model
+    from shimmy_sym.numeric.polynomial import Model as _Model
     _columns = _Model._columns
     del _Model
 

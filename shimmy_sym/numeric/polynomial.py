@@ -11,8 +11,8 @@ import re
 
 import numpy as np
 
-from .evaluators import available_keys, evaluator, load_metadata
-from .parameters import ParameterSpec
+from shimmy_sym.numeric.loader import available_keys, evaluator, load_metadata
+from shimmy_sym.numeric.parameters import ParameterSpec
 
 __all__ = ["Model", "model", "models", "path_to_time", "time_to_path"]
 
@@ -46,13 +46,13 @@ def model(name: str, tyre: str | None = None, tyre_forces: str | None = None):
     name : {"trailing_wheel", "rigid_wheel", "yaw_lateral"}
     tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}, optional
         Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).  The two tyres with memory
-        give a :class:`~shimmy_sym.delay.DelayModel` (characteristic quasi-polynomial with the delay
+        give a :class:`~shimmy_sym.numeric.delay.DelayModel` (characteristic quasi-polynomial with the delay
         ``e^{-2 a p}``; same parameter names).
     tyre_forces : {"normalised", "string"}, optional
         Force law of the memory tyres (default ``"normalised"``: C_Falpha and t as given; ``"string"``:
         the physical string's own trail, t not a parameter).
     """
-    from .delay import DELAY_TYRES, delay_model
+    from shimmy_sym.numeric.delay import DELAY_TYRES, delay_model
     if tyre in DELAY_TYRES:
         return delay_model(name, tyre, tyre_forces or "normalised")
     if tyre_forces is not None:
@@ -247,7 +247,7 @@ class Model:
                              "determinant)")
         if not hasattr(self, "_laplace_fn"):
             import casadi as ca
-            from .evaluators import model_dir, read_generated_text
+            from shimmy_sym.numeric.loader import model_dir, read_generated_text
             self._laplace_fn = ca.Function.deserialize(read_generated_text(model_dir(self.key) / info["function"]))
         for name, value in params.items():
             if np.ndim(value) != 0:
@@ -402,8 +402,8 @@ class Model:
     # ------------------------------------------------------------------ symbolics (lazy)
     def _derived(self):
         if not hasattr(self, "_derived_cache"):
-            from .symbolic.define import definition_for
-            from .symbolic.pipeline import derive, derive_definition
+            from shimmy_sym.symbolic.define import definition_for
+            from shimmy_sym.symbolic.pipeline import derive, derive_definition
             user = definition_for(self.key)
             self._derived_cache = derive_definition(user) if user is not None else derive(self.name, self.tyre)
         return self._derived_cache

@@ -8,8 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .model import model
-from .nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
+from shimmy_sym.numeric.polynomial import model
+from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["NONLINEAR_FIGURES"]
 
@@ -19,7 +19,7 @@ K_627 = 0.0035
 
 
 def _tools():
-    from .figures import Check, FigureResult, _plt, _close
+    from book.figures import Check, FigureResult, _plt, _close
     return Check, FigureResult, _plt(), _close
 
 
@@ -33,7 +33,7 @@ def _hb_branches(m, ks, **p):
 
 
 def _k_crit(m, V, e, **fixed):
-    from .tracing import trace
+    from shimmy_sym.stability.tracing import trace
     curves = trace(m, x=("V", 0.05, 25.0), y=("k", 0.0, 1.5), e=e, **fixed)
     return float(np.concatenate([b.crossings("V", V) for b in curves if b.kind == "oscillatory"])[0])
 
@@ -42,7 +42,7 @@ def fig_6_25():
     Check, FigureResult, plt, _ = _tools()
     m = model("trailing_wheel")
     psis = np.geomspace(1e-3, 0.6, 120)
-    from . import nonlinear as nl
+    from shimmy_sym.nonlinear import analysis as nl
     cases = [("linear", dict(k=0.15)), ("non-linear tyre", dict(k=0.15, alpha_sl=ALPHA_SL)),
              ("+ dry friction", dict(k=0.0, alpha_sl=ALPHA_SL, K=K_627)),
              ("+ play", dict(k=0.1, alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
@@ -78,7 +78,7 @@ def fig_6_25():
 
 def fig_6_26():
     Check, FigureResult, plt, _close = _tools()
-    from .periodic import continue_orbits
+    from shimmy_sym.nonlinear.periodic import continue_orbits
     m = model("trailing_wheel")
     kc = _k_crit(m, 6.66, 0.0)
     ks = np.linspace(0.02, 0.32, 31)
@@ -116,7 +116,7 @@ def fig_6_26():
             checks.append(Check("continuation vs harmonic balance", "stated difference",
                                 f"max relative difference {cont_err:.3f} (grows as the damping falls)", cont_err < 0.2))
         elif not extra.get("delta"):
-            from . import nonlinear as nl
+            from shimmy_sym.nonlinear import analysis as nl
             centre = []
             for k in ks:
                 pp, asl, K, d, ch = nl._split_params(m, {**BASE, **extra, "k": float(k)})
@@ -144,7 +144,7 @@ def fig_6_26():
 
 def fig_6_27():
     Check, FigureResult, plt, _ = _tools()
-    from .periodic import periodic_orbit
+    from shimmy_sym.nonlinear.periodic import periodic_orbit
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
     cyc = limit_cycles(m, **p)
@@ -217,7 +217,7 @@ def fig_6_28():
 
 def fig_6_29():
     Check, FigureResult, plt, _ = _tools()
-    from .tracing import trace
+    from shimmy_sym.stability.tracing import trace
     m = model("trailing_wheel")
     speeds = np.linspace(0.3, 20, 28)
     fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)

@@ -7,7 +7,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .tracing import trace, unstable_modes, validate_plane
+from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
 
 __all__ = ["stability_chart", "dimensional_chart", "axis_label", "OSCILLATORY_COLOR", "DIVERGENT_COLOR"]
 
@@ -112,7 +112,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
         argument-principle root count; its curves are drawn thick where they bound a stable region
         and thin dotted where they only separate unstable regions.
     x, y : tuple (name, lo, hi)
-        Chart parameters and ranges, as for :func:`~shimmy_sym.tracing.trace`.
+        Chart parameters and ranges, as for :func:`~shimmy_sym.stability.tracing.trace`.
     ax : matplotlib Axes, optional
         Draw into this Axes (overlay on an existing chart); a new figure otherwise.
     shade : bool
@@ -150,7 +150,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
     -------
     matplotlib.axes.Axes
         With attribute ``boundaries``: dict level value (or None) -> list of
-        :class:`~shimmy_sym.tracing.Boundary`.
+        :class:`~shimmy_sym.stability.tracing.Boundary`.
     """
     import matplotlib.pyplot as plt
 
@@ -216,8 +216,8 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
     """
     import matplotlib.pyplot as plt
 
-    from .dimensional import _axis, _model_of, trace_dimensional
-    from .units import QUANTITIES
+    from shimmy_sym.dimensional import _axis, _model_of, trace_dimensional
+    from shimmy_sym.units import QUANTITIES
     _check_chart_options("path", resolution)
     m = _model_of(model, tyre)
     swept, configs = _levels(fixed)
@@ -231,7 +231,7 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
         level = cfg.get(swept) if swept else None
         curves = trace_dimensional(params, m, x=x, y=y, seed_grid=seed_grid, **cfg)
         if shade:
-            from .dimensional import _si
+            from shimmy_sym.dimensional import _si
             nd = params.nondimensional(m.name, {**{k: _si(k, v) for k, v in cfg.items()}, x[0]: X, y[0]: Y})
             nd = {k: v for k, v in nd.items() if k in m.parameter_specs}
             _shade(ax, X, Y, *unstable_modes(m, **nd), alpha)

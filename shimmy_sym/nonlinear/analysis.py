@@ -356,7 +356,7 @@ def _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, omega):
 
 def _fifth_H4(model, p, alpha_sl, K, ch, psi0):
     """H_4 (sign-normalised) of the equivalent system, path frequency and alpha'_o at amplitude psi0."""
-    from .tracing import crossing_frequency
+    from shimmy_sym.stability.tracing import crossing_frequency
     alpha0, omega = psi0, None
     n = model.order
     for _ in range(30):          # fixed point: alpha'_o from the mode shape of the equivalent system
@@ -745,7 +745,7 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
 def _mechanism():
     """The generated yaw_lateral mechanism (derivations/derive_mechanism.py), loaded once."""
     import casadi as ca
-    from .evaluators import generated_dir, read_generated_text
+    from shimmy_sym.numeric.loader import generated_dir, read_generated_text
     return ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
 
 

@@ -1,6 +1,6 @@
 """Stability boundaries of the delay models by D-subdivision (Figs 6.2-6.3 with the Von Schlippe tyre).
 
-A root of the characteristic function ``F(p) = Q(p)/p^m`` (:class:`~shimmy_sym.delay.DelayModel`)
+A root of the characteristic function ``F(p) = Q(p)/p^m`` (:class:`~shimmy_sym.numeric.delay.DelayModel`)
 crosses the imaginary axis at ``p = i w`` where ``Re F(i w) = 0`` and ``Im F(i w) = 0``.  For two chart
 parameters (x, y) these are two real equations in the three unknowns (x, y, w): their solutions are
 curves in (x, y, w) whose projections are the D-subdivision curves.  Here
@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from .tracing import Boundary, _segment_distance, _validate
+from shimmy_sym.stability.tracing import Boundary, _segment_distance, _validate
 
 __all__ = ["trace_delay", "OMEGA_MAX"]
 
@@ -303,7 +303,7 @@ def _stability_flags(model, plane, pts2, delta=2e-3):
 
 
 def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9, h_max=None, **fixed) -> list:
-    """D-subdivision boundaries of a :class:`~shimmy_sym.delay.DelayModel` in a parameter box.
+    """D-subdivision boundaries of a :class:`~shimmy_sym.numeric.delay.DelayModel` in a parameter box.
 
     Parameters
     ----------

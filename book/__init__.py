@@ -1,0 +1,1 @@
+"""Reproduction of the chapter's figures and their checks (not part of the installed package)."""
