@@ -19,7 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from shimmy_sym.plotting.charts import stability_chart
-from shimmy_sym.numeric.polynomial import model
+from shimmy_sym.numeric import model
 from shimmy_sym.stability.tracing import crossing_frequency, trace, unstable_count
 
 __all__ = ["FigureResult", "Check", "FIGURES", "build", "write_gallery", "main"]

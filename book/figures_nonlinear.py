@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from shimmy_sym.numeric.polynomial import model
+from shimmy_sym.numeric import model
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["NONLINEAR_FIGURES"]

@@ -10,13 +10,13 @@ False
 Numeric evaluation never imports sympy; the symbolic side
 (:mod:`shimmy_sym.symbolic`) is imported lazily by the attributes that need it.
 """
-from shimmy_sym.numeric.polynomial import Model, model, models, path_to_time, time_to_path
+from shimmy_sym.numeric import DelayModel, LinearModel, Model, model, models, path_to_time, time_to_path
 from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
 from shimmy_sym.energy import mode_phasors, zero_energy_circle
 from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import limit_cycles, simulate
 
-__all__ = ["Model", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
+__all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
            "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
 
 

@@ -22,8 +22,9 @@ import sys
 
 import numpy as np
 
-from shimmy_sym.numeric.loader import generated_dir, load_metadata
-from shimmy_sym.numeric.polynomial import _key, model, models
+from shimmy_sym.numeric import model, models
+from shimmy_sym.numeric.paths import generated_dir
+from shimmy_sym.numeric.registry import load_metadata, resolve_key
 
 __all__ = ["main", "build_parser", "latex_document"]
 
@@ -39,7 +40,7 @@ unit such as 120km/h): {quantities}
 def _parameter_table() -> str:
     rows = []
     for name in models():
-        meta = load_metadata(_key(name, None))
+        meta = load_metadata(resolve_key(name, None))
         rows.append(f"  {name}:")
         for p in meta["parameters"]:
             default = "required" if p["default"] is None else f"default {p['default']:g}"
@@ -260,7 +261,7 @@ def _load(args):
     if args.dimensional:
         if params is None:
             raise ValueError("--dimensional needs --params FILE (the reference quantities a, C_Falpha, I)")
-        if getattr(m, "is_delay", False):
+        if m.kind == "delay":
             raise ValueError(f"--dimensional is not available for the tyre model {m.tyre!r} (D-subdivision works "
                              "in the non-dimensional groups (6.10)); leave out --dimensional")
         return m, fixed, params

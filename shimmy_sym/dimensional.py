@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shimmy_sym.numeric.polynomial import Model, model as get_model
+from shimmy_sym.numeric import LinearModel, Model, model as get_model
 from shimmy_sym.stability.tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
 from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
@@ -111,8 +111,8 @@ def _axis(axis, label):
 
 
 def _model_of(model, tyre):
-    m = model if isinstance(model, Model) or getattr(model, "is_delay", False) else get_model(model, tyre)
-    if getattr(m, "is_delay", False):
+    m = model if isinstance(model, LinearModel) else get_model(model, tyre)
+    if m.kind == "delay":
         raise ValueError(f"dimensional tracing is not available for the tyre model {m.tyre!r} (D-subdivision works "
                          "in the non-dimensional groups (6.10)): trace it with ss.trace")
     if m.name not in ("trailing_wheel", "yaw_lateral"):
@@ -178,7 +178,7 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
     if x[0] not in _used(m, params, over, x[0]) or y[0] not in _used(m, params, over, y[0]):
         unused = [q for q in (x[0], y[0]) if q not in _used(m, params, over, q)]
         raise ValueError(f"quantity {unused[0]!r} does not enter model {m.key!r}")
-    m._columns({n: corners[:, i] for i, n in enumerate(m.parameter_specs)})  # domains, e.g. V > 0
+    m.validate(**{n: corners[:, i] for i, n in enumerate(m.parameter_specs)})  # domains, e.g. V > 0
     nx, ny = _grid_size(seed_grid)
     _check_h_max(h_max)
     plane = _Plane(m, x, y, corners[0], transform=transform)

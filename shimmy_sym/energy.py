@@ -23,10 +23,11 @@ import math
 
 import numpy as np
 
+from shimmy_sym.numeric.registry import TYRE_MODELS
+
 __all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors", "energy_balance"]
 
 #: tyre models with a frequency response here
-TYRE_MODELS = ("straight_tangent", "single_point", "von_schlippe", "exact_string")
 
 
 def _check_lengths(a, sigma, t):
@@ -191,7 +192,7 @@ def mode_phasors(model, **params) -> list:
         Per oscillatory mode (positive frequency), least damped first: ``root``, ``eta``, ``xi`` [rad],
         ``wavelength`` [a_o], ``inside`` (bool), ``energy_inflow`` (bool), ``circle`` (x_c, y_c, radius).
     """
-    if getattr(model, "is_delay", False):
+    if model.kind == "delay":
         raise ValueError(f"mode_phasors needs a model with eigenvectors (a polynomial model); {model.key!r} has a "
                          "quasi-polynomial: use the zero-energy circles of its tyre (zero_energy_circle)")
     if model.name not in ("trailing_wheel", "yaw_lateral"):
@@ -263,7 +264,7 @@ def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
         ``mechanical_energy`` (``V^2 psi'^2/2 + c_psi psi^2/2``, array).
     """
     from scipy.integrate import solve_ivp
-    if model.name != "trailing_wheel" or getattr(model, "is_delay", False):
+    if model.name != "trailing_wheel" or model.kind == "delay":
         raise ValueError(f"energy_balance needs the trailing_wheel with straight_tangent or single_point tyre, "
                          f"got {model.key!r}")
     if not (np.isfinite(distance) and distance > 0):

@@ -215,7 +215,7 @@ def test_fifth_order_mechanism_linearises_to_the_model():
     """The generated mechanism (derivations/derive_mechanism.py) with linear tyre inputs has exactly the
     characteristic roots of yaw_lateral (f, beta, zeta, k_y, kappa all non-zero)."""
     import casadi as ca
-    from shimmy_sym.numeric.loader import generated_dir, read_generated_text
+    from shimmy_sym.numeric.paths import generated_dir, read_generated_text
     yl = ss.model("yaw_lateral")
     fn = ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
     P = dict(V=6.0, c_y=4.0, beta=0.2, e=0.3, f=0.2, k=0.1, k_y=0.05, kappa=0.1, zeta=1.2)

@@ -8,7 +8,7 @@ import pytest
 import sympy as sp
 
 import shimmy_sym as ss
-from shimmy_sym.numeric.loader import generated_dir
+from shimmy_sym.numeric.paths import generated_dir
 from shimmy_sym.symbolic import define as D
 from shimmy_sym.symbolic.pipeline import derive, derive_definition, laplace_matrix
 
@@ -51,7 +51,8 @@ def test_user_model_identical_to_yaw_lateral():
         assert sp.expand(hu - hb.xreplace(to_user)) == 0
     # and the generated evaluators agree: compiled into the cache, not into generated/
     m = D.build(user_yaw_lateral())
-    from shimmy_sym.numeric.loader import cache_dir, model_dir
+    from shimmy_sym.numeric.paths import cache_dir
+    from shimmy_sym.numeric.registry import model_dir
     folder = model_dir(m.key)
     assert cache_dir() in folder.parents and generated_dir() not in [folder, *folder.parents]
     book_m = ss.model("yaw_lateral")

@@ -182,7 +182,7 @@ def describing_friction(psi_amplitude, omega_s, V, K, delta=0.0):
 def _split_params(model, params, fifth_order=False):
     """(linear parameters, alpha_sl, K, delta, characteristic) with validation of the non-linear ones."""
     allowed = ("trailing_wheel", "yaw_lateral") if fifth_order else ("trailing_wheel",)
-    if model.name not in allowed or getattr(model, "is_delay", False):
+    if model.name not in allowed or model.kind == "delay":
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
                          f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
                          f"got {model.key!r}")
@@ -203,7 +203,7 @@ def _split_params(model, params, fifth_order=False):
     for name, value in p.items():
         if np.ndim(value) != 0:
             raise ValueError(f"parameter {name!r} must be a scalar here, got shape {np.shape(value)}")
-    model._columns(p)      # unknown names, domains, NaN
+    model.validate(**p)      # unknown names, domains, NaN
     full = {n: float(p[n]) if n in p else s.default for n, s in model.parameter_specs.items()}
     if full["V"] is None:
         raise ValueError("parameter 'V' (speed V_ of (6.10)) is required")
@@ -745,7 +745,7 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
 def _mechanism():
     """The generated yaw_lateral mechanism (derivations/derive_mechanism.py), loaded once."""
     import casadi as ca
-    from shimmy_sym.numeric.loader import generated_dir, read_generated_text
+    from shimmy_sym.numeric.paths import generated_dir, read_generated_text
     return ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
 
 

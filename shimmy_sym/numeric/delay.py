@@ -23,42 +23,15 @@ import math
 import casadi as ca
 import numpy as np
 
-from shimmy_sym.numeric.loader import _compile, generated_dir, load_metadata, read_generated_text
-from shimmy_sym.numeric.parameters import ParameterSpec
+from shimmy_sym.numeric.base import LinearModel
+from shimmy_sym.numeric.loader import _compile
+from shimmy_sym.numeric.paths import generated_dir, read_generated_text
+from shimmy_sym.numeric.registry import load_metadata
 
-__all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayModel", "delay_model"]
-
-DELAY_TYRES = ("von_schlippe", "exact_string")
-TYRE_FORCES = ("normalised", "string")
-
-
-def delay_model(name: str, tyre: str, tyre_forces: str = "normalised") -> "DelayModel":
-    """The trailing wheel with a memory tyre (use ``ss.model("trailing_wheel", tyre=...)``).
-
-    Parameters
-    ----------
-    name : {"trailing_wheel"}
-    tyre : {"von_schlippe", "exact_string"}
-    tyre_forces : {"normalised", "string"}
-        ``"normalised"``: forces scaled to the chosen C_Falpha and trail t (compares with the
-        straight-tangent model at t = 0.5); ``"string"``: the physical string's own trail
-        ``t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2`` (t is then not a parameter).
-    """
-    if name != "trailing_wheel":
-        raise ValueError(f"tyre={tyre!r} is available for the trailing_wheel model only, got {name!r}")
-    if tyre not in DELAY_TYRES:
-        raise ValueError(f"tyre must be one of {DELAY_TYRES}, got {tyre!r}")
-    if tyre_forces not in TYRE_FORCES:
-        raise ValueError(f"tyre_forces must be one of {TYRE_FORCES}, got {tyre_forces!r}")
-    return _cached_model(f"{name}-{tyre}-{tyre_forces}")
+__all__ = ["DelayModel"]
 
 
-@functools.lru_cache(maxsize=None)
-def _cached_model(key):
-    return DelayModel(key)
-
-
-class DelayModel:
+class DelayModel(LinearModel):
     """Trailing wheel with the Von Schlippe or exact-string tyre: a model with a quasi-polynomial.
 
     Parameters are those of the straight-tangent trailing wheel (``a > 0`` here; no ``t`` with
@@ -73,17 +46,13 @@ class DelayModel:
         ``"p"``.
     """
 
-    is_delay = True
+    kind = "delay"
 
     def __init__(self, key: str):
         meta = load_metadata(key)
-        self._meta = meta
-        self.key = key
-        self.name, self.tyre, self.tyre_forces = meta["name"], meta["tyre"], meta["tyre_forces"]
-        self.title = meta["title"]
+        self._init_metadata(key, meta)
+        self.tyre_forces = meta["tyre_forces"]
         self.variable = "p"
-        self.variable_meaning = meta["variable_meaning"]
-        self.parameter_specs = {p["name"]: ParameterSpec(**p) for p in meta["parameters"]}
         self.shape = tuple(meta["shape"])           # (J + 1, K + 1)
         self.p_power = int(meta["p_power"])
         self.order = int(meta["order"]) - self.p_power
@@ -95,15 +64,6 @@ class DelayModel:
 
     def __repr__(self):
         return f"<shimmy_sym delay model {self.key!r}: quasi-polynomial, leading degree {self.order} in p>"
-
-    @property
-    def parameters(self) -> dict:
-        """Parameter name -> default."""
-        return {n: s.default for n, s in self.parameter_specs.items()}
-
-    from shimmy_sym.numeric.polynomial import Model as _Model
-    _columns = _Model._columns
-    del _Model
 
     # ------------------------------------------------------------------ coefficients
     def _coefficient_arrays(self, P, jacobian=False):
@@ -129,7 +89,7 @@ class DelayModel:
         return c, dc.transpose(0, 2, 1).reshape(N, J1, K1, n_par)
 
     def _params_matrix(self, params):
-        cols, shape = self._columns(params)
+        cols, shape = self.validate(**params)
         return np.stack(cols, axis=-1), shape
 
     def coefficients(self, **params) -> np.ndarray:
@@ -295,6 +255,28 @@ class DelayModel:
             Parameter values by name; arrays broadcast.
         """
         return self.unstable_count(**params) == 0
+
+    def boundary_plane(self, x, y, fixed: dict):
+        """The D-subdivision plane (``F(0) = 0``; ``Re F(i w) = Im F(i w) = 0``) of two parameters, for the tracer.
+
+        Parameters
+        ----------
+        x, y : tuple (name, lo, hi)
+            Parsed chart axes.
+        fixed : dict
+            Scalar values of the other parameters.
+        """
+        raise NotImplementedError
+
+    def rightmost(self, **params) -> np.ndarray:
+        """Characteristic roots right of ``Re p = -1`` (see :meth:`rightmost_roots`).
+
+        Parameters
+        ----------
+        **params
+            Scalar parameter values.
+        """
+        return self.rightmost_roots(**params)
 
     # ------------------------------------------------------------------ roots
     def rightmost_roots(self, re_min=-1.0, im_max=None, starts=(24, 80), **params) -> np.ndarray:

@@ -25,92 +25,11 @@ from pathlib import Path
 import casadi as ca
 import numpy as np
 
-__all__ = ["generated_dir", "cache_dir", "load_metadata", "available_keys", "register_model", "model_dir",
-           "Evaluator", "evaluator",
+from shimmy_sym.numeric.paths import cache_dir, read_generated_text
+from shimmy_sym.numeric.registry import load_metadata, model_dir
+
+__all__ = ["Evaluator", "evaluator",
            "BoundaryEvaluator", "boundary_evaluator"]
-
-
-def generated_dir() -> Path:
-    """Folder with the generated files (``$SHIMMY_SYM_GENERATED`` or the repository's ``generated/``)."""
-    env = os.environ.get("SHIMMY_SYM_GENERATED")
-    path = Path(env) if env else Path(__file__).resolve().parents[2] / "generated"
-    if not (path / "MANIFEST.json").is_file():
-        raise FileNotFoundError(f"no generated evaluators in {path}: run 'make derive'")
-    return path
-
-
-def cache_dir() -> Path:
-    """Compilation cache, outside the repository."""
-    env = os.environ.get("SHIMMY_SYM_CACHE")
-    if env:
-        return Path(env)
-    base = os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache"
-    return Path(base) / "shimmy_sym"
-
-
-def read_generated_text(path: Path) -> str:
-    """Text of a generated file without its ``#`` header lines."""
-    lines = path.read_text().splitlines(keepends=True)
-    return "".join(line for line in lines if not line.startswith("#"))
-
-
-#: user models (shimmy_sym.symbolic.define.build): key -> (metadata, folder of their files)
-_USER_MODELS: dict = {}
-
-
-def register_model(key: str, meta: dict, folder) -> None:
-    """Make a user model's generated files known to the numeric side.
-
-    Parameters
-    ----------
-    key : str
-        Unique key (``name@hash``).
-    meta : dict
-        Its metadata (the ``<key>.json`` written with the files).
-    folder : Path
-        Folder of its files (in the user's cache, not ``generated/``).
-    """
-    _USER_MODELS[key] = (meta, Path(folder))
-
-
-def model_dir(key: str) -> Path:
-    """Folder with the generated files of a model variant (user cache or ``generated/``).
-
-    Parameters
-    ----------
-    key : str
-    """
-    if key in _USER_MODELS:
-        return _USER_MODELS[key][1]
-    return generated_dir()
-
-
-def load_metadata(key: str) -> dict:
-    """Metadata written by ``derivations/derive_models.py`` (or by ``build``) for one model variant.
-
-    Parameters
-    ----------
-    key : str
-        Model variant key.
-    """
-    if key in _USER_MODELS:
-        return _USER_MODELS[key][0]
-    return _load_generated_metadata(key)
-
-
-@functools.lru_cache(maxsize=None)
-def _load_generated_metadata(key: str) -> dict:
-    """Cached metadata of a built-in variant from ``generated/``."""
-    path = generated_dir() / f"{key}.json"
-    if not path.is_file():
-        raise ValueError(f"no generated model {key!r} in {path.parent}")
-    return json.loads(path.read_text())
-
-
-def available_keys() -> list[str]:
-    """Model variant keys listed in the manifest."""
-    manifest = json.loads((generated_dir() / "MANIFEST.json").read_text())
-    return list(manifest["models"])
 
 
 #: compiler flags of the cached libraries (no -ffast-math: results must equal the VM's)

@@ -11,53 +11,12 @@ import re
 
 import numpy as np
 
-from shimmy_sym.numeric.loader import available_keys, evaluator, load_metadata
-from shimmy_sym.numeric.parameters import ParameterSpec
+from shimmy_sym.numeric.base import LinearModel
+from shimmy_sym.numeric.loader import evaluator
+from shimmy_sym.numeric.paths import read_generated_text
+from shimmy_sym.numeric.registry import load_metadata, model_dir, user_definition
 
-__all__ = ["Model", "model", "models", "path_to_time", "time_to_path"]
-
-
-def _key(name: str, tyre: str | None) -> str:
-    keys = available_keys()
-    names = sorted({k.split("-")[0] for k in keys})
-    if not isinstance(name, str) or name not in names:
-        raise ValueError(f"unknown model {name!r}; choose one of {names}")
-    tyres = [k.split("-", 1)[1] for k in keys if k.startswith(name + "-")]
-    if not tyres:
-        if tyre is not None:
-            raise ValueError(f"model {name!r} has no tyre option (got tyre={tyre!r})")
-        return name
-    tyre = tyre or load_metadata(f"{name}-{tyres[0]}").get("default_tyre", tyres[0])
-    if tyre not in tyres:
-        raise ValueError(f"tyre must be one of {sorted(tyres)} for model {name!r}, got {tyre!r}")
-    return f"{name}-{tyre}"
-
-
-def models() -> list[str]:
-    """Names of the built-in models, e.g. ``['rigid_wheel', 'trailing_wheel', 'yaw_lateral']``."""
-    return sorted({k.split("-")[0] for k in available_keys()})
-
-
-def model(name: str, tyre: str | None = None, tyre_forces: str | None = None):
-    """A built-in model by name.
-
-    Parameters
-    ----------
-    name : {"trailing_wheel", "rigid_wheel", "yaw_lateral"}
-    tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}, optional
-        Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).  The two tyres with memory
-        give a :class:`~shimmy_sym.numeric.delay.DelayModel` (characteristic quasi-polynomial with the delay
-        ``e^{-2 a p}``; same parameter names).
-    tyre_forces : {"normalised", "string"}, optional
-        Force law of the memory tyres (default ``"normalised"``: C_Falpha and t as given; ``"string"``:
-        the physical string's own trail, t not a parameter).
-    """
-    from shimmy_sym.numeric.delay import DELAY_TYRES, delay_model
-    if tyre in DELAY_TYRES:
-        return delay_model(name, tyre, tyre_forces or "normalised")
-    if tyre_forces is not None:
-        raise ValueError(f"tyre_forces applies to the tyres with memory {DELAY_TYRES} only, got tyre={tyre!r}")
-    return Model(_key(name, tyre))
+__all__ = ["Model", "path_to_time", "time_to_path"]
 
 
 def path_to_time(p, V):
@@ -94,7 +53,7 @@ def _at(mats, x):
     return sum(M * x ** k for k, M in enumerate(mats))
 
 
-class Model:
+class Model(LinearModel):
     """A linear shimmy model with generated evaluators.
 
     Use :func:`model` to construct.  All numeric methods take the parameters
@@ -115,62 +74,18 @@ class Model:
         (time [rad/s], (6.31)).
     """
 
+    kind = "polynomial"
+
     def __init__(self, key: str):
-        self._meta = load_metadata(key)
-        self.key = key
-        self.name = self._meta["name"]
-        self.tyre = self._meta["tyre"]
+        self._init_metadata(key, load_metadata(key))
         self.order = int(self._meta["order"])
         self.variable = self._meta["variable"]
-        self.variable_meaning = self._meta["variable_meaning"]
-        self.title = self._meta["title"]
-        self.parameter_specs = {p["name"]: ParameterSpec(**p) for p in self._meta["parameters"]}
 
     def __repr__(self):
         return f"<shimmy_sym model {self.key!r}: order {self.order} in {self.variable}>"
 
-    # ------------------------------------------------------------------ parameters
-    @property
-    def parameters(self) -> dict:
-        """Parameter name -> book default (``None``: required, no book value)."""
-        return {n: s.default for n, s in self.parameter_specs.items()}
-
-    def _columns(self, params: dict):
-        """Validate, fill defaults, broadcast; return flat float64 columns and the shape."""
-        unknown = sorted(set(params) - set(self.parameter_specs))
-        if unknown:
-            raise ValueError(f"unknown parameter(s) {unknown} for model {self.key!r}; "
-                             f"parameters are {list(self.parameter_specs)}")
-        values = []
-        for name, spec in self.parameter_specs.items():
-            if name in params:
-                value = params[name]
-            elif spec.default is not None:
-                value = spec.default
-            else:
-                raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
-                                 f"{self.key!r}; allowed range: {spec.allowed}")
-            try:
-                arr = np.asarray(value, dtype=float)
-            except (TypeError, ValueError):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
-            if not np.all(np.isfinite(arr)):
-                raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
-            if spec.domain == "positive" and np.any(arr <= 0):
-                raise ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got min {arr.min()}")
-            if spec.domain == "nonnegative" and np.any(arr < 0):
-                raise ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got min {arr.min()}")
-            values.append(arr)
-        try:
-            shape = np.broadcast_shapes(*(v.shape for v in values))
-        except ValueError:
-            raise ValueError("parameter arrays do not broadcast: shapes "
-                             + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
-        cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
-        return cols, shape
-
     def _evaluate(self, params):
-        cols, shape = self._columns(params)
+        cols, shape = self.validate(**params)
         coeffs, minors = evaluator(self.key)(cols)
         return coeffs.reshape(shape + (self.order + 1,)), minors.reshape(shape + (self.order,))
 
@@ -212,6 +127,45 @@ class Model:
         powers = np.arange(1, self.order + 1)
         return np.all(minors * sign**powers > 0, axis=-1) & (sign[..., 0] != 0)
 
+    def unstable_modes(self, **params):
+        """Right-half-plane roots split by kind: ``(oscillatory_pairs, real_roots)``, int arrays [...].
+
+        A root counts as unstable when its real part exceeds ``1e-10 |root|``
+        (roots on the imaginary axis to rounding are neutral).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        roots = self.eigenvalues(**params)
+        tol = 1e-10 * np.maximum(np.abs(roots), 1e-300)
+        rhp = roots.real > tol
+        real = np.abs(roots.imag) <= 1e-12 * np.maximum(np.abs(roots), 1e-300)
+        return (np.sum(rhp & ~real, axis=-1) // 2).astype(int), np.sum(rhp & real, axis=-1).astype(int)
+
+    def rightmost(self, **params) -> np.ndarray:
+        """All roots of the characteristic polynomial, sorted by decreasing real part (see :meth:`eigenvalues`).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        return self.eigenvalues(**params)
+
+    def boundary_plane(self, x, y, fixed: dict):
+        """The Hurwitz boundary plane (``a_n = 0``, ``H_{n-1} = 0``) of two parameters, for the tracer.
+
+        Parameters
+        ----------
+        x, y : tuple (name, lo, hi)
+            Parsed chart axes.
+        fixed : dict
+            Scalar values of the other parameters.
+        """
+        raise NotImplementedError
+
     def eigenvalues(self, **params) -> np.ndarray:
         """Roots of the characteristic polynomial, complex [..., n], in :attr:`variable`.
 
@@ -247,12 +201,11 @@ class Model:
                              "determinant)")
         if not hasattr(self, "_laplace_fn"):
             import casadi as ca
-            from shimmy_sym.numeric.loader import model_dir, read_generated_text
             self._laplace_fn = ca.Function.deserialize(read_generated_text(model_dir(self.key) / info["function"]))
         for name, value in params.items():
             if np.ndim(value) != 0:
                 raise ValueError(f"state_space takes scalar parameters; {name!r} has shape {np.shape(value)}")
-        cols, _ = self._columns(params)
+        cols, _ = self.validate(**params)
         vec = np.array([c[0] for c in cols])
         return [np.array(M.full()) for M in self._laplace_fn.call([vec])]
 
@@ -402,9 +355,9 @@ class Model:
     # ------------------------------------------------------------------ symbolics (lazy)
     def _derived(self):
         if not hasattr(self, "_derived_cache"):
-            from shimmy_sym.symbolic.define import definition_for
+            # the one upward import of the numeric side: symbolic attributes are optional and lazy
             from shimmy_sym.symbolic.pipeline import derive, derive_definition
-            user = definition_for(self.key)
+            user = user_definition(self.key)
             self._derived_cache = derive_definition(user) if user is not None else derive(self.name, self.tyre)
         return self._derived_cache
 
@@ -422,20 +375,3 @@ class Model:
     def conditions(self):
         """Stability conditions (:class:`~shimmy_sym.symbolic.pipeline.Condition`), reduced as in the text."""
         return self._derived().conditions
-
-    def latex(self, name: str = "char_poly") -> str:
-        """LaTeX of a derived result without importing sympy.
-
-        Parameters
-        ----------
-        name : str
-            ``"char_poly"``, ``"a0"``..``"an"``, ``"H1"``..``"Hn"`` (nested, in the
-            a_i), ``"H1_expanded"``..., ``"equations"`` or ``"conditions"``.
-        """
-        table = self._meta["latex"]
-        if name not in table:
-            raise ValueError(f"no LaTeX entry {name!r}; available: {sorted(table)}")
-        return table[name]
-
-    def _repr_latex_(self):
-        return "$" + self.latex("char_poly") + "$"

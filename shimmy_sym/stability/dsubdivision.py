@@ -332,7 +332,7 @@ def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9, h_ma
         ``omega = V omega_s``; ``stability`` (bool per point) is True where one side of the curve is
         stable (a true stability boundary), False where the curve separates unstable regions.
     """
-    if not getattr(model, "is_delay", False):
+    if not model.kind == "delay":
         raise ValueError("trace_delay needs a delay model (tyre='von_schlippe' or 'exact_string')")
     if not (math.isfinite(omega_max) and omega_max > 0):
         raise ValueError(f"omega_max must be a finite path frequency > 0, got {omega_max!r}")

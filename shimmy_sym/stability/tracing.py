@@ -210,7 +210,7 @@ def _validate(model, x, y, fixed: dict):
     for name, value in fixed.items():
         if np.ndim(value) != 0:
             raise ValueError(f"fixed parameter {name!r} must be a scalar for tracing, got shape {np.shape(value)}")
-    cols, _ = model._columns({**fixed, x[0]: x[1], y[0]: y[1]})  # unknown names, missing values, domains
+    cols, _ = model.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})  # unknown names, missing values, domains
     return x, y, dict(fixed), np.array([c[0] for c in cols])
 
 
@@ -218,40 +218,28 @@ def _validate(model, x, y, fixed: dict):
 def unstable_modes(model, **params):
     """Right-half-plane roots split by kind: ``(oscillatory_pairs, real_roots)``, int arrays [...].
 
-    A root counts as unstable when its real part exceeds ``1e-10 |root|``
-    (roots on the imaginary axis to rounding are neutral).
-
     Parameters
     ----------
-    model : Model
+    model : LinearModel
     **params
         Parameter values by name; arrays broadcast.
     """
-    if getattr(model, "is_delay", False):
-        return model.unstable_modes(**params)
-    roots = model.eigenvalues(**params)
-    tol = 1e-10 * np.maximum(np.abs(roots), 1e-300)
-    rhp = roots.real > tol
-    real = np.abs(roots.imag) <= 1e-12 * np.maximum(np.abs(roots), 1e-300)
-    return (np.sum(rhp & ~real, axis=-1) // 2).astype(int), np.sum(rhp & real, axis=-1).astype(int)
+    return model.unstable_modes(**params)
 
 
 def unstable_count(model, **params) -> np.ndarray:
-    """Number of right-half-plane roots of the characteristic polynomial, int array [...].
+    """Number of right-half-plane roots of the characteristic equation, int array [...].
 
     Used to shade chart regions by how many modes are unstable; arrays
     broadcast like :meth:`~shimmy_sym.numeric.polynomial.Model.is_stable`.
 
     Parameters
     ----------
-    model : Model
+    model : LinearModel
     **params
         Parameter values by name; arrays broadcast.
     """
-    if getattr(model, "is_delay", False):
-        return model.unstable_count(**params)
-    pairs, real = unstable_modes(model, **params)
-    return 2 * pairs + real
+    return model.unstable_count(**params)
 
 
 def crossing_frequency(coefficients, minors):
@@ -711,7 +699,7 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> m = model("trailing_wheel")
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
-    if getattr(model, "is_delay", False):   # quasi-polynomial: D-subdivision
+    if model.kind == "delay":   # quasi-polynomial: D-subdivision
         from shimmy_sym.stability.dsubdivision import trace_delay
         _check_h_max(h_max)
         return trace_delay(model, x, y, h_max=h_max, **fixed)

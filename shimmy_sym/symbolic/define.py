@@ -257,9 +257,6 @@ def define_model(name: str, equations, unknowns, parameters, *, title: str = "",
 
 
 # ----------------------------------------------------------------------------- build
-_BUILT: dict = {}
-
-
 def _digest(defn: ModelDefinition) -> str:
     from shimmy_sym import __version__
     parts = [defn.name, str(defn.tyre), sp.srepr([eq for _, eq in defn.equations]), sp.srepr(defn.unknowns),
@@ -290,8 +287,9 @@ def build(defn: ModelDefinition, directory=None):
     Model
         The same class as ``ss.model(...)``.
     """
-    from shimmy_sym.numeric.loader import cache_dir, register_model
+    from shimmy_sym.numeric.paths import cache_dir
     from shimmy_sym.numeric.polynomial import Model
+    from shimmy_sym.numeric.registry import register_model
     from shimmy_sym.symbolic.generate import variant_files
     from shimmy_sym.symbolic.pipeline import derive_definition
     if not isinstance(defn, ModelDefinition):
@@ -309,19 +307,8 @@ def build(defn: ModelDefinition, directory=None):
             tmp = path.with_suffix(path.suffix + ".tmp")
             tmp.write_text(text)
             tmp.replace(path)  # atomic: a parallel build never sees half a file
-    register_model(key, json.loads(meta_path.read_text()), folder)
-    _BUILT[key] = keyed
+    register_model(key, json.loads(meta_path.read_text()), folder, definition=keyed)
     return Model(key)
-
-
-def definition_for(key: str):
-    """The user definition built under ``key`` (``None`` for the book's models).
-
-    Parameters
-    ----------
-    key : str
-    """
-    return _BUILT.get(key)
 
 
 def load_factory(spec: str):

@@ -37,14 +37,13 @@ import sympy as sp
 from shimmy_sym.symbolic.models import (CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T,
                      P_V, TIME, _fun, _nd, a_d, a_o, cpsi_d, e_d, k_d, kappa_d, p_dist, s_time, sigma_d, V_d)
 from shimmy_sym.numeric.parameters import ParameterSpec
+from shimmy_sym.numeric.registry import DELAY_TYRES, TYRE_FORCES
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
            "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]
 
 #: tyre models with memory (the string's contact line remembers the path)
-DELAY_TYRES = ("von_schlippe", "exact_string")
 #: force laws: normalised to the chosen C_Falpha and t, or the physical string's own
-TYRE_FORCES = ("normalised", "string")
 
 #: ``E = e^{-2 a p}``: the delay factor of one contact length in the quasi-polynomial
 delay_symbol = sp.Symbol("E")

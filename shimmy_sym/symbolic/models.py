@@ -19,6 +19,7 @@ from dataclasses import dataclass, field
 import sympy as sp
 
 from shimmy_sym.numeric.parameters import ParameterSpec
+from shimmy_sym.numeric.registry import POLYNOMIAL_TYRES
 
 __all__ = [
     "ModelDefinition",
@@ -205,7 +206,7 @@ p_dist = _sym("p", "p")      # Laplace variable per unit non-dimensional distanc
 s_nd = _sym("s_", r"\underline{s}")  # non-dimensional time Laplace variable (6.40)
 
 #: tyre models available for the trailing wheel
-TYRES = ("straight_tangent", "single_point")
+TYRES = POLYNOMIAL_TYRES
 
 
 # --------------------------------------------------------------------------- tyre

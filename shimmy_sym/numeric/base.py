@@ -1,0 +1,211 @@
+"""One interface for every linear model: polynomial, delay (tyre memory) and user-defined.
+
+Everything above the model layer (tracing, charts, energy, non-linear analysis, the CLI) talks to a
+:class:`LinearModel` and never asks which kind it is: a capability that a kind lacks raises a clear
+``ValueError`` from the model itself.
+"""
+from __future__ import annotations
+
+import abc
+
+import numpy as np
+
+from shimmy_sym.numeric.parameters import ParameterSpec
+
+__all__ = ["LinearModel"]
+
+
+class LinearModel(abc.ABC):
+    """Base class of the linear shimmy models (numeric side, no sympy).
+
+    Subclasses set, from their generated metadata, the attributes below and implement the root
+    counts, the rightmost roots and the boundary plane used by the tracer.
+
+    Attributes
+    ----------
+    key : str
+        Variant key (``"trailing_wheel-single_point"``, ``"trailing_wheel-von_schlippe-normalised"``,
+        ``"gear@<hash>"`` for a user model).
+    name, tyre, title : str
+        Model name, tyre variant (``None`` without one), printable title.
+    kind : str
+        ``"polynomial"`` (characteristic polynomial, Hurwitz minors) or ``"delay"`` (quasi-polynomial).
+    order : int
+        Degree n of the characteristic polynomial (leading degree for a quasi-polynomial).
+    variable : str
+        Variable of the characteristic equation: ``"p"`` (per unit non-dimensional distance, (6.12)),
+        ``"s_"`` (non-dimensional time, (6.40)) or ``"s"`` (time [rad/s], (6.31)).
+    parameter_specs : dict of str -> ParameterSpec
+        Parameters with book symbol, unit, default and domain.
+    """
+
+    kind: str = ""
+
+    def _init_metadata(self, key: str, meta: dict) -> None:
+        self._meta = meta
+        self.key = key
+        self.name = meta["name"]
+        self.tyre = meta.get("tyre")
+        self.title = meta["title"]
+        self.variable_meaning = meta["variable_meaning"]
+        self.parameter_specs = {p["name"]: ParameterSpec(**p) for p in meta["parameters"]}
+
+    # ------------------------------------------------------------------ parameters
+    @property
+    def parameters(self) -> dict:
+        """Parameter name -> book default (``None``: required, no book value)."""
+        return {n: s.default for n, s in self.parameter_specs.items()}
+
+    def validate(self, **params):
+        """Validate parameter values, fill defaults and broadcast; the columns every evaluator takes.
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast against each other.
+
+        Returns
+        -------
+        columns : list of ndarray
+            One contiguous float64 array per parameter (in :attr:`parameter_specs` order), flattened.
+        shape : tuple
+            The broadcast shape of the inputs.
+
+        Raises
+        ------
+        ValueError
+            Unknown or missing parameter (naming it and its allowed range), a value outside its domain,
+            NaN or inf, a non-numeric value, arrays that do not broadcast.
+        """
+        unknown = sorted(set(params) - set(self.parameter_specs))
+        if unknown:
+            raise ValueError(f"unknown parameter(s) {unknown} for model {self.key!r}; "
+                             f"parameters are {list(self.parameter_specs)}")
+        values = []
+        for name, spec in self.parameter_specs.items():
+            if name in params:
+                value = params[name]
+            elif spec.default is not None:
+                value = spec.default
+            else:
+                raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
+                                 f"{self.key!r}; allowed range: {spec.allowed}")
+            try:
+                arr = np.asarray(value, dtype=float)
+            except (TypeError, ValueError):
+                raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
+            if not np.all(np.isfinite(arr)):
+                raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
+            if spec.domain == "positive" and np.any(arr <= 0):
+                raise ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got min {arr.min()}")
+            if spec.domain == "nonnegative" and np.any(arr < 0):
+                raise ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got min {arr.min()}")
+            values.append(arr)
+        try:
+            shape = np.broadcast_shapes(*(v.shape for v in values))
+        except ValueError:
+            raise ValueError("parameter arrays do not broadcast: shapes "
+                             + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
+        cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
+        return cols, shape
+
+    # ------------------------------------------------------------------ stability
+    @abc.abstractmethod
+    def is_stable(self, **params) -> np.ndarray:
+        """True where no characteristic root lies in the closed right half plane, bool [...].
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+
+    @abc.abstractmethod
+    def unstable_modes(self, **params):
+        """``(oscillatory_pairs, real_roots)``: right-half-plane roots by kind, int arrays [...].
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+
+    def unstable_count(self, **params) -> np.ndarray:
+        """Number of characteristic roots with positive real part, int [...].
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        pairs, real = self.unstable_modes(**params)
+        return 2 * pairs + real
+
+    @abc.abstractmethod
+    def rightmost(self, **params) -> np.ndarray:
+        """Rightmost characteristic roots (complex, decreasing real part) for one parameter set.
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+
+    @abc.abstractmethod
+    def boundary_plane(self, x, y, fixed: dict):
+        """The equations of the stability boundaries in the plane of two parameters, for the tracer.
+
+        Parameters
+        ----------
+        x, y : tuple (name, lo, hi)
+            Parsed chart axes.
+        fixed : dict
+            Scalar values of the other parameters.
+        """
+
+    # ------------------------------------------------------------------ capabilities some kinds lack
+    def _unavailable(self, what: str, why: str):
+        raise ValueError(f"{what} is not available for {self.key!r}: {why}")
+
+    def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
+        """A state-space realisation (polynomial models with a Laplace matrix).
+
+        Parameters
+        ----------
+        inputs : list of str, optional
+            Equations that get an input.
+        time : bool
+            Derivatives in non-dimensional time.
+        control : bool
+            Return a python-control ``StateSpace``.
+        **params
+            Scalar parameter values.
+        """
+        self._unavailable("state_space", "the model has no finite-dimensional state space")
+
+    def mode_shapes(self, **params) -> list:
+        """Eigenvalues with their mode shapes (polynomial models with a Laplace matrix).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        self._unavailable("mode_shapes", "the model has no Laplace matrix of finite order")
+
+    def latex(self, name: str = "char_poly") -> str:
+        """LaTeX of a derived result without importing sympy.
+
+        Parameters
+        ----------
+        name : str
+            A key of the model's generated LaTeX table (e.g. ``"char_poly"``, ``"a0"``, ``"H2"``).
+        """
+        table = self._meta.get("latex", {})
+        if not isinstance(name, str) or name not in table:
+            raise ValueError(f"no LaTeX entry {name!r}; available: {sorted(table)}")
+        return table[name]
+
+    def _repr_latex_(self):
+        entry = self._meta.get("latex", {}).get("char_poly")
+        return "$" + entry + "$" if entry else None
