@@ -17,15 +17,14 @@ is ``F(p) = Q(p) / p^m`` (``m = p_power``).  Here:
 """
 from __future__ import annotations
 
-import functools
 import math
+import threading
 
 import casadi as ca
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
-from shimmy_sym.numeric.loader import _compile
-from shimmy_sym.numeric.paths import generated_dir, read_generated_text
+from shimmy_sym.numeric.loader import load_function
 from shimmy_sym.numeric.registry import load_metadata
 
 __all__ = ["DelayModel"]
@@ -56,11 +55,9 @@ class DelayModel(LinearModel):
         self.shape = tuple(meta["shape"])           # (J + 1, K + 1)
         self.p_power = int(meta["p_power"])
         self.order = int(meta["order"]) - self.p_power
-        gdir = generated_dir()
-        scalar = ca.Function.deserialize(read_generated_text(gdir / meta["function"]))
-        compiled = _compile(gdir / meta["c_source"], meta["c_name"]) if "c_source" in meta else None
-        self._fn = compiled if compiled is not None else scalar   # compiled C, else the casadi VM
-        self._maps = {}
+        # compiled C, else the casadi VM; one map buffer per point count and thread (buffers are not shareable)
+        self._fn = load_function(key, "quasi", meta.get("c_name"))
+        self._local = threading.local()
 
     def __repr__(self):
         return f"<shimmy_sym delay model {self.key!r}: quasi-polynomial, leading degree {self.order} in p>"
@@ -71,11 +68,14 @@ class DelayModel(LinearModel):
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         N, n_par = P.shape
         J1, K1 = self.shape
-        if N not in self._maps:
-            if len(self._maps) > 32:
-                self._maps.clear()
-            self._maps[N] = self._fn.map(N).buffer()
-        buf, trigger = self._maps[N]
+        maps = getattr(self._local, "maps", None)
+        if maps is None:
+            maps = self._local.maps = {}
+        if N not in maps:
+            if len(maps) > 32:
+                maps.clear()
+            maps[N] = self._fn.map(N).buffer()
+        buf, trigger = maps[N]
         # casadi buffers are column-major: (n_par, N) input is P row by row; outputs likewise
         c = np.empty((N, J1 * K1))
         dc = np.empty((N, n_par, J1 * K1))

@@ -1,25 +1,37 @@
-"""Loading and calling the generated evaluators (no sympy here).
+"""The one loader of generated casadi Functions: compile-or-VM, the compilation cache, thread safety.
 
-``make derive`` writes, per model variant, a serialised casadi Function
-(``generated/<key>.casadi``), the C source of its vectorised map
-(``generated/c/<key>.c``) and metadata (``generated/<key>.json``).
+``make derive`` writes, per model variant, serialised casadi Functions (``generated/<key>.casadi``,
+``<key>.boundary.casadi``, ``<key>.laplace.casadi``, ``<key>.quasi.casadi``, ``yaw_lateral.mechanism.casadi``),
+the C sources of the ones worth compiling (``generated/c/*.c``) and metadata (``generated/<key>.json``).
+:func:`load_function` is the only place that decides how a Function runs:
 
-At first use the C source is compiled once into a cache outside the
-repository (``$SHIMMY_SYM_CACHE``, else ``$XDG_CACHE_HOME/shimmy_sym``, else
-``~/.cache/shimmy_sym``), keyed by the hash of the source, and called
-zero-copy through ``casadi.Function.buffer()``.  Without a C compiler (or
-with ``SHIMMY_SYM_NO_COMPILE=1``) the casadi virtual machine evaluates the
-same Function.
+* compiled: at first use the C source is compiled once into the cache (:func:`~shimmy_sym.numeric.paths.cache_dir`),
+  one shared library per source, named by the hash of source, compiler and flags;
+* otherwise (no compiler, ``SHIMMY_SYM_NO_COMPILE=1``, an unusable cache, a failed compilation) the casadi
+  virtual machine evaluates the same Function, with one warning naming the reason.  Both give the same
+  numbers (``-O3`` without fast-math; a test compares them).
+
+The cache cannot be planted and heals itself: the folder is created with mode 0700 and refused when it is
+owned by another user or writable by others; every library is test-loaded in a child process after
+compilation (a broken library crashes the child, never the caller), and its SHA-256 digest is recorded
+beside it; a library is loaded only when its recorded digest matches, else it is removed and compiled
+again once.  Any OS error on the cache path means "virtual machine and one warning", never a traceback.
+
+Thread safety: casadi's ``Function.buffer()`` work memory is not shareable, so every buffer here is
+per thread (:class:`threading.local`); evaluators may be called from many threads at once.
 """
 from __future__ import annotations
 
 import functools
 import hashlib
-import json
 import os
 import shutil
+import stat
 import subprocess
+import sys
 import tempfile
+import threading
+import warnings
 from pathlib import Path
 
 import casadi as ca
@@ -28,42 +40,210 @@ import numpy as np
 from shimmy_sym.numeric.paths import cache_dir, read_generated_text
 from shimmy_sym.numeric.registry import load_metadata, model_dir
 
-__all__ = ["Evaluator", "evaluator",
-           "BoundaryEvaluator", "boundary_evaluator"]
-
+__all__ = ["ROLES", "CFLAGS", "load_function", "load_generated_function", "Evaluator", "evaluator",
+           "BoundaryEvaluator", "boundary_evaluator", "compiler"]
 
 #: compiler flags of the cached libraries (no -ffast-math: results must equal the VM's)
 CFLAGS = ("-O3", "-shared", "-fPIC")
 
+#: generated function roles -> metadata keys of (serialised Function, C source); the quasi-polynomial
+#: coefficients of the delay models use the same keys as the evaluator
+ROLES = {
+    "evaluator": ("function", "c_source"),
+    "boundary": ("boundary_function", "boundary_c_source"),
+    "quasi": ("function", "c_source"),
+    "laplace": (("laplace", "function"), None),
+}
 
-def _compiler() -> str | None:
+_WARNED: set = set()
+_LOCK = threading.Lock()
+
+
+def _warn_once(reason: str) -> None:
+    with _LOCK:
+        if reason in _WARNED:
+            return
+        _WARNED.add(reason)
+    warnings.warn(f"shimmy_sym: {reason}; the casadi virtual machine evaluates the generated functions "
+                  "instead (same results, slower)", RuntimeWarning, stacklevel=3)
+
+
+def compiler() -> str | None:
+    """The C compiler used for the cache (``$CC``, else ``cc``/``gcc``), ``None`` if none or disabled.
+
+    ``SHIMMY_SYM_NO_COMPILE=1`` disables compilation.
+    """
     if os.environ.get("SHIMMY_SYM_NO_COMPILE", "") not in ("", "0"):
         return None
     return shutil.which(os.environ.get("CC", "cc")) or shutil.which("gcc")
 
 
-def _compile(source_path: Path, fname: str) -> ca.Function | None:
-    cc = _compiler()
+_compiler = compiler   # the name the tests and benchmarks used before
+
+
+def _usable_cache() -> Path | None:
+    """The cache folder, created 0700; ``None`` (with one warning) if it cannot be trusted or used."""
+    folder = cache_dir()
+    try:
+        if not folder.exists():
+            folder.mkdir(mode=0o700, parents=True)
+        info = folder.stat()
+        if not stat.S_ISDIR(info.st_mode):
+            _warn_once(f"the compilation cache {folder} is not a directory")
+            return None
+        if hasattr(os, "getuid") and info.st_uid != os.getuid():
+            _warn_once(f"the compilation cache {folder} is owned by another user (refused)")
+            return None
+        if info.st_mode & stat.S_IWOTH:
+            _warn_once(f"the compilation cache {folder} is writable by others (refused)")
+            return None
+        if not os.access(folder, os.W_OK | os.X_OK):
+            _warn_once(f"the compilation cache {folder} is not writable")
+            return None
+    except OSError as exc:
+        _warn_once(f"the compilation cache {folder} cannot be used ({exc.strerror or exc})")
+        return None
+    return folder
+
+
+def _sha256(path: Path) -> str:
+    return hashlib.sha256(path.read_bytes()).hexdigest()
+
+
+def _loads_in_child(library: Path, fname: str) -> bool:
+    """Load the library in a child process first: a damaged one crashes the child, not the caller."""
+    code = "import sys, casadi; casadi.external(sys.argv[1], sys.argv[2])"
+    try:
+        done = subprocess.run([sys.executable, "-c", code, fname, str(library)], capture_output=True, timeout=120)
+    except (OSError, subprocess.SubprocessError):
+        return False
+    return done.returncode == 0
+
+
+def _trusted(library: Path) -> bool:
+    record = library.with_name(library.name + ".sha256")
+    try:
+        return record.read_text().strip() == _sha256(library)
+    except OSError:
+        return False
+
+
+def _remove(*paths: Path) -> None:
+    for p in paths:
+        try:
+            p.unlink()
+        except OSError:
+            pass
+
+
+def _compiled(source_path: Path, fname: str) -> ca.Function | None:
+    """The compiled Function ``fname`` of a generated C source, or ``None`` (then the caller uses the VM)."""
+    cc = compiler()
     if cc is None:
         return None
-    source = source_path.read_bytes()
-    digest = hashlib.sha256(source + cc.encode() + " ".join(CFLAGS).encode()).hexdigest()[:16]
-    target = cache_dir() / f"{source_path.stem}-{digest}.so"  # one library per source, any of its functions
-    if not target.is_file():
-        target.parent.mkdir(parents=True, exist_ok=True)
-        with tempfile.TemporaryDirectory(dir=target.parent) as tmp:
-            tmp_so = Path(tmp) / target.name
+    folder = _usable_cache()
+    if folder is None:
+        return None
+    try:
+        source = source_path.read_bytes()
+    except OSError as exc:
+        _warn_once(f"the generated C source {source_path} cannot be read ({exc.strerror or exc})")
+        return None
+    key = hashlib.sha256(source + cc.encode() + " ".join(CFLAGS).encode()).hexdigest()[:16]
+    library = folder / f"{source_path.stem}-{key}.so"   # one library per source, any of its functions
+    record = library.with_name(library.name + ".sha256")
+    for attempt in range(2):
+        if library.is_file() and _trusted(library):
+            try:
+                return ca.external(fname, str(library))
+            except RuntimeError:
+                pass                                   # loads no more: heal below, once
+        try:
+            _build(cc, source_path, library, record, fname, heal=attempt == 0)
+        except OSError as exc:
+            _warn_once(f"compiling {source_path.name} into {folder} failed ({exc.strerror or exc})")
+            return None
+    _warn_once(f"the compiled library {library} could not be loaded")
+    return None
+
+
+def _build(cc: str, source_path: Path, library: Path, record: Path, fname: str, heal: bool) -> None:
+    """Compile into a temporary file, test-load it in a child, record its digest, move it in place."""
+    import fcntl
+    with open(library.with_name(library.name + ".lock"), "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)             # parallel first uses: one compiles, the others wait
+        if library.is_file() and _trusted(library) and heal:
+            return                                      # another process finished it meanwhile
+        _remove(library, record)                        # not ours, damaged, or failed to load
+        with tempfile.TemporaryDirectory(dir=library.parent) as tmp:
+            tmp_so = Path(tmp) / library.name
             try:
                 subprocess.run([cc, *CFLAGS, "-o", str(tmp_so), str(source_path), "-lm"],
-                               check=True, capture_output=True)
-            except (subprocess.CalledProcessError, OSError):
-                return None
-            os.replace(tmp_so, target)  # atomic: parallel first uses do not see half-written files
-    return ca.external(fname, str(target))
+                               check=True, capture_output=True, timeout=600)
+            except (subprocess.CalledProcessError, subprocess.TimeoutExpired) as exc:
+                raise OSError(f"{cc} failed") from exc
+            if not tmp_so.is_file() or not _loads_in_child(tmp_so, fname):
+                raise OSError(f"{cc} wrote no loadable library")
+            tmp_record = Path(tmp) / record.name
+            tmp_record.write_text(_sha256(tmp_so) + "\n")
+            os.replace(tmp_record, record)
+            os.replace(tmp_so, library)                 # atomic: no process sees half a file
+
+
+def load_function(key: str, role: str, name: str | None = None, compiled: bool | None = None) -> ca.Function:
+    """A generated casadi Function of a model variant: compiled if possible, else the serialised one (VM).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    role : {"evaluator", "boundary", "quasi", "laplace"}
+        Which generated function (see :data:`ROLES`).
+    name : str, optional
+        Name of the compiled function in the C source (e.g. the mapped evaluator ``<key>_map``); ``None``
+        gives the serialised scalar Function (always the VM).
+    compiled : bool or None
+        ``None`` (default): compiled if possible; ``False``: the VM; ``True``: compilation required
+        (``RuntimeError`` if impossible).
+
+    Returns
+    -------
+    casadi.Function
+        ``class_name() == "External"`` when compiled.
+    """
+    if role not in ROLES:
+        raise ValueError(f"role must be one of {sorted(ROLES)}, got {role!r}")
+    meta = load_metadata(key)
+    folder = model_dir(key)
+    fn_key, c_key = ROLES[role]
+    if name is not None and compiled is not False and c_key and c_key in meta:
+        fn = _compiled(folder / meta[c_key], name)
+        if fn is not None:
+            return fn
+        if compiled:
+            raise RuntimeError(f"no working C compiler or cache for the compiled {role} of {key!r}")
+    elif compiled:
+        raise RuntimeError(f"the {role} of {key!r} has no compiled form")
+    entry = meta[fn_key[0]][fn_key[1]] if isinstance(fn_key, tuple) else meta[fn_key]
+    return load_generated_function(folder / entry)
+
+
+@functools.lru_cache(maxsize=None)
+def load_generated_function(path: Path) -> ca.Function:
+    """A serialised casadi Function from a generated file (its ``#`` header stripped), loaded once.
+
+    Parameters
+    ----------
+    path : Path
+        The ``.casadi`` file.
+    """
+    return ca.Function.deserialize(read_generated_text(Path(path)))
 
 
 class Evaluator:
-    """Vectorised evaluation of one generated casadi Function.
+    """Vectorised evaluation of one generated casadi Function (coefficients and Hurwitz minors).
+
+    Safe to call from many threads at once: each thread binds its own casadi buffers.
 
     Parameters
     ----------
@@ -76,36 +256,38 @@ class Evaluator:
 
     def __init__(self, key: str, compiled: bool | None = None):
         meta = load_metadata(key)
-        gdir = model_dir(key)
         self.key = key
         self.block = int(meta["block"])
+        self.small_block = int(meta["small_block"])
         self.n_inputs = len(meta["parameters"])
         self.out_sizes = [int(meta["order"]) + 1, int(meta["order"])]
-        scalar = ca.Function.deserialize(read_generated_text(gdir / meta["function"]))
-        fn = None
-        if compiled is not False:
-            fn = _compile(gdir / meta["c_source"], meta["mapped_name"])
-            if fn is None and compiled:
-                raise RuntimeError("no working C compiler found for the compiled evaluator")
-        self.compiled = fn is not None
-        self.function = fn if fn is not None else scalar.map(meta["mapped_name"], "serial", self.block, [], [])
-        self.small_block = int(meta["small_block"])
-        small = None
+        fn = load_function(key, "evaluator", meta["mapped_name"], compiled)
+        self.compiled = fn.class_name() == "External"
         if self.compiled:
-            small = _compile(gdir / meta["c_source"], meta["small_mapped_name"])  # same cached library
-        self.small_function = small if small is not None else \
-            scalar.map(meta["small_mapped_name"], "serial", self.small_block, [], [])
-        self._big = self.function.buffer()
-        # the small map's buffer is bound once to persistent scratch arrays: short calls (tracer
-        # seeds, Newton batches) copy in and out instead of re-binding every argument
-        SB = self.small_block
-        self._small_in = [np.zeros(SB) for _ in range(self.n_inputs)]
-        self._small_out = [np.zeros((SB, k)) for k in self.out_sizes]
-        self._small, self._small_trigger = self.small_function.buffer()
-        for i, arr in enumerate(self._small_in):
-            self._small.set_arg(i, memoryview(arr))
-        for j, arr in enumerate(self._small_out):
-            self._small.set_res(j, memoryview(arr))
+            small = load_function(key, "evaluator", meta["small_mapped_name"], True)   # same cached library
+        else:
+            scalar = load_function(key, "evaluator", compiled=False)
+            fn = scalar.map(meta["mapped_name"], "serial", self.block, [], [])
+            small = scalar.map(meta["small_mapped_name"], "serial", self.small_block, [], [])
+        self.function, self.small_function = fn, small
+        self._local = threading.local()
+
+    def _buffers(self):
+        """This thread's buffers: the large map's, and the small map's bound once to scratch arrays."""
+        state = getattr(self._local, "state", None)
+        if state is None:
+            SB = self.small_block
+            small_in = [np.zeros(SB) for _ in range(self.n_inputs)]
+            small_out = [np.zeros((SB, k)) for k in self.out_sizes]
+            small, small_trigger = self.small_function.buffer()
+            # short calls (tracer seeds, Newton batches) copy in and out instead of re-binding every argument
+            for i, arr in enumerate(small_in):
+                small.set_arg(i, memoryview(arr))
+            for j, arr in enumerate(small_out):
+                small.set_res(j, memoryview(arr))
+            state = (self.function.buffer(), small_in, small_out, (small, small_trigger))
+            self._local.state = state
+        return state
 
     def __call__(self, columns: list[np.ndarray]) -> tuple[np.ndarray, np.ndarray]:
         """Evaluate at ``N`` points.
@@ -125,13 +307,13 @@ class Evaluator:
         coefficients : ndarray, shape (N, n+1)
         hurwitz : ndarray, shape (N, n)
         """
+        (buf, trig), small_in, small_out, (_, small_trigger) = self._buffers()
         # a column may be a Python float: a constant, written once per call instead of once per block
         const = [not isinstance(col, np.ndarray) for col in columns]
         N = next((col.size for col, c in zip(columns, const) if not c), 1)
         outs = [np.empty((N, k)) for k in self.out_sizes]
         B = self.block
         full = N // B * B
-        buf, trig = self._big
         if full:
             fixed = {i: np.full(B, float(col)) for i, col in enumerate(columns) if const[i]}
             for i, arr in fixed.items():
@@ -145,24 +327,24 @@ class Evaluator:
             trig()
         SB = self.small_block
         if full < N:
-            for scratch, col, c in zip(self._small_in, columns, const):
+            for scratch, col, c in zip(small_in, columns, const):
                 if c:
                     scratch[:] = float(col)
-        varying = [(scratch, col) for scratch, col, c in zip(self._small_in, columns, const) if not c]
+        varying = [(scratch, col) for scratch, col, c in zip(small_in, columns, const) if not c]
         for s in range(full, N, SB):
             e = min(s + SB, N)
             for scratch, col in varying:
                 scratch[:e - s] = col[s:e]
                 scratch[e - s:] = col[e - 1]  # padding: a valid point
-            self._small_trigger()
-            for out, scratch in zip(outs, self._small_out):
+            small_trigger()
+            for out, scratch in zip(outs, small_out):
                 out[s:e] = scratch[:e - s]
         return outs[0], outs[1]
 
 
 @functools.lru_cache(maxsize=None)
 def evaluator(key: str, compiled: bool | None = None) -> Evaluator:
-    """Cached :class:`Evaluator` for a model variant.
+    """Cached :class:`Evaluator` for a model variant (thread safe).
 
     Parameters
     ----------
@@ -180,8 +362,9 @@ class BoundaryEvaluator:
     Calls the generated ``<key>.boundary`` Function (compiled when possible)
     through ``casadi.Function.buffer()``: the parameter vector :attr:`point`
     and the outputs are numpy arrays bound once to the buffer, so a call is
-    ``point[:] = ...; evaluator()`` with no allocation or conversion.
-
+    ``point[:] = ...; evaluator()`` with no allocation or conversion.  An
+    instance holds state (its arrays): use one per thread, as
+    :func:`boundary_evaluator` does.
 
     Parameters
     ----------
@@ -205,17 +388,10 @@ class BoundaryEvaluator:
 
     def __init__(self, key: str, compiled: bool | None = None):
         meta = load_metadata(key)
-        gdir = model_dir(key)
         self.key = key
         n = int(meta["order"])
         P = len(meta["parameters"])
-        fn = None
-        if compiled is not False:
-            fn = _compile(gdir / meta["boundary_c_source"], meta["boundary_name"])
-            if fn is None and compiled:
-                raise RuntimeError("no working C compiler found for the compiled evaluator")
-        if fn is None:
-            fn = ca.Function.deserialize(read_generated_text(gdir / meta["boundary_function"]))
+        fn = load_function(key, "boundary", meta["boundary_name"], compiled)
         self.compiled = fn.class_name() == "External"
         self.function = fn
         self.point = np.zeros(P)
@@ -233,9 +409,11 @@ class BoundaryEvaluator:
         self._trigger()
 
 
-@functools.lru_cache(maxsize=None)
+_BOUNDARY = threading.local()
+
+
 def boundary_evaluator(key: str, compiled: bool | None = None) -> BoundaryEvaluator:
-    """Cached :class:`BoundaryEvaluator` for a model variant (not thread safe: one shared buffer).
+    """This thread's cached :class:`BoundaryEvaluator` for a model variant (one per thread: it holds state).
 
     Parameters
     ----------
@@ -244,4 +422,9 @@ def boundary_evaluator(key: str, compiled: bool | None = None) -> BoundaryEvalua
     compiled : bool or None
         As for :class:`BoundaryEvaluator`.
     """
-    return BoundaryEvaluator(key, compiled)
+    cache = getattr(_BOUNDARY, "cache", None)
+    if cache is None:
+        cache = _BOUNDARY.cache = {}
+    if (key, compiled) not in cache:
+        cache[key, compiled] = BoundaryEvaluator(key, compiled)
+    return cache[key, compiled]

@@ -37,6 +37,12 @@ def cache_dir() -> Path:
 
 
 def read_generated_text(path: Path) -> str:
-    """Text of a generated file without its ``#`` header lines."""
+    """Text of a generated file without its ``#`` header lines.
+
+    Parameters
+    ----------
+    path : Path
+        A generated file.
+    """
     lines = path.read_text().splitlines(keepends=True)
     return "".join(line for line in lines if not line.startswith("#"))

@@ -12,9 +12,8 @@ import re
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
-from shimmy_sym.numeric.loader import evaluator
-from shimmy_sym.numeric.paths import read_generated_text
-from shimmy_sym.numeric.registry import load_metadata, model_dir, user_definition
+from shimmy_sym.numeric.loader import evaluator, load_function
+from shimmy_sym.numeric.registry import load_metadata, user_definition
 
 __all__ = ["Model", "path_to_time", "time_to_path"]
 
@@ -199,15 +198,13 @@ class Model(LinearModel):
             raise ValueError(f"state_space is not available for {self.key!r}: its order follows from the "
                              "non-holonomic constraint (6.29) and its matrix keeps m_A (eliminated only from the "
                              "determinant)")
-        if not hasattr(self, "_laplace_fn"):
-            import casadi as ca
-            self._laplace_fn = ca.Function.deserialize(read_generated_text(model_dir(self.key) / info["function"]))
+        laplace = load_function(self.key, "laplace")
         for name, value in params.items():
             if np.ndim(value) != 0:
                 raise ValueError(f"state_space takes scalar parameters; {name!r} has shape {np.shape(value)}")
         cols, _ = self.validate(**params)
         vec = np.array([c[0] for c in cols])
-        return [np.array(M.full()) for M in self._laplace_fn.call([vec])]
+        return [np.array(M.full()) for M in laplace.call([vec])]
 
     def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
         """A state-space realisation ``x' = A x + B u``, ``y = C x + D u`` of the linear model.
