@@ -13,7 +13,9 @@ MODULES = ["shimmy_sym", "shimmy_sym.numeric.polynomial", "shimmy_sym.stability.
            "shimmy_sym.dimensional", "shimmy_sym.numeric.delay", "shimmy_sym.stability.dsubdivision", "shimmy_sym.energy",
            "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.periodic", "shimmy_sym.cli", "book.figures", "shimmy_sym.numeric.loader", "shimmy_sym.numeric.base", "shimmy_sym.numeric.registry", "shimmy_sym.numeric.factory", "shimmy_sym.numeric.paths", "shimmy_sym.progress",
            "shimmy_sym.numeric.parameters", "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen",
-           "shimmy_sym.symbolic.models", "shimmy_sym.symbolic.delay", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.generate"]
+           "shimmy_sym.symbolic.models", "shimmy_sym.symbolic.symbols", "shimmy_sym.symbolic.tyres", "shimmy_sym.symbolic.definitions",
+           "shimmy_sym.symbolic.build", "shimmy_sym.symbolic.mechanism", "shimmy_sym.symbolic.delay", "shimmy_sym.symbolic.define",
+           "shimmy_sym.symbolic.generate", "shimmy_sym.version"]
 
 
 def _signature(obj) -> str:

@@ -23,7 +23,7 @@ import math
 
 import numpy as np
 
-from shimmy_sym.numeric.registry import TYRE_MODELS
+from shimmy_sym.numeric.registry import POLYNOMIAL_TYRES, TYRE_MODELS
 
 __all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors", "energy_balance"]
 
@@ -192,9 +192,6 @@ def mode_phasors(model, **params) -> list:
         Per oscillatory mode (positive frequency), least damped first: ``root``, ``eta``, ``xi`` [rad],
         ``wavelength`` [a_o], ``inside`` (bool), ``energy_inflow`` (bool), ``circle`` (x_c, y_c, radius).
     """
-    if model.kind == "delay":
-        raise ValueError(f"mode_phasors needs a model with eigenvectors (a polynomial model); {model.key!r} has a "
-                         "quasi-polynomial: use the zero-energy circles of its tyre (zero_energy_circle)")
     if model.name not in ("trailing_wheel", "yaw_lateral"):
         raise ValueError(f"mode_phasors needs a model with a tyre, ybar and psi (trailing_wheel, yaw_lateral); "
                          f"got {model.name!r}")
@@ -264,7 +261,7 @@ def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
         ``mechanical_energy`` (``V^2 psi'^2/2 + c_psi psi^2/2``, array).
     """
     from scipy.integrate import solve_ivp
-    if model.name != "trailing_wheel" or model.kind == "delay":
+    if model.name != "trailing_wheel" or model.tyre not in POLYNOMIAL_TYRES:
         raise ValueError(f"energy_balance needs the trailing_wheel with straight_tangent or single_point tyre, "
                          f"got {model.key!r}")
     if not (np.isfinite(distance) and distance > 0):

@@ -111,3 +111,18 @@ def test_boundary_gradients_equal_sympy_derivatives(name, tyre, data):
     rho = max((a[i] / a[0]) ** (1 / i) for i in range(1, n + 1))
     assert ev.scale[0] == pytest.approx(a[0] * rho ** n, rel=1e-12)
     assert ev.scale[1] == pytest.approx(a[0] ** (n - 1) * rho ** (n * (n - 1) / 2), rel=1e-12)
+
+
+def test_hurwitz_verdict_survives_underflow_of_the_minors():
+    """Found by the property test above: I* = e = c_psi = 3.4e-151 gives coefficients ~1e-151, whose H_3
+    underflows to 0 (it is of degree 3 in the a_i); the polynomial itself is fine and its roots
+    (-0.12 +- 0.74i, -1.75) are stable.  The verdict must follow the roots, not the underflow."""
+    m = ss.model("rigid_wheel")
+    tiny = 3.445711087701737e-151
+    p = dict(I_star=tiny, m_B=2.0, e=tiny, V=1.0, k=0.0, c_psi=tiny, c_y=1.0)
+    assert m.hurwitz(**p)[-1] == 0.0                      # the underflow this guards against
+    assert np.max(m.eigenvalues(**p).real) < -0.1
+    assert bool(m.is_stable(**p))
+    # and an unstable polynomial of the same scale stays unstable (c_psi < 0: divergent)
+    q = {**p, "c_psi": -tiny * 10}
+    assert np.max(m.eigenvalues(**q).real) > 0 and not bool(m.is_stable(**q))

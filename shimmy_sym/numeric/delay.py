@@ -268,6 +268,27 @@ class DelayModel(LinearModel):
         """
         raise NotImplementedError
 
+    def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
+        """Not available: the characteristic function is a quasi-polynomial (infinitely many roots).
+
+        Parameters
+        ----------
+        inputs, time, control, **params
+            As for :meth:`shimmy_sym.numeric.polynomial.Model.state_space`.
+        """
+        self._unavailable("state_space", "it has a quasi-polynomial (a delay system: no finite state space)")
+
+    def mode_shapes(self, **params) -> list:
+        """Not available: the characteristic function is a quasi-polynomial.
+
+        Parameters
+        ----------
+        **params
+            Scalar parameter values.
+        """
+        self._unavailable("mode_shapes", "it has a quasi-polynomial (no finite set of eigenvectors); use the "
+                          "zero-energy circles of its tyre (zero_energy_circle)")
+
     def rightmost(self, **params) -> np.ndarray:
         """Characteristic roots right of ``Re p = -1`` (see :meth:`rightmost_roots`).
 

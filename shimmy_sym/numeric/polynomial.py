@@ -47,6 +47,33 @@ def time_to_path(s, V):
     return np.asarray(s) / np.asarray(V)
 
 
+def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
+    """Routh's criterion on coefficients balanced to unit root scale, bool (M,), for points (M, n+1).
+
+    ``b_i = a_i / (a_0 rho^i)`` with ``rho = max_i |a_i / a_0|^(1/i)`` has the roots of the polynomial divided
+    by rho, so the verdict is unchanged while every entry of the Routh table is of order one.  Strict: a zero
+    in the first column (a root on the imaginary axis) is not stable.
+    """
+    a = coeffs / coeffs[:, :1]
+    n = a.shape[1] - 1
+    with np.errstate(all="ignore"):
+        ratios = np.abs(a[:, 1:]) ** (1.0 / np.arange(1, n + 1))
+    rho = np.max(np.where(np.isfinite(ratios), ratios, 0.0), axis=1)
+    rho = np.where(rho > 0, rho, 1.0)
+    b = a / rho[:, None] ** np.arange(n + 1)
+    rows = [b[:, 0::2], b[:, 1::2]]
+    width = rows[0].shape[1]
+    rows = [np.pad(r, ((0, 0), (0, width - r.shape[1]))) for r in rows]
+    ok = np.ones(len(b), dtype=bool)
+    for _ in range(n - 1):
+        top, below = rows[-2], rows[-1]
+        ok &= below[:, 0] > 0
+        with np.errstate(all="ignore"):
+            new = (below[:, :1] * top[:, 1:] - top[:, :1] * below[:, 1:]) / below[:, :1]
+        rows.append(np.pad(np.where(np.isfinite(new), new, 0.0), ((0, 0), (0, 1))))
+    return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0)
+
+
 def _at(mats, x):
     """The matrix polynomial sum_k M_k x^k at one point."""
     return sum(M * x ** k for k, M in enumerate(mats))
@@ -124,7 +151,16 @@ class Model(LinearModel):
         coeffs, minors = self._evaluate(params)
         sign = np.sign(coeffs[..., :1])
         powers = np.arange(1, self.order + 1)
-        return np.all(minors * sign**powers > 0, axis=-1) & (sign[..., 0] != 0)
+        stable = np.all(minors * sign**powers > 0, axis=-1) & (sign[..., 0] != 0)
+        # H_k is of degree k in the a_i: with tiny (or huge) coefficients the minors under- or overflow although
+        # the polynomial is well defined; decide those points on balanced coefficients instead
+        with np.errstate(all="ignore"):
+            suspect = np.any((np.abs(minors) < 1e-250) | ~np.isfinite(minors), axis=-1) & \
+                np.all(np.isfinite(coeffs), axis=-1) & (coeffs[..., 0] != 0)
+        if np.any(suspect):
+            stable = np.array(stable)
+            stable[suspect] = _routh_stable(coeffs[suspect])
+        return stable
 
     def unstable_modes(self, **params):
         """Right-half-plane roots split by kind: ``(oscillatory_pairs, real_roots)``, int arrays [...].

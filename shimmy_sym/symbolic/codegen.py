@@ -12,7 +12,7 @@ import sympy as sp
 
 from shimmy_sym.symbolic.pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 
-__all__ = ["to_casadi", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
+__all__ = ["to_casadi", "quasi_function", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
            "SMALL_BLOCK"]
 
 #: points per call of the mapped (vectorised) evaluator
@@ -179,3 +179,28 @@ def c_source(f: ca.Function, *more: ca.Function) -> str:
     for fn in (f, *more):
         cg.add(fn)
     return cg.dump()
+
+
+def quasi_function(q, name: str) -> tuple[ca.Function, tuple[int, int]]:
+    """casadi Function ``p[P] -> (c[(J+1)(K+1)], dc[(J+1)(K+1), P])`` of a QuasiPolynomial, and its shape.
+
+    The coefficients ``c_jk`` of ``Q = sum c_jk p^k E^j`` (``E = e^{-2 a p}``), flattened row-major over
+    (j, k), with their Jacobian with respect to the parameters (for the D-subdivision Newton steps).
+
+    Parameters
+    ----------
+    q : QuasiPolynomial
+        From :func:`shimmy_sym.symbolic.delay.derive_quasi_polynomial`.
+    name : str
+        Name of the Function.
+    """
+    defn = q.definition
+    names = [p.name for p in defn.parameters]
+    x = ca.SX.sym("p", len(names))
+    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
+    J, K = q.delay_power, q.order
+    cache: dict = {}
+    entries = [to_casadi(q.coefficients.get((j, k), sp.Integer(0)), symbols, cache)
+               for j in range(J + 1) for k in range(K + 1)]
+    c = ca.densify(ca.vertcat(*entries))
+    return ca.Function(name, [x], [c, ca.densify(ca.jacobian(c, x))], ["p"], ["c", "dc"]), (J + 1, K + 1)

@@ -34,10 +34,11 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from shimmy_sym.symbolic.models import (CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T,
-                     P_V, TIME, _fun, _nd, a_d, a_o, cpsi_d, e_d, k_d, kappa_d, p_dist, s_time, sigma_d, V_d)
 from shimmy_sym.numeric.parameters import ParameterSpec
 from shimmy_sym.numeric.registry import DELAY_TYRES, TYRE_FORCES
+from shimmy_sym.symbolic.symbols import (
+    CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T, P_V, TIME, V_d, a_d,
+    a_o, cpsi_d, e_d, k_d, kappa_d, nondimensional_symbol, p_dist, s_time, sigma_d, time_function)
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
            "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]
@@ -119,9 +120,9 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
     if tyre_forces not in TYRE_FORCES:
         raise ValueError(f"tyre_forces must be one of {TYRE_FORCES}, got {tyre_forces!r}")
     d = sp.Derivative
-    psi, ybar, Mgyr = _fun("psi", r"\psi"), _fun("ybar", r"\bar{y}"), _fun("M_gyr", "M_{z,gyr}")
-    Fy, Mz, v1, v2, y1 = (_fun("F_y", "F_{y}"), _fun("M_z", "M_{z}"), _fun("v_1", "v_{1}"),
-                          _fun("v_2", "v_{2}"), _fun("y_1", "y_{1}"))
+    psi, ybar, Mgyr = time_function("psi", r"\psi"), time_function("ybar", r"\bar{y}"), time_function("M_gyr", "M_{z,gyr}")
+    Fy, Mz, v1, v2, y1 = (time_function("F_y", "F_{y}"), time_function("M_z", "M_{z}"), time_function("v_1", "v_{1}"),
+                          time_function("v_2", "v_{2}"), time_function("y_1", "y_{1}"))
     c_c = CFa / (2 * (sigma_d + a_d)**2)          # string stiffness per length from C_Falpha (steady state)
     t_string = string_trail(a_d, sigma_d)
     delayed_y1 = y1.func(TIME - 2 * a_d / V_d)   # leading point's road position one contact length ago
@@ -150,14 +151,14 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
     specs = [p_a, P_SIGMA, P_T, P_E, P_V, P_K, P_KAPPA, P_CPSI, P_CGYR]
     if tyre_forces == "string":
         specs = [s for s in specs if s.name != "t"]
-    sym = {p.name: _nd(p) for p in specs}
-    a, sigma, e, V = (_nd(s) for s in (P_A, P_SIGMA, P_E, P_V))
+    sym = {p.name: nondimensional_symbol(p) for p in specs}
+    a, sigma, e, V = (nondimensional_symbol(s) for s in (P_A, P_SIGMA, P_E, P_V))
     nondim = {
         a_d: a * a_o, sigma_d: sigma * a_o, e_d: e * a_o, V_d: V * sp.sqrt(CFa * a_o**3 / I_d),
-        kappa_d: _nd(P_KAPPA) * CFa * a_o**2, k_d: _nd(P_K) * sp.sqrt(I_d * CFa * a_o),
-        cpsi_d: _nd(P_CPSI) * CFa * a_o, Cgyr_d: _nd(P_CGYR) * I_d / (a_o * CFa),
+        kappa_d: nondimensional_symbol(P_KAPPA) * CFa * a_o**2, k_d: nondimensional_symbol(P_K) * sp.sqrt(I_d * CFa * a_o),
+        cpsi_d: nondimensional_symbol(P_CPSI) * CFa * a_o, Cgyr_d: nondimensional_symbol(P_CGYR) * I_d / (a_o * CFa),
     }
-    nondim[CMa] = (_nd(P_T) * a_o * CFa) if tyre_forces == "normalised" else string_trail(a, sigma) * a_o * CFa
+    nondim[CMa] = (nondimensional_symbol(P_T) * a_o * CFa) if tyre_forces == "normalised" else string_trail(a, sigma) * a_o * CFa
     name = {"von_schlippe": "Von Schlippe", "exact_string": "exact string"}[tyre]
     return DelayDefinition(
         name="trailing_wheel", tyre=tyre, tyre_forces=tyre_forces,

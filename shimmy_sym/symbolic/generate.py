@@ -12,12 +12,13 @@ from dataclasses import asdict
 import casadi
 import sympy as sp
 
-from shimmy_sym.symbolic.codegen import BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function, laplace_function, \
-    mapped_function
-from shimmy_sym.symbolic.models import LATEX_NAMES
+from shimmy_sym.symbolic.codegen import (BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function,
+                                         laplace_function, mapped_function, quasi_function)
+from shimmy_sym.symbolic.delay import delay_symbol
 from shimmy_sym.symbolic.pipeline import coefficient_symbols, generic_hurwitz_minors, matrix_polynomial
+from shimmy_sym.symbolic.symbols import LATEX_NAMES, p_dist
 
-__all__ = ["header", "tex", "tex_text", "latex_entries", "variant_files"]
+__all__ = ["header", "tex", "tex_text", "latex_entries", "variant_files", "delay_variant_files"]
 
 
 def header(script: str, comment: str = "#", job: str = "make derive") -> str:
@@ -150,3 +151,45 @@ def tex_text(text: str) -> str:
                     ("^", r"\^{}"), ("$", r"\$")):
         text = text.replace(ch, rep)
     return text
+
+
+def delay_variant_files(q, script: str, job: str = "make derive") -> tuple[dict, dict]:
+    """Generated files of a delay (memory-tyre) variant: ``{relative path: text}`` and its metadata.
+
+    ``<key>.quasi.casadi`` (the coefficients of the quasi-polynomial and their Jacobian), its C source
+    ``c/<key>.quasi.c`` and ``<key>.json``.
+
+    Parameters
+    ----------
+    q : QuasiPolynomial
+        From :func:`shimmy_sym.symbolic.delay.derive_quasi_polynomial`.
+    script : str
+        The script named in the "do not edit" headers.
+    job : str
+        The job named in the headers.
+    """
+    tyre, forces = q.definition.tyre, q.definition.tyre_forces
+    defn = q.definition
+    key = defn.key
+    fn, shape = quasi_function(q, key.replace("-", "_") + "_quasi")
+    latex_q = " + ".join(
+        f"\\left({tex(c)}\\right) {tex(p_dist**k)}{(' ' + tex(delay_symbol**j)) if j else ''}"
+        for (j, k), c in sorted(q.coefficients.items(), key=lambda kv: (kv[0][0], -kv[0][1])))
+    meta = {
+        "_header": header(script, "", job).strip(),
+        "key": key, "name": defn.name, "tyre": tyre, "tyre_forces": forces, "title": defn.title,
+        "citation": defn.citation, "variable": "p",
+        "variable_meaning": "p: Laplace variable per unit non-dimensional distance s/a_o (6.12)",
+        "parameters": [asdict(p) for p in defn.parameters],
+        "function": f"{key}.quasi.casadi", "c_source": f"c/{key}.quasi.c", "c_name": fn.name(),
+        "shape": list(shape), "order": q.order, "p_power": q.p_power,
+        "delay": "E = exp(-2 a p)",
+        "coefficients": {f"{j},{k}": str(c) for (j, k), c in sorted(q.coefficients.items())},
+        "latex": {"quasi_polynomial": latex_q + " = 0",
+                  "coefficients": [f"c_{{{j}{k}}} &= {tex(c)}" for (j, k), c in sorted(q.coefficients.items())],
+                  "equations": r" \\ ".join(f"{tex(eq.lhs)} = {tex(eq.rhs)} \\quad (\\text{{{tex_text(num)}}})"
+                                            for num, eq in defn.equations)},
+    }
+    return {f"{key}.quasi.casadi": header(script, "#", job) + fn.serialize() + "\n",
+            f"c/{key}.quasi.c": header(script, "//", job) + c_source(fn),
+            f"{key}.json": json.dumps(meta, indent=1, sort_keys=True) + "\n"}, meta

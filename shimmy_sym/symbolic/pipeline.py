@@ -25,7 +25,7 @@ from dataclasses import dataclass
 
 import sympy as sp
 
-from shimmy_sym.symbolic.models import TIME, ModelDefinition
+from shimmy_sym.symbolic.symbols import TIME, ModelDefinition
 
 __all__ = [
     "DerivedModel",
@@ -117,7 +117,7 @@ def characteristic_polynomial(defn: ModelDefinition, nondimensional: bool = True
         ``[a_0, ..., a_n]``, highest power first.
     variable : sympy.Symbol
     """
-    from shimmy_sym.symbolic.models import s_time
+    from shimmy_sym.symbolic.symbols import s_time
     M, s = laplace_matrix(defn.equations, defn.unknowns, s=s_time)
     # The determinant is taken on the dimensional matrix (polynomial entries, fast);
     # only its coefficients see the square roots of the non-dimensional substitution.
@@ -474,7 +474,7 @@ def matrix_polynomial(defn: ModelDefinition):
         If the matrix contains symbols other than the public parameters (e.g.
         ``rigid_wheel``'s m_A, eliminated only from the determinant).
     """
-    from shimmy_sym.symbolic.models import s_time
+    from shimmy_sym.symbolic.symbols import s_time
     M, s = laplace_matrix(defn.equations, defn.unknowns, s=s_time)
     var = defn.variable
     if defn.nondimensional is not None:

@@ -1,0 +1,71 @@
+"""Build a user model: derive it through the pipeline, generate its evaluators into the user's cache, register it."""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+from pathlib import Path
+
+import casadi
+import sympy as sp
+
+from shimmy_sym.numeric.paths import cache_dir
+from shimmy_sym.numeric.polynomial import Model
+from shimmy_sym.numeric.registry import register_model
+from shimmy_sym.symbolic.generate import variant_files
+from shimmy_sym.symbolic.pipeline import derive_definition
+from shimmy_sym.symbolic.symbols import ModelDefinition
+from shimmy_sym.version import __version__
+
+__all__ = ["build"]
+
+
+def _digest(defn: ModelDefinition) -> str:
+    parts = [defn.name, str(defn.tyre), sp.srepr([eq for _, eq in defn.equations]), sp.srepr(defn.unknowns),
+             json.dumps([vars(p) if not hasattr(p, "__dataclass_fields__") else
+                         {k: getattr(p, k) for k in p.__dataclass_fields__} for p in defn.parameters], sort_keys=True),
+             sp.srepr(defn.variable), sp.srepr(defn.laplace_substitution), sp.srepr(defn.leading_coefficient),
+             sp.srepr(sorted((sp.srepr(k), sp.srepr(v)) for k, v in (defn.nondimensional or {}).items())),
+             sp.__version__, casadi.__version__, __version__]
+    # the generator's own code: a changed pipeline or code generator regenerates cached models
+    here = Path(__file__).resolve().parent
+    parts += [(here / f).read_text() for f in ("pipeline.py", "codegen.py", "generate.py", "symbols.py", "tyres.py",
+                                               "definitions.py")]
+    return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:12]
+
+
+def build(defn: ModelDefinition, directory=None):
+    """Derive a model through the pipeline, generate its evaluators into the user's cache, return the Model.
+
+    Parameters
+    ----------
+    defn : ModelDefinition
+        From :func:`define_model`.
+    directory : str or Path, optional
+        Where the generated files go (default ``cache_dir()/models/<name>-<hash>``); never the package's
+        ``generated/``.
+
+    Returns
+    -------
+    Model
+        The same class as ``ss.model(...)``.
+    """
+    if not isinstance(defn, ModelDefinition):
+        raise ValueError(f"build() takes the result of define_model(), got {type(defn).__name__}")
+    digest = _digest(defn)
+    key = f"{defn.key}@{digest}"
+    folder = Path(directory) if directory is not None else cache_dir() / "models" / f"{defn.key}-{digest}"
+    meta_path = folder / f"{key}.json"
+    keyed = dataclasses.replace(defn, unique_key=key)
+    if not meta_path.is_file():
+        files = variant_files(derive_definition(keyed), "shimmy_sym.symbolic.define.build", job="user model")
+        for rel, text in files.items():
+            path = folder / rel
+            path.parent.mkdir(parents=True, exist_ok=True)
+            tmp = path.with_suffix(path.suffix + ".tmp")
+            tmp.write_text(text)
+            tmp.replace(path)  # atomic: a parallel build never sees half a file
+    register_model(key, json.loads(meta_path.read_text()), folder, definition=keyed)
+    return Model(key)
+
+
