@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 # Hash seed fixed only as a belt-and-braces measure: outputs are checked to be seed independent.
 export PYTHONHASHSEED := 0
 
-.PHONY: derive test bench figures docs clean-cache
+.PHONY: derive test check bench figures docs clean-cache
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -18,9 +18,13 @@ $(STAMP): pyproject.toml
 derive: $(STAMP)
 	$(PY) -m derivations.run_all --out generated
 
-## make test: run the whole test suite (slow tests included)
+## make test: run the whole test suite (slow tests included; what CI runs)
 test: $(STAMP)
 	$(PY) -m pytest -q
+
+## make check: the quick tier for day-to-day work (everything not marked slow)
+check: $(STAMP)
+	$(PY) -m pytest -q -m "not slow"
 
 ## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
 figures: $(STAMP)
@@ -39,5 +43,6 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_delay.py
 	$(PY) benchmarks/bench_nonlinear.py
 
+## make clean-cache: delete the compilation cache ($$SHIMMY_SYM_CACHE, else $$XDG_CACHE_HOME/shimmy_sym, else ~/.cache/shimmy_sym)
 clean-cache:
-	rm -rf $${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym
+	rm -rf "$${SHIMMY_SYM_CACHE:-$${XDG_CACHE_HOME:-$$HOME/.cache}/shimmy_sym}"

@@ -18,7 +18,8 @@ from shimmy_sym.numeric import LinearModel, Model, model as get_model
 from shimmy_sym.stability.tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
 from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
-__all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point"]
+__all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point", "si_value", "parse_si_axis",
+           "dimensional_model"]
 
 
 @dataclass
@@ -80,7 +81,7 @@ class DimensionalBoundary:
         value : float or str
             Its value, SI or with unit (``"60 km/h"``).
         """
-        return self.boundary.crossings(name, _si(name, value))
+        return self.boundary.crossings(name, si_value(name, value))
 
     def to_dict(self) -> dict:
         """JSON-ready dict in SI units (frequency [Hz], wavelength [m] included)."""
@@ -90,19 +91,37 @@ class DimensionalBoundary:
                 "omega_s_rad_m": self.omega_s.tolist(), "wavelength_m": self.wavelength.tolist()}
 
 
-def _si(name, value):
+def si_value(name, value):
+    """An SI value of a quantity: a number as it is, or a string/tuple with a unit parsed by
+    :func:`~shimmy_sym.units.parse_quantity` (e.g. ``"150km/h"`` -> 41.67).
+
+    Parameters
+    ----------
+    name : str
+        Quantity name (a key of :data:`~shimmy_sym.units.QUANTITIES`).
+    value : float, str or tuple
+    """
     if isinstance(value, str) or isinstance(value, (tuple, dict)):
         return parse_quantity(name, value)
     return float(value)
 
 
-def _axis(axis, label):
+def parse_si_axis(axis, label):
+    """``(quantity, lo, hi)`` with SI bounds, checked: known quantity, ``lo < hi``, positive where required.
+
+    Parameters
+    ----------
+    axis : tuple (quantity, lo, hi)
+        Bounds as numbers (SI) or strings with units.
+    label : str
+        ``"x"`` or ``"y"`` (for messages).
+    """
     if not (isinstance(axis, (tuple, list)) and len(axis) == 3):
         raise ValueError(f"{label} must be (quantity, lo, hi), got {axis!r}")
     name, lo, hi = axis
     if name not in QUANTITIES:
         raise ValueError(f"unknown quantity {name!r} for {label}; known: {sorted(QUANTITIES)}")
-    lo, hi = _si(name, lo), _si(name, hi)
+    lo, hi = si_value(name, lo), si_value(name, hi)
     if not lo < hi:
         raise ValueError(f"{label} range of {name!r} must have lo < hi, got [{lo}, {hi}] (SI)")
     if QUANTITIES[name].positive and lo <= 0:
@@ -110,7 +129,14 @@ def _axis(axis, label):
     return name, lo, hi
 
 
-def _model_of(model, tyre):
+def dimensional_model(model, tyre):
+    """The model a dimensional request works on (a name and tyre, or a model); ``ValueError`` if it cannot.
+
+    Parameters
+    ----------
+    model : str or LinearModel
+    tyre : str or None
+    """
     m = model if isinstance(model, LinearModel) else get_model(model, tyre)
     if m.kind == "delay":
         raise ValueError(f"dimensional tracing is not available for the tyre model {m.tyre!r} (D-subdivision works "
@@ -162,12 +188,12 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
     -------
     list of DimensionalBoundary
     """
-    m = _model_of(model, tyre)
-    x = _axis(x, "x")
-    y = _axis(y, "y")
+    m = dimensional_model(model, tyre)
+    x = parse_si_axis(x, "x")
+    y = parse_si_axis(y, "y")
     if x[0] == y[0]:
         raise ValueError(f"x and y must be different quantities, both are {x[0]!r}")
-    over = {k: _si(k, v) for k, v in overrides.items()}
+    over = {k: si_value(k, v) for k, v in overrides.items()}
     for k in over:
         if k not in QUANTITIES:
             raise ValueError(f"unknown quantity {k!r}; known: {sorted(QUANTITIES)}")
@@ -228,8 +254,8 @@ def operating_point(params: Parameters, model, tyre=None, **overrides) -> dict:
         ``stable`` (bool), ``growth`` (real part [1/s]), ``omega`` [rad/s], ``frequency`` [Hz],
         ``omega_s`` [rad/m], ``wavelength`` [m], ``speed`` [m/s], ``nondimensional`` (the model's parameters).
     """
-    m = _model_of(model, tyre)
-    over = {k: _si(k, v) for k, v in overrides.items()}
+    m = dimensional_model(model, tyre)
+    over = {k: si_value(k, v) for k, v in overrides.items()}
     nd = params.nondimensional(m.name, over)
     nd = {k: float(v) for k, v in nd.items() if k in m.parameter_specs}
     roots = m.eigenvalues(**nd)

@@ -227,11 +227,16 @@ def test_bad_dimensional_requests(kwargs, match):
 def test_state_space_reproduces_roots_and_transfer_functions(name, params):
     m = ss.model(name)
     A, B, C, D = m.state_space(**params)
-    n, nin = m.order, B.shape[1]
-    assert A.shape == (n * nin, n * nin) and C.shape[0] == len(m.state_space_names()["outputs"])
+    n = m.order
+    names = m.state_space_names()
+    # minimal: n states (issue: it used to be n per input, every root twice), named from the model's variables
+    assert A.shape == (n, n) and C.shape == (len(names["outputs"]), n) and len(names["states"]) == n
+    assert names["states"][:2] == ["psi", "dpsi/dt"]
     roots = m.eigenvalues(**params) * (params["V"] if m.variable == "p" else 1)   # time roots s_ = V p
-    eig = np.linalg.eigvals(A[:n, :n])
-    assert np.allclose(np.sort_complex(eig), np.sort_complex(roots), atol=1e-10)
+    eig = np.linalg.eigvals(A)
+    assert np.allclose(np.sort_complex(eig), np.sort_complex(roots), atol=1e-10)     # each root once
+    # the states are what their names say: psi is the output psi, and d psi/dt its derivative
+    assert np.allclose(C[0], np.eye(n)[0]) and np.allclose(C[0] @ A, np.eye(n)[1])
     # transfer function from the model's own Laplace matrix at a test point
     x = 0.7 + 0.3j
     mats = m._matrix_polynomial(params)
@@ -246,12 +251,18 @@ def test_state_space_reproduces_roots_and_transfer_functions(name, params):
 
 
 def test_state_space_as_python_control_and_errors():
-    control = pytest.importorskip("control")
-    sys_ = ss.model("trailing_wheel").state_space(V=3.0, e=0.5, k=0.1, control=True)
-    assert isinstance(sys_, control.StateSpace)
+    # the error paths first: they need no optional package
     with pytest.raises(ValueError, match="not available for 'rigid_wheel'"):
         ss.model("rigid_wheel").state_space(I_star=1, m_B=1, e=0.1, V=1, c_y=1)
     with pytest.raises(ValueError, match="unknown input equation"):
         ss.model("trailing_wheel").state_space(inputs=["(9.9)"], V=3.0)
     with pytest.raises(ValueError, match="scalar"):
         ss.model("trailing_wheel").state_space(V=[1.0, 2.0])
+    with pytest.raises(TypeError, match="inputs must be a list of equation numbers"):
+        ss.model("trailing_wheel").state_space(inputs=5, V=3.0)
+    control = pytest.importorskip("control")
+    sys_ = ss.model("trailing_wheel").state_space(V=3.0, e=0.5, k=0.1, control=True)
+    assert isinstance(sys_, control.StateSpace)
+    yl = ss.model("yaw_lateral").state_space(V=6.0, e=0.3, c_y=2, beta=0.2, control=True)
+    assert yl.state_labels == ["psi", "dpsi/dt", "y", "dy/dt", "v_1"]
+    assert yl.input_labels == ["u_6_37", "u_6_38"] and yl.output_labels == ["psi", "y", "ybar", "v_1"]

@@ -109,6 +109,19 @@ def test_random_user_models_polynomial_and_verdict(order):
         margin = np.max(roots.real) / max(1.0, np.max(np.abs(roots)))
         if abs(margin) > 1e-7:
             assert bool(m.is_stable(**pv)) == bool(margin < 0)
+    # minimal state space: n states, eigenvalues = roots each once, transfer function = [M^-1] at a test point
+    A, B, C, Dm = m.state_space(**pv)
+    assert A.shape == (order, order)
+    assert np.allclose(np.sort_complex(np.linalg.eigvals(A)), np.sort_complex(m.eigenvalues(**pv)),
+                       rtol=1e-7, atol=1e-9)
+    x = 0.3 + 1.1j
+    Mx = np.array(detf(x, *pv.values()), dtype=complex)
+    info = m._meta["laplace"]
+    rows = [info["equations"].index(r) for r in m.state_space_names()["equations"]
+            if np.any(m._matrix_polynomial(pv)[-1][info["equations"].index(r)] != 0)]
+    outs = [j for j, d in enumerate(info["degrees"]) if d >= 1]
+    expected = np.linalg.solve(Mx, np.eye(Mx.shape[0])[:, rows])[outs]
+    assert np.allclose(C @ np.linalg.solve(x * np.eye(order) - A, B) + Dm, expected, rtol=1e-7, atol=1e-10)
 
 
 @pytest.mark.slow
@@ -133,7 +146,8 @@ def test_landing_gear_seventh_order():
     a = m.coefficients(V=div.x, e=div.y)
     assert np.max(np.abs(a[:, -1]) / np.abs(a).max(-1)) < 1e-10
     A, B, C, Dm = m.state_space(V=50.0)
-    assert np.allclose(np.sort_complex(np.linalg.eigvals(A[:7, :7])), np.sort_complex(m.eigenvalues(V=50.0)),
+    assert A.shape == (7, 7)                                 # minimal: one state per root
+    assert np.allclose(np.sort_complex(np.linalg.eigvals(A)), np.sort_complex(m.eigenvalues(V=50.0)),
                        rtol=1e-8)
     assert "H_{6}" in m.latex("conditions") or m.latex("H6")
     modes = m.mode_shapes(V=50.0)

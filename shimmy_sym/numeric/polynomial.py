@@ -74,6 +74,115 @@ def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
     return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0)
 
 
+def _state_name(unknown: str, order: int, wrt: str) -> str:
+    """``psi``, ``dpsi/dt``, ``d2psi/dt2`` (``wrt`` = ``"t"``: time; ``"s"``: path)."""
+    if order == 0:
+        return unknown
+    return f"d{unknown}/d{wrt}" if order == 1 else f"d{order}{unknown}/d{wrt}{order}"
+
+
+def _minimal_realisation(mats, degrees, unknowns, input_rows):
+    """A realisation with physical states of ``sum_k M_k x^k X = E_inputs U`` (``X``: the unknowns).
+
+    States are ``(j, i)`` = the i-th derivative of unknown j for ``i < d_j`` (``d_j`` its highest derivative);
+    the highest derivatives and the algebraic unknowns are solved from the equations.  Where that linear
+    system is singular, a combination of equations is a constraint among the states (a kinematic relation
+    such as (6.9) or (6.39)): one state it contains is eliminated by it (the highest state of the unknown
+    with the lowest order, the earliest unknown on ties), and the constraint's derivative replaces one of
+    the combined equations.  Returns ``A, B, C`` (outputs: the unknowns with ``d_j >= 1``) and the state list
+    ``[(unknown, order), ...]``.
+    """
+    N = mats[0].shape[0]
+    var = [(j, i) for j in range(N) for i in range(degrees[j] + 1)]
+    pos = {v: k for k, v in enumerate(var)}
+    E = np.zeros((N, len(var)))
+    for j in range(N):
+        for k in range(degrees[j] + 1):
+            E[:, pos[(j, k)]] = mats[k][:, j] if k < len(mats) else 0.0
+    Bm = np.zeros((N, len(input_rows)))
+    for c, r in enumerate(input_rows):
+        Bm[r, c] = 1.0
+    states = [v for v in var if v[1] < degrees[v[0]]]
+    tops = [(j, degrees[j]) for j in range(N)]
+    top_idx = [pos[t] for t in tops]
+    combo = {}                                      # eliminated state -> vector over var (remaining states)
+    for _ in range(len(states) + 1):               # each pass removes one state: bounded
+        # equations in SI units can differ by many orders of magnitude: decide ranks on equilibrated rows
+        # and columns (the solution does not change)
+        norms = np.max(np.abs(np.hstack([E, Bm])), axis=1)
+        norms = np.where(norms > 0, norms, 1.0)
+        E, Bm = E / norms[:, None], Bm / norms[:, None]
+        scale = 1.0
+        RT = E[:, top_idx]
+        cols = np.max(np.abs(RT), axis=0)
+        u, sv, _ = np.linalg.svd(RT / np.where(cols > 0, cols, 1.0)[None, :])
+        rank = int(np.sum(sv > 1e-10 * sv[0]))
+        if rank == N:
+            break
+        nu = u[:, rank]                              # a combination of equations free of the solved variables
+        c = nu @ E
+        if np.linalg.norm(nu @ Bm) > 1e-9 * scale:
+            raise ValueError("state_space: an input enters a kinematic constraint (impulsive response); choose "
+                             "other input equations")
+        present = [v for v in states if v not in combo and abs(c[pos[v]]) > 1e-10 * scale]
+        candidates = [v for v in present if v[1] == degrees[v[0]] - 1]
+        if not candidates:
+            raise ValueError("state_space: a constraint could not be resolved into a minimal set of states")
+        e = min(candidates, key=lambda v: (degrees[v[0]], v[0]))
+        ce = c[pos[e]]
+        sub = -c / ce
+        sub[pos[e]] = 0.0
+        # derivative of the constraint: (j, i) -> (j, i + 1), eliminated states by their combinations
+        dc = np.zeros(len(var))
+        for v in present:
+            dv = (v[0], v[1] + 1)
+            dc[pos[dv]] += c[pos[v]]
+        r_star = int(np.argmax(np.abs(nu)))
+        E[r_star] = dc
+        Bm[r_star] = 0.0
+        for old, vec in combo.items():             # earlier combinations may contain e
+            combo[old] = vec + vec[pos[e]] * sub
+            combo[old][pos[e]] = 0.0
+        combo[e] = sub
+        E = E + np.outer(E[:, pos[e]], sub)
+        E[:, pos[e]] = 0.0
+        for old in combo:                           # rows may mention eliminated states again via dc
+            col = E[:, pos[old]].copy()
+            if np.any(col):
+                E = E + np.outer(col, combo[old])
+                E[:, pos[old]] = 0.0
+    else:
+        raise ValueError("state_space: no minimal realisation found")
+    kept = [v for v in states if v not in combo]
+    kidx = [pos[v] for v in kept]
+    RT = E[:, top_idx]
+    RZ = E[:, kidx]
+    sol_z = -np.linalg.solve(RT, RZ)                 # tops = sol_z z + sol_u u
+    sol_u = np.linalg.solve(RT, Bm)
+    top_of = {t: i for i, t in enumerate(tops)}
+
+    def express(v):
+        """(row over kept states, row over inputs) of variable v."""
+        if v in top_of:
+            return sol_z[top_of[v]], sol_u[top_of[v]]
+        if v in combo:
+            zrow, urow = np.zeros(len(kept)), np.zeros(Bm.shape[1])
+            for w in kept:
+                zrow[kept.index(w)] += combo[v][pos[w]]
+            return zrow, urow
+        zrow = np.zeros(len(kept))
+        zrow[kept.index(v)] = 1.0
+        return zrow, np.zeros(Bm.shape[1])
+
+    A = np.zeros((len(kept), len(kept)))
+    B = np.zeros((len(kept), Bm.shape[1]))
+    for i, (j, order) in enumerate(kept):
+        A[i], B[i] = express((j, order + 1))
+    outputs = [j for j in range(N) if degrees[j] >= 1]
+    C = np.array([express((j, 0))[0] for j in outputs]).reshape(len(outputs), len(kept))
+    return A, B, C, [(unknowns[j], order) for j, order in kept]
+
+
 def _at(mats, x):
     """The matrix polynomial sum_k M_k x^k at one point."""
     return sum(M * x ** k for k, M in enumerate(mats))
@@ -243,13 +352,15 @@ class Model(LinearModel):
         return [np.array(M.full()) for M in laplace.call([vec])]
 
     def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
-        """A state-space realisation ``x' = A x + B u``, ``y = C x + D u`` of the linear model.
+        """A minimal state-space realisation ``x' = A x + B u``, ``y = C x + D u`` in the model's own variables.
 
-        Built from the model's own equations: the transfer functions from each
-        input to each motion variable are ``adj(M)[j, r] / det M`` of the
-        non-dimensional Laplace matrix ``M`` ((6.12); (6.37)-(6.39)); per input
-        a controllable canonical form whose ``A`` is the companion matrix of
-        the characteristic polynomial (so ``eig(A)`` are exactly its roots).
+        Built from the model's equations of motion (the non-dimensional Laplace matrix ``M`` of (6.12);
+        (6.37)-(6.39)): the states are the motion variables and their derivatives up to one below the
+        highest that occurs (``psi, dpsi/dt, y, dy/dt, v_1`` for yaw_lateral); kinematic constraints such
+        as (6.9) or (6.39) eliminate the variables they fix (their derivative replaces them where the tyre lag
+        (6.7) needs it), and the algebraic unknowns (tyre force, moment, slip angle) are solved for.  The
+        result has exactly ``n = order`` states, so ``eig(A)`` are the characteristic roots, each once, and the
+        transfer functions are the model's ``[M^-1]_{j r}``.
 
         Parameters
         ----------
@@ -263,71 +374,47 @@ class Model(LinearModel):
             (6.40).  ``False``: with respect to the model's own variable (path
             ``s/a_o`` for the trailing wheel, (6.12)).
         control : bool
-            Return a ``control.StateSpace`` (python-control must be installed:
-            ``pip install 'shimmy_sym[control]'``).
+            Return a ``control.StateSpace`` carrying the state, input and output names (python-control
+            must be installed: ``pip install 'shimmy_sym[control]'``).
         **params
             Scalar parameter values.
 
         Returns
         -------
         (A, B, C, D) : tuple of ndarray
-            ``n m`` states for ``m`` inputs (one canonical block per input);
-            outputs: the motion variables listed in ``output_names`` of
-            :meth:`state_space_names`.
+            ``n`` states (names: :meth:`state_space_names`), one input per entry of ``inputs``, outputs the
+            motion variables.
         """
         info = self._meta.get("laplace") or {}
         mats = self._matrix_polynomial(params)
-        degrees = info["degrees"]
         labels = info["equations"]
-        unknowns = info["unknowns"]
         if inputs is None:
             top = mats[-1]
             inputs = [labels[i] for i in range(top.shape[0]) if np.any(top[i] != 0)]
         if isinstance(inputs, str):
             inputs = [inputs]
+        if not isinstance(inputs, (list, tuple)) or not all(isinstance(r, str) for r in inputs):
+            raise TypeError(f"inputs must be a list of equation numbers such as {labels[:1]}, got {inputs!r}")
         bad = [r for r in inputs if r not in labels]
         if bad:
             raise ValueError(f"unknown input equation {bad[0]!r}; equations are {labels}")
         rows = [labels.index(r) for r in inputs]
-        outputs = [j for j, d in enumerate(degrees) if d >= 1]
-        coeffs = self.coefficients(**params)
-        n = self.order
-        if coeffs[0] == 0:
-            raise ValueError("leading coefficient a_0 is zero: the polynomial drops order")
-        a = coeffs / coeffs[0]
-        # sample points on a circle of the roots' scale: numerators N = P(x) [M(x)^-1]_{j r}
-        roots = self.eigenvalues(**params)
-        radius = max(1.0, float(np.max(np.abs(roots)))) * 1.5
-        xs = radius * np.exp(2j * np.pi * (np.arange(n + 1) + 0.25) / (n + 1))
-        P = np.polyval(a, xs)
-        vals = np.empty((n + 1, len(outputs), len(rows)), dtype=complex)
-        for k, x in enumerate(xs):
-            Mx = _at(mats, x)
-            sol = np.linalg.solve(Mx, np.eye(Mx.shape[0])[:, rows])
-            vals[k] = sol[outputs] * P[k]
-        V = np.vander(xs, n + 1)   # highest power first
-        num = np.linalg.solve(V, vals.reshape(n + 1, -1)).real.reshape(n + 1, len(outputs), len(rows))
-        m = len(rows)
-        A = np.zeros((n * m, n * m))
-        B = np.zeros((n * m, m))
-        C = np.zeros((len(outputs), n * m))
-        D = np.zeros((len(outputs), m))
-        comp = np.zeros((n, n))
-        comp[:-1, 1:] = np.eye(n - 1)
-        comp[-1, :] = -a[::-1][:-1]          # x_n' = -a_n x_1 - ... - a_1 x_n
-        for r in range(m):
-            blk = slice(r * n, (r + 1) * n)
-            A[blk, blk] = comp
-            B[r * n + n - 1, r] = 1.0
-            for j in range(len(outputs)):
-                nj = num[:, j, r]             # degree <= n, highest first
-                d = nj[0]
-                rem = nj[1:] - d * a[1:]      # N = d P + R, deg R < n
-                D[j, r] = d
-                C[j, blk] = rem[::-1]         # controllable form: C = [r_0 ... r_{n-1}] (lowest power first)
+        A, B, C, names = _minimal_realisation(mats, info["degrees"], info["unknowns"], rows)
+        if A.shape[0] != self.order:
+            raise RuntimeError(f"state_space: {A.shape[0]} states for a polynomial of order {self.order}")
+        D = np.zeros((C.shape[0], B.shape[1]))
+        wrt = "s"
         if time and self.variable == "p":
+            # d/dt_ = V d/ds (6.40): time derivatives as states, x_t = S x with S = diag(V^i)
             Vnd = float(params.get("V"))
-            A, B = A * Vnd, B * Vnd
+            scale = np.array([Vnd ** order for _, order in names])
+            A = scale[:, None] * (Vnd * A) / scale[None, :]
+            B = scale[:, None] * (Vnd * B)
+            C = C / scale[None, :]
+            wrt = "t"
+        elif self.variable != "p":
+            wrt = "t"
+        state_names = [_state_name(u, order, wrt) for u, order in names]
         if control:
             try:
                 import control as ct
@@ -335,7 +422,8 @@ class Model(LinearModel):
                 raise ValueError("control=True needs python-control: pip install 'shimmy_sym[control]'") from None
             # python-control signal names may not contain '.': u_6_1 is the input of equation (6.1)
             return ct.ss(A, B, C, D, inputs=["u_" + re.sub(r"\W", "_", str(r)) for r in inputs],
-                         outputs=[unknowns[j] for j in outputs])
+                         outputs=self.state_space_names()["outputs"],
+                         states=[re.sub(r"[^\w/]", "_", n) for n in state_names])
         return A, B, C, D
 
     def mode_shapes(self, **params) -> list:
@@ -371,19 +459,27 @@ class Model(LinearModel):
             out.append({"root": complex(x), "shape": {info["unknowns"][j]: complex(v[j]) for j in range(len(v))}})
         return out
 
-    def state_space_names(self, inputs=None) -> dict:
-        """Names of the inputs (equation numbers) and outputs (motion variables) of :meth:`state_space`.
+    def state_space_names(self, time: bool = True) -> dict:
+        """Names of the states, outputs (motion variables) and equations (possible inputs) of :meth:`state_space`.
 
         Parameters
         ----------
-        inputs : list of str, optional
-            Not used; kept for symmetry with :meth:`state_space`.
+        time : bool
+            As for :meth:`state_space`: state derivatives with respect to time (``dpsi/dt``) or, for the
+            trailing wheel with ``time=False``, to the path (``dpsi/ds``).
         """
         info = self._meta.get("laplace")
         if not info:
             raise ValueError(f"state_space is not available for {self.key!r}")
         outputs = [u for u, d in zip(info["unknowns"], info["degrees"]) if d >= 1]
-        return {"outputs": outputs, "equations": info["equations"]}
+        # which variables the constraints eliminate follows from the structure of the equations: any generic
+        # parameter point gives the same names
+        generic = {n: (s.default if s.default not in (None, 0.0) else 1.2345) for n, s in self.parameter_specs.items()}
+        mats = self._matrix_polynomial(generic)
+        _, _, _, names = _minimal_realisation(mats, info["degrees"], info["unknowns"], [])
+        wrt = "s" if (self.variable == "p" and not time) else "t"
+        return {"states": [_state_name(u, order, wrt) for u, order in names], "outputs": outputs,
+                "equations": info["equations"]}
 
     # ------------------------------------------------------------------ symbolics (lazy)
     def _derived(self):

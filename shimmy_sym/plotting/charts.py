@@ -216,12 +216,12 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
     """
     import matplotlib.pyplot as plt
 
-    from shimmy_sym.dimensional import _axis, _model_of, trace_dimensional
+    from shimmy_sym.dimensional import dimensional_model, parse_si_axis, trace_dimensional
     from shimmy_sym.units import QUANTITIES
     _check_chart_options("path", resolution)
-    m = _model_of(model, tyre)
+    m = dimensional_model(model, tyre)
     swept, configs = _levels(fixed)
-    x, y = _axis(x, "x"), _axis(y, "y")
+    x, y = parse_si_axis(x, "x"), parse_si_axis(y, "y")
     if ax is None:
         _, ax = plt.subplots(figsize=(6, 4.5))
     alpha = 0.35 if len(configs) == 1 else max(0.08, 0.5 / len(configs))
@@ -231,8 +231,8 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
         level = cfg.get(swept) if swept else None
         curves = trace_dimensional(params, m, x=x, y=y, seed_grid=seed_grid, **cfg)
         if shade:
-            from shimmy_sym.dimensional import _si
-            nd = params.nondimensional(m.name, {**{k: _si(k, v) for k, v in cfg.items()}, x[0]: X, y[0]: Y})
+            from shimmy_sym.dimensional import si_value
+            nd = params.nondimensional(m.name, {**{k: si_value(k, v) for k, v in cfg.items()}, x[0]: X, y[0]: Y})
             nd = {k: v for k, v in nd.items() if k in m.parameter_specs}
             _shade(ax, X, Y, *unstable_modes(m, **nd), alpha)
         found[level] = curves
