@@ -191,6 +191,10 @@ class Parameters:
     """
 
     def __init__(self, inertia_includes_caster: bool = False, name: str = "", **quantities):
+        if not isinstance(inertia_includes_caster, (bool, np.bool_)):   # bool("false") is True: no guessing
+            raise ValueError(f"inertia_includes_caster must be True or False, got {inertia_includes_caster!r}")
+        if not isinstance(name, str):
+            raise ValueError(f"name must be a string, got {name!r}")
         self.name = name
         self.inertia_includes_caster = bool(inertia_includes_caster)
         unknown = sorted(set(quantities) - set(QUANTITIES))
@@ -462,25 +466,71 @@ class Parameters:
         return cls(**out)
 
 
+#: the models a dimensional set converts to (:meth:`Parameters.nondimensional`)
+_DIMENSIONAL_MODELS = ("trailing_wheel", "yaw_lateral")
+
+
+def _check_tyre(path, model, tyre) -> None:
+    """The ``tyre`` key of a file: a tyre model of the chapter and, with ``model``, a variant of that model."""
+    from shimmy_sym.numeric.registry import TYRE_MODELS, resolve_key
+    if tyre not in TYRE_MODELS:
+        raise ValueError(f"{path}: key 'tyre': unknown tyre {tyre!r}; choose one of {list(TYRE_MODELS)}")
+    if model is None:
+        return                      # checked against the model it is used with (the CLI's MODEL)
+    try:
+        resolve_key(model, tyre)
+    except ValueError as exc:
+        raise ValueError(f"{path}: key 'tyre': {exc}") from None
+    except OSError:                 # generated files missing: the tyre is checked again when the model is built
+        pass
+
+
 def load_parameters(path) -> tuple[dict, Parameters]:
     """Read a TOML configuration: ``(header, Parameters)``.
 
-    The file has optional top-level keys ``name``, ``model``, ``tyre``,
-    ``inertia_includes_caster`` and a table ``[parameters]`` whose values carry
-    their units, e.g. ``C_Falpha = "70000 N/rad"`` or ``V = {value = 120, unit = "km/h"}``.
-    Errors name the file, the key and the unit expected.
+    The file has optional top-level keys ``name``, ``description`` (strings), ``model``
+    (``"trailing_wheel"`` or ``"yaw_lateral"``), ``tyre`` (a tyre variant of that model, e.g.
+    ``"single_point"``; the CLI uses it unless ``--tyre`` is given), ``inertia_includes_caster`` (a
+    TOML boolean ``true``/``false``, trailing wheel only) and a table ``[parameters]`` whose values
+    carry their units, e.g. ``C_Falpha = "70000 N/rad"`` or ``V = {value = 120, unit = "km/h"}``.
+    Every key is used or rejected; the TOML types are strict (``"false"`` in quotes is a string, not a
+    boolean).  Errors name the file, the key and what is expected.
 
     Parameters
     ----------
     path : str or Path
         The TOML file.
+
+    Returns
+    -------
+    header : dict
+        The keys ``name``, ``model``, ``tyre``, ``description`` found in the file.
+    params : Parameters
+        The quantities of ``[parameters]`` in SI.
+
+    Raises
+    ------
+    ValueError
+        The file is missing, unreadable, not UTF-8 TOML, or a key or value is wrong; the message
+        names the file.
     """
     import tomllib
     path = Path(path)
     try:
-        data = tomllib.loads(path.read_text())
+        raw = path.read_bytes()
     except FileNotFoundError:
         raise ValueError(f"parameter file {str(path)!r} not found") from None
+    except IsADirectoryError:
+        raise ValueError(f"parameter file {str(path)!r} is a folder, not a TOML file") from None
+    except OSError as exc:
+        raise ValueError(f"parameter file {str(path)!r} cannot be read: {exc.strerror or exc}") from None
+    try:
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ValueError(f"{path}: not a TOML file (not UTF-8 text: byte {raw[exc.start]:#04x} at offset "
+                         f"{exc.start})") from None
+    try:
+        data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
     known = {"name", "model", "tyre", "inertia_includes_caster", "parameters", "description"}
@@ -489,6 +539,22 @@ def load_parameters(path) -> tuple[dict, Parameters]:
         raise ValueError(f"{path}: unknown top-level key(s) {unknown}; allowed: {sorted(known)}")
     if "parameters" not in data or not isinstance(data["parameters"], dict):
         raise ValueError(f"{path}: missing table [parameters]")
+    for key in ("name", "model", "tyre", "description"):
+        if key in data and not isinstance(data[key], str):
+            raise ValueError(f"{path}: key {key!r} must be a string, got {data[key]!r}")
+    includes_caster = data.get("inertia_includes_caster", False)
+    if not isinstance(includes_caster, bool):
+        raise ValueError(f"{path}: key 'inertia_includes_caster' must be a TOML boolean (true or false, without "
+                         f"quotes), got {includes_caster!r}")
+    model = data.get("model")
+    if model is not None and model not in _DIMENSIONAL_MODELS:
+        raise ValueError(f"{path}: key 'model': {model!r} takes no dimensional parameter set; choose one of "
+                         f"{list(_DIMENSIONAL_MODELS)}")
+    if includes_caster and model not in (None, "trailing_wheel"):
+        raise ValueError(f"{path}: key 'inertia_includes_caster' applies to trailing_wheel only (model is "
+                         f"{model!r})")
+    if "tyre" in data:
+        _check_tyre(path, model, data["tyre"])
     header = {k: data[k] for k in ("name", "model", "tyre", "description") if k in data}
     for key, value in data["parameters"].items():
         if isinstance(value, (int, float)) and not isinstance(value, bool) and key in QUANTITIES:
@@ -496,8 +562,7 @@ def load_parameters(path) -> tuple[dict, Parameters]:
             raise ValueError(f"{path}: key {key!r}: {value!r} has no unit; write it with its unit, e.g. "
                              f"{key} = \"{value} {q.unit}\" (accepted: {', '.join(UNITS[q.dimension])})")
     try:
-        params = Parameters(bool(data.get("inertia_includes_caster", False)), str(data.get("name", path.stem)),
-                            **data["parameters"])
+        params = Parameters(includes_caster, data.get("name", path.stem), **data["parameters"])
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
     return header, params

@@ -159,6 +159,62 @@ def test_bad_toml_files(tmp_path, body, match):
         load_parameters(f)
 
 
+@pytest.mark.parametrize("body, match", [
+    # strict TOML types: bool("false") is True, so a string is an error, not a guess
+    ('inertia_includes_caster = "false"\n[parameters]\n',
+     r"key 'inertia_includes_caster' must be a TOML boolean \(true or false, without quotes\), got 'false'"),
+    ('inertia_includes_caster = 0\n[parameters]\n', r"key 'inertia_includes_caster' must be a TOML boolean"),
+    ('model = "yaw_lateral"\ninertia_includes_caster = true\n[parameters]\n', "applies to trailing_wheel only"),
+    # every top-level key is applied or rejected
+    ('tyre = "nonsense_tyre"\n[parameters]\n', r"key 'tyre': unknown tyre 'nonsense_tyre'; choose one of "
+                                                r"\['straight_tangent', 'single_point'"),
+    ('model = "yaw_lateral"\ntyre = "single_point"\n[parameters]\n', r"key 'tyre': model 'yaw_lateral' has no "
+                                                                     "tyre option"),
+    ('tyre = 3\n[parameters]\n', r"key 'tyre' must be a string, got 3"),
+    ('model = "bicycle"\n[parameters]\n', r"key 'model': 'bicycle' takes no dimensional parameter set"),
+    ('name = ["a"]\n[parameters]\n', r"key 'name' must be a string"),
+    ('[parameters]\nV = true\n', r"key 'V': cannot read True"),
+])
+def test_toml_types_are_strict_and_every_key_is_checked(tmp_path, body, match):
+    f = tmp_path / "strict.toml"
+    f.write_text(body)
+    with pytest.raises(ValueError, match=match) as exc:
+        load_parameters(f)
+    assert str(f) in str(exc.value)
+
+
+def test_toml_boolean_and_tyre_are_applied(tmp_path):
+    f = tmp_path / "iz.toml"
+    f.write_text('model = "trailing_wheel"\ntyre = "single_point"\ninertia_includes_caster = true\n'
+                 '[parameters]\na = "0.14 m"\nC_Falpha = "70000 N/rad"\nI_z = "2 kg m^2"\nm = "20 kg"\ne = "0.1 m"\n')
+    header, p = load_parameters(f)
+    assert header["tyre"] == "single_point" and p.inertia_includes_caster is True
+    assert p.inertia() == pytest.approx(2 + 20 * 0.1 ** 2)
+    f.write_text(f.read_text().replace("true", "false").replace('I_z = "2', 'I = "2'))
+    assert load_parameters(f)[1].inertia_includes_caster is False
+
+
+def test_parameters_take_a_real_boolean():
+    with pytest.raises(ValueError, match="inertia_includes_caster must be True or False, got 'false'"):
+        Parameters("false", **EXAMPLE)
+    with pytest.raises(ValueError, match="name must be a string"):
+        Parameters(False, 3, **EXAMPLE)
+    assert Parameters(np.bool_(True), **EXAMPLE).inertia_includes_caster is True
+
+
+def test_unreadable_parameter_files_are_named(tmp_path):
+    binary = tmp_path / "binary.toml"
+    binary.write_bytes(b"\x89PNG\r\n\x1a\n\x00\xff\xfe")
+    with pytest.raises(ValueError, match=r"binary\.toml: not a TOML file \(not UTF-8 text"):
+        load_parameters(binary)
+    nul = tmp_path / "nul.toml"
+    nul.write_bytes(b"[parameters]\x00\n")
+    with pytest.raises(ValueError, match=r"nul\.toml: not valid TOML"):
+        load_parameters(nul)
+    with pytest.raises(ValueError, match=r"parameter file '.*' is a folder, not a TOML file"):
+        load_parameters(tmp_path)
+
+
 def test_missing_key_in_file_named_when_used(tmp_path):
     f = tmp_path / "partial.toml"
     f.write_text('[parameters]\na = "0.1 m"\nC_Falpha = "1e5 N/rad"\n')
