@@ -60,3 +60,39 @@ def test_non_numeric():
 def test_shapes_that_do_not_broadcast():
     with pytest.raises(ValueError, match="do not broadcast"):
         ss.model("trailing_wheel").is_stable(V=np.ones(3), e=np.ones(4))
+
+
+# ----------------------------------------------------------------------------- user model files
+@pytest.mark.parametrize("source, spec, match", [
+    ("def f(:\n", "bad.py:f", r"bad\.py: syntax error on line 1"),
+    ("import shimmy_no_such_module_xyz\n", "bad.py:f", r"bad\.py: an import failed .*shimmy_no_such_module_xyz"),
+    ("raise KeyError('oops')\n", "bad.py:f", r"bad\.py: executing the model file raised KeyError: 'oops'"),
+    ("import sys\nsys.exit(0)\n", "bad.py:f", r"bad\.py: the model file called sys\.exit\(0\)"),
+    ("def f():\n    raise RuntimeError('boom')\n", "bad.py:f", r"bad\.py: f\(\) raised RuntimeError: boom"),
+    ("def f():\n    import sys\n    sys.exit(3)\n", "bad.py:f", r"bad\.py: f\(\) called sys\.exit\(3\)"),
+    ("def f(n, m=1):\n    return n\n", "bad.py:f", r"bad\.py: f\(n, m=1\) needs arguments"),
+    ("f = 3\n", "bad.py:f", r"bad\.py: 'f' is not a function"),
+    ("def f():\n    return 3\n", "bad.py:f", r"bad\.py: f\(\) returned int, not a model definition"),
+    ("def f():\n    return 3\n", "bad.py:g", r"bad\.py has no function 'g'"),
+    ("def f():\n    return 3\n", "bad.py", r"expected path/to/model\.py:factory"),
+    ("def f():\n    return 3\n", "bad.txt:f", r"bad\.txt' is not a Python file \(\.py\)"),
+    ("def f():\n    return 3\n", "missing.py:f", r"model file '.*missing\.py' not found"),
+])
+def test_user_model_file_errors_name_the_file(tmp_path, source, spec, match):
+    from shimmy_sym.symbolic.define import load_factory
+    name = spec.split(":")[0]
+    if not name.startswith("missing"):
+        (tmp_path / name).write_text(source)
+    with pytest.raises(ValueError, match=match):
+        load_factory(str(tmp_path / spec))
+
+
+def test_user_model_file_is_documented_as_executed():
+    from shimmy_sym.symbolic.define import load_factory
+    assert "executed as Python code" in load_factory.__doc__
+
+
+def test_a_folder_is_not_a_model_file(tmp_path):
+    from shimmy_sym.symbolic.define import load_factory
+    with pytest.raises(ValueError, match="is not a file"):
+        load_factory(f"{tmp_path}:f")
