@@ -16,9 +16,14 @@ Examples
 from __future__ import annotations
 
 import argparse
+import contextlib
 import json
+import math
+import os
 import re
 import sys
+import tempfile
+from pathlib import Path
 
 import numpy as np
 
@@ -37,7 +42,22 @@ unit such as 120km/h): {quantities}
 """
 
 
+def _model_names() -> list:
+    """Built-in model names, or ``[]`` when the generated files are missing (help texts still work)."""
+    try:
+        return models()
+    except (OSError, ValueError):
+        return []
+
+
 def _parameter_table() -> str:
+    try:
+        return _parameter_rows()
+    except (OSError, ValueError) as exc:   # generated files missing or incomplete: --help still works
+        return f"  (not available: {_one_line(exc)})"
+
+
+def _parameter_rows() -> str:
     rows = []
     for name in models():
         meta = load_metadata(resolve_key(name, None))
@@ -58,33 +78,56 @@ _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 
 
 def _value(text: str):
-    """A number, or a number with unit (kept as a string for the dimensional parser)."""
+    """A finite number, or a number with unit (kept as a string for the dimensional parser)."""
     text = text.strip()
     if re.fullmatch(_NUM, text):
-        return float(text)
-    if re.fullmatch(rf"({_NUM})\s*\S.*", text):
+        value = float(text)
+        if not math.isfinite(value):
+            raise ValueError(f"{text!r} is not a finite number")
+        return value
+    if re.fullmatch(rf"({_NUM})\s*[^\s:=,\d.+-][^:=,]*", text):
         return text
-    raise ValueError(text)
+    raise ValueError(f"{text!r} is not a number (or a number with its unit, e.g. 120km/h)")
 
 
 def _axis(text: str):
     """``NAME=LO:HI`` -> (name, lo, hi)."""
+    usage = f"expected NAME=LO:HI (e.g. V=0.05:20), got {text!r}"
+    name, eq, rng = text.partition("=")
+    if not eq or not name.strip():
+        raise argparse.ArgumentTypeError(usage)
+    parts = rng.split(":")
+    if len(parts) != 2:
+        raise argparse.ArgumentTypeError(f"{usage}: a range has exactly two ends LO:HI, found {len(parts)} "
+                                         f"value(s)")
     try:
-        name, rng = text.split("=", 1)
-        lo, hi = rng.split(":", 1)
-        return name.strip(), _value(lo), _value(hi)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected NAME=LO:HI (e.g. V=0.05:20), got {text!r}") from None
+        return name.strip(), _value(parts[0]), _value(parts[1])
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"{usage}: {exc}") from None
 
 
 def _setting(text: str):
     """``NAME=VALUE`` or ``NAME=V1,V2,...`` (levels) -> (name, value or list)."""
+    usage = f"expected NAME=VALUE or NAME=V1,V2,... (e.g. k=0.25), got {text!r}"
+    name, eq, value = text.partition("=")
+    if not eq or not name.strip():
+        raise argparse.ArgumentTypeError(usage)
     try:
-        name, value = text.split("=", 1)
         values = [_value(v) for v in value.split(",")]
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"expected NAME=VALUE or NAME=V1,V2,... (e.g. k=0.25), got {text!r}") from None
+    except ValueError as exc:
+        raise argparse.ArgumentTypeError(f"{usage}: {exc}") from None
     return name.strip(), values[0] if len(values) == 1 else values
+
+
+def _finite(text: str) -> float:
+    """A finite float (argparse type of --psi0, --distance, --wavelength)."""
+    try:
+        value = float(text)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected a number, got {text!r}") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"expected a finite number, got {text!r}")
+    return value
 
 
 def _fixed(settings) -> dict:
@@ -104,6 +147,137 @@ def _numeric(d: dict, what: str) -> dict:
     return d
 
 
+def _one_line(exc: BaseException) -> str:
+    """The message of an exception on one line (its type name if it has none)."""
+    text = str(exc)
+    if isinstance(exc, OSError) and exc.strerror:     # without the "[Errno N]" prefix
+        text = exc.strerror + (f": {exc.filename}" if exc.filename else "")
+    text = " ".join(line.strip() for line in text.splitlines() if line.strip())
+    return text or type(exc).__name__
+
+
+#: suffixes of the ``-o`` files each subcommand writes (images: every format matplotlib can save)
+_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",)}
+
+
+def _output_suffixes(command: str) -> tuple:
+    if command in _TEXT_OUTPUTS:
+        return _TEXT_OUTPUTS[command]
+    from matplotlib.backend_bases import FigureCanvasBase
+    return tuple(sorted("." + k for k in FigureCanvasBase.get_supported_filetypes()))
+
+
+def _same_file(a: Path, b: Path) -> bool:
+    try:
+        if a.exists() and b.exists():
+            return os.path.samefile(a, b)
+    except OSError:
+        pass
+    return a.resolve() == b.resolve()
+
+
+def _input_files(args) -> list:
+    """The files a request reads: --params and a user model's .py file."""
+    files = []
+    if getattr(args, "params", None):
+        files.append(args.params)
+    spec = getattr(args, "model", None)
+    if spec and (":" in spec or spec.endswith(".py")):
+        files.append(spec.rsplit(":", 1)[0] if ":" in spec else spec)
+    return files
+
+
+def _check_output(args) -> Path | None:
+    """Check ``-o FILE`` before anything is computed: a file (not a folder) in an existing folder, with a
+    suffix the subcommand writes, and not one of the input files."""
+    text = getattr(args, "output", None)
+    if text is None:
+        return None
+    allowed = _output_suffixes(args.command)
+    listing = ", ".join(allowed)
+    path = Path(text)
+    for source in _input_files(args):
+        if _same_file(path, Path(source)):
+            raise ValueError(f"-o {text}: is the input file {source}; refusing to overwrite it")
+    if text.endswith(("/", os.sep)) or path.is_dir():
+        raise ValueError(f"-o {text}: is a folder; give a file name ending in {listing}")
+    suffix = path.suffix.lower()
+    if suffix not in allowed:
+        found = f"suffix {path.suffix!r}" if suffix else "a name without suffix"
+        raise ValueError(f"-o {text}: {args.command} writes {listing} files, got {found}")
+    parent = path.parent
+    if not parent.exists():
+        raise ValueError(f"-o {text}: folder {str(parent)!r} does not exist")
+    if not parent.is_dir():
+        raise ValueError(f"-o {text}: {str(parent)!r} is not a folder")
+    if path.exists() and not path.is_file():
+        raise ValueError(f"-o {text}: exists and is not a regular file")
+    return path
+
+
+@contextlib.contextmanager
+def _atomic(path: Path):
+    """Yield a temporary path in the folder of ``path``; on success it replaces ``path`` (``os.replace``), on
+    any error it is removed and ``path`` is left as it was."""
+    target = Path(os.path.realpath(path))          # through a symlink: replace the file it points to
+    try:
+        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
+        os.close(fd)
+    except OSError as exc:
+        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
+    tmp = Path(tmp)
+    try:
+        yield tmp
+        if target.exists():
+            os.chmod(tmp, target.stat().st_mode & 0o7777)
+        else:
+            umask = os.umask(0)
+            os.umask(umask)
+            os.chmod(tmp, 0o666 & ~umask)
+        with open(tmp, "rb") as fh:
+            os.fsync(fh.fileno())
+        os.replace(tmp, target)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
+    except BaseException:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise
+
+
+def _write_text(path: Path, text: str) -> None:
+    with _atomic(path) as tmp:
+        with open(tmp, "w") as fh:
+            fh.write(text)
+
+
+def _save_figure(fig, path: Path, **kwargs) -> None:
+    with _atomic(path) as tmp:
+        fig.savefig(tmp, format=path.suffix.lower()[1:], **kwargs)
+
+
+def _stdout_error(exc: OSError) -> OSError:
+    return OSError(exc.errno, f"cannot write to standard output: {exc.strerror or _one_line(exc)}")
+
+
+def _emit(text: str) -> None:
+    """``print`` to stdout; a failing stdout (a full disk) becomes one clear OSError (a closed pipe stays a
+    BrokenPipeError, handled quietly by :func:`main`)."""
+    try:
+        print(text)
+    except BrokenPipeError:
+        raise
+    except OSError as exc:
+        raise _stdout_error(exc) from exc
+
+
+def _wrote(args, path: Path) -> None:
+    if not args.quiet:
+        _emit(f"wrote {path}")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate)."""
     fmt = argparse.RawDescriptionHelpFormatter
@@ -115,8 +289,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     def common(p):
         p.add_argument("model", metavar="MODEL",
-                       help=f"model name ({', '.join(models())}) or a user model path/to/file.py:factory "
-                            "(a function returning shimmy_sym.symbolic.define.define_model(...))")
+                       help=f"model name ({', '.join(_model_names()) or 'none found: run make derive'}) or a user "
+                            "model path/to/file.py:factory (a function returning "
+                            "shimmy_sym.symbolic.define.define_model(...)); the file is executed as Python code, "
+                            "so give only files you trust")
         p.add_argument("--tyre", default=None,
                        help="tyre model of trailing_wheel: straight_tangent (default, (5.125-127)), single_point "
                             "(a = 0, relaxation length sigma + a, (5.130-132)), or with memory: von_schlippe, "
@@ -134,7 +310,8 @@ def build_parser() -> argparse.ArgumentParser:
                             " unset ones take the book defaults listed below (or the --params file)")
         p.add_argument("--params", metavar="FILE", default=None,
                        help="TOML parameter file with units (see examples/*.toml); its quantities are converted "
-                            "to the model's non-dimensional groups (6.10)/(6.40); --set overrides them")
+                            "to the model's non-dimensional groups (6.10)/(6.40); --set overrides them, --tyre "
+                            "overrides its 'tyre' key")
         p.add_argument("--dimensional", action="store_true",
                        help="with --params: --x, --y and --set are physical quantities (SI or value+unit), "
                             "results in m/s, Hz, rad/m, m")
@@ -146,7 +323,8 @@ def build_parser() -> argparse.ArgumentParser:
                            formatter_class=fmt, epilog=_epilog())
     common(chart)
     chart.add_argument("-o", "--output", required=True, metavar="FILE",
-                       help="image file; the format follows the suffix (.png, .svg, .pdf)")
+                       help="image file; the format follows the suffix (.png, .svg, .pdf, ...; see the error "
+                            "message for the full list)")
     chart.add_argument("--frequency", choices=["path", "time"], default="path",
                        help="frequency written along oscillatory boundaries: path frequency omega_s_ = a omega_s "
                             "((6.22), Figs 6.2-6.3) or time frequency omega_ (Table 6.1); Hz with --dimensional")
@@ -161,7 +339,8 @@ def build_parser() -> argparse.ArgumentParser:
                           help="print JSON: a list of {kind, closed, x, y, omega, omega_s, x_name, y_name} "
                                "(omega: time frequency of the crossing pair, omega_s: path frequency)")
     boundary.add_argument("-o", "--output", default=None, metavar="FILE",
-                          help="write to FILE instead of stdout; FILE.csv gives one row per point, FILE.json JSON")
+                          help="write to FILE instead of stdout; FILE.csv gives one row per point, FILE.json JSON "
+                               "(no other suffix)")
 
     energy = sub.add_parser("energy", help="zero-energy circles (6.74)-(6.75) and the mode phasors of a model (6.4.1)",
                             description="Energy flow of Sec. 6.4.1: Besselink's zero-energy circles (6.74)-(6.75) "
@@ -177,7 +356,7 @@ def build_parser() -> argparse.ArgumentParser:
     energy.add_argument("--circle", metavar="TYRE", default=None,
                         help="instead of a model: the circle of straight_tangent, single_point, von_schlippe or "
                              "exact_string")
-    energy.add_argument("--wavelength", type=float, nargs="+", default=None, metavar="LAMBDA",
+    energy.add_argument("--wavelength", type=_finite, nargs="+", default=None, metavar="LAMBDA",
                         help="wavelengths lambda [a] for --circle")
     energy.add_argument("--json", action="store_true", help="print JSON")
     energy.add_argument("--quiet", action="store_true", help="no messages")
@@ -185,7 +364,8 @@ def build_parser() -> argparse.ArgumentParser:
     latex = sub.add_parser("latex", help="standalone LaTeX document of a model's equations and derived conditions",
                            formatter_class=fmt)
     latex.add_argument("model", metavar="MODEL", nargs="?", default=None,
-                       help=f"model name: {', '.join(models())} (default: the model of --params)")
+                       help=f"model name: {', '.join(_model_names()) or 'none found: run make derive'} "
+                            "(default: the model of --params)")
     latex.add_argument("--params", metavar="FILE", default=None,
                        help="TOML parameter file; its 'model' key names the model when MODEL is omitted")
     latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
@@ -210,8 +390,8 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("--tyre", default=None, help="straight_tangent (default) or single_point")
     sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
     sim.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
-    sim.add_argument("--psi0", type=float, required=True, help="initial yaw angle [rad]")
-    sim.add_argument("--distance", type=float, default=3000.0, help="distance travelled s/a_o (default 3000)")
+    sim.add_argument("--psi0", type=_finite, required=True, help="initial yaw angle [rad]")
+    sim.add_argument("--distance", type=_finite, default=3000.0, help="distance travelled s/a_o (default 3000)")
     sim.add_argument("--friction", choices=["event", "tanh"], default="event",
                      help="dry friction: exact stick-slip events (default) or K tanh(psi'/epsilon)")
     sim.add_argument("-o", "--output", default=None, metavar="FILE",
@@ -250,12 +430,23 @@ def _model_of(spec: str, tyre, tyre_forces=None):
 
 def _load(args):
     """Model, fixed values and (optional) Parameters of a chart/boundary request."""
-    m = _model_of(args.model, args.tyre, args.tyre_forces)
-    fixed = _fixed(args.set)
-    params = None
+    header, params = {}, None
     if args.params:
         from shimmy_sym.units import load_parameters
         header, params = load_parameters(args.params)
+    tyre = args.tyre
+    if tyre is None and header.get("tyre") is not None:     # the file's tyre unless --tyre is given
+        if ":" in args.model or args.model.endswith(".py"):
+            raise ValueError(f"{args.params}: key 'tyre' applies to the built-in models; a user model chooses "
+                             "its tyre inside the factory")
+        try:
+            m = model(args.model, header["tyre"], args.tyre_forces)
+        except ValueError as exc:
+            raise ValueError(f"{args.params}: key 'tyre': {exc}") from None
+    else:
+        m = _model_of(args.model, tyre, args.tyre_forces)
+    fixed = _fixed(args.set)
+    if params is not None:
         if header.get("model") and header["model"] != m.name:
             raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
     if args.dimensional:
@@ -278,12 +469,23 @@ def _load(args):
     return m, fixed, None
 
 
+def _single_values(fixed: dict, why: str) -> dict:
+    for name, value in fixed.items():
+        if isinstance(value, list):
+            raise ValueError(f"--set {name}: give one value ({why})")
+    return fixed
+
+
 def _energy(args) -> int:
     from shimmy_sym.energy import mode_phasors, zero_energy_circle
     if args.circle:
+        if args.model is not None:
+            raise ValueError(f"give either MODEL ({args.model!r}) or --circle TYRE, not both")
+        if args.tyre is not None:
+            raise ValueError("--tyre is for MODEL; --circle names its tyre itself")
         if not args.wavelength:
             raise ValueError("--circle needs --wavelength LAMBDA [LAMBDA ...] (in units of a)")
-        fixed = _numeric(_fixed(args.set), "--set")
+        fixed = _single_values(_numeric(_fixed(args.set), "--set"), "give several wavelengths with --wavelength")
         lengths = {k: fixed.pop(k) for k in ("a", "sigma", "t") if k in fixed}
         if fixed:
             raise ValueError(f"--circle takes only a, sigma, t in --set, got {sorted(fixed)}")
@@ -292,24 +494,26 @@ def _energy(args) -> int:
             xc, yc, r = zero_energy_circle(args.circle, lam, **lengths)
             rows.append({"wavelength": lam, "x_c": float(xc), "y_c": float(yc), "radius": float(r)})
         if args.json:
-            print(json.dumps(rows))
+            _emit(json.dumps(rows))
         else:
             for row in rows:
-                print(f"lambda = {row['wavelength']:g} a: centre ({row['x_c']:.4f}, {row['y_c']:.4f}) a, "
+                _emit(f"lambda = {row['wavelength']:g} a: centre ({row['x_c']:.4f}, {row['y_c']:.4f}) a, "
                       f"radius {row['radius']:.4f} a")
         return 0
     if args.model is None:
         raise ValueError("give MODEL (with --set V=...) or --circle TYRE --wavelength ...")
+    if args.wavelength:
+        raise ValueError("--wavelength is for --circle; MODEL gives the wavelengths of its modes")
     m = model(args.model, args.tyre)
-    fixed = _numeric(_fixed(args.set), "--set")
+    fixed = _single_values(_numeric(_fixed(args.set), "--set"), "the phasors are for one operating point")
     phasors = mode_phasors(m, **fixed)
     if args.json:
-        print(json.dumps([{"root": [p["root"].real, p["root"].imag], "eta": p["eta"], "xi": p["xi"],
+        _emit(json.dumps([{"root": [p["root"].real, p["root"].imag], "eta": p["eta"], "xi": p["xi"],
                            "wavelength": p["wavelength"], "inside": p["inside"], "energy_inflow": p["energy_inflow"],
                            "circle": list(p["circle"])} for p in phasors]))
     else:
         for p in phasors:
-            print(f"root {p['root']:.4f}: eta = {p['eta']:.4f} a, xi = {np.degrees(p['xi']):.1f} deg, "
+            _emit(f"root {p['root']:.4f}: eta = {p['eta']:.4f} a, xi = {np.degrees(p['xi']):.1f} deg, "
                   f"lambda = {p['wavelength']:.2f} a, {'inside' if p['inside'] else 'outside'} its circle, "
                   f"energy {'flows in' if p['energy_inflow'] else 'flows out'}")
     return 0
@@ -318,27 +522,24 @@ def _energy(args) -> int:
 def _nonlinear(args) -> int:
     from shimmy_sym.nonlinear import limit_cycles, simulate
     m = model(args.model, args.tyre)
-    fixed = _numeric(_fixed(args.set), "--set")
-    for name, value in fixed.items():
-        if isinstance(value, list):
-            raise ValueError(f"--set {name}: give one value (levels are for charts)")
+    fixed = _single_values(_numeric(_fixed(args.set), "--set"), "levels are for charts")
     if args.command == "limit-cycles":
         cycles = limit_cycles(m, characteristic=args.characteristic, **fixed)
         if args.json:
-            print(json.dumps([{k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
+            _emit(json.dumps([{k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
                               for c in cycles]))
         elif not cycles:
-            print("no limit cycle (harmonic balance) in psi_o = 1e-4 ... 1 rad")
+            _emit("no limit cycle (harmonic balance) in psi_o = 1e-4 ... 1 rad")
         else:
             for c in cycles:
-                print(f"psi_o = {c['psi_amplitude']:.5f} rad, alpha'_o = {c['alpha_amplitude']:.5f} rad, "
+                _emit(f"psi_o = {c['psi_amplitude']:.5f} rad, alpha'_o = {c['alpha_amplitude']:.5f} rad, "
                       f"omega_s = {c['omega']:.5f} (lambda = {2 * np.pi / c['omega']:.1f} a), "
                       f"{'stable' if c['stable'] else 'unstable'}")
         return 0
     tr = simulate(m, args.psi0, args.distance, friction=args.friction, characteristic=args.characteristic, **fixed)
     amp = tr.amplitude(0.1)
     if args.json:
-        print(json.dumps({"s": tr.s[::10].tolist(), "psi": tr.psi[::10].tolist(), "alpha": tr.alpha[::10].tolist(),
+        _emit(json.dumps({"s": tr.s[::10].tolist(), "psi": tr.psi[::10].tolist(), "alpha": tr.alpha[::10].tolist(),
                           "amplitude": amp}))
     if args.output:
         import matplotlib
@@ -353,15 +554,18 @@ def _nonlinear(args) -> int:
         a2.set_ylabel("dpsi/ds")
         fig.suptitle(f"trailing wheel, {' '.join(f'{k}={v:g}' for k, v in fixed.items())}, psi0 = {args.psi0:g}")
         fig.tight_layout()
-        fig.savefig(args.output)
-        if not args.quiet:
-            print(f"wrote {args.output}")
+        try:
+            _save_figure(fig, Path(args.output))
+        finally:
+            plt.close(fig)
+        _wrote(args, Path(args.output))
     if not args.json and not args.quiet:
-        print(f"settled amplitude (last 10 %): {amp:.5f} rad; final friction state: {tr.mode[-1]}")
+        _emit(f"settled amplitude (last 10 %): {amp:.5f} rad; final friction state: {tr.mode[-1]}")
     return 0
 
 
 def _run(args) -> int:
+    output = _check_output(args)           # before anything is computed
     if args.command == "energy":
         return _energy(args)
     if args.command in ("limit-cycles", "simulate"):
@@ -378,13 +582,11 @@ def _run(args) -> int:
         if name is None:
             raise ValueError("give MODEL or a --params file with a 'model' key")
         text = latex_document(name)
-        if args.output:
-            with open(args.output, "w") as fh:
-                fh.write(text)
-            if not args.quiet:
-                print(f"wrote {args.output}")
+        if output is not None:
+            _write_text(output, text)
+            _wrote(args, output)
         else:
-            print(text)
+            _emit(text)
         return 0
     m, fixed, params = _load(args)
     if args.command == "chart":
@@ -401,10 +603,11 @@ def _run(args) -> int:
                                  frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
         if args.title:
             ax.set_title(args.title)
-        ax.figure.savefig(args.output, dpi=120, bbox_inches="tight")
-        plt.close(ax.figure)
-        if not args.quiet:
-            print(f"wrote {args.output}")
+        try:
+            _save_figure(ax.figure, output, dpi=120, bbox_inches="tight")
+        finally:
+            plt.close(ax.figure)
+        _wrote(args, output)
         return 0
     levels = [k for k, v in fixed.items() if isinstance(v, list)]
     if levels:
@@ -415,13 +618,13 @@ def _run(args) -> int:
     else:
         from shimmy_sym.stability.tracing import trace
         curves = trace(m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
-    if args.output and args.output.lower().endswith(".csv"):
+    if output is not None and output.suffix.lower() == ".csv":
         from shimmy_sym.stability.tracing import write_boundaries
-        write_boundaries(curves, args.output)
-        if not args.quiet:
-            print(f"wrote {args.output}")
+        with _atomic(output) as tmp:
+            write_boundaries(curves, tmp)
+        _wrote(args, output)
         return 0
-    if args.json or (args.output and args.output.lower().endswith(".json")):
+    if args.json or output is not None:          # -o FILE.json
         text = json.dumps([b.to_dict() for b in curves])
     else:
         lines = [f"{len(curves)} boundaries of {m.key} in ({args.x[0]}, {args.y[0]})"]
@@ -434,11 +637,11 @@ def _run(args) -> int:
                          f"{b.x_name} in [{b.x.min():.4g}, {b.x.max():.4g}], {b.y_name} in [{b.y.min():.4g}, "
                          f"{b.y.max():.4g}]" + freq)
         text = "\n".join(lines)
-    if args.output:
-        with open(args.output, "w") as fh:
-            fh.write(text + "\n")
+    if output is not None:
+        _write_text(output, text + "\n")
+        _wrote(args, output)
     else:
-        print(text)
+        _emit(text)
     return 0
 
 
@@ -453,9 +656,47 @@ def main(argv=None) -> int:
     parser = build_parser()
     args = parser.parse_args(argv)
     try:
-        return _run(args)
-    except ValueError as exc:  # bad parameter values or files: a one-line message, no traceback
-        parser.exit(2, f"shimmy: error: {exc}\n")
+        code = _run(args)
+        try:
+            sys.stdout.flush()           # a closed pipe or a full disk shows up here, inside the handlers
+        except BrokenPipeError:
+            raise
+        except OSError as exc:
+            raise _stdout_error(exc) from exc
+        return code
+    except BrokenPipeError:              # e.g. piped into head: stop quietly (Python docs, "Note on SIGPIPE")
+        _silence_stdout()
+        return 1
+    except (ValueError, TypeError) as exc:   # bad input (values, files, models): usage error
+        _settle_stdout()
+        parser.exit(2, f"shimmy: error: {_one_line(exc)}\n")
+    except OSError as exc:               # the run failed: writing a file or stdout, missing generated files
+        _settle_stdout()
+        parser.exit(1, f"shimmy: error: {_one_line(exc)}\n")
+    except KeyboardInterrupt:
+        _settle_stdout()
+        parser.exit(130, "shimmy: interrupted\n")
+
+
+def _silence_stdout() -> None:
+    """Point stdout at devnull so that the interpreter's final flush cannot fail again."""
+    try:
+        fd = sys.stdout.fileno()
+    except (AttributeError, OSError, ValueError):   # replaced stdout (tests, embedding): nothing to redirect
+        return
+    devnull = os.open(os.devnull, os.O_WRONLY)
+    os.dup2(devnull, fd)
+    os.close(devnull)
+
+
+def _settle_stdout() -> bool:
+    """Flush what was printed before an error; if stdout itself is broken, silence it and return False."""
+    try:
+        sys.stdout.flush()
+        return True
+    except (OSError, ValueError):
+        _silence_stdout()
+        return False
 
 
 if __name__ == "__main__":
