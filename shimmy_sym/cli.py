@@ -449,6 +449,13 @@ def _load(args):
     if params is not None:
         if header.get("model") and header["model"] != m.name:
             raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
+        if m.name in ("trailing_wheel", "yaw_lateral"):      # every quantity of the file is used or rejected
+            unused = params.unused(m.name)
+            if unused:
+                raise ValueError(f"{args.params}: {', '.join(unused)} {'is' if len(unused) == 1 else 'are'} not "
+                                 f"used by {m.name}"
+                                 f"{' with inertia_includes_caster' if params.inertia_includes_caster else ''}; "
+                                 f"remove {'it' if len(unused) == 1 else 'them'} from [parameters]")
     if args.dimensional:
         if params is None:
             raise ValueError("--dimensional needs --params FILE (the reference quantities a, C_Falpha, I)")
@@ -461,7 +468,11 @@ def _load(args):
     if params is not None:
         if m.name == "rigid_wheel":
             raise ValueError("rigid_wheel is dimensional already; give its SI values with --set")
-        nd = {k: float(v) for k, v in params.nondimensional(m.name).items() if k in m.parameter_specs}
+        nd = {k: float(v) for k, v in params.nondimensional(m.name).items()}
+        dropped = sorted(set(nd) - set(m.parameter_specs))
+        if dropped:
+            raise ValueError(f"{args.params}: {m.key} has no parameter {', '.join(dropped)} (from the file's "
+                             "quantities); leave the quantities it comes from out of [parameters]")
         for k in (args.x[0], args.y[0]):
             nd.pop(k, None)
         nd.update(fixed)

@@ -430,6 +430,32 @@ class Parameters:
             out["zeta"] = v["h"] / (v["h"] - v["r"])                       # (6.36)
         return out
 
+    def unused(self, model: str) -> list:
+        """Quantities of this set that :meth:`nondimensional` does not use for ``model`` (sorted).
+
+        A quantity of the wrong model (``c_y`` for the trailing wheel), ``I`` next to
+        ``inertia_includes_caster`` or ``I_p`` without ``m``, ``r`` and ``h`` would otherwise be
+        ignored without a word.
+
+        Parameters
+        ----------
+        model : {"trailing_wheel", "yaw_lateral"}
+
+        Returns
+        -------
+        list of str
+        """
+        used = {"a", "a_ref", "sigma", "C_Falpha", "C_Malpha", "t", "e", "V", "k", "kappa", "c_psi"}
+        if model == "trailing_wheel":
+            used |= {"C_gyr"} | ({"I_z", "m"} if self.inertia_includes_caster else {"I"})
+        elif model == "yaw_lateral":
+            used |= {"f", "c_y", "m", "k_y", "I_z", "r", "h"}
+            if all(key in self.values for key in ("m", "r", "h")):
+                used.add("I_p")
+        else:
+            raise ValueError(f"model must be 'trailing_wheel' or 'yaw_lateral' for a dimensional set, got {model!r}")
+        return sorted(set(self.values) - used)
+
     @classmethod
     def from_nondimensional(cls, model: str, values: dict, *, a_ref: float, C_Falpha: float, inertia: float,
                             **extra) -> "Parameters":

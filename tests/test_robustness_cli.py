@@ -288,3 +288,14 @@ def test_cli_numbers_are_finite(argv, message, capsys):
 ])
 def test_wrong_cli_types_are_one_line(argv, message, capsys):
     assert message in fails(argv, capsys)
+
+
+def test_file_quantities_a_model_does_not_use_are_rejected(tmp_path, capsys):
+    f = write(tmp_path, CASTER.read_text() + 'c_y = "1000 N/m"\nI_p = "0.3 kg m^2"\n')
+    line = fails(BOUNDARY + ["--params", str(f)], capsys)
+    assert str(f) in line and "I_p, c_y are not used by trailing_wheel; remove them" in line
+    g = write(tmp_path, CASTER.read_text().replace('I = "5.4 kg m^2"', 'I = "5.4 kg m^2"\nI_z = "5 kg m^2"'), "g.toml")
+    assert "I_z is not used by trailing_wheel; remove it" in fails(BOUNDARY + ["--params", str(g)], capsys)
+    # the string force law has no trail parameter: the file's t would be dropped
+    line = fails(BOUNDARY + ["--params", str(CASTER), "--tyre", "von_schlippe", "--tyre-forces", "string"], capsys)
+    assert "trailing_wheel-von_schlippe-string has no parameter t" in line

@@ -311,3 +311,15 @@ def test_state_space_as_python_control_and_errors():
         ss.model("trailing_wheel").state_space(inputs=["(9.9)"], V=3.0)
     with pytest.raises(ValueError, match="scalar"):
         ss.model("trailing_wheel").state_space(V=[1.0, 2.0])
+
+
+def test_unused_quantities_are_listed():
+    assert example().unused("trailing_wheel") == []
+    assert example(c_y="1 N/m", I_p="1 kg m^2").unused("trailing_wheel") == ["I_p", "c_y"]
+    assert example().unused("yaw_lateral") == ["I"]
+    both = Parameters(True, I_z="2 kg m^2", m="20 kg", I="3 kg m^2", C_Falpha="1 N/rad", a="0.1 m")
+    assert both.unused("trailing_wheel") == ["I"]
+    gear = Parameters(I_z="2 kg m^2", I_p="0.3 kg m^2", r="0.3 m", C_Falpha="1 N/rad", a="0.1 m")
+    assert gear.unused("yaw_lateral") == ["I_p"] and gear.replace(m="60 kg", h="1 m").unused("yaw_lateral") == []
+    with pytest.raises(ValueError, match="'trailing_wheel' or 'yaw_lateral'"):
+        example().unused("rigid_wheel")
