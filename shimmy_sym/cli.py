@@ -434,8 +434,7 @@ def _load(args):
     if args.params:
         from shimmy_sym.units import load_parameters
         header, params = load_parameters(args.params)
-    tyre = args.tyre
-    if tyre is None and header.get("tyre") is not None:     # the file's tyre unless --tyre is given
+    if args.tyre is None and header.get("tyre") is not None:     # the file's tyre unless --tyre is given
         if ":" in args.model or args.model.endswith(".py"):
             raise ValueError(f"{args.params}: key 'tyre' applies to the built-in models; a user model chooses "
                              "its tyre inside the factory")
@@ -444,7 +443,7 @@ def _load(args):
         except ValueError as exc:
             raise ValueError(f"{args.params}: key 'tyre': {exc}") from None
     else:
-        m = _model_of(args.model, tyre, args.tyre_forces)
+        m = _model_of(args.model, args.tyre, args.tyre_forces)
     fixed = _fixed(args.set)
     if params is not None:
         if header.get("model") and header["model"] != m.name:
