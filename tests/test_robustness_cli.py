@@ -299,3 +299,18 @@ def test_file_quantities_a_model_does_not_use_are_rejected(tmp_path, capsys):
     # the string force law has no trail parameter: the file's t would be dropped
     line = fails(BOUNDARY + ["--params", str(CASTER), "--tyre", "von_schlippe", "--tyre-forces", "string"], capsys)
     assert "trailing_wheel-von_schlippe-string has no parameter t" in line
+
+
+def test_one_missing_generated_file(tmp_path):
+    import shutil
+    gen = tmp_path / "generated"
+    shutil.copytree(ROOT / "generated", gen)
+    (gen / "trailing_wheel-straight_tangent.json").unlink()
+    (gen / "latex" / "yaw_lateral.tex").unlink()
+    env = dict(os.environ, SHIMMY_SYM_GENERATED=str(gen))
+    run = [sys.executable, "-m", "shimmy_sym.cli"]
+    r = subprocess.run(run + ["--help"], capture_output=True, text=True, env=env, cwd=ROOT)
+    assert r.returncode == 0 and "not available: no generated model 'trailing_wheel-straight_tangent'" in r.stdout
+    for argv in (BOUNDARY, ["latex", "yaw_lateral"]):
+        r = subprocess.run(run + argv, capture_output=True, text=True, env=env, cwd=ROOT)
+        assert r.returncode in (1, 2) and r.stderr.count("\n") == 1 and r.stderr.startswith("shimmy: error: ")
