@@ -27,6 +27,7 @@ from pathlib import Path
 
 import numpy as np
 
+from shimmy_sym.dimensional import dimensional_model
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.paths import generated_dir
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
@@ -458,9 +459,7 @@ def _load(args):
     if args.dimensional:
         if params is None:
             raise ValueError("--dimensional needs --params FILE (the reference quantities a, C_Falpha, I)")
-        if m.kind == "delay":
-            raise ValueError(f"--dimensional is not available for the tyre model {m.tyre!r} (D-subdivision works "
-                             "in the non-dimensional groups (6.10)); leave out --dimensional")
+        dimensional_model(m, None)        # refuses, before any work, what SI tracing cannot do
         return m, fixed, params
     _numeric(fixed, "--set")
     _numeric({args.x[0]: [args.x[1], args.x[2]], args.y[0]: [args.y[1], args.y[2]]}, "--x/--y")
