@@ -172,17 +172,61 @@ class DelayModel(LinearModel):
         rest = np.abs(c).sum(axis=(1, 2)) - lead
         return 2.0 * np.maximum(1.0, rest / lead)
 
+    #: most phase samples per parameter point of the argument-principle count (memory and time stay bounded)
+    MAX_PHASE_SAMPLES = 200_000
+
     def _counts(self, P):
         """Right-half-plane zero counts and the real-root parity for parameter vectors P (N, n)."""
+        P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
+        if not len(P):
+            return np.zeros(0, dtype=int), np.zeros(0, dtype=bool)
         c = self._coefficient_arrays(P)
         a = P[:, list(self.parameter_specs).index("a")]
+        omega_tail = self._tail_frequency(c)
+        # the delay term e^{-2 a i w} turns once per pi/a in w: sample at least 16 times per turn, so a phase
+        # step can never alias a whole turn (the refinement below only splits steps it can see)
+        turn = math.pi / np.maximum(a, 1e-300)
+        n_lin = np.maximum(401, np.ceil(np.minimum(omega_tail, 40.0) / (turn / 16.0)) + 1)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            n_geo = np.where(omega_tail > 40.0, np.ceil(np.log(omega_tail / 40.0)
+                                                         / -np.log1p(-np.minimum(turn / 16.0 / omega_tail, 0.5))) + 1,
+                             0.0)
+        n_geo = np.maximum(121, n_geo)
+        need = n_lin + n_geo
+        if np.any(need > self.MAX_PHASE_SAMPLES):
+            i = int(np.argmax(need))
+            raise ValueError(f"parameter 'a' = {a[i]:.6g} (with these coefficients) makes the delay term "
+                             f"e^(-2 a p) turn {int(need[i] / 16)} times before the leading term dominates: a "
+                             f"reliable root count would need {int(need[i])} phase samples (more than "
+                             f"{self.MAX_PHASE_SAMPLES}); allowed range: a * omega_tail <= "
+                             f"{self.MAX_PHASE_SAMPLES * math.pi / 16:.0f}")
+        n_lin, n_geo = int(n_lin.max()), int(n_geo.max())
+        if n_lin == 401 and n_geo == 121:
+            return self._counts_on_grid(P, c, a, omega_tail, n_lin, n_geo)
+        # long delays: the count is taken on the grid and on one twice as fine; they must agree
+        counts, odd = [], []
+        step = max(1, 4_000_000 // (2 * (n_lin + n_geo)))   # points per chunk: O(4e6) samples in memory
+        for s in range(0, len(P), step):
+            sl = slice(s, s + step)
+            n, o = self._counts_on_grid(P[sl], c[sl], a[sl], omega_tail[sl], n_lin, n_geo)
+            n2, _ = self._counts_on_grid(P[sl], c[sl], a[sl], omega_tail[sl], 2 * n_lin - 1, 2 * n_geo - 1)
+            if np.any(n != n2):
+                i = s + int(np.argmax(n != n2))
+                raise ValueError(f"the root count at a = {a[i]:.6g} does not converge with the phase grid "
+                                 f"({n[i - s]} vs {n2[i - s]} roots): a is outside the range where the count is "
+                                 "reliable")
+            counts.append(n)
+            odd.append(o)
+        return np.concatenate(counts), np.concatenate(odd)
+
+    def _counts_on_grid(self, P, c, a, omega_tail, n_lin, n_geo):
+        """:meth:`_counts` with ``n_lin`` linear samples up to ``min(tail, 40)`` and ``n_geo`` geometric beyond."""
         d = self.order
         K1 = self.shape[1]
-        omega_tail = self._tail_frequency(c)
         # base grid: fine linear part (delay term period pi/a), geometric beyond
-        w_lin = np.linspace(0.0, 1.0, 401)[None, :] * np.minimum(omega_tail, 40.0)[:, None]
+        w_lin = np.linspace(0.0, 1.0, n_lin)[None, :] * np.minimum(omega_tail, 40.0)[:, None]
         ratio = np.maximum(omega_tail / 40.0, 1.0)
-        w_geo = 40.0 * ratio[:, None] ** np.linspace(0.0, 1.0, 121)[None, 1:]
+        w_geo = 40.0 * ratio[:, None] ** np.linspace(0.0, 1.0, n_geo)[None, 1:]
         w = np.concatenate([w_lin, np.where(omega_tail[:, None] > 40.0, w_geo, w_lin[:, -1:])], axis=1)
         w[:, 0] = 0.0
         F0 = self._F_at_zero(c, a)
