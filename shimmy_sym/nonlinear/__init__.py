@@ -1,13 +1,25 @@
 """Non-linear shimmy (Sec. 6.5): describing functions, limit cycles, simulation, periodic orbits.
 
-Numeric only (no sympy).  The elements (tyre characteristics, dry friction with play) are written once;
-harmonic balance, time simulation and shooting/continuation of periodic orbits build on them.
+Numeric only (no sympy).  One module per concept, lowest first:
+
+* :mod:`~shimmy_sym.nonlinear.elements` - tyre characteristics (brush, smooth) and dry friction, each law
+  written once for numpy, plain floats and casadi;
+* :mod:`~shimmy_sym.nonlinear.parameters` - the split of ``**params`` into linear and non-linear ones;
+* :mod:`~shimmy_sym.nonlinear.equations` - the third-order equations of motion (6.11) with ``f*``;
+* :mod:`~shimmy_sym.nonlinear.describing` - describing functions (6.84)-(6.87);
+* :mod:`~shimmy_sym.nonlinear.harmonic_balance` - limit cycles by harmonic balance (6.88)-(6.91), third and
+  fifth order;
+* :mod:`~shimmy_sym.nonlinear.simulation` - time simulation with stick-slip and play, unbalance and
+  initial-condition sweeps;
+* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation.
 """
-from shimmy_sym.nonlinear.analysis import (TYRE_CHARACTERISTICS, Trajectory, aligning_torque, describing_friction,
-                                           describing_tyre, initial_condition_sweep, limit_cycles, simulate,
-                                           tyre_force, unbalance_sweep)
+from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
+from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force
+from shimmy_sym.nonlinear.harmonic_balance import limit_cycles
+from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.nonlinear.periodic import PeriodicOrbit, continue_orbits, ode, periodic_orbit
+from shimmy_sym.nonlinear.simulation import Trajectory, initial_condition_sweep, simulate, unbalance_sweep
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
            "limit_cycles", "simulate", "Trajectory", "unbalance_sweep", "initial_condition_sweep",
-           "PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode"]
+           "PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "split_parameters"]

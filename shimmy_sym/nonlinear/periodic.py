@@ -17,9 +17,13 @@ import math
 import casadi as ca
 import numpy as np
 
-from shimmy_sym.nonlinear.analysis import _geometry, _split_params, limit_cycles
+from shimmy_sym.nonlinear.elements import CASADI, friction_moment, steer_moment
+from shimmy_sym.nonlinear.equations import Wheel
+from shimmy_sym.nonlinear.harmonic_balance import limit_cycles
+from shimmy_sym.nonlinear.parameters import split_parameters
+from shimmy_sym.progress import progress as _progress
 
-__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode"]
+__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "ODE_PARAMETERS", "parameter_vector"]
 
 
 class PeriodicOrbit(dict):
@@ -34,13 +38,17 @@ class PeriodicOrbit(dict):
     """
 
 
-#: parameters of the cached casadi functions, in order (besides the period T)
-_PAR = ("V", "k", "kappa", "c_psi", "e", "t", "a", "sigma", "alpha_sl", "K", "epsilon")
+#: parameters of the cached casadi functions, in order (besides the period T): the fields of
+#: :class:`~shimmy_sym.nonlinear.equations.Wheel`, then the non-linear elements'
+ODE_PARAMETERS = Wheel._fields + ("alpha_sl", "K", "epsilon")
 
 
 def ode(tyre_model: str, ch: str, friction: bool):
-    """Time-scaled right-hand side ``(x, q, T * f(x))`` with ``q = (T, *_PAR)`` (the equations of
+    """Time-scaled right-hand side ``(x, q, T * f(x))`` with ``q = (T, *ODE_PARAMETERS)`` (the equations of
     :func:`shimmy_sym.nonlinear.simulate`, smooth friction law), as casadi SX.
+
+    Built from the same definitions as the simulation: :class:`~shimmy_sym.nonlinear.equations.Wheel` and
+    the element laws of :mod:`shimmy_sym.nonlinear.elements` in the casadi namespace.
 
     Parameters
     ----------
@@ -51,33 +59,21 @@ def ode(tyre_model: str, ch: str, friction: bool):
         Include ``K tanh(psi'/epsilon)``.
     """
     x = ca.SX.sym("x", 3)
-    q = ca.SX.sym("q", len(_PAR) + 1)       # T, then _PAR
+    q = ca.SX.sym("q", len(ODE_PARAMETERS) + 1)       # T, then ODE_PARAMETERS
     T = q[0]
-    V, k, kappa, c_psi, e, t, a, sigma, alpha_sl, K, eps = (q[i + 1] for i in range(len(_PAR)))
+    wheel = Wheel(*(q[i + 1] for i in range(len(Wheel._fields))))
+    alpha_sl, K, eps = (q[len(Wheel._fields) + 1 + i] for i in range(3))
     psi, dpsi, al = x[0], x[1], x[2]
-    if tyre_model == "linear":
-        fstar = (e + t) * al
-    else:
-        u = al / alpha_sl
-        if ch == "smooth":
-            F = alpha_sl * ca.tanh(u)
-            M = -t * al / (1 + u * u) ** 2
-        else:
-            au = ca.fabs(u)
-            F = ca.if_else(au <= 1, al * (1 - au + u * u / 3), ca.sign(al) * alpha_sl / 3)
-            M = ca.if_else(au <= 1, -t * al * (1 - au) ** 3, 0)
-        fstar = e * F - M
-    friction_moment = K * ca.tanh(dpsi / eps) if friction else 0
-    rhs = ca.vertcat(dpsi, (-(k * V + kappa) * dpsi - c_psi * psi - fstar - friction_moment) / V ** 2,
-                     (psi + (e - a) * dpsi - al) / sigma)
-    return x, q, T * rhs
+    fstar = steer_moment(al, None if tyre_model == "linear" else alpha_sl, wheel.e, wheel.t, ch, CASADI)
+    mf = friction_moment(dpsi, K, eps, CASADI) if friction else 0
+    return x, q, T * ca.vertcat(*wheel.rates(psi, dpsi, al, fstar, mf))
 
 
 @functools.lru_cache(maxsize=None)
 def _functions(tyre_model: str, ch: str, friction: bool):
     """(shooting residual + Jacobian, flow, monodromy) casadi Functions, built once per structure.
 
-    ``tyre_model``: "linear" or "nonlinear"; the numeric parameters are inputs (``_PAR``), so one set of
+    ``tyre_model``: "linear" or "nonlinear"; the numeric parameters are inputs (``ODE_PARAMETERS``), so one set of
     functions serves a whole continuation.
     """
     x, q, rhs = ode(tyre_model, ch, friction)
@@ -85,7 +81,7 @@ def _functions(tyre_model: str, ch: str, friction: bool):
             "verbose": False, "print_stats": False, "disable_internal_warnings": True}
     flow = ca.integrator("flow", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0, opts)
     z = ca.MX.sym("z", 3)           # psi(0), alpha'(0), T
-    par = ca.MX.sym("par", len(_PAR))
+    par = ca.MX.sym("par", len(ODE_PARAMETERS))
     x0 = ca.vertcat(z[0], 0, z[1])
     res = flow(x0=x0, p=ca.vertcat(z[2], par))["xf"] - x0
     G = ca.Function("G", [z, par], [res, ca.jacobian(res, z)])
@@ -96,10 +92,24 @@ def _functions(tyre_model: str, ch: str, friction: bool):
     return G, flow, mono
 
 
-def _par_vector(model, p, alpha_sl, K, epsilon):
-    a, sigma = _geometry(model, p)
-    vals = dict(p, a=a, sigma=sigma, alpha_sl=alpha_sl or 1.0, K=K, epsilon=epsilon)
-    return np.array([float(vals[n]) for n in _PAR])
+def parameter_vector(model, p, alpha_sl, K, epsilon):
+    """The numeric parameters ``ODE_PARAMETERS`` of :func:`ode` (without the period T).
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")`` (its tyre sets the lag's a and sigma).
+    p : dict
+        Linear parameters (``split_parameters(...).linear``).
+    alpha_sl : float or None
+        Sliding slip angle [rad] (None: linear tyre, a placeholder 1 is passed).
+    K : float
+        Dry-friction moment.
+    epsilon : float
+        Friction regularisation.
+    """
+    vals = dict(zip(Wheel._fields, Wheel.of(model, p)), alpha_sl=alpha_sl or 1.0, K=K, epsilon=epsilon)
+    return np.array([float(vals[n]) for n in ODE_PARAMETERS])
 
 
 class _Quiet:
@@ -173,10 +183,11 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
     **params
         Linear and non-linear parameters as for :func:`shimmy_sym.nonlinear.limit_cycles`.
     """
-    p, alpha_sl, K, delta, ch = _split_params(model, params)
+    p, alpha_sl, K, delta, ch = split_parameters(model, params)
     if delta:
         raise ValueError("periodic_orbit needs a smooth system: play (delta > 0) is not supported, use simulate")
-    a, sigma = _geometry(model, p)
+    wheel = Wheel.of(model, p)
+    a, sigma = wheel.a, wheel.sigma
     if guess is None:
         cycles = limit_cycles(model, **params)
         if not cycles:
@@ -187,7 +198,7 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
     z0 = [guess["psi_amplitude"], guess.get("alpha0", guess["psi_amplitude"] * H.real),
           guess.get("period", 2 * math.pi / w)]
     G, flow, mono_fn = _functions("nonlinear" if alpha_sl else "linear", ch, bool(K))
-    par = _par_vector(model, p, alpha_sl, K, epsilon)
+    par = parameter_vector(model, p, alpha_sl, K, epsilon)
     with _Quiet():
         zs, resid = _damped_newton(lambda zz: G(zz, par), np.array(z0, dtype=float))
     if zs is None or resid > 1e-8 or abs(zs[0]) < 1e-3 * abs(z0[0]):    # not the trivial psi = 0
@@ -209,6 +220,8 @@ def _sample(flow, par, zs, n):
     for _ in range(n):
         xs.append(np.array(flow(x0=xs[-1], p=q)["xf"]).ravel())
     return np.array(xs).T
+
+
 def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params) -> list:
     """Follow a limit cycle in one parameter (natural continuation with a secant predictor).
 
@@ -226,7 +239,7 @@ def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params)
     epsilon : float
         Friction regularisation (see :func:`periodic_orbit`).
     progress : bool
-        tqdm progress bar.
+        Show a progress bar (:func:`shimmy_sym.progress.progress`).
     **params
         The other parameters.
 
@@ -237,11 +250,7 @@ def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params)
     """
     values = list(np.asarray(values, dtype=float))
     out = []
-    it = values
-    if progress:
-        from tqdm.auto import tqdm
-        it = tqdm(values, desc=f"continuation in {name}", leave=False)
-    for v in it:
+    for v in _progress(values, progress, f"continuation in {name}"):
         guess = None
         if len(out) >= 2:
             a, b = out[-2], out[-1]

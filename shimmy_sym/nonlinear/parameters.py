@@ -1,0 +1,120 @@
+"""The parameters of a non-linear shimmy problem: the linear model's plus the non-linear elements'.
+
+One place splits ``**params`` into the linear model's parameters (validated by the model, defaults
+filled) and the non-linear ones (``alpha_sl``, ``K``, ``delta``, ``characteristic``), and maps the tyre
+to the lag of (6.11) (:func:`shimmy_sym.numeric.geometry.lag_geometry`).
+"""
+from __future__ import annotations
+
+from typing import NamedTuple, Optional
+
+import numpy as np
+
+from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
+from shimmy_sym.numeric.geometry import lag_geometry
+
+__all__ = ["SplitParameters", "split_parameters", "lag"]
+
+#: models with a non-linear counterpart: third order (everything) and fifth order (harmonic balance, simulation)
+THIRD_ORDER = ("trailing_wheel",)
+FIFTH_ORDER = ("trailing_wheel", "yaw_lateral")
+
+
+class SplitParameters(NamedTuple):
+    """The parameters of a non-linear problem (a tuple: unpacks as ``p, alpha_sl, K, delta, characteristic``).
+
+    Attributes
+    ----------
+    linear : dict
+        Every parameter of the linear model (floats, defaults filled).
+    alpha_sl : float or None
+        Sliding slip angle [rad]; None: linear tyre.
+    K : float
+        Dry-friction moment (non-dimensional like c_psi), 0: none.
+    delta : float
+        Half the angle of play [rad], 0: none.
+    characteristic : str
+        Tyre characteristic, ``"brush"`` or ``"smooth"``.
+    """
+
+    linear: dict
+    alpha_sl: Optional[float]
+    K: float
+    delta: float
+    characteristic: str
+
+
+def _has_nonlinear_counterpart(model, fifth_order):
+    """A built-in polynomial model (Hurwitz minors: the equivalent system of (6.88)) with the right name."""
+    allowed = FIFTH_ORDER if fifth_order else THIRD_ORDER
+    return model.name in allowed and callable(getattr(model, "hurwitz", None))
+
+
+def split_parameters(model, params, fifth_order=False) -> SplitParameters:
+    """Validated linear and non-linear parameters of a non-linear shimmy problem.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")`` (straight_tangent or single_point tyre); with ``fifth_order`` also
+        ``ss.model("yaw_lateral")``.
+    params : dict
+        Linear parameters (``V`` required) and the non-linear ones: ``alpha_sl`` (sliding slip angle [rad];
+        omitted: linear tyre), ``K`` (dry friction, like c_psi), ``delta`` (half the play [rad]),
+        ``characteristic`` ("brush" or "smooth").
+    fifth_order : bool
+        Accept the fifth-order yaw_lateral model (harmonic balance and simulation).
+
+    Returns
+    -------
+    SplitParameters
+
+    Raises
+    ------
+    ValueError
+        A model without a non-linear counterpart (e.g. with tyre memory), an invalid or missing value,
+        play without friction, C_gyr != 0, play on the yaw_lateral model.
+    """
+    if not _has_nonlinear_counterpart(model, fifth_order):
+        raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
+                         f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
+                         f"got {model.key!r}")
+    p = dict(params)
+    characteristic = p.pop("characteristic", "brush")
+    check_characteristic(characteristic)
+    alpha_sl = p.pop("alpha_sl", None)
+    K = float(p.pop("K", 0.0))
+    delta = float(p.pop("delta", 0.0))
+    if alpha_sl is not None:
+        check_alpha_sl(alpha_sl)
+    if not (np.isfinite(K) and K >= 0):
+        raise ValueError(f"K (dry-friction moment, non-dimensional like c_psi) must be >= 0, got {K!r}")
+    if not (np.isfinite(delta) and delta >= 0):
+        raise ValueError(f"delta (half the angle of play [rad]) must be >= 0, got {delta!r}")
+    if delta > 0 and K == 0:
+        raise ValueError("delta (play) is in series with the dry friction: it needs K > 0")
+    for name, value in p.items():
+        if np.ndim(value) != 0:
+            raise ValueError(f"parameter {name!r} must be a scalar here, got shape {np.shape(value)}")
+    model.validate(**p)      # unknown names, domains, NaN
+    full = {n: float(p[n]) if n in p else s.default for n, s in model.parameter_specs.items()}
+    if full["V"] is None:
+        raise ValueError("parameter 'V' (speed V_ of (6.10)) is required")
+    if full.get("C_gyr", 0.0):
+        raise ValueError("non-linear shimmy here covers C_gyr = 0")
+    if model.name == "yaw_lateral" and delta > 0:
+        raise ValueError("play (delta > 0) is implemented for the trailing_wheel only")
+    return SplitParameters(full, (float(alpha_sl) if alpha_sl is not None else None), K, delta, characteristic)
+
+
+def lag(model, p):
+    """``(a, sigma)`` of the lag in (6.11) for the model's tyre (single point: ``a = 0``, ``sigma + a``).
+
+    Parameters
+    ----------
+    model : Model
+        A trailing_wheel model.
+    p : dict
+        Its parameters (``a``, ``sigma``), e.g. ``split_parameters(...).linear``.
+    """
+    return lag_geometry(model.tyre, p["a"], p["sigma"])
