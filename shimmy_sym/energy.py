@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from shimmy_sym.numeric.geometry import lag_geometry
 from shimmy_sym.numeric.registry import TYRE_MODELS
 
 __all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle", "mode_phasors", "energy_balance"]
@@ -104,7 +105,7 @@ def _responses_at(tyre, p, a, sigma, t):
             out.append(((v + v2) / (2 * (sigma + a)), t * (v - v2) / (2 * a)))
         (A, C), (B, D) = out
         return A, B, C, D
-    offset, relax = (a, sigma) if tyre == "straight_tangent" else (0.0, sigma + a)
+    offset, relax = lag_geometry(tyre, a, sigma)
     A = (1 - offset * p) / (1 + relax * p)
     B = -p / (1 + relax * p)
     return A, B, -t * A, -t * B
@@ -273,8 +274,7 @@ def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
     if p.get("C_gyr", 0.0):
         raise ValueError("energy_balance covers C_gyr = 0 (the gyroscopic couple is not a tyre force of 6.4.2)")
     A, _, C, _ = model.state_space(time=False, **params)
-    sigma = p["sigma"] + (p["a"] if model.tyre == "single_point" else 0.0)   # relaxation length of the lag
-    a = p["a"] if model.tyre != "single_point" else 0.0
+    a, sigma = lag_geometry(model.tyre, p["a"], p["sigma"])   # offset and relaxation length of the lag
     t, kap, V, k, c_psi = p["t"], p["kappa"], p["V"], p["k"], p["c_psi"]
     CA = C @ A
     n = A.shape[0]
