@@ -3,8 +3,8 @@
 1. Simulation of 200 shimmy cycles of the trailing wheel with the brush tyre and viscous damping
    (V = 6.66, e = 0, k = 0.1, alpha_sl = 0.3; path frequency ~0.06): casadi CVODES integrator (the
    function of shimmy_sym.nonlinear.periodic, compiled expression graph) vs scipy solve_ivp (LSODA, the right-hand
-   side of shimmy_sym.nonlinear.simulate), both rtol 1e-10 / atol 1e-12, final state only; the two final
-   states are compared.
+   side of shimmy_sym.nonlinear.simulate: shimmy_sym.nonlinear.simulation.right_hand_side), both rtol 1e-10 /
+   atol 1e-12, final state only; the two final states are compared.
 2. The limit-amplitude-vs-damping curve of Fig. 6.26 (left, 31 levels k = 0.03 ... 0.27): harmonic balance
    (ss.limit_cycles per level) vs periodic-orbit continuation (shooting + Floquet, continue_orbits), with
    the largest relative difference of their amplitudes.
@@ -18,8 +18,9 @@ import casadi as ca
 import numpy as np
 
 import shimmy_sym as ss
-from shimmy_sym.nonlinear import analysis as nl
-from shimmy_sym.nonlinear.periodic import _par_vector, continue_orbits, ode
+from shimmy_sym import nonlinear as nl
+from shimmy_sym.nonlinear.periodic import continue_orbits, ode, parameter_vector
+from shimmy_sym.nonlinear.simulation import right_hand_side
 
 P = dict(V=6.66, e=0.0, kappa=0.0, k=0.1, alpha_sl=0.3)
 
@@ -29,9 +30,9 @@ def main():
     omega = nl.limit_cycles(m, **P)[0]["omega"]
     distance = 200 * 2 * math.pi / omega
     x0 = np.array([0.05, 0.0, 0.0])
-    p, asl, K, d, ch = nl._split_params(m, P)
+    p, asl, K, d, ch = nl.split_parameters(m, P)
     # casadi: an integrator with the benchmark's tolerances
-    par = _par_vector(m, p, asl, K, 1e-3)
+    par = parameter_vector(m, p, asl, K, 1e-3)
     x, q, rhs = ode("nonlinear", ch, False)                     # the equations of shimmy_sym.nonlinear.periodic
     flow_bench = ca.integrator("bench", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0,
                                {"abstol": 1e-12, "reltol": 1e-10, "max_num_steps": 10 ** 7})
@@ -40,11 +41,7 @@ def main():
     xc = np.array(flow_bench(x0=x0, p=np.concatenate([[distance], par]))["xf"]).ravel()
     t_casadi = time.perf_counter() - t0
     from scipy.integrate import solve_ivp
-    a, sigma = p["a"], p["sigma"]
-
-    def rhs(s, x):
-        fstar = -float(nl.aligning_torque(x[2], asl, p["t"], ch))          # e = 0: f* = -M
-        return [x[1], (-(p["k"] * p["V"]) * x[1] - fstar) / p["V"] ** 2, (x[0] + (p["e"] - a) * x[1] - x[2]) / sigma]
+    rhs = right_hand_side(m, **P)                                 # the equations of shimmy_sym.nonlinear.simulate
     t0 = time.perf_counter()
     sol = solve_ivp(rhs, (0.0, distance), x0, method="LSODA", rtol=1e-10, atol=1e-12)
     t_scipy = time.perf_counter() - t0
