@@ -244,3 +244,70 @@ def test_initial_condition_sweep_finds_the_separatrix():
     rows = nl.initial_condition_sweep(TW, [0.5 * unstable, 0.8 * unstable, 1.3 * unstable, 2 * unstable], 3000, **p)
     assert [r["final_mode"] == "stick" for r in rows] == [True, True, False, False]
     assert rows[2]["amplitude"] == pytest.approx(rows[3]["amplitude"], rel=1e-3)
+
+
+# ----------------------------------------------------------------------------- one definition per concept
+@pytest.mark.parametrize("characteristic", nl.TYRE_CHARACTERISTICS)
+def test_element_laws_are_the_same_in_numpy_and_casadi(characteristic):
+    """Each law is written once (elements.py); numpy and casadi evaluate it to within 3 ulp (their pow and
+    tanh implementations differ), and the scalar namespace of the simulation agrees with numpy likewise."""
+    import casadi as ca
+    from shimmy_sym.nonlinear import elements as el
+    a = np.linspace(-1.2, 1.2, 4001)           # beyond full sliding of the brush tyre (alpha_sl = 0.3)
+    sym = ca.SX.sym("alpha")
+    laws = [lambda x, o: el.side_force(x, ALPHA_SL, characteristic, o),
+            lambda x, o: el.self_aligning_torque(x, ALPHA_SL, 0.5, characteristic, o),
+            lambda x, o: el.steer_moment(x, ALPHA_SL, 0.8, 0.5, characteristic, o),
+            lambda x, o: el.friction_moment(x, 0.0035, 0.1, o)]
+    for law in laws:
+        ref = law(a, el.NUMPY)
+        cas = np.array(ca.Function("law", [sym], [law(sym, el.CASADI)])(a.reshape(1, -1))).ravel()
+        np.testing.assert_array_max_ulp(cas, ref, maxulp=3)
+        np.testing.assert_array_max_ulp(np.array([float(law(x, el.SCALAR)) for x in a]), ref, maxulp=3)
+    assert np.array_equal(nl.tyre_force(a, ALPHA_SL, characteristic), laws[0](a, el.NUMPY))
+    assert np.array_equal(nl.aligning_torque(a, ALPHA_SL, 0.5, characteristic), laws[1](a, el.NUMPY))
+
+
+@pytest.mark.parametrize("tyre", ["straight_tangent", "single_point"])
+def test_simulation_and_shooting_integrate_one_right_hand_side(tyre):
+    """simulate's right-hand side (numpy) and the shooting's casadi ODE are the same equations."""
+    from shimmy_sym.nonlinear.periodic import ode, parameter_vector
+    from shimmy_sym.nonlinear.simulation import right_hand_side
+    import casadi as ca
+    m = ss.model("trailing_wheel", tyre)
+    P = dict(V=6.66, e=0.3, kappa=0.1, k=0.1, c_psi=0.2, alpha_sl=ALPHA_SL, K=0.001, characteristic="smooth")
+    p, asl, K, delta, ch = nl.split_parameters(m, P)
+    x, q, rhs = ode("nonlinear", ch, True)
+    f = ca.Function("f", [x, q], [rhs])
+    mine = right_hand_side(m, epsilon=1e-3, **P)
+    par = np.concatenate([[1.0], parameter_vector(m, p, asl, K, 1e-3)])
+    for state in ([0.05, 0.001, 0.03], [-0.2, 0.02, 0.5], [0.0, -0.003, -0.01]):
+        np.testing.assert_allclose(np.array(f(state, par)).ravel(), mine(0.0, np.array(state)), rtol=1e-14,
+                                   atol=1e-17)
+
+
+def test_split_parameters_is_public_and_rejects_models_without_hurwitz_minors():
+    split = nl.split_parameters(TW, dict(V=6.66, alpha_sl=ALPHA_SL, K=0.001))
+    assert split.alpha_sl == ALPHA_SL and split.K == 0.001 and split.delta == 0.0 and split.characteristic == "brush"
+    p, alpha_sl, K, delta, ch = split                       # still unpacks like the old tuple
+    assert p["V"] == 6.66 and set(p) == set(TW.parameter_specs)
+    with pytest.raises(ValueError, match="third-order trailing_wheel"):
+        nl.limit_cycles(ss.model("trailing_wheel", "von_schlippe"), V=6.0)    # tyre memory: a delay model
+    with pytest.raises(ValueError, match="third-order trailing_wheel"):
+        nl.periodic_orbit(ss.model("yaw_lateral"), V=6.0)                    # shooting: third order only
+    from shimmy_sym.nonlinear import analysis           # the names book/figures_nonlinear.py uses today
+    from shimmy_sym.nonlinear.harmonic_balance import harmonic_balance_H2
+    assert analysis._split_params is nl.split_parameters and analysis._hb_H2 is harmonic_balance_H2
+
+
+def test_illinois_vectorised_and_lag_geometry():
+    from shimmy_sym.numeric.geometry import lag_geometry
+    from shimmy_sym.numeric.roots import illinois
+    c = np.array([0.5, 2.0, 27.0, 1e3])
+    lo, hi = np.zeros(4), np.full(4, 11.0)
+    root = illinois(lambda x: x ** 3 - c, lo, hi, lo ** 3 - c, hi ** 3 - c, iters=100)
+    np.testing.assert_allclose(root, np.cbrt(c), rtol=1e-12)
+    assert lag_geometry("straight_tangent", 1.0, 3.0) == (1.0, 3.0)
+    assert lag_geometry("single_point", 1.0, 3.0) == (0.0, 4.0)       # text under (6.13)
+    with pytest.raises(ValueError, match="tyre must be one of"):
+        lag_geometry("von_schlippe", 1.0, 3.0)
