@@ -23,6 +23,7 @@ import math
 
 import numpy as np
 
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 from shimmy_sym.numeric.registry import POLYNOMIAL_TYRES, TYRE_MODELS
 
@@ -31,8 +32,19 @@ __all__ = ["TYRE_MODELS", "tyre_response", "work_per_cycle", "zero_energy_circle
 #: tyre models with a frequency response here
 
 
+def _real(name: str, value):
+    """``value`` as a float array; a ``TypeError`` naming the argument for anything that is not real numbers."""
+    if isinstance(value, (str, bytes)) or value is None or isinstance(value, np.ma.MaskedArray):
+        raise TypeError(f"{name} must be a real number or array, got {value!r}")
+    try:
+        return np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a real number or array, got {value!r}") from None
+
+
 def _check_lengths(a, sigma, t):
     for name, value, positive in (("a", a, False), ("sigma", sigma, True), ("t", t, False)):
+        value = _real(name, value)
         if not np.all(np.isfinite(value)):
             raise ValueError(f"{name} must be finite, got {value!r}")
         if positive and np.any(np.asarray(value) <= 0):
@@ -52,10 +64,10 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
     a, sigma, t : float
         Half contact length, relaxation length, pneumatic trail [a_o].
     """
-    if tyre not in TYRE_MODELS:
+    if not isinstance(tyre, str) or tyre not in TYRE_MODELS:
         raise ValueError(f"tyre must be one of {TYRE_MODELS}, got {tyre!r}")
     _check_lengths(a, sigma, t)
-    w = np.asarray(omega_s, dtype=float)
+    w = _real("omega_s", omega_s)
     if not np.all(np.isfinite(w)) or np.any(w <= 0):
         raise ValueError(f"omega_s (path frequency 2 pi/lambda) must be finite and > 0, got {omega_s!r}")
     if tyre in ("von_schlippe", "exact_string") and np.any(np.asarray(a) <= 0):
@@ -126,9 +138,11 @@ def work_per_cycle(tyre: str, eta, xi, wavelength, a=1.0, sigma=3.0, t=0.5):
     a, sigma, t : float
         Tyre lengths [a_o].
     """
-    lam = np.asarray(wavelength, dtype=float)
+    lam = _real("wavelength", wavelength)
+    if not np.all(np.isfinite(lam)) or np.any(lam <= 0):
+        raise ValueError(f"wavelength must be finite and > 0, got {wavelength!r}")
     A, B, C, D = tyre_response(tyre, 2 * np.pi / lam, a, sigma, t)
-    z = np.asarray(eta) * np.exp(1j * np.asarray(xi))
+    z = _real("eta", eta) * np.exp(1j * _real("xi", xi))
     return np.pi * np.imag((A + B * z) * np.conj(z) + C + D * z)
 
 
@@ -151,7 +165,7 @@ def zero_energy_circle(tyre: str, wavelength, a=1.0, sigma=3.0, t=0.5):
     -------
     (x_c, y_c, radius) : floats or arrays, lengths in units of a_o
     """
-    lam = np.asarray(wavelength, dtype=float)
+    lam = _real("wavelength", wavelength)
     if not np.all(np.isfinite(lam)) or np.any(lam <= 0):
         raise ValueError(f"wavelength must be finite and > 0, got {wavelength!r}")
     A, B, C, D = tyre_response(tyre, 2 * np.pi / lam, a, sigma, t)
@@ -193,6 +207,7 @@ def mode_phasors(model, **params) -> list:
         Per oscillatory mode (positive frequency), least damped first: ``root``, ``eta``, ``xi`` [rad],
         ``wavelength`` [a_o], ``inside`` (bool), ``energy_inflow`` (bool), ``circle`` (x_c, y_c, radius).
     """
+    require_model(model)
     if model.name not in ("trailing_wheel", "yaw_lateral"):
         raise ValueError(f"mode_phasors needs a model with a tyre, ybar and psi (trailing_wheel, yaw_lateral); "
                          f"got {model.name!r}")
@@ -262,6 +277,7 @@ def energy_balance(model, distance, psi0=0.01, x0=None, **params) -> dict:
         ``mechanical_energy`` (``V^2 psi'^2/2 + c_psi psi^2/2``, array).
     """
     from scipy.integrate import solve_ivp
+    require_model(model)
     if model.name != "trailing_wheel" or model.tyre not in POLYNOMIAL_TYRES:
         raise ValueError(f"energy_balance needs the trailing_wheel with straight_tangent or single_point tyre, "
                          f"got {model.key!r}")

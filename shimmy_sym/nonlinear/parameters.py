@@ -11,6 +11,7 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
 __all__ = ["SplitParameters", "split_parameters", "lag"]
@@ -75,6 +76,7 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
         A model without a non-linear counterpart (e.g. with tyre memory), an invalid or missing value,
         play without friction, C_gyr != 0, play on the yaw_lateral model.
     """
+    require_model(model)
     if not _has_nonlinear_counterpart(model, fifth_order):
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
                          f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "

@@ -12,7 +12,25 @@ import numpy as np
 
 from shimmy_sym.numeric.parameters import ParameterSpec
 
-__all__ = ["LinearModel"]
+__all__ = ["LinearModel", "require_model"]
+
+
+def require_model(model, argument: str = "model") -> "LinearModel":
+    """``model`` itself if it is a model object; a ``TypeError`` naming the argument otherwise.
+
+    Parameters
+    ----------
+    model : object
+        What the caller passed.
+    argument : str
+        The argument's name, for the message.
+    """
+    if isinstance(model, LinearModel):
+        return model
+    if isinstance(model, str):
+        raise TypeError(f"{argument} must be a model object, got the string {model!r}: use "
+                        f"ss.model({model!r}) (or load_factory('path.py:factory') for a user model)")
+    raise TypeError(f"{argument} must be a model object (ss.model(...)), got {type(model).__name__}")
 
 
 class LinearModel(abc.ABC):
@@ -90,6 +108,15 @@ class LinearModel(abc.ABC):
             else:
                 raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
                                  f"{self.key!r}; allowed range: {spec.allowed}")
+            if isinstance(value, np.ma.MaskedArray):
+                raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
+                                 "value.compressed() or value.filled(x) instead")
+            if value is None or (isinstance(value, (list, tuple, np.ndarray)) and
+                                 any(v is None for v in np.asarray(value, dtype=object).ravel())):
+                raise ValueError(f"parameter {name!r} must be a real number or array, got None"
+                                 f"{'' if spec.default is not None else ' (it is required: no book default)'}")
+            if isinstance(value, (str, bytes)):
+                raise ValueError(f"parameter {name!r} must be a real number or array, got the string {value!r}")
             try:
                 arr = np.asarray(value, dtype=float)
             except (TypeError, ValueError):

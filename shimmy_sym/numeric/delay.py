@@ -68,6 +68,9 @@ class DelayModel(LinearModel):
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         N, n_par = P.shape
         J1, K1 = self.shape
+        if N == 0:
+            c = np.zeros((0, J1, K1))
+            return (c, np.zeros((0, J1, K1, n_par))) if jacobian else c
         maps = getattr(self._local, "maps", None)
         if maps is None:
             maps = self._local.maps = {}
@@ -83,6 +86,11 @@ class DelayModel(LinearModel):
         buf.set_res(0, memoryview(c))
         buf.set_res(1, memoryview(dc))
         trigger()
+        if not np.all(np.isfinite(c)):
+            bad = int(np.argmax(~np.all(np.isfinite(c), axis=1)))
+            at = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.parameter_specs, P[bad]))
+            raise ValueError(f"the quasi-polynomial coefficients of {self.key!r} overflow at {at}: the parameter "
+                             "values are outside the range a double can evaluate")
         c = c.reshape(N, J1, K1)
         if not jacobian:
             return c

@@ -222,6 +222,12 @@ class Model(LinearModel):
     def _evaluate(self, params):
         cols, shape = self.validate(**params)
         coeffs, minors = evaluator(self.key)(cols)
+        if not np.all(np.isfinite(coeffs)):
+            # finite inputs, non-finite coefficients: an overflow, never a silent inf/nan result
+            bad = int(np.argmax(~np.all(np.isfinite(coeffs), axis=-1)))
+            at = ", ".join(f"{n}={c[bad]:.6g}" for n, c in zip(self.parameter_specs, cols))
+            raise ValueError(f"the characteristic coefficients of {self.key!r} overflow at {at}: the parameter "
+                             "values are outside the range a double can evaluate")
         return coeffs.reshape(shape + (self.order + 1,)), minors.reshape(shape + (self.order,))
 
     # ------------------------------------------------------------------ numerics
