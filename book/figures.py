@@ -755,9 +755,9 @@ def fig_6_2_low_speed():
     fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
     checks = []
     for ax, k in zip(axs, (0.0, 0.02)):
-        from shimmy_sym.plotting.charts import _shade
+        from shimmy_sym.plotting.draw import shade
         X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))
-        _shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
+        shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
         curves = trace_delay(ex, **box, omega_max=80, n_omega=300, seed_grid=11, k=k)
         for b in curves:
             ax.plot(b.x, b.y, color="C3", lw=0.4, ls=":")

@@ -9,7 +9,8 @@ import inspect
 import sys
 from pathlib import Path
 
-MODULES = ["shimmy_sym", "shimmy_sym.numeric.polynomial", "shimmy_sym.stability.tracing", "shimmy_sym.plotting.charts", "shimmy_sym.units",
+MODULES = ["shimmy_sym", "shimmy_sym.numeric.polynomial", "shimmy_sym.stability.tracing", "shimmy_sym.plotting.charts", "shimmy_sym.plotting.maps",
+           "shimmy_sym.plotting.draw", "shimmy_sym.units",
            "shimmy_sym.dimensional", "shimmy_sym.numeric.delay", "shimmy_sym.stability.dsubdivision", "shimmy_sym.energy",
            "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.periodic", "shimmy_sym.cli", "book.figures", "shimmy_sym.numeric.loader",
            "shimmy_sym.numeric.parameters", "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen",

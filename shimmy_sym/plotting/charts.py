@@ -1,109 +1,26 @@
 """Stability charts like the chapter's Figs 6.2-6.17: shaded unstable areas, traced boundaries,
 path-frequency labels along the oscillatory boundaries.
 
-Matplotlib is imported here only; the rest of the package does not need it.
+A chart is a computed map drawn in one call: :func:`stability_chart` is
+``stability_map(...).plot(ax)`` (:mod:`shimmy_sym.plotting.maps` computes, :mod:`shimmy_sym.plotting.draw`
+draws).  Matplotlib is imported by the plotting package only; the rest of the package does not need it.
 """
 from __future__ import annotations
 
-import numpy as np
+from shimmy_sym.plotting.draw import DIVERGENT_COLOR, OSCILLATORY_COLOR
+from shimmy_sym.plotting.maps import StabilityMap, axis_label, dimensional_map, stability_map
 
-from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
-
-__all__ = ["stability_chart", "dimensional_chart", "axis_label", "OSCILLATORY_COLOR", "DIVERGENT_COLOR"]
-
-OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
-DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
-
-
-def axis_label(model, name: str) -> str:
-    r"""Axis label with the book symbol and unit, e.g. ``$\underline{V}$ [-]``.
-
-    Parameters
-    ----------
-    model : Model
-    name : str
-        Parameter name.
-    """
-    spec = model.parameter_specs[name]
-    return f"${spec.latex}$ {spec.unit}"
-
-
-def _levels(fixed: dict):
-    """Split fixed values into one swept parameter (list/array) and scalars."""
-    swept = [k for k, v in fixed.items() if np.ndim(v) == 1]
-    if len(swept) > 1:
-        raise ValueError(f"only one parameter may be given as a list of levels, got {swept}")
-    for k, v in fixed.items():
-        if np.ndim(v) > 1:
-            raise ValueError(f"parameter {k!r} must be a scalar or a 1-D list of levels, got shape {np.shape(v)}")
-    if not swept:
-        return None, [dict(fixed)]
-    name = swept[0]
-    values = list(np.asarray(fixed[name], dtype=float))
-    if not values:
-        raise ValueError(f"parameter {name!r}: empty list of levels")
-    return name, [{**fixed, name: v} for v in values]
-
-
-def _label_positions(b, n_labels):
-    """Indices spread by arc length along a traced curve (in box units) for frequency labels."""
-    bx = (b.x - b.x_range[0]) / np.ptp(b.x_range)
-    by = (b.y - b.y_range[0]) / np.ptp(b.y_range)
-    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(bx), np.diff(by)))])
-    if s[-1] < 0.05:
-        return []
-    targets = s[-1] * (np.arange(n_labels) + 0.5) / n_labels
-    return sorted({int(np.argmin(np.abs(s - t))) for t in targets})
-
-
-def _shade(ax, X, Y, pairs, real, alpha):
-    osc_only = np.where((pairs > 0) & (real == 0), pairs, 0)
-    if osc_only.max() > 0:
-        ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[OSCILLATORY_COLOR],
-                    alpha=alpha, antialiased=True)
-        if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
-            ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[OSCILLATORY_COLOR], alpha=alpha)
-    if real.max() > 0:
-        ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
-
-
-def _draw_curves(ax, curves, *, color, linestyle, label, first, frequency_labels, frequency, n_labels, fmt="{:.2g}"):
-    for i, b in enumerate(curves):
-        style = "--" if b.kind == "divergent" and linestyle == "-" else linestyle
-        lab = label if (label and i == 0 and first) else None
-        if getattr(b, "stability", None) is None:
-            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.2, label=lab)
-        else:  # D-subdivision: thick where the curve bounds a stable region, thin dotted elsewhere
-            ax.plot(b.x, b.y, color=color, linestyle=":", linewidth=0.5)
-            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color=color, linestyle=style, linewidth=1.6, label=lab)
-        if b.kind == "oscillatory" and frequency_labels:
-            values = b.omega_s if frequency == "path" else b.omega
-            for j in _label_positions(b, n_labels):
-                ax.annotate(fmt.format(values[j]), (b.x[j], b.y[j]), fontsize=7, color=color,
-                            xytext=(2, 2), textcoords="offset points")
-
-
-def _level_label(ax, curves, text, color, frequency_labels):
-    if not curves:
-        return
-    osc = [c for c in curves if c.kind == "oscillatory"] or curves
-    b = max(osc, key=len)
-    j = len(b) // 2 if not frequency_labels else max(0, len(b) // 2 - len(b) // 6)
-    ax.annotate(text, (b.x[j], b.y[j]), fontsize=8, color=color, xytext=(-4, -10), textcoords="offset points",
-                bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.7))
-
-
-def _progress(items, enabled, desc):
-    if not enabled or len(items) < 2:
-        return items
-    from tqdm.auto import tqdm
-    return tqdm(items, desc=desc, leave=False)
+__all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional_map", "StabilityMap", "axis_label",
+           "OSCILLATORY_COLOR", "DIVERGENT_COLOR"]
 
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="k", linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
                     progress=False, level_labels=True, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
+
+    The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
+    (:func:`~shimmy_sym.plotting.maps.stability_map`, :meth:`~shimmy_sym.plotting.maps.StabilityMap.plot`).
 
     Parameters
     ----------
@@ -152,41 +69,13 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
         With attribute ``boundaries``: dict level value (or None) -> list of
         :class:`~shimmy_sym.stability.tracing.Boundary`.
     """
-    import matplotlib.pyplot as plt
-
-    _check_chart_options(frequency, resolution)
-    swept, configs = _levels(fixed)
-    for cfg in configs:
-        validate_plane(model, x, y, cfg)
-    (xn, xlo, xhi), (yn, ylo, yhi) = x, y
-    if ax is None:
-        _, ax = plt.subplots(figsize=(6, 4.5))
-    alpha = 0.35 if len(configs) == 1 else max(0.08, 0.5 / len(configs))
-    X, Y = np.meshgrid(np.linspace(float(xlo), float(xhi), resolution), np.linspace(float(ylo), float(yhi), resolution))
-    found = getattr(ax, "boundaries", {})
-    for n, cfg in enumerate(_progress(configs, progress, f"levels of {swept}")):
-        level = cfg.get(swept) if swept else None
-        if shade:
-            _shade(ax, X, Y, *unstable_modes(model, **{xn: X, yn: Y}, **cfg), alpha)
-        curves = trace(model, x=x, y=y, seed_grid=seed_grid, **cfg)
-        found[level] = curves
-        _draw_curves(ax, curves, color=color, linestyle=linestyle, label=label, first=n == 0,
-                     frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels)
-        if swept and level_labels:
-            _level_label(ax, curves, f"${model.parameter_specs[swept].latex}={level:g}$", color, frequency_labels)
-    ax.boundaries = found
-    ax.set_xlim(float(xlo), float(xhi))
-    ax.set_ylim(float(ylo), float(yhi))
-    ax.set_xlabel(axis_label(model, xn))
-    ax.set_ylabel(axis_label(model, yn))
-    return ax
-
-
-def _check_chart_options(frequency, resolution):
-    if frequency not in ("path", "time"):
+    if frequency not in ("path", "time"):   # before the (long) computation
         raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
-    if not isinstance(resolution, (int, np.integer)) or resolution < 2:
-        raise ValueError(f"resolution must be an integer >= 2, got {resolution!r}")
+    result = stability_map(model, x, y, shade=shade, resolution=resolution, seed_grid=seed_grid, progress=progress,
+                           **fixed)
+    return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
+                       frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
+                       level_labels=level_labels)
 
 
 def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, resolution=160, color="k",
@@ -194,67 +83,24 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
                       progress=False, **fixed):
     """Stability chart of a dimensional configuration with SI axes; labels are frequencies in Hz.
 
+    The one-call form of ``dimensional_map(params, model, x, y, ...).plot(ax, ...)``
+    (:func:`~shimmy_sym.plotting.maps.dimensional_map`).
+
     Parameters
     ----------
-    params : Parameters
-        The configuration (:class:`~shimmy_sym.units.Parameters`).
-    model : str or Model
-        ``"trailing_wheel"`` or ``"yaw_lateral"``.
-    x, y : tuple (quantity, lo, hi)
-        Axes in physical quantities (SI, or strings with unit such as ``"120 km/h"``).
+    params, model, x, y, tyre, **fixed
+        The configuration, ``"trailing_wheel"`` or ``"yaw_lateral"``, the axes in physical quantities (SI, or
+        strings with unit such as ``"120 km/h"``), the tyre model and the replaced quantities (one may be a
+        list of levels), as for :func:`~shimmy_sym.plotting.maps.dimensional_map`.
     ax, shade, resolution, color, linestyle, label, frequency_labels, n_labels, seed_grid, progress
         As for :func:`stability_chart`.
-    tyre : str, optional
-        Tyre model of ``trailing_wheel``.
-    **fixed
-        Quantities replacing those of ``params``; one may be a list of levels.
 
     Returns
     -------
     matplotlib.axes.Axes
         With ``boundaries``: dict level -> list of :class:`~shimmy_sym.dimensional.DimensionalBoundary`.
     """
-    import matplotlib.pyplot as plt
-
-    from shimmy_sym.dimensional import _axis, _model_of, trace_dimensional
-    from shimmy_sym.units import QUANTITIES
-    _check_chart_options("path", resolution)
-    m = _model_of(model, tyre)
-    swept, configs = _levels(fixed)
-    x, y = _axis(x, "x"), _axis(y, "y")
-    if ax is None:
-        _, ax = plt.subplots(figsize=(6, 4.5))
-    alpha = 0.35 if len(configs) == 1 else max(0.08, 0.5 / len(configs))
-    X, Y = np.meshgrid(np.linspace(x[1], x[2], resolution), np.linspace(y[1], y[2], resolution))
-    found = getattr(ax, "boundaries", {})
-    for n, cfg in enumerate(_progress(configs, progress, f"levels of {swept}")):
-        level = cfg.get(swept) if swept else None
-        curves = trace_dimensional(params, m, x=x, y=y, seed_grid=seed_grid, **cfg)
-        if shade:
-            from shimmy_sym.dimensional import _si
-            nd = params.nondimensional(m.name, {**{k: _si(k, v) for k, v in cfg.items()}, x[0]: X, y[0]: Y})
-            nd = {k: v for k, v in nd.items() if k in m.parameter_specs}
-            _shade(ax, X, Y, *unstable_modes(m, **nd), alpha)
-        found[level] = curves
-        _draw_curves(ax, [_HzView(b) for b in curves], color=color, linestyle=linestyle, label=label, first=n == 0,
-                     frequency_labels=frequency_labels, frequency="path", n_labels=n_labels, fmt="{:.3g} Hz")
-        if swept:
-            _level_label(ax, curves, f"{swept} = {level:g} {QUANTITIES[swept].unit}", color, frequency_labels)
-    ax.boundaries = found
-    ax.set_xlim(x[1], x[2])
-    ax.set_ylim(y[1], y[2])
-    ax.set_xlabel(f"{x[0]} [{QUANTITIES[x[0]].unit}]")
-    ax.set_ylabel(f"{y[0]} [{QUANTITIES[y[0]].unit}]")
-    return ax
-
-
-class _HzView:
-    """A DimensionalBoundary seen by the label code: 'omega_s' holds the frequency in Hz."""
-
-    def __init__(self, b):
-        self.kind, self.x, self.y, self.omega_s, self.omega = b.kind, b.x, b.y, b.frequency, b.omega
-        self.x_range = (float(np.min(b.boundary.x_range)), float(np.max(b.boundary.x_range)))
-        self.y_range = (float(np.min(b.boundary.y_range)), float(np.max(b.boundary.y_range)))
-
-    def __len__(self):
-        return len(self.x)
+    result = dimensional_map(params, model, x, y, tyre=tyre, shade=shade, resolution=resolution,
+                             seed_grid=seed_grid, progress=progress, **fixed)
+    return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
+                       frequency_labels=frequency_labels, frequency="time", n_labels=n_labels)
