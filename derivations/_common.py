@@ -1,11 +1,15 @@
-"""Shared helpers of the derivation scripts: headers, check records, tables."""
+"""Shared helpers of the derivation scripts: headers, check records, tables.
+
+The check record is :class:`book.checks.Check`, the one record of the derivations and the figures.
+"""
 from __future__ import annotations
 
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import casadi
 import sympy as sp
+
+from book.checks import Check
 
 __all__ = ["header", "Check", "print_table", "write_text", "equal"]
 
@@ -25,23 +29,6 @@ def write_text(path: Path, text: str) -> Path:
 def equal(derived, printed) -> bool:
     """Exact symbolic equality: ``simplify(derived - printed) == 0``."""
     return sp.simplify(sp.sympify(derived) - sp.sympify(printed)) == 0
-
-
-@dataclass
-class Check:
-    """One comparison of a derived result with the printed one.
-
-    ``erratum`` holds the evidence when derivation and print disagree:
-    printed form, derived form and the published number that decides.
-    """
-
-    equation: str
-    ok: bool
-    note: str = ""
-    printed: str = ""
-    derived: str = ""
-    evidence: str = ""
-    extra: dict = field(default_factory=dict)
 
 
 def print_table(title: str, checks: list[Check]) -> str:

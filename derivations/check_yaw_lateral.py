@@ -9,12 +9,12 @@ from shimmy_sym.symbolic.models import CFa, CMa, Iz_d, a_d, cpsi_d, cy_d, e_d, k
 from shimmy_sym.symbolic.pipeline import characteristic_polynomial, derive, hurwitz_minors, special_case, \
     stiff_tyre_limit
 
+from book.settings import TABLE_DAMPING  # not printed; chosen so Table 6.1 reproduces (see ERRATA.md)
 from derivations import printed as P
 from derivations._common import Check, equal, print_table
 from derivations._numeric import crossings, mode_ratio, numeric_coefficients
 
 SCRIPT = "derivations/check_yaw_lateral.py"
-TABLE_DAMPING = {"k": 0.25, "kappa": 1.0}  # not printed; chosen so Table 6.1 reproduces (see ERRATA.md)
 FIG_6_7 = dict(a=1, sigma=3, t=0.5, m=0.5, zeta=1, c_psi=0, c_y=2, beta=0.2, e=0.5, f=0, k_y=0, **TABLE_DAMPING)
 
 
