@@ -4,14 +4,14 @@ from pathlib import Path
 
 import pytest
 
-from book import figures
+from book import figures, gallery
 
 ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
 def results():
-    return {r.number: r for r in figures.build(quiet=True)}
+    return {r.number: r for r in gallery.build(quiet=True)}
 
 
 @pytest.mark.slow
@@ -24,7 +24,7 @@ def test_every_figure_builds_with_its_checks(results):
 
 @pytest.mark.slow
 def test_reported_disagreements_are_the_known_ones(results):
-    known = [(n, c.what) for n, r in results.items() for c in r.checks if c.known_disagreement]
+    known = [(n, c.equation) for n, r in results.items() for c in r.checks if c.known_disagreement]
     # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes), and at k = 0.1 the single point is not
     # 'too stable' against Von Schlippe (its area is larger) - see docs/figures.md
     assert known == [("6.2", "single point, k = 0.6: unstable area"),
@@ -35,9 +35,9 @@ def test_reported_disagreements_are_the_known_ones(results):
 @pytest.mark.slow
 def test_book_numbers_in_figures(results):
     """Table 6.1 (Fig. 6.7), points A/B (Fig. 6.8), the Example (Figs 6.3-6.4) are among the checks."""
-    assert sum("Table 6.1" in c.what for c in results["6.7"].checks) == 4
-    assert any("point A" in c.what for c in results["6.8"].checks)
-    assert any("Example" in c.what for c in results["6.3"].checks + results["6.4"].checks)
+    assert sum("Table 6.1" in c.equation for c in results["6.7"].checks) == 4
+    assert any("point A" in c.equation for c in results["6.8"].checks)
+    assert any("Example" in c.equation for c in results["6.3"].checks + results["6.4"].checks)
 
 
 def test_gallery_lists_every_figure():
@@ -51,4 +51,23 @@ def test_gallery_lists_every_figure():
 
 def test_unknown_figure_is_a_clear_error():
     with pytest.raises(ValueError, match="unknown figure '6.99'"):
-        figures.build(["6.99"], quiet=True)
+        gallery.build(["6.99"], quiet=True)
+
+
+def test_every_figure_is_registered_once_in_the_gallery_order():
+    from book.registry import REGISTRY, figure
+    assert list(figures.FIGURES) == list(figures.GALLERY_ORDER)
+    assert set(figures.FIGURES) == set(REGISTRY) and len(REGISTRY) == 27
+    with pytest.raises(ValueError, match="registered twice"):
+        figure("6.7")(lambda: None)
+
+
+def test_one_check_record_and_one_damping_setting_for_derivations_and_figures():
+    from book.checks import Check, quote
+    from book.settings import TABLE_DAMPING
+    from derivations import _common, check_yaw_lateral
+    assert _common.Check is Check
+    assert check_yaw_lateral.TABLE_DAMPING is TABLE_DAMPING
+    c = quote("Table 6.1 boundary speed", "V = 1.24", "V = 1.240", True, "2 %")
+    assert (c.equation, c.printed, c.derived, c.ok, c.note, c.known_disagreement) == \
+        ("Table 6.1 boundary speed", "V = 1.24", "V = 1.240", True, "2 %", False)

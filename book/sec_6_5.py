@@ -1,4 +1,4 @@
-"""Figures of Sec. 6.5 (non-linear shimmy), built by ``make figures`` with the chapter's others.
+"""Sec. 6.5: non-linear shimmy (Figs 6.25-6.30).
 
 The text prints V = 6.66, sigma = 3, e = 0, kappa* = 0 (Figs 6.26-6.27) and K = 0.0035 (Fig. 6.27); the
 tyre's sliding slip angle, the damping levels, the play and the unbalance are not printed and are chosen
@@ -8,19 +8,14 @@ from __future__ import annotations
 
 import numpy as np
 
+from book.checks import quote
+from book.common import FigureResult, equivalent_h2, pyplot
+from book.registry import figure
+from book.settings import ALPHA_SL, BASE, K_627
 from shimmy_sym.numeric import model
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
-__all__ = ["NONLINEAR_FIGURES"]
-
-BASE = dict(V=6.66, e=0.0, kappa=0.0)
-ALPHA_SL = 0.3
-K_627 = 0.0035
-
-
-def _tools():
-    from book.figures import Check, FigureResult, _plt, _close
-    return Check, FigureResult, _plt(), _close
+__all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30"]
 
 
 def _hb_branches(m, ks, **p):
@@ -38,11 +33,11 @@ def _k_crit(m, V, e, **fixed):
     return float(np.concatenate([b.crossings("V", V) for b in curves if b.kind == "oscillatory"])[0])
 
 
+@figure("6.25")
 def fig_6_25():
-    Check, FigureResult, plt, _ = _tools()
+    plt = pyplot()
     m = model("trailing_wheel")
     psis = np.geomspace(1e-3, 0.6, 120)
-    from shimmy_sym.nonlinear import analysis as nl
     cases = [("linear", dict(k=0.15)), ("non-linear tyre", dict(k=0.15, alpha_sl=ALPHA_SL)),
              ("+ dry friction", dict(k=0.0, alpha_sl=ALPHA_SL, K=K_627)),
              ("+ play", dict(k=0.1, alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
@@ -50,8 +45,7 @@ def fig_6_25():
     checks, expected = [], {"linear": [], "non-linear tyre": [True], "+ dry friction": [False, True],
                             "+ play": [True, False, True]}
     for ax, (name, extra) in zip(axs.ravel(), cases):
-        p, asl, K, d, ch = nl._split_params(m, {**BASE, **extra})
-        H, _, _ = nl._hb_H2(m, p, asl, K, d, ch, psis)
+        H = equivalent_h2(m, psis, {**BASE, **extra})
         ax.semilogx(psis, np.sign(H) * np.log10(1 + np.abs(H)), "k-", lw=1)
         ax.axhline(0, color="0.6", lw=0.6)
         cyc = limit_cycles(m, **BASE, **extra)
@@ -61,7 +55,7 @@ def fig_6_25():
                                               for c in cyc) or "no limit cycle"), fontsize=8)
         ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$")
         stab = [c["stable"] for c in cyc]
-        checks.append(Check(f"{name}: limit cycles by harmonic balance", "linear: none; tyre: one stable; friction: "
+        checks.append(quote(f"{name}: limit cycles by harmonic balance", "linear: none; tyre: one stable; friction: "
                             "stable centre, unstable + stable cycle; play: three", str(stab), stab == expected[name]))
     for ax in axs[1]:
         ax.set_xlabel(r"yaw amplitude $\psi_o$ [rad]")
@@ -76,8 +70,9 @@ def fig_6_25():
                         "alpha_sl, the damping levels and the play are chosen (not printed).", checks)
 
 
+@figure("6.26")
 def fig_6_26():
-    Check, FigureResult, plt, _close = _tools()
+    plt = pyplot()
     from shimmy_sym.nonlinear.periodic import continue_orbits
     m = model("trailing_wheel")
     kc = _k_crit(m, 6.66, 0.0)
@@ -106,28 +101,26 @@ def fig_6_26():
             sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
                        if any(abs(r[0] - k) < 1e-9 for r in rows)]
             small = [r for r in rows if r[0] > kc - 0.02]
-            checks.append(Check("non-linear tyre: limit amplitude -> 0 at the linear boundary", f"k_crit = {kc:.4f} "
+            checks.append(quote("non-linear tyre: limit amplitude -> 0 at the linear boundary", f"k_crit = {kc:.4f} "
                                 "(linear analysis)", f"largest k with a cycle {rows[:, 0].max():.3f}, its amplitude "
                                 f"{min(r[1] for r in small):.2e}" if small else "none", len(small) > 0 and rows[:, 0].max() < kc))
-            checks.append(Check("harmonic balance vs simulation, k >= 0.15 (weakly non-linear)", "within a few percent",
+            checks.append(quote("harmonic balance vs simulation, k >= 0.15 (weakly non-linear)", "within a few percent",
                                 "max " + f"{max(sim_err):.3f}" if sim_err else "n/a", bool(sim_err) and max(sim_err) < 0.05))
             cont_err = max(abs(o["psi_amplitude"] - nl_amp) / o["psi_amplitude"] for o, nl_amp in
                            ((o, limit_cycles(m, k=o["value"], **BASE, **extra)[0]["psi_amplitude"]) for o in orbs[::5]))
-            checks.append(Check("continuation vs harmonic balance", "stated difference",
+            checks.append(quote("continuation vs harmonic balance", "stated difference",
                                 f"max relative difference {cont_err:.3f} (grows as the damping falls)", cont_err < 0.2))
         elif not extra.get("delta"):
-            from shimmy_sym.nonlinear import analysis as nl
             centre = []
             for k in ks:
-                pp, asl, K, d, ch = nl._split_params(m, {**BASE, **extra, "k": float(k)})
-                centre.append(float(nl._hb_H2(m, pp, asl, K, d, ch, np.array([1e-4]))[0][0]))
-            checks.append(Check("dry friction: centre position stable", "a finite disturbance is needed",
+                centre.append(float(equivalent_h2(m, np.array([1e-4]), {**BASE, **extra, "k": float(k)})[0]))
+            checks.append(quote("dry friction: centre position stable", "a finite disturbance is needed",
                                 f"H_2 > 0 at psi_o = 1e-4 for all {len(ks)} damping levels: {min(centre) > 0}; "
                                 f"unstable branch present: {bool(np.any(rows[:, 2] == 0))}",
                                 min(centre) > 0 and bool(np.any(rows[:, 2] == 0))))
         else:
             n3 = max((int(np.sum(rows[:, 0] == k)) for k in ks), default=0)
-            checks.append(Check("play: up to three limit cycles", "small stable, unstable, large stable (case 2)",
+            checks.append(quote("play: up to three limit cycles", "small stable, unstable, large stable (case 2)",
                                 f"max {n3} cycles at one damping level", n3 == 3))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[0].legend(fontsize=7)
@@ -142,8 +135,9 @@ def fig_6_26():
                         "alpha_sl, K and delta are chosen.", checks)
 
 
+@figure("6.27")
 def fig_6_27():
-    Check, FigureResult, plt, _ = _tools()
+    plt = pyplot()
     from shimmy_sym.nonlinear.periodic import periodic_orbit
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
@@ -168,13 +162,13 @@ def fig_6_27():
     ax.set_ylabel(r"$d\psi/d\underline{s}$")
     ax.set_zlabel(r"$\alpha'$")
     ax.set_title("Fig. 6.27: trajectories (blue: inside the tube -> rest, red: outside -> stable cycle)", fontsize=8)
-    checks = [Check("start inside the unstable cycle (tube)", "a rest position is attained",
+    checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
-              Check("start outside the tube", "the stable limit cycle is reached",
+              quote("start outside the tube", "the stable limit cycle is reached",
                     f"amplitudes {ends[2][2]:.4f}, {ends[3][2]:.4f} (harmonic balance {cyc[1]['psi_amplitude']:.4f})",
                     abs(ends[2][2] - ends[3][2]) < 1e-3 * ends[3][2] and ends[2][2] > 0),
-              Check("rest positions", "a line piece around the centre", f"|psi| <= {rest.max():.4f} rad",
+              quote("rest positions", "a line piece around the centre", f"|psi| <= {rest.max():.4f} rad",
                     0 < rest.max() < small)]
     return FigureResult("6.27", "Trajectories with dry friction: the separatrix tube",
                         "Solutions in the three-dimensional state space. System with non-linear tyre and dry friction "
@@ -184,8 +178,9 @@ def fig_6_27():
                         "alpha_sl chosen; initial yaw angles 0.7, 0.9, 1.2 and 2 x the unstable amplitude.", checks)
 
 
+@figure("6.28")
 def fig_6_28():
-    Check, FigureResult, plt, _ = _tools()
+    plt = pyplot()
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.1, alpha_sl=ALPHA_SL, K=0.001, delta=0.002)
     cyc = limit_cycles(m, **p)
@@ -203,9 +198,9 @@ def fig_6_28():
     ax.set_ylabel(r"$d\psi/d\underline{s}$")
     ax.set_title("Fig. 6.28: three limit cycles with play (black: harmonic balance, dashed unstable)", fontsize=9)
     stab = [c["stable"] for c in cyc]
-    checks = [Check("limit cycles with play (case 2)", "small stable, unstable, large stable", str(stab),
+    checks = [quote("limit cycles with play (case 2)", "small stable, unstable, large stable", str(stab),
                     stab == [True, False, True]),
-              Check("simulation from inside / outside the unstable cycle", "small cycle reached automatically; a "
+              quote("simulation from inside / outside the unstable cycle", "small cycle reached automatically; a "
                     "disturbance over the 'nose' reaches the large one", ", ".join(f"{a:.4f}" for a in amps),
                     amps[0] < cyc[1]["psi_amplitude"] < amps[3] and abs(amps[0] - amps[1]) < 0.1 * amps[0])]
     return FigureResult("6.28", "Three limit cycles with play",
@@ -215,8 +210,9 @@ def fig_6_28():
                         "Case 2's values are not printed: chosen so that three cycles exist.", checks)
 
 
+@figure("6.29")
 def fig_6_29():
-    Check, FigureResult, plt, _ = _tools()
+    plt = pyplot()
     from shimmy_sym.stability.tracing import trace
     m = model("trailing_wheel")
     speeds = np.linspace(0.3, 20, 28)
@@ -248,13 +244,13 @@ def fig_6_29():
             for dV in (1e-3, -1e-3):
                 cyc = limit_cycles(m, V=float(b + dV), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, psi_range=(1e-7, 1.0))
                 inside += [c["psi_amplitude"] for c in cyc if c["stable"]]
-        checks.append(Check(f"e = {e:g}: viscous limit amplitude at the linear boundaries",
+        checks.append(quote(f"e = {e:g}: viscous limit amplitude at the linear boundaries",
                             "shimmy arises beyond the critical speed / dies out at the higher boundary",
                             f"boundaries V = {', '.join(f'{b:.3f}' for b in bounds)}; amplitude 1e-3 inside: "
                             + ", ".join(f"{a:.4f}" for a in inside), bool(inside) and max(inside) < 0.01))
         if len(fric):
             stable_speeds = fric[fric[:, 2] == 1, 0]
-            checks.append(Check(f"e = {e:g}: dry friction", "smaller area of self-excitation",
+            checks.append(quote(f"e = {e:g}: dry friction", "smaller area of self-excitation",
                                 f"stable cycles up to V = {stable_speeds.max():.2f} (viscous only: "
                                 f"{visc[visc[:, 2] == 1, 0].max():.2f})", stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max()))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
@@ -270,8 +266,9 @@ def fig_6_29():
                         "e, K, alpha_sl chosen.", checks)
 
 
+@figure("6.30")
 def fig_6_30():
-    Check, FigureResult, plt, _ = _tools()
+    plt = pyplot()
     m = model("trailing_wheel")
     p = dict(e=0.0, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=0.002)
     speeds = np.linspace(1.0, 6.0, 11)
@@ -296,10 +293,10 @@ def fig_6_30():
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
     beat = [r["V"] for r in up if not r["synchronous"]]
     diff = max(abs(u["psi_max"] - d["psi_max"]) for u, d in zip(up, down[::-1]))
-    checks = [Check("synchronous range", "single frequency (the wheel's) near the free shimmy frequency",
+    checks = [quote("synchronous range", "single frequency (the wheel's) near the free shimmy frequency",
                     f"V = {', '.join(f'{v:g}' for v in sync)}", len(sync) >= 2),
-              Check("beat range", "two frequencies when detuned", f"V = {', '.join(f'{v:g}' for v in beat)}", len(beat) >= 2),
-              Check("hysteresis", "up and down sweeps differ", f"max difference of the upper envelope {diff:.3f} rad",
+              quote("beat range", "two frequencies when detuned", f"V = {', '.join(f'{v:g}' for v in beat)}", len(beat) >= 2),
+              quote("hysteresis", "up and down sweeps differ", f"max difference of the upper envelope {diff:.3f} rad",
                     diff > 0.01)]
     return FigureResult("6.30", "Response to wheel unbalance (third-order analogue)",
                         "The response of the tenth-order system, representing a light truck with non-linear tyre and "
@@ -308,7 +305,3 @@ def fig_6_30():
                         "r = 5 a; each speed 1500 a from the previous final state.",
                         "The book's 10th-order truck model is not given; the unbalance, radius and speeds are chosen.",
                         checks)
-
-
-NONLINEAR_FIGURES = {"6.25": fig_6_25, "6.26": fig_6_26, "6.27": fig_6_27, "6.28": fig_6_28, "6.29": fig_6_29,
-                     "6.30": fig_6_30}

@@ -1,0 +1,268 @@
+"""Sec. 6.2: the trailing wheel (Figs 6.2-6.4), with the low-speed detail 6.2b of the exact string."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from book.checks import quote
+from book.common import FigureResult, crossings, pyplot, within
+from book.registry import figure
+from book.settings import TW_BOX
+from shimmy_sym.numeric import model
+from shimmy_sym.plotting.charts import stability_chart
+from shimmy_sym.plotting.draw import shade
+from shimmy_sym.stability.tracing import trace, unstable_count
+
+__all__ = ["fig_6_2", "fig_6_3", "fig_6_4", "fig_6_2_low_speed"]
+
+
+@figure("6.2")
+def fig_6_2():
+    plt = pyplot()
+    st, sp = model("trailing_wheel"), model("trailing_wheel", "single_point")
+    vs = model("trailing_wheel", tyre="von_schlippe")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    levels = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+    # as in the book: the Von Schlippe areas shaded, the approximations as lines
+    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision)", color="0.25", resolution=90,
+                    frequency_labels=False, level_labels=False, **TW_BOX)
+    stability_chart(st, ax=ax, k=levels, shade=False, color="C3", label="straight tangent", **TW_BOX)
+    stability_chart(sp, ax=ax, k=levels, shade=False, color="C0", linestyle=":", frequency_labels=False,
+                    label="single point", **TW_BOX)
+    stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color="C2", linestyle="-.", frequency_labels=False,
+                    label=r"straight tangent, $\underline{k}=0.5$, $\underline{\kappa}^*=0.3$", **TW_BOX)
+    # iso path-frequency lines (text under Fig. 6.2): through each (V, e) passes the boundary of one damping
+    # level k*; its frequency there is omega_s^2 = a3/a1 (6.22).  H2 is quadratic in k: k* from 3 evaluations.
+    V, e = np.meshgrid(np.linspace(0.05, 20, 300), np.linspace(-1, 5, 300))
+    H = np.stack([st.hurwitz(V=V, e=e, k=k)[..., 1] for k in (0.0, 1.0, 2.0)])
+    c0, c2 = H[0], (H[2] - 2 * H[1] + H[0]) / 2
+    c1 = H[1] - H[0] - c2
+    with np.errstate(invalid="ignore", divide="ignore"):
+        disc = np.sqrt(c1 ** 2 - 4 * c2 * c0)
+        roots = np.stack([(-c1 - disc) / (2 * c2), (-c1 + disc) / (2 * c2)])
+    roots = np.where(roots >= 0, roots, np.inf)
+    kstar = np.min(roots, axis=0)
+    a = st.coefficients(V=V, e=e, k=np.where(np.isfinite(kstar), kstar, 0.0))
+    w = np.where(np.isfinite(kstar), np.sqrt(np.clip(a[..., 3] / a[..., 1], 0, None)), np.nan)
+    special = 1 / math.sqrt(3 * (1 + 0.5))
+    cs = ax.contour(V, e, w, levels=[0.1, 0.2, 0.3, special, 0.7], colors="C1", linewidths=0.6, linestyles="--")
+    ax.clabel(cs, fmt="%.2f", fontsize=6)
+    ax.legend(loc="upper right", fontsize=7)
+    ax.set_title("Fig. 6.2: trailing wheel, $c_\\psi = 0$, levels of $\\underline{k}$")
+    checks = []
+    sp6 = [b for b in trace(sp, k=0.6, **TW_BOX) if b.kind == "oscillatory"]
+    vmax = max((b.x.max() for b in sp6), default=0.0)
+    checks.append(quote("single point, k = 0.6: unstable area", "vanishes all together",
+                        f"{len(sp6)} oscillatory boundary, area up to V = {vmax:.2f}", len(sp6) == 0,
+                        "not reproduced: with a = 0, sigma = 4, kappa* = 0 (text under (6.13)) the area shrinks "
+                        "to the V -> 0 sliver -t < e < 0 of (6.21) only at k = 0.66 (V < 0.4)",
+                        known_disagreement=True))
+    st6 = [b for b in trace(st, k=0.6, **TW_BOX) if b.kind == "oscillatory"]
+    checks.append(quote("straight tangent, k = 0.6", "still unstable ('on the safe side')",
+                        f"{len(st6)} oscillatory boundaries", len(st6) > 0))
+    # the 0.47 line: points with a2/a0 = 1/(sigma (a + t)) lie on a straight line through (0, -t)
+    seg = cs.allsegs[3]
+    pts = np.concatenate(seg) if seg else np.zeros((0, 2))
+    slope, icpt = np.polyfit(pts[:, 0], pts[:, 1], 1)
+    resid = float(np.max(np.abs(pts[:, 1] - (slope * pts[:, 0] + icpt))))
+    checks.append(quote("iso-frequency curve 1/sqrt(sigma(1 + t))", "0.47, straight line from (0, -t)",
+                        f"{special:.4f}; fitted e = {slope:.4f} V {icpt:+.4f}, max deviation {resid:.1e}",
+                        within(special, 0.47, abs_=0.005) and abs(icpt + 0.5) < 0.01 and resid < 0.01,
+                        "contour of a 300 x 300 grid (e step 0.02): straightness to 0.01"))
+    checks += _von_schlippe_checks(st, sp, vs)
+    return FigureResult(
+        "6.2", "Trailing wheel: tyre models and steer damping",
+        "Areas of instability for the trailing wheel system of Fig.6.1 without steer stiffness at different "
+        "levels of viscous steer damping. Consequences of using different tyre models can be observed.",
+        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the dash-dot curve), "
+        "k = 0 ... 0.6; grey areas and black lines: Von Schlippe model (normalised forces, D-subdivision; thin "
+        "dotted where a curve only separates unstable regions), red: straight tangent with its path "
+        "frequencies, dotted blue: single point; orange dashed: iso path-frequency curves omega_s = sqrt(a2/a0) "
+        "(damping free, (6.22)).",
+        "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6); Von Schlippe with the normalised "
+        "force law (C_Falpha, t = 0.5 as the approximations).",
+        checks)
+
+
+VS_GRID = dict(V=np.linspace(0.05, 20, 100)[None, :], e=np.linspace(-1, 5, 100)[:, None])
+
+
+def _unstable_area(m, **p):
+    """Fraction of the Fig. 6.2 box (100 x 100 grid) that is unstable."""
+    return float(np.mean(unstable_count(m, **VS_GRID, **p) > 0))
+
+
+def _von_schlippe_checks(st, sp, vs):
+    """The text's comparison of the tyre models (below Fig. 6.2), measured on the unstable areas."""
+    checks = []
+    for k in (0.1, 0.3, 0.5):
+        A_st, A_vs, A_sp = (_unstable_area(m, k=k) for m in (st, vs, sp))
+        checks.append(quote(f"unstable area at k = {k}: straight tangent vs Von Schlippe",
+                            "tangent 'somewhat too strong'", f"box fractions {A_st:.3f} / {A_vs:.3f}", A_st > A_vs))
+        ok = A_vs > A_sp
+        checks.append(quote(f"unstable area at k = {k}: single point vs Von Schlippe", "single point 'too stable'",
+                            f"box fractions {A_sp:.3f} / {A_vs:.3f}", ok,
+                            "" if ok else "not at this light damping: the single point's area is larger (it "
+                            "reaches further right, e 0.4-2.3); 'too stable' holds from k = 0.3 on",
+                            known_disagreement=not ok))
+    # deviations are appreciable at low speed (high path frequency), small at high speed
+    dev = {}
+    for V in (1.0, 15.0):
+        e = np.linspace(-1, 5, 6001)
+        s_st, s_vs = unstable_count(st, V=V, e=e, k=0.3) > 0, unstable_count(vs, V=V, e=e, k=0.3) > 0
+        dev[V] = float(np.mean(s_st != s_vs) * 6.0)
+    checks.append(quote("tangent vs Von Schlippe, k = 0.3: e-range where the verdicts differ",
+                        "appreciable deviations at low V", f"V = 1: {dev[1.0]:.3f} a, V = 15: {dev[15.0]:.3f} a",
+                        dev[1.0] > 3 * dev[15.0]))
+    # kappa* = 0.3 improves the straight tangent model (k = 0.5)
+    ref = unstable_count(vs, **VS_GRID, k=0.5) > 0
+    miss = [float(np.mean((unstable_count(st, **VS_GRID, k=0.5, kappa=kap) > 0) != ref)) for kap in (0.0, 0.3)]
+    checks.append(quote("k = 0.5: straight tangent with kappa* = 0.3 vs Von Schlippe", "'a better result'",
+                        f"box fraction where the verdict differs from Von Schlippe: kappa* = 0: {miss[0]:.3f}, "
+                        f"0.3: {miss[1]:.3f}", miss[1] < miss[0]))
+    return checks
+
+
+@figure("6.3")
+def fig_6_3():
+    plt = pyplot()
+    st = model("trailing_wheel")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    stability_chart(st, ax=ax, k=0, shade=False, color="0.5", frequency_labels=False,
+                    label=r"$\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
+    stability_chart(st, ax=ax, kappa=0.3, k=[0, 0.1, 0.2, 0.25, 0.3], label=r"$\underline{\kappa}^*=0.3$", **TW_BOX)
+    vs = model("trailing_wheel", tyre="von_schlippe")
+    stability_chart(vs, ax=ax, k=[0.1, 0.2, 0.3], shade=False, color="C0", linestyle="--", frequency_labels=False,
+                    level_labels=False, label=r"Von Schlippe, $\underline{\kappa}^*=0$", **TW_BOX)
+    ax.plot([5.6], [0.0], "k*", ms=8)
+    ax.annotate("Example: V = 5.6, e = 0", (5.6, 0.0), xytext=(6, -12), textcoords="offset points", fontsize=7)
+    ax.legend(loc="upper right", fontsize=7)
+    ax.set_title(r"Fig. 6.3: tread-width damping $\underline{\kappa}^* = 0.3$, levels of $\underline{k}$")
+    checks = _example_checks(st)
+    lo = trace(st, x=("V", 1e-4, 20), y=("e", -1, 5), kappa=0.3, k=0.1)
+    ends = crossings(lo, "V", 1e-4)
+    expected = np.sort(np.roots([1, -0.5, 0.3 - 0.5]))
+    checks.append(quote("(6.21) boundary at V -> 0, kappa* = 0.3",
+                        "roots of kappa* + (e + t)(e - a) = 0: " + ", ".join(f"{x:.3f}" for x in expected),
+                        ", ".join(f"{x:.3f}" for x in ends), len(ends) == 2 and np.allclose(ends, expected, atol=2e-3)))
+    # not a claim of the text (which names k = 0.5 only, checked in Fig. 6.2): measured and reported
+    found = []
+    for k in (0.1, 0.2, 0.3):
+        ref = unstable_count(vs, **VS_GRID, k=k) > 0
+        miss = [float(np.mean((unstable_count(st, **VS_GRID, k=k, kappa=kap) > 0) != ref)) for kap in (0.0, 0.3)]
+        found.append(f"k = {k}: {miss[0]:.3f} -> {miss[1]:.3f}")
+    return FigureResult(
+        "6.3", "Trailing wheel: tread-width damping",
+        "Areas of instability for the trailing wheel system of Fig. 6.1 without steer stiffness. Influence of "
+        "tread width damping at different levels of viscous steer damping.",
+        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = 0 ... 0.3 (grey line: kappa* = k = 0); "
+        "blue dashed: Von Schlippe model (kappa* = 0) at k = 0.1, 0.2, 0.3.",
+        "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
+        "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "
+        "the tangent model) is " + ", ".join(found) + ": at these light damping levels kappa* = 0.3 does not "
+        "improve the tangent model (at k = 0.5 it does, Fig. 6.2).", checks)
+
+
+def _boundary_damping(st, V, e, **fixed):
+    """k on the stability boundary at (V, e) by bisection on H2 (the Example's 'k = 0.25')."""
+    lo, hi = 0.0, 2.0
+    for _ in range(80):
+        mid = 0.5 * (lo + hi)
+        if st.is_stable(V=V, e=e, k=mid, **fixed):
+            hi = mid
+        else:
+            lo = mid
+    return 0.5 * (lo + hi)
+
+
+def _example_checks(st):
+    checks = []
+    k = _boundary_damping(st, 5.6, 0.0, kappa=0.3)
+    a = st.coefficients(V=5.6, e=0.0, k=k, kappa=0.3)
+    ws = math.sqrt(a[3] / a[1])
+    checks.append(quote("Example: boundary damping at V = 5.6, e = 0, kappa* = 0.3", "k ~ 0.25", f"{k:.3f}",
+                        within(k, 0.25, abs_=0.025), "read from a chart in the book: 10 %"))
+    checks.append(quote("Example: path frequency there", "omega_s ~ 0.12", f"{ws:.3f}", within(ws, 0.12, abs_=0.005)))
+    return checks
+
+
+@figure("6.4")
+def fig_6_4():
+    plt = pyplot()
+    st = model("trailing_wheel")
+    box = dict(x=("V", 0.05, 20), y=("e", -2, 5))
+    fig, ax = plt.subplots(figsize=(7, 5))
+    stability_chart(st, ax=ax, c_psi=1, k=[0, 0.1, 0.2, 0.25, 0.3, 0.4], **box)
+    ax.plot([5.6], [0.0], "k*", ms=8)
+    ax.set_title(r"Fig. 6.4: steer stiffness $\underline{c}_\psi = 1$, levels of $\underline{k}$")
+    checks = []
+    a = st.coefficients(V=5.6, e=0.0, k=0.25, c_psi=1)
+    ws = math.sqrt(a[3] / a[1])
+    stable = bool(st.is_stable(V=5.6, e=0.0, k=0.25, c_psi=1))
+    checks.append(quote("Example: c_psi = 1, k = 0.25 at about the same point", "omega_s ~ 0.2",
+                        f"{ws:.3f} (point {'stable' if stable else 'unstable'})", within(ws, 0.2, abs_=0.01)))
+    div = [b for b in trace(st, c_psi=1, k=0.2, **box) if b.kind == "divergent"]
+    level = float(div[0].y.mean()) if div else float("nan")
+    checks.append(quote("divergent boundary", "e = -(t + c_psi) = -1.5", f"{level:.6f}",
+                        len(div) == 1 and np.allclose(div[0].y, -1.5, atol=1e-10)))
+    und = [b for b in trace(st, c_psi=1, k=0, **box) if b.kind == "oscillatory"]
+    ys = sorted(float(np.mean(b.y)) for b in und)
+    checks.append(quote("no damping: oscillatory area limited by the lines of (6.20)", "e = sigma + a = 4 (and e = -t)",
+                        ", ".join(f"{y:.4f}" for y in ys), len(ys) >= 1 and within(ys[-1], 4.0, abs_=1e-9)))
+    return FigureResult(
+        "6.4", "Trailing wheel: steer stiffness",
+        "Influence of steer stiffness c_psi on shimmy instability and on divergent instability at different "
+        "levels of steer damping without tread width damping.",
+        fig, "a = 1, sigma = 3, t = 0.5, kappa* = 0, c_psi = 1, k = 0 ... 0.4.",
+        "c_psi = 1 (the Example's value) and the damping levels are chosen.", checks)
+
+
+@figure("6.2b")
+def fig_6_2_low_speed():
+    from shimmy_sym.stability.dsubdivision import trace_delay
+    plt = pyplot()
+    ex, vs, st = model("trailing_wheel", tyre="exact_string"), model("trailing_wheel", tyre="von_schlippe"), \
+        model("trailing_wheel")
+    box = dict(x=("V", 0.1, 2.0), y=("e", -1, 5))
+    fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    checks = []
+    for ax, k in zip(axs, (0.0, 0.02)):
+        X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))
+        shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
+        curves = trace_delay(ex, **box, omega_max=80, n_omega=300, seed_grid=11, k=k)
+        for b in curves:
+            ax.plot(b.x, b.y, color="C3", lw=0.4, ls=":")
+            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color="C3", lw=1.0)
+        ax.set_xlim(0.1, 2.0)
+        ax.set_ylim(-1, 5)
+        ax.set_xlabel(r"$\underline{V}$ [-]")
+        ax.set_ylabel(r"$\underline{e}$ [-]")
+        ax.set_title(f"exact string, k = {k:g} (grey: unstable)", fontsize=9)
+        V = np.linspace(0.1, 2.0, 4000)
+        stable = {name: unstable_count(m, V=V, e=3.0, k=k) == 0 for name, m in (("exact", ex), ("VS", vs), ("tangent", st))}
+        windows = {n: int(np.sum(np.diff(s.astype(int)) == 1) + int(s[0])) for n, s in stable.items()}
+        text = ", ".join(f"{n}: {w}" for n, w in windows.items())
+        if k == 0.0:
+            checks.append(quote("k = 0, e = 3, V = 0.1-2: stable speed ranges", "alternating stable and unstable "
+                                "ranges with the exact theory (Stepan 1997); none for the tangent model (6.20)",
+                                text, windows["exact"] >= 5 and windows["tangent"] == 0,
+                                "Von Schlippe shows the same alternation"))
+        else:
+            cr = np.sort(np.concatenate([b.crossings("e", 3.0) for b in curves if b.kind == "oscillatory"]))
+            ch = V[:-1][np.diff(unstable_count(ex, V=V, e=3.0, k=k)) != 0]
+            ok = len(cr) == len(ch) and np.allclose(cr, ch, atol=2 * (V[1] - V[0]))
+            checks.append(quote(f"k = {k}: stable speed ranges along e = 3", "fewer with a little damping", text,
+                                windows["exact"] < 5))
+            checks.append(quote("D-subdivision crossings vs root counts along e = 3", "the same speeds",
+                                f"{len(cr)} traced, {len(ch)} count changes", ok))
+    fig.suptitle("Low speed (V < 2): exact stretched string, unstable areas and D-subdivision boundaries")
+    fig.tight_layout()
+    return FigureResult(
+        "6.2b", "Low-speed detail of Fig. 6.2 with the exact string",
+        "The text under Fig. 6.2: at small values of V (< ca. 2), at very low damping, alternative stable and "
+        "unstable ranges appear to arise when the exact theory is applied (Stepan 1997).", fig,
+        "a = 1, sigma = 3, t = 0.5 (exact string with the moment normalised to t), c_psi = kappa* = 0; "
+        "k = 0 and 0.02; shading by the argument-principle root count, red: D-subdivision stability boundaries.",
+        "Damping levels and the line e = 3 chosen.", checks)
+

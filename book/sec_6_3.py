@@ -1,0 +1,412 @@
+"""Sec. 6.3: yaw and lateral compliance of the wheel suspension (Figs 6.6-6.19)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from book.checks import quote
+from book.common import FigureResult, crossings, pyplot, within
+from book.registry import figure
+from book.settings import F_E, TABLE_DAMPING, YL_BOX
+from shimmy_sym.numeric import model
+from shimmy_sym.plotting.charts import stability_chart
+from shimmy_sym.stability.tracing import crossing_frequency, trace
+
+__all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
+           "fig_6_15", "fig_6_16", "fig_6_17", "fig_6_18", "fig_6_19", "points_a_b"]
+
+
+# ----------------------------------------------------------------------------- 6.6 - 6.8
+@figure("6.6")
+def fig_6_6():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, (ax, inset) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw=dict(width_ratios=[2, 1]))
+    stability_chart(yl, ax=ax, c_y=[1, 2, 4, 8], **TABLE_DAMPING, **YL_BOX)
+    ax.set_title(r"Fig. 6.6: lateral compliance, $\beta_{gyr} = 0$, levels of $\underline{c}_y$"
+                 "\n" r"damped: $\underline{k} = 0.25$, $\underline{\kappa}^* = 1$")
+    stability_chart(yl, ax=inset, c_y=[0.05, 2, 4, 8], frequency_labels=False, **YL_BOX)
+    inset.set_title("inset: no damping")
+    checks = []
+    # (6.50): undamped, stable for e > a + sigma when c_y > m (e + t) + 1/(e - a - sigma)
+    for cy in (8.0,):
+        # c_y = m(e + t) + 1/(e - 4)  <=>  m e^2 + (m t - 4 m - c_y) e + 1 + 4 c_y - 4 m t = 0
+        roots = np.roots([0.5, 0.5 * 0.5 - 0.5 * 4 - cy, 1 + cy * 4 - 0.5 * 0.5 * 4])
+        roots = np.sort(roots[np.isreal(roots)].real)
+        roots = roots[roots < YL_BOX["y"][2]]  # inside the chart
+        traced = crossings(trace(yl, c_y=cy, **YL_BOX), "V", 5.0)
+        traced = traced[traced > 4]
+        checks.append(quote(f"(6.50) c_y = {cy:g}: stable caster range above a + sigma",
+                            "c_y > m(e + t) + 1/(e - a - sigma): e in " + ", ".join(f"{r:.4f}" for r in roots),
+                            ", ".join(f"{r:.4f}" for r in traced),
+                            len(traced) == len(roots) and np.allclose(traced, roots, atol=1e-8)))
+    e = np.linspace(-1, 6, 701)
+    stable = e[yl.is_stable(e=e, V=10.0, c_y=0.01, **TABLE_DAMPING)]
+    ok = stable.size > 0 and stable.min() > -0.5 and stable.max() < 0
+    checks.append(quote("vanishing lateral stiffness (c_y = 0.01, damped, V = 10)",
+                        "narrow stable range of negative trail smaller than t",
+                        f"stable for e in [{stable.min():.2f}, {stable.max():.2f}]" if stable.size else "none", ok))
+    return FigureResult(
+        "6.6", "Yaw and lateral compliance: lateral stiffness",
+        "Influence of lateral suspension compliance with non-dimensional stiffness c_y on stability. Gyroscopic "
+        "couple and steer stiffness not regarded. Non-dimensional parameters: f = 0, m = 0.5, t = 0.5, sigma = 3.",
+        fig, "(6.43): a = 1, sigma = 3, t = 0.5, m = 0.5, zeta_h = 1; f = 0, beta_gyr = 0, c_psi = 0; "
+        "c_y = 1, 2, 4, 8; main: k = 0.25, kappa* = 1.0; inset: undamped, c_y = 0.05, 2, 4, 8.",
+        "Damping k = 0.25, kappa* = 1.0 is the level that reproduces Table 6.1 with Fig. 6.7; the c_y levels are chosen.",
+        checks)
+
+
+@figure("6.7")
+def fig_6_7():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    stability_chart(yl, ax=ax, beta=0.2, c_y=[1, 2, 4, 8], frequency="time", **TABLE_DAMPING, **YL_BOX)
+    ax.axhline(0.5, color="C3", lw=0.6)
+    curves = trace(yl, beta=0.2, c_y=2, **TABLE_DAMPING, **YL_BOX)
+    speeds = crossings(curves, "e", 0.5)
+    a = yl.coefficients(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)
+    omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
+    for V, w in zip(speeds, omega):
+        ax.plot([V], [0.5], "o", color="C3", ms=4)
+        ax.annotate(f"ω={w:.2f}", (V, 0.5), xytext=(2, -10), textcoords="offset points", fontsize=7, color="C3")
+    ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
+    table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
+    checks = []
+    for (Vp, wp), V, w in zip(table, speeds, omega):
+        checks.append(quote("Table 6.1 boundary speed / frequency at e = 0.5, c_y = 2", f"V = {Vp}, omega = {wp}",
+                            f"V = {V:.3f}, omega = {w:.3f}", within(V, Vp, rel=0.02) and within(w, wp, rel=0.01)))
+    return FigureResult(
+        "6.7", "Yaw and lateral compliance with gyroscopic coupling",
+        "Influence of lateral (camber) suspension compliance with gyroscopic coupling. Steer stiffness is equal to "
+        "zero. At increasing compliance 1/c_y a new area of oscillatory instability shows up while the original "
+        "area shrinks. Frequencies have been indicated for the case c_y = 2 at e = 0.5.",
+        fig, "(6.43) with beta_gyr = 0.2, c_psi = 0, f = 0, k = 0.25, kappa* = 1.0, c_y = 1, 2, 4, 8.",
+        "Damping not printed: k = 0.25, kappa* = 1.0 reproduces all of Table 6.1 (ERRATA.md: with the printed "
+        "a3 no damping does).", checks)
+
+
+@figure("6.8")
+def fig_6_8():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    box = dict(x=("V", 0.5, 30), y=("e", -1, 6))
+    stability_chart(yl, ax=ax, beta=0.2, c_y=[1, 2, 4, 8], frequency_labels=False, **box)
+    curves = trace(yl, beta=0.2, c_y=4, **box)
+    speeds = crossings(curves, "e", 0.0)
+    for name, V in zip("AB", speeds):
+        ax.plot([V], [0], "ko", ms=4)
+        ax.annotate(name, (V, 0), xytext=(3, 4), textcoords="offset points")
+    ax.set_title(r"Fig. 6.8: no damping, $\beta_{gyr} = 0.2$; A, B at $\underline{e} = 0$, $\underline{c}_y = 4$")
+    checks = [quote("point A (mode 1 stabilises)", "V = 9.05", f"{speeds[0]:.3f}", within(speeds[0], 9.05, rel=0.005)),
+              quote("point B (mode 2 destabilises)", "V = 11.2", f"{speeds[1]:.3f}", within(speeds[1], 11.2, rel=0.005))]
+    roots = yl.eigenvalues(e=0, V=6, beta=0.2, c_y=4)
+    w = np.sort(np.abs(roots[np.abs(roots.imag) > 0].imag))[::2]
+    checks.append(quote("V = 6: frequencies of modes 1 and 2 (Figs 6.22, 6.23)", "omega = 0.66 and 2.99",
+                        f"{w[0]:.4f}, {w[1]:.4f}", within(w[0], 0.66, abs_=0.005) and within(w[1], 2.99, abs_=0.005)))
+    return FigureResult(
+        "6.8", "No damping, gyroscopic coupling: points A and B",
+        "Influence of lateral (camber) suspension compliance with gyroscopic coupling. Steer stiffness is equal to "
+        "zero. Steer and tread damping equal to zero. Eigenvalues and eigenvectors of points A and B are analysed "
+        "in Figs. 6.22, 6.23.",
+        fig, "(6.43) with beta_gyr = 0.2, c_psi = 0, f = 0, k = kappa* = 0, c_y = 1, 2, 4, 8.",
+        "c_y of points A, B is not printed: c_y = 4 is the level whose boundary passes V = 9.05 at e = 0; "
+        "B and the two frequencies are then independent checks.", checks)
+
+
+# ----------------------------------------------------------------------------- 6.9 - 6.16
+@figure("6.9")
+def fig_6_9():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    e = np.linspace(-2, 6, 400)
+    V = 3.0
+    H = yl.hurwitz(e=e, V=V)
+    parabola = H[:, 1] / (0.5 ** 2 * V)  # (6.47): H2 / (m^2 V), from the derived model
+    fig, ax = plt.subplots(figsize=(7, 5))
+    ax.plot(e, parabola, "k", label=r"$H_2/(\underline{m}^2\underline{V})$ (model)")
+    checks = []
+    for cstar, style in ((0.5, "C0"), (2.0, "C1"), (-1.0, "C2")):
+        line = cstar * (4 - e)  # H4 = 0 where H2/(m^2 V) = c*(sigma + a - e), (6.48)
+        ax.plot(e, line, color=style, lw=0.8, label=f"$c^* = {cstar:g}$: line through $(\\sigma+a, 0)$")
+        # intersections are the zeros of H4 computed by the model with c_psi - c_y/m = c*
+        cy = 1.0
+        cpsi = cstar + cy / 0.5
+        roots = np.roots([1, -3.5 + cstar, -2 + 2 - 4 * cstar])  # (e+t)(e-4) + 2 = c*(4 - e)
+        roots = np.sort(roots[np.isreal(roots)].real)
+        H4 = yl.hurwitz(e=roots, V=V, c_y=cy, c_psi=cpsi)[:, 3] if len(roots) else np.array([])
+        scale = np.abs(yl.coefficients(e=roots, V=V, c_y=cy, c_psi=cpsi)).max(axis=-1) ** 4 if len(roots) else 1
+        for r in roots:
+            ax.plot([r], [cstar * (4 - r)], "o", color=style, ms=4)
+        checks.append(quote(f"parabola x line, c* = {cstar:g}: H4 of the model there", "0 (6.48)",
+                            f"max |H4|/scale = {np.max(np.abs(H4) / scale) if len(roots) else 0:.1e}",
+                            bool(np.all(np.abs(H4) / scale < 1e-12))))
+    ax.axhline(0, color="0.6", lw=0.5)
+    for v, lab in ((-0.5, "-t"), (4.0, r"$\sigma+a$")):
+        ax.axvline(v, color="0.6", lw=0.5, ls=":")
+        ax.annotate(lab, (v, ax.get_ylim()[0]), fontsize=7)
+    ax.set_ylim(-6, 10)
+    ax.set_xlabel(r"$\underline{e}$ [-]")
+    ax.legend(fontsize=7)
+    ax.set_title("Fig. 6.9: construction of the H4 = 0 points, (6.46)-(6.48)")
+    return FigureResult(
+        "6.9", "Hurwitz parabola construction",
+        "Establishing the ranges of stability using the conditions (6.46-48) which hold for the fifth-order system "
+        "without damping and gyroscopic coupling. The cases A-E correspond to those indicated in the stability "
+        "diagram of Fig.6.10.",
+        fig, "(6.43), no damping, beta_gyr = 0; the parabola is H2/(m^2 V) evaluated from the derived model at V = 3 "
+        "(V drops out); lines of slope -c* through (sigma + a, 0).",
+        "c* values 0.5, 2, -1 chosen to show intersections on both sides.", checks)
+
+
+@figure("6.10")
+def fig_6_10():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    cy = 1.0  # c_y/m = 2 as in the caption's example
+    box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
+    stability_chart(yl, ax=ax, c_y=cy, V=3.0, frequency_labels=False, **box)
+    top = ax.secondary_xaxis("top", functions=(lambda c: c - cy / 0.5, lambda c: c + cy / 0.5))
+    top.set_xlabel(r"effective yaw stiffness $\underline{c}_\psi^* = \underline{c}_\psi - \underline{c}_y/\underline{m}$ (6.54)")
+    ax.axvline(cy / 0.5, color="C0", lw=0.6, ls=":")
+    ax.set_title(r"Fig. 6.10: no damping, no gyro, $\underline{c}_y/\underline{m} = 2$", pad=28)
+    c1 = trace(yl, c_y=cy, V=3.0, **box)
+    c2 = trace(yl, c_y=cy, V=12.0, **box)
+    same = len(c1) == len(c2) and all(np.allclose(np.sort(a.crossings("c_psi", 1.0)), np.sort(b.crossings("c_psi", 1.0)))
+                                      for a, b in zip(sorted(c1, key=len), sorted(c2, key=len)))
+    checks = [quote("undamped, no gyro: boundaries independent of speed", "(6.46)-(6.48) contain no V",
+                    f"V = 3 and V = 12: {len(c1)} and {len(c2)} curves, same crossings at c_psi = 1", same)]
+    vertical = crossings(c1, "e", 2.0)
+    checks.append(quote("H4 factor c* = c_psi - c_y/m: a boundary at c_psi = c_y/m", "c_psi = 2",
+                        ", ".join(f"{v:.6f}" for v in vertical), bool(np.any(np.abs(vertical - 2.0) < 1e-9))))
+    div = [b for b in c1 if b.kind == "divergent"]
+    ok = len(div) == 1 and np.allclose(div[0].y, -(div[0].x + 0.5), atol=1e-9)
+    checks.append(quote("divergent boundary (6.46)", "e = -(c_psi + t)", "traced line e + c_psi + 0.5 = 0", ok))
+    return FigureResult(
+        "6.10", "Effective-stiffness stability diagram",
+        "Basic stability diagram according to conditions (6.46-48) for the fifth-order system without damping and "
+        "gyroscopic coupling. The diagram hold in general, the case with c_y/m = 2 is an example, note: m = 0.5.",
+        fig, "(6.43), no damping, beta_gyr = 0, c_y = 1 (c_y/m = 2); abscissa c_psi, top axis c_psi* of (6.54).",
+        "Drawn for c_psi >= 0 (the text's extension to c_y* left of the shifted axis is not drawn).", checks)
+
+
+def _cpsi_figure(number, beta, damping, title, caption):
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
+    speeds = [3.0] if (not damping and beta == 0) else [2.0, 5.0, 10.0]
+    stability_chart(yl, ax=ax, c_y=1.0, beta=beta, V=speeds, frequency_labels=False, **damping, **box)
+    ax.axvline(2.0, color="C0", lw=0.6, ls=":")
+    ax.set_title(title)
+    d = ", ".join(f"{k} = {v:g}" for k, v in damping.items()) or "no damping"
+    checks = []
+    if damping:
+        # the text: damping makes the high-stiffness part (c_psi > c_y/m) vanish at sufficient damping
+        cpsi, e = np.meshgrid(np.linspace(2.5, 6, 60), np.linspace(-0.4, 3.9, 60))
+        frac = {V: float(np.mean(~yl.is_stable(c_psi=cpsi, e=e, c_y=1.0, beta=beta, V=V, **damping))) for V in speeds}
+        checks.append(quote("unstable share of c_psi in [2.5, 6], -t < e < sigma + a", "shrinks with damping",
+                            ", ".join(f"V={V:g}: {f:.0%}" for V, f in frac.items()), True,
+                            "reported, compare across Figs 6.11-6.16"))
+    return FigureResult(number, title.split(":")[1].strip() if ":" in title else title, caption, fig,
+                        f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; speeds V = "
+                        + ", ".join(f"{v:g}" for v in speeds) + ".",
+                        "c_y and the damping levels are not printed; chosen.", checks)
+
+
+# Figs 6.11-6.16: the diagram of Fig. 6.10 with c_psi along the abscissa: (beta_gyr, damping, title, caption)
+_CPSI_FIGURES = {
+    "6.11": (0.0, {}, r"Fig. 6.11: $\underline{c}_\psi$ abscissa, no damping or gyro",
+             "Stability diagram according to Fig. 6.10 with steer stiffness along abscissa, at a fixed value of "
+             "the lateral stiffness, without damping or gyroscopic coupling."),
+    "6.12": (0.0, dict(k=0.1, kappa=0.3), r"Fig. 6.12: some damping, levels of $\underline{V}$",
+             "Same as Fig.6.11 but with some damping. Areas of instability at different levels of speed."),
+    "6.13": (0.0, dict(k=0.3, kappa=1.0), r"Fig. 6.13: more damping, levels of $\underline{V}$",
+             "Same as Fig.6.12 but with more damping."),
+    "6.14": (0.2, {}, r"Fig. 6.14: gyroscopic coupling, no damping",
+             "Diagram for the case of Fig.6.11 but with gyroscopic coupling. Areas of instability at "
+             "different levels of speed."),
+    "6.15": (0.2, dict(k=0.1, kappa=0.3), r"Fig. 6.15: gyroscopic coupling, some damping",
+             "Same as Fig. 6.14 but with some damping."),
+    "6.16": (0.2, dict(k=0.3, kappa=1.0), r"Fig. 6.16: gyroscopic coupling, more damping",
+             "Same as Fig. 6.15 but with more damping."),
+}
+
+
+def _register_cpsi_figure(number):
+    beta, damping, title, caption = _CPSI_FIGURES[number]
+
+    def build():
+        return _cpsi_figure(number, beta, damping, title, caption)
+
+    build.__name__ = build.__qualname__ = "fig_" + number.replace(".", "_")
+    return figure(number)(build)
+
+
+fig_6_11, fig_6_12, fig_6_13, fig_6_14, fig_6_15, fig_6_16 = (_register_cpsi_figure(n) for n in _CPSI_FIGURES)
+
+
+# ----------------------------------------------------------------------------- 6.17 - 6.19
+
+
+def _cpsi_functions(e, m=0.4, c_y=1.0, a=1.0, sigma=3.0, t=0.5):
+    """The printed (6.55), (6.58), (6.59), drawn for comparison with the traced boundaries."""
+    c1 = -(e + t)
+    c2 = (1 - e * c_y) / (m * (sigma + a)) + c_y / m + c_y * e * (sigma + a) - c_y * e ** 2 - t
+    c3 = c_y * (e + t) * (1 - e * m * t) / (m * t)
+    return c1, c2, c3
+
+
+def points_a_b():
+    """Points A and B of Fig. 6.17: on the low- and high-stiffness boundaries at e = 1 (chosen).
+
+    The boundaries there are c_psi2 and c_psi3 of (6.58)-(6.59); that they are the model's boundaries is
+    checked in :func:`fig_6_17` (stable set of the model equals the printed conditions).
+    """
+    cp = _cpsi_functions(1.0, **F_E)
+    lo, hi = sorted([cp[1], cp[2]])
+    return dict(e=1.0, c_psi=lo), dict(e=1.0, c_psi=hi)
+
+
+@figure("6.17")
+def fig_6_17():
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    fig, ax = plt.subplots(figsize=(7, 5))
+    box = dict(x=("e", -1.5, 6), y=("c_psi", -2, 8))
+    # f = e ties two model parameters together, which is not a plane of two independent parameters;
+    # the chart is the model's stability verdict on a grid along e = f, compared with the printed functions.
+    E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))
+    st = yl.is_stable(e=E, f=E, c_psi=C, V=3.0, **F_E)
+    ax.contourf(E, C, ~st, levels=[0.5, 1.5], colors=["0.6"], alpha=0.4)
+    e = np.linspace(-1.5, 6, 400)
+    c1, c2, c3 = _cpsi_functions(e, **F_E)
+    for c, lab, col in ((c1, r"$c_{\psi1}$ (6.55)", "C3"), (c2, r"$c_{\psi2}$ (6.58)", "C0"), (c3, r"$c_{\psi3}$ (6.59)", "C1")):
+        ax.plot(e, c, color=col, lw=1, label=lab)
+    iz2 = 1 / 0.4
+    e1, e2, e3 = -iz2 / 4, 0.5 / (1.0 * 4.5), iz2 / 0.5
+    for name, x in (("e1", e1), ("e2", e2), ("e3", e3)):
+        ax.axvline(x, color="0.5", lw=0.5, ls=":")
+        ax.annotate(name, (x, -1.9), fontsize=7)
+    A, B = points_a_b()
+    for name, p in (("A", A), ("B", B)):
+        ax.plot([p["e"]], [p["c_psi"]], "ko", ms=4)
+        ax.annotate(name, (p["e"], p["c_psi"]), xytext=(3, 3), textcoords="offset points")
+    ax.set_xlim(-1.5, 6)
+    ax.set_ylim(-2, 8)
+    ax.set_xlabel(r"$\underline{e} = \underline{f}$ [-]")
+    ax.set_ylabel(r"$\underline{c}_\psi$ [-]")
+    ax.legend(fontsize=7)
+    ax.set_title(r"Fig. 6.17: $\underline{f} = \underline{e}$, no damping or gyro")
+    # checks: the model's stability verdict equals the printed conditions (6.55)-(6.57) on the grid
+    C1, C2, C3 = _cpsi_functions(E, **F_E)
+    printed = (C > C1) & (C > np.minimum(C2, C3)) & (C < np.maximum(C2, C3))
+    agree = float(np.mean(printed == st))
+    checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of 90 000 grid points agree",
+                    agree == 1.0)]
+    c1e, c2e, c3e = (np.array(x) for x in _cpsi_functions(np.array([e1, e2, e3]), **F_E))
+    checks.append(quote("(6.60) e1 = -i_z^2/(sigma + a)", f"{e1:.4f}", f"c_psi1 - c_psi2 = {c1e[0] - c2e[0]:.1e}",
+                        abs(c1e[0] - c2e[0]) < 1e-12))
+    checks.append(quote("(6.61) e2 = t/(c_y(sigma + a + t))", f"{e2:.4f}", f"c_psi2 - c_psi3 = {c2e[1] - c3e[1]:.1e}",
+                        abs(c2e[1] - c3e[1]) < 1e-12))
+    checks.append(quote("(6.62) e3 = i_z^2/t", f"{e3:.4f}", f"c_psi3 = {c3e[2]:.1e}", abs(c3e[2]) < 1e-12))
+    checks.append(quote("instability between -t < e < sigma + a", "always an unstable c_psi range",
+                        "yes" if all((~st[:, j]).any() for j in range(300) if -0.5 < E[0, j] < 4) else "no",
+                        all((~st[:, j]).any() for j in range(300) if -0.5 < E[0, j] < 4)))
+    return FigureResult(
+        "6.17", "c.g. behind the steer axis, f = e",
+        "Basic stability diagram for the case f = e (c.g. distance e behind steer axis). Steer and tread damping are "
+        "equal to zero. Gyroscopic coupling is disregarded. The functions c_psi_i(e) are defined by Eqs. (6.55, "
+        "6.58, 6.59). Eigenvalues and eigenvectors of points A and B are analysed in Figs. 6.18, 6.19.",
+        fig, "(6.43) with f = e, m = 0.4, c_y = 1, k = kappa* = beta_gyr = 0; V = 3 (the conditions are speed "
+        "independent). Grey: unstable by the model; lines: the printed functions.",
+        "m = 0.4 and c_y = 1 are chosen (Besselink's values are not in the text; (6.56) requires m < 0.5). "
+        "A and B are taken at e = 1 on the two boundaries.", checks)
+
+
+def _modes_along_speed(point, speeds):
+    """Real part, frequency, |ybar/(a psi)| and phase of both oscillatory modes along V (non-dimensional)."""
+    yl = model("yaw_lateral")
+    rows = []
+    for V in speeds:
+        modes = [m for m in yl.mode_shapes(V=V, f=point["e"], **point, **F_E) if m["root"].imag > 1e-9]
+        modes.sort(key=lambda m: m["root"].imag)
+        for i, mode in enumerate(modes[:2]):
+            r = mode["root"]
+            ratio = mode["shape"]["ybar"] / mode["shape"]["psi"]
+            rows.append((V, i + 1, r.real, r.imag, abs(ratio), math.degrees(np.angle(ratio))))
+    return np.array(rows)
+
+
+def _modes_figure(number, name, point):
+    plt = pyplot()
+    speeds = np.linspace(0.5, 10, 40)
+    rows = _modes_along_speed(point, speeds)
+    fig, axs = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
+    for mode, style in ((1, "C0"), (2, "C1")):
+        r = rows[rows[:, 1] == mode]
+        axs[0, 0].plot(r[:, 0], -r[:, 2] / np.hypot(r[:, 2], r[:, 3]), color=style, label=f"mode {mode}")
+        axs[0, 1].plot(r[:, 0], r[:, 3], color=style)
+        axs[1, 0].plot(r[:, 0], r[:, 4], color=style)
+        # a real mode shape has phase 0 or 180 deg: unwrap so rounding does not flip it to -180
+        axs[1, 1].plot(r[:, 0], np.degrees(np.unwrap(np.radians(r[:, 5]))), color=style)
+    axs[0, 0].set_ylabel("damping ratio [-]")
+    axs[0, 1].set_ylabel(r"frequency $\underline{\omega}$ [-]")
+    axs[1, 0].set_ylabel(r"$|\bar{y}/(a\psi)|$ [-]")
+    axs[1, 1].set_ylabel(r"phase of $\bar{y}$ w.r.t. $\psi$ [deg]")
+    for ax in axs[1]:
+        ax.set_xlabel(r"$\underline{V}$ [-]")
+    axs[0, 0].legend(fontsize=7)
+    fig.suptitle(f"Fig. {number}: modes along speed, point {name} of Fig. 6.17 "
+                 f"(e = f = {point['e']:g}, c_psi = {point['c_psi']:.3f})")
+    fig.tight_layout()
+    return fig, rows
+
+
+def _mode_checks(rows, boundary_mode):
+    r = rows[rows[:, 1] == boundary_mode]
+    other = rows[rows[:, 1] != boundary_mode]
+    return [quote(f"mode {boundary_mode} stays on the boundary as V changes", "damping remains zero",
+                  f"max |Re| = {np.max(np.abs(r[:, 2])):.1e}", bool(np.max(np.abs(r[:, 2])) < 1e-6)),
+            quote("the other mode", "positive damping, changing with speed",
+                  f"Re in [{other[:, 2].min():.3f}, {other[:, 2].max():.3f}]", bool(np.all(other[:, 2] < 0)))]
+
+
+@figure("6.18")
+def fig_6_18():
+    A, _ = points_a_b()
+    fig, rows = _modes_figure("6.18", "A", A)
+    res = FigureResult("6.18", "Modes along speed, case A", "Natural frequencies, damping and mode shapes for Case A of "
+                       "Fig.6.17.", fig, f"Fig. 6.17's system at point A (e = f = 1, c_psi = {A['c_psi']:.4f}), "
+                       "V = 0.5 ... 10; amplitude ratio as |ybar/(a psi)| (non-dimensional instead of y* = y/r_ref).",
+                       "As Fig. 6.17.", _mode_checks(rows, 1))
+    _, rows_b = _modes_figure_cached()
+    fa = rows[rows[:, 1] == 1]
+    fb = rows_b[rows_b[:, 1] == 2]
+    res.checks.append(quote("A's mode 1 vs B's mode 2", "lower frequency, larger |y/psi|",
+                            f"omega {fa[:, 3].mean():.3f} vs {fb[:, 3].mean():.3f}; ratio {fa[:, 4].mean():.2f} vs "
+                            f"{fb[:, 4].mean():.2f}", bool(fa[:, 3].mean() < fb[:, 3].mean() and
+                                                             fa[:, 4].mean() > fb[:, 4].mean())))
+    return res
+
+
+_CACHE = {}
+
+
+def _modes_figure_cached():
+    if "B" not in _CACHE:
+        _, B = points_a_b()
+        _CACHE["B"] = _modes_figure("6.19", "B", B)
+    return _CACHE["B"]
+
+
+@figure("6.19")
+def fig_6_19():
+    _, B = points_a_b()
+    fig, rows = _modes_figure_cached()
+    return FigureResult("6.19", "Modes along speed, case B", "Natural frequencies, damping and mode shapes for Case B of "
+                        "Fig.6.17.", fig, f"Fig. 6.17's system at point B (e = f = 1, c_psi = {B['c_psi']:.4f}), "
+                        "V = 0.5 ... 10.", "As Fig. 6.17.", _mode_checks(rows, 2))

@@ -1,0 +1,184 @@
+"""Sec. 6.4: the energy flow and the zero-energy circles (Figs 6.20-6.21), with the tyre frequency responses
+the chapter refers to (Figs 5.23-5.27)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from book.checks import quote
+from book.common import FigureResult, pyplot
+from book.registry import figure
+from book.sec_6_3 import points_a_b
+from book.settings import F_E
+from shimmy_sym.numeric import model
+
+__all__ = ["fig_6_20", "fig_6_21", "fig_tyre_responses"]
+
+
+@figure("6.20")
+def fig_6_20():
+    from shimmy_sym.energy import zero_energy_circle
+    plt = pyplot()
+    fig, ax = plt.subplots(figsize=(7, 6))
+    th = np.linspace(0, 2 * np.pi, 400)
+    lams = (6.0, 12.0, 24.0, 60.0)
+    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
+              "exact_string": ("C2", "-.")}
+    checks = []
+    through = []
+    for tyre, (col, ls) in styles.items():
+        for lam in lams:
+            xc, yc, r = zero_energy_circle(tyre, lam)
+            ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, ls=ls, lw=0.9,
+                    label=tyre.replace("_", " ") if lam == lams[0] else None)
+            if tyre == "straight_tangent":
+                ax.annotate(f"λ={lam:g}a", (xc, yc - r), fontsize=7, xytext=(0, -9), textcoords="offset points")
+            through.append(abs(np.hypot(-4 - xc, yc) - r))
+    checks.append(quote("every circle passes through (-(sigma + a), 0)", "all thin-tyre models (text of 6.4.1)",
+                        f"max distance {max(through):.1e} over {len(through)} circles", max(through) < 1e-10))
+    st_t = [abs(np.hypot(0.5 - xc, yc) - r) for xc, yc, r in (zero_energy_circle("straight_tangent", L) for L in lams)]
+    checks.append(quote("straight tangent circles pass through (t, 0)", "text under (6.75)",
+                        f"max distance {max(st_t):.1e}", max(st_t) < 1e-10))
+    dev = [float(np.hypot(*(np.array(zero_energy_circle("von_schlippe", L)[:2])
+                            - np.array(zero_energy_circle("straight_tangent", L)[:2])))) for L in lams]
+    checks.append(quote("straight tangent vs Von Schlippe", "deviate more when the wavelength becomes smaller",
+                        "centre distance " + ", ".join(f"{d:.2f}" for d in dev) + " at lambda = 6, 12, 24, 60 a",
+                        dev == sorted(dev, reverse=True)))
+    ax.plot([-4, 0.5], [0, 0], "ko", ms=3)
+    ax.set_aspect("equal")
+    ax.set_xlim(-9, 5)
+    ax.set_ylim(-12, 8)
+    ax.axhline(0, color="0.7", lw=0.5)
+    ax.axvline(0, color="0.7", lw=0.5)
+    ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
+    ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
+    ax.legend(fontsize=7, loc="lower right")
+    ax.set_title("Fig. 6.20: zero-energy circles (inside: energy flows in)")
+    return FigureResult(
+        "6.20", "Zero-energy circles of three tyre models",
+        "Mode shape plot (amplitude ratio eta, phase xi) with Besselink's zero energy circles for different "
+        "wavelengths and tyre model approximations, indicating mode shapes for which shimmy begins to show up "
+        "(instability occurs if at a particular value of the motion wavelength lambda the phasor end point gets "
+        "inside the corresponding circle). At smaller wavelengths the circle belonging to the straight tangent "
+        "approximation begins to appreciably deviate from the exact or Von Schlippe representation.",
+        fig, "a = 1, sigma = 3, t = 0.5; lambda = 6, 12, 24, 60 a; circles from the tyre frequency responses "
+        "(shimmy_sym.energy); Von Schlippe and exact string with forces normalised to C_Falpha and t.",
+        "The wavelengths are chosen.", checks)
+
+
+@figure("6.21")
+def fig_6_21():
+    from shimmy_sym.energy import mode_phasors
+    plt = pyplot()
+    yl = model("yaw_lateral")
+    A, B = points_a_b()
+    speeds = (2.0, 4.0, 6.0, 8.0)
+    th = np.linspace(0, 2 * np.pi, 300)
+    fig, axs = plt.subplots(1, 2, figsize=(10, 5))
+    checks = []
+    for ax, (name, pt, boundary_mode) in zip(axs, (("A", A, 1), ("B", B, 2))):
+        on, off, shapes = [], [], []
+        for n, V in enumerate(speeds):
+            modes = sorted(mode_phasors(yl, V=V, f=pt["e"], **pt, **F_E), key=lambda m: m["root"].imag)
+            for idx, md in enumerate(modes, start=1):
+                xc, yc, r = md["circle"]
+                x, y = md["eta"] * math.cos(md["xi"]), md["eta"] * math.sin(md["xi"])
+                col = f"C{n}"
+                if idx == boundary_mode:
+                    ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, lw=0.8,
+                            label=f"V = {V:g}, λ = {md['wavelength']:.1f} a")
+                    on.append(abs(math.hypot(x - xc, y - yc) - r) / r)
+                    shapes.append(md["eta"] * np.exp(1j * md["xi"]))
+                    ax.plot([0, x], [0, y], color=col, lw=1.5)
+                    ax.plot([x], [y], "o", color=col, ms=4)
+                else:
+                    off.append(math.hypot(x - xc, y - yc) / r)   # outside: > 1 (its own circle, not drawn)
+                    ax.plot([x], [y], "x", color=col, ms=5)
+        checks.append(quote(f"case {name}: mode {boundary_mode} on the zero-energy circles", "phasor end point remains "
+                            "on the (changing) circles", f"max |distance - radius| / radius = {max(on):.1e}",
+                            max(on) < 1e-6))
+        checks.append(quote(f"case {name}: the other mode", "outside the circles (stable)",
+                            f"min distance / radius = {min(off):.3f}", min(off) > 1.0))
+        if name == "A":
+            spread = float(np.max(np.abs(np.array(shapes) - shapes[0])) / abs(shapes[0]))
+            checks.append(quote("case A: mode 1 shape", "remains unchanged when the speed is varied",
+                                f"relative change over V = 2 ... 8: {spread:.1e}", spread < 1e-6))
+        ax.plot([-4], [0], "ko", ms=3)
+        ax.axhline(0, color="0.7", lw=0.5)
+        ax.axvline(0, color="0.7", lw=0.5)
+        ax.set_aspect("equal")
+        ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
+        ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
+        ax.set_title(f"case {name} (c_psi = {pt['c_psi']:.3f}): mode {boundary_mode} (o), other mode (x)", fontsize=9)
+        ax.legend(fontsize=7, loc="lower left")
+    fig.suptitle("Fig. 6.21: zero-energy circles and mode phasors for cases A and B of Fig. 6.17")
+    fig.tight_layout()
+    return FigureResult(
+        "6.21", "Zero-energy circles for cases A and B",
+        "Zero energy circles for the cases A and B of Fig.6.17 indicating the mode shape of mode 1 at the "
+        "boundary of stability in case A and the same for mode 2 in case B.", fig,
+        "Fig. 6.17's system (f = e = 1, straight tangent, no damping, no gyroscopic coupling), points A and B "
+        "of Figs 6.18-6.19; phasors from the eigenvectors (Model.mode_shapes), circles of each mode's wavelength.",
+        "Speeds V = 2, 4, 6, 8 chosen; the other mode's own circle is not drawn (its distance is checked).", checks)
+
+
+@figure("5.27")
+def fig_tyre_responses():
+    from shimmy_sym.energy import tyre_response
+    plt = pyplot()
+    lam = np.geomspace(3, 300, 1500)
+    w = 2 * np.pi / lam
+    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
+              "exact_string": ("C2", "-.")}
+    fig, axs = plt.subplots(2, 3, figsize=(12, 7))
+    resp = {tyre: tyre_response(tyre, w) for tyre in styles}
+    st_kappa = resp["straight_tangent"][2] - 0.3 * 1j * w          # + M_z* of (6.5) with kappa* = 0.3
+    for row, (label, idx) in enumerate(((r"$F_y/(C_{F\alpha}\psi)$", 0), (r"$M_z/(C_{F\alpha} a\psi)$", 2))):
+        for tyre, (col, ls) in styles.items():
+            H = resp[tyre][idx]
+            axs[row, 0].semilogx(lam, np.abs(H), color=col, ls=ls, label=tyre.replace("_", " "))
+            axs[row, 1].semilogx(lam, np.degrees(np.unwrap(np.angle(H))), color=col, ls=ls)
+            axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
+        if idx == 2:
+            axs[row, 0].semilogx(lam, np.abs(st_kappa), color="C1", lw=0.8, label=r"tangent + $\kappa^*=0.3$")
+            axs[row, 2].plot(st_kappa.real, st_kappa.imag, color="C1", lw=0.8)
+        axs[row, 0].set_ylabel("amplitude " + label)
+        axs[row, 1].set_ylabel("phase [deg]")
+        axs[row, 2].set_xlabel("Re")
+        axs[row, 2].set_ylabel("Im " + label)
+        axs[row, 2].set_aspect("equal", adjustable="datalim")
+    for ax in axs[:, :2].ravel():
+        ax.set_xlabel(r"wavelength $\lambda/a$")
+    axs[0, 0].legend(fontsize=7)
+    axs[1, 0].legend(fontsize=7)
+    fig.suptitle("Tyre responses to a yaw oscillation about the wheel centre (sigma = 3a, t = 0.5a)")
+    fig.tight_layout()
+    checks = []
+    long = max(abs(resp[t][i][-1] - resp["straight_tangent"][i][-1]) for t in styles for i in (0, 2))
+    checks.append(quote("long wavelengths (lambda = 300 a)", "all thin-tyre models agree",
+                        f"max difference {long:.1e} (per C_Falpha)", long < 5e-3))
+    steady = [tyre_response(t, 1e-6)[i] for t in styles for i in (0, 2)]
+    checks.append(quote("steady state (lambda -> inf)", "F_y = C_Falpha psi, M_z = -t C_Falpha psi",
+                        f"max deviation {max(abs(s - (1 if k % 2 == 0 else -0.5)) for k, s in enumerate(steady)):.1e}",
+                        max(abs(s - (1 if k % 2 == 0 else -0.5)) for k, s in enumerate(steady)) < 1e-4))
+    for tyre in ("von_schlippe", "exact_string"):
+        M = np.abs(resp[tyre][2])
+        dip = float(lam[np.argmin(np.where(lam < 40, M, np.inf))])
+        checks.append(quote(f"{tyre}: aligning-moment dip", "near lambda = 12a for sigma = 3a (kinematic shimmy)",
+                            f"lambda = {dip:.2f} a, |M_z| = {M.min():.3f}", 10.0 <= dip <= 14.0))
+    dev = float(np.max(np.abs(resp["exact_string"][2] - resp["von_schlippe"][2])[lam >= 6]) / 0.5)
+    checks.append(quote("Von Schlippe vs exact string", "'almost exact'",
+                        f"max |M_z difference| / (t C_Falpha) for lambda >= 6a: {dev:.3f}", dev < 0.05))
+    sel = (lam >= 8) & (lam <= 40)
+    err0 = float(np.max(np.abs(resp["straight_tangent"][2] - resp["exact_string"][2])[sel]))
+    err1 = float(np.max(np.abs(st_kappa - resp["exact_string"][2])[sel]))
+    checks.append(quote("straight tangent + kappa* = 0.3 (C_Mphi = 0.6 a C_Malpha)",
+                        "improved aligning torque response (text under Fig. 6.2, Fig. 5.27)",
+                        f"max |M_z error| vs exact string for lambda = 8-40 a: {err0:.3f} -> {err1:.3f}", err1 < err0))
+    return FigureResult(
+        "5.27", "Tyre frequency responses (the chapter's reference to Figs 5.23-5.27)",
+        "Side force and aligning torque responses of the four tyre models to a yaw oscillation of the wheel "
+        "about its centre, against wavelength: amplitude, phase and Nyquist form.", fig,
+        "a = 1, sigma = 3, t = 0.5; shimmy_sym.energy.tyre_response (Von Schlippe and exact string normalised to "
+        "C_Falpha and t).", "Wavelength range 3-300 a chosen.", checks)
