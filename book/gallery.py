@@ -1,6 +1,7 @@
 """Build the reproduced figures and write the gallery page (``make figures``).
 
-:func:`build` runs the figure functions of :data:`book.figures.FIGURES`, writes PNG and SVG files;
+:func:`build` runs the figure functions of :data:`FIGURES` (every section's registered figures, in gallery
+order), writes PNG and SVG files;
 :func:`write_gallery` writes the Markdown page (each figure beside the book's caption, its parameters and
 the checked numbers); :func:`main` is the command line ``python -m book.figures``.
 """
@@ -9,10 +10,23 @@ from __future__ import annotations
 import argparse
 from pathlib import Path
 
+from book import sec_6_2, sec_6_3, sec_6_4, sec_6_5  # noqa: F401 (importing a section registers its figures)
 from book.common import pyplot
-from book.figures import FIGURES
+from book.registry import REGISTRY
 
-__all__ = ["build", "write_gallery", "main"]
+__all__ = ["FIGURES", "GALLERY_ORDER", "build", "write_gallery", "main"]
+
+GALLERY_ORDER = ("6.2", "6.3", "6.4", "6.6", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15",
+                 "6.16", "6.17", "6.18", "6.19", "6.20", "6.21", "5.27", "6.2b", "6.25", "6.26", "6.27", "6.28",
+                 "6.29", "6.30")
+"""The gallery's order: the linear sections, the two supplements (Fig. 5.27's tyre responses, the low-speed
+detail 6.2b), then Sec. 6.5."""
+
+if set(GALLERY_ORDER) != set(REGISTRY) or len(GALLERY_ORDER) != len(REGISTRY):
+    raise RuntimeError(f"GALLERY_ORDER {GALLERY_ORDER} does not list the registered figures {list(REGISTRY)}")
+
+FIGURES = {number: REGISTRY[number] for number in GALLERY_ORDER}
+"""Figure number -> figure function, in gallery order."""
 
 DESCRIPTION = "The chapter's stability figures reproduced from the models (``make figures``)."
 

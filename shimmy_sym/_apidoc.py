@@ -15,7 +15,7 @@ MODULES = ["shimmy_sym", "shimmy_sym.numeric.polynomial", "shimmy_sym.stability.
            "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.periodic", "shimmy_sym.cli", "shimmy_sym.numeric.loader",
            "shimmy_sym.numeric.parameters", "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen",
            "shimmy_sym.symbolic.models", "shimmy_sym.symbolic.delay", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.generate",
-           "book.checks", "book.figures", "book.registry", "book.common", "book.gallery", "book.settings"]
+           "book.checks", "book.gallery", "book.figures", "book.registry", "book.common", "book.settings"]
 
 
 def _signature(obj) -> str:
