@@ -9,21 +9,21 @@ import inspect
 import sys
 from pathlib import Path
 
-MODULES = [
-    "shimmy_sym", "shimmy_sym.numeric", "shimmy_sym.numeric.base", "shimmy_sym.numeric.polynomial",
-    "shimmy_sym.numeric.delay", "shimmy_sym.numeric.factory", "shimmy_sym.numeric.registry",
-    "shimmy_sym.numeric.loader", "shimmy_sym.numeric.paths", "shimmy_sym.numeric.parameters",
-    "shimmy_sym.numeric.roots", "shimmy_sym.numeric.geometry", "shimmy_sym.stability.tracing",
-    "shimmy_sym.stability.dsubdivision", "shimmy_sym.plotting.charts", "shimmy_sym.units",
-    "shimmy_sym.dimensional", "shimmy_sym.energy", "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.elements",
-    "shimmy_sym.nonlinear.parameters", "shimmy_sym.nonlinear.equations", "shimmy_sym.nonlinear.describing",
-    "shimmy_sym.nonlinear.harmonic_balance", "shimmy_sym.nonlinear.simulation", "shimmy_sym.nonlinear.periodic",
-    "shimmy_sym.cli", "shimmy_sym.progress", "shimmy_sym.version", "book.figures", "shimmy_sym.symbolic.symbols",
-    "shimmy_sym.symbolic.tyres", "shimmy_sym.symbolic.definitions", "shimmy_sym.symbolic.models",
-    "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen", "shimmy_sym.symbolic.generate",
-    "shimmy_sym.symbolic.build", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.mechanism",
-    "shimmy_sym.symbolic.delay"
-]
+#: book/ is not installed, but its shared records and entry points are documented too
+BOOK_MODULES = ["book.checks", "book.gallery", "book.figures", "book.registry", "book.common", "book.settings"]
+
+
+def _discover() -> list[str]:
+    """Every public module of the package (no leading underscore in any part), the package first."""
+    import pkgutil
+
+    import shimmy_sym
+    names = [m.name for m in pkgutil.walk_packages(shimmy_sym.__path__, "shimmy_sym.")
+             if not any(part.startswith("_") for part in m.name.split("."))]
+    return ["shimmy_sym"] + sorted(names)
+
+
+MODULES = _discover() + BOOK_MODULES
 
 
 def _signature(obj) -> str:
