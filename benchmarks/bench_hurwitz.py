@@ -54,7 +54,6 @@ def best_of(fn, repeat=3):
 
 
 def main():
-    import shimmy_sym as ss
     from shimmy_sym.numeric.loader import Evaluator
     from shimmy_sym.symbolic.pipeline import coefficient_symbols, derive, generic_hurwitz_minors
 

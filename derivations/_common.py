@@ -6,7 +6,6 @@ from __future__ import annotations
 
 from pathlib import Path
 
-import casadi
 import sympy as sp
 
 from book.checks import Check

@@ -10,7 +10,7 @@ False
 Numeric evaluation never imports sympy; the symbolic side
 (:mod:`shimmy_sym.symbolic`) is imported lazily by the attributes that need it.
 """
-from shimmy_sym.version import __version__
+from shimmy_sym.version import __version__ as __version__
 from shimmy_sym.numeric import DelayModel, LinearModel, Model, model, models, path_to_time, time_to_path
 from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
 from shimmy_sym.energy import mode_phasors, zero_energy_circle

@@ -4,7 +4,7 @@ import pytest
 import sympy as sp
 
 import shimmy_sym as ss
-from shimmy_sym.symbolic.models import TIME, definition, s_time
+from shimmy_sym.symbolic.models import TIME, definition
 from shimmy_sym.symbolic.pipeline import (characteristic_polynomial, coefficient_symbols, generic_hurwitz_minors,
                                           hurwitz_matrix, laplace_matrix)
 

@@ -20,7 +20,6 @@ from __future__ import annotations
 import math
 import threading
 
-import casadi as ca
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel

@@ -6,7 +6,6 @@ call the generated evaluators and never import sympy.  Symbolic attributes
 """
 from __future__ import annotations
 
-import math
 import re
 
 import numpy as np

@@ -4,7 +4,6 @@ Builds a model of each kind, evaluates is_stable, traces a boundary, writes a ch
 roots, finds limit cycles and builds a small user model; prints one line per step.
 """
 import os
-import sys
 from pathlib import Path
 
 import numpy as np
