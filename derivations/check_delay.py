@@ -1,4 +1,4 @@
-"""Tyre models with memory (notes/tyre-models.md 3): checks of the derived quasi-polynomials.
+"""Tyre models with memory (Pacejka ch. 5, Von Schlippe approximation and exact string; docs/tyre_memory.md): checks of the derived quasi-polynomials.
 
 * tangent limit: the Von Schlippe trailing wheel with its delayed trailing point replaced by the straight
   tangent's ``v2 = v1 (1 + 2a/sigma)`` gives back (6.13) exactly (normalised forces), or (6.13) with the
@@ -61,11 +61,10 @@ def main():
                                 "F(0) = e + t + c_psi = a_3 of (6.13): the divergent boundary of every tyre model"))
     value = float(string_trail(sp.Integer(1), sp.Integer(3)))
     checks.append(Check("string trail t(sigma = 3a)", abs(value - 0.77) < 0.005,
-                        f"t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2 = {value:.4f} a (notes: ~0.77 a)"))
-    title = "Tyre models with memory: Von Schlippe and exact string (notes/tyre-models.md 3)"
-    print_table(title, checks)
+                        f"t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2 = {value:.4f} a (docs/tyre_memory.md: ~0.77 a)"))
+    title = "Tyre models with memory: Von Schlippe and exact string (Pacejka ch. 5; docs/tyre_memory.md)"
     return title, checks
 
 
 if __name__ == "__main__":
-    main()
+    print_table(*main())

@@ -3,7 +3,7 @@
 * (6.85)-(6.87): first harmonic of the dry-friction moment with play 2 delta on psi = psi_o sin(theta):
   the friction element is dragged only after the wheel has crossed the clearance, so the moment is
   +K on the rising part from psi = -psi_o + 2 delta to psi_o and -K on the falling part;
-* (6.84) for the brush tyre of notes/tyre-models.md 5 in closed form for alpha'_o <= alpha_sl, compared
+* (6.84) for the brush tyre (Pacejka ch. 3, parabolic pressure; docs/nonlinear.md) in closed form for alpha'_o <= alpha_sl, compared
   with the numeric shimmy_sym.nonlinear.describing_tyre; its slope at zero amplitude (the text says zero);
 * (6.88)-(6.91): the equivalent linear system is the pipeline's (6.13) with e + t -> C*, c_psi -> c*,
   k -> k* (derived, not typed), its H_2 = 0 form (6.89), the frequency (6.90) and the ratio (6.91) from
@@ -99,7 +99,6 @@ def main():
     p691 = sp.sqrt((1 + (aa - ee)**2 * w**2) / (1 + sig**2 * w**2))
     checks.append(Check("(6.91)", equal(ratio**2, p691**2), "|alpha'_o/psi_o| from the lag of (6.11)"))
     title = "Sec. 6.5 non-linear shimmy: describing functions and harmonic balance (derivations/check_nonlinear.py)"
-    print_table(title, checks)
     return title, checks
 
 
@@ -115,4 +114,4 @@ def _smooth_slope() -> bool:
 
 
 if __name__ == "__main__":
-    main()
+    print_table(*main())

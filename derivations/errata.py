@@ -8,7 +8,42 @@ from derivations._common import header, print_table, write_text
 SCRIPT = "derivations/run_all.py"
 
 
+def summary(results, errata_path="generated/ERRATA.md") -> str:
+    """The closing line of ``make derive``, counted from the check records.
+
+    Parameters
+    ----------
+    results : list of (script, title, checks)
+        As passed to :func:`write_checks_and_errata`.
+    errata_path : str
+        Where the errata were written (named in the line).
+
+    Returns
+    -------
+    str
+        E.g. ``"142 checks: 137 agree, 5 errata - see generated/ERRATA.md"``.
+    """
+    checks = [c for _, _, cs in results for c in cs]
+    n_err = sum(1 for c in checks if not c.ok)
+    noun = "erratum" if n_err == 1 else "errata"
+    return f"{len(checks)} checks: {len(checks) - n_err} agree, {n_err} {noun} \u2014 see {errata_path}"
+
+
 def write_checks_and_errata(out: Path, results) -> list[Path]:
+    """Write CHECKS.md and ERRATA.md; print each table once, in the order of ``results``.
+
+    Parameters
+    ----------
+    out : Path
+        The generated/ folder.
+    results : list of (script, title, checks)
+        One entry per check script, in the order the tables are printed and written.
+
+    Returns
+    -------
+    list of Path
+        CHECKS.md and ERRATA.md.
+    """
     tables = [header(SCRIPT, "<!--").replace("\n", " -->\n")]
     tables.append("# Derived vs printed\n\nEvery check compares a result derived by the pipeline with the "
                   "formula printed in the book (OCR seed).\n\n")
