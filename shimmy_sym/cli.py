@@ -37,10 +37,14 @@ __all__ = ["main", "build_parser", "latex_document"]
 SYMBOLS = """\
 model parameters (non-dimensional as in (6.10) and (6.40); rigid_wheel is dimensional, SI):
 {table}
-
+"""
+DIMENSIONAL = """
 with --dimensional, --x/--y/--set take physical quantities instead (SI, or a number with its
 unit such as 120km/h): {quantities}
 """
+
+#: the models the non-linear commands (limit-cycles, simulate) take, Sec. 6.5
+NONLINEAR_MODELS = ("trailing_wheel", "yaw_lateral")
 
 
 def _model_names() -> list:
@@ -58,21 +62,33 @@ def _parameter_table() -> str:
         return f"  (not available: {_one_line(exc)})"
 
 
+def _reference_inertia(descriptions: list) -> list:
+    """The descriptions with the model's own reference inertia: where the model's groups are formed with the
+    yaw inertia I_z ((6.40)), the shared descriptions' ``I`` reads ``I_z``."""
+    if not any("I_z" in d for d in descriptions):
+        return descriptions
+    return [re.sub(r"(?<![\w*])I(?![\w*])", "I_z", d) for d in descriptions]
+
+
 def _parameter_rows() -> str:
     rows = []
     for name in models():
         meta = load_metadata(resolve_key(name, None))
         rows.append(f"  {name}:")
-        for p in meta["parameters"]:
+        described = _reference_inertia([p["description"] for p in meta["parameters"]])
+        for p, description in zip(meta["parameters"], described):
             default = "required" if p["default"] is None else f"default {p['default']:g}"
-            rows.append(f"    {p['name']:<7} {p['description']} {p['unit']}, {default}")
+            rows.append(f"    {p['name']:<7} {description} {p['unit']}, {default}")
     return "\n".join(rows)
 
 
-def _epilog() -> str:
-    from shimmy_sym.units import QUANTITIES
-    q = ", ".join(f"{k} [{v.unit}]" for k, v in QUANTITIES.items())
-    return SYMBOLS.format(table=_parameter_table(), quantities=q)
+def _epilog(dimensional: bool = True) -> str:
+    """The parameter table of every model (and, for the commands with ``--dimensional``, its quantities)."""
+    text = SYMBOLS.format(table=_parameter_table())
+    if dimensional:
+        from shimmy_sym.units import QUANTITIES
+        text += DIMENSIONAL.format(quantities=", ".join(f"{k} [{v.unit}]" for k, v in QUANTITIES.items()))
+    return text
 
 
 _NUM = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
@@ -347,7 +363,7 @@ def build_parser() -> argparse.ArgumentParser:
                             description="Energy flow of Sec. 6.4.1: Besselink's zero-energy circles (6.74)-(6.75) "
                                         "in the (x_p, y_p) = eta (cos xi, sin xi) plane of (6.72), and the mode "
                                         "phasors of a model (inside the circle: energy flows in, (6.69)).",
-                            formatter_class=fmt, epilog=_epilog())
+                            formatter_class=fmt, epilog=_epilog(dimensional=False))
     energy.add_argument("model", metavar="MODEL", nargs="?", default=None,
                         help="trailing_wheel or yaw_lateral: print every oscillatory mode's phasor (eta, xi), "
                              "wavelength and whether it lies inside its zero-energy circle")
@@ -366,7 +382,12 @@ def build_parser() -> argparse.ArgumentParser:
                            formatter_class=fmt)
     latex.add_argument("model", metavar="MODEL", nargs="?", default=None,
                        help=f"model name: {', '.join(_model_names()) or 'none found: run make derive'} "
-                            "(default: the model of --params)")
+                            "(default: the model of --params), or a user model path/to/file.py:factory")
+    latex.add_argument("--tyre", default=None,
+                       help="tyre model of trailing_wheel (default: both polynomial ones, straight_tangent and "
+                            "single_point); von_schlippe or exact_string give the quasi-polynomial's coefficients")
+    latex.add_argument("--tyre-forces", default=None, choices=["normalised", "string"],
+                       help="force law of von_schlippe/exact_string (default normalised)")
     latex.add_argument("--params", metavar="FILE", default=None,
                        help="TOML parameter file; its 'model' key names the model when MODEL is omitted")
     latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
@@ -374,21 +395,24 @@ def build_parser() -> argparse.ArgumentParser:
 
     nl_help = ("model parameters and the non-linear ones (Sec. 6.5): alpha_sl (sliding slip angle [rad]), K (dry "
                "friction, like c_psi), delta (half the play [rad]); e.g. V=6.66 k=0.1 alpha_sl=0.3 K=0.001")
-    lc = sub.add_parser("limit-cycles", help="limit cycles of the non-linear trailing wheel by harmonic balance "
-                        "(6.84)-(6.91)", formatter_class=fmt)
-    lc.add_argument("model", metavar="MODEL", help="trailing_wheel")
-    lc.add_argument("--tyre", default=None, help="straight_tangent (default) or single_point")
+    nl_models = ("trailing_wheel (third order, (6.11); --tyre straight_tangent or single_point) or yaw_lateral "
+                 "(fifth order, (6.35)-(6.40); no play delta)")
+    lc = sub.add_parser("limit-cycles", help="limit cycles of the non-linear trailing wheel or yaw_lateral system by "
+                        "harmonic balance (6.84)-(6.91)", formatter_class=fmt)
+    lc.add_argument("model", metavar="MODEL", help=nl_models)
+    lc.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
     lc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
     lc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"],
-                    help="degressive tyre characteristic (brush: notes 5; smooth: tanh / rational)")
+                    help="degressive tyre characteristic: brush (Pacejka ch. 3, parabolic pressure; "
+                         "docs/nonlinear.md) or smooth (tanh side force, rational aligning torque)")
     lc.add_argument("--json", action="store_true",
                     help="print JSON: [{psi_amplitude, alpha_amplitude, omega, stable}] sorted by amplitude")
     lc.add_argument("--quiet", action="store_true", help="no messages")
 
-    sim = sub.add_parser("simulate", help="simulate the non-linear trailing wheel and plot the trajectory",
-                         formatter_class=fmt)
-    sim.add_argument("model", metavar="MODEL", help="trailing_wheel")
-    sim.add_argument("--tyre", default=None, help="straight_tangent (default) or single_point")
+    sim = sub.add_parser("simulate", help="simulate the non-linear trailing wheel or yaw_lateral system and plot "
+                         "the trajectory", formatter_class=fmt)
+    sim.add_argument("model", metavar="MODEL", help=nl_models)
+    sim.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
     sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
     sim.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
     sim.add_argument("--psi0", type=_finite, required=True, help="initial yaw angle [rad]")
@@ -402,30 +426,343 @@ def build_parser() -> argparse.ArgumentParser:
     return parser
 
 
-def latex_document(name: str) -> str:
+# ----------------------------------------------------------------------------- LaTeX export
+#: usable width of a display line in the exported document, in "character units" of _tex_width (a4, 2 cm
+#: margins, 10 pt: 483 pt; one unit is about 5.6 pt of math); continuation lines are indented
+_TEX_LINE = 70
+_GREEK = {"alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "kappa", "lambda", "mu", "nu", "xi",
+          "pi", "rho", "sigma", "tau", "phi", "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi",
+          "Pi", "Sigma", "Phi", "Psi", "Omega"}
+
+
+def _group(s: str, i: int) -> int:
+    """Index just after the brace group starting at ``s[i] == "{"``."""
+    depth = 0
+    for j in range(i, len(s)):
+        if s[j] == "{" and (j == 0 or s[j - 1] != "\\"):
+            depth += 1
+        elif s[j] == "}" and s[j - 1] != "\\":
+            depth -= 1
+            if depth == 0:
+                return j + 1
+    return len(s)
+
+
+def _tex_width(s: str) -> float:
+    """Estimated typeset width of a LaTeX math string in character units (a fraction is as wide as the wider
+    of its numerator and denominator, scripts count 0.7, operators with their spacing 2)."""
+    width, i = 0.0, 0
+    while i < len(s):
+        c = s[i]
+        if s.startswith("\\frac", i):
+            j = i + 5
+            k = _group(s, j)
+            m = _group(s, k)
+            width += max(_tex_width(s[j + 1:k - 1]), _tex_width(s[k + 1:m - 1])) + 0.6
+            i = m
+        elif c in "^_":
+            if i + 1 < len(s) and s[i + 1] == "{":
+                k = _group(s, i + 1)
+                width += 0.7 * _tex_width(s[i + 2:k - 1])
+                i = k
+            else:
+                width += 0.7
+                i += 2
+        elif c == "\\":
+            m = re.match(r"\\([A-Za-z]+|.)", s[i:])
+            word = m.group(1)
+            i += len(m.group(0))
+            if word in ("left", "right", "bigl", "bigr", "underline", "bar", "mathrm", "text", "operatorname"):
+                continue
+            if word in ("quad",):
+                width += 2.0
+            elif word in ("qquad",):
+                width += 4.0
+            elif word in (",", ";", ":", "!", " "):
+                width += 0.3
+            else:
+                width += 1.1
+        elif c in "+-=<>":
+            width += 2.0
+            i += 1
+        elif c in "{} ":
+            i += 1
+        else:
+            width += 1.0
+            i += 1
+    return width
+
+
+def _top_level_terms(s: str, open_groups: bool = False) -> list:
+    """Split a LaTeX math string before every ``+``, ``-`` and ``=`` outside braces and ``\\left..\\right``
+    (``open_groups``: also inside top-level ``\\left(..\\right)``, which then become ``\\bigl(..\\bigr)``).
+    A sign directly after an operator or at the start is unary and not a split point."""
+    terms, cur, brace, paren, i = [], "", 0, 0, 0
+    last = ""                      # last non-space character outside groups
+    while i < len(s):
+        if s.startswith("\\left", i) and brace == 0:
+            m = re.match(r"\\left(\\[A-Za-z]+|\\.|.)", s[i:])
+            if open_groups and paren == 0:
+                cur += "\\bigl" + m.group(1)
+                last = "("
+            else:
+                cur += m.group(0)
+                paren += 1
+            i += len(m.group(0))
+            continue
+        if s.startswith("\\right", i) and brace == 0:
+            m = re.match(r"\\right(\\[A-Za-z]+|\\.|.)", s[i:])
+            if paren == 0:          # closes an opened group
+                cur += "\\bigr" + m.group(1)
+            else:
+                cur += m.group(0)
+                paren -= 1
+            last = ")"
+            i += len(m.group(0))
+            continue
+        c = s[i]
+        if c == "\\":
+            m = re.match(r"\\([A-Za-z]+|.)", s[i:])
+            cur += m.group(0)
+            i += len(m.group(0))
+            if brace == 0 and paren == 0:
+                last = "x"
+            continue
+        if c == "{":
+            brace += 1
+        elif c == "}":
+            brace -= 1
+        if brace == 0 and paren == 0 and c in "+-=" and last not in ("", "+", "-", "=", "("):
+            terms.append(cur)
+            cur = ""
+        cur += c
+        if brace == 0 and paren == 0 and not c.isspace():
+            last = c if c in "+-=(" else "x"
+        i += 1
+    terms.append(cur)
+    return [t.strip() for t in terms if t.strip()]
+
+
+def _break_math(expr: str, width: float = _TEX_LINE) -> list:
+    """Lines of at most ``width`` (estimated) that together are ``expr``, broken before top-level ``+``, ``-``,
+    ``=``; a term that is wider on its own is broken inside its parentheses. No line breaks a brace group or a
+    ``\\left..\\right`` pair, so every line is valid LaTeX on its own."""
+    if _tex_width(expr) <= width:
+        return [expr]
+    terms = []
+    for term in _top_level_terms(expr):
+        if _tex_width(term) > width:
+            inner = _top_level_terms(term, open_groups=True)
+            if len(inner) > 1:
+                terms += _break_list(inner, width)
+                continue
+        terms.append(term)
+    return _break_list(terms, width)
+
+
+def _break_list(terms: list, width: float) -> list:
+    lines, cur = [], ""
+    for term in terms:
+        candidate = f"{cur} {term}".strip()
+        if cur and _tex_width(candidate) > width:
+            lines.append(cur)
+            cur = term
+        else:
+            cur = candidate
+    if cur:
+        lines.append(cur)
+    return lines
+
+
+def _display(items) -> str:
+    """An ``align*`` block of ``(name, expression)`` items (``name=None``: an equation set left-aligned),
+    long expressions broken over continuation lines."""
+    rows = []
+    for name, expr in items:
+        head = f"{name} &= " if name else "& "
+        lines = _break_math(expr, _TEX_LINE - (_tex_width(name) + 3 if name else 0))
+        rows.append(head + lines[0])
+        indent = "&\\quad {}" if name else "&\\qquad {}"
+        rows += [indent + line for line in lines[1:]]
+    return "\\begin{align*}\n" + " \\\\\n".join(rows) + "\n\\end{align*}\n"
+
+
+def _math_word(word: str) -> str:
+    """One word of a plain-text formula (``sqrt(I_z/(C_Falpha a_o))``, ``s_``, ``kappa*``) as LaTeX math."""
+    out, i = "", 0
+    while i < len(word):
+        if word.startswith("sqrt(", i):
+            depth, j = 0, i + 4
+            for j in range(i + 4, len(word)):
+                depth += {"(": 1, ")": -1}.get(word[j], 0)
+                if depth == 0:
+                    break
+            out += "\\sqrt{" + _math_word(word[i + 5:j]) + "}"
+            i = j + 1
+            continue
+        m = re.match(r"[A-Za-z]+(?:_[A-Za-z0-9]*)?\*?", word[i:])
+        if m:
+            token = m.group(0)
+            star = token.endswith("*")
+            token = token.rstrip("*")
+            base, _, sub = token.partition("_")
+            tex = f"\\{base}" if base in _GREEK else base
+            if "_" in token and not sub:
+                tex = f"\\underline{{{tex}}}"
+            elif sub:
+                sub_tex = re.sub(r"(alpha|beta|psi|sigma|kappa|omega|phi)", r"\\\1 ", sub).strip()
+                tex += f"_{{{sub_tex}}}"
+            out += tex + ("^{*}" if star else "") + " "
+            i += len(m.group(0))
+            continue
+        out += {"^": "^", "*": "\\,"}.get(word[i], word[i])
+        i += 1
+    return out.strip()
+
+
+def _prose(text: str) -> str:
+    """A metadata description for LaTeX text mode: words stay text, formula words (with ``_ / ^ ( *``,
+    ``sqrt``, single letters, Greek names) are set in math, equation numbers and units stay text."""
+    from shimmy_sym.symbolic.generate import tex_text
+    words, out, run = text.split(" "), [], []
+
+    def flush():
+        if run:
+            out.append("$" + _math_word(" ".join(run)) + "$")
+            run.clear()
+
+    for word in words:
+        core = word.rstrip(",.;:")
+        tail = word[len(core):]
+        is_ref = re.fullmatch(r"\(\d+\.\d+[^()]*\)|\[[^\]]*\]", core) is not None
+        is_math = not is_ref and core and (re.search(r"[_/^()*]|sqrt", core) is not None or core in _GREEK
+                                           or re.fullmatch(r"[A-Za-z]", core) is not None)
+        if is_math:
+            run.append(core)
+            if tail:
+                flush()
+                out[-1] += tail
+            continue
+        flush()
+        out.append(tex_text(word))
+    flush()
+    return " ".join(out)
+
+
+def _label_as_text(equation: str) -> str:
+    """``... \\quad (6.3-6.5)`` -> ``... \\quad \\text{(6.3--6.5)}``: an equation number is not a subtraction."""
+    return re.sub(r"\\quad \(([0-9][0-9.,\- ]*)\)$", lambda m: "\\quad \\text{(%s)}" % m.group(1).replace("-", "--"),
+                  equation)
+
+
+def _variant_section(meta: dict) -> str:
+    from shimmy_sym.symbolic.generate import tex_text
+    L = meta.get("latex", {})
+    var = {"s_": "\\underline{s}"}.get(meta.get("variable"), meta.get("variable", "p"))
+    parts = [f"\\section*{{\\raggedright {tex_text(meta['title'])}}}\n"]
+    equations = [_label_as_text(e.strip()) for e in re.split(r"\\\\(?![A-Za-z])", L.get("equations", ""))
+                 if e.strip()]
+    if equations:
+        parts.append("Equations of motion:\n" + _display((None, e) for e in equations))
+    meaning = f" ({_prose(meta['variable_meaning'])})" if meta.get("variable_meaning") else ""
+    if "coefficients" in L and "char_poly" not in L:       # quasi-polynomial of a tyre with memory
+        parts.append(f"Characteristic quasi-polynomial $Q = \\sum_{{j,k}} c_{{jk}} p^k E^j = 0$, "
+                     f"$E = e^{{-2\\underline{{a}} p}}$, entire function $Q/p^{{{meta.get('p_power', 0)}}}$"
+                     f"{meaning}:\n")
+        parts.append(_display(tuple(x.strip() for x in c.split("&=", 1)) for c in L["coefficients"]))
+        return "".join(parts)
+    order = int(meta["order"])
+    parts.append(f"Characteristic equation in ${var}${meaning}:\n")
+    parts.append(_display([(None, L["char_poly"])]))
+    parts.append(_display((f"a_{{{i}}}", L[f"a{i}"]) for i in range(order + 1)))
+    parts.append("Hurwitz determinants (nested in the $a_i$):\n")
+    parts.append(_display((f"H_{{{k}}}", L[f"H{k}"]) for k in range(1, order + 1)))
+    expanded = [(f"H_{{{k}}}", L[f"H{k}_expanded"]) for k in range(1, order + 1) if f"H{k}_expanded" in L]
+    if expanded:
+        parts.append("Expanded in the parameters:\n" + _display(expanded))
+    parts.append("Governing conditions (Li\\'enard--Chipart, trivially satisfied ones removed):\n"
+                 + _display([(None, L["conditions"])]))
+    return "".join(parts)
+
+
+def latex_document(model, tyre=None, tyre_forces=None) -> str:
     """A standalone LaTeX document (amsmath) of the model's equations, polynomial, minors and conditions.
+
+    Long expressions are broken over lines (before top-level ``+``, ``-``, ``=``) so that the document
+    compiles with pdflatex without an overfull line; descriptions are set with their formulas in math.
 
     Parameters
     ----------
-    name : str
-        Model name (``"trailing_wheel"`` covers both tyre models).
+    model : str or Model
+        A built-in model name (``"trailing_wheel"`` without ``tyre`` covers both polynomial tyre models) or a
+        model object, e.g. a user model from ``load_factory``.
+    tyre : str, optional
+        Tyre variant of a built-in model, including the tyres with memory (``"von_schlippe"``,
+        ``"exact_string"``: their quasi-polynomial coefficients).
+    tyre_forces : str, optional
+        Force law of a tyre with memory (``"normalised"``, default, or ``"string"``).
+
+    Returns
+    -------
+    str
+        The document, from ``\\documentclass`` to ``\\end{document}``.
     """
-    if name not in models():
-        raise ValueError(f"unknown model {name!r}; choose one of {models()}")
-    body = (generated_dir() / "latex" / f"{name}.tex").read_text()
+    if isinstance(model, str):
+        names = models()
+        if model not in names:
+            raise ValueError(f"unknown model {model!r}; choose one of {names}")
+        name = model
+        if tyre is None and tyre_forces is None:
+            from shimmy_sym.numeric.registry import available_keys
+            keys = [k for k in available_keys() if k == name or k.startswith(name + "-")]
+        else:
+            keys = [resolve_key(name, tyre, tyre_forces)]
+        metas = [load_metadata(k) for k in keys]
+    else:
+        if tyre is not None or tyre_forces is not None:
+            raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
+        name, metas = model.name, [model._meta]
+    body = "".join(_variant_section(meta) for meta in metas)
     return ("\\documentclass[a4paper,10pt]{article}\n\\usepackage[margin=2cm]{geometry}\n"
             "\\usepackage{amsmath,amssymb}\n\\allowdisplaybreaks\n"
             f"\\title{{shimmy\\_sym: derived stability conditions of \\texttt{{{name.replace('_', '-')}}}}}\n"
             "\\date{}\n\\begin{document}\n\\maketitle\n" + body + "\n\\end{document}\n")
 
 
-def _model_of(spec: str, tyre, tyre_forces=None):
-    """A built-in model name, or ``path/to/file.py:factory`` for a user model."""
-    if ":" in spec or spec.endswith(".py"):
+def _is_user_model(spec: str) -> bool:
+    return ":" in spec or spec.endswith(".py")
+
+
+#: seconds a user model may take to load before the CLI says that it is being built
+BUILD_NOTICE_AFTER = 1.0
+
+
+def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
+    """A built-in model name, or ``path/to/file.py:factory`` for a user model.
+
+    The first use of a user model derives and generates it (12-40 s); unless ``quiet``, one line on stderr
+    says so when loading takes longer than :data:`BUILD_NOTICE_AFTER` seconds.
+    """
+    if _is_user_model(spec):
         if tyre is not None or tyre_forces is not None:
             raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
-        from shimmy_sym.symbolic.define import load_factory
-        return load_factory(spec)
+        from shimmy_sym.symbolic import define
+        if quiet:
+            return define.load_factory(spec)
+        import threading
+        factory = spec.rsplit(":", 1)[1] if ":" in spec else Path(spec).stem
+
+        def notice():
+            with contextlib.suppress(OSError, ValueError):
+                print(f"building user model {factory} (first use, ~30 s; later runs use the cache)...",
+                      file=sys.stderr, flush=True)
+        timer = threading.Timer(BUILD_NOTICE_AFTER, notice)
+        timer.daemon = True
+        timer.start()
+        try:
+            return define.load_factory(spec)
+        finally:
+            timer.cancel()
     return model(spec, tyre, tyre_forces)
 
 
@@ -436,7 +773,7 @@ def _load(args):
         from shimmy_sym.units import load_parameters
         header, params = load_parameters(args.params)
     if args.tyre is None and header.get("tyre") is not None:     # the file's tyre unless --tyre is given
-        if ":" in args.model or args.model.endswith(".py"):
+        if _is_user_model(args.model):
             raise ValueError(f"{args.params}: key 'tyre' applies to the built-in models; a user model chooses "
                              "its tyre inside the factory")
         try:
@@ -444,7 +781,7 @@ def _load(args):
         except ValueError as exc:
             raise ValueError(f"{args.params}: key 'tyre': {exc}") from None
     else:
-        m = _model_of(args.model, args.tyre, args.tyre_forces)
+        m = _model_of(args.model, args.tyre, args.tyre_forces, quiet=args.quiet)
     fixed = _fixed(args.set)
     if params is not None:
         if header.get("model") and header["model"] != m.name:
@@ -530,13 +867,25 @@ def _energy(args) -> int:
 
 def _nonlinear(args) -> int:
     from shimmy_sym.nonlinear import limit_cycles, simulate
+    if args.model not in NONLINEAR_MODELS:
+        if _is_user_model(args.model):
+            raise ValueError(f"{args.command} takes a built-in model ({' or '.join(NONLINEAR_MODELS)}); the "
+                             "non-linear elements of Sec. 6.5 are not defined for user models")
+        if args.model in _model_names():
+            raise ValueError(f"{args.command} takes {' or '.join(NONLINEAR_MODELS)} (the non-linear shimmy "
+                             f"models of Sec. 6.5), got {args.model!r}")
     m = model(args.model, args.tyre)
     fixed = _single_values(_numeric(_fixed(args.set), "--set"), "levels are for charts")
     if args.command == "limit-cycles":
         cycles = limit_cycles(m, characteristic=args.characteristic, **fixed)
+        linear = all(not fixed.get(k) for k in ("alpha_sl", "K", "delta"))
         if args.json:
             _emit(json.dumps([{k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
                               for c in cycles]))
+        elif not cycles and linear:
+            _emit("no limit cycle: without alpha_sl, K or delta the model is linear (oscillations grow or decay "
+                  "exponentially, at no particular amplitude); set alpha_sl (degressive tyre), K (dry friction) "
+                  "and/or delta (play), e.g. --set alpha_sl=0.3")
         elif not cycles:
             _emit("no limit cycle (harmonic balance) in psi_o = 1e-4 ... 1 rad")
         else:
@@ -561,7 +910,8 @@ def _nonlinear(args) -> int:
         a2.plot(tr.psi, tr.dpsi, lw=0.5)
         a2.set_xlabel("psi [rad]")
         a2.set_ylabel("dpsi/ds")
-        fig.suptitle(f"trailing wheel, {' '.join(f'{k}={v:g}' for k, v in fixed.items())}, psi0 = {args.psi0:g}")
+        label = {"trailing_wheel": "trailing wheel", "yaw_lateral": "yaw-lateral system (fifth order)"}[m.name]
+        fig.suptitle(f"{label}, {' '.join(f'{k}={v:g}' for k, v in fixed.items())}, psi0 = {args.psi0:g}")
         fig.tight_layout()
         try:
             _save_figure(fig, Path(args.output))
@@ -580,7 +930,7 @@ def _run(args) -> int:
     if args.command in ("limit-cycles", "simulate"):
         return _nonlinear(args)
     if args.command == "latex":
-        name = args.model
+        name, header = args.model, {}
         if args.params:
             from shimmy_sym.units import load_parameters
             header, _ = load_parameters(args.params)
@@ -590,7 +940,13 @@ def _run(args) -> int:
                 raise ValueError(f"{args.params}: model {header['model']!r} does not match {name!r}")
         if name is None:
             raise ValueError("give MODEL or a --params file with a 'model' key")
-        text = latex_document(name)
+        tyre = args.tyre
+        if tyre is None and header.get("tyre") is not None and not _is_user_model(name):
+            tyre = header["tyre"]
+        if _is_user_model(name):
+            text = latex_document(_model_of(name, args.tyre, args.tyre_forces, quiet=args.quiet))
+        else:
+            text = latex_document(name, tyre, args.tyre_forces)
         if output is not None:
             _write_text(output, text)
             _wrote(args, output)

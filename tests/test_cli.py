@@ -172,3 +172,113 @@ def test_energy_command(capsys):
     with pytest.raises(SystemExit) as exc:
         main(["energy", "--circle", "straight_tangent"])
     assert exc.value.code == 2 and "needs --wavelength" in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- issue 15, item 3: CLI gaps
+def test_unknown_tyre_lists_the_same_tyres_as_the_library(capsys):
+    with pytest.raises(ValueError) as lib:
+        ss.model("trailing_wheel", tyre="foo")
+    with pytest.raises(SystemExit) as exc:
+        main(["boundary", "trailing_wheel", "--tyre", "foo", "--x", "V=1:5", "--y", "e=-1:5"])
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert str(lib.value) in err
+    for tyre in ("straight_tangent", "single_point", "von_schlippe", "exact_string"):
+        assert tyre in err
+
+
+def test_energy_help_has_no_dimensional_paragraph(capsys):
+    with pytest.raises(SystemExit):
+        main(["energy", "--help"])
+    out = capsys.readouterr().out
+    assert "--dimensional" not in out and "(6.74)" in out
+    with pytest.raises(SystemExit):
+        main(["chart", "--help"])
+    assert "with --dimensional, --x/--y/--set take physical quantities" in capsys.readouterr().out
+
+
+def test_help_describes_yaw_lateral_groups_with_I_z(capsys):
+    with pytest.raises(SystemExit):
+        main(["chart", "--help"])
+    out = capsys.readouterr().out
+    trailing, yaw = out.split("  trailing_wheel:")[1].split("  yaw_lateral:")
+    yaw = yaw.split("\n\n")[0]
+    row = {line.split()[0]: line for line in yaw.splitlines() if line.strip()}
+    assert "sqrt(I_z/(C_Falpha a_o^3))" in row["V"] and "sqrt(I_z C_Falpha a_o)" in row["k"]
+    assert "sqrt(I/(C_Falpha a_o^3))" in trailing          # the trailing wheel's inertia is I (6.10)
+
+
+@pytest.mark.parametrize("command", ["limit-cycles", "simulate"])
+def test_nonlinear_help_lists_the_models_it_takes(command, capsys):
+    with pytest.raises(SystemExit):
+        main([command, "--help"])
+    out = " ".join(capsys.readouterr().out.split())
+    assert "trailing_wheel (third order" in out and "yaw_lateral (fifth order" in out
+    assert "notes 5" not in out
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["limit-cycles", "rigid_wheel", "--set", "V=1"], "limit-cycles takes trailing_wheel or yaw_lateral"),
+    (["simulate", "rigid_wheel", "--set", "V=1", "--psi0", "0.1"], "simulate takes trailing_wheel or yaw_lateral"),
+    (["simulate", "examples/landing_gear.py:landing_gear", "--psi0", "0.1"], "not defined for user models"),
+])
+def test_nonlinear_commands_name_the_models_they_take(argv, message, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err
+    assert message in err and "third-order trailing_wheel" not in err
+
+
+def test_limit_cycles_of_a_linear_model_say_that_it_is_linear(capsys):
+    assert main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "k=0.1"]) == 0
+    out = capsys.readouterr().out
+    assert out.startswith("no limit cycle") and "the model is linear" in out and "alpha_sl" in out
+
+
+def test_simulate_plot_is_titled_with_its_model(tmp_path, monkeypatch):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.figure
+    titles = []
+    original = matplotlib.figure.Figure.suptitle
+    monkeypatch.setattr(matplotlib.figure.Figure, "suptitle",
+                        lambda self, t, *a, **k: titles.append(t) or original(self, t, *a, **k))
+    out = tmp_path / "traj.png"
+    assert main(["simulate", "yaw_lateral", "--set", "V=6", "c_y=4", "beta=0.2", "alpha_sl=0.3", "--psi0", "0.01",
+                 "--distance", "20", "-o", str(out), "--quiet"]) == 0
+    assert titles and titles[0].startswith("yaw-lateral system") and "trailing wheel" not in titles[0]
+
+
+def test_latex_takes_a_tyre_and_a_user_model(tmp_path, capsys):
+    assert main(["latex", "trailing_wheel", "--tyre", "single_point"]) == 0
+    out = capsys.readouterr().out
+    assert "single point tyre" in out and "straight tangent tyre" not in out
+    assert main(["latex", "trailing_wheel", "--tyre", "von_schlippe", "--tyre-forces", "string"]) == 0
+    out = capsys.readouterr().out
+    assert "Von Schlippe tyre (string forces)" in out and "c_{00}" in out
+    gear = tmp_path / "gear.tex"
+    assert main(["latex", str(ROOT / "examples" / "landing_gear.py") + ":landing_gear", "-o", str(gear),
+                 "--quiet"]) == 0
+    assert "a_{7}" in gear.read_text()
+    with pytest.raises(SystemExit) as exc:
+        main(["latex", "yaw_lateral", "--tyre", "single_point"])
+    assert exc.value.code == 2 and "has no tyre option" in capsys.readouterr().err
+
+
+def test_first_build_of_a_user_model_says_so_on_stderr(monkeypatch, capsys):
+    import time
+
+    from shimmy_sym import cli
+    from shimmy_sym.symbolic import define
+    monkeypatch.setattr(cli, "BUILD_NOTICE_AFTER", 0.05)
+    monkeypatch.setattr(define, "load_factory", lambda spec: time.sleep(0.5) or ss.model("trailing_wheel"))
+    cli._model_of("my/gear.py:gear", None)
+    captured = capsys.readouterr()
+    assert captured.err.count("\n") == 1 and "building user model gear (first use" in captured.err
+    assert captured.out == ""
+    cli._model_of("my/gear.py:gear", None, quiet=True)
+    assert capsys.readouterr().err == ""
+    monkeypatch.setattr(define, "load_factory", lambda spec: ss.model("trailing_wheel"))   # cached: fast, silent
+    cli._model_of("my/gear.py:gear", None)
+    assert capsys.readouterr().err == ""

@@ -307,6 +307,7 @@ def test_one_missing_generated_file(tmp_path):
     shutil.copytree(ROOT / "generated", gen)
     (gen / "trailing_wheel-straight_tangent.json").unlink()
     (gen / "latex" / "yaw_lateral.tex").unlink()
+    (gen / "yaw_lateral.json").unlink()        # shimmy latex builds its document from the model's metadata
     env = dict(os.environ, SHIMMY_SYM_GENERATED=str(gen))
     run = [sys.executable, "-m", "shimmy_sym.cli"]
     r = subprocess.run(run + ["--help"], capture_output=True, text=True, env=env, cwd=ROOT)
