@@ -1,0 +1,119 @@
+"""Every code block of every docs/*.md page runs as written.
+
+* ```python blocks of a page run in order in one fresh namespace per page (a later block may use the names of
+  an earlier one, as a reader typing them into one session would);
+* ```sh blocks: every command that calls ``shimmy`` (or ``.venv/bin/shimmy``) runs through the CLI's
+  :func:`shimmy_sym.cli.main` in a temporary folder (``examples/`` linked into it) and must succeed;
+* a block that cannot run (a cluster address, the set-up commands) carries a visible ``<!-- no-run: why -->``
+  comment on the line before it; those are listed as skipped tests with their reason. An ```sh block with a
+  command other than ``shimmy`` and no marker fails, so nothing is silently left out.
+
+```text`` (and other) blocks are output or formats, not code.
+"""
+import re
+import shlex
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+DOCS = sorted((ROOT / "docs").glob("*.md"))
+BLOCK = re.compile(r"(?:<!--\s*no-run:?(?P<reason>[^>]*?)\s*-->[ \t]*\n)?^```(?P<lang>[\w-]*)[^\n]*\n(?P<code>.*?)^```",
+                   re.S | re.M)
+SHIMMY = ("shimmy", ".venv/bin/shimmy")
+
+
+def page_blocks(path: Path):
+    """``[(lang, code, no_run_reason or None)]`` of one page, in order."""
+    return [(m["lang"], m["code"], None if m["reason"] is None else (m["reason"].strip() or "marked no-run"))
+            for m in BLOCK.finditer(path.read_text())]
+
+
+def _commands(code: str):
+    lines, current = [], ""
+    for raw in code.splitlines():
+        line = raw.split("  #")[0].rstrip()
+        if line.endswith("\\"):
+            current += line[:-1] + " "
+            continue
+        current += line
+        if current.strip():
+            lines.append(current.strip())
+        current = ""
+    return lines
+
+
+def _cases():
+    python, shell, skipped = [], [], []
+    for path in DOCS:
+        name = path.relative_to(ROOT).as_posix()
+        if any(lang == "python" and reason is None for lang, _, reason in page_blocks(path)):
+            python.append(name)
+        for i, (lang, code, reason) in enumerate(page_blocks(path)):
+            if lang not in ("python", "sh", "bash", "console", "shell"):
+                continue
+            if reason is not None:
+                skipped.append((name, i, reason))
+            elif lang != "python":
+                shell += [(name, i, line) for line in _commands(code)]
+    return python, shell, skipped
+
+
+PYTHON_PAGES, SHELL_COMMANDS, SKIPPED = _cases()
+
+
+@pytest.fixture
+def workdir(tmp_path, monkeypatch):
+    (tmp_path / "examples").symlink_to(ROOT / "examples")
+    monkeypatch.chdir(tmp_path)
+    import matplotlib
+    matplotlib.use("Agg")
+    return tmp_path
+
+
+def test_the_pages_have_code_to_run():
+    assert PYTHON_PAGES and SHELL_COMMANDS
+    assert "docs/nonlinear.md" in PYTHON_PAGES and "docs/tyre_memory.md" in PYTHON_PAGES
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("page", PYTHON_PAGES)
+def test_python_blocks_of_a_page_run(page, workdir):
+    namespace = {"__name__": "__docs__"}
+    for i, (lang, code, reason) in enumerate(page_blocks(ROOT / page)):
+        if lang == "python" and reason is None:
+            exec(compile(code, f"{page}[{i}]", "exec"), namespace)
+    import matplotlib.pyplot as plt
+    plt.close("all")
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("page, index, line", SHELL_COMMANDS)
+def test_shell_commands_run_through_the_cli(page, index, line, workdir, capsys):
+    from shimmy_sym.cli import main
+    argv = shlex.split(line)
+    assert argv[0] in SHIMMY, (f"{page}[{index}]: {line!r} is not a shimmy command; mark the block "
+                               "<!-- no-run: reason --> if it cannot run here")
+    try:
+        code = main(argv[1:])
+    except SystemExit as exc:
+        code = exc.code
+    captured = capsys.readouterr()
+    assert code == 0, f"{page}[{index}]: {line}\n{captured.err}"
+    if "-o" in argv:
+        assert (workdir / argv[argv.index("-o") + 1]).stat().st_size > 0
+
+
+@pytest.mark.parametrize("page, index, reason", SKIPPED or [pytest.param(None, None, None, marks=pytest.mark.skip(
+    reason="no block is marked no-run"))])
+def test_blocks_marked_no_run_are_listed(page, index, reason):
+    pytest.skip(f"{page} block {index} not run (<!-- no-run -->): {reason}")
+
+
+def test_block_parser_sees_markers_and_continuations(tmp_path):
+    page = tmp_path / "p.md"
+    page.write_text("text\n<!-- no-run: cluster -->\n```sh\nssh host\n```\n\n```sh\nshimmy latex a \\\n"
+                    "  -o x.tex  # note\n```\n```python\nx = 1\n```\n")
+    blocks = page_blocks(page)
+    assert [(b[0], b[2]) for b in blocks] == [("sh", "cluster"), ("sh", None), ("python", None)]
+    assert _commands(blocks[1][1]) == ["shimmy latex a    -o x.tex"]
