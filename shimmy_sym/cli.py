@@ -10,6 +10,9 @@ Examples
     shimmy chart trailing_wheel --params examples/caster_wheel.toml --dimensional \\
         --x V=5km/h:150km/h --y e=-0.1:0.5 -o caster.png
     shimmy latex yaw_lateral -o conditions.tex
+    shimmy latex trailing_wheel --tyre von_schlippe -o von_schlippe.tex
+    shimmy latex examples/landing_gear.py:landing_gear -o gear.tex
+    shimmy limit-cycles yaw_lateral --set V=6 c_y=4 beta=0.2 alpha_sl=0.3
     shimmy energy yaw_lateral --set V=6 c_y=4 beta=0.2
     shimmy energy --circle von_schlippe --wavelength 6 12 60
 """
