@@ -282,3 +282,9 @@ def test_first_build_of_a_user_model_says_so_on_stderr(monkeypatch, capsys):
     monkeypatch.setattr(define, "load_factory", lambda spec: ss.model("trailing_wheel"))   # cached: fast, silent
     cli._model_of("my/gear.py:gear", None)
     assert capsys.readouterr().err == ""
+
+
+def test_latex_takes_the_tyre_of_a_parameter_file(capsys):
+    assert main(["latex", "--params", str(ROOT / "examples" / "caster_wheel.toml")]) == 0
+    out = capsys.readouterr().out
+    assert "straight tangent tyre" in out and "single point tyre" not in out

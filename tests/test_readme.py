@@ -73,3 +73,16 @@ def test_quick_start_prints_table_6_1(workdir, capsys):
     out = capsys.readouterr().out
     speeds = [float(x) for x in re.findall(r"\d+\.\d+", out.splitlines()[-1])]
     assert [round(v, 2) for v in speeds] == [1.22, 4.43, 9.61, 28.46]
+
+
+def test_ci_installs_pdflatex_only_where_missing_before_make_test():
+    """.ci/run compiles the LaTeX exports too: texlive-latex-base is installed (quietly) before `make test`,
+    guarded by `command -v pdflatex` and `command -v apt-get`."""
+    text = (ROOT / ".ci" / "run").read_text()
+    install = text.index("apt-get install")
+    assert "texlive-latex-base" in text and install < text.index("make test")
+    guard = text[:install]
+    assert "command -v pdflatex" in guard and "command -v apt-get" in guard
+    assert "-qq" in text[install - 200:install + 200]
+    check = subprocess.run(["bash", "-n", str(ROOT / ".ci" / "run")], capture_output=True, text=True)
+    assert check.returncode == 0, check.stderr
