@@ -392,7 +392,8 @@ def build_parser() -> argparse.ArgumentParser:
     latex.add_argument("--tyre-forces", default=None, choices=["normalised", "string"],
                        help="force law of von_schlippe/exact_string (default normalised)")
     latex.add_argument("--params", metavar="FILE", default=None,
-                       help="TOML parameter file; its 'model' key names the model when MODEL is omitted")
+                       help="TOML parameter file; its 'model' key names the model when MODEL is omitted, its "
+                            "'tyre' key the tyre unless --tyre is given")
     latex.add_argument("-o", "--output", default=None, metavar="FILE", help="the .tex file (default: stdout)")
     latex.add_argument("--quiet", action="store_true", help="no messages")
 
@@ -637,9 +638,12 @@ def _prose(text: str) -> str:
     for word in words:
         core = word.rstrip(",.;:")
         tail = word[len(core):]
-        is_ref = re.fullmatch(r"\(\d+\.\d+[^()]*\)|\[[^\]]*\]", core) is not None
-        is_math = not is_ref and core and (re.search(r"[_/^()*]|sqrt", core) is not None or core in _GREEK
-                                           or re.fullmatch(r"[A-Za-z]", core) is not None)
+        is_ref = re.fullmatch(r"(?:\(\d+\.\d+[^()\s]*\)(?:-|--|,)?)+|\[[^\]]*\]", core) is not None
+        bare = core.strip("()")              # "(caster" and "length)" are words, "(h" and "r)" symbols
+        is_math = not is_ref and core and (re.search(r"[_/^*]|sqrt", core) is not None or bare in _GREEK
+                                           or re.fullmatch(r"[A-Za-z]\)*", bare) is not None
+                                           or (run and not tail and (core in ("-", "+", "=")
+                                                                     or re.fullmatch(r"\d+(?:\.\d*)?", core))))
         if is_math:
             run.append(core)
             if tail:
@@ -658,6 +662,29 @@ def _label_as_text(equation: str) -> str:
                   equation)
 
 
+def _unit(unit: str) -> str:
+    """``[kg m^2]`` -> ``[kg\\,m$^{2}$]`` for text mode."""
+    from shimmy_sym.symbolic.generate import tex_text
+    body = unit.strip()
+    return re.sub(r"\\\^\{\}(-?\d+)", r"$^{\1}$", tex_text(body)).replace(" ", "\\,")
+
+
+def _parameter_list(meta: dict) -> str:
+    """An itemised list: symbol, name, description (formulas in math), unit and default of every parameter."""
+    from shimmy_sym.symbolic.generate import tex_text
+    params = meta.get("parameters", [])
+    if not params:
+        return ""
+    descriptions = _reference_inertia([p.get("description", "") for p in params])
+    items = []
+    for p, description in zip(params, descriptions):
+        default = "required" if p.get("default") is None else f"default {p['default']:g}"
+        symbol = p.get("latex") or tex_text(p["name"])
+        unit = f" {_unit(p['unit'])}" if p.get("unit") else ""
+        items.append(f"\\item ${symbol}$ (\\texttt{{{tex_text(p['name'])}}}): {_prose(description)}{unit}, {default}")
+    return "Parameters:\n\\begin{itemize}\\setlength{\\itemsep}{0pt}\n" + "\n".join(items) + "\n\\end{itemize}\n"
+
+
 def _variant_section(meta: dict) -> str:
     from shimmy_sym.symbolic.generate import tex_text
     L = meta.get("latex", {})
@@ -667,6 +694,7 @@ def _variant_section(meta: dict) -> str:
                  if e.strip()]
     if equations:
         parts.append("Equations of motion:\n" + _display((None, e) for e in equations))
+    parts.append(_parameter_list(meta))
     meaning = f" ({_prose(meta['variable_meaning'])})" if meta.get("variable_meaning") else ""
     if "coefficients" in L and "char_poly" not in L:       # quasi-polynomial of a tyre with memory
         parts.append(f"Characteristic quasi-polynomial $Q = \\sum_{{j,k}} c_{{jk}} p^k E^j = 0$, "

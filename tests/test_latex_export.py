@@ -95,3 +95,6 @@ def test_descriptions_are_set_in_math():
     assert _prose("p: Laplace variable per unit non-dimensional distance s/a_o (6.12)").endswith("$s /a_{o}$ (6.12)")
     document = latex_document("yaw_lateral")
     assert "sqrt(I" not in document and "C\\_Falpha" not in document
+    # every parameter with its symbol, description (I_z: the model's own inertia), unit and default
+    assert "Parameters:" in document and "\\item $\\underline{c}_{\\psi}$ (\\texttt{c\\_psi})" in document
+    assert "speed $V  \\sqrt{I_{z} /(C_{F\\alpha}  a_{o} ^3)}$ (6.10), (6.40) [-], required" in document
