@@ -752,7 +752,7 @@ def latex_document(model, tyre=None, tyre_forces=None) -> str:
     else:
         if tyre is not None or tyre_forces is not None:
             raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
-        name, metas = model.name, [model._meta]
+        name, metas = model.name, [load_metadata(model.key)]
     body = "".join(_variant_section(meta) for meta in metas)
     return ("\\documentclass[a4paper,10pt]{article}\n\\usepackage[margin=2cm]{geometry}\n"
             "\\usepackage{amsmath,amssymb}\n\\allowdisplaybreaks\n"
