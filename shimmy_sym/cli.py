@@ -764,8 +764,9 @@ def _is_user_model(spec: str) -> bool:
     return ":" in spec or spec.endswith(".py")
 
 
-#: seconds a user model may take to load before the CLI says that it is being built
-BUILD_NOTICE_AFTER = 1.0
+#: seconds a user model may take to load before the CLI says that it is being built (a cached one loads in
+#: about 0.3 s, a first build takes 12-40 s)
+BUILD_NOTICE_AFTER = 2.0
 
 
 def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):

@@ -288,3 +288,21 @@ def test_latex_takes_the_tyre_of_a_parameter_file(capsys):
     assert main(["latex", "--params", str(ROOT / "examples" / "caster_wheel.toml")]) == 0
     out = capsys.readouterr().out
     assert "straight tangent tyre" in out and "single point tyre" not in out
+
+
+@pytest.mark.slow
+def test_first_build_notice_end_to_end(tmp_path):
+    """A fresh cache: the first `shimmy latex` of the landing gear says on stderr that it builds the model (one
+    line), --quiet does not; the second run (cached) is silent."""
+    import os
+    env = dict(os.environ, SHIMMY_SYM_CACHE=str(tmp_path / "cache"))
+    spec = str(ROOT / "examples" / "landing_gear.py") + ":landing_gear"
+    run = [sys.executable, "-m", "shimmy_sym.cli", "latex", spec, "-o", str(tmp_path / "gear.tex")]
+    first = subprocess.run(run, capture_output=True, text=True, env=env, cwd=ROOT)
+    assert first.returncode == 0, first.stderr
+    assert first.stderr.startswith("building user model landing_gear (first use") and first.stderr.count("\n") == 1
+    again = subprocess.run(run, capture_output=True, text=True, env=env, cwd=ROOT)
+    assert again.returncode == 0 and again.stderr == ""
+    quiet = subprocess.run(run + ["--quiet"], capture_output=True, text=True,
+                           env=dict(env, SHIMMY_SYM_CACHE=str(tmp_path / "other")), cwd=ROOT)
+    assert quiet.returncode == 0 and quiet.stderr == ""
