@@ -321,7 +321,8 @@ def build_parser() -> argparse.ArgumentParser:
                        help="force law of von_schlippe/exact_string: normalised to C_Falpha and t (default) or the "
                             "physical string's own trail (t is then not a parameter)")
         p.add_argument("--x", type=_axis, required=True, metavar="NAME=LO:HI",
-                       help="abscissa parameter and range, e.g. V=0.05:20 (V_ = V sqrt(I/(C_Fa a^3)), (6.10))")
+                       help="abscissa parameter and range, e.g. V=0.05:20 (V_ = V sqrt(I/(C_Fa a^3)), (6.10); "
+                            "I_z for yaw_lateral, (6.40))")
         p.add_argument("--y", type=_axis, required=True, metavar="NAME=LO:HI",
                        help="ordinate parameter and range, e.g. e=-1:5 (caster e_ = e/a, (6.10))")
         p.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
