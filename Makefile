@@ -20,7 +20,7 @@ derive: $(STAMP)
 
 ## make test: run the whole test suite (slow tests included; what CI runs)
 test: $(STAMP)
-	$(PY) -m pytest -q
+	$(PY) -m pytest -v --durations=15
 
 ## make check: the quick tier for day-to-day work (everything not marked slow)
 check: $(STAMP)

@@ -7,7 +7,9 @@ from hypothesis import assume, given, settings, strategies as st
 import shimmy_sym as ss
 from shimmy_sym.symbolic.pipeline import derive
 
-finite = dict(allow_nan=False, allow_infinity=False)
+# subnormal floats carry fewer than 53 significant bits: no evaluator can agree with 30-digit sympy to 1e-12
+# there, so the laws are stated for normal floats (tiny normal values such as 3e-151 stay in the domain)
+finite = dict(allow_nan=False, allow_infinity=False, allow_subnormal=False)
 RANGES = {"e": (-3, 8), "V": (0.05, 30), "k": (0, 2), "kappa": (0, 2), "c_psi": (-1, 4), "c_y": (0, 6),
           "beta": (-0.5, 0.5), "f": (-1, 3), "k_y": (0, 1), "C_gyr": (-0.05, 0.1), "zeta": (0.5, 1.5),
           "m": (0.1, 3), "sigma": (0.5, 6), "t": (0, 1), "a": (0, 1.5),
