@@ -1,5 +1,5 @@
 """Trailing wheel with the Von Schlippe and exact-string tyres: quasi-polynomial, root counts,
-D-subdivision boundaries (notes/tyre-models.md 3; Figs 6.2-6.3)."""
+D-subdivision boundaries (Pacejka ch. 5, docs/tyre_memory.md; Figs 6.2-6.3)."""
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st

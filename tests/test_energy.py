@@ -166,7 +166,7 @@ def test_energy_balance_bad_input():
 
 
 def test_exact_string_responses_limits():
-    """Exact string (notes 3): steady state F = C psi, M = -t C psi; long wavelengths equal to Von Schlippe;
+    """Exact string (Pacejka ch. 5; docs/tyre_memory.md): steady state F = C psi, M = -t C psi; long wavelengths equal to Von Schlippe;
     circles through (-(sigma + a), 0)."""
     from shimmy_sym.energy import tyre_response
     A, B, C, D = tyre_response("exact_string", 1e-7)

@@ -4,7 +4,7 @@ Non-dimensional as (6.10): forces per C_Falpha, moments per C_Falpha a_o.
 
 * degressive tyre: side force ``F(alpha')`` and aligning torque ``M(alpha')`` with small-slip stiffnesses
   1 and t, sliding slip angle ``alpha_sl`` [rad] -
-  ``"brush"`` (notes/tyre-models.md 5, parabolic pressure): ``u = alpha'/alpha_sl``,
+  ``"brush"`` (Pacejka ch. 3, brush model with parabolic pressure; docs/nonlinear.md): ``u = alpha'/alpha_sl``,
   ``F = alpha' (1 - |u| + u^2/3)``, ``M = -t alpha' (1 - |u|)^3`` for ``|u| <= 1``, ``F = alpha_sl/3 sgn``,
   ``M = 0`` beyond; ``"smooth"``: ``F = alpha_sl tanh(alpha'/alpha_sl)``,
   ``M = -t alpha' / (1 + u^2)^2`` (odd and analytic at 0, so its describing function starts flat);

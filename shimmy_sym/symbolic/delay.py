@@ -1,7 +1,8 @@
 """Tyre models with memory: the trailing wheel with the Von Schlippe and the exact stretched-string tyre.
 
 Equations written once, dimensional and in time like the other models (:mod:`.models`), with the
-string's memory as delayed arguments (``../shared/notes/tyre-models.md`` §3, re-derived here):
+string's memory as delayed arguments (Pacejka ch. 5: the stretched string and the Von Schlippe model;
+docs/tyre_memory.md; re-derived here):
 
 * leading contact point: the lag (6.7), ``dv1/ds + v1/sigma = psi - a dpsi/ds - dybar/ds``;
 * road position of the leading point ``y1 = ybar + a psi + v1``; the contact points stick to the road,
@@ -165,7 +166,7 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
         title=f"Trailing wheel with yaw freedom, {name} tyre ({tyre_forces} forces) (Sec. 6.2)",
         equations=eqs, unknowns=[psi, ybar, Mgyr, Fy, Mz, v1, v2, y1], parameters=specs, symbols=sym,
         nondimensional=nondim, leading_coefficient=sigma * V**2,
-        citation="(6.1), (6.3)-(6.10), (6.23); tyre: notes/tyre-models.md 3")
+        citation="(6.1), (6.3)-(6.10), (6.23); tyre: Pacejka ch. 5 (stretched string), docs/tyre_memory.md")
 
 
 def _transform(expr, unknowns, X, s):
