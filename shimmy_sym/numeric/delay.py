@@ -47,6 +47,8 @@ class DelayModel(LinearModel):
     """
 
     kind = "delay"
+    #: options of :meth:`boundary_plane` that :func:`~shimmy_sym.stability.tracing.trace` passes on
+    plane_options = ("omega_max", "n_omega")
 
     def __init__(self, key: str):
         meta = load_metadata(key)
@@ -256,7 +258,7 @@ class DelayModel(LinearModel):
         """
         return self.unstable_count(**params) == 0
 
-    def boundary_plane(self, x, y, fixed: dict):
+    def boundary_plane(self, x, y, fixed: dict, **options):
         """The D-subdivision plane (``F(0) = 0``; ``Re F(i w) = Im F(i w) = 0``) of two parameters, for the tracer.
 
         Parameters
@@ -265,8 +267,18 @@ class DelayModel(LinearModel):
             Parsed chart axes.
         fixed : dict
             Scalar values of the other parameters.
+        **options
+            ``omega_max`` (top of the path-frequency sweep [1/a_o], default 30), ``n_omega`` (frequencies
+            of the sweep, 160), ``seed_grid`` (Newton starts per axis at each frequency, 9); see
+            :class:`~shimmy_sym.numeric.delay_plane.DelayPlane`.
+
+        Returns
+        -------
+        DelayPlane
         """
-        raise NotImplementedError
+        from shimmy_sym.numeric.delay_plane import DelayPlane
+        cols, _ = self.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})
+        return DelayPlane(self, x, y, [c[0] for c in cols], **options)
 
     def rightmost(self, **params) -> np.ndarray:
         """Characteristic roots right of ``Re p = -1`` (see :meth:`rightmost_roots`).

@@ -75,6 +75,8 @@ class Model(LinearModel):
     """
 
     kind = "polynomial"
+    #: options of :meth:`boundary_plane` that :func:`~shimmy_sym.stability.tracing.trace` passes on
+    plane_options = ("seed_grid",)
 
     def __init__(self, key: str):
         self._init_metadata(key, load_metadata(key))
@@ -154,7 +156,7 @@ class Model(LinearModel):
         """
         return self.eigenvalues(**params)
 
-    def boundary_plane(self, x, y, fixed: dict):
+    def boundary_plane(self, x, y, fixed: dict, seed_grid=(41, 41)):
         """The Hurwitz boundary plane (``a_n = 0``, ``H_{n-1} = 0``) of two parameters, for the tracer.
 
         Parameters
@@ -163,8 +165,16 @@ class Model(LinearModel):
             Parsed chart axes.
         fixed : dict
             Scalar values of the other parameters.
+        seed_grid : int or (int, int)
+            Nodes of the coarse seed grid per axis (at least 3).
+
+        Returns
+        -------
+        HurwitzPlane
         """
-        raise NotImplementedError
+        from shimmy_sym.numeric.hurwitz_plane import HurwitzPlane
+        cols, _ = self.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})
+        return HurwitzPlane(self, x, y, [c[0] for c in cols], seed_grid=seed_grid)
 
     def eigenvalues(self, **params) -> np.ndarray:
         """Roots of the characteristic polynomial, complex [..., n], in :attr:`variable`.

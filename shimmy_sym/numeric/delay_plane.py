@@ -1,0 +1,329 @@
+"""The D-subdivision plane of a delay model (Figs 6.2-6.3 with the Von Schlippe tyre).
+
+A root of the characteristic function ``F(p) = Q(p)/p^m`` (:class:`~shimmy_sym.numeric.delay.DelayModel`)
+crosses the imaginary axis at ``p = i w`` where ``Re F(i w) = 0`` and ``Im F(i w) = 0``.  For two chart
+parameters (x, y) these are two real equations in the three unknowns (x, y, w): their solutions are
+curves in (x, y, w) whose projections are the D-subdivision curves.  :class:`DelayPlane` gives
+
+* the **oscillatory** system: ``Re F / s = 0`` and ``Im F / (w s) = 0`` in box coordinates
+  ``(u, v, w / omega_max)`` (``s = sum |c_jk p^(k-m) E^j|``), with the Jacobian from the generated casadi
+  Jacobians of the coefficients ``c_jk``; dividing ``Im F`` by ``w`` lets a curve reach ``w -> 0``,
+  where it ends on the divergent boundary;
+* the **divergent** system ``F(0) = 0``: one equation in (u, v);
+* seeds: for a geometric sweep of w, the two equations are solved for (x, y) by vectorised Newton from a
+  grid of starts in the box (the "frequency sweep" of the D-subdivision method); divergent seeds from
+  the sign changes of ``F(0)`` on a grid;
+* which side is stable: the root count (argument principle) at both sides of every point; points where
+  one side has no right-half-plane root are true stability boundaries (``Boundary.stability``), the
+  others separate regions with 2 and 4 (or more) unstable roots.
+
+Lengths and frequencies are non-dimensional, (6.10): ``w`` is the path frequency ``omega_s``.
+Sympy-free; the continuation itself is :mod:`shimmy_sym.stability.continuation`.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from shimmy_sym.numeric.planes import EquationSystem, newton_batch
+
+__all__ = ["DelayPlane", "OMEGA_MAX", "TOL"]
+
+#: default top of the path-frequency range swept for seeds [1/a_o]
+OMEGA_MAX = 30.0
+#: Newton tolerance on the normalised residual (|F| / sum |c_jk w^(k-m)|)
+TOL = 1e-11
+#: largest continuation step (box units)
+H_MAX = 0.02
+#: seeds closer than this (box units) to a traced curve belong to it
+COVER = {"divergent": 2e-3, "oscillatory": 4e-3}
+#: lowest box frequency w / omega_max of the oscillatory curves (they end there, on the divergent boundary)
+W_MIN = 1e-6
+
+
+class DelayPlane:
+    """Residuals of one (x, y) plane of a delay model in box coordinates z = (u, v[, w]), w = omega / omega_max.
+
+    Built by :meth:`~shimmy_sym.numeric.delay.DelayModel.boundary_plane`.
+
+    Parameters
+    ----------
+    model : DelayModel
+        A model with a quasi-polynomial.
+    x, y : tuple (name, lo, hi)
+        Chart axes (parsed; any two parameters, ``a`` included).
+    base : array_like, shape (P,)
+        The model's full parameter vector (the axis entries are overwritten).
+    omega_max : float
+        Highest path frequency ``omega_s`` [1/a_o] of the seed sweep and of the traced curves.
+    n_omega : int
+        Frequencies of the seed sweep (geometric from ``2e-3 omega_max``).
+    seed_grid : int
+        Newton starts per axis of the box at each seed frequency.
+    """
+
+    kinds = ("divergent", "oscillatory")
+
+    def __init__(self, model, x, y, base, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9):
+        if not (math.isfinite(omega_max) and omega_max > 0):
+            raise ValueError(f"omega_max must be a finite path frequency > 0, got {omega_max!r}")
+        self.model = model
+        names = list(model.parameter_specs)
+        self.ix, self.iy, self.ia = names.index(x[0]), names.index(y[0]), names.index("a")
+        self.iV = names.index("V")
+        self.x0, self.dx, self.y0, self.dy = x[1], x[2] - x[1], y[1], y[2] - y[1]
+        self.base = np.asarray(base, dtype=float)
+        self.names = names
+        self.omega_max = float(omega_max)
+        self.n_omega, self.seed_grid = n_omega, seed_grid
+        J1, K1 = model.shape
+        self.j = np.arange(J1)[:, None]
+        self.k = np.arange(K1)[None, :] - model.p_power
+
+    # ------------------------------------------------------------------ coordinates
+    def params(self, z):
+        """Model parameter vectors (N, P) at box points z (N, 2 or 3).
+
+        Parameters
+        ----------
+        z : array_like, shape (N, 2) or (N, 3)
+            Box-normalised points (a frequency coordinate is ignored).
+        """
+        z = np.atleast_2d(z)
+        P = np.repeat(self.base[None, :], len(z), axis=0)
+        P[:, self.ix] = self.x0 + z[:, 0] * self.dx
+        P[:, self.iy] = self.y0 + z[:, 1] * self.dy
+        return P
+
+    def to_xy(self, z):
+        """Chart coordinates ``(x, y)`` of box points z (N, 2 or 3).
+
+        Parameters
+        ----------
+        z : array_like, shape (N, 2) or (N, 3)
+            Box-normalised points.
+        """
+        z = np.atleast_2d(z)
+        return self.x0 + z[:, 0] * self.dx, self.y0 + z[:, 1] * self.dy
+
+    # ------------------------------------------------------------------ residuals
+    def oscillatory(self, z):
+        """G (N, 2) and dG/dz (N, 2, 3) at points z (N, 3).
+
+        Parameters
+        ----------
+        z : array_like, shape (N, 3)
+            Box points ``(u, v, w / omega_max)``.
+        """
+        z = np.atleast_2d(z)
+        P = self.params(z)
+        c, dc = self.model._coefficient_arrays(P, jacobian=True)
+        w = z[:, 2] * self.omega_max
+        p = 1j * w[:, None, None]
+        a = P[:, self.ia][:, None, None]
+        basis = p ** self.k * np.exp(-2.0 * a * p * self.j)           # p^(k-m) E^j
+        scale = np.sum(np.abs(c) * np.abs(basis), axis=(1, 2))
+        F = np.sum(c * basis, axis=(1, 2))
+        dF = np.einsum("njk,njkq->nq", basis, dc)                       # d/d(parameters)
+        dF[:, self.ia] += np.sum(c * basis * (-2.0 * self.j * p), axis=(1, 2))
+        dFdw = 1j * np.sum(c * basis * (self.k / p - 2.0 * a * self.j), axis=(1, 2))
+        G = np.stack([F.real / scale, F.imag / (w * scale)], axis=-1)
+        J = np.empty((len(z), 2, 3))
+        for col, d in ((0, dF[:, self.ix] * self.dx), (1, dF[:, self.iy] * self.dy)):
+            J[:, 0, col] = d.real / scale
+            J[:, 1, col] = d.imag / (w * scale)
+        J[:, 0, 2] = dFdw.real / scale * self.omega_max
+        J[:, 1, 2] = (dFdw.imag / w - F.imag / w ** 2) / scale * self.omega_max
+        return G, J
+
+    def divergent(self, z):
+        """G = F(0)/scale (N, 1) and dG/d(u, v) (N, 1, 2) at points z (N, 2).
+
+        Parameters
+        ----------
+        z : array_like, shape (N, 2)
+            Box points ``(u, v)``.
+        """
+        z = np.atleast_2d(z)
+        P = self.params(z)
+        c, dc = self.model._coefficient_arrays(P, jacobian=True)
+        m = self.model.p_power
+        a = P[:, self.ia]
+        F = np.zeros(len(z))
+        dF = np.zeros((len(z), P.shape[1]))
+        scale = np.zeros(len(z))
+        for j in range(c.shape[1]):
+            for k in range(m + 1):
+                r = m - k
+                w = (-2.0 * a * j) ** r / math.factorial(r)
+                F += c[:, j, k] * w
+                scale += np.abs(c[:, j, k] * w)
+                dF += dc[:, j, k, :] * w[:, None]
+                if r:
+                    dF[:, self.ia] += c[:, j, k] * (-2.0 * j) * (-2.0 * a * j) ** (r - 1) / math.factorial(r - 1)
+        scale = np.maximum(scale, 1e-300)
+        J = np.stack([dF[:, self.ix] * self.dx, dF[:, self.iy] * self.dy], axis=-1)[:, None, :] / scale[:, None, None]
+        return (F / scale)[:, None], J
+
+    def _residuals(self, kind):
+        return self.oscillatory if kind == "oscillatory" else self.divergent
+
+    # ------------------------------------------------------------------ the tracer's interface
+    def system(self, kind):
+        """The equations of one boundary kind for the continuation engine.
+
+        Parameters
+        ----------
+        kind : {"divergent", "oscillatory"}
+            ``F(0) = 0`` in (u, v), or ``Re F(i w) = Im F(i w) / w = 0`` in (u, v, w / omega_max).
+
+        Returns
+        -------
+        EquationSystem
+        """
+        fun = self._residuals(kind)
+
+        def f(z):
+            G, J = fun(np.array([z]))
+            return tuple(G[0].tolist()), tuple(map(tuple, J[0].tolist())), TOL
+
+        if kind == "oscillatory":
+            lower, upper = (0.0, 0.0, W_MIN), (1.0, 1.0, 1.0)
+        else:
+            lower, upper = (0.0, 0.0), (1.0, 1.0)
+        # residuals normalised by the size of their terms: the residual alone decides convergence
+        return EquationSystem(point=f, step_tol=math.inf, lower=lower, upper=upper, h_max=H_MAX,
+                              cover=COVER[kind])
+
+    def seeds(self, kind):
+        """Seeds of one kind: the frequency sweep (oscillatory) or the sign changes of ``F(0)`` (divergent).
+
+        Parameters
+        ----------
+        kind : {"divergent", "oscillatory"}
+            Boundary kind.
+
+        Returns
+        -------
+        ndarray, shape (m, 3) or (m, 2)
+            Converged Newton solutions inside the box.
+        """
+        if kind == "oscillatory":
+            w = np.geomspace(2e-3, 1.0, self.n_omega)
+            u = np.linspace(0.0, 1.0, self.seed_grid)
+            U, Vv, W = np.meshgrid(u, u, w, indexing="ij")
+            z = np.stack([U.ravel(), Vv.ravel(), W.ravel()], axis=-1)
+            z, ok = newton_batch(self.oscillatory, z, [0, 1], TOL, iters=15)
+            return z[ok & np.all((z[:, :2] >= 0) & (z[:, :2] <= 1), axis=1)]
+        grid = 41
+        u = np.linspace(0.0, 1.0, grid)
+        U, Vv = np.meshgrid(u, u, indexing="ij")
+        g = self.divergent(np.stack([U.ravel(), Vv.ravel()], -1))[0][:, 0].reshape(grid, grid)
+        seeds = []
+        for axis in (0, 1):
+            s = np.sign(g)
+            change = (s[1:, :] * s[:-1, :] < 0) if axis == 0 else (s[:, 1:] * s[:, :-1] < 0)
+            for i, j in zip(*np.nonzero(change)):
+                seeds.append((u[i], u[j]))
+        if not seeds:
+            return np.zeros((0, 2))
+        z, ok = newton_batch(self.divergent, np.array(seeds), [0, 1], TOL, iters=30)
+        return z[ok & np.all((z >= 0) & (z <= 1), axis=1)]
+
+    def more_seeds(self, kind, polylines):
+        """No second seeding pass: the frequency sweep already covers the box (an empty array).
+
+        Parameters
+        ----------
+        kind : {"divergent", "oscillatory"}
+            Boundary kind.
+        polylines : list of ndarray
+            The curves traced so far (unused).
+        """
+        return np.zeros((0, 3 if kind == "oscillatory" else 2))
+
+    def valid(self, kind, z):
+        """Every solution of the D-subdivision equations is a boundary point: all True.
+
+        Parameters
+        ----------
+        kind : {"divergent", "oscillatory"}
+            Boundary kind.
+        z : ndarray, shape (m, 2) or (m, 3)
+            Points on the curve.
+        """
+        return np.ones(len(z), bool)
+
+    def curve(self, kind, z):
+        """Chart data of traced points: ``x, y, omega, omega_s, residual, stability`` (see ``Boundary``).
+
+        ``omega_s`` is the crossing path frequency (zero on divergent curves), ``omega = V omega_s``,
+        ``residual`` the largest normalised residual, ``stability`` True where one side has no unstable root.
+
+        Parameters
+        ----------
+        kind : {"divergent", "oscillatory"}
+            Boundary kind.
+        z : ndarray, shape (m, 3) or (m, 2)
+            Points on the curve (box units).
+        """
+        z = np.asarray(z)
+        xs, ys = self.to_xy(z)
+        w = z[:, 2] * self.omega_max if kind == "oscillatory" else np.zeros(len(z))
+        res = np.max(np.abs(self._residuals(kind)(z)[0]))
+        V = self.params(z)[:, self.iV]
+        return dict(x=np.asarray(xs), y=np.asarray(ys), omega=w * V, omega_s=w, residual=float(res),
+                    stability=self._stability_flags(z[:, :2]))
+
+    def _stability_flags(self, pts2, delta=2e-3):
+        """Per point: one side of the curve (offset +-delta box units along the normal) has no unstable root."""
+        if len(pts2) < 2:
+            return np.zeros(len(pts2), bool)
+        d = np.gradient(pts2, axis=0)
+        n = np.stack([-d[:, 1], d[:, 0]], axis=-1)
+        n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
+        sides = np.concatenate([pts2 + delta * n, pts2 - delta * n])
+        sides = np.clip(sides, 0.0, 1.0)
+        P = self.params(sides)
+        counts = self.model.unstable_count(**{name: P[:, i] for i, name in enumerate(self.names)})
+        plus, minus = counts[:len(pts2)], counts[len(pts2):]
+        return (np.minimum(plus, minus) == 0) & (np.maximum(plus, minus) > 0)
+
+    def refine(self, along_x, value, guesses, omegas, kind, reach):
+        """Crossings of a traced curve with x = value (``along_x``) or y = value, by Newton in (other, w).
+
+        Parameters
+        ----------
+        along_x : bool
+            The line fixes x (Newton in y), else y (Newton in x).
+        value : float
+            The fixed chart coordinate.
+        guesses : ndarray
+            The other coordinate, interpolated between traced points.
+        omegas : ndarray
+            Interpolated path frequencies (the start of Newton in w on oscillatory curves).
+        kind : {"divergent", "oscillatory"}
+            Boundary kind.
+        reach : ndarray
+            Per guess, one chord of the traced curve (unused: the damped Newton in (other, w) keeps
+            to the branch; a guess is kept where it does not converge).
+
+        Returns
+        -------
+        ndarray
+            Refined coordinates, in the order of ``guesses``.
+        """
+        guesses = np.asarray(guesses, dtype=float)
+        fixed_i, free_i = (0, 1) if along_x else (1, 0)
+        lo, span = (self.x0, self.dx) if along_x else (self.y0, self.dy)
+        olo, ospan = (self.y0, self.dy) if along_x else (self.x0, self.dx)
+        z = np.zeros((len(guesses), 3 if kind == "oscillatory" else 2))
+        z[:, fixed_i] = (value - lo) / span
+        z[:, free_i] = (guesses - olo) / ospan
+        if kind == "oscillatory":
+            z[:, 2] = np.asarray(omegas) / self.omega_max
+            z, ok = newton_batch(self.oscillatory, z, [free_i, 2], TOL, iters=12)
+        else:
+            z, ok = newton_batch(self.divergent, z, [free_i], TOL, iters=12)
+        return np.where(ok, olo + z[:, free_i] * ospan, guesses)
