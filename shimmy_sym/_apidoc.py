@@ -10,7 +10,9 @@ import sys
 from pathlib import Path
 
 MODULES = ["shimmy_sym", "shimmy_sym.numeric.polynomial", "shimmy_sym.stability.tracing", "shimmy_sym.plotting.charts", "shimmy_sym.units",
-           "shimmy_sym.dimensional", "shimmy_sym.numeric.delay", "shimmy_sym.stability.dsubdivision", "shimmy_sym.energy",
+           "shimmy_sym.dimensional", "shimmy_sym.numeric.delay", "shimmy_sym.stability.dsubdivision",
+           "shimmy_sym.stability.boundary", "shimmy_sym.stability.continuation", "shimmy_sym.numeric.planes",
+           "shimmy_sym.numeric.hurwitz_plane", "shimmy_sym.numeric.delay_plane", "shimmy_sym.energy",
            "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.periodic", "shimmy_sym.cli", "book.figures", "shimmy_sym.numeric.loader",
            "shimmy_sym.numeric.parameters", "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen",
            "shimmy_sym.symbolic.models", "shimmy_sym.symbolic.delay", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.generate"]

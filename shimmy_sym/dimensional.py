@@ -15,7 +15,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from shimmy_sym.numeric import LinearModel, Model, model as get_model
-from shimmy_sym.stability.tracing import Boundary, _check_h_max, _grid_size, _Plane, _trace_plane
+from shimmy_sym.numeric.hurwitz_plane import HurwitzPlane
+from shimmy_sym.numeric.planes import grid_size
+from shimmy_sym.stability.tracing import Boundary, check_h_max, trace_plane
 from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
 __all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point"]
@@ -179,10 +181,10 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
         unused = [q for q in (x[0], y[0]) if q not in _used(m, params, over, q)]
         raise ValueError(f"quantity {unused[0]!r} does not enter model {m.key!r}")
     m.validate(**{n: corners[:, i] for i, n in enumerate(m.parameter_specs)})  # domains, e.g. V > 0
-    nx, ny = _grid_size(seed_grid)
-    _check_h_max(h_max)
-    plane = _Plane(m, x, y, corners[0], transform=transform)
-    curves = _trace_plane(plane, x, y, over, nx, ny, h_max)
+    nodes = grid_size(seed_grid)
+    check_h_max(h_max)
+    plane = HurwitzPlane(m, x, y, corners[0], transform=transform, seed_grid=nodes)
+    curves = trace_plane(plane, x, y, over, h_max)
     return [_to_si(b, params, m, plane, over) for b in curves]
 
 

@@ -1,0 +1,141 @@
+"""One traced stability boundary (:class:`Boundary`) and writing boundaries to JSON or CSV."""
+from __future__ import annotations
+
+import csv
+import json
+import math
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["Boundary", "write_boundaries"]
+
+
+@dataclass
+class Boundary:
+    """One traced stability boundary in the (x, y) plane.
+
+    Attributes
+    ----------
+    kind : {"oscillatory", "divergent"}
+        ``H_{n-1} = 0`` with an imaginary pair ``±iω``, or ``a_n = 0``.
+    x, y : ndarray
+        Points on the curve (values of the two chart parameters).
+    omega : ndarray
+        Frequency of the crossing pair along the curve, as *time* frequency in
+        the model's time unit: non-dimensional ``ω_ = V_ ω_s_`` for the
+        non-dimensional models ((6.22), (6.40)), [rad/s] for ``rigid_wheel``.
+        Zero on divergent boundaries.
+    omega_s : ndarray
+        The same as *path* frequency ``ω_s = ω / V`` (non-dimensional ``a ω_s``
+        of (6.22), Figs 6.2-6.3; [rad/m] for ``rigid_wheel``).
+    closed : bool
+        True for a closed loop inside the box (first point repeated at the end).
+    x_name, y_name : str
+        The chart parameters.
+    fixed : dict
+        Values of all other parameters.
+    residual : float
+        Largest ``|g| / (max_i |a_i|)^deg`` over the points (``g = a_n`` or ``H_{n-1}``); for delay
+        models the largest normalised residual of ``F(i omega_s) = 0``.
+    stability : ndarray of bool or None
+        Delay models (D-subdivision): True where one side of the curve has no unstable root (a true
+        stability boundary), False where it separates unstable regions.  ``None`` for polynomial models.
+    x_range, y_range : tuple
+        The box of the trace.
+    plane : object or None
+        The boundary plane the curve was traced in (``model.boundary_plane``); it refines
+        :meth:`crossings`.  ``None``: crossings are interpolated between the points.
+    """
+
+    kind: str
+    x: np.ndarray
+    y: np.ndarray
+    omega: np.ndarray
+    omega_s: np.ndarray
+    closed: bool
+    x_name: str
+    y_name: str
+    fixed: dict = field(default_factory=dict)
+    residual: float = 0.0
+    x_range: tuple = (0.0, 1.0)
+    y_range: tuple = (0.0, 1.0)
+    stability: np.ndarray | None = None
+    plane: object = field(default=None, repr=False, compare=False)
+
+    def __len__(self):
+        return len(self.x)
+
+    def to_dict(self) -> dict:
+        """JSON-ready dict ``{kind, closed, x, y, omega, omega_s, x_name, y_name}``."""
+        out = {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
+               "x": self.x.tolist(), "y": self.y.tolist(), "omega": self.omega.tolist(),
+               "omega_s": self.omega_s.tolist()}
+        if self.stability is not None:
+            out["stability"] = [bool(s) for s in self.stability]
+        return out
+
+    def crossings(self, name: str, value: float) -> np.ndarray:
+        """Where the curve crosses ``name = value`` (``name`` = x or y): the other coordinate, sorted.
+
+        Found between traced points, then refined by Newton on the exact
+        boundary equations with ``name`` held at ``value`` (``plane.refine``: the generated
+        gradients), so the result is accurate to rounding, not to the step size.
+
+        Parameters
+        ----------
+        name : str
+            The chart parameter held fixed (``x_name`` or ``y_name``).
+        value : float
+            Its value.
+        """
+        if name == self.x_name:
+            a, b = self.x, self.y
+            ra, rb = np.ptp(self.x_range), np.ptp(self.y_range)
+        elif name == self.y_name:
+            a, b = self.y, self.x
+            ra, rb = np.ptp(self.y_range), np.ptp(self.x_range)
+        else:
+            raise ValueError(f"{name!r} is neither {self.x_name!r} nor {self.y_name!r}")
+        d = a - value
+        n_pts = len(d) - 1 if self.closed else len(d)  # a closed curve repeats its first point
+        on = b[:n_pts][d[:n_pts] == 0]  # traced points exactly on the line (e.g. box-edge ends)
+        idx = np.nonzero(np.sign(d[:-1]) * np.sign(d[1:]) < 0)[0]
+        w = d[idx] / (d[idx] - d[idx + 1])
+        guesses = b[idx] + w * (b[idx + 1] - b[idx])
+        if self.plane is None or len(guesses) == 0:
+            return np.sort(np.concatenate([on, guesses]))
+        omegas = self.omega_s[idx] + w * (self.omega_s[idx + 1] - self.omega_s[idx])
+        # Newton must stay on this segment's branch: within one chord length of the guess
+        reach = [math.hypot((a[i + 1] - a[i]) / ra, (b[i + 1] - b[i]) / rb) * rb for i in idx]
+        refined = self.plane.refine(name == self.x_name, value, guesses, omegas, self.kind, reach)
+        return np.sort(np.concatenate([on, refined]))
+
+
+def write_boundaries(curves, path) -> None:
+    """Write traced boundaries to ``.json`` (a list of ``to_dict()``) or ``.csv`` (one row per point).
+
+    CSV columns: ``curve, kind, closed`` and then the columns of ``to_dict()``
+    that hold one value per point (x, y, frequencies ...).
+
+    Parameters
+    ----------
+    curves : list of Boundary or DimensionalBoundary
+    path : str or Path
+        Output file; the suffix chooses the format.
+    """
+    path = Path(path)
+    dicts = [c.to_dict() for c in curves]
+    if path.suffix.lower() == ".json":
+        path.write_text(json.dumps(dicts))
+        return
+    if path.suffix.lower() != ".csv":
+        raise ValueError(f"boundary file must end in .json or .csv, got {path.name!r}")
+    columns = [k for k, v in (dicts[0].items() if dicts else []) if isinstance(v, list)]
+    with path.open("w", newline="") as fh:
+        w = csv.writer(fh)
+        w.writerow(["curve", "kind", "closed"] + columns)
+        for i, d in enumerate(dicts):
+            for row in zip(*(d[c] for c in columns)):
+                w.writerow([i, d["kind"], int(d["closed"])] + [repr(float(v)) for v in row])
