@@ -157,3 +157,21 @@ def test_delay_models_refuse_what_they_do_not_support():
         from pathlib import Path
         _, params = load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
         trace_dimensional(params, VS, x=("V", 1.0, 30.0), y=("e", -0.05, 0.1))
+
+
+def test_trace_passes_the_d_subdivision_options_and_ignores_seed_grid():
+    """ss.trace(delay model) takes omega_max and n_omega among the parameters and ignores seed_grid (the
+    Hurwitz seed grid); it equals trace_delay with the same options."""
+    opts = dict(omega_max=5.0, n_omega=24, k=0.3)
+    curves = ss.trace(VS, **BOX, **opts)
+    assert curves and all(np.max(b.omega_s) <= 5.0 for b in curves)
+    for other in (ss.trace(VS, **BOX, seed_grid=3, **opts), trace_delay(VS, **BOX, **opts)):
+        assert len(other) == len(curves)
+        for b, c in zip(curves, other):
+            assert b.kind == c.kind and np.array_equal(b.x, c.x) and np.array_equal(b.y, c.y)
+    with pytest.raises(ValueError, match="unknown parameter"):
+        ss.trace(ST, **BOX, omega_max=5.0)
+    with pytest.raises(ValueError, match="needs a delay model"):
+        trace_delay(ST, **BOX)
+    with pytest.raises(ValueError, match="omega_max"):
+        ss.trace(VS, **BOX, omega_max=-1.0)

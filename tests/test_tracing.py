@@ -246,3 +246,130 @@ def test_closed_curve_smaller_than_a_seed_cell_is_found():
     assert len(coarse) == len(fine) == 1 and coarse[0].closed
     assert np.ptp(coarse[0].x) < 0.5 and np.ptp(coarse[0].y) < 0.15
     assert np.allclose(np.sort(coarse[0].crossings("e", 1.215)), np.sort(fine[0].crossings("e", 1.215)), atol=1e-9)
+
+
+# ----------------------------------------------------------------------------- the continuation engine
+from shimmy_sym.numeric.planes import EquationSystem  # noqa: E402
+from shimmy_sym.stability.continuation import Continuation, trace_seeds  # noqa: E402
+
+
+def _quadric_system(extra_dims, tilt=0.2):
+    """A circle of radius 0.3 about the box centre: one equation in (u, v), then with ``extra_dims`` more
+    coordinates, each fixed by one more equation (a plane z_2 = 0.5 + tilt (z_0 - 0.5), then z_k = 0.5)."""
+    d = 2 + extra_dims
+
+    def f(z):
+        G = [sum((zi - 0.5) ** 2 for zi in z[:2]) - 0.09]
+        J = [[2 * (z[0] - 0.5), 2 * (z[1] - 0.5)] + [0.0] * extra_dims]
+        for k in range(2, d):
+            row = [0.0] * d
+            row[k] = 1.0
+            if k == 2:
+                row[0] = -tilt
+            G.append(z[k] - 0.5 - (tilt * (z[0] - 0.5) if k == 2 else 0.0))
+            J.append(row)
+        return tuple(G), tuple(map(tuple, J)), 1e-13
+
+    return EquationSystem(point=f, step_tol=1e-7, lower=(0.0,) * d, upper=(1.0,) * d, h_max=0.05, cover=2e-3)
+
+
+@pytest.mark.parametrize("extra_dims", [0, 1, 2])
+def test_engine_closes_a_loop_in_two_three_and_four_coordinates(extra_dims):
+    """The same circle as 1 equation in 2 coordinates (closed forms), 2 in 3 (cross products) and 3 in 4
+    (numpy): one closed curve, every point on it, the arc length 2 pi r to the chord sag."""
+    system = _quadric_system(extra_dims)
+    seed = np.array([[0.8, 0.5] + [0.5] * extra_dims])
+    polylines = []
+    curves = trace_seeds(Continuation(system), seed, polylines)
+    assert len(curves) == 1 and curves[0][1]
+    pts = curves[0][0]
+    assert np.array_equal(pts[0], pts[-1])
+    assert np.allclose(np.hypot(pts[:, 0] - 0.5, pts[:, 1] - 0.5), 0.3, atol=1e-12)
+    arc = np.sum(np.linalg.norm(np.diff(pts[:, :2], axis=0), axis=1))
+    assert 2 * np.pi * 0.3 * (1 - 1e-3) < arc < 2 * np.pi * 0.3
+    # a second seed on the traced curve is covered: no new branch
+    assert trace_seeds(Continuation(system), seed + 1e-4, polylines) == []
+
+
+def test_engine_paths_agree_in_two_three_and_four_coordinates():
+    """The closed forms (2-D, 3-D) and the general numpy path (4-D) follow the circle through the same points."""
+    pts = [trace_seeds(Continuation(_quadric_system(e, tilt=0.0)), np.array([[0.8, 0.5] + [0.5] * e]), [])[0][0]
+           for e in (0, 1, 2)]
+    assert np.all(pts[1][:, 2] == 0.5) and np.all(pts[2][:, 2:] == 0.5)
+    pts = [p[:, :2] for p in pts]
+    assert pts[0].shape == pts[1].shape == pts[2].shape
+    for other in pts[1:]:   # the orientation det [J; t] > 0 may run the loop the other way round: from a seed on
+        mirrored = np.stack([other[:, 0], 1.0 - other[:, 1]], axis=-1)   # the axis v = 0.5, the mirror image
+        assert np.allclose(pts[0], other, atol=1e-10) or np.allclose(pts[0], mirrored, atol=1e-10)
+
+
+def test_engine_ends_a_branch_exactly_on_the_box_edge():
+    def f(z):  # a circle about (0.5, 0.1): it leaves the box through v = 0
+        u, v = z
+        return ((u - 0.5) ** 2 + (v - 0.1) ** 2 - 0.09,), ((2 * (u - 0.5), 2 * (v - 0.1)),), 1e-13
+
+    system = EquationSystem(point=f, step_tol=1e-7, lower=(0.0, 0.0), upper=(1.0, 1.0), h_max=0.05, cover=2e-3)
+    (pts, closed), = trace_seeds(Continuation(system), np.array([[0.5, 0.4]]), [])
+    assert not closed
+    assert pts[0][1] == 0.0 and pts[-1][1] == 0.0
+    assert np.allclose(np.sort([pts[0][0], pts[-1][0]]), 0.5 + np.array([-1, 1]) * np.sqrt(0.09 - 0.01), atol=1e-12)
+
+
+# ----------------------------------------------------------------------------- planes from the model
+class _CirclePlane:
+    """A plane that is not a model's: one closed curve, the circle of radius 0.3 about the box centre."""
+
+    kinds = ("oscillatory",)
+
+    def __init__(self, x, y):
+        self.x, self.y = x, y
+
+    def system(self, kind):
+        return _quadric_system(0)
+
+    def seeds(self, kind):
+        return np.array([[0.8, 0.5]])
+
+    def more_seeds(self, kind, polylines):
+        return np.zeros((0, 2))
+
+    def valid(self, kind, z):
+        return np.ones(len(z), bool)
+
+    def curve(self, kind, z):
+        x = self.x[1] + z[:, 0] * (self.x[2] - self.x[1])
+        y = self.y[1] + z[:, 1] * (self.y[2] - self.y[1])
+        return dict(x=x, y=y, omega=np.zeros(len(z)), omega_s=np.zeros(len(z)), residual=0.0, stability=None)
+
+    def refine(self, along_x, value, guesses, omegas, kind, reach):
+        lo, span = (self.y[1], self.y[2] - self.y[1]) if along_x else (self.x[1], self.x[2] - self.x[1])
+        other_lo, other_span = (self.x[1], self.x[2] - self.x[1]) if along_x else (self.y[1], self.y[2] - self.y[1])
+        s = (value - other_lo) / other_span - 0.5
+        half = np.sqrt(0.09 - s * s)
+        return np.array([lo + (0.5 + np.sign((g - lo) / span - 0.5) * half) * span for g in guesses])
+
+
+def test_trace_works_through_any_models_boundary_plane():
+    """ss.trace asks the model for its plane and knows nothing else about it (here a plane of our own)."""
+    base = ss.model("trailing_wheel")
+
+    class CircleModel(type(base)):
+        def boundary_plane(self, x, y, fixed, **options):
+            return _CirclePlane(x, y)
+
+    curves = ss.trace(CircleModel(base.key), x=("V", 1.0, 3.0), y=("e", 0.0, 2.0), k=0.2)
+    assert len(curves) == 1 and curves[0].closed and curves[0].kind == "oscillatory"
+    assert curves[0].crossings("V", 2.0) == pytest.approx([0.4, 1.6], abs=1e-12)
+    assert curves[0].fixed == {"k": 0.2}
+
+
+def test_models_give_their_planes():
+    from shimmy_sym.numeric.delay_plane import DelayPlane
+    from shimmy_sym.numeric.hurwitz_plane import HurwitzPlane
+    x, y = ("V", 0.05, 20.0), ("e", -1.0, 5.0)
+    hp = ss.model("trailing_wheel").boundary_plane(x, y, {"k": 0.2})
+    dp = ss.model("trailing_wheel", tyre="von_schlippe").boundary_plane(x, y, {"k": 0.2}, omega_max=10.0)
+    assert isinstance(hp, HurwitzPlane) and isinstance(dp, DelayPlane)
+    assert hp.kinds == dp.kinds == ("divergent", "oscillatory")
+    assert hp.system("oscillatory").lower == (0.0, 0.0) and len(dp.system("oscillatory").lower) == 3
+    assert dp.omega_max == 10.0
