@@ -12,11 +12,14 @@ e in [-1, 5]), one damping level k = 0.3.  Measured in one run:
 """
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-import shimmy_sym as ss
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not another install
+import shimmy_sym as ss  # noqa: E402
 
 FIXED = dict(k=0.3)
 BOX = dict(x=("V", 0.05, 20.0), y=("e", -1.0, 5.0))

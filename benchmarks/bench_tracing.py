@@ -13,11 +13,14 @@ Targets (issue 3): tracing <= 50 ms, >= 100x faster and >= 100x more accurate th
 """
 from __future__ import annotations
 
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
-import shimmy_sym as ss
+sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not another install
+import shimmy_sym as ss  # noqa: E402
 
 FIXED = dict(beta=0.2, c_y=2.0, k=0.25, kappa=1.0)
 BOX = dict(x=("e", -1.0, 5.0), y=("V", 0.2, 30.0))
