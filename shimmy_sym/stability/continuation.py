@@ -568,11 +568,11 @@ def trace_branches(plane, h_max=None):
     for kind in plane.kinds:
         engine = Continuation(plane.system(kind), h_max)
         polylines = []
-        for seeds in (plane.seeds(kind), None):
-            if seeds is None:
-                seeds = plane.more_seeds(kind, polylines)
-            for pts, closed in trace_seeds(engine, seeds, polylines):
-                for piece, is_closed in split_valid(pts, plane.valid(kind, pts), closed):
-                    if len(piece) >= 2:
-                        out.append((kind, piece, is_closed))
+        curves = trace_seeds(engine, plane.seeds(kind), polylines)
+        # a second pass for what the first may miss (e.g. closed curves smaller than a seed cell)
+        curves += trace_seeds(engine, plane.more_seeds(kind, polylines), polylines)
+        for pts, closed in curves:
+            for piece, is_closed in split_valid(pts, plane.valid(kind, pts), closed):
+                if len(piece) >= 2:
+                    out.append((kind, piece, is_closed))
     return out
