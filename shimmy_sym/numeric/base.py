@@ -58,6 +58,8 @@ class LinearModel(abc.ABC):
     """
 
     kind: str = ""
+    #: whether the boundary plane can be mapped onto a plane of SI quantities (:meth:`mapped_boundary_plane`)
+    si_tracing: bool = False
 
     def _init_metadata(self, key: str, meta: dict) -> None:
         self._meta = meta
@@ -193,6 +195,26 @@ class LinearModel(abc.ABC):
     # ------------------------------------------------------------------ capabilities some kinds lack
     def _unavailable(self, what: str, why: str):
         raise ValueError(f"{what} is not available for {self.key!r}: {why}")
+
+    def mapped_boundary_plane(self, x, y, base, transform, **options):
+        """The boundary plane in coordinates ``(X, Y)`` that ``transform`` maps onto parameter vectors.
+
+        Used by SI tracing (:func:`shimmy_sym.dimensional.trace_dimensional`), where the axes are physical
+        quantities and several non-dimensional groups change along each.
+
+        Parameters
+        ----------
+        x, y : tuple (name, lo, hi)
+            The axes (SI quantities).
+        base : ndarray
+            A parameter vector of the plane (at the box corner).
+        transform : callable
+            ``transform(X, Y) -> parameter vectors (..., P)``.
+        **options
+            Plane options (e.g. ``seed_grid``).
+        """
+        self._unavailable("dimensional tracing", "its boundary equations work in the non-dimensional groups "
+                          "(6.10) only; trace it with ss.trace")
 
     def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
         """A state-space realisation (polynomial models with a Laplace matrix).

@@ -45,6 +45,8 @@ class DelayModel(LinearModel):
     """
 
     kind = "delay"
+    #: options of :meth:`boundary_plane` that :func:`~shimmy_sym.stability.tracing.trace` passes on
+    plane_options = ("omega_max", "n_omega")
 
     def __init__(self, key: str):
         meta = load_metadata(key)
@@ -62,8 +64,18 @@ class DelayModel(LinearModel):
         return f"<shimmy_sym delay model {self.key!r}: quasi-polynomial, leading degree {self.order} in p>"
 
     # ------------------------------------------------------------------ coefficients
-    def _coefficient_arrays(self, P, jacobian=False):
-        """c (N, J+1, K+1) [and dc (N, J+1, K+1, n_params)] at parameter vectors P (N, n_params)."""
+    def coefficient_arrays(self, P, jacobian=False):
+        """Quasi-polynomial coefficients ``c`` (N, J+1, K+1) [and their Jacobian ``dc`` (N, J+1, K+1, P)].
+
+        The raw, unbroadcast form of :meth:`coefficients` for the tracer's Newton steps.
+
+        Parameters
+        ----------
+        P : array_like, shape (N, P)
+            Parameter vectors in :attr:`parameter_specs` order.
+        jacobian : bool
+            Also return the Jacobian with respect to the parameters.
+        """
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         N, n_par = P.shape
         J1, K1 = self.shape
@@ -108,7 +120,7 @@ class DelayModel(LinearModel):
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
         P, shape = self._params_matrix(params)
-        return self._coefficient_arrays(P).reshape(shape + self.shape)
+        return self.coefficient_arrays(P).reshape(shape + self.shape)
 
     # ------------------------------------------------------------------ the characteristic function
     def _F(self, c, a, p):
@@ -166,7 +178,7 @@ class DelayModel(LinearModel):
         P, shape = self._params_matrix(params)
         if shape != ():
             raise ValueError("characteristic_function takes scalar parameters")
-        c = self._coefficient_arrays(P)
+        c = self.coefficient_arrays(P)
         a = P[:, list(self.parameter_specs).index("a")]
         pp = np.asarray(p, dtype=complex)
         return self._F(c, a, pp.reshape(1, -1)).reshape(pp.shape)
@@ -187,7 +199,7 @@ class DelayModel(LinearModel):
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         if not len(P):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=bool)
-        c = self._coefficient_arrays(P)
+        c = self.coefficient_arrays(P)
         a = P[:, list(self.parameter_specs).index("a")]
         omega_tail = self._tail_frequency(c)
         # the delay term e^{-2 a i w} turns once per pi/a in w: sample at least 16 times per turn, so a phase
@@ -307,7 +319,7 @@ class DelayModel(LinearModel):
         """
         return self.unstable_count(**params) == 0
 
-    def boundary_plane(self, x, y, fixed: dict):
+    def boundary_plane(self, x, y, fixed: dict, **options):
         """The D-subdivision plane (``F(0) = 0``; ``Re F(i w) = Im F(i w) = 0``) of two parameters, for the tracer.
 
         Parameters
@@ -316,8 +328,18 @@ class DelayModel(LinearModel):
             Parsed chart axes.
         fixed : dict
             Scalar values of the other parameters.
+        **options
+            ``omega_max`` (top of the path-frequency sweep [1/a_o], default 30), ``n_omega`` (frequencies
+            of the sweep, 160), ``seed_grid`` (Newton starts per axis at each frequency, 9); see
+            :class:`~shimmy_sym.numeric.delay_plane.DelayPlane`.
+
+        Returns
+        -------
+        DelayPlane
         """
-        raise NotImplementedError
+        from shimmy_sym.numeric.delay_plane import DelayPlane
+        cols, _ = self.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})
+        return DelayPlane(self, x, y, [c[0] for c in cols], **options)
 
     def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
         """Not available: the characteristic function is a quasi-polynomial (infinitely many roots).
@@ -374,7 +396,7 @@ class DelayModel(LinearModel):
         P, shape = self._params_matrix(params)
         if shape != ():
             raise ValueError("rightmost_roots takes scalar parameters")
-        c = self._coefficient_arrays(P)
+        c = self.coefficient_arrays(P)
         a = P[:, list(self.parameter_specs).index("a")]
         bound = float(self._tail_frequency(c)[0])
         top = float(im_max) if im_max is not None else bound

@@ -384,6 +384,10 @@ class BoundaryEvaluator:
         Gradients of ``g``.
     scale : ndarray, shape (2,)
         Residual scales of ``g`` from the root scale (see ``codegen.boundary_function``).
+    dg_column_major : ndarray, shape (2 P,)
+        The storage of :attr:`dg` as casadi writes it.
+    trigger : callable
+        Evaluates into the bound arrays (what ``__call__`` does, without the method call: the tracer's hot path).
     """
 
     def __init__(self, key: str, compiled: bool | None = None):
@@ -397,16 +401,16 @@ class BoundaryEvaluator:
         self.point = np.zeros(P)
         self.coefficients = np.zeros(n + 1)
         self.g = np.zeros(2)
-        self._dg = np.zeros(2 * P)  # casadi writes column-major
-        self.dg = self._dg.reshape(P, 2).T
+        self.dg_column_major = np.zeros(2 * P)  # casadi writes column-major
+        self.dg = self.dg_column_major.reshape(P, 2).T
         self.scale = np.zeros(2)
-        self._buffer, self._trigger = fn.buffer()
+        self._buffer, self.trigger = fn.buffer()
         self._buffer.set_arg(0, memoryview(self.point))
-        for j, out in enumerate((self.coefficients, self.g, self._dg, self.scale)):
+        for j, out in enumerate((self.coefficients, self.g, self.dg_column_major, self.scale)):
             self._buffer.set_res(j, memoryview(out))
 
     def __call__(self):
-        self._trigger()
+        self.trigger()
 
 
 _BOUNDARY = threading.local()
