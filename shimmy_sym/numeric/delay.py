@@ -210,7 +210,9 @@ class DelayModel(LinearModel):
             n_geo = np.where(omega_tail > 40.0, np.ceil(np.log(omega_tail / 40.0)
                                                          / -np.log1p(-np.minimum(turn / 16.0 / omega_tail, 0.5))) + 1,
                              0.0)
-        n_geo = np.maximum(121, n_geo)
+        # the geometric part keeps its 121 samples where the linear part needs no more than its default (the
+        # range the cross-checks against Newton cover); only long delays get the finer sampling there too
+        n_geo = np.where(n_lin > 401, np.maximum(121, n_geo), 121)
         need = n_lin + n_geo
         if np.any(need > self.MAX_PHASE_SAMPLES):
             i = int(np.argmax(need))

@@ -266,14 +266,20 @@ class Model(LinearModel):
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
         coeffs, minors = self._evaluate(params)
-        sign = np.sign(coeffs[..., :1])
-        powers = np.arange(1, self.order + 1)
-        stable = np.all(minors * sign**powers > 0, axis=-1) & (sign[..., 0] != 0)
+        sign = np.sign(coeffs[..., 0])
+        stable = sign != 0
         # H_k is of degree k in the a_i: with tiny (or huge) coefficients the minors under- or overflow although
-        # the polynomial is well defined; decide those points on balanced coefficients instead
-        with np.errstate(all="ignore"):
-            suspect = np.any((np.abs(minors) < 1e-250) | ~np.isfinite(minors), axis=-1) & \
-                np.all(np.isfinite(coeffs), axis=-1) & (coeffs[..., 0] != 0)
+        # the polynomial is well defined; those points are decided on balanced coefficients instead (the
+        # coefficients are finite here: _evaluate refuses overflowing ones).  Column by column: reductions
+        # over the short last axis are several times slower than passes over whole columns.
+        suspect = np.zeros(stable.shape, dtype=bool)
+        with np.errstate(invalid="ignore"):
+            for k in range(self.order):
+                column = minors[..., k]
+                stable &= (column * sign if k % 2 == 0 else column) > 0     # sign(a_0)^(k+1) H_(k+1) > 0
+                size = np.abs(column)
+                suspect |= ~(size >= 1e-250) | (size == np.inf)
+        suspect &= sign != 0
         if np.any(suspect):
             stable = np.array(stable)
             stable[suspect] = _routh_stable(coeffs[suspect])
