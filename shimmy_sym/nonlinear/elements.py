@@ -25,11 +25,16 @@ from typing import Callable, NamedTuple
 
 import numpy as np
 
-__all__ = ["TYRE_CHARACTERISTICS", "ArrayOps", "NUMPY", "SCALAR", "MATH", "CASADI", "check_alpha_sl",
+from shimmy_sym.nonlinear._checks import choice, real
+
+__all__ = ["TYRE_CHARACTERISTICS", "ALPHA_SL_RANGE", "ArrayOps", "NUMPY", "SCALAR", "MATH", "CASADI", "check_alpha_sl",
            "check_characteristic",
            "side_force", "self_aligning_torque", "steer_moment", "friction_moment", "tyre_force", "aligning_torque"]
 
 TYRE_CHARACTERISTICS = ("brush", "smooth")
+#: allowed sliding slip angles [rad]: a slip angle is below 90 degrees; below 1e-6 rad the tyre would slide at
+#: every disturbance the integrator resolves (and ``(alpha'/alpha_sl)^4`` of the smooth law overflows)
+ALPHA_SL_RANGE = (1e-6, math.pi / 2)
 
 
 class ArrayOps(NamedTuple):
@@ -77,26 +82,43 @@ CASADI = ArrayOps(abs=_casadi("fabs"), sign=_casadi("sign"), where=_casadi("if_e
 
 
 def check_alpha_sl(alpha_sl):
-    """Raise ``ValueError`` unless the sliding slip angle is finite and > 0.
+    """The sliding slip angle as a float; ``TypeError``/``ValueError`` naming it unless a number in :data:`ALPHA_SL_RANGE`.
 
     Parameters
     ----------
     alpha_sl : float
         Sliding slip angle [rad].
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    TypeError
+        Not a real number (e.g. the string ``"0.3"`` or None).
+    ValueError
+        NaN, infinite or outside :data:`ALPHA_SL_RANGE`.
     """
-    if alpha_sl is None or not (np.isfinite(alpha_sl) and alpha_sl > 0):
-        raise ValueError(f"alpha_sl (sliding slip angle [rad]) must be finite and > 0, got {alpha_sl!r}")
+    lo, hi = ALPHA_SL_RANGE
+    return real("alpha_sl", alpha_sl, lo=lo, hi=hi, what="sliding slip angle [rad]")
 
 
 def check_characteristic(characteristic):
-    """Raise ``ValueError`` unless ``characteristic`` is one of :data:`TYRE_CHARACTERISTICS`.
+    """Raise unless ``characteristic`` is one of :data:`TYRE_CHARACTERISTICS`.
 
     Parameters
     ----------
     characteristic : str
+
+    Raises
+    ------
+    TypeError
+        Not a string.
+    ValueError
+        Not one of :data:`TYRE_CHARACTERISTICS`.
     """
-    if characteristic not in TYRE_CHARACTERISTICS:
-        raise ValueError(f"characteristic must be one of {TYRE_CHARACTERISTICS}, got {characteristic!r}")
+    choice("characteristic", characteristic, TYRE_CHARACTERISTICS)
 
 
 # ----------------------------------------------------------------------------- the laws (any namespace)
@@ -186,7 +208,13 @@ def friction_moment(rate, K, epsilon, ops):
 def _slip(alpha, alpha_sl, characteristic):
     check_alpha_sl(alpha_sl)
     check_characteristic(characteristic)
-    return np.asarray(alpha, dtype=float)
+    if isinstance(alpha, str) or alpha is None:
+        raise TypeError(f"alpha (transient slip angle [rad]) must be a number or an array of numbers, got {alpha!r}")
+    try:
+        return np.asarray(alpha, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"alpha (transient slip angle [rad]) must be a number or an array of numbers, "
+                        f"got {type(alpha).__name__}") from None
 
 
 def tyre_force(alpha, alpha_sl, characteristic="brush"):

@@ -6,15 +6,20 @@ to the lag of (6.11) (:func:`shimmy_sym.numeric.geometry.lag_geometry`).
 """
 from __future__ import annotations
 
+import math
 from typing import NamedTuple, Optional
 
 import numpy as np
 
+from shimmy_sym.nonlinear._checks import real
 from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
-__all__ = ["SplitParameters", "split_parameters", "lag"]
+__all__ = ["SplitParameters", "split_parameters", "lag", "MAX_PLAY"]
+
+#: largest half play delta [rad]: the play is a clearance in the steering, smaller than a quarter turn
+MAX_PLAY = math.pi / 2
 
 #: models with a non-linear counterpart: third order (everything) and fifth order (harmonic balance, simulation)
 THIRD_ORDER = ("trailing_wheel",)
@@ -72,11 +77,16 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
 
     Raises
     ------
+    TypeError
+        ``model`` not a model object, ``params`` not a dict, a non-linear parameter not a number
+        (``characteristic`` not a string).
     ValueError
         A model without a non-linear counterpart (e.g. with tyre memory), an invalid or missing value,
         play without friction, C_gyr != 0, play on the yaw_lateral model.
     """
     require_model(model)
+    if not isinstance(params, dict):
+        raise TypeError(f"params must be a dict of parameter values, got {type(params).__name__}")
     if not _has_nonlinear_counterpart(model, fifth_order):
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
                          f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
@@ -85,14 +95,10 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     characteristic = p.pop("characteristic", "brush")
     check_characteristic(characteristic)
     alpha_sl = p.pop("alpha_sl", None)
-    K = float(p.pop("K", 0.0))
-    delta = float(p.pop("delta", 0.0))
+    K = real("K", p.pop("K", 0.0), lo=0.0, what="dry-friction moment, non-dimensional like c_psi")
+    delta = real("delta", p.pop("delta", 0.0), lo=0.0, hi=MAX_PLAY, what="half the angle of play [rad]")
     if alpha_sl is not None:
         check_alpha_sl(alpha_sl)
-    if not (np.isfinite(K) and K >= 0):
-        raise ValueError(f"K (dry-friction moment, non-dimensional like c_psi) must be >= 0, got {K!r}")
-    if not (np.isfinite(delta) and delta >= 0):
-        raise ValueError(f"delta (half the angle of play [rad]) must be >= 0, got {delta!r}")
     if delta > 0 and K == 0:
         raise ValueError("delta (play) is in series with the dry friction: it needs K > 0")
     for name, value in p.items():
