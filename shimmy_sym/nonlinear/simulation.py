@@ -11,16 +11,52 @@ from __future__ import annotations
 import functools
 import math
 from dataclasses import dataclass
+from typing import NamedTuple, Optional
 
 import numpy as np
 
+from shimmy_sym.nonlinear._checks import choice, count, real
 from shimmy_sym.nonlinear.elements import (MATH, NUMPY, SCALAR, friction_moment, self_aligning_torque, side_force,
                                            steer_moment)
 from shimmy_sym.nonlinear.equations import Wheel
 from shimmy_sym.nonlinear.parameters import split_parameters
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
-__all__ = ["Trajectory", "simulate", "right_hand_side", "unbalance_sweep", "initial_condition_sweep"]
+__all__ = ["Trajectory", "simulate", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
+           "MAX_SAMPLES", "MAX_RHS_EVALUATIONS", "MAX_YAW", "MAX_YAW_RATE", "EPSILON_RANGE", "MAX_UNBALANCE",
+           "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS"]
+
+
+#: largest distance of one run [a_o]: cost and memory grow linearly (the event law keeps the interpolant of
+#: every step: about 3 kB and 0.2 ms per a_o; 1e5 a_o is ~0.3 GB and ~30 s on one core for the trailing wheel)
+MAX_DISTANCE = 1e5
+#: most output samples (n_out) of one run: ~1e6 samples are ~50 MB of arrays
+MAX_SAMPLES = 10 ** 6
+#: most evaluations of the right-hand side in one run (the integrator's work: ~8 per a_o for the trailing
+#: wheel, ~35 for yaw_lateral at the book's parameters; a fast or stiff system needs more and stops here;
+#: ~15 s for the trailing wheel, ~3 min for yaw_lateral's casadi mechanism on one core)
+MAX_RHS_EVALUATIONS = 10 ** 6
+#: bound of the initial yaw angle and slip angle [rad], exclusive: the small-angle kinematics of (6.11)
+MAX_YAW = math.pi / 2
+#: bound of the initial dpsi/ds [rad per a_o]: a quarter turn within 1/60 of the contact half-length
+MAX_YAW_RATE = 100.0
+#: allowed regularisation epsilon of the tanh friction law [rad per a_o]: below 1e-8 the law is a step the
+#: integrator cannot resolve, above 1 it is a viscous damper rather than dry friction
+EPSILON_RANGE = (1e-8, 1.0)
+#: largest |unbalance| (moment per V^2, like c_psi): far beyond any real wheel (the book's example is 2e-3)
+MAX_UNBALANCE = 1.0
+#: fewest output samples per forcing period 2 pi r of the unbalance
+MIN_SAMPLES_PER_FORCING_PERIOD = 8
+#: rounding allowed when phi0 is checked against the clearance [rad]
+PHI_SLACK = 1e-9
+#: most points of unbalance_sweep and initial_condition_sweep (each is one simulate run)
+MAX_SWEEP_POINTS = 1000
+
+
+def _short(x):
+    """A number in 4 significant digits for a repr (plain float, no ``np.float64(...)``)."""
+    return f"{float(x):.4g}"
 
 
 @dataclass
@@ -36,6 +72,11 @@ class Trajectory:
     mode : ndarray of str
         Friction state per sample ("slide+", "slide-", "stick", "gap"; "smooth" with the tanh law).
     params : dict
+    final_state : ndarray or None
+        The state at the end, to continue a run (trailing_wheel: psi, psi', alpha', phi; yaw_lateral: psi,
+        psi', y, y', v1 in the time of (6.40)).
+    y : ndarray or None
+        yaw_lateral: the lateral displacement y of (6.40); None for the trailing wheel.
     """
 
     s: np.ndarray
@@ -45,6 +86,8 @@ class Trajectory:
     friction: np.ndarray
     mode: np.ndarray
     params: dict
+    final_state: Optional[np.ndarray] = None
+    y: Optional[np.ndarray] = None
 
     def amplitude(self, last=0.2) -> float:
         """Half the peak-to-peak yaw angle over the last fraction ``last`` of the run [rad].
@@ -54,13 +97,23 @@ class Trajectory:
         last : float
             Fraction of the distance (0 < last <= 1).
         """
+        last = real("last", last, lo=0.0, lo_open=True, hi=1.0, what="fraction of the distance")
         sel = self.s >= self.s[-1] - last * (self.s[-1] - self.s[0])
         return 0.5 * float(np.ptp(self.psi[sel]))
 
+    def __repr__(self):
+        if len(self.s) == 0:
+            return "Trajectory(empty)"
+        modes = ", ".join(sorted(set(str(m) for m in self.mode)))
+        params = ", ".join(f"{k}={_short(v) if isinstance(v, (int, float, np.number)) else repr(v)}"
+                           for k, v in self.params.items())
+        return (f"Trajectory({len(self.s)} samples, s = {_short(self.s[0])}..{_short(self.s[-1])}, "
+                f"psi amplitude (last 20 %) = {_short(self.amplitude())} rad, modes {{{modes}}}, params {{{params}}})")
 
-def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", epsilon=1e-3, n_out=20001,
+
+def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", epsilon=None, n_out=20001,
              unbalance=0.0, wheel_radius=None, phi0=None, **params) -> Trajectory:
-    """Time-domain (path-domain) simulation of the non-linear third-order trailing wheel.
+    """Time-domain (path-domain) simulation of the non-linear third-order trailing wheel (or fifth-order yaw_lateral).
 
     ``V^2 psi'' = -(k V + kappa*) psi' - c_psi psi - (e F(alpha') - M(alpha')) - m_f``,
     ``sigma alpha'' + alpha' = psi + (e - a) psi'`` (6.11), ``' = d/ds``.  Dry friction ``m_f``:
@@ -71,70 +124,182 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
     * ``friction="tanh"``: ``m_f = K tanh(psi'/epsilon)`` (no play); it approaches the event model as epsilon
       shrinks.
 
+    Every argument is used or rejected: nothing is silently ignored.  The work is bounded: at most
+    :data:`MAX_DISTANCE` a_o, :data:`MAX_SAMPLES` output samples and :data:`MAX_RHS_EVALUATIONS` evaluations
+    of the right-hand side per run (a ``ValueError`` naming ``distance`` above them).
+
     Parameters
     ----------
     model : Model
         ``ss.model("trailing_wheel")``; or ``ss.model("yaw_lateral")`` (fifth order, (6.35)-(6.40), from the
         generated mechanism ``generated/yaw_lateral.mechanism.casadi``: states psi, psi', y, y', v1 in the
-        time of (6.40); dry friction there only with ``friction="tanh"``, no play, no unbalance; the result
-        is reported against the distance ``s = V_ t_``).
+        time of (6.40), started from ``y = y' = 0``, ``v1 = sigma alpha0``; dry friction there only with
+        ``friction="tanh"``, no play; the unbalance moment acts on the wheel like the tyre's aligning moment;
+        the result is reported against the distance ``s = V_ t_``).
     psi0 : float
-        Initial yaw angle [rad].
+        Initial yaw angle [rad], ``|psi0| <`` :data:`MAX_YAW` (pi/2: the equations use the small-angle
+        kinematics of (6.11); at a quarter turn the wheel would roll sideways).
     distance : float
-        Distance to travel [a_o], > 0.
-    dpsi0, alpha0 : float
-        Initial dpsi/ds and alpha' [rad].
+        Distance to travel [a_o], ``0 < distance <=`` :data:`MAX_DISTANCE`.
+    dpsi0 : float
+        Initial dpsi/ds [rad per a_o], ``|dpsi0| <=`` :data:`MAX_YAW_RATE`.
+    alpha0 : float
+        Initial transient slip angle alpha' [rad] (the lag's state; yaw_lateral: ``v1 = sigma alpha0``),
+        ``|alpha0| <`` :data:`MAX_YAW`.
     friction : {"event", "tanh"}
-    epsilon : float
-        Regularisation of the tanh law [rad per a_o].
+    epsilon : float, optional
+        Regularisation of the tanh law [rad per a_o], within :data:`EPSILON_RANGE` (default 1e-3); only with
+        ``friction="tanh"`` (the event law is exact: giving epsilon there is an error).
     n_out : int
-        Output samples.
+        Output samples, 2 ... :data:`MAX_SAMPLES`.
     unbalance : float
         Wheel unbalance: a yaw moment ``unbalance * V^2 * sin(s / wheel_radius)`` (centrifugal, rotating
-        with the wheel; non-dimensional like c_psi per V^2), 0: none.
+        with the wheel; non-dimensional like c_psi per V^2), ``|unbalance| <=`` :data:`MAX_UNBALANCE`, 0: none.
     wheel_radius : float, optional
-        Wheel radius r/a_o (needed with unbalance): the forcing path frequency is 1/r.
+        Wheel radius r/a_o (needed with unbalance): the forcing path frequency is 1/r.  Its period ``2 pi r``
+        must span at least :data:`MIN_SAMPLES_PER_FORCING_PERIOD` output samples (``distance / (n_out - 1)``
+        apart), else the forcing is not resolved.
     phi0 : float, optional
-        Initial position of the friction element (with play; default: the middle of the clearance).
+        Initial position of the friction element [rad] (with play; default: ``psi0``, the middle of the
+        clearance).  The element is within the clearance: ``psi0 - delta <= phi0 <= psi0 + delta``; without
+        play (delta = 0, the tanh law, yaw_lateral) it moves with the wheel and phi0 must equal psi0.
     **params
-        As for :func:`limit_cycles` (linear and non-linear parameters).
+        As for :func:`shimmy_sym.nonlinear.limit_cycles` (linear and non-linear parameters).
+
+    Returns
+    -------
+    Trajectory
+
+    Raises
+    ------
+    TypeError
+        ``model`` not a model object, an argument of the wrong type (e.g. ``distance="a"``).
+    ValueError
+        A value NaN, infinite or outside its documented range; a keyword the model cannot honour; more than
+        :data:`MAX_RHS_EVALUATIONS` right-hand-side evaluations.
     """
-    from scipy.integrate import solve_ivp
-    if model.name == "yaw_lateral":
-        return _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, params)
-    p, alpha_sl, K, delta, ch = split_parameters(model, params)
-    if unbalance and not (wheel_radius is not None and np.isfinite(wheel_radius) and wheel_radius > 0):
-        raise ValueError(f"unbalance needs wheel_radius r/a_o > 0, got {wheel_radius!r}")
-    if not np.isfinite(unbalance):
-        raise ValueError(f"unbalance must be finite, got {unbalance!r}")
-    if not (np.isfinite(distance) and distance > 0):
-        raise ValueError(f"distance must be finite and > 0 [a_o], got {distance!r}")
-    if friction not in ("event", "tanh"):
-        raise ValueError(f"friction must be 'event' or 'tanh', got {friction!r}")
-    _check_smooth_law(delta, epsilon, friction)
-    wheel = Wheel.of(model, p)
-    U = float(unbalance) * p["V"] ** 2
-    inv_r = 1.0 / wheel_radius if unbalance else 0.0
-    other, lag, clock = _moments(wheel, alpha_sl, ch, U, inv_r)
-    s_out = np.linspace(0.0, float(distance), int(n_out))
-    if friction == "tanh" or K == 0:
-        rhs = _smooth_rhs(wheel, other, lag, clock, K, epsilon)
-        sol = solve_ivp(rhs, (0.0, float(distance)), [psi0, dpsi0, alpha0], method="LSODA", rtol=1e-10,
-                        atol=1e-13, t_eval=s_out)
-        X = sol.y
-        mf = friction_moment(X[1], K, epsilon, NUMPY) if K else np.zeros_like(X[1])
-        out = Trajectory(sol.t, X[0], X[1], X[2], mf, np.array(["smooth"] * len(sol.t)), dict(params))
-        out.final_state = np.array([X[0, -1], X[1, -1], X[2, -1], X[0, -1]])
-        return out
-    return _simulate_events(wheel, psi0, dpsi0, alpha0, float(distance), s_out, K, delta, other, lag, params,
-                            clock, phi0)
+    require_model(model)
+    fifth = model.name == "yaw_lateral"
+    p, alpha_sl, K, delta, ch = split_parameters(model, params, fifth_order=fifth)
+    run = _run_arguments(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, wheel_radius, phi0,
+                         K, delta)
+    budget = _Budget(run.distance)
+    try:
+        if fifth:
+            return _simulate_fifth(model, p, alpha_sl, K, ch, run, budget, params)
+        return _simulate_third(model, p, alpha_sl, K, delta, ch, run, budget, params)
+    except _OverBudget:
+        raise ValueError(f"distance = {run.distance:g} a_o needs more than MAX_RHS_EVALUATIONS = "
+                         f"{MAX_RHS_EVALUATIONS} evaluations of the right-hand side (stopped at s = "
+                         f"{budget.s * budget.scale:.6g}): the motion is too fast or stiff for this distance; shorten it") from None
 
 
-def _check_smooth_law(delta, epsilon, friction="tanh"):
+class _Run(NamedTuple):
+    psi0: float
+    distance: float
+    dpsi0: float
+    alpha0: float
+    friction: str
+    epsilon: float
+    n_out: int
+    unbalance: float
+    inv_r: float
+    phi0: float
+
+
+def _run_arguments(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, wheel_radius, phi0, K, delta):
+    """The checked arguments of :func:`simulate` (documented ranges; every keyword used or rejected)."""
+    psi0 = real("psi0", psi0, lo=-MAX_YAW, hi=MAX_YAW, lo_open=True, hi_open=True, what="initial yaw angle [rad]")
+    distance = real("distance", distance, lo=0.0, lo_open=True, hi=MAX_DISTANCE, unit="[a_o]")
+    dpsi0 = real("dpsi0", dpsi0, lo=-MAX_YAW_RATE, hi=MAX_YAW_RATE, what="initial dpsi/ds [rad per a_o]")
+    alpha0 = real("alpha0", alpha0, lo=-MAX_YAW, hi=MAX_YAW, lo_open=True, hi_open=True,
+                  what="initial transient slip angle [rad]")
+    friction = choice("friction", friction, ("event", "tanh"))
+    if epsilon is None:
+        epsilon = 1e-3
+    elif friction == "event":
+        raise ValueError("epsilon is the regularisation of friction='tanh'; the event law (friction='event') is "
+                         "exact and has none: drop epsilon or use friction='tanh'")
+    else:
+        epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+                       what="regularisation of the tanh friction law [rad per a_o]")
     if friction == "tanh" and delta > 0:
         raise ValueError("the tanh friction law has no play: use friction='event' with delta > 0")
-    if not (epsilon > 0):
-        raise ValueError(f"epsilon must be > 0, got {epsilon!r}")
+    n_out = count("n_out", n_out, lo=2, hi=MAX_SAMPLES, what="output samples")
+    unbalance = real("unbalance", unbalance, lo=-MAX_UNBALANCE, hi=MAX_UNBALANCE,
+                     what="wheel unbalance, moment unbalance V^2 sin(s/r)")
+    inv_r = 0.0
+    if wheel_radius is not None or unbalance:
+        if wheel_radius is None:
+            raise ValueError(f"unbalance needs wheel_radius r/a_o > 0, got {wheel_radius!r}")
+        r = real("wheel_radius", wheel_radius, lo=0.0, lo_open=True, what="wheel radius r/a_o")
+        spacing = distance / (n_out - 1)
+        if 2 * math.pi * r < MIN_SAMPLES_PER_FORCING_PERIOD * spacing:
+            raise ValueError(f"wheel_radius = {r:g}: the forcing period 2 pi r = {2 * math.pi * r:.3g} a_o spans "
+                             f"fewer than {MIN_SAMPLES_PER_FORCING_PERIOD} output samples ({spacing:.3g} a_o apart): "
+                             f"wheel_radius must be >= {MIN_SAMPLES_PER_FORCING_PERIOD * spacing / (2 * math.pi):.3g}"
+                             f" for distance {distance:g} and n_out {n_out} (raise n_out)")
+        inv_r = 1.0 / wheel_radius if unbalance else 0.0
+    if phi0 is None:
+        phi0 = psi0
+    else:
+        phi0 = real("phi0", phi0, what="initial position of the friction element [rad]")
+        if abs(phi0 - psi0) > delta + PHI_SLACK:
+            if delta == 0:
+                raise ValueError(f"phi0 = {phi0!r}: without play (delta = 0) the friction element moves with the "
+                                 f"wheel, so phi0 must equal psi0 = {psi0!r} (or be omitted)")
+            raise ValueError(f"phi0 = {phi0!r} is outside the play: the friction element lies within the "
+                             f"clearance, psi0 - delta <= phi0 <= psi0 + delta = [{psi0 - delta:.6g}, "
+                             f"{psi0 + delta:.6g}]")
+    return _Run(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, inv_r, phi0)
+
+
+class _OverBudget(Exception):
+    """More than MAX_RHS_EVALUATIONS evaluations of a right-hand side."""
+
+
+class _Budget:
+    """Counts the evaluations of the right-hand sides of one run (and the distance reached)."""
+
+    def __init__(self, distance):
+        self.left = MAX_RHS_EVALUATIONS
+        self.s = 0.0           # where it stopped, in the integrator's variable
+        self.scale = 1.0       # distance per unit of that variable (yaw_lateral: V, time of (6.40))
+
+    def wrap(self, f):
+        def counted(s, x):
+            self.left -= 1
+            if self.left < 0:
+                self.s = s
+                raise _OverBudget
+            return f(s, x)
+        return counted
+
+
+def _simulate_third(model, p, alpha_sl, K, delta, ch, run, budget, params):
+    from scipy.integrate import solve_ivp
+    wheel = Wheel.of(model, p)
+    U = run.unbalance * p["V"] ** 2
+    other, lag, clock = _moments(wheel, alpha_sl, ch, U, run.inv_r)
+    distance = run.distance
+    s_out = np.linspace(0.0, distance, run.n_out)
+    if run.friction == "tanh" or K == 0:
+        rhs = _smooth_rhs(wheel, other, lag, clock, K, run.epsilon)
+        sol = solve_ivp(budget.wrap(rhs), (0.0, distance), [run.psi0, run.dpsi0, run.alpha0], method="LSODA",
+                        rtol=1e-10, atol=1e-13, t_eval=s_out)
+        X = sol.y
+        mf = friction_moment(X[1], K, run.epsilon, NUMPY) if K else np.zeros_like(X[1])
+        return Trajectory(sol.t, X[0], X[1], X[2], mf, np.array(["smooth"] * len(sol.t)), dict(params),
+                          final_state=np.array([X[0, -1], X[1, -1], X[2, -1], X[0, -1]]))
+    return _simulate_events(wheel, run.psi0, run.dpsi0, run.alpha0, distance, s_out, K, delta, other, lag, params,
+                            clock, run.phi0, budget)
+
+
+def _check_smooth_law(delta, epsilon):
+    if delta > 0:
+        raise ValueError("the tanh friction law has no play: use friction='event' with delta > 0")
+    return real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+                what="regularisation of the tanh friction law [rad per a_o]")
 
 
 def _moments(wheel, alpha_sl, ch, U, inv_r):
@@ -187,13 +352,13 @@ def right_hand_side(model, epsilon=1e-3, **params):
         ``f(s, x) -> [psi', psi'', alpha'']``.
     """
     p, alpha_sl, K, delta, ch = split_parameters(model, params)
-    _check_smooth_law(delta, epsilon)
+    epsilon = _check_smooth_law(delta, epsilon)
     wheel = Wheel.of(model, p)
     other, lag, clock = _moments(wheel, alpha_sl, ch, 0.0, 0.0)
     return _smooth_rhs(wheel, other, lag, clock, K, epsilon)
 
 
-def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, lag, params, clock, phi0=None):
+def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, other, lag, params, clock, phi0, budget):
     """Hybrid stick-slip simulation; state x = (psi, psi', alpha', phi) with phi the friction element."""
     from scipy.integrate import solve_ivp
     tol = dict(rtol=1e-10, atol=1e-13)
@@ -206,7 +371,7 @@ def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, othe
     n_switch = stalled = 0
     while s < distance and n_switch < 200000:
         rhs, events = _mode_system(mode, K, delta, other, lag, wheel, clock)
-        sol = solve_ivp(rhs, (s, distance), x, events=events, dense_output=True, method="LSODA", **tol)
+        sol = solve_ivp(budget.wrap(rhs), (s, distance), x, events=events, dense_output=True, method="LSODA", **tol)
         segs.append((s, sol.t[-1], sol.sol, mode))
         if sol.status != 1:
             break
@@ -237,9 +402,9 @@ def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, othe
             fr[sel] = {"slide+": K, "slide-": -K, "gap": 0.0}[m]
         md[sel] = m
     keep = s_out <= segs[-1][1]
-    out = Trajectory(s_out[keep], psi[keep], dpsi[keep], alpha[keep], fr[keep], md[keep].astype(str), dict(params))
-    out.final_state = x            # (psi, psi', alpha', phi) at the end, for continued runs
-    return out
+    # final_state: (psi, psi', alpha', phi) at the end, for continued runs
+    return Trajectory(s_out[keep], psi[keep], dpsi[keep], alpha[keep], fr[keep], md[keep].astype(str), dict(params),
+                      final_state=x)
 
 
 def _at(clock, s, f, x):
@@ -350,6 +515,39 @@ def _switch(mode, which, x, K, delta, other):
     return "gap", x
 
 
+def sweep_values(name, values) -> list:
+    """The values of a sweep as floats: a number or a 1-D array_like of finite real numbers, at most
+    :data:`MAX_SWEEP_POINTS` of them (each is one :func:`simulate` run).
+
+    Parameters
+    ----------
+    name : str
+        The argument's name, for the message.
+    values : float or array_like
+
+    Returns
+    -------
+    list of float
+
+    Raises
+    ------
+    TypeError
+        Strings, None or other non-numbers.
+    ValueError
+        NaN, inf, more than one dimension or too many values.
+    """
+    if isinstance(values, str) or values is None:
+        raise TypeError(f"{name} must be a number or an array of numbers, got {values!r}")
+    arr = np.asarray(values, dtype=object)
+    if arr.ndim > 1:
+        raise ValueError(f"{name} must be one-dimensional, got shape {arr.shape}")
+    items = list(np.atleast_1d(arr))
+    if len(items) > MAX_SWEEP_POINTS:
+        raise ValueError(f"{name} has {len(items)} values, at most MAX_SWEEP_POINTS = {MAX_SWEEP_POINTS} "
+                         "(each is one simulate run)")
+    return [real(f"{name}[{i}]", v) for i, v in enumerate(items)]
+
+
 def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi0=1e-3, progress=False,
                     **params) -> list:
     """Response to wheel unbalance along a quasi-static speed sweep (Figs 6.30-6.31 analogue).
@@ -362,8 +560,9 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
     Parameters
     ----------
     model : Model
+        ``ss.model("trailing_wheel")`` (the state carried from speed to speed is the trailing wheel's).
     speeds : array_like
-        V_ values in sweep order.
+        V_ values in sweep order, at most :data:`MAX_SWEEP_POINTS`.
     unbalance : float
         Unbalance coefficient (moment ``unbalance V^2 sin(s/r)``).
     wheel_radius : float
@@ -376,8 +575,24 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
         Show a progress bar (:func:`shimmy_sym.progress.progress`).
     **params
         Linear and non-linear parameters (not V).
+
+    Returns
+    -------
+    list of dict
+        Per speed: ``V``, ``psi_max``, ``psi_min``, ``synchronous``, ``forcing_omega`` (1/r), plain floats.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`simulate`; yaw_lateral; more than :data:`MAX_SWEEP_POINTS` speeds.
     """
-    speeds = [float(v) for v in np.asarray(speeds, dtype=float)]
+    require_model(model)
+    if model.name == "yaw_lateral":
+        raise ValueError("unbalance_sweep continues the trailing_wheel's state (psi, psi', alpha', phi) from speed "
+                         "to speed; for yaw_lateral call simulate(..., unbalance=..., wheel_radius=...) per speed")
+    speeds = sweep_values("speeds", speeds)
+    if psi0 is None:
+        raise TypeError("psi0 must be a real number, got None")
     state = np.array([psi0, 0.0, 0.0, psi0])
     out = []
     for V in _progress(speeds, progress, "unbalance sweep"):
@@ -404,44 +619,50 @@ def _mechanism():
     return ca.Function.deserialize(read_generated_text(generated_dir() / "yaw_lateral.mechanism.casadi"))
 
 
-def _simulate_fifth(model, psi0, distance, dpsi0, friction, epsilon, n_out, params):
-    """Non-linear yaw_lateral: the generated mechanism with the degressive tyre and tanh friction."""
+def _simulate_fifth(model, p, alpha_sl, K, ch, run, budget, params):
+    """Non-linear yaw_lateral: the generated mechanism with the degressive tyre, tanh friction and unbalance."""
     from scipy.integrate import solve_ivp
-    p, alpha_sl, K, delta, ch = split_parameters(model, params, fifth_order=True)
-    if K > 0 and friction != "tanh":
+    if K > 0 and run.friction != "tanh":
         raise ValueError("dry friction in the fifth-order simulation needs friction='tanh' (event-based "
                          "stick-slip is implemented for the trailing_wheel)")
-    if not (np.isfinite(distance) and distance > 0):
-        raise ValueError(f"distance must be finite and > 0 [a_o], got {distance!r}")
     fn = _mechanism()
     pv = np.array([p[n] for n in model.parameter_specs], dtype=float)
     t = p["t"]
     V = p["V"]
+    epsilon = run.epsilon
+    U = run.unbalance * V ** 2                  # the moment of the third order, U sin(s/r) with s = V t
+    if U:
+        # the states' response to a unit moment on the wheel about the steer axis: the mechanism's
+        # column of the tyre moment input (the equations are linear in the inputs)
+        zero = np.zeros(5)
+        moment_column = np.array(fn(zero, [0.0, 1.0], pv)[0]).ravel() - np.array(fn(zero, [0.0, 0.0], pv)[0]).ravel()
+        omega_t = V * run.inv_r
 
     def tyre(al):
         if alpha_sl is None:
             return al, -t * al
         return float(side_force(al, alpha_sl, ch, SCALAR)), float(self_aligning_torque(al, alpha_sl, t, ch, SCALAR))
 
-    def rhs(_, x):
+    def rhs(time, x):
         al = x[4] / p["sigma"]
         F, M = tyre(al)
         dx = np.array(fn(x, [F, M], pv)[0]).ravel()
         if K:
             dx[1] -= friction_moment(x[1], K, epsilon * V, MATH)      # K tanh(dpsi/ds / epsilon), dpsi/ds = psi'/V
+        if U:
+            dx += moment_column * (U * math.sin(omega_t * time))
         return dx
 
-    T_end = float(distance) / V                      # s = V_ t_
-    tt = np.linspace(0.0, T_end, int(n_out))
-    sol = solve_ivp(rhs, (0.0, T_end), [psi0, dpsi0 * V, 0.0, 0.0, 0.0], method="LSODA", rtol=1e-10,
-                    atol=1e-13, t_eval=tt)
+    T_end = run.distance / V                      # s = V_ t_
+    budget.scale = V
+    tt = np.linspace(0.0, T_end, run.n_out)
+    sol = solve_ivp(budget.wrap(rhs), (0.0, T_end), [run.psi0, run.dpsi0 * V, 0.0, 0.0, run.alpha0 * p["sigma"]],
+                    method="LSODA", rtol=1e-10, atol=1e-13, t_eval=tt)
     X = sol.y
     alpha = X[4] / p["sigma"]
     fr = friction_moment(X[1], K, epsilon * V, NUMPY) if K else np.zeros_like(alpha)
-    out = Trajectory(sol.t * V, X[0], X[1] / V, alpha, fr, np.array(["smooth"] * len(sol.t)), dict(params))
-    out.final_state = X[:, -1]
-    out.y = X[2]
-    return out
+    return Trajectory(sol.t * V, X[0], X[1] / V, alpha, fr, np.array(["smooth"] * len(sol.t)), dict(params),
+                      final_state=X[:, -1], y=X[2])
 
 
 def initial_condition_sweep(model, psi0_values, distance=3000.0, progress=False, **params) -> list:
@@ -451,7 +672,7 @@ def initial_condition_sweep(model, psi0_values, distance=3000.0, progress=False,
     ----------
     model : Model
     psi0_values : array_like
-        Initial yaw angles [rad] (other states zero).
+        Initial yaw angles [rad] (other states zero), at most :data:`MAX_SWEEP_POINTS`.
     distance : float
         Distance simulated from each [a_o].
     progress : bool
@@ -464,8 +685,13 @@ def initial_condition_sweep(model, psi0_values, distance=3000.0, progress=False,
     list of dict
         ``psi0``, ``amplitude`` (last 10 % of the run), ``final_mode`` (friction state at the end; "stick" = at
         rest), ``final_psi``.
+
+    Raises
+    ------
+    TypeError, ValueError
+        As for :func:`simulate`; more than :data:`MAX_SWEEP_POINTS` values.
     """
-    values = [float(v) for v in np.atleast_1d(np.asarray(psi0_values, dtype=float))]
+    values = sweep_values("psi0_values", psi0_values)
     out = []
     for psi0 in _progress(values, progress, "initial conditions"):
         tr = simulate(model, psi0, distance, **params)
