@@ -631,12 +631,12 @@ def _simulate_fifth(model, p, alpha_sl, K, ch, run, budget, params):
     V = p["V"]
     epsilon = run.epsilon
     U = run.unbalance * V ** 2                  # the moment of the third order, U sin(s/r) with s = V t
-    if U:
-        # the states' response to a unit moment on the wheel about the steer axis: the mechanism's
-        # column of the tyre moment input (the equations are linear in the inputs)
-        zero = np.zeros(5)
-        moment_column = np.array(fn(zero, [0.0, 1.0], pv)[0]).ravel() - np.array(fn(zero, [0.0, 0.0], pv)[0]).ravel()
-        omega_t = V * run.inv_r
+    omega_t = V * run.inv_r
+    # the rates' response to a unit moment on the wheel about the steer axis: the mechanism's column of the
+    # tyre moment input (the equations are linear in the inputs).  Friction and unbalance act there like the
+    # steer damper k (rows psi'' and, with the c.g. offset f, y''); f = 0: the column is exactly (0, 1, 0, 0, 0)
+    zero = np.zeros(5)
+    moment_column = np.array(fn(zero, [0.0, 1.0], pv)[0]).ravel() - np.array(fn(zero, [0.0, 0.0], pv)[0]).ravel()
 
     def tyre(al):
         if alpha_sl is None:
@@ -647,8 +647,8 @@ def _simulate_fifth(model, p, alpha_sl, K, ch, run, budget, params):
         al = x[4] / p["sigma"]
         F, M = tyre(al)
         dx = np.array(fn(x, [F, M], pv)[0]).ravel()
-        if K:
-            dx[1] -= friction_moment(x[1], K, epsilon * V, MATH)      # K tanh(dpsi/ds / epsilon), dpsi/ds = psi'/V
+        if K:        # K tanh(dpsi/ds / epsilon), dpsi/ds = psi'/V
+            dx -= moment_column * friction_moment(x[1], K, epsilon * V, MATH)
         if U:
             dx += moment_column * (U * math.sin(omega_t * time))
         return dx
