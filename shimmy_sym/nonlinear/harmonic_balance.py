@@ -10,14 +10,96 @@ yaw_lateral model works the same way with ``H_4`` (see :func:`limit_cycles`).
 from __future__ import annotations
 
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
 
 import numpy as np
 
+from shimmy_sym.nonlinear._checks import count, real
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.parameters import lag, split_parameters
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
-__all__ = ["limit_cycles", "equivalent_system", "harmonic_balance_H2"]
+__all__ = ["LimitCycle", "limit_cycles", "equivalent_system", "harmonic_balance_H2", "MAX_GRID", "MAX_GRID_FIFTH",
+           "PSI_RANGE_LIMITS"]
+
+#: most grid points of :func:`limit_cycles` for the third order (vectorised, ~1 ms a point on one core)
+MAX_GRID = 10_000
+#: most grid points for the fifth-order yaw_lateral (a fixed-point iteration with mode shapes per point,
+#: ~40 ms a point)
+MAX_GRID_FIFTH = 1_000
+#: the amplitudes psi_range may span [rad]: above pi/2 the small-angle kinematics of (6.11) mean nothing,
+#: below 1e-12 rad the equivalent system is the linear one to rounding
+PSI_RANGE_LIMITS = (1e-12, math.pi / 2)
+
+
+@dataclass(frozen=True, eq=False, repr=False)
+class LimitCycle(Mapping):
+    """A limit cycle by harmonic balance (one entry of :func:`limit_cycles`).
+
+    Item access ``c["psi_amplitude"]`` (and ``dict(c)``, ``c.keys()``, ``c.get(...)``, equality with a dict) is
+    kept for compatibility with the plain dicts :func:`limit_cycles` returned before; new code should use
+    the attributes.
+
+    Attributes
+    ----------
+    psi_amplitude : float
+        Yaw amplitude psi_o [rad].
+    alpha_amplitude : float
+        Amplitude alpha'_o of the transient slip angle [rad].
+    omega : float
+        Path frequency omega_s [1/a_o].
+    stable : bool
+        Stable cycle (``dH2 > 0``).
+    dH2 : float
+        Slope of the last Hurwitz determinant (``H_2``; ``H_4`` for yaw_lateral) in psi_o.
+    """
+
+    psi_amplitude: float
+    alpha_amplitude: float
+    omega: float
+    stable: bool
+    dH2: float
+
+    def to_dict(self) -> dict:
+        """The fields as a plain dict (floats and a bool: ready for ``json.dumps``)."""
+        return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    def __getitem__(self, key):
+        if key not in _LIMIT_CYCLE_KEYS:
+            raise KeyError(key)
+        return getattr(self, key)
+
+    def __iter__(self):
+        return iter(_LIMIT_CYCLE_KEYS)
+
+    def __len__(self):
+        return len(_LIMIT_CYCLE_KEYS)
+
+    def __repr__(self):
+        return (f"LimitCycle(psi_amplitude={self.psi_amplitude:.4g}, alpha_amplitude={self.alpha_amplitude:.4g}, "
+                f"omega={self.omega:.4g}, {'stable' if self.stable else 'unstable'}, dH2={self.dH2:.4g})")
+
+
+_LIMIT_CYCLE_KEYS = tuple(f.name for f in fields(LimitCycle))
+
+
+def _search_range(model, psi_range, n_grid, fifth):
+    """The checked amplitude grid of :func:`limit_cycles`."""
+    if isinstance(psi_range, (str, bytes)) or not hasattr(psi_range, "__len__") or len(psi_range) != 2:
+        raise TypeError(f"psi_range must be a pair (lo, hi) of amplitudes [rad], got {psi_range!r}")
+    lo = real("psi_range[0]", psi_range[0], what="smallest amplitude [rad]")
+    hi = real("psi_range[1]", psi_range[1], what="largest amplitude [rad]")
+    if not (0 < lo < hi):
+        raise ValueError(f"psi_range must satisfy 0 < lo < hi, got {psi_range!r}")
+    if lo < PSI_RANGE_LIMITS[0] or hi > PSI_RANGE_LIMITS[1]:
+        raise ValueError(f"psi_range must lie within PSI_RANGE_LIMITS = [{PSI_RANGE_LIMITS[0]:g}, "
+                         f"{PSI_RANGE_LIMITS[1]:.6g}] rad, got {psi_range!r}")
+    cap = MAX_GRID_FIFTH if fifth else MAX_GRID
+    n = count("n_grid", n_grid, lo=2, hi=cap, what=f"grid points; at most {'MAX_GRID_FIFTH' if fifth else 'MAX_GRID'}"
+              f" for {model.name}")
+    return np.geomspace(lo, hi, n)
 
 
 def equivalent_system(model, p, alpha_sl, K, delta, characteristic, psi0, omega):
@@ -138,9 +220,9 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     model : Model
         ``ss.model("trailing_wheel")`` (or ``tyre="single_point"``), or ``ss.model("yaw_lateral")``.
     psi_range : (float, float)
-        Amplitudes searched [rad].
+        Amplitudes searched [rad], ``0 < lo < hi`` within :data:`PSI_RANGE_LIMITS`.
     n_grid : int
-        Grid points over psi_range.
+        Grid points over psi_range, 2 ... :data:`MAX_GRID` (yaw_lateral: :data:`MAX_GRID_FIFTH`).
     **params
         Linear parameters (``V`` required) and the non-linear ones: ``alpha_sl`` (sliding slip angle [rad];
         omitted: linear tyre), ``K`` (dry friction, like c_psi), ``delta`` (half the play [rad]),
@@ -148,17 +230,23 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
 
     Returns
     -------
-    list of dict
+    list of LimitCycle
         Sorted by amplitude: ``psi_amplitude`` [rad], ``alpha_amplitude`` [rad], ``omega`` (path frequency
-        omega_s, 1/a_o), ``stable`` (bool), ``dH2`` (slope).
+        omega_s, 1/a_o), ``stable`` (bool), ``dH2`` (slope); item access ``c["psi_amplitude"]`` still works.
+
+    Raises
+    ------
+    TypeError
+        ``model`` not a model object; an argument or parameter of the wrong type.
+    ValueError
+        A value NaN, infinite or outside its documented range (``n_grid`` above the cap, ``psi_range``
+        outside :data:`PSI_RANGE_LIMITS`), a model without a non-linear counterpart.
     """
+    require_model(model)
     if model.name == "yaw_lateral":
         return _limit_cycles_fifth(model, psi_range, n_grid, params)
     p, alpha_sl, K, delta, ch = split_parameters(model, params)
-    lo, hi = psi_range
-    if not (0 < lo < hi):
-        raise ValueError(f"psi_range must satisfy 0 < lo < hi, got {psi_range!r}")
-    psis = np.geomspace(lo, hi, int(n_grid))
+    psis = _search_range(model, psi_range, n_grid, False)
     vals, _, _ = harmonic_balance_H2(model, p, alpha_sl, K, delta, ch, psis)
     idx = np.nonzero(np.isfinite(vals[:-1]) & np.isfinite(vals[1:]) & (np.sign(vals[:-1]) != np.sign(vals[1:])))[0]
     out = []
@@ -171,8 +259,8 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     h = 1e-4 * psi0
     slope = (harmonic_balance_H2(model, p, alpha_sl, K, delta, ch, psi0 + h)[0] - harmonic_balance_H2(model, p, alpha_sl, K, delta, ch, psi0 - h)[0]) / (2 * h)
     for i in range(len(psi0)):
-        out.append({"psi_amplitude": float(psi0[i]), "alpha_amplitude": float(alpha0[i]), "omega": float(w[i]),
-                    "stable": bool(slope[i] > 0), "dH2": float(slope[i])})
+        out.append(LimitCycle(psi_amplitude=float(psi0[i]), alpha_amplitude=float(alpha0[i]), omega=float(w[i]),
+                              stable=bool(slope[i] > 0), dH2=float(slope[i])))
     return out
 
 
@@ -219,10 +307,7 @@ def _fifth_H4(model, p, alpha_sl, K, ch, psi0):
 
 def _limit_cycles_fifth(model, psi_range, n_grid, params):
     p, alpha_sl, K, delta, ch = split_parameters(model, params, fifth_order=True)
-    lo, hi = psi_range
-    if not (0 < lo < hi):
-        raise ValueError(f"psi_range must satisfy 0 < lo < hi, got {psi_range!r}")
-    psis = np.geomspace(lo, hi, int(n_grid))
+    psis = _search_range(model, psi_range, n_grid, True)
     vals = np.array([_fifth_H4(model, p, alpha_sl, K, ch, x)[0] for x in psis])
     out = []
     for i in np.nonzero(np.isfinite(vals[:-1]) & np.isfinite(vals[1:]) & (np.sign(vals[:-1]) != np.sign(vals[1:])))[0]:
@@ -233,8 +318,8 @@ def _limit_cycles_fifth(model, psi_range, n_grid, params):
         _, w, alpha0 = _fifth_H4(model, p, alpha_sl, K, ch, x)
         h = 1e-4 * x
         slope = (_fifth_H4(model, p, alpha_sl, K, ch, x + h)[0] - _fifth_H4(model, p, alpha_sl, K, ch, x - h)[0]) / (2 * h)
-        out.append({"psi_amplitude": x, "alpha_amplitude": float(alpha0), "omega": float(w), "stable": bool(slope > 0),
-                    "dH2": float(slope)})
+        out.append(LimitCycle(psi_amplitude=x, alpha_amplitude=float(alpha0), omega=float(w), stable=bool(slope > 0),
+                              dH2=float(slope)))
     return out
 
 

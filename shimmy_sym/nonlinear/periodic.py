@@ -11,8 +11,12 @@ stable when the others lie inside the unit circle.
 """
 from __future__ import annotations
 
+import dataclasses
 import functools
 import math
+from collections.abc import Mapping
+from dataclasses import dataclass, fields
+from typing import Optional
 
 import casadi as ca
 import numpy as np
@@ -20,22 +24,95 @@ import numpy as np
 from shimmy_sym.nonlinear.elements import CASADI, friction_moment, steer_moment
 from shimmy_sym.nonlinear.equations import Wheel
 from shimmy_sym.nonlinear.harmonic_balance import limit_cycles
+from shimmy_sym.nonlinear._checks import real
 from shimmy_sym.nonlinear.parameters import split_parameters
+from shimmy_sym.nonlinear.simulation import EPSILON_RANGE, sweep_values
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
 __all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "ODE_PARAMETERS", "parameter_vector"]
 
 
-class PeriodicOrbit(dict):
-    """A limit cycle found by shooting: ``psi_amplitude``, ``alpha_amplitude`` [rad], ``omega`` (path
-    frequency 2 pi/T), ``period`` [a_o], ``multipliers`` (Floquet), ``stable``, ``x0``, ``params`` and
-    ``trajectory`` (psi, psi', alpha' at 201 instants of one period).
+@dataclass(frozen=True, eq=False, repr=False)
+class PeriodicOrbit(Mapping):
+    """A limit cycle found by shooting (:func:`periodic_orbit`).
 
-    Parameters
+    Item access ``o["psi_amplitude"]`` (and ``o.get``, ``o.keys()``, ``dict(o)``) is kept for compatibility
+    with the dict this class was before; new code should use the attributes.
+
+    Attributes
     ----------
-    *args, **kwargs
-        As for ``dict``.
+    psi_amplitude, alpha_amplitude : float
+        Half the peak-to-peak yaw angle and transient slip angle along the orbit [rad].
+    omega : float
+        Path frequency 2 pi/T [1/a_o].
+    period : float
+        Period T [a_o].
+    multipliers : ndarray
+        Floquet multipliers (complex; one is 1, the phase).
+    stable : bool
+        The other multipliers lie inside the unit circle.
+    x0 : ndarray
+        Start state (psi, psi' = 0, alpha') at the largest yaw angle.
+    alpha0 : float
+        alpha'(0).
+    params : dict
+        The parameters passed.
+    residual : float
+        Shooting residual (max norm).
+    trajectory : ndarray
+        psi, psi', alpha' at 201 instants of one period, shape (3, 201).
+    value : float or None
+        The continuation parameter's value (:func:`continue_orbits`); None for a single orbit.
     """
+
+    psi_amplitude: float
+    alpha_amplitude: float
+    omega: float
+    period: float
+    multipliers: np.ndarray
+    stable: bool
+    x0: np.ndarray
+    alpha0: float
+    params: dict
+    residual: float
+    trajectory: np.ndarray
+    value: Optional[float] = None
+
+    def to_dict(self) -> dict:
+        """The fields as plain Python values (floats, bool, lists; multipliers as complex numbers)."""
+        out = {}
+        for f in fields(self):
+            v = getattr(self, f.name)
+            if isinstance(v, np.ndarray):
+                v = v.tolist()
+            elif isinstance(v, np.generic):
+                v = v.item()
+            elif isinstance(v, dict):
+                v = {k: (x.item() if isinstance(x, np.generic) else x) for k, x in v.items()}
+            out[f.name] = v
+        return out
+
+    def __getitem__(self, key):
+        if key not in _ORBIT_KEYS:
+            raise KeyError(key)
+        return getattr(self, key)
+
+    def __iter__(self):
+        return iter(_ORBIT_KEYS)
+
+    def __len__(self):
+        return len(_ORBIT_KEYS)
+
+    def __repr__(self):
+        mult = ", ".join(f"{abs(m):.4g}" for m in sorted(self.multipliers, key=abs, reverse=True))
+        at = "" if self.value is None else f", value={self.value:.4g}"
+        return (f"PeriodicOrbit(psi_amplitude={self.psi_amplitude:.4g}, alpha_amplitude={self.alpha_amplitude:.4g}, "
+                f"omega={self.omega:.4g}, period={self.period:.4g}, {'stable' if self.stable else 'unstable'}, "
+                f"|multipliers|=[{mult}], residual={self.residual:.2g}{at})")
+
+
+_ORBIT_KEYS = tuple(f.name for f in fields(PeriodicOrbit))
 
 
 #: parameters of the cached casadi functions, in order (besides the period T): the fields of
@@ -179,13 +256,37 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
     guess : dict, optional
         ``psi_amplitude``, ``omega`` (and optionally ``alpha0``, ``period``) of a nearby cycle.
     epsilon : float
-        Regularisation of the dry friction ``K tanh(psi'/epsilon)`` (no play: ``delta`` must be 0).
+        Regularisation of the dry friction ``K tanh(psi'/epsilon)`` (no play: ``delta`` must be 0), within
+        :data:`~shimmy_sym.nonlinear.simulation.EPSILON_RANGE`.
     **params
         Linear and non-linear parameters as for :func:`shimmy_sym.nonlinear.limit_cycles`.
+
+    Returns
+    -------
+    PeriodicOrbit
+
+    Raises
+    ------
+    TypeError, ValueError
+        Wrong types or values (naming the argument), play, no harmonic-balance cycle to start from.
+    RuntimeError
+        Shooting did not converge.
     """
     p, alpha_sl, K, delta, ch = split_parameters(model, params)
     if delta:
         raise ValueError("periodic_orbit needs a smooth system: play (delta > 0) is not supported, use simulate")
+    epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+                   what="regularisation of the tanh friction law [rad per a_o]")
+    if guess is not None:
+        if not isinstance(guess, Mapping):
+            raise TypeError(f"guess must be a LimitCycle, PeriodicOrbit or dict, got {type(guess).__name__}")
+        for key in ("psi_amplitude", "omega"):
+            if key not in guess:
+                raise ValueError(f"guess needs {key!r}")
+            real(f"guess[{key!r}]", guess[key], lo=0.0, lo_open=True)
+        for key in ("alpha0", "period"):
+            if guess.get(key) is not None:
+                real(f"guess[{key!r}]", guess[key], lo=0.0 if key == "period" else None, lo_open=True)
     wheel = Wheel.of(model, p)
     a, sigma = wheel.a, wheel.sigma
     if guess is None:
@@ -208,9 +309,9 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
     nontrivial = np.delete(mult, np.argmin(np.abs(mult - 1)))
     traj = _sample(flow, par, zs, 200)   # amplitudes from samples along the orbit
     return PeriodicOrbit(psi_amplitude=0.5 * float(np.ptp(traj[0])), alpha_amplitude=0.5 * float(np.ptp(traj[2])),
-                         omega=2 * math.pi / zs[2], period=float(zs[2]), multipliers=mult,
+                         omega=float(2 * math.pi / zs[2]), period=float(zs[2]), multipliers=mult,
                          stable=bool(np.all(np.abs(nontrivial) < 1)), x0=np.array([zs[0], 0.0, zs[1]]),
-                         alpha0=float(zs[1]), params=dict(params), residual=resid, trajectory=traj)
+                         alpha0=float(zs[1]), params=dict(params), residual=float(resid), trajectory=traj)
 
 
 def _sample(flow, par, zs, n):
@@ -235,7 +336,7 @@ def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params)
     name : str
         The continuation parameter (e.g. ``"k"`` or ``"V"``).
     values : array_like
-        Its values, in order.
+        Its values, in order (at most :data:`~shimmy_sym.nonlinear.simulation.MAX_SWEEP_POINTS`).
     epsilon : float
         Friction regularisation (see :func:`periodic_orbit`).
     progress : bool
@@ -248,7 +349,10 @@ def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params)
     list of PeriodicOrbit
         One per value reached, with ``value``.
     """
-    values = list(np.asarray(values, dtype=float))
+    require_model(model)
+    if not isinstance(name, str):
+        raise TypeError(f"name (the continuation parameter) must be a string, got {type(name).__name__}")
+    values = sweep_values("values", values)
     out = []
     for v in _progress(values, progress, f"continuation in {name}"):
         guess = None
@@ -269,6 +373,5 @@ def continue_orbits(model, name, values, epsilon=1e-3, progress=False, **params)
                 orbit = periodic_orbit(model, epsilon=epsilon, **{**params, name: v})
             except (RuntimeError, ValueError):
                 break
-        orbit["value"] = v
-        out.append(orbit)
+        out.append(dataclasses.replace(orbit, value=float(v)))
     return out
