@@ -11,6 +11,7 @@ import math
 
 import numpy as np
 
+from shimmy_sym.nonlinear._checks import real
 from shimmy_sym.nonlinear.elements import NUMPY, check_alpha_sl, check_characteristic, steer_moment
 
 __all__ = ["first_harmonic", "describing_tyre", "describing_friction"]
@@ -48,6 +49,19 @@ def first_harmonic(fun, amp, brk):
     return 4.0 * total / (math.pi * amp)
 
 
+def _amplitudes(name, value):
+    """``value`` as a float array; a ``TypeError`` naming the argument for strings, None and other non-numbers."""
+    if isinstance(value, str) or value is None:
+        raise TypeError(f"{name} must be a number or an array of numbers, got {value!r}")
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError):
+        raise TypeError(f"{name} must be a number or an array of numbers, got {type(value).__name__}") from None
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return arr
+
+
 def describing_tyre(alpha_amplitude, alpha_sl, e=0.0, t=0.5, characteristic="brush"):
     """Equivalent total aligning stiffness ``C*(alpha'_o)`` of (6.84) for ``f*(alpha') = e F_y - M_z``.
 
@@ -66,7 +80,9 @@ def describing_tyre(alpha_amplitude, alpha_sl, e=0.0, t=0.5, characteristic="bru
     """
     check_alpha_sl(alpha_sl)
     check_characteristic(characteristic)
-    amps = np.atleast_1d(np.asarray(alpha_amplitude, dtype=float))
+    e = real("e", e, what="caster [a_o]")
+    t = real("t", t, what="pneumatic trail [a_o]")
+    amps = np.atleast_1d(_amplitudes("alpha_amplitude", alpha_amplitude))
     if np.any(~np.isfinite(amps)) or np.any(amps <= 0):
         raise ValueError(f"alpha_amplitude must be finite and > 0, got {alpha_amplitude!r}")
 
@@ -103,8 +119,11 @@ def describing_friction(psi_amplitude, omega_s, V, K, delta=0.0):
     delta : float
         Half the angle of play [rad], >= 0.
     """
-    psi0, w = np.asarray(psi_amplitude, dtype=float), np.asarray(omega_s, dtype=float)
-    if np.any(psi0 <= 0) or np.any(w <= 0) or V <= 0:
+    psi0, w = _amplitudes("psi_amplitude", psi_amplitude), _amplitudes("omega_s", omega_s)
+    V = real("V", V, lo=0.0, lo_open=True)
+    K = real("K", K, lo=0.0, what="dry-friction moment")
+    delta = real("delta", delta, lo=0.0, what="half the angle of play [rad]")
+    if np.any(psi0 <= 0) or np.any(w <= 0):
         raise ValueError("psi_amplitude, omega_s and V must be > 0")
     r = np.minimum(delta / psi0, 1.0)
     inside = psi0 <= delta

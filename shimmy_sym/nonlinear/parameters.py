@@ -16,10 +16,19 @@ from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
-__all__ = ["SplitParameters", "split_parameters", "lag", "MAX_PLAY"]
+__all__ = ["SplitParameters", "split_parameters", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
 
 #: largest half play delta [rad]: the play is a clearance in the steering, smaller than a quarter turn
 MAX_PLAY = math.pi / 2
+#: smallest non-zero half play delta [rad]: a clearance below 1e-9 rad is not resolved by the contact events
+#: of the simulation (the yaw angle's rounding)
+MIN_PLAY = 1e-9
+#: largest |value| of a linear parameter in a non-linear problem: the groups of (6.10)/(6.40) are O(0.01 - 100);
+#: beyond 1e6 the equations overflow or are too stiff for the integrators' tolerances
+MAX_MAGNITUDE = 1e6
+#: smallest value of a positive parameter (V, sigma, m) in a non-linear problem: V^2 psi'' and the lag's
+#: 1/sigma would underflow or be too fast to integrate
+MIN_POSITIVE = 1e-6
 
 #: models with a non-linear counterpart: third order (everything) and fifth order (harmonic balance, simulation)
 THIRD_ORDER = ("trailing_wheel",)
@@ -82,6 +91,7 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
         (``characteristic`` not a string).
     ValueError
         A model without a non-linear counterpart (e.g. with tyre memory), an invalid or missing value,
+        a linear parameter beyond :data:`MAX_MAGNITUDE` (or a positive one below :data:`MIN_POSITIVE`),
         play without friction, C_gyr != 0, play on the yaw_lateral model.
     """
     require_model(model)
@@ -99,6 +109,8 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     delta = real("delta", p.pop("delta", 0.0), lo=0.0, hi=MAX_PLAY, what="half the angle of play [rad]")
     if alpha_sl is not None:
         check_alpha_sl(alpha_sl)
+    if 0 < delta < MIN_PLAY:
+        raise ValueError(f"delta (half the angle of play [rad]) must be 0 or >= MIN_PLAY = {MIN_PLAY:g}, got {delta!r}")
     if delta > 0 and K == 0:
         raise ValueError("delta (play) is in series with the dry friction: it needs K > 0")
     for name, value in p.items():
@@ -108,6 +120,14 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     full = {n: float(p[n]) if n in p else s.default for n, s in model.parameter_specs.items()}
     if full["V"] is None:
         raise ValueError("parameter 'V' (speed V_ of (6.10)) is required")
+    for name, value in full.items():
+        spec = model.parameter_specs[name]
+        if value is not None and abs(value) > MAX_MAGNITUDE:
+            raise ValueError(f"parameter {name!r} ({spec.description}) must be within +-MAX_MAGNITUDE = "
+                             f"{MAX_MAGNITUDE:g} for the non-linear problem, got {value!r}")
+        if value is not None and spec.domain == "positive" and value < MIN_POSITIVE:
+            raise ValueError(f"parameter {name!r} ({spec.description}) must be >= MIN_POSITIVE = {MIN_POSITIVE:g} "
+                             f"for the non-linear problem, got {value!r}")
     if full.get("C_gyr", 0.0):
         raise ValueError("non-linear shimmy here covers C_gyr = 0")
     if model.name == "yaw_lateral" and delta > 0:

@@ -23,7 +23,7 @@ from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
-__all__ = ["Trajectory", "simulate", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
+__all__ = ["Trajectory", "IntegrationError", "simulate", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
            "MAX_SAMPLES", "MAX_RHS_EVALUATIONS", "MAX_YAW", "MAX_YAW_RATE", "EPSILON_RANGE", "MAX_UNBALANCE",
            "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS"]
 
@@ -176,7 +176,8 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         ``model`` not a model object, an argument of the wrong type (e.g. ``distance="a"``).
     ValueError
         A value NaN, infinite or outside its documented range; a keyword the model cannot honour; more than
-        :data:`MAX_RHS_EVALUATIONS` right-hand-side evaluations.
+        :data:`MAX_RHS_EVALUATIONS` right-hand-side evaluations; :class:`IntegrationError` (a ValueError) when
+        the integrator fails or the state is not finite.
     """
     require_model(model)
     fifth = model.name == "yaw_lateral"
@@ -254,6 +255,28 @@ def _run_arguments(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unba
     return _Run(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, inv_r, phi0)
 
 
+class IntegrationError(ValueError):
+    """The integrator failed or produced a non-finite state: the inputs are beyond what it resolves (a
+    ``ValueError``, so hostile inputs give one documented exception type).
+
+    Parameters
+    ----------
+    *args
+        As for ``ValueError``.
+    """
+
+
+def _solved(sol, scale):
+    """``sol.y`` of a finished solve_ivp run; :class:`IntegrationError` if it failed or is not finite."""
+    if sol.status < 0 or not np.all(np.isfinite(sol.y)):
+        bad = ~np.all(np.isfinite(sol.y), axis=0)
+        where = sol.t[np.argmax(bad)] if np.any(bad) else sol.t[-1]
+        why = "non-finite state" if np.any(bad) else sol.message.strip().rstrip(".")
+        raise IntegrationError(f"the integration failed near s = {where * scale:.6g} ({why}): the inputs are beyond "
+                               "what the integrator resolves (e.g. subnormal initial states or an overflowing motion)")
+    return sol.y
+
+
 class _OverBudget(Exception):
     """More than MAX_RHS_EVALUATIONS evaluations of a right-hand side."""
 
@@ -287,7 +310,7 @@ def _simulate_third(model, p, alpha_sl, K, delta, ch, run, budget, params):
         rhs = _smooth_rhs(wheel, other, lag, clock, K, run.epsilon)
         sol = solve_ivp(budget.wrap(rhs), (0.0, distance), [run.psi0, run.dpsi0, run.alpha0], method="LSODA",
                         rtol=1e-10, atol=1e-13, t_eval=s_out)
-        X = sol.y
+        X = _solved(sol, 1.0)
         mf = friction_moment(X[1], K, run.epsilon, NUMPY) if K else np.zeros_like(X[1])
         return Trajectory(sol.t, X[0], X[1], X[2], mf, np.array(["smooth"] * len(sol.t)), dict(params),
                           final_state=np.array([X[0, -1], X[1, -1], X[2, -1], X[0, -1]]))
@@ -372,6 +395,7 @@ def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, othe
     while s < distance and n_switch < 200000:
         rhs, events = _mode_system(mode, K, delta, other, lag, wheel, clock)
         sol = solve_ivp(budget.wrap(rhs), (s, distance), x, events=events, dense_output=True, method="LSODA", **tol)
+        _solved(sol, 1.0)
         segs.append((s, sol.t[-1], sol.sol, mode))
         if sol.status != 1:
             break
@@ -413,6 +437,18 @@ def _at(clock, s, f, x):
 
 
 def _initial_mode(x, K, delta, other):
+    if delta > 0 and x[1] == 0 and abs(x[0] - x[3]) >= delta * (1 - 1e-9):
+        # at rest at the contact side of the play (phi0 = psi0 -+ delta) where the gap mode would re-detect the
+        # contact at s = 0 for ever: pushed through the element it slides; with no moment at all it leaves the
+        # contact (the element placed 1e-9 delta inside).  Other contact starts take the gap -> contact event.
+        side = 1.0 if x[0] > x[3] else -1.0
+        m = other(x)
+        if m * side > K:
+            x[3] = x[0] - side * delta
+            return "slide+" if side > 0 else "slide-"
+        if m == 0:
+            x[3] = x[0] - side * delta * (1 - 1e-9)
+            return "gap"
     if x[1] > 0:
         return "slide+" if delta == 0 else "gap"
     if x[1] < 0:
@@ -658,7 +694,7 @@ def _simulate_fifth(model, p, alpha_sl, K, ch, run, budget, params):
     tt = np.linspace(0.0, T_end, run.n_out)
     sol = solve_ivp(budget.wrap(rhs), (0.0, T_end), [run.psi0, run.dpsi0 * V, 0.0, 0.0, run.alpha0 * p["sigma"]],
                     method="LSODA", rtol=1e-10, atol=1e-13, t_eval=tt)
-    X = sol.y
+    X = _solved(sol, V)
     alpha = X[4] / p["sigma"]
     fr = friction_moment(X[1], K, epsilon * V, NUMPY) if K else np.zeros_like(alpha)
     return Trajectory(sol.t * V, X[0], X[1] / V, alpha, fr, np.array(["smooth"] * len(sol.t)), dict(params),
