@@ -261,7 +261,7 @@ class IntegrationError(ValueError):
 
     Parameters
     ----------
-    *args
+    *args, **kwargs
         As for ``ValueError``.
     """
 
