@@ -5,7 +5,10 @@ The equivalent linear system is the linear model with the describing functions o
 (so ``t_eq = C* - e``), ``c_psi + c*`` and ``k + k*`` - evaluated by the model's own generated coefficients
 and Hurwitz minors.  The limit cycles are the zeros of ``H_2`` in the amplitude psi_o, with the frequency
 from ``p = i omega_s`` (6.90) and the ratio (6.91); stable where ``dH_2/dpsi_o > 0``.  The fifth-order
-yaw_lateral model works the same way with ``H_4`` (see :func:`limit_cycles`).
+yaw_lateral model works the same way with ``H_4`` (see :func:`limit_cycles`).  Each cycle is a
+:class:`LimitCycle` (item access ``c["psi_amplitude"]`` kept for compatibility).  The work is bounded:
+at most :data:`MAX_GRID` (:data:`MAX_GRID_FIFTH`) amplitudes, each refined by a bounded number of
+Illinois steps.
 """
 from __future__ import annotations
 

@@ -5,6 +5,10 @@ The equations are those of :mod:`shimmy_sym.nonlinear.equations` with the elemen
 :mod:`shimmy_sym.nonlinear.elements`; the dry friction with play is a hybrid element (modes slide+,
 slide-, stick, gap) switched by events of the integrator.  The fifth-order yaw_lateral model runs on the
 generated mechanism ``generated/yaw_lateral.mechanism.casadi``.
+
+Every argument of :func:`simulate` is used or rejected, and the work of one run is bounded
+(:data:`MAX_DISTANCE`, :data:`MAX_SAMPLES`, :data:`MAX_RHS_EVALUATIONS`); values outside the documented
+ranges give a ``ValueError`` (wrong types a ``TypeError``) naming the argument.
 """
 from __future__ import annotations
 
@@ -158,7 +162,8 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
     wheel_radius : float, optional
         Wheel radius r/a_o (needed with unbalance): the forcing path frequency is 1/r.  Its period ``2 pi r``
         must span at least :data:`MIN_SAMPLES_PER_FORCING_PERIOD` output samples (``distance / (n_out - 1)``
-        apart), else the forcing is not resolved.
+        apart), else the forcing is not resolved.  With ``unbalance=0`` it is checked but has no effect (so a
+        sweep may pass it for every run).
     phi0 : float, optional
         Initial position of the friction element [rad] (with play; default: ``psi0``, the middle of the
         clearance).  The element is within the clearance: ``psi0 - delta <= phi0 <= psi0 + delta``; without
@@ -643,7 +648,7 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
         else:
             hi, lo = float(peaks.max()), float(peaks.min())
         out.append({"V": V, "psi_max": hi, "psi_min": lo, "synchronous": bool(hi - lo <= 0.05 * max(hi, 1e-12)),
-                    "forcing_omega": 1.0 / wheel_radius})
+                    "forcing_omega": 1.0 / float(wheel_radius)})
     return out
 
 
