@@ -32,7 +32,6 @@ import numpy as np
 
 from shimmy_sym.dimensional import dimensional_model
 from shimmy_sym.numeric import model, models
-from shimmy_sym.numeric.paths import generated_dir
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
 
 __all__ = ["main", "build_parser", "latex_document"]

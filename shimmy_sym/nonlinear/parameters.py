@@ -6,15 +6,29 @@ to the lag of (6.11) (:func:`shimmy_sym.numeric.geometry.lag_geometry`).
 """
 from __future__ import annotations
 
+import math
 from typing import NamedTuple, Optional
 
 import numpy as np
 
+from shimmy_sym.nonlinear._checks import real
 from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
-__all__ = ["SplitParameters", "split_parameters", "lag"]
+__all__ = ["SplitParameters", "split_parameters", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
+
+#: largest half play delta [rad]: the play is a clearance in the steering, smaller than a quarter turn
+MAX_PLAY = math.pi / 2
+#: smallest non-zero half play delta [rad]: a clearance below 1e-9 rad is not resolved by the contact events
+#: of the simulation (the yaw angle's rounding)
+MIN_PLAY = 1e-9
+#: largest |value| of a linear parameter in a non-linear problem: the groups of (6.10)/(6.40) are O(0.01 - 100);
+#: beyond 1e6 the equations overflow or are too stiff for the integrators' tolerances
+MAX_MAGNITUDE = 1e6
+#: smallest value of a positive parameter (V, sigma, m) in a non-linear problem: V^2 psi'' and the lag's
+#: 1/sigma would underflow or be too fast to integrate
+MIN_POSITIVE = 1e-6
 
 #: models with a non-linear counterpart: third order (everything) and fifth order (harmonic balance, simulation)
 THIRD_ORDER = ("trailing_wheel",)
@@ -72,11 +86,17 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
 
     Raises
     ------
+    TypeError
+        ``model`` not a model object, ``params`` not a dict, a non-linear parameter not a number
+        (``characteristic`` not a string).
     ValueError
         A model without a non-linear counterpart (e.g. with tyre memory), an invalid or missing value,
+        a linear parameter beyond :data:`MAX_MAGNITUDE` (or a positive one below :data:`MIN_POSITIVE`),
         play without friction, C_gyr != 0, play on the yaw_lateral model.
     """
     require_model(model)
+    if not isinstance(params, dict):
+        raise TypeError(f"params must be a dict of parameter values, got {type(params).__name__}")
     if not _has_nonlinear_counterpart(model, fifth_order):
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
                          f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
@@ -85,14 +105,12 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     characteristic = p.pop("characteristic", "brush")
     check_characteristic(characteristic)
     alpha_sl = p.pop("alpha_sl", None)
-    K = float(p.pop("K", 0.0))
-    delta = float(p.pop("delta", 0.0))
+    K = real("K", p.pop("K", 0.0), lo=0.0, what="dry-friction moment, non-dimensional like c_psi")
+    delta = real("delta", p.pop("delta", 0.0), lo=0.0, hi=MAX_PLAY, what="half the angle of play [rad]")
     if alpha_sl is not None:
         check_alpha_sl(alpha_sl)
-    if not (np.isfinite(K) and K >= 0):
-        raise ValueError(f"K (dry-friction moment, non-dimensional like c_psi) must be >= 0, got {K!r}")
-    if not (np.isfinite(delta) and delta >= 0):
-        raise ValueError(f"delta (half the angle of play [rad]) must be >= 0, got {delta!r}")
+    if 0 < delta < MIN_PLAY:
+        raise ValueError(f"delta (half the angle of play [rad]) must be 0 or >= MIN_PLAY = {MIN_PLAY:g}, got {delta!r}")
     if delta > 0 and K == 0:
         raise ValueError("delta (play) is in series with the dry friction: it needs K > 0")
     for name, value in p.items():
@@ -102,6 +120,14 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     full = {n: float(p[n]) if n in p else s.default for n, s in model.parameter_specs.items()}
     if full["V"] is None:
         raise ValueError("parameter 'V' (speed V_ of (6.10)) is required")
+    for name, value in full.items():
+        spec = model.parameter_specs[name]
+        if value is not None and abs(value) > MAX_MAGNITUDE:
+            raise ValueError(f"parameter {name!r} ({spec.description}) must be within +-MAX_MAGNITUDE = "
+                             f"{MAX_MAGNITUDE:g} for the non-linear problem, got {value!r}")
+        if value is not None and spec.domain == "positive" and value < MIN_POSITIVE:
+            raise ValueError(f"parameter {name!r} ({spec.description}) must be >= MIN_POSITIVE = {MIN_POSITIVE:g} "
+                             f"for the non-linear problem, got {value!r}")
     if full.get("C_gyr", 0.0):
         raise ValueError("non-linear shimmy here covers C_gyr = 0")
     if model.name == "yaw_lateral" and delta > 0:
