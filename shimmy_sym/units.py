@@ -416,7 +416,8 @@ class Parameters:
             out["c_psi"] = np.asarray(v["c_psi"]) / (C * a_o)
         if model == "trailing_wheel":
             if "C_gyr" in v:
-                out["C_gyr"] = np.asarray(v["C_gyr"]) * v.get("a", a_o) * C / I   # (6.24)
+                # (6.24) with the reference length: the model's M_gyr is scaled by C_Falpha a_o like every moment
+                out["C_gyr"] = np.asarray(v["C_gyr"]) * a_o * C / I
             return out
         if "c_y" in v:
             out["c_y"] = np.asarray(v["c_y"]) * a_o / C
@@ -483,7 +484,7 @@ class Parameters:
             if key in ("beta", "zeta"):
                 continue
             if key == "C_gyr":
-                out["C_gyr"] = value * I / (values.get("a", 1.0) * a * C)
+                out["C_gyr"] = value * I / (a * C)
                 continue
             if key not in conv:
                 raise ValueError(f"no dimensional counterpart for {key!r}")
