@@ -126,3 +126,62 @@ def test_hurwitz_verdict_survives_underflow_of_the_minors():
     # and an unstable polynomial of the same scale stays unstable (c_psi < 0: divergent)
     q = {**p, "c_psi": -tiny * 10}
     assert np.max(m.eigenvalues(**q).real) > 0 and not bool(m.is_stable(**q))
+
+
+# ----------------------------------------------------------------------------- independent oracles (issue 19)
+# The generated evaluators above are compared with the sympy output they were generated from; the laws below
+# use the hand-written numeric Laplace matrices of tests/test_oracles.py (the printed equations with numbers)
+# as the oracle instead.  With the references C_Falpha = a_o = I (I_z) = 1 the groups of (6.10)/(6.40) are the
+# values themselves and the time Laplace variable is s_; the trailing wheel's p = s_ / V_.
+@pytest.mark.parametrize("name,tyre", [v for v in VARIANTS if v[0] != "rigid_wheel"] + [("rigid_wheel", None)])
+@settings(max_examples=60, deadline=None)
+@given(data=st.data())
+def test_polynomial_equals_hand_determinant(name, tyre, data):
+    from tests.test_oracles import rigid_wheel_matrix, trailing_wheel_matrix, yaw_lateral_matrix
+    m = ss.model(name, tyre)
+    p = params_for(m, data.draw)
+    s = np.array([complex(data.draw(st.floats(-3, 3, **finite)), data.draw(st.floats(0.1, 3, **finite)))
+                  for _ in range(4)])
+    coeffs = m.coefficients(**p)
+    assume(abs(coeffs[0]) > 1e-6 * np.max(np.abs(coeffs)))
+    if name == "trailing_wheel":
+        hand = dict(I=1.0, C_F=1.0, C_M=p["t"], **{k: v for k, v in p.items() if k != "t"})
+        dets = [np.linalg.det(trailing_wheel_matrix(x, tyre=tyre, **hand)) for x in s]
+        poly = np.polyval(coeffs, s / p["V"])
+    elif name == "yaw_lateral":
+        hand = dict(I_z=1.0, C_F=1.0, C_M=p["t"], **{k: v for k, v in p.items() if k != "t"})
+        dets = [np.linalg.det(yaw_lateral_matrix(x, **hand)) for x in s]
+        poly = np.polyval(coeffs, s)
+    else:
+        dets = [np.linalg.det(rigid_wheel_matrix(x, m_A=1.5, **p)) for x in s]
+        poly = np.polyval(coeffs, s)
+    # a zero of either at a sample point would make the ratio meaningless
+    size = np.max(np.abs(coeffs)) * np.maximum(1, np.abs(s / (p["V"] if name == "trailing_wheel" else 1))) ** m.order
+    assume(np.all(np.abs(poly) > 1e-6 * size))
+    ratio = np.array(dets) / poly
+    # rounding: |P| is >= 1e-6 of its term size, the determinant's rounding ~1e-15 of the same: 1e-7 spread
+    assert np.max(np.abs(ratio - ratio[0])) <= 1e-7 * abs(ratio[0])
+
+
+DELAY_VARIANTS = [("von_schlippe", "normalised"), ("von_schlippe", "string"), ("exact_string", "normalised"),
+                  ("exact_string", "string")]
+
+
+@pytest.mark.parametrize("tyre,forces", DELAY_VARIANTS)
+@settings(max_examples=25, deadline=None)
+@given(data=st.data())
+def test_delay_models_argument_principle_equals_newton_roots(tyre, forces, data):
+    """Extends tests/test_delay.py (Von Schlippe, normalised forces, V >= 0.1 only) to the exact string, the
+    string force law, and V down to 0.05: the argument-principle count (is_stable) and the Newton roots
+    (rightmost_roots, which raises when its right-half-plane roots disagree with the count) agree."""
+    m = ss.model("trailing_wheel", tyre=tyre, tyre_forces=forces)
+    ranges = dict(V=(0.05, 20), e=(-1, 5), k=(0, 0.6), kappa=(0, 0.4), c_psi=(0, 1), sigma=(1, 5), a=(0.3, 1.5),
+                  t=(0, 1))
+    p = {n: data.draw(st.floats(*ranges[n], **finite)) for n in m.parameters if n in ranges}
+    # a_n = 0 (6.18): a root exactly at p = 0, which rightmost_roots leaves out (|p| > 1e-9) and the count on
+    # the axis is ambiguous (found by this test: e = t = c_psi = 0; reported in issue 19)
+    assume(forces == "string" or abs(p["e"] + p["t"] + p["c_psi"]) > 1e-6)
+    roots = m.rightmost_roots(**p)
+    if len(roots) and abs(roots[0].real) < 1e-6:       # on the boundary to rounding: either verdict
+        return
+    assert bool(m.is_stable(**p)) == bool(len(roots) == 0 or roots[0].real < 0)

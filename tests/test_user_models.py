@@ -1,6 +1,5 @@
 """Bring-your-own models: the public definition API, the same pipeline, the landing gear, bad models."""
 import sys
-import time
 from pathlib import Path
 
 import numpy as np
@@ -49,6 +48,8 @@ def test_user_model_identical_to_yaw_lateral():
         assert sp.simplify(cu - cb.xreplace(to_user)) == 0
     for hu, hb in zip(user.minors, book.minors):
         assert sp.expand(hu - hb.xreplace(to_user)) == 0
+    m_conditions = [c.strip() for c in D.build(user_yaw_lateral()).latex("conditions").split(r",\quad")]
+    assert m_conditions == ["a_{1} > 0", "a_{3} > 0", "a_{5} > 0", "H_{2} > 0", "H_{4} > 0"]  # Lienard-Chipart
     # and the generated evaluators agree: compiled into the cache, not into generated/
     m = D.build(user_yaw_lateral())
     from shimmy_sym.numeric.paths import cache_dir
@@ -149,7 +150,14 @@ def test_landing_gear_seventh_order():
     assert A.shape == (7, 7)                                 # minimal: one state per root
     assert np.allclose(np.sort_complex(np.linalg.eigvals(A)), np.sort_complex(m.eigenvalues(V=50.0)),
                        rtol=1e-8)
-    assert "H_{6}" in m.latex("conditions") or m.latex("H6")
+    # Lienard-Chipart for n = 7: a_1, a_3, a_5, a_7 > 0 and H_2, H_4, H_6 > 0 (was: `"H_{6}" in ... or
+    # m.latex("H6")`, true for any non-empty H6 entry)
+    conditions = [c.strip() for c in m.latex("conditions").split(r",\quad")]
+    # (a_1 > 0 may be left out where the parameter domains make it manifestly positive)
+    lienard_chipart = {"a_{1} > 0", "a_{3} > 0", "a_{5} > 0", "a_{7} > 0", "H_{2} > 0", "H_{4} > 0", "H_{6} > 0"}
+    assert lienard_chipart - {"a_{1} > 0"} <= set(conditions) <= lienard_chipart
+    assert bool(np.all(m.coefficients(V=50.0)[[1]] > 0))
+    assert "a_{7}" in m.latex("H6") and "a_{0}" in m.latex("H6")
     modes = m.mode_shapes(V=50.0)
     assert len(modes) == 7 and set(modes[0]["shape"]) >= {"y", "psi", "phi"}
     # each shape is a null vector of the Laplace matrix at its root
@@ -158,9 +166,15 @@ def test_landing_gear_seventh_order():
         Mx = sum(M * mode["root"] ** i for i, M in enumerate(mats))
         v = np.array(list(mode["shape"].values()))
         assert np.linalg.norm(Mx @ v) <= 1e-8 * np.linalg.norm(Mx) * np.linalg.norm(v)
-    t0 = time.perf_counter()
-    again = D.build(landing_gear())
-    assert again.key == m.key and time.perf_counter() - t0 < 2.0   # cached: no re-derivation
+    # cached: no re-derivation (checked by refusing to derive, not by timing)
+    import shimmy_sym.symbolic.build as build_module
+    saved = build_module.derive_definition
+    build_module.derive_definition = lambda *a, **k: pytest.fail("re-derived a cached user model")
+    try:
+        again = D.build(landing_gear())
+    finally:
+        build_module.derive_definition = saved
+    assert again.key == m.key
 
 
 def test_cli_accepts_a_user_model(tmp_path):
@@ -168,7 +182,13 @@ def test_cli_accepts_a_user_model(tmp_path):
     out = tmp_path / "gear.png"
     assert main(["chart", str(ROOT / "examples" / "landing_gear.py") + ":landing_gear", "--x", "V=5:100",
                  "--y", "c_psi=1e4:1e6", "--set", "e=0.2", "-o", str(out), "--resolution", "30", "--quiet"]) == 0
-    assert out.stat().st_size > 0
+    # content, not just a file: the chart shades an unstable area (grey blend of OSCILLATORY_COLOR on white
+    # or the red of DIVERGENT_COLOR) and leaves a stable one white
+    import matplotlib.image as mpimg
+    img = mpimg.imread(out)[..., :3]
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    tinted = (np.ptp(img, axis=-1) < 0.02) & (img[..., 0] < 0.95) & (img[..., 0] > 0.6)  # light grey shading
+    assert tinted.mean() > 0.01 and (img.min(axis=-1) > 0.99).mean() > 0.05
 
 
 # ----------------------------------------------------------------------------- malformed models
