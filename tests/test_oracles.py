@@ -393,3 +393,100 @@ def test_chart_shading_equals_is_stable_fraction(tmp_path):
     unstable = 1 - model.is_stable(e=E, V=V, k=0.1, c_psi=0.5).mean()
     assert 0.1 < unstable < 0.9                            # a chart with both areas
     assert abs(shaded - unstable) < 0.03, (shaded, unstable)
+
+
+# ----------------------------------------------------------------------------- frequencies on the boundaries
+def test_dimensional_boundary_frequency_speed_wavelength_from_the_si_pencil():
+    """Replaces the definitional checks of tests/test_units.py (frequency == omega/2pi, speed == x): at each
+    point of a dimensional boundary (V [m/s], e [m]) the hand-written SI state space has its rightmost pair on
+    the imaginary axis at +-i omega with omega = 2 pi * frequency [Hz]; the wavelength is V / frequency and the
+    path frequency omega / V [rad/m]; I = I_z + m e^2 varies along the curve."""
+    from shimmy_sym.dimensional import trace_dimensional
+    I_z, m, a, C = 2.0, 20.0, 0.14, 70000.0
+    params = Parameters(inertia_includes_caster=True, a=a, sigma=3 * a, t=0.5 * a, I_z=I_z, m=m, C_Falpha=C,
+                        k=40.0, kappa=0.3 * C * a**2)
+    curves = trace_dimensional(params, "trailing_wheel", x=("V", 2.0, 40.0), y=("e", -0.1, 0.6))
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    assert osc
+    worst = 0.0
+    for b in osc:
+        for j in range(0, len(b), max(1, len(b) // 12)):
+            V, e = b.x[j], b.y[j]
+            E, A = trailing_wheel_pencil(I=I_z + m * e**2, k=40.0, c_psi=0.0, e=e, C_F=C, C_M=0.5 * a * C,
+                                         kappa=0.3 * C * a**2, sigma=3 * a, a=a, V=V)
+            lam = eig(A, E, right=False)
+            top = lam[np.argmax(lam.real)]
+            worst = max(worst, abs(top.real) / abs(top))
+            assert abs(abs(top.imag) - 2 * np.pi * b.frequency[j]) < 1e-6 * abs(top)
+            assert b.speed[j] == V
+            assert b.wavelength[j] == pytest.approx(V / b.frequency[j], rel=1e-9)
+            assert b.omega_s[j] == pytest.approx(abs(top.imag) / V, rel=1e-6)
+    assert worst < 1e-6
+
+
+@pytest.mark.parametrize("name", ["trailing_wheel", "yaw_lateral"])
+def test_boundary_frequencies_from_the_hand_pencil(name):
+    """Replaces tests/test_tracing.py's omega_s == omega / V: the traced omega (non-dimensional time) is the
+    imaginary part of the hand pencil's neutral pair (references C_Falpha = a_o = I = 1), and omega_s is
+    that divided by V_ (trailing wheel (6.12)) -- (6.22) is checked on the trailing wheel elsewhere."""
+    from shimmy_sym.stability.tracing import trace
+    fixed = dict(k=0.2, kappa=0.3) if name == "trailing_wheel" else dict(k=0.1, kappa=0.5, c_y=2.0, beta=0.2)
+    curves = trace(ss.model(name), x=("e", -1, 5), y=("V", 0.3, 20), **fixed)
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    assert osc
+    for b in osc:
+        for j in range(0, len(b), max(1, len(b) // 10)):
+            e, V = b.x[j], b.y[j]
+            if name == "trailing_wheel":
+                E, A = trailing_wheel_pencil(I=1.0, c_psi=0.0, e=e, C_F=1.0, C_M=0.5, sigma=3.0, a=1.0, V=V,
+                                             **fixed)
+            else:
+                E, A = yaw_lateral_pencil(I_z=1.0, m=0.5, f=0.0, k_y=0.0, c_psi=0.0, zeta=1.0, e=e, C_F=1.0,
+                                          C_M=0.5, sigma=3.0, a=1.0, V=V, **fixed)
+            lam = eig(A, E, right=False)
+            near = lam[np.argmin(np.abs(lam - 1j * b.omega[j]))]
+            assert abs(near - 1j * b.omega[j]) < 1e-6 * max(1.0, abs(near)), (e, V, near, b.omega[j])
+            assert b.omega_s[j] == pytest.approx(abs(near.imag) / V, rel=1e-6)
+
+
+def test_state_space_eigenvalues_equal_the_hand_pencil():
+    """The Laplace-matrix path (state_space, mode_shapes) against the hand-written SI-free pencils: eig(A) in
+    non-dimensional time equals the pencil's eigenvalues (references 1)."""
+    rng = np.random.default_rng(900)
+    for _ in range(4):
+        p = dict(e=rng.uniform(-1, 4), V=rng.uniform(0.5, 10), k=rng.uniform(0, 1), kappa=rng.uniform(0, 1),
+                 c_psi=rng.uniform(0, 2), sigma=rng.uniform(1, 5), a=rng.uniform(0.2, 1.5), t=rng.uniform(0, 1))
+        A = ss.model("trailing_wheel").state_space(C_gyr=0.03, **p)[0]
+        E, Ah = trailing_wheel_pencil(I=1.0, C_F=1.0, C_M=p["t"], C_gyr=0.03,
+                                      **{k: v for k, v in p.items() if k != "t"})
+        assert_same_roots(np.linalg.eigvals(A), eig(Ah, E, right=False), rtol=1e-8)
+        q = dict(p, c_y=rng.uniform(0.2, 5), m=rng.uniform(0.2, 2), beta=rng.uniform(-0.3, 0.3),
+                 zeta=rng.uniform(0.7, 1.3), f=rng.uniform(-0.5, 1.5), k_y=rng.uniform(0, 1))
+        A = ss.model("yaw_lateral").state_space(**q)[0]
+        E, Ah = yaw_lateral_pencil(I_z=1.0, C_F=1.0, C_M=q["t"], **{k: v for k, v in q.items() if k != "t"})
+        assert_same_roots(np.linalg.eigvals(A), eig(Ah, E, right=False), rtol=1e-8)
+        # mode shapes: each is a null vector of the hand Laplace matrix at its root (unknown order as printed)
+        for mode in ss.model("yaw_lateral").mode_shapes(**q)[:2]:
+            shape = mode["shape"]
+            assert {"psi", "y"} <= set(shape)
+            Mx = yaw_lateral_matrix(mode["root"], I_z=1.0, C_F=1.0, C_M=q["t"],
+                                    **{k: v for k, v in q.items() if k != "t"})
+            # the psi/y ratio of the mode is the one of the hand matrix's null vector
+            _, _, vh = np.linalg.svd(Mx)
+            null = vh[-1].conj()
+            assert abs(shape["y"] / shape["psi"] - null[1] / null[0]) < 1e-6 * max(1, abs(null[1] / null[0]))
+
+
+def test_cli_chart_png_content(tmp_path):
+    """Replaces tests/test_cli.py's PNG magic-byte checks: the written chart shows both shadings (grey blend
+    of OSCILLATORY_COLOR, red blend of DIVERGENT_COLOR) and white stable area."""
+    import matplotlib.image as mpimg
+    from shimmy_sym.cli import main
+    out = tmp_path / "c.png"
+    assert main(["chart", "trailing_wheel", "--x", "V=0.05:20", "--y", "e=-1:5", "--set", "k=0.2", "-o", str(out),
+                 "--resolution", "60", "--quiet"]) == 0
+    img = mpimg.imread(out)[..., :3]
+    grey = (np.ptp(img, axis=-1) < 0.02) & (img[..., 0] > 0.6) & (img[..., 0] < 0.95)
+    red = (img[..., 0] > 0.8) & (img[..., 1] < 0.8) & (img[..., 0] - img[..., 1] > 0.2)
+    white = img.min(axis=-1) > 0.99
+    assert grey.mean() > 0.02 and red.mean() > 0.005 and white.mean() > 0.1, (grey.mean(), red.mean())
