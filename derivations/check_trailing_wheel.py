@@ -50,10 +50,15 @@ def main():
     w = sp.Symbol("omega", positive=True)
     Pw = sum(c * (sp.I * w)**(3 - i) for i, c in enumerate(coeffs))
     re_Pw, _ = re_im(Pw)
-    w2_derived = sp.solve(re_Pw, w**2)[0] if sp.solve(re_Pw, w**2) else sp.cancel(coeffs[3] / coeffs[1])
-    re_part = sp.expand(re_Pw.subs(w, sp.sqrt(w2_derived)))
-    checks.append(Check("(6.22)", equal(w2_derived, P.eq_6_22()) and sp.simplify(re_part) == 0,
-                        "omega_s^2 = a3/a1 from Re P(i omega_s) = 0"))
+    # no fallback to a3/a1 (the printed formula under test) when solve finds nothing: the check then fails
+    w2_solutions = sp.solve(re_Pw, w**2)
+    if w2_solutions:
+        w2_derived = w2_solutions[0]
+        re_part = sp.expand(re_Pw.subs(w, sp.sqrt(w2_derived)))
+        checks.append(Check("(6.22)", equal(w2_derived, P.eq_6_22()) and sp.simplify(re_part) == 0,
+                            "omega_s^2 = a3/a1 from Re P(i omega_s) = 0"))
+    else:
+        checks.append(Check("(6.22)", False, "Re P(i omega_s) = 0 could not be solved for omega_s^2"))
     # Special frequency (text above (6.22)): eliminate D = kV + kappa* from Re and Im parts (c_psi = 0);
     # the V(e) curve is a straight line through (e, V) = (-t, 0) iff 1 - sigma w^2 a = sigma w^2 t.
     Dsym = sp.Symbol("D", real=True)

@@ -1,12 +1,32 @@
+import importlib
+
 import pytest
+
+#: derivation check scripts: the quick ones (a few seconds each) run in the quick tier, the others are slow
+FAST_CHECK_SCRIPTS = ("check_trailing_wheel", "check_rigid_wheel", "check_energy", "check_nonlinear")
+SLOW_CHECK_SCRIPTS = ("check_yaw_lateral", "check_delay")
+
+_CHECKS: dict = {}
+
+
+def run_check_script(name: str) -> dict:
+    """The check records of one derivations/ script by equation label; each script runs once per session."""
+    if name not in _CHECKS:
+        _, checks = importlib.import_module(f"derivations.{name}").main()
+        _CHECKS[name] = {c.equation: c for c in checks}
+    return _CHECKS[name]
 
 
 @pytest.fixture(scope="session")
 def derivation_checks():
-    """All derivation check records, by equation label (runs the check scripts once)."""
-    from derivations import check_delay, check_energy, check_nonlinear, check_rigid_wheel, check_trailing_wheel, check_yaw_lateral
+    """All derivation check records, by equation label (runs every check script once per session)."""
     out = {}
-    for script in (check_trailing_wheel, check_rigid_wheel, check_yaw_lateral, check_energy, check_delay, check_nonlinear):
-        _, checks = script.main()
-        out.update({c.equation: c for c in checks})
+    for name in FAST_CHECK_SCRIPTS + SLOW_CHECK_SCRIPTS:
+        out.update(run_check_script(name))
     return out
+
+
+@pytest.fixture(scope="session")
+def check_script():
+    """``check_script(name)``: the records of one script, cached for the session."""
+    return run_check_script

@@ -1,7 +1,13 @@
-"""Derived results against the printed equations (exact symbolic checks, sympy.simplify(derived - printed) == 0)."""
+"""Derived results against the printed equations (exact symbolic checks, sympy.simplify(derived - printed) == 0).
+
+Split by check script: the records of the quick scripts (trailing wheel, rigid wheel, energy, non-linear; a few
+seconds each, run once per session) are checked in the quick tier; those of the yaw-lateral and delay scripts
+(~25 s each) are marked slow.  A label must come from the script it is listed under (checked below), so the
+split cannot hide a check.
+"""
 import pytest
 
-pytestmark = pytest.mark.slow
+from tests.conftest import FAST_CHECK_SCRIPTS, SLOW_CHECK_SCRIPTS
 
 AGREE = ["(6.13)", "(6.17)", "(6.18)", "(6.19)", "(6.15)-(6.19) reduction", "(6.20)", "(6.21)", "below (6.21)",
          "(6.22)", "above (6.22)", "(6.13) single point",
@@ -32,22 +38,57 @@ DISAGREE = ["(6.42) a2", "(6.42) a3", "(6.42) a4", "text before (6.82): U = 0 ov
             "text after (6.85): C* starts with zero slope"]
 
 
-@pytest.mark.parametrize("label", AGREE)
-def test_derived_equals_printed(derivation_checks, label):
-    check = derivation_checks[label]
+
+def script_of(label):
+    """The check script that produces a label (yaw-lateral: (6.42)-(6.62), Table 6.1; delay: the memory tyres)."""
+    if label.startswith("(6.42)") or label == "Table 6.1" or label[:5] in ("(6.44", "(6.46", "(6.47", "(6.48",
+                                                                          "(6.49", "(6.50", "(6.51", "(6.53",
+                                                                          "(6.54", "(6.55", "(6.56", "(6.58",
+                                                                          "(6.59", "(6.60", "(6.61", "(6.62"):
+        return "check_yaw_lateral"
+    if "Von Schlippe" in label or "steady state" in label or label.startswith("string trail"):
+        return "check_delay"
+    if label[:5] in ("(6.31", "(6.32", "(6.33", "(6.34"):
+        return "check_rigid_wheel"
+    if label[:5] in ("(6.84", "(6.85", "(6.86", "(6.87", "(6.88", "(6.89", "(6.90", "(6.91") or "(6.85)" in label:
+        return "check_nonlinear"
+    if label[:5] in ("(6.70", "(6.71", "(6.72", "(6.74", "(6.75", "(6.79", "(6.81", "(6.83") or \
+            label.startswith(("text under (6.75)", "ss.", "Exercise", "text before (6.82)")):
+        return "check_energy"
+    return "check_trailing_wheel"
+
+
+def _param(label):
+    marks = [pytest.mark.slow] if script_of(label) in SLOW_CHECK_SCRIPTS else []
+    return pytest.param(label, marks=marks, id=label)
+
+
+@pytest.mark.parametrize("label", [_param(x) for x in AGREE])
+def test_derived_equals_printed(check_script, label):
+    check = check_script(script_of(label))[label]
     assert check.ok, check.note
 
 
-@pytest.mark.parametrize("label", DISAGREE)
-def test_disagreements_are_errata(derivation_checks, label):
-    check = derivation_checks[label]
+@pytest.mark.parametrize("label", [_param(x) for x in DISAGREE])
+def test_disagreements_are_errata(check_script, label):
+    check = check_script(script_of(label))[label]
     assert not check.ok
     assert check.evidence
 
 
-def test_zeta_only_errata_vanish_at_zeta_one(derivation_checks):
+@pytest.mark.parametrize("script", [pytest.param(s, marks=[pytest.mark.slow] if s in SLOW_CHECK_SCRIPTS else [])
+                                    for s in FAST_CHECK_SCRIPTS + SLOW_CHECK_SCRIPTS])
+def test_every_record_of_a_script_is_listed(check_script, script):
+    """Each record is listed in AGREE or DISAGREE under the script that makes it (no check left unasserted)."""
+    labels = set(check_script(script))
+    listed = {x for x in AGREE + DISAGREE if script_of(x) == script}
+    assert labels == listed, (labels - listed, listed - labels)
+
+
+@pytest.mark.slow
+def test_zeta_only_errata_vanish_at_zeta_one(check_script):
     for label in ("(6.42) a2", "(6.42) a4"):
-        assert "equal at zeta_h = 1" in derivation_checks[label].note
+        assert "equal at zeta_h = 1" in check_script("check_yaw_lateral")[label].note
 
 
 def test_a3_erratum_is_decided_by_table_6_1():
