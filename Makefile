@@ -6,7 +6,7 @@ STAMP  := $(VENV)/.installed
 # Hash seed fixed only as a belt-and-braces measure: outputs are checked to be seed independent.
 export PYTHONHASHSEED := 0
 
-.PHONY: derive test check bench figures docs clean-cache
+.PHONY: derive test check bench figures docs clean-cache mutants
 
 $(STAMP): pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -25,6 +25,10 @@ test: $(STAMP)
 ## make check: the quick tier for day-to-day work (everything not marked slow)
 check: $(STAMP)
 	$(PY) -m pytest -q -m "not slow"
+
+## make mutants: apply the deliberate mistakes of shimmy_sym/**/mutants.toml to a copy, each must fail the quick tier
+mutants: $(STAMP)
+	$(PY) tests/mutants/run_mutants.py --python $(PY) --report mutants-report.md
 
 ## make figures: the chapter's figures -> docs/figures/ (PNG, SVG) and the gallery docs/figures.md
 figures: $(STAMP)
