@@ -92,3 +92,27 @@ def test_routh_fallback_is_strict_too(coeffs):
     (a root on the imaginary axis: H_2 = 0, a_n = 0, a_1 = 0) is not stable."""
     assert not _routh_stable(np.array([coeffs]))[0]
     assert _routh_stable(np.array([[1.0, 3.0, 3.0, 1.0]]))[0]     # (p + 1)^3: stable
+
+
+def test_d_subdivision_finds_the_high_frequency_boundaries_at_low_speed():
+    """Text under (6.21): at low speed and low damping the Von Schlippe tyre gives alternating stable and
+    unstable ranges (Stepan 1997), with path frequencies up to ~13 here.  Every change of the verdict of the
+    argument-principle count (is_stable on a fine e grid, independent of the tracer) must be a traced
+    crossing with the stability flag, within half the grid spacing.  (Kills a frequency range cut short.)"""
+    from shimmy_sym.stability.dsubdivision import trace_delay
+    vs = ss.model("trailing_wheel", tyre="von_schlippe")
+    curves = trace_delay(vs, x=("V", 0.1, 0.4), y=("e", -0.3, 3), k=0.02)
+    V = 0.15
+    e = np.linspace(-0.3, 3, 331)
+    st = vs.is_stable(V=V, e=e, k=0.02)
+    changes = 0.5 * (e[:-1] + e[1:])[np.diff(st.astype(int)) != 0]
+    assert len(changes) >= 5                                  # several alternating ranges
+    traced = []
+    for b in curves:
+        for c in b.crossings("V", V):
+            j = np.argmin(np.abs(b.y - c) + np.abs(b.x - V))
+            if b.stability[j]:
+                traced.append(c)
+    traced = np.sort(traced)
+    assert len(traced) == len(changes), (traced, changes)
+    assert np.all(np.abs(traced - changes) <= 0.5 * (e[1] - e[0]) + 1e-3)
