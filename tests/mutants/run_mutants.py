@@ -69,8 +69,17 @@ def apply(copy: Path, mutant: dict) -> str | None:
 FAILED_RE = re.compile(r"^(?:FAILED|ERROR) (\S+)", re.M)
 
 
-def run_quick_tier(python: str, copy: Path, hints: list[str], timeout: float) -> tuple[int, str, float]:
-    cmd = [python, "-m", "pytest", "-q", "-m", "not slow", "-x", "-p", "no:cacheprovider", *hints, "tests"]
+def ordered_test_files(copy: Path, hints: list[str]) -> list[str]:
+    """Every test file of the quick tier, the hints first (pytest keeps the order of explicit files; given a
+    folder after a file it would collect in folder order)."""
+    files = sorted(str(p.relative_to(copy)) for p in (copy / "tests").glob("test_*.py"))
+    return [h for h in hints if h in files] + [f for f in files if f not in hints]
+
+
+def run_quick_tier(python: str, copy: Path, hints: list[str], timeout: float, deselect=(), stop_first=True
+                   ) -> tuple[int, str, float]:
+    cmd = [python, "-m", "pytest", "-q", "-m", "not slow", *(["-x"] if stop_first else []), "-p", "no:cacheprovider",
+           *[f"--deselect={d}" for d in deselect], *ordered_test_files(copy, hints)]
     t0 = time.monotonic()
     try:
         proc = subprocess.run(cmd, cwd=copy, capture_output=True, text=True, timeout=timeout)
@@ -105,6 +114,16 @@ def main(argv=None) -> int:
         copy = Path(tmp) / "repo"
         shutil.copytree(ROOT, copy, ignore=IGNORE, symlinks=True)
         print(f"{len(mutants)} mutants, copy in {copy}", flush=True)
+        # baseline: the quick tier on the unmutated copy; tests failing there are reported and deselected
+        # (a mutant is only counted as killed by a test that passes without it)
+        rc, out, base_dt = run_quick_tier(args.python, copy, [], args.timeout, stop_first=False)
+        baseline_failures = sorted(set(FAILED_RE.findall(out)))
+        summary = [line for line in out.splitlines() if " passed" in line or " failed" in line][-1:]
+        print(f"baseline quick tier: {base_dt:.0f} s, {summary}; failing without mutation: {baseline_failures}",
+              flush=True)
+        if rc not in (0, 1):
+            print(out[-3000:])
+            return 1
         for i, m in enumerate(mutants, 1):
             target = copy / m["file"]
             saved = target.read_text() if target.is_file() else None
@@ -115,7 +134,7 @@ def main(argv=None) -> int:
                 print(f"[{i}/{len(mutants)}] ERROR {m['description']}: {err}", flush=True)
                 continue
             try:
-                rc, out, dt = run_quick_tier(args.python, copy, m["hints"], args.timeout)
+                rc, out, dt = run_quick_tier(args.python, copy, m["hints"], args.timeout, baseline_failures)
             finally:
                 target.write_text(saved)
             if rc == 0:
@@ -138,7 +157,9 @@ def main(argv=None) -> int:
             if not clean_ok:
                 bad += 1
                 print("killing tests fail WITHOUT mutation:\n" + proc.stdout[-3000:], flush=True)
-    lines = ["| # | mutation (list) | result | first failing test | s |", "|---|---|---|---|---|"]
+    lines = [f"baseline quick tier (unmutated copy): {base_dt:.0f} s, {' '.join(summary)}",
+             f"failing without mutation (deselected for the mutants): {baseline_failures or 'none'}", "",
+             "| # | mutation (list) | result | first failing test | s |", "|---|---|---|---|---|"]
     for i, (m, status, what, dt) in enumerate(rows, 1):
         lines.append(f"| {i} | {m['description']} (`{m['file']}`) | {status} | `{what}` | {dt:.0f} |")
     lines.append("")
