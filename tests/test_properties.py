@@ -144,6 +144,7 @@ def test_polynomial_equals_hand_determinant(name, tyre, data):
                   for _ in range(4)])
     coeffs = m.coefficients(**p)
     assume(abs(coeffs[0]) > 1e-6 * np.max(np.abs(coeffs)))
+    assume(1e-100 < np.max(np.abs(coeffs)) < 1e100)   # subnormal determinants (I* = 1e-308, found by hypothesis)
     if name == "trailing_wheel":
         hand = dict(I=1.0, C_F=1.0, C_M=p["t"], **{k: v for k, v in p.items() if k != "t"})
         dets = [np.linalg.det(trailing_wheel_matrix(x, tyre=tyre, **hand)) for x in s]
