@@ -23,6 +23,7 @@ Usage: python tests/mutants/run_mutants.py [--python PY] [--report FILE] [--only
 from __future__ import annotations
 
 import argparse
+import os
 import re
 import shutil
 import subprocess
@@ -76,13 +77,19 @@ def ordered_test_files(copy: Path, hints: list[str]) -> list[str]:
     return [h for h in hints if h in files] + [f for f in files if f not in hints]
 
 
+def clean_env() -> dict:
+    """The environment without make's variables: under ``make mutants PY=... STAMP=`` MAKEFLAGS would pass the
+    overrides on to the ``make -n`` that tests/test_readme.py runs in the copy."""
+    return {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES")}
+
+
 def run_quick_tier(python: str, copy: Path, hints: list[str], timeout: float, deselect=(), stop_first=True
                    ) -> tuple[int, str, float]:
     cmd = [python, "-m", "pytest", "-q", "-m", "not slow", *(["-x"] if stop_first else []), "-p", "no:cacheprovider",
            *[f"--deselect={d}" for d in deselect], *ordered_test_files(copy, hints)]
     t0 = time.monotonic()
     try:
-        proc = subprocess.run(cmd, cwd=copy, capture_output=True, text=True, timeout=timeout)
+        proc = subprocess.run(cmd, cwd=copy, capture_output=True, text=True, timeout=timeout, env=clean_env())
         return proc.returncode, proc.stdout + proc.stderr, time.monotonic() - t0
     except subprocess.TimeoutExpired as exc:
         return -1, f"timeout after {timeout:.0f} s\n{exc.stdout or ''}", time.monotonic() - t0
@@ -152,7 +159,7 @@ def main(argv=None) -> int:
         clean_ok = True
         if killers:
             proc = subprocess.run([args.python, "-m", "pytest", "-q", "-p", "no:cacheprovider", *killers],
-                                  cwd=copy, capture_output=True, text=True, timeout=args.timeout)
+                                  cwd=copy, capture_output=True, text=True, timeout=args.timeout, env=clean_env())
             clean_ok = proc.returncode == 0
             if not clean_ok:
                 bad += 1
