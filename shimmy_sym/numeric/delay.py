@@ -280,6 +280,11 @@ class DelayModel(LinearModel):
         end = np.angle(lead * 1j ** d)
         total = total + np.angle(np.exp(1j * (end - np.angle(Fw[:, -1]))))
         N = d / 2.0 - total / math.pi     # an integer up to rounding unless a zero sits on the axis
+        if not np.all(np.isfinite(N)):
+            bad = int(np.argmax(~np.isfinite(N)))
+            at = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.parameter_specs, P[bad]))
+            raise ValueError(f"the root count of {self.key!r} is not defined at {at}: the characteristic function "
+                             "overflows there (parameter values outside the range a double can evaluate)")
         counts = np.rint(N).astype(int)
         odd_real = np.sign(F0) != np.sign(lead.real)   # odd number of real positive roots
         return counts, odd_real

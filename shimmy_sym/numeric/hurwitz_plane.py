@@ -372,11 +372,11 @@ class HurwitzPlane:
         else:
             g = a[:, n] / scale
             w = np.zeros(len(z))
-        V = self.params(z)["V"]
+        V = self.params(z).get("V")        # a user model need not have a speed: then no path frequency
         if self.model.variable == "p":     # roots are path frequencies: omega_s = Im p
-            omega_s, omega = w, w * V
+            omega_s, omega = w, (w * V if V is not None else np.full(len(w), np.nan))
         else:                              # roots are time frequencies
-            omega, omega_s = w, w / V
+            omega, omega_s = w, (w / V if V is not None else np.full(len(w), np.nan))
         return dict(x=np.asarray(xs), y=np.asarray(ys), omega=omega, omega_s=omega_s,
                     residual=float(np.max(np.abs(g))) if len(g) else 0.0, stability=None)
 

@@ -55,6 +55,10 @@ class EquationSystem:
     cover: float
 
 
+#: largest seed grid per axis (the default is 41; memory and time of seeding grow with the node count)
+MAX_SEED_NODES = 1001
+
+
 def grid_size(seed_grid):
     """Nodes per axis ``(nx, ny)`` of a seed grid given as an int or a pair of ints (at least 3 each).
 
@@ -74,6 +78,9 @@ def grid_size(seed_grid):
         raise ValueError(f"seed_grid must be an int or a pair of ints, got {seed_grid!r}") from None
     if nx < 3 or ny < 3:
         raise ValueError(f"seed_grid must have at least 3 nodes per axis, got {seed_grid!r}")
+    if nx > MAX_SEED_NODES or ny > MAX_SEED_NODES:
+        raise ValueError(f"seed_grid {seed_grid!r} is too fine: allowed range 3 <= nodes <= {MAX_SEED_NODES} per "
+                         "axis (the refinement pass already finds closed curves smaller than a cell)")
     return nx, ny
 
 

@@ -221,6 +221,11 @@ class Model(LinearModel):
     def __repr__(self):
         return f"<shimmy_sym model {self.key!r}: order {self.order} in {self.variable}>"
 
+    def _point_text(self, params, index) -> str:
+        """``name=value, ...`` of the parameters at one flat index of a call (for error messages)."""
+        cols, _ = self.validate(**params)
+        return ", ".join(f"{n}={c[int(index)]:.6g}" for n, c in zip(self.parameter_specs, cols))
+
     def _evaluate(self, params):
         cols, shape = self.validate(**params)
         coeffs, minors = evaluator(self.key)(cols)
@@ -369,10 +374,17 @@ class Model(LinearModel):
         shape = coeffs.shape[:-1]
         c = coeffs.reshape(-1, self.order + 1)
         if np.any(c[:, 0] == 0):
-            raise ValueError("leading coefficient a_0 is zero: the polynomial drops order")
+            raise ValueError(f"leading coefficient a_0 is zero at {self._point_text(params, np.argmax(c[:, 0] == 0))}: "
+                             "the polynomial drops order (a root at infinity)")
         n = self.order
         comp = np.zeros((c.shape[0], n, n))
-        comp[:, 0, :] = -c[:, 1:] / c[:, :1]
+        with np.errstate(all="ignore"):
+            comp[:, 0, :] = -c[:, 1:] / c[:, :1]
+        if not np.all(np.isfinite(comp[:, 0, :])):
+            bad = int(np.argmax(~np.all(np.isfinite(comp[:, 0, :]), axis=-1)))
+            raise ValueError(f"the roots of {self.key!r} overflow (coefficient ratios beyond double range) at "
+                             f"{self._point_text(params, bad)}: the parameter values are outside the range a double "
+                             "can evaluate")
         comp[:, np.arange(1, n), np.arange(n - 1)] = 1.0
         roots = np.linalg.eigvals(comp)
         order = np.lexsort((roots.imag, -roots.real), axis=-1)

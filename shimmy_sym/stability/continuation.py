@@ -25,6 +25,7 @@ Turning points in either parameter are ordinary points in box coordinates.
 from __future__ import annotations
 
 import math
+import warnings
 
 import numpy as np
 
@@ -456,6 +457,8 @@ class Continuation:
             z, t, nrm, sign = znew, tnew, nrm_new, new_sign
             if iters <= 3 and turn < 0.3 * self.ANGLE_MAX:
                 h = min(1.5 * h, self.h_max)
+        warnings.warn(f"a boundary curve was cut at {self.MAX_POINTS} points (it continues beyond); "
+                      "increase h_max or narrow the box", RuntimeWarning, stacklevel=2)
         return pts, False
 
 

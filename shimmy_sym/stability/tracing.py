@@ -21,6 +21,7 @@ import math
 
 import numpy as np
 
+from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.hurwitz_plane import crossing_frequency
 from shimmy_sym.stability.boundary import Boundary, write_boundaries
 from shimmy_sym.stability.continuation import trace_branches
@@ -88,8 +89,12 @@ def validate_plane(model, x, y, fixed: dict):
     return x, y, dict(fixed)
 
 
+#: smallest allowed h_max (box units): a curve across the box then stays well below the point limit
+H_MAX_MIN = 1e-4
+
+
 def check_h_max(h_max):
-    """Check a largest continuation step: ``None`` (the plane's default) or in (0, 0.5] box units.
+    """Check a largest continuation step: ``None`` (the plane's default) or in [1e-4, 0.5] box units.
 
     Parameters
     ----------
@@ -99,10 +104,17 @@ def check_h_max(h_max):
     Raises
     ------
     ValueError
-        Outside (0, 0.5].
+        Not a number or outside [1e-4, 0.5].
     """
-    if h_max is not None and not (0 < float(h_max) <= 0.5):
-        raise ValueError(f"h_max must be in (0, 0.5] (box units), got {h_max!r}")
+    if h_max is None:
+        return
+    try:
+        value = float(h_max)
+    except (TypeError, ValueError):
+        raise ValueError(f"h_max must be a number in [{H_MAX_MIN}, 0.5] (box units), got {h_max!r}") from None
+    if not (H_MAX_MIN <= value <= 0.5):
+        raise ValueError(f"h_max must be in [{H_MAX_MIN}, 0.5] (box units), got {h_max!r}: smaller steps would "
+                         "need more points than a curve may have")
 
 
 # ----------------------------------------------------------------------------- root counts
@@ -115,7 +127,7 @@ def unstable_modes(model, **params):
     **params
         Parameter values by name; arrays broadcast.
     """
-    return model.unstable_modes(**params)
+    return require_model(model).unstable_modes(**params)
 
 
 def unstable_count(model, **params) -> np.ndarray:
@@ -130,7 +142,7 @@ def unstable_count(model, **params) -> np.ndarray:
     **params
         Parameter values by name; arrays broadcast.
     """
-    return model.unstable_count(**params)
+    return require_model(model).unstable_count(**params)
 
 
 def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary]:
@@ -173,6 +185,7 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> m = model("trailing_wheel")
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
+    require_model(model)
     options = getattr(model, "plane_options", ())
     given = {name: fixed.pop(name) for name in list(fixed) if name in options}
     if "seed_grid" in options:

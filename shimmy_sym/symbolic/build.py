@@ -57,7 +57,8 @@ def build(defn: ModelDefinition, directory=None):
     folder = Path(directory) if directory is not None else cache_dir() / "models" / f"{defn.key}-{digest}"
     meta_path = folder / f"{key}.json"
     keyed = dataclasses.replace(defn, unique_key=key)
-    if not meta_path.is_file():
+    meta = _cached_metadata(meta_path)
+    if meta is None:                  # not built yet, or a damaged cache entry: (re)generate it
         files = variant_files(derive_definition(keyed), "shimmy_sym.symbolic.define.build", job="user model")
         for rel, text in files.items():
             path = folder / rel
@@ -65,7 +66,22 @@ def build(defn: ModelDefinition, directory=None):
             tmp = path.with_suffix(path.suffix + ".tmp")
             tmp.write_text(text)
             tmp.replace(path)  # atomic: a parallel build never sees half a file
-    register_model(key, json.loads(meta_path.read_text()), folder, definition=keyed)
+        meta = _cached_metadata(meta_path)
+        if meta is None:
+            raise ValueError(f"the generated metadata {meta_path} cannot be read back after building {defn.key!r}")
+    register_model(key, meta, folder, definition=keyed)
     return Model(key)
+
+
+def _cached_metadata(path: Path):
+    """The metadata of a built user model, or ``None`` when it is missing or damaged (then it is rebuilt)."""
+    try:
+        meta = json.loads(path.read_text())
+    except (OSError, UnicodeDecodeError, json.JSONDecodeError):
+        return None
+    needed = ("function", "c_source", "parameters", "order")
+    if not isinstance(meta, dict) or any(k not in meta for k in needed):
+        return None
+    return meta
 
 

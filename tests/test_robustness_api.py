@@ -1,0 +1,129 @@
+"""Hostile but realistic input to the model layer and the tracer (issue 14): a result that passes its own
+invariant, or a documented ValueError/TypeError naming the argument - never a traceback from numpy or casadi,
+a hang, or an unbounded computation."""
+from __future__ import annotations
+
+import json
+import warnings
+
+import numpy as np
+import pytest
+import sympy as sp
+from hypothesis import given, settings, strategies as st
+
+import shimmy_sym as ss
+from shimmy_sym.symbolic import define as D
+
+TW = ss.model("trailing_wheel")
+VS = ss.model("trailing_wheel", tyre="von_schlippe")
+HOSTILE = [None, "5", "abc", np.nan, np.inf, -np.inf, 1e300, -1e300, 1e-320, [], [1.0, None], 1 + 2j,
+           np.ma.array([1.0, 2.0], mask=[0, 1]), object()]
+
+
+@pytest.mark.parametrize("value", HOSTILE, ids=repr)
+@pytest.mark.parametrize("method", ["coefficients", "hurwitz", "is_stable", "eigenvalues", "unstable_count"])
+def test_hostile_speed_gives_a_result_or_a_named_error(method, value):
+    try:
+        out = getattr(TW, method)(e=0.5, V=value)
+    except (ValueError, TypeError) as exc:
+        assert "'V'" in str(exc) or "V=" in str(exc), str(exc)      # the message names the parameter
+        return
+    out = np.asarray(out)
+    assert np.all(np.isfinite(out)) if out.dtype.kind in "fc" else True
+
+
+@pytest.mark.parametrize("value", HOSTILE, ids=repr)
+def test_hostile_speed_on_a_delay_model(value):
+    try:
+        out = VS.unstable_count(e=0.5, V=value)
+    except (ValueError, TypeError) as exc:
+        assert "'V'" in str(exc) or "V=" in str(exc), str(exc)
+        return
+    assert np.asarray(out).dtype.kind == "i"
+
+
+def test_messages_say_what_is_wrong():
+    with pytest.raises(ValueError, match="'V' must be a real number or array, got None"):
+        TW.is_stable(V=None)
+    with pytest.raises(ValueError, match="masked array"):
+        TW.is_stable(V=np.ma.array([1.0, 2.0], mask=[0, 1]))
+    with pytest.raises(ValueError, match="overflow at .*V=1e\\+300"):
+        TW.coefficients(V=1e300)
+    with pytest.raises(ValueError, match="overflow"):
+        VS.unstable_count(e=0.5, V=1e300)
+    assert TW.coefficients(V=[]).shape == (0, 4) and VS.unstable_count(e=0.5, V=[]).shape == (0,)
+
+
+@pytest.mark.parametrize("call", [ss.trace, ss.unstable_count, ss.mode_phasors, ss.limit_cycles])
+def test_a_model_name_instead_of_a_model_is_a_type_error(call):
+    kwargs = dict(x=("V", 0.1, 20), y=("e", -1, 5)) if call is ss.trace else dict(V=5.0)
+    with pytest.raises(TypeError, match="model must be a model object, got the string 'trailing_wheel'"):
+        call("trailing_wheel", **kwargs)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(seed_grid=3000), "too fine: allowed range 3 <= nodes <= 1001"),
+    (dict(seed_grid=100000), "too fine"),
+    (dict(h_max=1e-9), r"h_max must be in \[0.0001, 0.5\]"),
+    (dict(h_max="a"), "h_max must be a number"),
+])
+def test_tracer_work_is_bounded(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        ss.trace(TW, x=("V", 0.1, 20), y=("e", -1, 5), k=0.1, **kwargs)
+
+
+def test_truncated_curve_warns(monkeypatch):
+    from shimmy_sym.stability.continuation import Continuation
+    monkeypatch.setattr(Continuation, "MAX_POINTS", 5)
+    with pytest.warns(RuntimeWarning, match="cut at 5 points"):
+        ss.trace(TW, x=("V", 0.1, 20), y=("e", -1, 5), k=0.1)
+
+
+def _oscillator(name):
+    psi = D.state("psi")
+    I, k, c = D.parameter("I", default=1.0, domain="positive"), D.parameter("k", default=0.1), \
+        D.parameter("c", default=1.0)
+    eq = sp.Eq(I * psi.diff(D.TIME, 2) + k * psi.diff(D.TIME) + c * psi, 0)
+    return D.define_model(name, [("E1", eq)], [psi], [I, k, c])
+
+
+def test_user_model_without_a_speed_traces(tmp_path):
+    """No parameter V (used to be KeyError: 'V'): the boundaries k = 0 (oscillatory) and c = 0 (divergent)."""
+    m = D.build(_oscillator("no_speed"), directory=tmp_path / "m")
+    curves = ss.trace(m, x=("k", -1, 1), y=("c", -1, 1))
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    div = [b for b in curves if b.kind == "divergent"]
+    assert osc and div
+    assert np.allclose(np.concatenate([b.x for b in osc]), 0.0, atol=1e-10)       # k = 0, c > 0
+    assert np.all(np.concatenate([b.y for b in osc]) > 0)
+    assert np.allclose(np.concatenate([b.y for b in div]), 0.0, atol=1e-10)       # c = 0
+
+
+def test_damaged_user_model_metadata_is_rebuilt(tmp_path):
+    folder = tmp_path / "m"
+    m = D.build(_oscillator("healed"), directory=folder)
+    meta = folder / f"{m.key}.json"
+    meta.write_bytes(b"\x00not json{")                 # used to give a JSONDecodeError without the file name
+    again = D.build(_oscillator("healed"), directory=folder)
+    assert json.loads(meta.read_text())["order"] == 2 and bool(again.is_stable())
+
+
+finite_or_hostile = st.one_of(st.floats(allow_nan=True, allow_infinity=True), st.none(),
+                              st.sampled_from(["x", [], [1.0, 2.0]]))
+
+
+@settings(max_examples=120, deadline=None)
+@given(e=finite_or_hostile, V=finite_or_hostile, k=finite_or_hostile)
+def test_random_hostile_parameters(e, V, k):
+    """Either a verdict that agrees with the eigenvalues away from the boundary, or a ValueError/TypeError."""
+    try:
+        with warnings.catch_warnings():
+            warnings.simplefilter("error")             # no numpy RuntimeWarning escapes either
+            stable = TW.is_stable(e=e, V=V, k=k)
+            roots = TW.eigenvalues(e=e, V=V, k=k)
+    except (ValueError, TypeError):
+        return
+    roots = np.atleast_2d(roots)
+    margin = np.max(roots.real, axis=-1) / np.maximum(1.0, np.max(np.abs(roots), axis=-1))
+    clear = np.abs(margin) > 1e-7
+    assert np.array_equal(np.ravel(stable)[clear], (margin < 0)[clear])
