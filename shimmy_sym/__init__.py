@@ -18,7 +18,11 @@ from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import limit_cycles, simulate
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
-           "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
+           "stability_chart", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate",
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+
+#: names served lazily by shimmy_sym.sweep (its Dataset results need the optional xarray: shimmy_sym[sweep])
+_SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
 
 
 def __getattr__(name):
@@ -26,4 +30,9 @@ def __getattr__(name):
     if name == "stability_chart":
         from shimmy_sym.plotting.charts import stability_chart
         return stability_chart
+    if name in _SWEEP:
+        import importlib
+        module = importlib.import_module("shimmy_sym.sweep")
+        globals().update({n: getattr(module, n) for n in _SWEEP})   # the function, not the submodule
+        return globals()[name]
     raise AttributeError(f"module 'shimmy_sym' has no attribute {name!r}")

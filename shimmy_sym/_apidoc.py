@@ -15,7 +15,7 @@ MODULES = [
     "shimmy_sym.numeric.loader", "shimmy_sym.numeric.paths", "shimmy_sym.numeric.parameters",
     "shimmy_sym.numeric.roots", "shimmy_sym.numeric.geometry", "shimmy_sym.stability.tracing",
     "shimmy_sym.stability.dsubdivision", "shimmy_sym.plotting.charts", "shimmy_sym.units",
-    "shimmy_sym.dimensional", "shimmy_sym.energy", "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.elements",
+    "shimmy_sym.dimensional", "shimmy_sym.sweep", "shimmy_sym.energy", "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.elements",
     "shimmy_sym.nonlinear.parameters", "shimmy_sym.nonlinear.equations", "shimmy_sym.nonlinear.describing",
     "shimmy_sym.nonlinear.harmonic_balance", "shimmy_sym.nonlinear.simulation", "shimmy_sym.nonlinear.periodic",
     "shimmy_sym.cli", "shimmy_sym.progress", "shimmy_sym.version", "book.figures", "shimmy_sym.symbolic.symbols",

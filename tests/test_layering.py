@@ -4,6 +4,7 @@ Layers, lowest first (a module may import from its own layer's package and from 
 
     numeric, progress, version          models, registry, loader (no sympy)
     stability, nonlinear, energy, units root counts and boundaries, Sec. 6.5, Sec. 6.4, SI quantities
+    sweep                               parameter sweeps, critical speeds, probability of shimmy (numeric only)
     dimensional                         SI tracing (stability + units)
     plotting                            charts (matplotlib)
     cli, shimmy_sym (the package)       the top
@@ -22,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 LAYER = {"numeric": 0, "progress": 0, "version": 0,
-         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1,
+         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweep": 1,
          "dimensional": 2, "plotting": 3, "cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 
