@@ -671,10 +671,11 @@ def wilson_interval(k, n, level: float = 0.95):
 
 
 def sobol_first_order(f_A, f_B, f_AB):
-    """First-order Sobol indices by the Saltelli (2010) estimator, also the estimator of SALib.
+    """First-order Sobol indices by the Saltelli (2010) estimator, centred as SALib does.
 
     ``S_i = mean(f_B (f_AB_i - f_A)) / Var([f_A, f_B])`` with ``AB_i`` the matrix A whose column i is taken
-    from B.
+    from B, every ``f`` first centred by the mean over all evaluations (``f_A``, ``f_B``, ``f_AB``; this
+    lowers the estimator's variance and leaves its expectation unchanged).
 
     Parameters
     ----------
@@ -689,6 +690,8 @@ def sobol_first_order(f_A, f_B, f_AB):
         NaN where the output does not vary.
     """
     f_A, f_B, f_AB = (np.asarray(x, dtype=float) for x in (f_A, f_B, f_AB))
+    mean = (f_A.sum(axis=0) + f_B.sum(axis=0) + f_AB.sum(axis=(0, 1))) / (f_A.shape[0] * (2 + f_AB.shape[0]))
+    f_A, f_B, f_AB = f_A - mean, f_B - mean, f_AB - mean
     var = np.var(np.concatenate([f_A, f_B]), axis=0)
     with np.errstate(invalid="ignore", divide="ignore"):
         return np.mean(f_B[None] * (f_AB - f_A[None]), axis=1) / np.where(var > 0, var, np.nan)
