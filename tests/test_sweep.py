@@ -307,3 +307,14 @@ def test_shimmy_probability_matches_the_direct_monte_carlo(tw):
     np.testing.assert_array_equal(ds.probability.values, direct)
     assert np.all(ds.lower.values <= direct) and np.all(direct <= ds.upper.values)
     assert ds.first_order.dims == ("parameter", "V") and set(ds.attrs["ranking"].split(", ")) == {"k", "e"}
+
+
+def test_worked_example_runs_and_ranks_the_damper_first():
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        import shimmy_probability as example
+    finally:
+        sys.path.pop(0)
+    ds = example.study(n=400, n_sobol=256, speeds_kmh=np.linspace(20, 200, 10))
+    assert ds.probability.values[0] == 1.0 and ds.probability.values[-1] < 0.5
+    assert ds.attrs["ranking"].split(", ")[0] == "k"
