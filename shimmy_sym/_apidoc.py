@@ -18,7 +18,7 @@ MODULES = [
     "shimmy_sym.dimensional", "shimmy_sym.sweep", "shimmy_sym.energy", "shimmy_sym.nonlinear", "shimmy_sym.nonlinear.elements",
     "shimmy_sym.nonlinear.parameters", "shimmy_sym.nonlinear.equations", "shimmy_sym.nonlinear.describing",
     "shimmy_sym.nonlinear.harmonic_balance", "shimmy_sym.nonlinear.simulation", "shimmy_sym.nonlinear.periodic",
-    "shimmy_sym.cli", "shimmy_sym.progress", "shimmy_sym.version", "book.figures", "shimmy_sym.symbolic.symbols",
+    "shimmy_sym.cli", "shimmy_sym.sweep_cli", "shimmy_sym.progress", "shimmy_sym.version", "book.figures", "shimmy_sym.symbolic.symbols",
     "shimmy_sym.symbolic.tyres", "shimmy_sym.symbolic.definitions", "shimmy_sym.symbolic.models",
     "shimmy_sym.symbolic.pipeline", "shimmy_sym.symbolic.codegen", "shimmy_sym.symbolic.generate",
     "shimmy_sym.symbolic.build", "shimmy_sym.symbolic.define", "shimmy_sym.symbolic.mechanism",
