@@ -111,7 +111,10 @@ class LinearModel(abc.ABC):
             if isinstance(value, np.ma.MaskedArray):
                 raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
                                  "value.compressed() or value.filled(x) instead")
-            if value is None or (isinstance(value, (list, tuple, np.ndarray)) and
+            # the element scan only where a None can hide: lists, tuples, object arrays (a float array has none,
+            # and scanning it is an O(N) Python loop)
+            if value is None or ((isinstance(value, (list, tuple)) or
+                                  (isinstance(value, np.ndarray) and value.dtype == object)) and
                                  any(v is None for v in np.asarray(value, dtype=object).ravel())):
                 raise ValueError(f"parameter {name!r} must be a real number or array, got None"
                                  f"{'' if spec.default is not None else ' (it is required: no book default)'}")
