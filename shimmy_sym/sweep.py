@@ -484,24 +484,29 @@ def _conditions(model, cols):
     return g_a, g_h
 
 
-def _crossings(model, names, P, grid, lo, hi):
-    """Speed crossings of many points P (N, n_par) between grid speeds; the per-point scan and refinement."""
-    N, nV = P.shape[0], grid.size
+def _scan(model, names, P, grid):
+    """Sign scan of many points P (N, n_par) on the speed grid: verdicts and the changes between grid speeds."""
     iv = names.index("V")
-    Pg = np.repeat(P, nV, axis=0)
-    Pg[:, iv] = np.tile(grid, N)
-    params = {name: Pg[:, i] for i, name in enumerate(names)}
-    stable = np.asarray(model.is_stable(**params)).reshape(N, nV)
-    g_a, g_h = _conditions(model, [np.ascontiguousarray(Pg[:, i]) for i in range(len(names))])
-    g_a, g_h = g_a.reshape(N, nV), g_h.reshape(N, nV)
+    params = {name: P[:, i][:, None] for i, name in enumerate(names) if i != iv}
+    stable = np.asarray(model.is_stable(V=grid[None, :], **params))
     pt, j = np.nonzero(stable[:, :-1] != stable[:, 1:])
-    ga0, ga1, gh0, gh1 = g_a[pt, j], g_a[pt, j + 1], g_h[pt, j], g_h[pt, j + 1]
+    if pt.size == 0:
+        return stable, pt, j, np.zeros((4, 0))
+    rows = np.concatenate([P[pt], P[pt]])
+    rows[:, iv] = np.concatenate([grid[j], grid[j + 1]])
+    g_a, g_h = _conditions(model, [np.ascontiguousarray(rows[:, i]) for i in range(len(names))])
+    E = pt.size
+    return stable, pt, j, np.stack([g_a[:E], g_a[E:], g_h[:E], g_h[E:]])
+
+
+def _refine(model, names, Pe, x0, x1, g, low_stable):
+    """The crossing speed in every bracket [x0, x1] of the points Pe, and the condition that crossed there."""
+    iv = names.index("V")
+    ga0, ga1, gh0, gh1 = g
     use_a = np.sign(ga0) != np.sign(ga1)
     use_h = ~use_a & (np.sign(gh0) != np.sign(gh1))
     cond = np.where(use_a, 0, np.where(use_h, 1, 2))
-    x0, x1 = grid[j], grid[j + 1]
-    where = np.zeros(pt.size)
-    Pe = P[pt]
+    where = np.zeros(x0.size)
     smooth = cond < 2
     if np.any(smooth):
         Ps, cs = Pe[smooth].copy(), cond[smooth]
@@ -518,16 +523,14 @@ def _crossings(model, names, P, grid, lo, hi):
     if np.any(rough):
         Pr = Pe[rough].copy()
         a, b = x0[rough], x1[rough]
-        sa = stable[pt[rough], j[rough]]
+        sa = low_stable[rough]
         for _ in range(60):                                       # bounded: 2^-60 of a grid step
             mid = 0.5 * (a + b)
             Pr[:, iv] = mid
-            sm = np.asarray(model.is_stable(**{name: Pr[:, i] for i, name in enumerate(names)}))
-            same = sm == sa
+            same = np.asarray(model.is_stable(**{name: Pr[:, i] for i, name in enumerate(names)})) == sa
             a, b = np.where(same, mid, a), np.where(same, b, mid)
         where[rough] = 0.5 * (a + b)
-    onset = stable[pt, j]                                          # stable below, unstable above
-    return stable, pt, where, cond, onset
+    return where, cond
 
 
 def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpeed:
@@ -574,23 +577,31 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     grid = np.linspace(lo, hi, nV)
     speed = np.full(N, np.nan)
     cond = np.full(N, "", dtype=object)
-    low = np.zeros(N, dtype=bool)
     ranges = np.empty(N, dtype=object)
     step = max(1, DEFAULT_BLOCK // nV)
-    for s in range(0, N, step):
+    first, last, pts, js, gs = np.zeros(N, dtype=bool), np.zeros(N, dtype=bool), [], [], []
+    for s in range(0, N, step):                                  # scan in blocks of points: O(block) temporaries
         e = min(s + step, N)
-        stable, pt, where, cd, onset = _crossings(model, names, P[s:e], grid, lo, hi)
-        low[s:e] = stable[:, 0]
-        for i in range(e - s):
-            mine = pt == i
-            w, o, c = where[mine], onset[mine], cd[mine]
-            if stable[i, 0] and np.any(o):
-                first = int(np.argmax(o))
-                speed[s + i] = w[first]
-                cond[s + i] = _CONDITIONS[c[first]]
-            starts = list(w[o]) if stable[i, 0] else [lo] + list(w[o])
-            ends = list(w[~o]) + ([hi] if not stable[i, -1] else [])
-            ranges[s + i] = np.array(list(zip(starts, ends)), dtype=float).reshape(-1, 2)
+        stable, pt, j, g = _scan(model, names, P[s:e], grid)
+        first[s:e], last[s:e] = stable[:, 0], stable[:, -1]
+        pts.append(pt + s)
+        js.append(j)
+        gs.append(g)
+    pt, j, g = np.concatenate(pts), np.concatenate(js), np.concatenate(gs, axis=1)
+    # crossings of a point alternate: the k-th change is an onset iff (k even) == stable at the lowest speed
+    k = np.arange(pt.size) - np.searchsorted(pt, pt)
+    onset = (k % 2 == 0) == first[pt]
+    where, cd = _refine(model, names, P[pt], grid[j], grid[j + 1], g, onset) if pt.size else (np.zeros(0), pt)
+    low = first
+    bounds = np.searchsorted(pt, np.arange(N + 1))
+    for i in range(N):                                            # bounded: one pass over the points
+        w, o, c = where[bounds[i]:bounds[i + 1]], onset[bounds[i]:bounds[i + 1]], cd[bounds[i]:bounds[i + 1]]
+        if first[i] and o.size:
+            speed[i] = w[0]
+            cond[i] = _CONDITIONS[c[0]]
+        starts = list(w[o]) if first[i] else [lo] + list(w[o])
+        ends = list(w[~o]) + ([hi] if not last[i] else [])
+        ranges[i] = np.array(list(zip(starts, ends)), dtype=float).reshape(-1, 2)
     return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
                          ranges.reshape(shape), (lo, hi, nV))
 
