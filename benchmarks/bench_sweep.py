@@ -4,8 +4,9 @@ Trailing wheel, straight tangent tyre.  Measured in one run, each timing the bes
 machine may be shared: the ratios are what to read):
 
 1. ``ss.sweep`` of ``N_MC`` Monte Carlo points (k, e, kappa, sigma sampled, V fixed) - ``stable`` only, and
-   all five variables - serially, against the baseline a user writes by hand: one ``m.is_stable`` (or
-   ``m.eigenvalues``) call on all the sampled arrays at once (no blocks, O(N) temporaries); then the same
+   all five variables - serially, against the baseline a user writes by hand: draw the sample with numpy, one
+   ``m.is_stable`` (or ``m.eigenvalues``) call on all the sampled arrays at once (no blocks, O(N)
+   temporaries); then the same
    sweep with ``chunks=`` on a ``distributed.LocalCluster(n_workers=2, threads_per_worker=1)`` (processes),
    and the overhead per chunk from the difference between many small and few large chunks.
 2. ``ss.critical_speed`` on ``N_CRIT`` parameter points against the best vectorised bisection on
@@ -46,14 +47,13 @@ def samples(m, n, seed=0):
 
 def bench_sweep(m):
     kw = dict(method="monte_carlo", n=N_MC, seed=0, V=5.0, **SAMPLE)
-    p = samples(m, N_MC)
-    print(f"1. sweep of {N_MC:.0e} Monte Carlo points (best of {REPEAT})")
-    t_hand, ref = best(lambda: m.is_stable(V=5.0, **p))
+    print(f"1. sweep of {N_MC:.0e} Monte Carlo points (best of {REPEAT}; both sides draw the sample)")
+    t_hand, ref = best(lambda: m.is_stable(V=5.0, **samples(m, N_MC)))
     t_ser, ds = best(lambda: ss.sweep(m, variables="stable", **kw))
     assert np.array_equal(ds.stable.values, ref)
     print(f"   stable, hand-written one is_stable call on all points : {t_hand:7.2f} s")
     print(f"   stable, ss.sweep serial (blocks of 2^16)              : {t_ser:7.2f} s   ratio {t_ser / t_hand:5.2f}")
-    t_hand_all, _ = best(lambda: m.eigenvalues(V=5.0, **p), repeat=1)
+    t_hand_all, _ = best(lambda: m.eigenvalues(V=5.0, **samples(m, N_MC)), repeat=1)
     t_all, full = best(lambda: ss.sweep(m, **kw), repeat=1)
     print(f"   all variables, hand-written eigenvalues on all points : {t_hand_all:7.2f} s")
     print(f"   all variables, ss.sweep serial                        : {t_all:7.2f} s   ratio "

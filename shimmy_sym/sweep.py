@@ -225,9 +225,69 @@ class _ChunkFunction:
     def __call__(self, *blocks):
         dims, it = [], iter(blocks)
         for names in self.keys:
-            dims.append({name: np.asarray(next(it), dtype=float) for name in names})
+            if isinstance(names, _Sampler):                      # the sample dimension: drawn here, not shipped
+                index = next(it)
+                dims.append(names.values(int(index[0]), int(index[-1]) + 1) if index.size else
+                            {name: np.zeros(0) for name in names.names})
+            else:
+                dims.append({name: np.asarray(next(it), dtype=float) for name in names})
         res = _evaluate_dims(self.ref.get(), dims, self.fixed, self.variables, self.block)
         return np.stack([res[v].astype(float) for v in self.variables], axis=-1)
+
+
+class _Sampler:
+    """Rows ``start:stop`` of a reproducible sample: the same numbers whichever chunk asks, in any process.
+
+    Monte Carlo: ``numpy.random.Generator(PCG64(seed)).random((n, d))``, row ``i`` reached by advancing the bit
+    generator ``i d`` draws; Sobol: the scrambled ``scipy.stats.qmc.Sobol(d, seed=seed)``, fast-forwarded.
+    """
+
+    def __init__(self, method, n, seed, dists):
+        self.method, self.n, self.seed = method, n, seed
+        self.names = [name for name, _ in dists]
+        self.dists = [dist for _, dist in dists]
+
+    def unit(self, start, stop):
+        d = len(self.dists)
+        if self.method == "sobol":
+            from scipy.stats import qmc
+            engine = qmc.Sobol(d, scramble=True, seed=self.seed)
+            with warnings.catch_warnings():
+                warnings.simplefilter("ignore", UserWarning)    # n not a power of two: balance warning
+                if start:
+                    engine.fast_forward(start)
+                return engine.random(stop - start)
+        bits = np.random.PCG64(self.seed)
+        bits.advance(start * d)
+        return np.random.Generator(bits).random((stop - start, d))
+
+    def values(self, start, stop):
+        u = self.unit(start, stop)
+        return {name: np.asarray(dist.ppf(u[:, j]), dtype=float)
+                for j, (name, dist) in enumerate(zip(self.names, self.dists))}
+
+
+class _SampleColumn:
+    """Chunk function of a lazy sample coordinate."""
+
+    def __init__(self, sampler, name):
+        self.sampler, self.name = sampler, name
+
+    def __call__(self, index):
+        if index.size == 0:
+            return np.zeros(0)
+        return self.sampler.values(int(index[0]), int(index[-1]) + 1)[self.name]
+
+
+def _seed_int(seed):
+    """An integer seed: the one given, one drawn from a Generator given, fresh entropy for None."""
+    if isinstance(seed, np.random.Generator):
+        return int(seed.integers(2 ** 63))
+    if seed is None:
+        return int(np.random.default_rng().integers(2 ** 63))       # fits a NetCDF int64 attribute
+    if isinstance(seed, bool) or not isinstance(seed, (int, np.integer)) or seed < 0:
+        raise ValueError(f"seed must be a non-negative integer, a numpy Generator or None, got {seed!r}")
+    return int(seed)
 
 
 # ---------------------------------------------------------------------- sweep
@@ -321,17 +381,18 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         if not sampled:
             raise ValueError(f"method={method!r} needs at least one sampled parameter (a distribution or a "
                              "(lo, hi) range)")
-        u = _unit_sample(method, int(n), len(sampled), seed)
-        samples = {}
-        for j, (name, (_, dist, text)) in enumerate(sampled.items()):
-            values = np.asarray(dist.ppf(u[:, j]), dtype=float)
-            _check_values(model, name, values, base)
-            samples[name] = values
-            coords[name] = xr.Variable(("sample",), values, attrs={**_spec_attrs(model, name),
-                                                                    "distribution": text})
+        sampler = _Sampler(method, int(n), _seed_int(seed), [(name, p[1]) for name, p in sampled.items()])
+        if chunks is None:
+            samples = sampler.values(0, int(n))
+            for name, values in samples.items():
+                _check_values(model, name, values, base)
+                coords[name] = xr.Variable(("sample",), values, attrs={**_spec_attrs(model, name),
+                                                                        "distribution": sampled[name][2]})
+            dims.append(samples)
+        else:                           # drawn chunk by chunk where computed; checked there by the model
+            dims.append({name: _LazyLength(int(n)) for name in sampled})
         coords["sample"] = ("sample", np.arange(int(n)))
-        dims.append(samples)
-        keys.append(("sample", list(samples)))
+        keys.append(("sample", sampler))
     for name, values in grid.items():
         dims.append({name: values})
         keys.append((name, [name]))
@@ -359,7 +420,15 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
             chunks = tuple(chunks.get(d, -1) for d in dim_names)
         norm = da.core.normalize_chunks(chunks, shape=sizes, dtype=float)
         args = []
-        for i, (d, c) in enumerate(zip(dims, norm)):
+        for i, (d, c, key) in enumerate(zip(dims, norm, keys)):
+            if isinstance(key[1], _Sampler):
+                index = da.arange(sizes[i], chunks=(c,))
+                args += [index, (f"d{i}",)]
+                for name in key[1].names:
+                    coords[name] = xr.Variable(("sample",), da.map_blocks(_SampleColumn(key[1], name), index,
+                                                                          dtype=float),
+                                               attrs={**_spec_attrs(model, name), "distribution": sampled[name][2]})
+                continue
             for values in d.values():
                 args += [da.from_array(values, chunks=(c,)), (f"d{i}",)]
         fn = _chunk_function(_ModelRef(model), [k[1] for k in keys], _without(fixed_all, grid, sampled),
@@ -375,23 +444,13 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
                      "created_by": "shimmy_sym.sweep"})
     if method != "grid":
         ds.attrs["n"] = int(n)
-        if seed is not None and not isinstance(seed, np.random.Generator):
-            ds.attrs["seed"] = int(seed)
+        ds.attrs["seed"] = keys[0][1].seed            # the integer seed actually used (drawn if none was given)
     return ds
 
 
 def _without(fixed_all, *swept):
     names = set().union(*swept)
     return {k: v for k, v in fixed_all.items() if k not in names}
-
-
-def _unit_sample(method, n, d, seed):
-    if method == "sobol":
-        from scipy.stats import qmc
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)    # n not a power of two: balance warning
-            return qmc.Sobol(d, scramble=True, seed=seed).random(n)
-    return np.random.default_rng(seed).random((n, d))
 
 
 def _spec_attrs(model, name):
@@ -816,6 +875,16 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     if seed is not None:
         ds.attrs["seed"] = int(seed)
     return ds
+
+
+class _LazyLength:
+    """Stands for a sample not drawn yet (lazy sweeps): only its length is known."""
+
+    def __init__(self, n):
+        self.n = n
+
+    def __len__(self):
+        return self.n
 
 
 class _CallableModule(types.ModuleType):
