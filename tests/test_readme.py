@@ -15,6 +15,12 @@ def blocks(path, lang):
     return re.findall(rf"```{lang}\n(.*?)```", (ROOT / path).read_text(), flags=re.S)
 
 
+def runnable_blocks(path, lang="python"):
+    """The code blocks of a document, without those after a ``<!-- no-run -->`` line (e.g. a remote cluster)."""
+    found = re.findall(rf"(<!-- no-run -->\s*\n)?```{lang}\n(.*?)```", (ROOT / path).read_text(), flags=re.S)
+    return [code for marker, code in found if not marker]
+
+
 def commands(path):
     out = []
     for block in blocks(path, "sh"):
@@ -59,9 +65,10 @@ def test_readme_cli_commands_run(line, workdir):
 
 @pytest.mark.parametrize("path, index", [("README.md", i) for i in range(len(blocks("README.md", "python")))] +
                          [("docs/user_guide.md", i) for i in range(len(blocks("docs/user_guide.md", "python")))] +
-                         [("docs/user_models.md", i) for i in range(len(blocks("docs/user_models.md", "python")))])
+                         [("docs/user_models.md", i) for i in range(len(blocks("docs/user_models.md", "python")))] +
+                         [("docs/sweeps.md", i) for i in range(len(runnable_blocks("docs/sweeps.md")))])
 def test_python_blocks_run(path, index, workdir, capsys):
-    code = blocks(path, "python")[index]
+    code = (runnable_blocks if path == "docs/sweeps.md" else blocks)(path, "python")[index]
     exec(compile(code, f"{path}[{index}]", "exec"), {"__name__": "__readme__"})
     import matplotlib.pyplot as plt
     plt.close("all")
