@@ -313,7 +313,9 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         Seed of the sample (the same seed gives the same Dataset).
     chunks : int, tuple or dict, optional
         Points per chunk along each dimension (dask notation; a dict by dimension name).  Given, the result
-        is lazy and dask-backed; ``.compute()`` runs on the active dask scheduler.
+        is lazy and dask-backed; ``.compute()`` runs on the active dask scheduler.  A sample is then drawn
+        inside each chunk (the same numbers as serially), so its values are checked against the parameter
+        domains where the chunk is computed (a ``ValueError`` naming the parameter at ``.compute()``).
     block : int
         Points evaluated at once (temporaries are O(block)); default :data:`DEFAULT_BLOCK`.
     variables : list of str, optional
