@@ -232,7 +232,12 @@ class _ChunkFunction:
             else:
                 dims.append({name: np.asarray(next(it), dtype=float) for name in names})
         res = _evaluate_dims(self.ref.get(), dims, self.fixed, self.variables, self.block)
-        return np.stack([res[v].astype(float) for v in self.variables], axis=-1)
+        shape = tuple(len(next(iter(d.values()))) for d in dims)
+        layers = [res[v].astype(float) for v in self.variables]
+        if self.keys and isinstance(self.keys[0], _Sampler):     # the drawn sample travels with the results
+            for name in self.keys[0].names:
+                layers.append(np.broadcast_to(dims[0][name].reshape((-1,) + (1,) * (len(shape) - 1)), shape))
+        return np.stack(layers, axis=-1)
 
 
 class _Sampler:
@@ -265,18 +270,6 @@ class _Sampler:
         u = self.unit(start, stop)
         return {name: np.asarray(dist.ppf(u[:, j]), dtype=float)
                 for j, (name, dist) in enumerate(zip(self.names, self.dists))}
-
-
-class _SampleColumn:
-    """Chunk function of a lazy sample coordinate."""
-
-    def __init__(self, sampler, name):
-        self.sampler, self.name = sampler, name
-
-    def __call__(self, index):
-        if index.size == 0:
-            return np.zeros(0)
-        return self.sampler.values(int(index[0]), int(index[-1]) + 1)[self.name]
 
 
 def _seed_int(seed):
@@ -426,19 +419,20 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
             if isinstance(key[1], _Sampler):
                 index = da.arange(sizes[i], chunks=(c,))
                 args += [index, (f"d{i}",)]
-                for name in key[1].names:
-                    coords[name] = xr.Variable(("sample",), da.map_blocks(_SampleColumn(key[1], name), index,
-                                                                          dtype=float),
-                                               attrs={**_spec_attrs(model, name), "distribution": sampled[name][2]})
                 continue
             for values in d.values():
                 args += [da.from_array(values, chunks=(c,)), (f"d{i}",)]
         fn = _chunk_function(_ModelRef(model), [k[1] for k in keys], _without(fixed_all, grid, sampled),
                              variables, int(block))
         out_ind = tuple(f"d{i}" for i in range(len(dims))) + ("v",)
-        stacked = da.blockwise(fn, out_ind, *args, new_axes={"v": len(variables)}, dtype=float,
+        drawn = keys[0][1].names if keys and isinstance(keys[0][1], _Sampler) else []
+        stacked = da.blockwise(fn, out_ind, *args, new_axes={"v": len(variables) + len(drawn)}, dtype=float,
                                concatenate=True, meta=np.empty((0,) * (len(dims) + 1)))
         data = {v: (dim_names, stacked[..., j].astype(_DTYPES[v])) for j, v in enumerate(variables)}
+        for j, name in enumerate(drawn):          # sample coordinates: slices of the same tasks, not recomputed
+            column = stacked[(slice(None),) + (0,) * (len(dims) - 1) + (len(variables) + j,)]
+            coords[name] = xr.Variable(("sample",), column,
+                                       attrs={**_spec_attrs(model, name), "distribution": sampled[name][2]})
     ds = xr.Dataset(data, coords=coords)
     for v in variables:
         ds[v].attrs.update(_variable_attrs(model, v))
