@@ -10,6 +10,9 @@ False
 Numeric evaluation never imports sympy; the symbolic side
 (:mod:`shimmy_sym.symbolic`) is imported lazily by the attributes that need it.
 """
+import sys
+import types
+
 from shimmy_sym.version import __version__
 from shimmy_sym.numeric import DelayModel, LinearModel, Model, model, models, path_to_time, time_to_path
 from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
@@ -23,6 +26,19 @@ __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_tim
 
 #: names served lazily by shimmy_sym.sweep (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
+
+
+class _Package(types.ModuleType):
+    """The package module: importing the submodule ``shimmy_sym.sweep`` binds the package attribute ``sweep`` to
+    the function of that name (Python would bind the submodule), so ``ss.sweep(model, ...)`` always works."""
+
+    def __setattr__(self, name, value):
+        if name in _SWEEP and isinstance(value, types.ModuleType):
+            value = getattr(value, name)
+        super().__setattr__(name, value)
+
+
+sys.modules[__name__].__class__ = _Package
 
 
 def __getattr__(name):

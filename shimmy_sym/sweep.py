@@ -21,8 +21,6 @@ from __future__ import annotations
 
 import math
 import pickle
-import sys
-import types
 import warnings
 from dataclasses import dataclass
 
@@ -881,14 +879,3 @@ class _LazyLength:
 
     def __len__(self):
         return self.n
-
-
-class _CallableModule(types.ModuleType):
-    """``shimmy_sym.sweep`` is both this module and its function: importing the submodule binds the module
-    as the package attribute ``sweep``, so the module calls :func:`sweep` (``ss.sweep(m, ...)`` either way)."""
-
-    def __call__(self, *args, **kwargs):
-        return sweep(*args, **kwargs)
-
-
-sys.modules[__name__].__class__ = _CallableModule
