@@ -18,7 +18,11 @@ from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import limit_cycles, simulate
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
-           "stability_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
+           "stability_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate",
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+
+#: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
+_SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
 
 
 def __getattr__(name):
@@ -29,4 +33,7 @@ def __getattr__(name):
     if name in ("stability_map", "StabilityMap"):
         from shimmy_sym.plotting import maps
         return getattr(maps, name)
+    if name in _SWEEP:
+        from shimmy_sym import sweeps
+        return getattr(sweeps, name)
     raise AttributeError(f"module 'shimmy_sym' has no attribute {name!r}")

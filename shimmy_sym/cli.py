@@ -33,6 +33,7 @@ import numpy as np
 from shimmy_sym.dimensional import dimensional_model
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
+from shimmy_sym.sweep_cli import add_sweep_parser
 
 __all__ = ["main", "build_parser", "latex_document"]
 
@@ -298,7 +299,7 @@ def _wrote(args, path: Path) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate)."""
+    """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate, sweep)."""
     fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
         prog="shimmy", formatter_class=fmt,
@@ -427,6 +428,7 @@ def build_parser() -> argparse.ArgumentParser:
                      help="image of psi(s) and the phase portrait (.png, .svg, .pdf); without it a summary is printed")
     sim.add_argument("--json", action="store_true", help="print JSON {s, psi, alpha, amplitude} (every 10th sample)")
     sim.add_argument("--quiet", action="store_true", help="no messages")
+    add_sweep_parser(sub)               # shimmy sweep: design-space sweeps (shimmy_sym.sweep_cli)
     return parser
 
 
@@ -956,6 +958,8 @@ def _nonlinear(args) -> int:
 
 
 def _run(args) -> int:
+    if args.command == "sweep":            # checks its own output path before computing
+        return args.command_function(args)
     output = _check_output(args)           # before anything is computed
     if args.command == "energy":
         return _energy(args)
