@@ -113,6 +113,10 @@ def main(argv=None) -> int:
                                                            "of these substrings (development aid)")
     ap.add_argument("--timeout", type=float, default=1200.0, help="seconds per mutant run")
     args = ap.parse_args(argv)
+    # the quick tier runs inside the copy: a relative interpreter path (make's .venv/bin/python) must not
+    # resolve against it
+    args.python = shutil.which(args.python) or args.python
+    args.python = str(Path(args.python).absolute())
     mutants = load_mutants(ROOT)
     if args.only:
         mutants = [m for m in mutants if any(s in m["description"] for s in args.only)]
