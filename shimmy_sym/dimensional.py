@@ -87,6 +87,7 @@ class DimensionalBoundary:
     def to_dict(self) -> dict:
         """JSON-ready dict in SI units (frequency [Hz], wavelength [m] included)."""
         return {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
+                "x_unit": QUANTITIES[self.x_name].unit, "y_unit": QUANTITIES[self.y_name].unit,
                 "x": self.x.tolist(), "y": self.y.tolist(), "speed_m_s": self.speed.tolist(),
                 "omega_rad_s": self.omega.tolist(), "frequency_hz": self.frequency.tolist(),
                 "omega_s_rad_m": self.omega_s.tolist(), "wavelength_m": self.wavelength.tolist()}

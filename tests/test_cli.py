@@ -105,7 +105,8 @@ def test_dimensional_boundary_csv(tmp_path):
     assert main(["boundary", "yaw_lateral", "--params", str(ROOT / "examples" / "nose_gear.toml"), "--dimensional",
                  "--x", "V=5:100", "--y", "e=-0.05:0.3", "-o", str(out), "--quiet"]) == 0
     lines = out.read_text().splitlines()
-    assert lines[0] == "curve,kind,closed,x,y,speed_m_s,omega_rad_s,frequency_hz,omega_s_rad_m,wavelength_m"
+    # the coordinates are named after their quantities, with their SI unit (issue 15 item 4)
+    assert lines[0] == "curve,kind,closed,V [m/s],e [m],speed_m_s,omega_rad_s,frequency_hz,omega_s_rad_m,wavelength_m"
     assert len(lines) > 10
 
 

@@ -335,15 +335,16 @@ def test_cli_boundary_csv_and_json_equal_the_tracer(tmp_path):
     assert main(args + ["-o", str(tmp_path / "b.csv")]) == 0
     with (tmp_path / "b.csv").open() as fh:
         rows = list(csv.DictReader(fh))
-    for name in ("x", "y", "omega", "omega_s"):
-        got = np.array([float(r[name]) for r in rows])
+    assert list(rows[0])[:5] == ["curve", "kind", "closed", "e", "V"]     # columns named after the axes
+    for name, column in (("x", "e"), ("y", "V"), ("omega", "omega"), ("omega_s", "omega_s")):
+        got = np.array([float(r[column]) for r in rows])
         want = np.concatenate([getattr(b, name) for b in curves])
         np.testing.assert_array_equal(got, want, err_msg=name)
     kinds = [r["kind"] for r in rows]
     assert kinds == [b.kind for b in curves for _ in range(len(b))]
     # the oscillatory rows are on H_2 = 0 (6.19): a value check independent of the tracer
     osc = [r for r in rows if r["kind"] == "oscillatory"]
-    e, V = np.array([float(r["x"]) for r in osc]), np.array([float(r["y"]) for r in osc])
+    e, V = np.array([float(r["e"]) for r in osc]), np.array([float(r["V"]) for r in osc])
     t, a, sigma, k = 0.5, 1.0, 3.0, 0.2
     a2 = k * V + sigma * 0 + (e + t) * (e - a)
     H2 = a2 * (V**2 + sigma * k * V) - sigma * V**2 * (e + t)

@@ -116,8 +116,9 @@ class Boundary:
 def write_boundaries(curves, path) -> None:
     """Write traced boundaries to ``.json`` (a list of ``to_dict()``) or ``.csv`` (one row per point).
 
-    CSV columns: ``curve, kind, closed`` and then the columns of ``to_dict()``
-    that hold one value per point (x, y, frequencies ...).
+    CSV columns: ``curve, kind, closed`` and then the columns of ``to_dict()`` that hold one value per point,
+    the two coordinates named after their parameters (``e, V, omega, omega_s``; on SI output with the unit,
+    ``V [m/s], e [m], speed_m_s, ...``), as the JSON's ``x_name``/``y_name`` do.
 
     Parameters
     ----------
@@ -132,10 +133,19 @@ def write_boundaries(curves, path) -> None:
         return
     if path.suffix.lower() != ".csv":
         raise ValueError(f"boundary file must end in .json or .csv, got {path.name!r}")
-    columns = [k for k, v in (dicts[0].items() if dicts else []) if isinstance(v, list)]
+    keys = [k for k, v in (dicts[0].items() if dicts else []) if isinstance(v, list)]
+    columns = [_column_name(dicts[0], k) for k in keys]
     with path.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["curve", "kind", "closed"] + columns)
         for i, d in enumerate(dicts):
-            for row in zip(*(d[c] for c in columns)):
+            for row in zip(*(d[c] for c in keys)):
                 w.writerow([i, d["kind"], int(d["closed"])] + [repr(float(v)) for v in row])
+
+
+def _column_name(d: dict, key: str) -> str:
+    """CSV column of a per-point key: the coordinates ``x``/``y`` by their parameter (and unit, if any)."""
+    if key in ("x", "y"):
+        name, unit = d.get(f"{key}_name", key), d.get(f"{key}_unit")
+        return f"{name} [{unit}]" if unit else name
+    return key
