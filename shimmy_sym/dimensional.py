@@ -69,6 +69,12 @@ class DimensionalBoundary:
         with np.errstate(divide="ignore"):
             return 2 * np.pi / self.omega_s
 
+    def __repr__(self):
+        xs, ys = np.asarray(self.x), np.asarray(self.y)
+        span = (f", {self.x_name} in [{xs.min():.4g}, {xs.max():.4g}] (SI), {self.y_name} in [{ys.min():.4g}, {ys.max():.4g}]"
+                if len(xs) else "")
+        return f"<DimensionalBoundary {self.kind}: {len(xs)} points{span}{', closed' if self.closed else ''}>"
+
     def __len__(self):
         return len(self.x)
 

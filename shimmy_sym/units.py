@@ -168,6 +168,11 @@ def parse_quantity(name: str, value, a: float | None = None) -> float:
     return si
 
 
+def _plain(values: dict) -> dict:
+    """Scalars as plain floats (a dict meant for people and keyword arguments), arrays as they are."""
+    return {k: (float(v) if np.ndim(v) == 0 else v) for k, v in values.items()}
+
+
 class Parameters:
     """A dimensional configuration (SI) and its conversion to the book's non-dimensional groups.
 
@@ -418,7 +423,7 @@ class Parameters:
             if "C_gyr" in v:
                 # (6.24) with the reference length: the model's M_gyr is scaled by C_Falpha a_o like every moment
                 out["C_gyr"] = np.asarray(v["C_gyr"]) * a_o * C / I
-            return out
+            return _plain(out)
         if "c_y" in v:
             out["c_y"] = np.asarray(v["c_y"]) * a_o / C
         if "m" in v:
@@ -429,7 +434,7 @@ class Parameters:
             out["beta"] = v["I_p"] / (v["m"] * v["r"] * v["h"])           # (6.35)
         if all(key in v for key in ("r", "h")):
             out["zeta"] = v["h"] / (v["h"] - v["r"])                       # (6.36)
-        return out
+        return _plain(out)
 
     def unused(self, model: str) -> list:
         """Quantities of this set that :meth:`nondimensional` does not use for ``model`` (sorted).

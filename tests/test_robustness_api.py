@@ -127,3 +127,17 @@ def test_random_hostile_parameters(e, V, k):
     margin = np.max(roots.real, axis=-1) / np.maximum(1.0, np.max(np.abs(roots), axis=-1))
     clear = np.abs(margin) > 1e-7
     assert np.array_equal(np.ravel(stable)[clear], (margin < 0)[clear])
+
+
+def test_results_print_readably():
+    """Reprs a person can read (issue 15 item 8): no array dumps, no np.float64(...)."""
+    curves = ss.trace(TW, x=("V", 0.1, 20), y=("e", -1, 5), k=0.1)
+    text = repr(curves[0])
+    assert text.startswith("<Boundary ") and "points" in text and "array(" not in text and len(text) < 200
+    from shimmy_sym.units import load_parameters
+    from pathlib import Path
+    _, params = load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
+    nd = params.nondimensional("trailing_wheel")
+    assert all(type(v) is float for v in nd.values()) and "np.float64" not in repr(nd)
+    smap = ss.stability_map(TW, x=("V", 0.1, 20), y=("e", -1, 5), k=[0.1, 0.3])
+    assert repr(smap).startswith("<StabilityMap trailing_wheel") and "2 levels" in repr(smap)

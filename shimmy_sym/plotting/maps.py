@@ -130,6 +130,12 @@ class StabilityMap:
             return curve.omega_s if frequency == "path" else curve.frequency
         return curve.omega_s if frequency == "path" else curve.omega
 
+    def __repr__(self):
+        counts = ", ".join(f"{label}: {len(c)} curves" for label, c in zip(self.level_labels, self.curves))
+        name = getattr(self.model, "key", self.model)
+        return (f"<StabilityMap {name} {self.x[0]} x {self.y[0]} ({self.units}); "
+                f"{len(self.levels)} level{'s' if len(self.levels) != 1 else ''}: {counts}>")
+
     def plot(self, ax=None, *, shade=None, color="k", linestyle="-", label=None, frequency_labels=True,
              frequency=None, n_labels=3, level_labels=True):
         """Draw the map: shaded unstable areas, boundaries, frequency and level labels; return the Axes.

@@ -64,6 +64,12 @@ class Boundary:
     stability: np.ndarray | None = None
     plane: object = field(default=None, repr=False, compare=False)
 
+    def __repr__(self):
+        xs, ys = np.asarray(self.x), np.asarray(self.y)
+        span = (f", {self.x_name} in [{xs.min():.4g}, {xs.max():.4g}], {self.y_name} in [{ys.min():.4g}, {ys.max():.4g}]"
+                if len(xs) else "")
+        return f"<Boundary {self.kind}: {len(xs)} points{span}{', closed' if self.closed else ''}>"
+
     def __len__(self):
         return len(self.x)
 
