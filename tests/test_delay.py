@@ -107,7 +107,9 @@ def test_boundary_points_have_roots_on_the_axis():
     for j in range(0, len(b), max(1, len(b) // 5)):
         F = VS.characteristic_function(1j * b.omega_s[j], V=b.x[j], e=b.y[j], k=0.2)
         assert abs(F) < 1e-8 * np.abs(VS.coefficients(V=b.x[j], e=b.y[j], k=0.2)).max()
-        assert np.isclose(b.omega[j], b.omega_s[j] * b.x[j])
+        # the time frequency is a root too: F(i omega / V) = 0 (an independent check of omega, (6.40))
+        F_t = VS.characteristic_function(1j * b.omega[j] / b.x[j], V=b.x[j], e=b.y[j], k=0.2)
+        assert abs(F_t) < 1e-8 * np.abs(VS.coefficients(V=b.x[j], e=b.y[j], k=0.2)).max()
     d = b.to_dict()
     assert len(d["stability"]) == len(b)
 
@@ -140,7 +142,11 @@ def test_cli_chart_and_boundary_with_von_schlippe(tmp_path, capsys):
     out = tmp_path / "vs.png"
     assert main(["chart", "trailing_wheel", "--tyre", "von_schlippe", "--x", "V=0.05:20", "--y", "e=-1:5",
                  "--set", "k=0.3", "--resolution", "30", "-o", str(out), "--quiet"]) == 0
-    assert out.stat().st_size > 0
+    import matplotlib.image as mpimg
+    pixels = mpimg.imread(out)
+    assert pixels.shape[0] >= 300 and pixels.shape[1] >= 400
+    drawn = np.mean(np.abs(pixels[..., :3] - 1.0).sum(axis=-1) > 0.1)     # not white: curves, shading, text
+    assert 0.01 < drawn < 0.9
     assert main(["boundary", "trailing_wheel", "--tyre", "exact_string", "--tyre-forces", "string",
                  "--x", "V=2:20", "--y", "e=-1:5", "--set", "k=0.3", "--json", "--quiet"]) == 0
     curves = json.loads(capsys.readouterr().out)

@@ -188,7 +188,11 @@ def test_cli_limit_cycles_and_simulate(tmp_path, capsys):
     out = tmp_path / "traj.png"
     assert main(["simulate", "trailing_wheel", "--set", "V=6.66", "k=0.2", "alpha_sl=0.3", "--psi0", "0.01",
                  "--distance", "500", "-o", str(out), "--quiet"]) == 0
-    assert out.stat().st_size > 0
+    import matplotlib.image as mpimg
+    pixels = mpimg.imread(out)
+    assert pixels.shape[0] >= 300 and pixels.shape[1] >= 400
+    drawn = np.mean(np.abs(pixels[..., :3] - 1.0).sum(axis=-1) > 0.1)     # not white: curves, shading, text
+    assert 0.005 < drawn < 0.9
     with pytest.raises(SystemExit) as exc:
         main(["limit-cycles", "trailing_wheel", "--set", "V=6.66", "K=-1"])
     assert exc.value.code == 2 and "K (dry-friction moment" in capsys.readouterr().err

@@ -79,7 +79,9 @@ def test_points_are_on_the_curves_and_frequency_is_the_crossing_pair():
             roots = m.eigenvalues(e=b.x[::10], V=b.y[::10], **fixed)
             nearest = np.min(np.abs(roots - 1j * b.omega[::10, None]), axis=-1)
             assert np.max(nearest) < 1e-7
-            assert np.allclose(b.omega_s, b.omega / b.y)
+            # the path frequency from the roots themselves (time roots / V, (6.40)), not from the tracer's omega
+            nearest_s = np.min(np.abs(roots / b.y[::10, None] - 1j * b.omega_s[::10, None]), axis=-1)
+            assert np.max(nearest_s / np.maximum(1.0, b.omega_s[::10])) < 1e-7
 
 
 def test_crossing_frequency_formula_against_roots():

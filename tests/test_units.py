@@ -234,8 +234,10 @@ def test_dimensional_trace_equals_scaled_nondimensional_trace():
     n_cross = np.sort(np.concatenate([b.crossings("e", 0.0) for b in nd if b.kind == "oscillatory"])) * scale
     assert d_cross.size and np.allclose(d_cross, n_cross, rtol=1e-9)
     osc = [b for b in dim if b.kind == "oscillatory"][0]
-    assert np.allclose(osc.frequency, osc.omega / (2 * np.pi)) and np.all(osc.wavelength > 0)
-    assert np.allclose(osc.speed, osc.x)
+    # three separately scaled SI quantities agree: wavelength x frequency = speed (lambda f = V), i.e. the
+    # time scale of (6.10) and the length a_o enter the conversions consistently
+    assert np.all(osc.wavelength > 0)
+    assert np.allclose(osc.wavelength * osc.frequency, osc.x, rtol=1e-12)
     assert osc.to_dict()["frequency_hz"][0] == pytest.approx(osc.frequency[0])
 
 
