@@ -93,7 +93,6 @@ def test_zeta_only_errata_vanish_at_zeta_one(check_script):
 
 def test_a3_erratum_is_decided_by_table_6_1():
     """Table 6.1 (Fig. 6.7): the printed a3 of (6.42) does not restabilise at V = 28.5; the derived one does."""
-    import sympy as sp
     from derivations import printed as P
     from derivations.check_yaw_lateral import table_6_1
     from shimmy_sym.symbolic.pipeline import derive, special_case

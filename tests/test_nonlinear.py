@@ -7,7 +7,7 @@ import pytest
 
 import shimmy_sym as ss
 from shimmy_sym import nonlinear as nl
-from shimmy_sym.nonlinear.periodic import continue_orbits, periodic_orbit
+from shimmy_sym.nonlinear.periodic import periodic_orbit
 
 TW = ss.model("trailing_wheel")
 FIG_6_26 = dict(V=6.66, e=0.0, kappa=0.0)      # sigma = 3 (default); alpha_sl chosen (not printed)
