@@ -18,14 +18,14 @@ from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import limit_cycles, simulate
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
-           "stability_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
+           "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors", "Parameters", "load_parameters", "limit_cycles", "simulate"]
 
 
 def __getattr__(name):
     # matplotlib is imported only when a chart is asked for (a map's computation does not import it)
-    if name == "stability_chart":
-        from shimmy_sym.plotting.charts import stability_chart
-        return stability_chart
+    if name in ("stability_chart", "dimensional_chart"):
+        from shimmy_sym.plotting import charts
+        return getattr(charts, name)
     if name in ("stability_map", "StabilityMap"):
         from shimmy_sym.plotting import maps
         return getattr(maps, name)

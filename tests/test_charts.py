@@ -24,7 +24,9 @@ def test_chart_shades_both_kinds_and_draws_traced_curves():
     curves = ax.boundaries[None]
     assert len(ax.lines) == len(curves) == 3
     labels = [t.get_text() for t in ax.texts]
-    assert labels and all(float(s) > 0 for s in labels)  # path frequencies along the oscillatory curves
+    # path frequencies along the oscillatory curves, each saying which frequency it is
+    prefix = r"$\underline{\omega}_s$="
+    assert labels and all(s.startswith(prefix) and float(s[len(prefix):]) > 0 for s in labels)
     assert ax.get_xlabel().startswith("$\\underline{V}$")
     plt.close(ax.figure)
 
@@ -102,7 +104,7 @@ def test_dimensional_chart_is_the_si_map_drawn():
     _, params = ss.load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
     sm = dimensional_map(params, "trailing_wheel", x=("V", "5 km/h", "150 km/h"), y=("e", -0.1, 0.5), resolution=20,
                          k=[20, 60])
-    assert sm.units == "SI" and sm.x[1] == pytest.approx(5 / 3.6) and sm.x_label == "V [m/s]"
+    assert sm.units == "SI" and sm.x[1] == pytest.approx(5 / 3.6) and sm.x_label == "$V$ [m/s]"
     assert sm.swept == "k" and len(sm.unstable) == 2
     osc = [b for c in sm.curves for b in c if b.kind == "oscillatory"]
     assert osc and np.array_equal(sm.frequencies(osc[0]), osc[0].frequency)

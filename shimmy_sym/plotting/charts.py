@@ -7,16 +7,18 @@ draws).  Matplotlib is imported by the plotting package only; the rest of the pa
 """
 from __future__ import annotations
 
-from shimmy_sym.plotting.draw import DIVERGENT_COLOR, OSCILLATORY_COLOR
-from shimmy_sym.plotting.maps import StabilityMap, axis_label, dimensional_map, stability_map
+from shimmy_sym.plotting.draw import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors
+from shimmy_sym.plotting.maps import (FREQUENCY_UNITS, SPEED_UNITS, StabilityMap, axis_label, check_units,
+                                      dimensional_map, stability_map)
 
 __all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional_map", "StabilityMap", "axis_label",
-           "OSCILLATORY_COLOR", "DIVERGENT_COLOR"]
+           "chart_legend", "level_colors", "unit_options", "SPEED_UNITS", "FREQUENCY_UNITS", "OSCILLATORY_COLOR",
+           "DIVERGENT_COLOR"]
 
 
-def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="k", linestyle="-",
+def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=None, linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, level_labels=True, **fixed):
+                    progress=False, level_labels=True, legend=True, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
@@ -33,18 +35,20 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
     ax : matplotlib Axes, optional
         Draw into this Axes (overlay on an existing chart); a new figure otherwise.
     shade : bool
-        Shade unstable areas: grey where only oscillatory modes are unstable,
-        red where a real root is in the right half plane (divergent); darker
+        Shade unstable areas: grey (several levels: the level's colour) where only oscillatory modes are
+        unstable, red where a real root is in the right half plane (divergent); darker
         with more unstable modes.  Levels overlay with transparency, so nested
         areas (e.g. decreasing damping) get darker.
     resolution : int
         Grid nodes per axis of the shading (boundaries are traced, not gridded).
-    color : str
-        Matplotlib colour of the boundary lines.
+    color : str, optional
+        Matplotlib colour of all boundary lines; default black for one level, one colour per level (from a
+        perceptually ordered colormap, each with a legend entry) for several.
     linestyle : str
-        Line style of the oscillatory boundaries (divergent ones are dashed when this is solid).
+        Line style of the oscillatory boundaries (divergent ones are dashed when this is solid; curves that only
+        separate unstable regions are thin dotted).
     label : str, optional
-        Legend label of the boundary lines (e.g. the tyre model).
+        Legend label of the boundary lines (e.g. the tyre model), with a handle in their line style.
     frequency_labels : bool
         Write the frequency of the crossing pair at a few points along each
         oscillatory boundary, as in Figs 6.2-6.3.
@@ -58,7 +62,9 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
     progress : bool
         Show a progress bar (tqdm) over the levels.
     level_labels : bool
-        Write the level value next to each level's boundaries.
+        Write the level value next to each level's boundaries (where there is room: labels never overlap).
+    legend : bool
+        Draw the legend outside the axes on the right (redraw it after overlays with :func:`chart_legend`).
     **fixed
         Other parameters.  One of them may be a list of levels, e.g.
         ``k=[0, 0.1, 0.2]``: one set of boundaries per level, each labelled.
@@ -75,13 +81,14 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color="
                            **fixed)
     return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
                        frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
-                       level_labels=level_labels)
+                       level_labels=level_labels, legend=legend)
 
 
-def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, resolution=160, color="k",
-                      linestyle="-", label=None, frequency_labels=True, n_labels=3, seed_grid=(41, 41),
-                      progress=False, **fixed):
-    """Stability chart of a dimensional configuration with SI axes; labels are frequencies in Hz.
+def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, resolution=160, color=None,
+                      linestyle="-", label=None, frequency_labels=True, frequency="time", n_labels=3,
+                      seed_grid=(41, 41), progress=False, level_labels=True, legend=True, speed_unit="m/s",
+                      frequency_unit="Hz", **fixed):
+    """Stability chart of a dimensional configuration with SI axes; labels are frequencies with their unit.
 
     The one-call form of ``dimensional_map(params, model, x, y, ...).plot(ax, ...)``
     (:func:`~shimmy_sym.plotting.maps.dimensional_map`).
@@ -94,13 +101,50 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
         list of levels), as for :func:`~shimmy_sym.plotting.maps.dimensional_map`.
     ax, shade, resolution, color, linestyle, label, frequency_labels, n_labels, seed_grid, progress
         As for :func:`stability_chart`.
+    frequency : {"time", "path"}
+        Time frequency (in ``frequency_unit``, default) or path frequency [rad/m] along the boundaries.
+    level_labels, legend
+        As for :func:`stability_chart`.
+    speed_unit : {"m/s", "km/h"}
+        Unit of a speed axis (limits, data and label; numbers given without unit are m/s).
+    frequency_unit : {"Hz", "rad/s"}
+        Unit of the time-frequency labels.
 
     Returns
     -------
     matplotlib.axes.Axes
         With ``boundaries``: dict level -> list of :class:`~shimmy_sym.dimensional.DimensionalBoundary`.
+
+    Examples
+    --------
+    >>> ax = ss.dimensional_chart(params, "trailing_wheel", x=("V", "5 km/h", "150 km/h"), y=("e", -0.1, 0.5),
+    ...                           speed_unit="km/h")                                  # doctest: +SKIP
     """
+    check_units(speed_unit, frequency_unit)
+    if frequency not in ("path", "time"):
+        raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
     result = dimensional_map(params, model, x, y, tyre=tyre, shade=shade, resolution=resolution,
-                             seed_grid=seed_grid, progress=progress, **fixed)
+                             seed_grid=seed_grid, progress=progress, speed_unit=speed_unit,
+                             frequency_unit=frequency_unit, **fixed)
     return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
-                       frequency_labels=frequency_labels, frequency="time", n_labels=n_labels)
+                       frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
+                       level_labels=level_labels, legend=legend)
+
+
+def unit_options(args) -> dict:
+    """The unit keywords of :func:`dimensional_chart` from parsed command-line options (the CLI's side).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        With optional attributes ``speed_unit`` and ``frequency_unit`` (``--speed-unit``,
+        ``--frequency-unit``); missing or None ones are left at their defaults.
+
+    Returns
+    -------
+    dict
+        ``{"speed_unit": ..., "frequency_unit": ...}`` for the keywords given; checked.
+    """
+    out = {k: getattr(args, k) for k in ("speed_unit", "frequency_unit") if getattr(args, k, None) is not None}
+    check_units(**out)
+    return out

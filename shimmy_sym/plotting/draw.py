@@ -1,5 +1,15 @@
 """Drawing of stability maps into matplotlib Axes: shaded unstable areas, boundary lines, frequency and
-level labels.
+level labels, the legend.
+
+One level is drawn in black over grey (oscillatory) and red (divergent) shading.  Several levels each get
+their own colour from one perceptually ordered colormap (:func:`level_colors`), their unstable areas tinted
+and outlined in that colour, and a legend entry naming the parameter with its symbol and unit.  Curves that
+only separate unstable regions (the unstable-mode count is positive on both sides) are drawn thin dotted,
+with their own legend entry.
+
+Labels never collide: frequency and level labels are placed when the figure is drawn (the layout is then
+final) by :class:`LabelLayout`, each at the first candidate position along its curve whose box is free of
+other labels, texts and curves; a label without a free position is not shown.
 
 Only Axes methods are used here; :mod:`matplotlib.pyplot` is imported by :func:`new_axes` alone, when no
 Axes is given.  The computation is in :mod:`shimmy_sym.plotting.maps`.
@@ -8,15 +18,21 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "OSCILLATORY_COLOR",
-           "DIVERGENT_COLOR"]
+__all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
+           "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE"]
 
 OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
 DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
+SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
+"""Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
+SEPARATING_LABEL = "separates unstable regions only"
+DIVERGENT_LABEL = "divergent boundary"
+LEVEL_CMAP = "viridis"
+LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
 
 
 def new_axes():
-    """A new figure with one Axes of the charts' default size.
+    """A new figure with one Axes of the charts' default size (constrained layout: room for the legend).
 
     Returns
     -------
@@ -24,13 +40,37 @@ def new_axes():
     """
     import matplotlib.pyplot as plt
 
-    _, ax = plt.subplots(figsize=(6, 4.5))
+    _, ax = plt.subplots(figsize=(7.5, 4.5), layout="constrained")
     return ax
 
 
-def shade(ax, X, Y, pairs, real, alpha):
-    """Shade unstable areas: grey where only oscillatory modes are unstable (darker with two or more
-    pairs), red where a real root is in the right half plane.
+def level_colors(n, cmap=LEVEL_CMAP):
+    """``n`` colours sampled evenly from a perceptually ordered colormap, avoiding its lightest end.
+
+    Parameters
+    ----------
+    n : int
+        Number of levels (one level: black).
+    cmap : str
+        Matplotlib colormap name.
+
+    Returns
+    -------
+    list of str
+        Hex colours.
+    """
+    import matplotlib
+    from matplotlib.colors import to_hex
+
+    if n <= 1:
+        return ["k"] * n
+    cm = matplotlib.colormaps[cmap]
+    return [to_hex(cm(v)) for v in np.linspace(*LEVEL_RANGE, n)]
+
+
+def shade(ax, X, Y, pairs, real, alpha, color=None):
+    """Shade unstable areas: grey (or ``color``) where only oscillatory modes are unstable (darker with two or
+    more pairs), red where a real root is in the right half plane.
 
     Parameters
     ----------
@@ -42,15 +82,214 @@ def shade(ax, X, Y, pairs, real, alpha):
         (:func:`~shimmy_sym.stability.tracing.unstable_modes`).
     alpha : float
         Transparency of each shaded layer.
+    color : str, optional
+        Colour of the oscillatory areas (a level's colour on a multi-level chart); default grey.
     """
+    color = OSCILLATORY_COLOR if color is None else color
     osc_only = np.where((pairs > 0) & (real == 0), pairs, 0)
     if osc_only.max() > 0:
-        ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[OSCILLATORY_COLOR],
+        ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
                     alpha=alpha, antialiased=True)
         if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
-            ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[OSCILLATORY_COLOR], alpha=alpha)
+            ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
     if real.max() > 0:
         ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
+
+
+# ----------------------------------------------------------------------------- label layout
+class _Occupancy:
+    """Pixels of the axes covered by curves and boxes, with O(1) box queries (summed-area table)."""
+
+    def __init__(self, bbox, points):
+        self.x0, self.y0 = int(np.floor(bbox.x0)), int(np.floor(bbox.y0))
+        self.w, self.h = int(np.ceil(bbox.width)) + 2, int(np.ceil(bbox.height)) + 2
+        grid = np.zeros((self.h, self.w), dtype=np.int32)
+        if len(points):
+            ix = np.round(points[:, 0] - self.x0).astype(int)
+            iy = np.round(points[:, 1] - self.y0).astype(int)
+            ok = (ix >= 0) & (ix < self.w) & (iy >= 0) & (iy < self.h)
+            grid[iy[ok], ix[ok]] = 1
+        self.sat = np.zeros((self.h + 1, self.w + 1), dtype=np.int64)
+        self.sat[1:, 1:] = grid.cumsum(0).cumsum(1)
+
+    def hits(self, x0, y0, x1, y1):
+        a = max(0, int(np.floor(x0 - self.x0)))
+        b = min(self.w, int(np.ceil(x1 - self.x0)) + 1)
+        c = max(0, int(np.floor(y0 - self.y0)))
+        d = min(self.h, int(np.ceil(y1 - self.y0)) + 1)
+        if a >= b or c >= d:
+            return 0
+        s = self.sat
+        return int(s[d, b] - s[c, b] - s[d, a] + s[c, a])
+
+
+def _line_pixels(ax):
+    """Display points (densified to ~1 px) of every visible line and contour path of the axes."""
+    out = []
+    paths = []
+    for line in ax.lines:
+        if line.get_visible() and line.get_linestyle() not in ("None", "none", "") and len(line.get_xdata()) > 1:
+            xy = np.column_stack([np.asarray(line.get_xdata(), float), np.asarray(line.get_ydata(), float)])
+            paths.append(line.get_transform().transform(xy))
+    for coll in ax.collections:  # contour lines (not filled areas)
+        if not coll.get_visible() or getattr(coll, "get_linewidths", None) is None:
+            continue
+        if getattr(coll, "filled", True):
+            continue
+        for p in coll.get_paths():
+            if len(p.vertices) > 1:
+                paths.append(coll.get_transform().transform(p.vertices))
+    for d in paths:
+        finite = np.all(np.isfinite(d), axis=1)
+        out.append(d[finite])
+        seg = np.hypot(*np.diff(d, axis=0).T)
+        keep = np.nonzero(np.isfinite(seg) & (seg > 1.0))[0]
+        if not len(keep):
+            continue
+        n = np.minimum(seg[keep], 4000).astype(int) + 1          # ~1 px steps along every segment
+        start = np.repeat(keep, n)
+        frac = (np.arange(n.sum()) - np.repeat(np.cumsum(n) - n, n)) / np.repeat(n, n)
+        out.append(d[start] + frac[:, None] * (d[start + 1] - d[start]))
+    return np.concatenate(out) if out else np.zeros((0, 2))
+
+
+class LabelLayout:
+    """Places the chart's frequency and level labels when the figure is drawn, so that no two labels overlap
+    and none covers a curve or another text; labels without a free position are hidden.
+
+    One per Axes (:meth:`of`); added to the Axes as an artist drawn before the texts.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    """
+
+    PAD = 1.5  # px around every box
+
+    def __init__(self, ax):
+        from matplotlib.artist import Artist
+
+        class _Hook(Artist):
+            def draw(hook, renderer):  # noqa: N805 - the layout runs where the artist is drawn
+                self.place(renderer)
+
+        self.ax = ax
+        self.entries = []   # (priority, order, text, candidates (k, 2) data coords, group)
+        self.hook = _Hook()
+        self.hook.set_zorder(-10)
+        ax.add_artist(self.hook)
+
+    @classmethod
+    def of(cls, ax):
+        """The layout of ``ax`` (created on first use).
+
+        Parameters
+        ----------
+        ax : matplotlib.axes.Axes
+
+        Returns
+        -------
+        LabelLayout
+        """
+        layout = getattr(ax, "_shimmy_label_layout", None)
+        if layout is None:
+            layout = cls(ax)
+            ax._shimmy_label_layout = layout
+        return layout
+
+    def add(self, text, candidates, priority=1, group=None):
+        """Manage a text: it is moved to the first free candidate anchor (data coordinates) when drawn.
+
+        Parameters
+        ----------
+        text : matplotlib.text.Text
+            Created at the preferred anchor (in data coordinates).
+        candidates : ndarray (k, 2)
+            Anchor points in data coordinates, best first.
+        priority : int
+            Lower is placed first (level labels 0, frequency labels 1).
+        group : hashable, optional
+            Labels of one group keep a distance of a few label heights from each other.
+        """
+        self.entries.append((priority, len(self.entries), text, np.asarray(candidates, float), group))
+
+    def place(self, renderer):
+        """Run the layout with ``renderer`` (called by the hook artist when the axes are drawn).
+
+        Parameters
+        ----------
+        renderer : RendererBase
+        """
+        ax = self.ax
+        managed = {id(e[2]) for e in self.entries}
+        axbox = ax.get_window_extent(renderer)
+        occ = _Occupancy(axbox, _line_pixels(ax))
+        boxes = []
+        for t in ax.texts:  # other texts (annotations, contour labels) are obstacles
+            if id(t) not in managed and t.get_visible() and t.get_text():
+                boxes.append(t.get_window_extent(renderer).padded(self.PAD))
+        group_pts = {}
+        to_data = ax.transData.inverted()
+        for _, _, text, cands, group in sorted(self.entries, key=lambda e: e[:2]):
+            text.set_visible(True)
+            text.set_horizontalalignment("left")
+            text.set_verticalalignment("bottom")
+            text.set_position(tuple(cands[0]))
+            ext = text.get_window_extent(renderer)
+            w, h = ext.width, ext.height
+            disp = ax.transData.transform(cands)
+            chosen = None
+            for px, py in disp:
+                if not (np.isfinite(px) and np.isfinite(py)):
+                    continue
+                if group is not None and any(np.hypot(px - gx, py - gy) < 4 * h for gx, gy in group_pts.get(group, [])):
+                    continue
+                for dx, dy in ((3, 3), (3, -3 - h), (-3 - w, 3), (-3 - w, -3 - h)):
+                    x0, y0 = px + dx, py + dy
+                    x1, y1 = x0 + w, y0 + h
+                    if x0 < axbox.x0 + 1 or y0 < axbox.y0 + 1 or x1 > axbox.x1 - 1 or y1 > axbox.y1 - 1:
+                        continue
+                    p = self.PAD
+                    if occ.hits(x0 - p, y0 - p, x1 + p, y1 + p):
+                        continue
+                    if any(b.x0 < x1 + p and b.x1 > x0 - p and b.y0 < y1 + p and b.y1 > y0 - p for b in boxes):
+                        continue
+                    chosen = (x0, y0, px, py)
+                    break
+                if chosen:
+                    break
+            if chosen is None:
+                text.set_visible(False)
+                continue
+            x0, y0, px, py = chosen
+            text.set_position(tuple(to_data.transform((x0, y0))))
+            from matplotlib.transforms import Bbox
+            boxes.append(Bbox([[x0, y0], [x0 + w, y0 + h]]).padded(self.PAD))
+            if group is not None:
+                group_pts.setdefault(group, []).append((px, py))
+
+
+def _candidates(b, x, y, target, n=40):
+    """Points of a curve ordered by distance (arc length in box units) from the fraction ``target``."""
+    bx = (np.asarray(b.x) - x[1]) / np.ptp(x[1:])
+    by = (np.asarray(b.y) - y[1]) / np.ptp(y[1:])
+    ok = np.isfinite(bx) & np.isfinite(by)
+    step = np.hypot(np.diff(bx), np.diff(by))
+    s = np.concatenate([[0.0], np.cumsum(np.where(np.isfinite(step), step, 0.0))])
+    if s[-1] < 0.05:
+        return None
+    fr = s / s[-1]
+    idx = np.nonzero(ok)[0]
+    idx = idx[np.argsort(np.abs(fr[idx] - target), kind="stable")]
+    # thin out: every candidate a little apart along the curve
+    picked, last = [], []
+    for i in idx:
+        if all(abs(s[i] - s[j]) > s[-1] / (3 * n) for j in last):
+            picked.append(i)
+            last.append(i)
+        if len(picked) >= n:
+            break
+    return np.array(picked, dtype=int)
 
 
 def _label_positions(b, x, y, n_labels):
@@ -64,16 +303,25 @@ def _label_positions(b, x, y, n_labels):
     return sorted({int(np.argmin(np.abs(s - t))) for t in targets})
 
 
+# ----------------------------------------------------------------------------- curves and labels
+def _stable_mask(b, sides):
+    """Where a curve bounds a stable region: its own D-subdivision flags, else the map's side counts."""
+    flags = getattr(b, "stability", None)
+    if flags is None:
+        flags = sides
+    return None if flags is None else np.asarray(flags, bool)
+
+
 def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=None, frequency_labels=True,
-                n_labels=3, fmt="{:.2g}"):
+                n_labels=3, fmt="{:.2g}", sides=None):
     """Draw traced boundaries; write the frequency at a few points along each oscillatory one.
 
     Parameters
     ----------
     ax : matplotlib.axes.Axes
     curves : list of Boundary or DimensionalBoundary
-        D-subdivision curves (with ``stability`` flags) are drawn thick where they bound a stable region
-        and thin dotted elsewhere.
+        Curves with ``stability`` flags (D-subdivision) or with ``sides`` flags are drawn solid where they bound
+        a stable region and thin dotted where they only separate unstable regions.
     values : callable
         ``values(curve)``: the frequencies written along an oscillatory curve.
     x, y : tuple (name, lo, hi)
@@ -81,31 +329,51 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
     color, linestyle : str
         Line colour and style of the oscillatory boundaries (divergent ones are dashed when solid).
     label : str, optional
-        Legend label, given to the first curve.
+        Legend label of these curves (a legend handle in the oscillatory style, see :func:`chart_legend`).
     frequency_labels : bool
         Write the frequencies.
     n_labels : int
-        Frequency labels per curve.
+        Frequency labels per curve (fewer where crowded: :class:`LabelLayout`).
     fmt : str
-        Format of a frequency label.
+        Format of a frequency label (with its symbol or unit).
+    sides : list of (ndarray of bool or None), optional
+        Per curve: True where it bounds a stable region (the map's unstable counts on both sides).
+
+    Returns
+    -------
+    dict
+        Which styles were drawn: ``{"divergent": bool, "separating": bool}``.
     """
+    drawn = {"divergent": False, "separating": False}
+    layout = LabelLayout.of(ax)
     for i, b in enumerate(curves):
-        style = "--" if b.kind == "divergent" and linestyle == "-" else linestyle
-        lab = label if (label and i == 0) else None
-        if getattr(b, "stability", None) is None:
-            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.2, label=lab)
-        else:  # D-subdivision: thick where the curve bounds a stable region, thin dotted elsewhere
-            ax.plot(b.x, b.y, color=color, linestyle=":", linewidth=0.5)
-            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color=color, linestyle=style, linewidth=1.6, label=lab)
+        divergent = b.kind == "divergent"
+        style = "--" if divergent and linestyle == "-" else linestyle
+        drawn["divergent"] |= divergent and style == "--"
+        mask = _stable_mask(b, sides[i] if sides is not None else None)
+        if mask is None or mask.all():
+            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3)
+        else:   # solid where the curve bounds a stable region, thin dotted elsewhere
+            drawn["separating"] = True
+            ax.plot(b.x, b.y, color=color, **SEPARATING_STYLE)
+            ax.plot(b.x, np.where(mask, b.y, np.nan), color=color, linestyle=style, linewidth=1.6)
         if b.kind == "oscillatory" and frequency_labels:
             freq = values(b)
-            for j in _label_positions(b, x, y, n_labels):
-                ax.annotate(fmt.format(freq[j]), (b.x[j], b.y[j]), fontsize=7, color=color,
-                            xytext=(2, 2), textcoords="offset points")
+            for r in range(n_labels):
+                idx = _candidates(b, x, y, (r + 0.5) / n_labels)
+                if idx is None:
+                    break
+                j = idx[0]
+                t = ax.text(b.x[j], b.y[j], fmt.format(freq[j]), fontsize=7, color=color)
+                layout.add(t, np.column_stack([np.asarray(b.x)[idx], np.asarray(b.y)[idx]]), priority=1,
+                           group=("freq", id(ax), id(b)))
+    if label:
+        _handles(ax)[label] = dict(color=color, linestyle=linestyle, linewidth=1.3)
+    return drawn
 
 
 def draw_level_label(ax, curves, text, color, frequency_labels):
-    """Write a level's value beside the longest of its (oscillatory) boundaries.
+    """Write a level's value beside the longest of its (oscillatory) boundaries, where it is free.
 
     Parameters
     ----------
@@ -117,25 +385,74 @@ def draw_level_label(ax, curves, text, color, frequency_labels):
     color : str
         Text colour.
     frequency_labels : bool
-        Whether frequency labels are written too (the level label then moves off their positions).
+        Whether frequency labels are written too (the level label is placed before them).
     """
     if not curves:
         return
     osc = [c for c in curves if c.kind == "oscillatory"] or curves
     b = max(osc, key=len)
-    j = len(b) // 2 if not frequency_labels else max(0, len(b) // 2 - len(b) // 6)
-    ax.annotate(text, (b.x[j], b.y[j]), fontsize=8, color=color, xytext=(-4, -10), textcoords="offset points",
-                bbox=dict(boxstyle="round,pad=0.1", fc="white", ec="none", alpha=0.7))
+    box_x = ("x", float(np.nanmin(b.x)), float(np.nanmax(b.x)) + 1e-12)
+    box_y = ("y", float(np.nanmin(b.y)), float(np.nanmax(b.y)) + 1e-12)
+    idx = _candidates(b, box_x, box_y, 0.5, n=60)
+    if idx is None:
+        idx = np.array([len(b) // 2])
+    j = idx[0]
+    t = ax.text(b.x[j], b.y[j], text, fontsize=8, color=color, fontweight="bold")
+    LabelLayout.of(ax).add(t, np.column_stack([np.asarray(b.x)[idx], np.asarray(b.y)[idx]]), priority=0)
 
 
-def draw_map(result, ax=None, *, shade_areas=None, color="k", linestyle="-", label=None, frequency_labels=True,
-             frequency=None, n_labels=3, level_labels=True):
+# ----------------------------------------------------------------------------- legend
+def _handles(ax):
+    h = getattr(ax, "_shimmy_handles", None)
+    if h is None:
+        h = {}
+        ax._shimmy_handles = h
+    return h
+
+
+def chart_legend(ax, **kwargs):
+    """(Re)draw the chart's legend from the handles its maps registered: levels (colour), models (line style),
+    the divergent and the separating line styles; plus labelled artists drawn by the caller.
+
+    Placed outside the axes on the right by default (it then never covers a curve or a label).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    **kwargs
+        Passed to ``ax.legend`` (e.g. ``loc``, ``fontsize``, ``bbox_to_anchor``, ``ncol``).
+
+    Returns
+    -------
+    matplotlib.legend.Legend or None
+    """
+    from matplotlib.lines import Line2D
+
+    handles, labels = [], []
+    for lab, style in _handles(ax).items():
+        handles.append(style if not isinstance(style, dict) else Line2D([], [], **style))
+        labels.append(lab)
+    own_h, own_l = ax.get_legend_handles_labels()
+    for h, lab in zip(own_h, own_l):
+        if lab not in labels:
+            handles.append(h)
+            labels.append(lab)
+    if not handles:
+        return None
+    opts = dict(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, borderaxespad=0.0, frameon=False)
+    opts.update(kwargs)
+    return ax.legend(handles, labels, **opts)
+
+
+# ----------------------------------------------------------------------------- a whole map
+def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", label=None, frequency_labels=True,
+             frequency=None, n_labels=3, level_labels=True, legend=True):
     """Draw a :class:`~shimmy_sym.plotting.maps.StabilityMap` level by level; return the Axes.
 
     Parameters
     ----------
     result : StabilityMap
-    ax, shade_areas, color, linestyle, label, frequency_labels, frequency, n_labels, level_labels
+    ax, shade_areas, color, linestyle, label, frequency_labels, frequency, n_labels, level_labels, legend
         As for :meth:`StabilityMap.plot <shimmy_sym.plotting.maps.StabilityMap.plot>` (``shade_areas`` is
         its ``shade``).
 
@@ -150,21 +467,39 @@ def draw_map(result, ax=None, *, shade_areas=None, color="k", linestyle="-", lab
     shade_areas = result.unstable is not None if shade_areas is None else shade_areas
     if ax is None:
         ax = new_axes()
-    alpha = 0.35 if len(result.levels) == 1 else max(0.08, 0.5 / len(result.levels))
+    n = len(result.levels)
+    colors = level_colors(n) if color is None else [color] * n
+    alpha = 0.35 if n == 1 else max(0.08, 0.5 / n)
     found = getattr(ax, "boundaries", {})
     fmt = result.frequency_formats[frequency]
-    for n, (level, curves) in enumerate(zip(result.levels, result.curves)):
+    drawn = {"divergent": False, "separating": False}
+    handles = _handles(ax)
+    for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
         if shade_areas:
-            shade(ax, result.X, result.Y, *result.unstable[n], alpha)
+            shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i])
         found[level] = curves
-        draw_curves(ax, curves, lambda b: result.frequencies(b, frequency), x=result.x, y=result.y, color=color,
-                    linestyle=linestyle, label=label if n == 0 else None, frequency_labels=frequency_labels,
-                    n_labels=n_labels, fmt=fmt)
-        if result.swept and level_labels:
-            draw_level_label(ax, curves, result.level_labels[n], color, frequency_labels)
+        sides = result.sides[i] if result.sides is not None else None
+        d = draw_curves(ax, curves, lambda b: result.frequencies(b, frequency), x=result.x, y=result.y,
+                        color=colors[i], linestyle=linestyle, label=None, frequency_labels=frequency_labels,
+                        n_labels=n_labels, fmt=fmt, sides=sides)
+        drawn = {k: drawn[k] or d[k] for k in drawn}
+        if result.swept:
+            if color is None:
+                handles.setdefault(result.legend_labels[i], dict(color=colors[i], linestyle="-", linewidth=2.0))
+            if level_labels:
+                draw_level_label(ax, curves, result.level_labels[i], colors[i], frequency_labels)
+    if label:
+        handles[label] = dict(color="0.3" if color is None and n > 1 else (color or "k"), linestyle=linestyle,
+                              linewidth=1.3)
+    if drawn["divergent"]:
+        handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", linestyle="--", linewidth=1.3))
+    if drawn["separating"]:
+        handles.setdefault(SEPARATING_LABEL, dict(color="0.3", **SEPARATING_STYLE))
     ax.boundaries = found
     ax.set_xlim(result.x[1], result.x[2])
     ax.set_ylim(result.y[1], result.y[2])
     ax.set_xlabel(result.x_label)
     ax.set_ylabel(result.y_label)
+    if legend and handles:
+        chart_legend(ax)
     return ax

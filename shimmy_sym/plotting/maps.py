@@ -7,7 +7,8 @@ no matplotlib; :func:`~shimmy_sym.plotting.charts.stability_chart` is ``stabilit
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+import re
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -15,9 +16,78 @@ from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
 
-__all__ = ["StabilityMap", "stability_map", "dimensional_map", "axis_label", "FREQUENCIES"]
+__all__ = ["StabilityMap", "stability_map", "dimensional_map", "axis_label", "format_levels", "si_symbol",
+           "tex_unit", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
 
 FREQUENCIES = ("path", "time")
+SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6}
+"""Speed units of a dimensional map's axes and data: unit -> factor from m/s."""
+FREQUENCY_UNITS = {"Hz": 1.0 / (2 * np.pi), "rad/s": 1.0}
+"""Time-frequency units of a dimensional map's labels: unit -> factor from rad/s."""
+
+#: mathtext symbols of the physical quantities (:data:`~shimmy_sym.units.QUANTITIES`)
+SI_SYMBOLS = {"a": "a", "a_ref": "a_o", "sigma": r"\sigma", "C_Falpha": r"C_{F\alpha}", "C_Malpha": r"C_{M\alpha}",
+              "t": "t", "I": "I", "I_z": "I_z", "m": "m", "e": "e", "f": "f", "k": "k", "c_psi": r"c_\psi",
+              "kappa": r"\kappa^*", "c_y": "c_y", "k_y": "k_y", "I_p": "I_p", "r": "r", "h": "h",
+              "C_gyr": r"C_{gyr}", "V": "V"}
+
+
+def si_symbol(name: str) -> str:
+    r"""Mathtext symbol of a physical quantity, e.g. ``c_psi`` -> ``c_\psi`` (the name itself if unknown).
+
+    Parameters
+    ----------
+    name : str
+        Quantity name.
+
+    Returns
+    -------
+    str
+    """
+    return SI_SYMBOLS.get(name, name.replace("_", r"\_"))
+
+
+def tex_unit(unit: str) -> str:
+    """A unit string for mathtext labels: powers raised (``kg m^2`` -> ``kg m$^2$``), ``deg`` as the degree sign.
+
+    Parameters
+    ----------
+    unit : str
+
+    Returns
+    -------
+    str
+    """
+    out = re.sub(r"\^(-?\d+)", r"$^{\1}$", unit)
+    return out.replace("deg", "°")
+
+
+def format_levels(values) -> list:
+    """Level values in one consistent format: ``:g`` when every value reads without exponent, else
+    engineering notation (mantissa x 10^(3n)) for all of them.
+
+    Parameters
+    ----------
+    values : sequence of float
+
+    Returns
+    -------
+    list of str
+        Mathtext-ready strings (no ``$``).
+    """
+    vals = [float(v) for v in values]
+    plain = [f"{v:g}" for v in vals]
+    if not any("e" in s for s in plain):
+        return plain
+    out = []
+    for v in vals:
+        if v == 0:
+            out.append("0")
+            continue
+        exp = int(np.floor(np.log10(abs(v)) / 3) * 3)
+        mant = v / 10 ** exp
+        out.append(f"{mant:.3g}" if exp == 0 else f"{mant:.3g}\\times10^{{{exp}}}")
+    return out
 
 
 def axis_label(model, name: str) -> str:
@@ -64,6 +134,16 @@ class StabilityMap:
         ``shade=False``.
     units : {"nondimensional", "SI"}
         Units of the axes and frequencies.
+    sides : list of list or None
+        Per level, per curve: bool array, True where the curve bounds a stable region (the unstable-mode count
+        is zero on one side), False where it only separates unstable regions; None where not computed (a
+        D-subdivision curve carries its own ``stability`` flags).
+    legend_labels : list of str
+        Per level: the parameter's symbol, value and unit, e.g. ``$\\underline{c}_y$ = 4 [-]``.
+    speed_unit : {"m/s", "km/h"}
+        Unit of a speed axis of a dimensional map (its data too).
+    frequency_unit : {"Hz", "rad/s"}
+        Unit of the time frequencies of a dimensional map.
     """
 
     model: object
@@ -79,6 +159,10 @@ class StabilityMap:
     Y: np.ndarray
     unstable: list | None
     units: str = "nondimensional"
+    sides: list | None = None
+    legend_labels: list | None = None
+    speed_unit: str = "m/s"
+    frequency_unit: str = "Hz"
 
     @property
     def boundaries(self) -> dict:
@@ -89,8 +173,15 @@ class StabilityMap:
     def frequency_formats(self) -> dict:
         """Format of the frequency labels by kind, ``{"path": ..., "time": ...}``."""
         if self.units == "SI":
-            return {"path": "{:.3g} rad/m", "time": "{:.3g} Hz"}
-        return {"path": "{:.2g}", "time": "{:.2g}"}
+            return {"path": "{:.3g} rad/m", "time": "{:.3g} " + self.frequency_unit}
+        return {"path": r"$\underline{{\omega}}_s$={:.2g}", "time": r"$\underline{{\omega}}$={:.2g}"}
+
+    @property
+    def frequency_label(self) -> dict:
+        """What the frequency labels are, by kind, for legends and captions."""
+        if self.units == "SI":
+            return {"path": "path frequency [rad/m]", "time": f"frequency [{self.frequency_unit}]"}
+        return {"path": r"path frequency $\underline{\omega}_s$ [-]", "time": r"frequency $\underline{\omega}$ [-]"}
 
     def check_frequency(self, frequency=None) -> str:
         """The frequency kind written along the boundaries; ``None``: path frequency on a non-dimensional map,
@@ -127,11 +218,13 @@ class StabilityMap:
         """
         frequency = self.check_frequency(frequency)
         if self.units == "SI":
-            return curve.omega_s if frequency == "path" else curve.frequency
+            if frequency == "path":
+                return curve.omega_s
+            return curve.frequency if self.frequency_unit == "Hz" else curve.omega
         return curve.omega_s if frequency == "path" else curve.omega
 
-    def plot(self, ax=None, *, shade=None, color="k", linestyle="-", label=None, frequency_labels=True,
-             frequency=None, n_labels=3, level_labels=True):
+    def plot(self, ax=None, *, shade=None, color=None, linestyle="-", label=None, frequency_labels=True,
+             frequency=None, n_labels=3, level_labels=True, legend=True):
         """Draw the map: shaded unstable areas, boundaries, frequency and level labels; return the Axes.
 
         Parameters
@@ -139,10 +232,11 @@ class StabilityMap:
         ax : matplotlib Axes, optional
             Draw into this Axes (overlay on an existing chart); a new figure otherwise.
         shade : bool, optional
-            Shade unstable areas (grey: oscillatory only, darker with more pairs; red: divergent); levels
-            overlay with transparency.  Default: when the map has its shading grid.
-        color : str
-            Matplotlib colour of the boundary lines.
+            Shade unstable areas (grey, or the level's colour: oscillatory only, darker with more pairs; red:
+            divergent); levels overlay with transparency.  Default: when the map has its shading grid.
+        color : str, optional
+            Matplotlib colour of all boundary lines; default: black for one level, one colour per level from a
+            perceptually ordered colormap for several (with a legend entry each).
         linestyle : str
             Line style of the oscillatory boundaries (divergent ones are dashed when this is solid).
         label : str, optional
@@ -154,7 +248,9 @@ class StabilityMap:
         n_labels : int
             Frequency labels per curve.
         level_labels : bool
-            Write the level value next to each level's boundaries.
+            Write the level value next to each level's boundaries (where there is room).
+        legend : bool
+            Draw the legend (levels, line styles, ``label``) outside the axes on the right.
 
         Returns
         -------
@@ -166,7 +262,7 @@ class StabilityMap:
 
         return draw_map(self, ax, shade_areas=shade, color=color, linestyle=linestyle, label=label,
                         frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
-                        level_labels=level_labels)
+                        level_labels=level_labels, legend=legend)
 
 
 def _levels(fixed: dict):
@@ -241,13 +337,53 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
             unstable.append(unstable_modes(model, **{xn: X, yn: Y}, **cfg))
         curves.append(trace(model, x=x, y=y, seed_grid=seed_grid, **cfg))
         levels.append(cfg.get(swept) if swept else None)
-    texts = [f"${model.parameter_specs[swept].latex}={v:g}$" if swept else "" for v in levels]
+    sides = [[_stable_side(model, b, x_axis, y_axis, cfg) for b in level_curves]
+             for level_curves, cfg in zip(curves, configs)]
+    if swept:
+        spec = model.parameter_specs[swept]
+        values = format_levels(levels)
+        texts = [f"${spec.latex}={v}$" for v in values]
+        legend = [f"${spec.latex}$ = ${v}$ {spec.unit}" for v in values]
+    else:
+        texts, legend = [""], [""]
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
-                        curves, X, Y, unstable)
+                        curves, X, Y, unstable, sides=sides, legend_labels=legend)
+
+
+SIDE_STEP = 4e-3
+"""Offset (in units of the chart box) of the two points either side of a curve whose counts decide its style."""
+
+
+def _stable_side(model, b, x, y, cfg):
+    """True where a traced curve bounds a stable region: the unstable-mode count is zero on one side of it.
+
+    The counts are taken a small step (:data:`SIDE_STEP` of the box) along the normal on either side; a
+    D-subdivision curve keeps its own flags (None is returned).
+    """
+    if getattr(b, "stability", None) is not None or len(b) < 2:
+        return None
+    sx, sy = np.ptp(x[1:]), np.ptp(y[1:])
+    u, v = (np.asarray(b.x) - x[1]) / sx, (np.asarray(b.y) - y[1]) / sy
+    tu, tv = np.gradient(u), np.gradient(v)
+    norm = np.hypot(tu, tv)
+    norm[norm == 0] = 1.0
+    nu, nv = -tv / norm, tu / norm
+    counts = []
+    for sgn in (1.0, -1.0):
+        px = np.clip(u + sgn * SIDE_STEP * nu, 0.0, 1.0) * sx + x[1]
+        py = np.clip(v + sgn * SIDE_STEP * nv, 0.0, 1.0) * sy + y[1]
+        with np.errstate(all="ignore"):
+            counts.append(np.asarray(model.unstable_count(**{**cfg, x[0]: px, y[0]: py})))
+    stable = (counts[0] == 0) | (counts[1] == 0)
+    # a point at a crossing of two curves may see unstable on both sides: keep isolated False points solid
+    if stable.size > 2:
+        lone = ~stable & np.concatenate([[True], stable[:-1]]) & np.concatenate([stable[1:], [True]])
+        stable = stable | lone
+    return stable
 
 
 def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=160, seed_grid=(41, 41),
-                    progress=False, **fixed) -> StabilityMap:
+                    progress=False, speed_unit="m/s", frequency_unit="Hz", **fixed) -> StabilityMap:
     """The stability map of a dimensional configuration in a plane of two physical quantities (SI).
 
     Every grid node and boundary point is mapped to the model's non-dimensional parameters by
@@ -265,6 +401,10 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
         Tyre model of ``trailing_wheel``.
     shade, resolution, seed_grid, progress
         As for :func:`stability_map`.
+    speed_unit : {"m/s", "km/h"}
+        Unit of a speed axis: its limits, grid, curve points and label (numbers given without a unit are m/s).
+    frequency_unit : {"Hz", "rad/s"}
+        Unit of the time frequencies written along the boundaries.
     **fixed
         Quantities replacing those of ``params``; one may be a list of levels.
 
@@ -277,6 +417,7 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
     from shimmy_sym.units import QUANTITIES
 
     _check_resolution(resolution)
+    check_units(speed_unit, frequency_unit)
     m = model if isinstance(model, LinearModel) else get_model(model, tyre)
     swept, configs = _levels(fixed)
     levels, curves, unstable = [], [], [] if shade else None
@@ -289,6 +430,37 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
             nd = params.nondimensional(m.name, {**{k: si_value(k, v) for k, v in cfg.items()}, x_axis[0]: X, y_axis[0]: Y})
             unstable.append(unstable_modes(m, **{k: v for k, v in nd.items() if k in m.parameter_specs}))
         levels.append(cfg.get(swept) if swept else None)
-    texts = [f"{swept} = {v:g} {QUANTITIES[swept].unit}" if swept else "" for v in levels]
-    return StabilityMap(m, x_axis, y_axis, *(f"{a[0]} [{QUANTITIES[a[0]].unit}]" for a in (x_axis, y_axis)), swept,
-                        levels, texts, curves, X, Y, unstable, units="SI")
+    def unit(name):
+        return speed_unit if name == "V" else QUANTITIES[name].unit
+
+    if swept:
+        values = format_levels([v * (SPEED_UNITS[speed_unit] if swept == "V" else 1.0) for v in levels])
+        texts = [f"${si_symbol(swept)}={v}$" for v in values]
+        legend = [f"${si_symbol(swept)}$ = ${v}$ [{tex_unit(unit(swept))}]" for v in values]
+    else:
+        texts, legend = [""], [""]
+    labels = [f"${si_symbol(a[0])}$ [{tex_unit(unit(a[0]))}]" for a in (x_axis, y_axis)]
+    if speed_unit != "m/s":   # the speed axis in its unit: limits, grid and curve points
+        fx = SPEED_UNITS[speed_unit] if x_axis[0] == "V" else 1.0
+        fy = SPEED_UNITS[speed_unit] if y_axis[0] == "V" else 1.0
+        x_axis, y_axis = (x_axis[0], x_axis[1] * fx, x_axis[2] * fx), (y_axis[0], y_axis[1] * fy, y_axis[2] * fy)
+        X, Y = X * fx, Y * fy
+        curves = [[replace(b, x=b.x * fx, y=b.y * fy) for b in level] for level in curves]
+    return StabilityMap(m, x_axis, y_axis, *labels, swept, levels, texts, curves, X, Y, unstable, units="SI",
+                        legend_labels=legend, speed_unit=speed_unit, frequency_unit=frequency_unit)
+
+
+def check_units(speed_unit="m/s", frequency_unit="Hz"):
+    """Refuse unknown units of a dimensional map (before any computation).
+
+    Parameters
+    ----------
+    speed_unit : str
+        One of :data:`SPEED_UNITS`.
+    frequency_unit : str
+        One of :data:`FREQUENCY_UNITS`.
+    """
+    if speed_unit not in SPEED_UNITS:
+        raise ValueError(f"speed_unit must be one of {list(SPEED_UNITS)}, got {speed_unit!r}")
+    if frequency_unit not in FREQUENCY_UNITS:
+        raise ValueError(f"frequency_unit must be one of {list(FREQUENCY_UNITS)}, got {frequency_unit!r}")

@@ -1,0 +1,136 @@
+"""Figures are read, not decoded: labels never collide, every level has its colour and legend entry, every
+frequency label and axis says its unit, and the gallery figures build without warnings."""
+import itertools
+import warnings
+from pathlib import Path
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+import pytest  # noqa: E402
+
+import shimmy_sym as ss  # noqa: E402
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _texts(fig):
+    """Visible, non-empty texts of the figure's axes (labels, annotations, contour labels) and legends."""
+    out = []
+    for ax in fig.axes:
+        out += [t for t in ax.texts if t.get_visible() and t.get_text().strip()]
+        leg = ax.get_legend()
+        if leg is not None:
+            out += [t for t in leg.get_texts() if t.get_visible() and t.get_text().strip()]
+    return out
+
+
+def overlapping_texts(fig):
+    """Pairs of texts whose window boxes overlap, after drawing the figure."""
+    fig.canvas.draw()
+    r = fig.canvas.get_renderer()
+    boxes = [(t.get_text(), t.get_window_extent(r)) for t in _texts(fig)]
+    return [(a, b) for (a, ba), (b, bb) in itertools.combinations(boxes, 2) if ba.overlaps(bb)]
+
+
+def readme_chart():
+    yl = ss.model("yaw_lateral")
+    return ss.stability_chart(yl, x=("V", 0.2, 30), y=("e", -1, 6), beta=0.2, c_y=[1, 2, 4, 8], k=0.25, kappa=1.0,
+                              frequency="time")
+
+
+def test_readme_chart_labels_do_not_overlap():
+    ax = readme_chart()
+    assert overlapping_texts(ax.figure) == []
+    shown = [t.get_text() for t in ax.texts if t.get_visible()]
+    assert sum(s.startswith(r"$\underline{\omega}$=") for s in shown) >= 4   # frequencies still written
+    plt.close(ax.figure)
+
+
+def test_readme_chart_levels_have_their_colours_and_legend():
+    ax = readme_chart()
+    leg = ax.get_legend()
+    labels = [t.get_text() for t in leg.get_texts()]
+    for v in (1, 2, 4, 8):
+        assert rf"$\underline{{c}}_{{y}}$ = ${v}$ [-]" in labels
+    colors = {matplotlib.colors.to_hex(h.get_color()) for h, lab in zip(leg.legend_handles, labels)
+              if lab.startswith(r"$\underline{c}")}
+    assert len(colors) == 4 and "#000000" not in colors
+    # the c_y = 1 curve crossing the divergent area only separates unstable regions: dotted, with its entry
+    assert "separates unstable regions only" in labels and "divergent boundary" in labels
+    styles = {lab: h.get_linestyle() for h, lab in zip(leg.legend_handles, labels)}
+    assert styles["separates unstable regions only"] == ":" and styles["divergent boundary"] == "--"
+    plt.close(ax.figure)
+
+
+def test_one_formatter_for_level_values():
+    from shimmy_sym.plotting.maps import format_levels
+    assert format_levels([0, 0.1, 0.25]) == ["0", "0.1", "0.25"]
+    big = format_levels([3e5, 1e6])
+    assert big == [r"300\times10^{3}", r"1\times10^{6}"]
+
+
+def test_separating_flags_of_a_polynomial_map():
+    """Curves inside the divergent area (6.7) are flagged as separating by the counts on both sides."""
+    sm = ss.stability_map(ss.model("yaw_lateral"), x=("V", 0.2, 30), y=("e", -1, 6), beta=0.2, c_y=1, k=0.25,
+                          kappa=1.0, shade=False)
+    flags = [(b, s) for b, s in zip(sm.curves[0], sm.sides[0]) if s is not None]
+    inside = [(b.y[~s]) for b, s in flags if (~s).any()]
+    assert inside and all(np.all(y < -0.5 + 1e-6) for y in inside)      # only below e = -t (divergent)
+    assert all(s.any() for _, s in flags)                                 # every curve bounds a stable region
+
+
+def _dimensional(**kw):
+    _, params = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")
+    return ss.dimensional_chart(params, "trailing_wheel", x=("V", "5 km/h", "150 km/h"), y=("e", -0.1, 0.5),
+                                resolution=20, **kw)
+
+
+@pytest.mark.parametrize("speed_unit, frequency_unit", [("km/h", "Hz"), ("m/s", "rad/s")])
+def test_dimensional_chart_units(speed_unit, frequency_unit):
+    ax = _dimensional(speed_unit=speed_unit, frequency_unit=frequency_unit)
+    assert ax.get_xlabel() == f"$V$ [{speed_unit}]" and ax.get_ylabel() == "$e$ [m]"
+    lo, hi = ax.get_xlim()
+    factor = 3.6 if speed_unit == "km/h" else 1.0
+    assert lo == pytest.approx(5 / 3.6 * factor) and hi == pytest.approx(150 / 3.6 * factor)
+    curves = [b for c in ax.boundaries.values() for b in c]
+    assert max(np.nanmax(b.x) for b in curves) <= hi + 1e-9 and max(np.nanmax(b.x) for b in curves) > 0.5 * hi
+    labels = [t.get_text() for t in ax.texts]
+    assert labels and all(s.endswith(" " + frequency_unit) for s in labels)
+    assert overlapping_texts(ax.figure) == []
+    plt.close(ax.figure)
+
+
+def test_dimensional_chart_is_exported_and_checks_units():
+    from shimmy_sym.plotting.charts import dimensional_chart, unit_options
+    assert ss.dimensional_chart is dimensional_chart
+    with pytest.raises(ValueError, match="speed_unit"):
+        _dimensional(speed_unit="mph")
+    with pytest.raises(ValueError, match="frequency_unit"):
+        _dimensional(frequency_unit="rpm")
+    import argparse
+    assert unit_options(argparse.Namespace(speed_unit="km/h", frequency_unit=None)) == {"speed_unit": "km/h"}
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("number", ["6.2", "6.3", "6.7"])
+def test_gallery_figure_labels_do_not_overlap(number):
+    from book.gallery import FIGURES
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = FIGURES[number]()
+    assert overlapping_texts(res.figure) == [], number
+    plt.close(res.figure)
+
+
+@pytest.mark.slow
+def test_gallery_figures_build_without_warnings(tmp_path):
+    from book.gallery import build
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        results = build(["6.4", "6.8", "6.9", "6.10", "6.20"], tmp_path, quiet=True)
+    assert all(r.checks for r in results)
+    for r in results:
+        assert (tmp_path / f"fig_{r.number.replace('.', '_')}.png").is_file()
