@@ -17,7 +17,7 @@ from book.registry import REGISTRY
 __all__ = ["FIGURES", "GALLERY_ORDER", "build", "write_gallery", "main"]
 
 GALLERY_ORDER = ("6.2", "6.3", "6.4", "6.6", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15",
-                 "6.16", "6.17", "6.18", "6.19", "6.20", "6.21", "5.27", "6.2b", "6.25", "6.26", "6.27", "6.28",
+                 "6.16", "6.17", "6.18", "6.19", "6.20", "6.21", "6.22", "6.23", "5.27", "6.2b", "6.25", "6.26", "6.27", "6.28",
                  "6.29", "6.30")
 """The gallery's order: the linear sections, the two supplements (Fig. 5.27's tyre responses, the low-speed
 detail 6.2b), then Sec. 6.5."""
@@ -27,6 +27,9 @@ if set(GALLERY_ORDER) != set(REGISTRY) or len(GALLERY_ORDER) != len(REGISTRY):
 
 FIGURES = {number: REGISTRY[number] for number in GALLERY_ORDER}
 """Figure number -> figure function, in gallery order."""
+
+DPI = 200
+"""Resolution of the gallery's PNG files (the SVG files are vector graphics)."""
 
 DESCRIPTION = "The chapter's stability figures reproduced from the models (``make figures``)."
 
@@ -60,8 +63,8 @@ def build(numbers=None, out: Path | None = None, quiet=False):
         if out is not None:
             out.mkdir(parents=True, exist_ok=True)
             stem = out / f"fig_{num.replace('.', '_')}"
-            res.figure.savefig(stem.with_suffix(".png"), dpi=110, metadata={"Software": None})
-            res.figure.savefig(stem.with_suffix(".svg"), metadata={"Date": None, "Creator": None})
+            res.figure.savefig(stem.with_suffix(".png"), dpi=DPI, bbox_inches="tight", metadata={"Software": None})
+            res.figure.savefig(stem.with_suffix(".svg"), bbox_inches="tight", metadata={"Date": None, "Creator": None})
         plt.close(res.figure)
         if not quiet:
             bad = sum(not c.ok for c in res.checks)

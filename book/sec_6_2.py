@@ -10,7 +10,7 @@ from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import TW_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.charts import stability_chart
+from shimmy_sym.plotting.charts import chart_legend, stability_chart
 from shimmy_sym.plotting.draw import shade
 from shimmy_sym.stability.tracing import trace, unstable_count
 
@@ -25,12 +25,15 @@ def fig_6_2():
     fig, ax = plt.subplots(figsize=(7, 5))
     levels = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
     # as in the book: the Von Schlippe areas shaded, the approximations as lines
-    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision)", color="0.25", resolution=90,
+    # one colour per damping level (legend), one line style per tyre model; the Von Schlippe areas tinted
+    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision), areas tinted", resolution=90,
                     frequency_labels=False, level_labels=False, **TW_BOX)
-    stability_chart(st, ax=ax, k=levels, shade=False, color="C3", label="straight tangent", **TW_BOX)
-    stability_chart(sp, ax=ax, k=levels, shade=False, color="C0", linestyle=":", frequency_labels=False,
+    stability_chart(st, ax=ax, k=levels, shade=False, linestyle="--", label="straight tangent", n_labels=2,
+                    level_labels=False, **TW_BOX)
+    stability_chart(sp, ax=ax, k=levels, shade=False, linestyle="-.", frequency_labels=False, level_labels=False,
                     label="single point", **TW_BOX)
-    stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color="C2", linestyle="-.", frequency_labels=False,
+    stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color="C3", linestyle=(0, (6, 1.5, 1, 1.5, 1, 1.5)),
+                    frequency_labels=False,
                     label=r"straight tangent, $\underline{k}=0.5$, $\underline{\kappa}^*=0.3$", **TW_BOX)
     # iso path-frequency lines (text under Fig. 6.2): through each (V, e) passes the boundary of one damping
     # level k*; its frequency there is omega_s^2 = a3/a1 (6.22).  H2 is quadratic in k: k* from 3 evaluations.
@@ -47,9 +50,11 @@ def fig_6_2():
     w = np.where(np.isfinite(kstar), np.sqrt(np.clip(a[..., 3] / a[..., 1], 0, None)), np.nan)
     special = 1 / math.sqrt(3 * (1 + 0.5))
     cs = ax.contour(V, e, w, levels=[0.1, 0.2, 0.3, special, 0.7], colors="C1", linewidths=0.6, linestyles="--")
-    ax.clabel(cs, fmt="%.2f", fontsize=6)
-    ax.legend(loc="upper right", fontsize=7)
-    ax.set_title("Fig. 6.2: trailing wheel, $c_\\psi = 0$, levels of $\\underline{k}$")
+    ax.clabel(cs, fmt=lambda v: f"{v:.2f}", fontsize=6)
+    ax.plot([], [], color="C1", lw=0.6, ls="--", label=r"iso path frequency $\underline{\omega}_s$ [-] (6.22)")
+    chart_legend(ax)
+    ax.set_title(r"Fig. 6.2: trailing wheel, $\underline{c}_\psi = 0$, levels of $\underline{k}$; frequencies: "
+                 r"$\underline{\omega}_s$ of the straight tangent")
     checks = []
     sp6 = [b for b in trace(sp, k=0.6, **TW_BOX) if b.kind == "oscillatory"]
     vmax = max((b.x.max() for b in sp6), default=0.0)
@@ -129,15 +134,17 @@ def fig_6_3():
     plt = pyplot()
     st = model("trailing_wheel")
     fig, ax = plt.subplots(figsize=(7, 5))
-    stability_chart(st, ax=ax, k=0, shade=False, color="0.5", frequency_labels=False,
-                    label=r"$\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
-    stability_chart(st, ax=ax, kappa=0.3, k=[0, 0.1, 0.2, 0.25, 0.3], label=r"$\underline{\kappa}^*=0.3$", **TW_BOX)
+    stability_chart(st, ax=ax, k=0, shade=False, color="0.5", linestyle=(0, (1, 1)), frequency_labels=False,
+                    label=r"straight tangent, $\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
+    stability_chart(st, ax=ax, kappa=0.3, k=[0, 0.1, 0.2, 0.25, 0.3],
+                    label=r"straight tangent, $\underline{\kappa}^*=0.3$ (tinted areas, $\underline{\omega}_s$ [-])",
+                    n_labels=2, **TW_BOX)
     vs = model("trailing_wheel", tyre="von_schlippe")
-    stability_chart(vs, ax=ax, k=[0.1, 0.2, 0.3], shade=False, color="C0", linestyle="--", frequency_labels=False,
-                    level_labels=False, label=r"Von Schlippe, $\underline{\kappa}^*=0$", **TW_BOX)
-    ax.plot([5.6], [0.0], "k*", ms=8)
-    ax.annotate("Example: V = 5.6, e = 0", (5.6, 0.0), xytext=(6, -12), textcoords="offset points", fontsize=7)
-    ax.legend(loc="upper right", fontsize=7)
+    stability_chart(vs, ax=ax, k=[0.1, 0.2, 0.3], shade=False, color="C3", linestyle="-.", frequency_labels=False,
+                    level_labels=False, label=r"Von Schlippe, $\underline{\kappa}^*=0$, $\underline{k}$ = 0.1, 0.2, 0.3",
+                    **TW_BOX)
+    ax.plot([5.6], [0.0], "k*", ms=8, ls="none", label=r"Example: $\underline{V}$ = 5.6, $\underline{e}$ = 0")
+    chart_legend(ax)
     ax.set_title(r"Fig. 6.3: tread-width damping $\underline{\kappa}^* = 0.3$, levels of $\underline{k}$")
     checks = _example_checks(st)
     lo = trace(st, x=("V", 1e-4, 20), y=("e", -1, 5), kappa=0.3, k=0.1)

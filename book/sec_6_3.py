@@ -10,7 +10,7 @@ from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.charts import stability_chart
+from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -70,7 +70,8 @@ def fig_6_7():
     omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
     for V, w in zip(speeds, omega):
         ax.plot([V], [0.5], "o", color="C3", ms=4)
-        ax.annotate(f"ω={w:.2f}", (V, 0.5), xytext=(2, -10), textcoords="offset points", fontsize=7, color="C3")
+        ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2, -11), textcoords="offset points",
+                    fontsize=7, color="C3", bbox=dict(fc="white", ec="none", pad=0.3))
     ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
     table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
     checks = []
@@ -91,15 +92,33 @@ def fig_6_7():
 def fig_6_8():
     plt = pyplot()
     yl = model("yaw_lateral")
-    fig, ax = plt.subplots(figsize=(7, 5))
+    # small multiples: the four undamped levels overlaid hide each other's stable speed windows at e ~ 0
+    fig, axs = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, sharey=True)
     box = dict(x=("V", 0.5, 30), y=("e", -1, 6))
-    stability_chart(yl, ax=ax, beta=0.2, c_y=[1, 2, 4, 8], frequency_labels=False, **box)
+    colors = level_colors(4)
+    for ax, cy, col in zip(axs.flat, (1, 2, 4, 8), colors):
+        stability_chart(yl, ax=ax, beta=0.2, c_y=cy, color=col, frequency_labels=False, legend=False, **box)
+        ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9, color=col)
+        ax.axhline(0.0, color="0.4", lw=0.4, ls=(0, (4, 3)))
+        ax.label_outer()
     curves = trace(yl, beta=0.2, c_y=4, **box)
     speeds = crossings(curves, "e", 0.0)
+    ax4 = axs.flat[2]
     for name, V in zip("AB", speeds):
-        ax.plot([V], [0], "ko", ms=4)
-        ax.annotate(name, (V, 0), xytext=(3, 4), textcoords="offset points")
-    ax.set_title(r"Fig. 6.8: no damping, $\beta_{gyr} = 0.2$; A, B at $\underline{e} = 0$, $\underline{c}_y = 4$")
+        ax4.plot([V], [0], "ko", ms=4)
+        ax4.annotate(f"{name}: $\\underline{{V}}$ = {V:.2f}", (V, 0), xytext=(-20 if name == "A" else 4, 6),
+                     textcoords="offset points", fontsize=7, bbox=dict(fc="white", ec="none", pad=0.5))
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    fig.legend([Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=OSCILLATORY_COLOR, alpha=0.6),
+                Patch(color=DIVERGENT_COLOR, alpha=0.35), Line2D([], [], color="0.3", ls="--"),
+                Line2D([], [], color="0.3", ls=":", lw=0.7)],
+               ["unstable: one oscillatory mode", "unstable: two oscillatory modes", "divergent",
+                "divergent boundary", "separates unstable regions only"], loc="lower center", ncol=5, fontsize=7,
+               frameon=False)
+    fig.suptitle(r"Fig. 6.8: no damping, $\beta_{gyr} = 0.2$, one panel per $\underline{c}_y$; "
+                 r"A, B at $\underline{e} = 0$, $\underline{c}_y = 4$ (stable speed window between them)")
+    fig.tight_layout(rect=(0, 0.05, 1, 0.96))
     checks = [quote("point A (mode 1 stabilises)", "V = 9.05", f"{speeds[0]:.3f}", within(speeds[0], 9.05, rel=0.005)),
               quote("point B (mode 2 destabilises)", "V = 11.2", f"{speeds[1]:.3f}", within(speeds[1], 11.2, rel=0.005))]
     roots = yl.eigenvalues(e=0, V=6, beta=0.2, c_y=4)
@@ -117,62 +136,196 @@ def fig_6_8():
 
 
 # ----------------------------------------------------------------------------- 6.9 - 6.16
+# Figs 6.9-6.10: the undamped fifth-order system without gyroscopic coupling, m = 0.5, a = 1, sigma = 3, t = 0.5
+_M, _SA, _T = 0.5, 4.0, 0.5          # m, sigma + a, t
+_CY_M = 2.0                          # c_y/m of Fig. 6.10's example (c_y = 1)
+CASES = {"A": -10.0, "B": -3.0, "C": -1.0, "D": 0.2, "E": 2.0}
+"""Cases A-E of Figs 6.9-6.10 as effective yaw stiffness c*_psi (negative: c*_y/m = -c*_psi, (6.54)); chosen to
+show what the text says of each (A: stable for large e at large c*_y; B: unstable for all e; C: H4 > 0 with
+H2 < 0, stable for e < -t; D: the small stable triangle at small negative e; E: stable for large e)."""
+
+
+def _h2_parabola(e):
+    """(6.47): H2/(m^2 V) = (e + t)(e - a - sigma) + 1/m."""
+    return (e + _T) * (e - _SA) + 1 / _M
+
+
+def _effective_to_model(cstar):
+    """(c_y, c_psi) of the model for an effective yaw stiffness c*_psi, Fig. 6.10's example c_y/m = 2:
+    right of the shifted axis c_psi = c*_psi + c_y/m with c_y = 1; left of it c_psi = 0, c_y = -m c*_psi."""
+    if cstar >= -_CY_M:
+        return 1.0, cstar + _CY_M
+    return -_M * cstar, 0.0
+
+
+def _printed_conditions(cstar, e):
+    """(6.46)-(6.48) with c*_psi = c_psi - c_y/m."""
+    _, cpsi = _effective_to_model(cstar)
+    P = _h2_parabola(e)
+    return (cpsi + e + _T > 0) & (P > 0) & ((e + _T) * cstar * (P - cstar * (_SA - e)) > 0)
+
+
+def _ranges(e, mask):
+    d = np.diff(np.concatenate([[0], mask.astype(int), [0]]))
+    return list(zip(e[np.nonzero(d == 1)[0]], e[np.nonzero(d == -1)[0] - 1]))
+
+
+def _fmt_ranges(r):
+    return ", ".join(f"[{a:.2f}, {b:.2f}]" for a, b in r) or "none"
+
+
+def _case_checks(yl, e):
+    """The text's statements on cases A-E, with the model's verdict along e at each case's stiffnesses."""
+    checks = []
+    stable = {}
+    for name, cstar in CASES.items():
+        cy, cpsi = _effective_to_model(cstar)
+        st = yl.is_stable(e=e, V=3.0, c_y=cy, c_psi=cpsi)
+        pr = _printed_conditions(cstar, e)
+        stable[name] = st
+        agree = float(np.mean(st == pr))
+        checks.append(quote(f"case {name} (c*_psi = {cstar:g}): model vs (6.46)-(6.48) along e",
+                            "the printed conditions", f"{agree:.2%} of {e.size} points agree; stable e: "
+                            + _fmt_ranges(_ranges(e, st)), agree > 0.998,
+                            "disagreements only at the grid point next to a boundary"))
+    r = {n: _ranges(e, s) for n, s in stable.items()}
+    checks.append(quote("case A (large effective lateral stiffness)", "stability in a large range of e (cf. (6.50))",
+                        _fmt_ranges(r["A"]), any(b - a > 1.0 and a > _SA for a, b in r["A"])))
+    checks.append(quote("case B", "instability for all values of e", _fmt_ranges(r["B"]), not r["B"]))
+    P = _h2_parabola(e)
+    cstar = CASES["C"]
+    h4 = (e + _T) * cstar * (P - cstar * (_SA - e)) > 0
+    both = _ranges(e, h4 & (P < 0))
+    checks.append(quote("case C", "a range of e with H4 > 0 but H2 < 0 (unstable); stable at larger negative e "
+                        "(e + t < 0, a5 > 0)", f"H4 > 0, H2 < 0 for e in {_fmt_ranges(both)}; stable e: "
+                        + _fmt_ranges(r["C"]), bool(both) and all(b < -_T + 1e-9 for _, b in r["C"]) and bool(r["C"])))
+    tri = [(a, b) for a, b in r["D"] if -_T <= a and b < 0]
+    checks.append(quote("case D", "small negative e: inside the small stable triangle (c*_psi > 0, e + t > 0, "
+                        "H2/(m^2 V) > c*_psi (sigma + a - e))", _fmt_ranges(r["D"]), bool(tri)))
+    checks.append(quote("cases D and E", "stability for large values of e",
+                        f"D: {_fmt_ranges(r['D'])}; E: {_fmt_ranges(r['E'])}",
+                        all(any(a > 3.0 and b >= e[-1] - 1e-9 for a, b in r[n]) for n in "DE")))
+    return checks
+
+
 @figure("6.9")
 def fig_6_9():
     plt = pyplot()
     yl = model("yaw_lateral")
-    e = np.linspace(-2, 6, 400)
+    e = np.linspace(-3, 7, 1001)
     V = 3.0
     H = yl.hurwitz(e=e, V=V)
-    parabola = H[:, 1] / (0.5 ** 2 * V)  # (6.47): H2 / (m^2 V), from the derived model
-    fig, ax = plt.subplots(figsize=(7, 5))
-    ax.plot(e, parabola, "k", label=r"$H_2/(\underline{m}^2\underline{V})$ (model)")
-    checks = []
-    for cstar, style in ((0.5, "C0"), (2.0, "C1"), (-1.0, "C2")):
-        line = cstar * (4 - e)  # H4 = 0 where H2/(m^2 V) = c*(sigma + a - e), (6.48)
-        ax.plot(e, line, color=style, lw=0.8, label=f"$c^* = {cstar:g}$: line through $(\\sigma+a, 0)$")
+    parabola = H[:, 1] / (_M ** 2 * V)  # (6.47): H2 / (m^2 V), from the derived model
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    ax.plot(e, parabola, "k", lw=1.6, label=r"$\underline{H}_2/(\underline{m}^2\underline{V})$ (6.47), from the model")
+    checks = [quote("parabola (6.47) vs the model's H2/(m^2 V)", "(e + t)(e - a - sigma) + 1/m",
+                    f"max difference {np.max(np.abs(parabola - _h2_parabola(e))):.1e}",
+                    bool(np.max(np.abs(parabola - _h2_parabola(e))) < 1e-9))]
+    colors = level_colors(len(CASES))
+    for (name, cstar), col in zip(CASES.items(), colors):
+        line = cstar * (_SA - e)   # H4 = 0 where H2/(m^2 V) = c*_psi (sigma + a - e), (6.48)
+        slope = (rf"$\underline{{c}}^*_\psi$ = {cstar:g}" if cstar > 0 else
+                 rf"$\underline{{c}}^*_y/\underline{{m}}$ = {-cstar:g}")
+        st = _printed_conditions(cstar, e)
+        ax.plot(e, line, color=col, lw=0.8, label=f"{name}: line from $(\\underline{{\\sigma}}+\\underline{{a}}, 0)$, "
+                f"slope {slope}; thick: stable $\\underline{{e}}$")
+        ax.plot(e, np.where(st, line, np.nan), color=col, lw=3.0, alpha=0.8, solid_capstyle="butt")
         # intersections are the zeros of H4 computed by the model with c_psi - c_y/m = c*
-        cy = 1.0
-        cpsi = cstar + cy / 0.5
-        roots = np.roots([1, -3.5 + cstar, -2 + 2 - 4 * cstar])  # (e+t)(e-4) + 2 = c*(4 - e)
+        cy, cpsi = _effective_to_model(cstar)
+        roots = np.roots([1, -(_SA - _T) + cstar, -_SA * _T + 1 / _M - _SA * cstar])
         roots = np.sort(roots[np.isreal(roots)].real)
         H4 = yl.hurwitz(e=roots, V=V, c_y=cy, c_psi=cpsi)[:, 3] if len(roots) else np.array([])
         scale = np.abs(yl.coefficients(e=roots, V=V, c_y=cy, c_psi=cpsi)).max(axis=-1) ** 4 if len(roots) else 1
         for r in roots:
-            ax.plot([r], [cstar * (4 - r)], "o", color=style, ms=4)
-        checks.append(quote(f"parabola x line, c* = {cstar:g}: H4 of the model there", "0 (6.48)",
+            ax.plot([r], [cstar * (_SA - r)], "o", color=col, ms=4)
+        checks.append(quote(f"case {name}: parabola x line, c* = {cstar:g}: H4 of the model there", "0 (6.48)",
                             f"max |H4|/scale = {np.max(np.abs(H4) / scale) if len(roots) else 0:.1e}",
                             bool(np.all(np.abs(H4) / scale < 1e-12))))
+        # the case letter at the line's end inside the box
+        xe = -2.6 if cstar > 0 else min(6.6, _SA + 22 / abs(cstar))
+        ax.annotate(name, (xe, cstar * (_SA - xe)), xytext=(0, 5), textcoords="offset points", fontsize=10,
+                    color=col, fontweight="bold", ha="center")
+    checks += _case_checks(yl, e)
     ax.axhline(0, color="0.6", lw=0.5)
-    for v, lab in ((-0.5, "-t"), (4.0, r"$\sigma+a$")):
+    for v, lab in ((-_T, r"$-\underline{t}$"), (_SA, r"$\underline{\sigma}+\underline{a}$")):
         ax.axvline(v, color="0.6", lw=0.5, ls=":")
-        ax.annotate(lab, (v, ax.get_ylim()[0]), fontsize=7)
-    ax.set_ylim(-6, 10)
+        ax.annotate(lab, (v, -7.6), xytext=(2, 0), textcoords="offset points", fontsize=8)
+    ax.set_xlim(-3, 7)
+    ax.set_ylim(-8, 25)
     ax.set_xlabel(r"$\underline{e}$ [-]")
-    ax.legend(fontsize=7)
-    ax.set_title("Fig. 6.9: construction of the H4 = 0 points, (6.46)-(6.48)")
+    ax.set_ylabel(r"$\underline{H}_2/(\underline{m}^2\underline{V})$ and $\underline{c}^*_\psi(\underline{\sigma}+"
+                  r"\underline{a}-\underline{e})$ [-]")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    ax.set_title(r"Fig. 6.9: construction of the $\underline{H}_4 = 0$ points, (6.46)-(6.48); "
+                 r"$\underline{m}$ = 0.5, cases A-E", fontsize=9)
     return FigureResult(
         "6.9", "Hurwitz parabola construction",
         "Establishing the ranges of stability using the conditions (6.46-48) which hold for the fifth-order system "
         "without damping and gyroscopic coupling. The cases A-E correspond to those indicated in the stability "
         "diagram of Fig.6.10.",
-        fig, "(6.43), no damping, beta_gyr = 0; the parabola is H2/(m^2 V) evaluated from the derived model at V = 3 "
-        "(V drops out); lines of slope -c* through (sigma + a, 0).",
-        "c* values 0.5, 2, -1 chosen to show intersections on both sides.", checks)
+        fig, "(6.43), no damping, beta_gyr = 0, m = 0.5; the parabola is H2/(m^2 V) evaluated from the derived model "
+        "at V = 3 (V drops out); lines from (sigma + a, 0) with slope c*_psi (c*_psi > 0, cases D, E) and "
+        "c*_y/m (cases A-C); thick: the e-ranges where (6.46)-(6.48) all hold (Fig. 6.10's c_y/m = 2 for a5).",
+        "Case stiffnesses chosen to show what the text says of each: c*_psi = " +
+        ", ".join(f"{n}: {c:g}" for n, c in CASES.items()) + " (negative: c*_y/m = -c*_psi).", checks)
 
 
 @figure("6.10")
 def fig_6_10():
     plt = pyplot()
     yl = model("yaw_lateral")
-    fig, ax = plt.subplots(figsize=(7, 5))
-    cy = 1.0  # c_y/m = 2 as in the caption's example
+    fig, ax = plt.subplots(figsize=(8.5, 5.5))
+    cs = np.linspace(-12, 6, 361)
+    e = np.linspace(-3, 7, 401)
+    C, E = np.meshgrid(cs, e)
+    CY = np.where(C >= -_CY_M, 1.0, -_M * C)
+    CP = np.where(C >= -_CY_M, C + _CY_M, 0.0)
+    st = yl.is_stable(e=E, V=3.0, c_y=CY, c_psi=CP)
+    div = yl.unstable_modes(e=E, V=3.0, c_y=CY, c_psi=CP)[1] > 0
+    ax.contourf(C, E, (~st & ~div).astype(float), levels=[0.5, 1.5], colors=[OSCILLATORY_COLOR], alpha=0.35)
+    ax.contourf(C, E, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
+    # the boundaries of (6.46)-(6.48)
+    P = _h2_parabola(e)
+    r2 = np.sort(np.roots([1, -(_SA - _T), -_SA * _T + 1 / _M]).real)
+    for r in r2:
+        ax.axhline(r, color="C0", lw=1.0)
+    ax.plot([], [], color="C0", lw=1.0, label=r"$\underline{H}_2 = 0$ (6.47)")
+    ax.axhline(-_T, color="C1", lw=1.0, label=r"$\underline{e} + \underline{t} = 0$ (factor of $\underline{H}_4$)")
+    ax.axvline(0.0, color="C2", lw=1.0, label=r"$\underline{c}^*_\psi = 0$ (factor of $\underline{H}_4$)")
+    with np.errstate(divide="ignore", invalid="ignore"):
+        cline = np.where(np.abs(_SA - e) > 1e-9, P / (_SA - e), np.nan)
+    cline = np.where(np.abs(cline) < 40, cline, np.nan)
+    ax.plot(cline, e, color="C4", lw=1.0, label=r"$\underline{H}_2/(\underline{m}^2\underline{V}) = \underline{c}^*_\psi"
+            r"(\underline{\sigma}+\underline{a}-\underline{e})$ (6.48)")
+    ca = cs[cs >= -_CY_M]
+    ax.plot(ca, -_T - (ca + _CY_M), color="k", ls="--", lw=1.0,
+            label=r"$\underline{a}_5 = 0$ (6.46): $\underline{e} = -(\underline{c}_\psi + \underline{t})$")
+    ax.plot([cs[0], -_CY_M], [-_T, -_T], color="k", ls="--", lw=1.0)
+    ax.axvline(-_CY_M, color="0.3", lw=0.8, ls=(0, (1, 2)))
+    ax.annotate(r"shifted axis $\underline{c}_\psi = 0$" "\n" r"($\underline{c}_y/\underline{m} = 2$);" "\n"
+                r"left: $\underline{c}^*_y = \underline{c}_y$", (-_CY_M, 5.2), xytext=(-4, 0),
+                textcoords="offset points", ha="right", fontsize=7, bbox=dict(fc="white", ec="none", pad=0.5))
+    for name, cstar in CASES.items():
+        ax.axvline(cstar, color="0.2", lw=0.5, ls=(0, (4, 3)))
+        ax.annotate(name, (cstar, 6.4), xytext=(3, 0), textcoords="offset points", fontsize=10, fontweight="bold")
+    top = ax.secondary_xaxis("top", functions=(lambda c: c + _CY_M, lambda c: c - _CY_M))
+    top.set_xticks([0, 2, 4, 6, 8])   # c_psi >= 0 only: left of the shifted axis c_psi = 0
+    top.set_xlabel(r"$\underline{c}_\psi = \underline{c}^*_\psi + \underline{c}_y/\underline{m}$ [-] "
+                   r"(right of the shifted axis)")
+    ax.set_xlim(cs[0], cs[-1])
+    ax.set_ylim(e[0], e[-1])
+    ax.set_xlabel(r"$\leftarrow$ $\underline{c}^*_y/\underline{m} = -\underline{c}^*_\psi$ [-]      |      "
+                  r"$\underline{c}^*_\psi = \underline{c}_\psi - \underline{c}_y/\underline{m}$ [-] (6.54) $\rightarrow$")
+    ax.set_ylabel(r"$\underline{e}$ [-]")
+    from matplotlib.patches import Patch
+    h, lab = ax.get_legend_handles_labels()
+    h += [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35)]
+    lab += ["unstable (oscillatory), model", "divergent, model"]
+    ax.legend(h, lab, fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+    ax.set_title(r"Fig. 6.10: effective stiffnesses, no damping, no gyro; $\underline{c}_y/\underline{m} = 2$, "
+                 r"$\underline{m} = 0.5$", fontsize=9)
+    cy = 1.0
     box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
-    stability_chart(yl, ax=ax, c_y=cy, V=3.0, frequency_labels=False, **box)
-    top = ax.secondary_xaxis("top", functions=(lambda c: c - cy / 0.5, lambda c: c + cy / 0.5))
-    top.set_xlabel(r"effective yaw stiffness $\underline{c}_\psi^* = \underline{c}_\psi - \underline{c}_y/\underline{m}$ (6.54)")
-    ax.axvline(cy / 0.5, color="C0", lw=0.6, ls=":")
-    ax.set_title(r"Fig. 6.10: no damping, no gyro, $\underline{c}_y/\underline{m} = 2$", pad=28)
     c1 = trace(yl, c_y=cy, V=3.0, **box)
     c2 = trace(yl, c_y=cy, V=12.0, **box)
     same = len(c1) == len(c2) and all(np.allclose(np.sort(a.crossings("c_psi", 1.0)), np.sort(b.crossings("c_psi", 1.0)))
@@ -182,15 +335,27 @@ def fig_6_10():
     vertical = crossings(c1, "e", 2.0)
     checks.append(quote("H4 factor c* = c_psi - c_y/m: a boundary at c_psi = c_y/m", "c_psi = 2",
                         ", ".join(f"{v:.6f}" for v in vertical), bool(np.any(np.abs(vertical - 2.0) < 1e-9))))
-    div = [b for b in c1 if b.kind == "divergent"]
-    ok = len(div) == 1 and np.allclose(div[0].y, -(div[0].x + 0.5), atol=1e-9)
+    dv = [b for b in c1 if b.kind == "divergent"]
+    ok = len(dv) == 1 and np.allclose(dv[0].y, -(dv[0].x + 0.5), atol=1e-9)
     checks.append(quote("divergent boundary (6.46)", "e = -(c_psi + t)", "traced line e + c_psi + 0.5 = 0", ok))
+    printed = np.array([_printed_conditions(c, e) for c in cs]).T
+    agree = float(np.mean(printed == st))
+    checks.append(quote("Fig. 6.10 plane: model verdict vs (6.46)-(6.48)", "the printed conditions",
+                        f"{agree:.2%} of {st.size} grid points agree", agree > 0.998,
+                        "disagreements only at grid points next to a boundary"))
+    tri = st & (C > 0) & (E > -_T) & (E < 0)
+    checks.append(quote("the small stable triangle (case D)", "c*_psi > 0, -t < e < 0",
+                        f"{int(tri.sum())} stable grid points, c*_psi up to {C[tri].max():.2f}" if tri.any() else "none",
+                        bool(tri.any())))
     return FigureResult(
         "6.10", "Effective-stiffness stability diagram",
         "Basic stability diagram according to conditions (6.46-48) for the fifth-order system without damping and "
-        "gyroscopic coupling. The diagram hold in general, the case with c_y/m = 2 is an example, note: m = 0.5.",
-        fig, "(6.43), no damping, beta_gyr = 0, c_y = 1 (c_y/m = 2); abscissa c_psi, top axis c_psi* of (6.54).",
-        "Drawn for c_psi >= 0 (the text's extension to c_y* left of the shifted axis is not drawn).", checks)
+        "gyroscopic coupling. The cases A-E correspond to those indicated in the stability diagram of Fig.6.9. "
+        "The diagram hold in general, the case with c_y/m = 2 is an example, note: m = 0.5.",
+        fig, "(6.43), no damping, beta_gyr = 0, m = 0.5; abscissa c*_psi (6.54) to the right, c*_y/m = -c*_psi to the "
+        "left; for a5 the example c_y/m = 2: right of the shifted axis c_y = 1, c_psi = c*_psi + 2, left of it "
+        "c_psi = 0, c_y = m c*_y/m. Shading: the model's verdict (V = 3); lines: the printed conditions.",
+        "Cases A-E at the c*_psi of Fig. 6.9 (chosen).", checks)
 
 
 def _cpsi_figure(number, beta, damping, title, caption):

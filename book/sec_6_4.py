@@ -7,13 +7,13 @@ import math
 import numpy as np
 
 from book.checks import quote
-from book.common import FigureResult, pyplot
+from book.common import FigureResult, pyplot, within
 from book.registry import figure
 from book.sec_6_3 import points_a_b
 from book.settings import F_E
 from shimmy_sym.numeric import model
 
-__all__ = ["fig_6_20", "fig_6_21", "fig_tyre_responses"]
+__all__ = ["fig_6_20", "fig_6_21", "fig_6_22", "fig_6_23", "fig_tyre_responses"]
 
 
 @figure("6.20")
@@ -182,3 +182,127 @@ def fig_tyre_responses():
         "about its centre, against wavelength: amplitude, phase and Nyquist form.", fig,
         "a = 1, sigma = 3, t = 0.5; shimmy_sym.energy.tyre_response (Von Schlippe and exact string normalised to "
         "C_Falpha and t).", "Wavelength range 3-300 a chosen.", checks)
+
+
+# ----------------------------------------------------------------------------- 6.22 - 6.23
+PHASOR_CASE = dict(e=0.0, beta=0.2, c_y=4.0)
+"""The system of Fig. 6.8 at points A and B (c_y = 4 chosen there: its boundary passes V = 9.05 at e = 0)."""
+PHASOR_SPEEDS = (6.0, 7.0, 8.0, 9.0, 10.0, 11.0, 12.0, 13.0, 14.0)
+
+
+def _phasor(V, mode):
+    """Mode ``mode`` (1: lower frequency) of Fig. 6.8's system at speed V: phasor, circle, root, wavelength."""
+    from shimmy_sym.energy import mode_phasors
+    md = sorted(mode_phasors(model("yaw_lateral"), V=V, **PHASOR_CASE), key=lambda m: m["root"].imag)[mode - 1]
+    x, y = md["eta"] * math.cos(md["xi"]), md["eta"] * math.sin(md["xi"])
+    xc, yc, r = md["circle"]
+    return dict(x=x, y=y, xc=xc, yc=yc, r=r, gap=math.hypot(x - xc, y - yc) / r - 1.0, root=md["root"],
+                wavelength=md["wavelength"], inside=md["inside"], eta=md["eta"], xi=md["xi"])
+
+
+def _circle_crossing(mode, lo=6.0, hi=14.0):
+    """Speed where the phasor of ``mode`` crosses its zero-energy circle (bisection on distance/radius - 1)."""
+    g_lo = _phasor(lo, mode)["gap"]
+    for _ in range(60):
+        mid = 0.5 * (lo + hi)
+        g = _phasor(mid, mode)["gap"]
+        if (g > 0) == (g_lo > 0):
+            lo, g_lo = mid, g
+        else:
+            hi = mid
+    return 0.5 * (lo + hi)
+
+
+def _phasor_figure(number, mode, name, V_text):
+    from shimmy_sym.plotting.charts import level_colors
+    plt = pyplot()
+    Vx = _circle_crossing(mode)
+    speeds = sorted(set(PHASOR_SPEEDS) | {round(Vx, 2)})
+    pts = [_phasor(V, mode) for V in speeds]
+    colors = level_colors(len(speeds))
+    fig, ax = plt.subplots(figsize=(8, 6))
+    xs, ys = np.array([p["x"] for p in pts]), np.array([p["y"] for p in pts])
+    span = max(np.ptp(xs), np.ptp(ys), 0.05)
+    for V, p, col in zip(speeds, pts, colors):
+        # the circle segment near the phasor end point (the circle of this speed's wavelength)
+        phi0 = math.atan2(p["y"] - p["yc"], p["x"] - p["xc"])
+        dphi = 1.6 * span / p["r"]
+        phi = np.linspace(phi0 - dphi, phi0 + dphi, 200)
+        crossing = abs(V - round(Vx, 2)) < 1e-9
+        ax.plot(p["xc"] + p["r"] * np.cos(phi), p["yc"] + p["r"] * np.sin(phi), color=col,
+                lw=1.8 if crossing else 0.9,
+                label=(rf"$\underline{{V}}$ = {V:g}: $\lambda$ = {p['wavelength']:.1f} $a$, "
+                       rf"$\underline{{s}}$ = {p['root'].real:+.3f} {p['root'].imag:+.3f}$i$"
+                       + (f"  ({name})" if crossing else "")))
+        ax.plot([p["x"]], [p["y"]], "o", color=col, ms=6 if crossing else 4,
+                mec="k" if crossing else col)
+    ax.plot(xs, ys, color="0.5", lw=0.6, ls=":", zorder=0)
+    pc = pts[speeds.index(round(Vx, 2))]
+    ax.annotate(f"{name}: $\\underline{{V}}$ = {Vx:.2f}", (pc["x"], pc["y"]), xytext=(12, -14),
+                textcoords="offset points", fontsize=8, arrowprops=dict(arrowstyle="-", lw=0.5))
+    pad = 0.6 * span
+    ax.set_xlim(xs.min() - pad, xs.max() + pad)
+    ax.set_ylim(ys.min() - pad, ys.max() + pad)
+    ax.set_aspect("equal", adjustable="datalim")
+    ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
+    ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
+    inside_side = "inside" if pts[0]["inside"] else "outside"
+    ax.set_title(f"Fig. {number}: mode {mode} phasor end points and circle segments, "
+                 rf"$\underline{{V}}$ = 6 ... 14 ({inside_side} at $\underline{{V}}$ = 6)", fontsize=9)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False,
+              title="circle centre side = energy inflow (inside: unstable)", title_fontsize=7)
+    checks = [quote(f"mode {mode} crosses its zero-energy circle", f"V = {V_text}", f"V = {Vx:.3f}",
+                    within(Vx, V_text, abs_=0.05 if V_text == 11.2 else 0.005), "bisection on |phasor - centre|/radius")]
+    re_at = _phasor(Vx, mode)["root"].real
+    checks.append(quote(f"mode {mode} at the crossing", "on the stability boundary (point " + name + " of Fig. 6.8)",
+                        f"Re s = {re_at:.1e}", abs(re_at) < 1e-6))
+    before, after = _phasor(6.0, mode), _phasor(14.0, mode)
+    want = ("inside", "outside") if mode == 1 else ("outside", "inside")
+    got = tuple("inside" if p["inside"] else "outside" for p in (before, after))
+    checks.append(quote(f"mode {mode}: V = 6 -> V = 14", " -> ".join(want) + " the circle", " -> ".join(got),
+                        got == want))
+    w6 = before["root"].imag
+    text_w, text_l = (0.66, 57) if mode == 1 else (2.99, 12.6)
+    checks.append(quote(f"mode {mode} at V = 6: frequency and wavelength", f"omega = {text_w}, lambda = {text_l} a",
+                        f"omega = {w6:.3f}, lambda = {before['wavelength']:.2f} a",
+                        within(w6, text_w, abs_=0.005) and within(before["wavelength"], text_l,
+                                                                  abs_=0.6 if mode == 1 else 0.05),
+                        "the text rounds lambda (57.5 a printed as 57a)" if mode == 1 else ""))
+    if mode == 1:
+        xi = [math.degrees(p["xi"]) for p in (before, after)]
+        checks.append(quote("mode 1 shape", "small ybar/(a psi); ybar slightly lags psi, a lead at higher speeds",
+                            f"eta = {before['eta']:.3f} ... {after['eta']:.3f}; phase {xi[0]:+.1f} deg (V = 6) -> "
+                            f"{xi[1]:+.1f} deg (V = 14)", after["eta"] < 0.5 and xi[0] < 0 < xi[1]))
+    else:
+        xi = math.degrees(before["xi"])
+        checks.append(quote("mode 2 shape", "ybar relatively large and lagging behind psi",
+                            f"eta = {before['eta']:.2f} ... {after['eta']:.2f}; phase {xi:+.1f} deg",
+                            after["eta"] > 1.0 and xi < 0))
+    return fig, checks, Vx
+
+
+@figure("6.22")
+def fig_6_22():
+    fig, checks, Vx = _phasor_figure("6.22", 1, "A", 9.05)
+    return FigureResult(
+        "6.22", "Phasors of mode 1 along speed (point A)",
+        "System of Fig. 6.8 with gyrocopic coupling making stability speed dependent. Circle segments and phasors "
+        "of mode shapes of mode 1 for a series of speed values covering the range in which points A and B of "
+        "Fig. 6.8 are located. At increasing speed the phasor crosses the circle at V = 9.05 into the stable "
+        "domain.", fig,
+        "(6.43) with beta_gyr = 0.2, c_y = 4, e = f = 0, c_psi = 0, no damping (Fig. 6.8); straight tangent "
+        "circles (ss.zero_energy_circle via ss.mode_phasors) of each speed's wavelength; V = 6 ... 14 and the "
+        f"crossing speed {Vx:.2f} (thick).",
+        "c_y = 4 as in Fig. 6.8; the speed series is chosen.", checks)
+
+
+@figure("6.23")
+def fig_6_23():
+    fig, checks, Vx = _phasor_figure("6.23", 2, "B", 11.2)
+    return FigureResult(
+        "6.23", "Phasors of mode 2 along speed (point B)",
+        "Circles and phasors of mode shapes of mode 2 for same series of speed values as in Fig.6.22. At "
+        "increasing speed the phasor crosses the circle at V = 11.2 towards its inside which means: entering "
+        "the unstable domain.", fig,
+        "As Fig. 6.22, mode 2 (the higher frequency); V = 6 ... 14 and the crossing speed "
+        f"{Vx:.2f} (thick).", "As Fig. 6.22.", checks)
