@@ -60,9 +60,11 @@ def fig_6_2():
     vmax = max((b.x.max() for b in sp6), default=0.0)
     checks.append(quote("single point, k = 0.6: unstable area", "vanishes all together",
                         f"{len(sp6)} oscillatory boundary, area up to V = {vmax:.2f}", len(sp6) == 0,
-                        "not reproduced: with a = 0, sigma = 4, kappa* = 0 (text under (6.13)) the area shrinks "
-                        "to the V -> 0 sliver -t < e < 0 of (6.21) only at k = 0.66 (V < 0.4)",
+                        "not reproduced with kappa* = 0 (text under (6.13): a = 0, sigma = 4): the area shrinks "
+                        "to the V -> 0 sliver -t < e < 0 of (6.21) only at k = 0.66 (V < 0.4); with kappa* >= about "
+                        "0.075 it does vanish (next row): the statement holds conditionally",
                         known_disagreement=True))
+    checks.append(_single_point_kappa_range(sp))
     st6 = [b for b in trace(st, k=0.6, **TW_BOX) if b.kind == "oscillatory"]
     checks.append(quote("straight tangent, k = 0.6", "still unstable ('on the safe side')",
                         f"{len(st6)} oscillatory boundaries", len(st6) > 0))
@@ -88,6 +90,29 @@ def fig_6_2():
         "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6); Von Schlippe with the normalised "
         "force law (C_Falpha, t = 0.5 as the approximations).",
         checks)
+
+
+def _single_point_kappa_range(sp):
+    """For which tread-width damping kappa* the single point's unstable area at k = 0.6 vanishes (in the box)."""
+    V, e = np.meshgrid(np.linspace(0.05, 20, 240), np.linspace(-1, 5, 240))
+
+    def area(kap):
+        pairs, real = sp.unstable_modes(V=V, e=e, k=0.6, kappa=kap)
+        return float(np.mean((pairs > 0) & (real == 0)))
+
+    lo, hi = 0.0, 1.0          # area(lo) > 0 = area(hi)
+    for _ in range(16):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (mid, hi) if area(mid) > 0 else (lo, mid)
+    above = [b for b in trace(sp, k=0.6, kappa=hi + 0.005, **TW_BOX) if b.kind == "oscillatory"]
+    below = [b for b in trace(sp, k=0.6, kappa=max(lo - 0.005, 0.0), **TW_BOX) if b.kind == "oscillatory"]
+    return quote("single point, k = 0.6: for which kappa* the unstable area vanishes",
+                 "vanishes all together (kappa* not stated for this sentence)",
+                 f"vanishes for kappa* >= {hi:.3f} (traced at {hi + 0.005:.3f}: {len(above)} oscillatory boundaries); "
+                 f"remains for 0 <= kappa* < {hi:.3f} (at {max(lo - 0.005, 0):.3f}: {len(below)}; at 0: area up to "
+                 "V = 3.3)", not above and bool(below),
+                 "the statement holds with some tread-width damping: the Example's kappa* = 0.125 and 0.3 both give "
+                 "no unstable area; without it (kappa* = 0, the text under (6.13)) a small area remains (finding above)")
 
 
 VS_GRID = dict(V=np.linspace(0.05, 20, 100)[None, :], e=np.linspace(-1, 5, 100)[:, None])
@@ -168,7 +193,14 @@ def fig_6_3():
         "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
         "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "
         "the tangent model) is " + ", ".join(found) + ": at these light damping levels kappa* = 0.3 does not "
-        "improve the tangent model (at k = 0.5 it does, Fig. 6.2).", checks)
+        "improve the tangent model (at k = 0.5 it does, Fig. 6.2).", checks,
+        notes="**Note on the Example's tread-width damping.** The Example after Fig. 6.4 lists the parameters as "
+        "\"$a = a_0 = 0.14$ m, $\\underline{t} = 0.5, \\underline{\\sigma} = 3, \\underline{e} = 0$, $I = 5.4$ "
+        "kgm$^2$, $C_{F\\alpha} = 70000$ N/rad, $\\underline{\\kappa}^* = 0.25 \\, \\underline{t} = 0.125$.\" "
+        "while its last sentence reads \"This would be the case at the boundary of stability where "
+        "$\\underline{k}\\approx 0.25$ with $\\underline{\\kappa}^*=0.3$.\" The two values differ; the checks "
+        "here (and the tests) use 0.3, the value of the sentence that quotes the result (k ~ 0.25, omega_s ~ 0.12, "
+        "read from Fig. 6.3, whose curves are drawn for kappa* = 0.3).")
 
 
 def _boundary_damping(st, V, e, **fixed):
@@ -245,7 +277,7 @@ def fig_6_2_low_speed():
         ax.set_ylim(-1, 5)
         ax.set_xlabel(r"$\underline{V}$ [-]")
         ax.set_ylabel(r"$\underline{e}$ [-]")
-        ax.set_title(f"exact string, k = {k:g} (grey: unstable)", fontsize=9)
+        ax.set_title(rf"exact string, $\underline{{k}}$ = {k:g} (grey: unstable)", fontsize=9)
         V = np.linspace(0.1, 2.0, 4000)
         stable = {name: unstable_count(m, V=V, e=3.0, k=k) == 0 for name, m in (("exact", ex), ("VS", vs), ("tangent", st))}
         windows = {n: int(np.sum(np.diff(s.astype(int)) == 1) + int(s[0])) for n, s in stable.items()}
@@ -263,7 +295,8 @@ def fig_6_2_low_speed():
                                 windows["exact"] < 5))
             checks.append(quote("D-subdivision crossings vs root counts along e = 3", "the same speeds",
                                 f"{len(cr)} traced, {len(ch)} count changes", ok))
-    fig.suptitle("Low speed (V < 2): exact stretched string, unstable areas and D-subdivision boundaries")
+    fig.suptitle(r"Fig. 6.2b: low speed ($\underline{V}$ < 2): exact stretched string, unstable areas and "
+                 "D-subdivision boundaries")
     fig.tight_layout()
     return FigureResult(
         "6.2b", "Low-speed detail of Fig. 6.2 with the exact string",

@@ -22,7 +22,8 @@ __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "
 def fig_6_6():
     plt = pyplot()
     yl = model("yaw_lateral")
-    fig, (ax, inset) = plt.subplots(1, 2, figsize=(11, 4.5), gridspec_kw=dict(width_ratios=[2, 1]))
+    fig, (ax, inset) = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw=dict(width_ratios=[2, 1]),
+                                    layout="constrained")
     stability_chart(yl, ax=ax, c_y=[1, 2, 4, 8], **TABLE_DAMPING, **YL_BOX)
     ax.set_title(r"Fig. 6.6: lateral compliance, $\beta_{gyr} = 0$, levels of $\underline{c}_y$"
                  "\n" r"damped: $\underline{k} = 0.25$, $\underline{\kappa}^* = 1$")
@@ -70,7 +71,8 @@ def fig_6_7():
     omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
     for V, w in zip(speeds, omega):
         ax.plot([V], [0.5], "o", color="C3", ms=4)
-        ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2, -11), textcoords="offset points",
+        ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2 if V < 25 else -40, -11),
+                    textcoords="offset points",
                     fontsize=7, color="C3", bbox=dict(fc="white", ec="none", pad=0.3))
     ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
     table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
@@ -78,6 +80,7 @@ def fig_6_7():
     for (Vp, wp), V, w in zip(table, speeds, omega):
         checks.append(quote("Table 6.1 boundary speed / frequency at e = 0.5, c_y = 2", f"V = {Vp}, omega = {wp}",
                             f"V = {V:.3f}, omega = {w:.3f}", within(V, Vp, rel=0.02) and within(w, wp, rel=0.01)))
+    checks += _table_6_1_shapes(yl, speeds)
     return FigureResult(
         "6.7", "Yaw and lateral compliance with gyroscopic coupling",
         "Influence of lateral (camber) suspension compliance with gyroscopic coupling. Steer stiffness is equal to "
@@ -86,6 +89,41 @@ def fig_6_7():
         fig, "(6.43) with beta_gyr = 0.2, c_psi = 0, f = 0, k = 0.25, kappa* = 1.0, c_y = 1, 2, 4, 8.",
         "Damping not printed: k = 0.25, kappa* = 1.0 reproduces all of Table 6.1 (ERRATA.md: with the printed "
         "a3 no damping does).", checks)
+
+
+TABLE_6_1 = [  # V, omega, lambda, 1/lambda, |ybar/(a psi)| as printed
+    (1.24, 0.50, 15.5, 0.065, 0.45), (4.45, 0.84, 33.3, 0.030, 0.14), (9.60, 2.40, 25.2, 0.040, 2.51),
+    (28.50, 4.50, 39.8, 0.025, 1.64)]
+PHASE_TOLERANCE = 15.0
+"""Degrees within which a phase agrees with the text's 'about 135 deg' / 'about 90 deg'."""
+
+
+def _table_6_1_shapes(yl, speeds):
+    """Table 6.1's other columns at the model's boundary speeds: wavelength, path frequency, amplitude ratio and
+    the phase of ybar behind psi (the text: 'about 135 deg' for the two lower speeds, 'about 90 deg' above)."""
+    checks = []
+    for row, V in zip(TABLE_6_1, speeds):
+        Vp, wp, lp, ip, rp = row
+        shapes = [m for m in yl.mode_shapes(V=V, e=0.5, beta=0.2, c_y=2, **TABLE_DAMPING) if m["root"].imag > 1e-9]
+        mode = min(shapes, key=lambda m: abs(m["root"].real))      # the mode on the boundary
+        w = mode["root"].imag
+        lam = 2 * math.pi * V / w
+        ratio = mode["shape"]["ybar"] / mode["shape"]["psi"]
+        lag = -math.degrees(np.angle(ratio))
+        checks.append(quote(f"Table 6.1 at V = {Vp}: lambda, 1/lambda, |ybar/(a psi)|",
+                            f"{lp}, {ip}, {rp}", f"{lam:.2f}, {1 / lam:.4f}, {abs(ratio):.3f}",
+                            within(lam, lp, rel=0.02) and within(1 / lam, ip, abs_=0.0015)
+                            and within(abs(ratio), rp, abs_=0.01),
+                            "lambda = 2 pi V/omega (2 %), 1/lambda to its printed digit, ratio to 0.01"))
+        about = 135.0 if Vp < 5 else 90.0
+        ok = abs(lag - about) <= PHASE_TOLERANCE
+        checks.append(quote(f"Table 6.1 at V = {Vp}: phase lag of ybar behind psi", f"about {about:g} deg",
+                            f"{lag:.1f} deg (difference {lag - about:+.1f} deg)", ok,
+                            f"'about' taken as within {PHASE_TOLERANCE:g} deg" + ("" if ok else
+                            "; the lag is larger than the text says (with the chosen damping k = 0.25, "
+                            "kappa* = 1.0, which reproduces the printed V, omega, lambda and ratio)"),
+                            known_disagreement=not ok))
+    return checks
 
 
 @figure("6.8")
@@ -373,9 +411,50 @@ def _cpsi_figure(number, beta, damping, title, caption):
         # the text: damping makes the high-stiffness part (c_psi > c_y/m) vanish at sufficient damping
         cpsi, e = np.meshgrid(np.linspace(2.5, 6, 60), np.linspace(-0.4, 3.9, 60))
         frac = {V: float(np.mean(~yl.is_stable(c_psi=cpsi, e=e, c_y=1.0, beta=beta, V=V, **damping))) for V in speeds}
-        checks.append(quote("unstable share of c_psi in [2.5, 6], -t < e < sigma + a", "shrinks with damping",
-                            ", ".join(f"V={V:g}: {f:.0%}" for V, f in frac.items()), True,
-                            "reported, compare across Figs 6.11-6.16"))
+        bare = {V: float(np.mean(~yl.is_stable(c_psi=cpsi, e=e, c_y=1.0, beta=beta, V=V))) for V in speeds}
+        checks.append(quote("unstable share of c_psi in [2.5, 6], -t < e < sigma + a (60 x 60 grid)",
+                            "shrinks with damping (the high-stiffness part vanishes at sufficient damping)",
+                            ", ".join(f"V={V:g}: {bare[V]:.1%} undamped -> {frac[V]:.1%}" for V in speeds),
+                            all(frac[V] < bare[V] for V in speeds), "area fractions against the same system undamped"))
+    if number == "6.11":
+        cs = np.linspace(0.0, 6.0, 121)
+        e = np.linspace(-3, 7, 201)
+        C, E = np.meshgrid(cs, e)
+        st = yl.is_stable(c_psi=C, e=E, c_y=1.0, V=3.0)
+        printed = np.array([_printed_conditions(c - _CY_M, e) for c in cs]).T
+        agree = float(np.mean(st == printed))
+        edge = np.zeros_like(printed)          # grid points next to a change of the printed verdict
+        for ax_, sl in ((0, (slice(1, None), slice(None))), (1, (slice(None), slice(1, None)))):
+            d = np.diff(printed.astype(int), axis=ax_) != 0
+            pad = [(0, 0), (0, 0)]
+            pad[ax_] = (1, 0)
+            edge |= np.pad(d, pad)
+            pad[ax_] = (0, 1)
+            edge |= np.pad(d, pad)
+        from scipy.ndimage import binary_dilation
+        edge = binary_dilation(edge, iterations=1)   # within two grid steps of a boundary
+        away = int(np.sum((st != printed) & ~edge))
+        checks.append(quote("the diagram of Fig. 6.10 repeated with c_psi along the abscissa (c_y = 1)",
+                            "(6.46)-(6.48) with c*_psi = c_psi - c_y/m", f"{agree:.2%} of {st.size} grid points agree; "
+                            f"{away} disagree away from a boundary", away == 0,
+                            "disagreements only within two grid steps of a boundary of the printed conditions"))
+    if number == "6.14":
+        e = np.linspace(-3, 7, 1001)
+        Vs = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 15.0, 20.0)
+        width = [float(np.mean(~yl.is_stable(e=e, V=V, c_y=1.0, beta=beta, c_psi=1.0)) * 10) for V in Vs]
+        i = int(np.argmin(width))
+        checks.append(quote("c_psi = 1 < c_y/m: unstable e-range against speed", "an optimum speed where the unstable "
+                            "e range becomes smallest", ", ".join(f"V={V:g}: {w:.2f}" for V, w in zip(Vs, width))
+                            + f" (minimum at V = {Vs[i]:g})", 0 < i < len(Vs) - 1, "length of the unstable e set in [-3, 7]"))
+        cp, E = np.meshgrid(np.linspace(2.5, 6, 50), np.linspace(0, 3.9, 50))
+        pos = [float(np.mean(~yl.is_stable(e=E, V=V, c_y=1.0, beta=beta, c_psi=cp))) for V in speeds]
+        cp, E = np.meshgrid(np.linspace(2.5, 6, 50), np.linspace(-3, -0.01, 50))
+        neg = [float(np.mean(~yl.is_stable(e=E, V=V, c_y=1.0, beta=beta, c_psi=cp))) for V in speeds]
+        checks.append(quote("c_psi in [2.5, 6]: unstable share against V = " + ", ".join(f"{V:g}" for V in speeds),
+                            "increasing the speed promotes shimmy, except in the negative e range where the opposite "
+                            "may occur", "e > 0: " + " -> ".join(f"{f:.1%}" for f in pos) + "; e < 0: "
+                            + " -> ".join(f"{f:.1%}" for f in neg),
+                            pos == sorted(pos) and neg[-1] < neg[0], "50 x 50 grids"))
     return FigureResult(number, title.split(":")[1].strip() if ":" in title else title, caption, fig,
                         f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; speeds V = "
                         + ", ".join(f"{v:g}" for v in speeds) + ".",
@@ -446,14 +525,17 @@ def fig_6_17():
     # the chart is the model's stability verdict on a grid along e = f, compared with the printed functions.
     E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))
     st = yl.is_stable(e=E, f=E, c_psi=C, V=3.0, **F_E)
-    ax.contourf(E, C, ~st, levels=[0.5, 1.5], colors=["0.6"], alpha=0.4)
+    div = yl.unstable_modes(e=E, f=E, c_psi=C, V=3.0, **F_E)[1] > 0
+    ax.contourf(E, C, (~st & ~div).astype(float), levels=[0.5, 1.5], colors=[OSCILLATORY_COLOR], alpha=0.35)
+    ax.contourf(E, C, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
     e = np.linspace(-1.5, 6, 400)
     c1, c2, c3 = _cpsi_functions(e, **F_E)
-    for c, lab, col in ((c1, r"$c_{\psi1}$ (6.55)", "C3"), (c2, r"$c_{\psi2}$ (6.58)", "C0"), (c3, r"$c_{\psi3}$ (6.59)", "C1")):
+    for c, lab, col in ((c1, r"$\underline{c}_{\psi1}$ (6.55)", "k"), (c2, r"$\underline{c}_{\psi2}$ (6.58)", "C0"),
+                         (c3, r"$\underline{c}_{\psi3}$ (6.59)", "C1")):
         ax.plot(e, c, color=col, lw=1, label=lab)
     iz2 = 1 / 0.4
     e1, e2, e3 = -iz2 / 4, 0.5 / (1.0 * 4.5), iz2 / 0.5
-    for name, x in (("e1", e1), ("e2", e2), ("e3", e3)):
+    for name, x in ((r"$\underline{e}_1$", e1), (r"$\underline{e}_2$", e2), (r"$\underline{e}_3$", e3)):
         ax.axvline(x, color="0.5", lw=0.5, ls=":")
         ax.annotate(name, (x, -1.9), fontsize=7)
     A, B = points_a_b()
@@ -464,7 +546,11 @@ def fig_6_17():
     ax.set_ylim(-2, 8)
     ax.set_xlabel(r"$\underline{e} = \underline{f}$ [-]")
     ax.set_ylabel(r"$\underline{c}_\psi$ [-]")
-    ax.legend(fontsize=7)
+    from matplotlib.patches import Patch
+    h, lab = ax.get_legend_handles_labels()
+    ax.legend(h + [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35)],
+              lab + ["unstable (oscillatory), model", "divergent, model"], fontsize=7, loc="upper left",
+              bbox_to_anchor=(1.01, 1.0), frameon=False)
     ax.set_title(r"Fig. 6.17: $\underline{f} = \underline{e}$, no damping or gyro")
     # checks: the model's stability verdict equals the printed conditions (6.55)-(6.57) on the grid
     C1, C2, C3 = _cpsi_functions(E, **F_E)
@@ -518,7 +604,7 @@ def _modes_figure(number, name, point):
         axs[1, 0].plot(r[:, 0], r[:, 4], color=style)
         # a real mode shape has phase 0 or 180 deg: unwrap so rounding does not flip it to -180
         axs[1, 1].plot(r[:, 0], np.degrees(np.unwrap(np.radians(r[:, 5]))), color=style)
-    axs[0, 0].set_ylabel("damping ratio [-]")
+    axs[0, 0].set_ylabel(r"damping ratio $\zeta$ [-]")
     axs[0, 1].set_ylabel(r"frequency $\underline{\omega}$ [-]")
     axs[1, 0].set_ylabel(r"$|\bar{y}/(a\psi)|$ [-]")
     axs[1, 1].set_ylabel(r"phase of $\bar{y}$ w.r.t. $\psi$ [deg]")
@@ -526,7 +612,7 @@ def _modes_figure(number, name, point):
         ax.set_xlabel(r"$\underline{V}$ [-]")
     axs[0, 0].legend(fontsize=7)
     fig.suptitle(f"Fig. {number}: modes along speed, point {name} of Fig. 6.17 "
-                 f"(e = f = {point['e']:g}, c_psi = {point['c_psi']:.3f})")
+                 rf"($\underline{{e}} = \underline{{f}}$ = {point['e']:g}, $\underline{{c}}_\psi$ = {point['c_psi']:.3f})")
     fig.tight_layout()
     return fig, rows
 

@@ -33,7 +33,7 @@ def fig_6_20():
             ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, ls=ls, lw=0.9,
                     label=tyre.replace("_", " ") if lam == lams[0] else None)
             if tyre == "straight_tangent":
-                ax.annotate(f"λ={lam:g}a", (xc, yc - r), fontsize=7, xytext=(0, -9), textcoords="offset points")
+                ax.annotate(f"$\\lambda$ = {lam:g} $a$", (xc, yc - r), fontsize=7, xytext=(0, -9), textcoords="offset points")
             through.append(abs(np.hypot(-4 - xc, yc) - r))
     checks.append(quote("every circle passes through (-(sigma + a), 0)", "all thin-tyre models (text of 6.4.1)",
                         f"max distance {max(through):.1e} over {len(through)} circles", max(through) < 1e-10))
@@ -51,8 +51,8 @@ def fig_6_20():
     ax.set_ylim(-12, 8)
     ax.axhline(0, color="0.7", lw=0.5)
     ax.axvline(0, color="0.7", lw=0.5)
-    ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
-    ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
+    ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
+    ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
     ax.legend(fontsize=7, loc="lower right")
     ax.set_title("Fig. 6.20: zero-energy circles (inside: energy flows in)")
     return FigureResult(
@@ -87,7 +87,7 @@ def fig_6_21():
                 col = f"C{n}"
                 if idx == boundary_mode:
                     ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, lw=0.8,
-                            label=f"V = {V:g}, λ = {md['wavelength']:.1f} a")
+                            label=rf"$\underline{{V}}$ = {V:g}, $\lambda$ = {md['wavelength']:.1f} $a$")
                     on.append(abs(math.hypot(x - xc, y - yc) - r) / r)
                     shapes.append(md["eta"] * np.exp(1j * md["xi"]))
                     ax.plot([0, x], [0, y], color=col, lw=1.5)
@@ -108,10 +108,24 @@ def fig_6_21():
         ax.axhline(0, color="0.7", lw=0.5)
         ax.axvline(0, color="0.7", lw=0.5)
         ax.set_aspect("equal")
-        ax.set_xlabel(r"$x_p = \eta\cos\xi$ [a]")
-        ax.set_ylabel(r"$y_p = \eta\sin\xi$ [a]")
-        ax.set_title(f"case {name} (c_psi = {pt['c_psi']:.3f}): mode {boundary_mode} (o), other mode (x)", fontsize=9)
+        ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
+        ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
+        ax.set_title(rf"case {name} ($\underline{{c}}_\psi$ = {pt['c_psi']:.3f}): mode {boundary_mode} (o), other mode (x)", fontsize=9)
         ax.legend(fontsize=7, loc="lower left")
+        if name == "B":   # the phasor end points of mode 2 sit close together: a zoom on them
+            ends = np.array(shapes)
+            cx, cy = float(np.mean(ends.real)), float(np.mean(ends.imag))
+            half = max(float(np.ptp(ends.real)), float(np.ptp(ends.imag)), 0.02) * 1.2
+            zoom = ax.inset_axes([0.56, 0.56, 0.42, 0.42])
+            for line in list(ax.lines):
+                zoom.plot(line.get_xdata(), line.get_ydata(), color=line.get_color(), ls=line.get_linestyle(),
+                          lw=line.get_linewidth(), marker=line.get_marker(), ms=line.get_markersize())
+            zoom.set_xlim(cx - half, cx + half)
+            zoom.set_ylim(cy - half, cy + half)
+            zoom.set_aspect("equal")
+            zoom.tick_params(labelsize=6)
+            zoom.set_title("zoom on the end points", fontsize=7)
+            ax.indicate_inset_zoom(zoom, edgecolor="0.4")
     fig.suptitle("Fig. 6.21: zero-energy circles and mode phasors for cases A and B of Fig. 6.17")
     fig.tight_layout()
     return FigureResult(
@@ -121,6 +135,12 @@ def fig_6_21():
         "Fig. 6.17's system (f = e = 1, straight tangent, no damping, no gyroscopic coupling), points A and B "
         "of Figs 6.18-6.19; phasors from the eigenvectors (Model.mode_shapes), circles of each mode's wavelength.",
         "Speeds V = 2, 4, 6, 8 chosen; the other mode's own circle is not drawn (its distance is checked).", checks)
+
+
+def _phase_deg(H):
+    """Phase [deg] unwrapped from the long-wavelength end (steady state: 0 or 180 deg) towards short wavelengths,
+    so that no 360 deg jump appears where the response passes close to the origin (lambda ~ 4a)."""
+    return np.degrees(np.unwrap(np.angle(H[::-1]))[::-1])
 
 
 @figure("5.27")
@@ -138,23 +158,35 @@ def fig_tyre_responses():
         for tyre, (col, ls) in styles.items():
             H = resp[tyre][idx]
             axs[row, 0].semilogx(lam, np.abs(H), color=col, ls=ls, label=tyre.replace("_", " "))
-            axs[row, 1].semilogx(lam, np.degrees(np.unwrap(np.angle(H))), color=col, ls=ls)
+            axs[row, 1].semilogx(lam, _phase_deg(H), color=col, ls=ls)
             axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
         if idx == 2:
             axs[row, 0].semilogx(lam, np.abs(st_kappa), color="C1", lw=0.8, label=r"tangent + $\kappa^*=0.3$")
             axs[row, 2].plot(st_kappa.real, st_kappa.imag, color="C1", lw=0.8)
-        axs[row, 0].set_ylabel("amplitude " + label)
+        axs[row, 0].set_ylabel("amplitude " + label + " [-]")
         axs[row, 1].set_ylabel("phase [deg]")
-        axs[row, 2].set_xlabel("Re")
-        axs[row, 2].set_ylabel("Im " + label)
+        axs[row, 2].set_xlabel("Re [-]")
+        axs[row, 2].set_ylabel("Im " + label + " [-]")
         axs[row, 2].set_aspect("equal", adjustable="datalim")
     for ax in axs[:, :2].ravel():
-        ax.set_xlabel(r"wavelength $\lambda/a$")
+        ax.set_xlabel(r"wavelength $\lambda/a$ [-]")
     axs[0, 0].legend(fontsize=7)
     axs[1, 0].legend(fontsize=7)
-    fig.suptitle("Tyre responses to a yaw oscillation about the wheel centre (sigma = 3a, t = 0.5a)")
+    fig.suptitle(r"Fig. 5.27 (and 5.23-5.26): tyre responses to a yaw oscillation about the wheel centre ($\sigma = 3a$, $t = 0.5a$)")
     fig.tight_layout()
     checks = []
+    steps = []
+    for t in styles:
+        for i in (0, 2):
+            d = np.abs(np.diff(_phase_deg(resp[t][i])))
+            for j in np.nonzero(d > 90.0)[0]:
+                steps.append((t, float(lam[j]), float(d[j]), float(min(abs(resp[t][i][j]), abs(resp[t][i][j + 1])))))
+    ok = all(abs(d - 180.0) < 5.0 and a < 0.02 for _, _, d, a in steps)
+    checks.append(quote("phase curves unwrapped from long wavelengths", "no 360 deg wraps; a step only where the "
+                        "response passes through zero", "; ".join(f"{t.replace('_', ' ')}: {d:.0f} deg at lambda = "
+                                                                  f"{L:.2f} a (|F| = {a:.3f})" for t, L, d, a in steps)
+                        or "no steps", ok, "F_y of Von Schlippe vanishes at lambda = 4a exactly, of the exact string at "
+                        "3.57a: there the phase is undefined and changes by 180 deg"))
     long = max(abs(resp[t][i][-1] - resp["straight_tangent"][i][-1]) for t in styles for i in (0, 2))
     checks.append(quote("long wavelengths (lambda = 300 a)", "all thin-tyre models agree",
                         f"max difference {long:.1e} (per C_Falpha)", long < 5e-3))
@@ -252,7 +284,7 @@ def _phasor_figure(number, mode, name, V_text):
     ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False,
               title="circle centre side = energy inflow (inside: unstable)", title_fontsize=7)
     checks = [quote(f"mode {mode} crosses its zero-energy circle", f"V = {V_text}", f"V = {Vx:.3f}",
-                    within(Vx, V_text, abs_=0.05 if V_text == 11.2 else 0.005), "bisection on |phasor - centre|/radius")]
+                    within(Vx, V_text, rel=0.005), "bisection on |phasor - centre|/radius; 0.5 % as Fig. 6.8")]
     re_at = _phasor(Vx, mode)["root"].real
     checks.append(quote(f"mode {mode} at the crossing", "on the stability boundary (point " + name + " of Fig. 6.8)",
                         f"Re s = {re_at:.1e}", abs(re_at) < 1e-6))

@@ -53,13 +53,13 @@ def fig_6_25():
             ax.plot(c["psi_amplitude"], 0, "o", mfc="C2" if c["stable"] else "white", mec="C2", ms=7)
         ax.set_title(f"{name}: " + (", ".join(("stable" if c["stable"] else "unstable") + f" {c['psi_amplitude']:.3g}"
                                               for c in cyc) or "no limit cycle"), fontsize=8)
-        ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$")
+        ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$ [-]")
         stab = [c["stable"] for c in cyc]
         checks.append(quote(f"{name}: limit cycles by harmonic balance", "linear: none; tyre: one stable; friction: "
                             "stable centre, unstable + stable cycle; play: three", str(stab), stab == expected[name]))
     for ax in axs[1]:
         ax.set_xlabel(r"yaw amplitude $\psi_o$ [rad]")
-    fig.suptitle("Fig. 6.25: four systems - H_2 of the equivalent linear system vs amplitude (H_2 > 0: decays; "
+    fig.suptitle("Fig. 6.25: four systems - $H_2$ of the equivalent linear system vs amplitude (H_2 > 0: decays; "
                  "zeros: limit cycles, filled = stable)", fontsize=9)
     fig.tight_layout()
     return FigureResult("6.25", "Four cases: stability and limit cycles",
@@ -90,7 +90,7 @@ def fig_6_26():
                         label=f"harmonic balance, {'stable' if stable else 'unstable'}")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
-        ax.set_xlabel(r"steer damping $\underline{k}$")
+        ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
             ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
@@ -124,7 +124,8 @@ def fig_6_26():
                                 f"max {n3} cycles at one damping level", n3 == 3))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[0].legend(fontsize=7)
-    fig.suptitle("Fig. 6.26: limit amplitudes vs damping (V = 6.66, sigma = 3, e = 0, kappa* = 0; dotted: linear k_crit)",
+    fig.suptitle(r"Fig. 6.26: limit amplitudes vs damping ($\underline{V}$ = 6.66, $\underline{\sigma}$ = 3, $\underline{e}$ = 0, "
+                 r"$\underline{\kappa}^*$ = 0; dotted: linear $\underline{k}_{crit}$)",
                  fontsize=9)
     fig.tight_layout()
     return FigureResult("6.26", "Limit amplitude vs damping",
@@ -158,8 +159,8 @@ def fig_6_27():
     fstar = -(aligning_torque(psi, ALPHA_SL, 0.5))
     rest = psi[np.abs(fstar) <= K_627]
     ax.plot(rest, 0 * rest, rest, "g-", lw=3)
-    ax.set_xlabel(r"$\psi$")
-    ax.set_ylabel(r"$d\psi/d\underline{s}$")
+    ax.set_xlabel(r"$\psi$ [rad]")
+    ax.set_ylabel(r"$d\psi/d\underline{s}$ [rad]")
     ax.set_zlabel(r"$\alpha'$")
     ax.set_title("Fig. 6.27: trajectories (blue: inside the tube -> rest, red: outside -> stable cycle)", fontsize=8)
     checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
@@ -195,7 +196,7 @@ def fig_6_28():
         ax.plot(c["psi_amplitude"] * np.sin(th), c["psi_amplitude"] * c["omega"] * np.cos(th), "k--" if not c["stable"]
                 else "k-", lw=1)
     ax.set_xlabel(r"$\psi$ [rad]")
-    ax.set_ylabel(r"$d\psi/d\underline{s}$")
+    ax.set_ylabel(r"$d\psi/d\underline{s}$ [rad]")
     ax.set_title("Fig. 6.28: three limit cycles with play (black: harmonic balance, dashed unstable)", fontsize=9)
     stab = [c["stable"] for c in cyc]
     checks = [quote("limit cycles with play (case 2)", "small stable, unstable, large stable", str(stab),
@@ -229,15 +230,15 @@ def fig_6_29():
                 for st, mk in ((1, "."), (0, "x")):
                     sel = R[:, 2] == st
                     ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,
-                            label=f"K = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
+                            label=f"$K$ = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
             if K == 0:
                 visc = np.array(rows) if rows else np.zeros((0, 3))
             else:
                 fric = np.array(rows) if rows else np.zeros((0, 3))
         for b in bounds:
             ax.axvline(b, color="0.5", ls=":", lw=0.8)
-        ax.set_title(f"e = {e:g}, k = 0.1, kappa* = 0.3 (dotted: linear boundaries)", fontsize=9)
-        ax.set_xlabel(r"$\underline{V}$")
+        ax.set_title(rf"$\underline{{e}}$ = {e:g}, $\underline{{k}}$ = 0.1, $\underline{{\kappa}}^*$ = 0.3 (dotted: linear boundaries)", fontsize=9)
+        ax.set_xlabel(r"$\underline{V}$ [-]")
         # just inside each linear boundary (1e-3 of V) the harmonic-balance amplitude is small
         inside = []
         for b in bounds:
@@ -255,7 +256,7 @@ def fig_6_29():
                                 f"{visc[visc[:, 2] == 1, 0].max():.2f})", stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max()))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[1].legend(fontsize=7)
-    fig.suptitle("Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction (sigma = 3, cf. Fig. 6.3)",
+    fig.suptitle(r"Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction ($\underline{\sigma}$ = 3, cf. Fig. 6.3)",
                  fontsize=9)
     fig.tight_layout()
     return FigureResult("6.29", "Limit amplitude vs speed",
@@ -286,10 +287,10 @@ def fig_6_30():
                 ax.plot(r["V"], r["psi_max"], "s", mfc="none", mec=col, ms=7)
     if free:
         ax.plot(*zip(*free), "k.", ms=4, label="free limit cycle (area of self-excitation)")
-    ax.set_xlabel(r"$\underline{V}$")
-    ax.set_ylabel("yaw amplitude [rad] (band: beat envelope; squares: synchronous)")
+    ax.set_xlabel(r"$\underline{V}$ [-]")
+    ax.set_ylabel(r"yaw amplitude $\psi$ [rad] (band: beat envelope; squares: synchronous)")
     ax.legend(fontsize=7)
-    ax.set_title("Fig. 6.30 analogue: third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
+    ax.set_title("Fig. 6.30 (analogue): third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
     beat = [r["V"] for r in up if not r["synchronous"]]
     diff = max(abs(u["psi_max"] - d["psi_max"]) for u, d in zip(up, down[::-1]))

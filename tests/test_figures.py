@@ -27,15 +27,22 @@ def test_reported_disagreements_are_the_known_ones(results):
     known = [(n, c.equation) for n, r in results.items() for c in r.checks if c.known_disagreement]
     # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes), and at k = 0.1 the single point is not
     # 'too stable' against Von Schlippe (its area is larger) - see docs/figures.md
+    # Fig. 6.7: Table 6.1's phase at the two higher speeds is 18-20 deg more than the text's 'about 90 deg'
     assert known == [("6.2", "single point, k = 0.6: unstable area"),
-                     ("6.2", "unstable area at k = 0.1: single point vs Von Schlippe")]
+                     ("6.2", "unstable area at k = 0.1: single point vs Von Schlippe"),
+                     ("6.7", "Table 6.1 at V = 9.6: phase lag of ybar behind psi"),
+                     ("6.7", "Table 6.1 at V = 28.5: phase lag of ybar behind psi")]
     assert not results["6.2"].checks[0].ok
 
 
 @pytest.mark.slow
 def test_book_numbers_in_figures(results):
     """Table 6.1 (Fig. 6.7), points A/B (Fig. 6.8), the Example (Figs 6.3-6.4) are among the checks."""
-    assert sum("Table 6.1" in c.equation for c in results["6.7"].checks) == 4
+    assert sum("Table 6.1" in c.equation for c in results["6.7"].checks) == 12   # speed/frequency, shape, phase
+    assert sum("crosses its zero-energy circle" in c.equation for c in results["6.22"].checks
+               + results["6.23"].checks) == 2
+    assert sum(c.equation.startswith("case ") for c in results["6.9"].checks) >= 10
+    assert any("6.10" in c.equation or "triangle" in c.equation for c in results["6.10"].checks)
     assert any("point A" in c.equation for c in results["6.8"].checks)
     assert any("Example" in c.equation for c in results["6.3"].checks + results["6.4"].checks)
 
