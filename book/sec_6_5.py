@@ -27,6 +27,36 @@ def _hb_branches(m, ks, **p):
     return np.array(rows) if rows else np.zeros((0, 3))
 
 
+def join_branches(ax, rows, color, lw=0.9):
+    """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
+    with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
+    levels (a fold), the adjacent stable/unstable pair is joined at the last level (the nose of the fold).
+    Solid: stable branch, dashed: unstable."""
+    if not len(rows):
+        return
+    xs = np.unique(rows[:, 0])
+    sets = [rows[rows[:, 0] == x][np.argsort(rows[rows[:, 0] == x][:, 1])] for x in xs]
+
+    def seg(p, q):
+        style = "-" if p[2] and q[2] else ("--" if not p[2] and not q[2] else "-")
+        ax.plot([p[0], q[0]], [p[1], q[1]], color=color, lw=lw if style == "-" else 0.8 * lw, ls=style)
+
+    for A, B in zip(sets[:-1], sets[1:]):
+        if len(A) == len(B):
+            pairs = list(zip(A, B))
+        elif abs(len(A) - len(B)) == 2:
+            big, small, forward = (A, B, True) if len(A) > len(B) else (B, A, False)
+            best = min(range(len(big) - 1), key=lambda i: np.sum(np.abs(np.delete(big[:, 1], [i, i + 1]) - small[:, 1]))
+                       if len(small) else 0.0)
+            seg(big[best], big[best + 1])                  # the fold's nose
+            rest = np.delete(big, [best, best + 1], axis=0)
+            pairs = list(zip(rest, small)) if forward else list(zip(small, rest))
+        else:
+            continue
+        for p, q in pairs:
+            seg(p, q)
+
+
 def _k_crit(m, V, e, **fixed):
     from shimmy_sym.stability.tracing import trace
     curves = trace(m, x=("V", 0.05, 25.0), y=("k", 0.0, 1.5), e=e, **fixed)
@@ -83,6 +113,7 @@ def fig_6_26():
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
+        join_branches(ax, rows, "0.3")
         for stable, style in ((True, "o"), (False, "x")):
             sel = rows[:, 2] == stable if len(rows) else []
             if len(rows):
@@ -227,6 +258,7 @@ def fig_6_29():
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
                 R = np.array(rows)
+                join_branches(ax, R, col, lw=0.7)
                 for st, mk in ((1, "."), (0, "x")):
                     sel = R[:, 2] == st
                     ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,

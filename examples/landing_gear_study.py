@@ -24,8 +24,10 @@ import matplotlib  # noqa: E402
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+from matplotlib.ticker import EngFormatter  # noqa: E402
 
 import shimmy_sym as ss  # noqa: E402
+import shimmy_sym.plotting.draw  # noqa: E402,F401
 from landing_gear import landing_gear  # noqa: E402
 from shimmy_sym.symbolic.define import build  # noqa: E402
 
@@ -88,11 +90,41 @@ def main(argv=None):
     charts = []
 
     def chart(name, title, **kw):
-        fig, ax = plt.subplots(figsize=(6, 4.2))
+        fig, ax = plt.subplots(figsize=(6.5, 4.4), layout="constrained")
         ss.stability_chart(m, ax=ax, frequency_labels=False, resolution=120, **kw)
+        bx, by = kw["x"][0], kw["y"][0]
+        px, py = kw.get(bx, base.get(bx)), kw.get(by, base.get(by))
+        if px is not None and py is not None:     # the baseline configuration in this plane
+            ax.plot([px], [py], "k*", ms=9, ls="none", label="baseline")
+            ss.plotting.draw.chart_legend(ax)
+        for axis, (_, lo, hi) in ((ax.xaxis, kw["x"]), (ax.yaxis, kw["y"])):
+            if max(abs(lo), abs(hi)) >= 1e4:   # engineering ticks (500k, 1M): no offset text over the title
+                axis.set_major_formatter(EngFormatter(sep=""))
         ax.set_title(title, fontsize=9)
-        fig.tight_layout()
-        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=100, metadata={"Software": None})
+        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=150, metadata={"Software": None})
+        plt.close(fig)
+        charts.append((name, title))
+        return f"landing_gear_{name}.png"
+
+    def damping_chart(name, title, variations):
+        """zeta_min against speed per variation (the verdict table's measure), the baseline marked."""
+        fig, ax = plt.subplots(figsize=(7.5, 4.4), layout="constrained")
+        colors = ss.plotting.draw.level_colors(max(len(variations) - 1, 2))
+        for i, (label, p) in enumerate(variations):
+            z = np.array([zeta_min(m, V=V, **p) for V in SPEEDS])
+            if i == 0:
+                ax.plot(SPEEDS, z, color="k", lw=2.2, label=label + " (baseline)")
+            else:
+                ax.plot(SPEEDS, z, color=colors[i - 1], lw=1.2, label=label)
+        ax.axhline(0.0, color="0.5", lw=0.6)
+        ax.axvline(V_HIGH, color="0.5", lw=0.6, ls=":")
+        ax.annotate(f"'high speed' {V_HIGH:g} m/s", (V_HIGH, 1), xycoords=("data", "axes fraction"),
+                    xytext=(-3, -12), textcoords="offset points", ha="right", fontsize=7)
+        ax.set_xlabel(r"$V$ [m/s]")
+        ax.set_ylabel(r"minimum damping ratio $\zeta_{min}$ [-] (< 0: unstable)")
+        ax.set_title(title, fontsize=9)
+        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
+        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=150, metadata={"Software": None})
         plt.close(fig)
         charts.append((name, title))
         return f"landing_gear_{name}.png"
@@ -141,8 +173,11 @@ def main(argv=None):
     s_b = stable_cpsi(m, e=E_NEG, b=1.3 * base["b"])
     s_c = stable_cpsi(m, e=E_NEG, c_y=2 * base["c_y"])
     s_t = stable_cpsi(m, e=-t_pneu)
-    c5 = chart("cpsi_b", f"e = {E_NEG} m, V = 60 m/s: yaw stiffness against track width",
-               x=("b", 0.2, 1.5), y=("c_psi", 1e3, 1e6), e=E_NEG, V=60.0)
+    # V_NEG: a speed where the baseline (b = 0.6 m, c_y = 2e6 N/m) is unstable at negative trail, so that the
+    # track-width and lateral-stiffness charts show the bound moving (at 60 m/s the baseline is stable throughout)
+    V_NEG = 100.0
+    c5 = chart("cpsi_b", f"e = {E_NEG} m, V = {V_NEG:g} m/s: yaw stiffness against track width",
+               x=("b", 0.2, 1.5), y=("c_psi", 1e3, 1e6), e=E_NEG, V=V_NEG)
     c6 = chart("cpsi_V_neg", f"e = {E_NEG} m: yaw stiffness against speed", x=("V", 5, 100), y=("c_psi", 1e3, 1e6),
                e=E_NEG)
     bounded_above = bool(s0) and s0[-1][1] < CPSI_GRID[-1]
@@ -157,12 +192,25 @@ def main(argv=None):
     rows.append(("|e| = pneumatic trail: no lower limit of the yaw stiffness",
                  f"e = -t = {-t_pneu:.2f} m: stable c_psi {fmt_intervals(s_t)} (grid from 1e3)",
                  bool(s_t) and s_t[0][0] <= CPSI_GRID[0] * 1.0001, c6))
-    c7 = chart("cpsi_cy", f"e = {E_NEG} m, V = 60 m/s: yaw stiffness against lateral stiffness",
-               x=("c_y", 2e5, 8e6), y=("c_psi", 1e3, 1e6), e=E_NEG, V=60.0)
+    c7 = chart("cpsi_cy", f"e = {E_NEG} m, V = {V_NEG:g} m/s: yaw stiffness against lateral stiffness",
+               x=("c_y", 2e5, 8e6), y=("c_psi", 1e3, 1e6), e=E_NEG, V=V_NEG)
     rows.append(("More lateral stiffness acts like more track width (negative trail)",
                  f"c_y x2: stable set {fmt_intervals(s_c)} (log10 measure {log_measure(s0):.2f} -> "
                  f"{log_measure(s_c):.2f}; track width x1.3: {log_measure(s_b):.2f})",
                  log_measure(s_c) > log_measure(s0) + 0.1 and log_measure(s_b) > log_measure(s0) + 0.1, c7))
+
+    damping_chart("zeta_pos", f"large positive trail e = {E_POS} m: minimum damping ratio against speed",
+                  [(f"$e$ = {E_POS} m", dict(e=E_POS)), (f"$e$ = {1.5 * E_POS:.2f} m", dict(e=1.5 * E_POS)),
+                   (r"$c_y$ / 2", dict(e=E_POS, c_y=base["c_y"] / 2)),
+                   (r"$c_\psi$ x 4", dict(e=E_POS, c_psi=4 * base["c_psi"])),
+                   (r"$c_\psi$ x 4, no structural damping", dict(e=E_POS, c_psi=4 * base["c_psi"], **nodamp)),
+                   (r"$c_\varphi$ x 0.7", dict(e=E_POS, c_phi=0.7 * base["c_phi"])),
+                   (r"$I_z$ / 2", dict(e=E_POS, I_z=base["I_z"] / 2))])
+    damping_chart("zeta_neg", f"small negative trail e = {E_NEG} m: minimum damping ratio against speed",
+                  [(f"$e$ = {E_NEG} m", dict(e=E_NEG)), (r"$b$ x 1.3", dict(e=E_NEG, b=1.3 * base["b"])),
+                   (r"$c_y$ x 2", dict(e=E_NEG, c_y=2 * base["c_y"])),
+                   (rf"$e = -t$ = {-t_pneu:.2f} m", dict(e=-t_pneu)),
+                   (r"$c_\psi$ x 4", dict(e=E_NEG, c_psi=4 * base["c_psi"]))])
 
     lines = ["# Landing gear (7th order): the design conclusions under Fig. 6.19", "",
              "Generated by `python examples/landing_gear_study.py` (`make figures`); do not edit.", "",

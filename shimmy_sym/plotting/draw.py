@@ -228,6 +228,9 @@ class LabelLayout:
         for t in ax.texts:  # other texts (annotations, contour labels) are obstacles
             if id(t) not in managed and t.get_visible() and t.get_text():
                 boxes.append(t.get_window_extent(renderer).padded(self.PAD))
+        leg = ax.get_legend()
+        if leg is not None and leg.get_visible():   # a legend inside the axes is an obstacle too
+            boxes.append(leg.get_window_extent(renderer).padded(self.PAD))
         group_pts = {}
         to_data = ax.transData.inverted()
         for _, _, text, cands, group in sorted(self.entries, key=lambda e: e[:2]):

@@ -17,7 +17,7 @@ from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
 
 __all__ = ["StabilityMap", "stability_map", "dimensional_map", "axis_label", "format_levels", "si_symbol",
-           "tex_unit", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
+           "tex_unit", "tex_symbol", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
 
 FREQUENCIES = ("path", "time")
 SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6}
@@ -90,6 +90,40 @@ def format_levels(values) -> list:
     return out
 
 
+_GREEK = ("alpha", "beta", "gamma", "delta", "epsilon", "zeta", "eta", "theta", "kappa", "lambda", "mu", "nu",
+          "xi", "pi", "rho", "sigma", "tau", "phi", "chi", "psi", "omega")
+
+
+def tex_symbol(latex: str) -> str:
+    r"""A parameter's symbol made safe for mathtext: a plain name such as ``c_psi`` (user models without an
+    explicit LaTeX form) becomes ``c_{\psi}``, ``C_Falpha`` ``C_{F\alpha}``, ``sigma`` ``\sigma``; a symbol with
+    a backslash or braces is returned unchanged.
+
+    Parameters
+    ----------
+    latex : str
+
+    Returns
+    -------
+    str
+    """
+    if "\\" in latex or "{" in latex:
+        return latex
+
+    def greek(word):
+        for g in sorted(_GREEK, key=len, reverse=True):
+            if word.endswith(g) and (word == g or word[-len(g) - 1].isupper() or len(word) > len(g)):
+                head = word[: -len(g)]
+                return head + ("\\varphi" if g == "phi" else "\\" + g)
+        return word
+
+    base, _, sub = latex.partition("_")
+    base = greek(base) if base in _GREEK else base
+    if not sub:
+        return base
+    return f"{base}_{{{greek(sub)}}}"
+
+
 def axis_label(model, name: str) -> str:
     r"""Axis label with the book symbol and unit, e.g. ``$\underline{V}$ [-]``.
 
@@ -100,7 +134,7 @@ def axis_label(model, name: str) -> str:
         Parameter name.
     """
     spec = model.parameter_specs[name]
-    return f"${spec.latex}$ {spec.unit}"
+    return f"${tex_symbol(spec.latex)}$ {tex_unit(spec.unit)}"
 
 
 @dataclass
@@ -342,8 +376,8 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     if swept:
         spec = model.parameter_specs[swept]
         values = format_levels(levels)
-        texts = [f"${spec.latex}={v}$" for v in values]
-        legend = [f"${spec.latex}$ = ${v}$ {spec.unit}" for v in values]
+        texts = [f"${tex_symbol(spec.latex)}={v}$" for v in values]
+        legend = [f"${tex_symbol(spec.latex)}$ = ${v}$ {tex_unit(spec.unit)}" for v in values]
     else:
         texts, legend = [""], [""]
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
