@@ -27,14 +27,14 @@ def _hb_branches(m, ks, **p):
     return np.array(rows) if rows else np.zeros((0, 3))
 
 
-def join_branches(ax, rows, color, lw=0.9):
+def join_branches(ax, rows, color, lw=0.9, grid=None):
     """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
     with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
     levels (a fold), the adjacent stable/unstable pair is joined at the last level (the nose of the fold).
     Solid: stable branch, dashed: unstable."""
     if not len(rows):
         return
-    xs = np.unique(rows[:, 0])
+    xs = np.unique(rows[:, 0]) if grid is None else np.asarray(grid, float)   # grid: levels without cycles too
     sets = [rows[rows[:, 0] == x][np.argsort(rows[rows[:, 0] == x][:, 1])] for x in xs]
 
     def seg(p, q):
@@ -113,7 +113,7 @@ def fig_6_26():
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
-        join_branches(ax, rows, "0.3")
+        join_branches(ax, rows, "0.3", grid=ks)
         for stable, style in ((True, "o"), (False, "x")):
             sel = rows[:, 2] == stable if len(rows) else []
             if len(rows):
@@ -174,26 +174,47 @@ def fig_6_27():
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
     cyc = limit_cycles(m, **p)
-    fig = plt.figure(figsize=(7, 6))
-    ax = fig.add_subplot(projection="3d")
+    fig = plt.figure(figsize=(12, 9))
+    ax = fig.add_subplot(2, 2, 1, projection="3d")
+    proj = [fig.add_subplot(2, 2, i) for i in (2, 3, 4)]
+    pairs = ((0, 1), (0, 2), (1, 2))            # (psi, dpsi/ds), (psi, alpha'), (dpsi/ds, alpha')
+    names = (r"$\psi$ [rad]", r"$d\psi/d\underline{s}$ [rad]", r"$\alpha'$ [rad]")
+
+    def draw(data, **kw):
+        label = kw.pop("label", None)
+        ax.plot(*data, **kw)
+        for pa, (i, j) in zip(proj, pairs):
+            pa.plot(data[i], data[j], **kw, label=label if pa is proj[0] else None)
+
     small = cyc[0]["psi_amplitude"]
     ends = []
-    for psi0, col in ((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3")):
+    for n, (psi0, col) in enumerate(((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3"))):
         tr = simulate(m, psi0, 3000, n_out=6001, **p)
-        ax.plot(tr.psi, tr.dpsi, tr.alpha, color=col, lw=0.5)
+        lab = (r"start inside the tube $\rightarrow$ rest" if n == 0 else
+               r"start outside the tube $\rightarrow$ stable cycle" if n == 2 else None)
+        draw((tr.psi, tr.dpsi, tr.alpha), color=col, lw=0.5, alpha=0.8, label=lab)
         ends.append((psi0, tr.mode[-1], tr.amplitude(0.1)))
-    for c, style in zip(cyc, ("--", "-")):
+    for c, style, lab in zip(cyc, ("--", "-"), ("unstable limit cycle (the tube's rim)", "stable limit cycle")):
         X = periodic_orbit(m, guess=c, epsilon=1e-3, **p)["trajectory"]
-        ax.plot(X[0], X[1], X[2], "k" + style, lw=1.5)
+        draw((X[0], X[1], X[2]), color="k", ls=style, lw=1.6, label=lab)
     # rest positions: alpha' = psi (the lag at rest) and |f*(psi)| <= K
     psi = np.linspace(-0.05, 0.05, 2001)
     fstar = -(aligning_torque(psi, ALPHA_SL, 0.5))
     rest = psi[np.abs(fstar) <= K_627]
-    ax.plot(rest, 0 * rest, rest, "g-", lw=3)
-    ax.set_xlabel(r"$\psi$ [rad]")
-    ax.set_ylabel(r"$d\psi/d\underline{s}$ [rad]")
-    ax.set_zlabel(r"$\alpha'$")
-    ax.set_title("Fig. 6.27: trajectories (blue: inside the tube -> rest, red: outside -> stable cycle)", fontsize=8)
+    draw((rest, 0 * rest, rest), color="g", lw=3, label=r"rest positions ($|f^*(\psi)| \leq K$)")
+    ax.view_init(elev=22, azim=-58)
+    ax.set_xlabel(names[0])
+    ax.set_ylabel(names[1])
+    ax.set_zlabel(names[2])
+    ax.set_title("3D view", fontsize=9)
+    for pa, (i, j) in zip(proj, pairs):
+        pa.set_xlabel(names[i])
+        pa.set_ylabel(names[j])
+        pa.set_title("projection", fontsize=8)
+    proj[0].legend(fontsize=7, loc="upper right")
+    fig.suptitle(r"Fig. 6.27: trajectories with dry friction ($K$ = 0.0035, $\underline{k}$ = 0): inside the "
+                 "tube of the unstable cycle to rest, outside to the stable cycle", fontsize=10)
+    fig.tight_layout()
     checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
@@ -258,7 +279,7 @@ def fig_6_29():
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
                 R = np.array(rows)
-                join_branches(ax, R, col, lw=0.7)
+                join_branches(ax, R, col, lw=0.7, grid=speeds)
                 for st, mk in ((1, "."), (0, "x")):
                     sel = R[:, 2] == st
                     ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,
