@@ -27,6 +27,36 @@ def _hb_branches(m, ks, **p):
     return np.array(rows) if rows else np.zeros((0, 3))
 
 
+def join_branches(ax, rows, color, lw=0.9, grid=None):
+    """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
+    with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
+    levels (a fold), the adjacent stable/unstable pair is joined at the last level (the nose of the fold).
+    Solid: stable branch, dashed: unstable."""
+    if not len(rows):
+        return
+    xs = np.unique(rows[:, 0]) if grid is None else np.asarray(grid, float)   # grid: levels without cycles too
+    sets = [rows[rows[:, 0] == x][np.argsort(rows[rows[:, 0] == x][:, 1])] for x in xs]
+
+    def seg(p, q):
+        style = "-" if p[2] and q[2] else ("--" if not p[2] and not q[2] else "-")
+        ax.plot([p[0], q[0]], [p[1], q[1]], color=color, lw=lw if style == "-" else 0.8 * lw, ls=style)
+
+    for A, B in zip(sets[:-1], sets[1:]):
+        if len(A) == len(B):
+            pairs = list(zip(A, B))
+        elif abs(len(A) - len(B)) == 2:
+            big, small, forward = (A, B, True) if len(A) > len(B) else (B, A, False)
+            best = min(range(len(big) - 1), key=lambda i: np.sum(np.abs(np.delete(big[:, 1], [i, i + 1]) - small[:, 1]))
+                       if len(small) else 0.0)
+            seg(big[best], big[best + 1])                  # the fold's nose
+            rest = np.delete(big, [best, best + 1], axis=0)
+            pairs = list(zip(rest, small)) if forward else list(zip(small, rest))
+        else:
+            continue
+        for p, q in pairs:
+            seg(p, q)
+
+
 def _k_crit(m, V, e, **fixed):
     from shimmy_sym.stability.tracing import trace
     curves = trace(m, x=("V", 0.05, 25.0), y=("k", 0.0, 1.5), e=e, **fixed)
@@ -53,13 +83,13 @@ def fig_6_25():
             ax.plot(c["psi_amplitude"], 0, "o", mfc="C2" if c["stable"] else "white", mec="C2", ms=7)
         ax.set_title(f"{name}: " + (", ".join(("stable" if c["stable"] else "unstable") + f" {c['psi_amplitude']:.3g}"
                                               for c in cyc) or "no limit cycle"), fontsize=8)
-        ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$")
+        ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$ [-]")
         stab = [c["stable"] for c in cyc]
         checks.append(quote(f"{name}: limit cycles by harmonic balance", "linear: none; tyre: one stable; friction: "
                             "stable centre, unstable + stable cycle; play: three", str(stab), stab == expected[name]))
     for ax in axs[1]:
         ax.set_xlabel(r"yaw amplitude $\psi_o$ [rad]")
-    fig.suptitle("Fig. 6.25: four systems - H_2 of the equivalent linear system vs amplitude (H_2 > 0: decays; "
+    fig.suptitle("Fig. 6.25: four systems - $H_2$ of the equivalent linear system vs amplitude (H_2 > 0: decays; "
                  "zeros: limit cycles, filled = stable)", fontsize=9)
     fig.tight_layout()
     return FigureResult("6.25", "Four cases: stability and limit cycles",
@@ -83,6 +113,7 @@ def fig_6_26():
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
+        join_branches(ax, rows, "0.3", grid=ks)
         for stable, style in ((True, "o"), (False, "x")):
             sel = rows[:, 2] == stable if len(rows) else []
             if len(rows):
@@ -90,7 +121,7 @@ def fig_6_26():
                         label=f"harmonic balance, {'stable' if stable else 'unstable'}")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
-        ax.set_xlabel(r"steer damping $\underline{k}$")
+        ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
             ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
@@ -124,7 +155,8 @@ def fig_6_26():
                                 f"max {n3} cycles at one damping level", n3 == 3))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[0].legend(fontsize=7)
-    fig.suptitle("Fig. 6.26: limit amplitudes vs damping (V = 6.66, sigma = 3, e = 0, kappa* = 0; dotted: linear k_crit)",
+    fig.suptitle(r"Fig. 6.26: limit amplitudes vs damping ($\underline{V}$ = 6.66, $\underline{\sigma}$ = 3, $\underline{e}$ = 0, "
+                 r"$\underline{\kappa}^*$ = 0; dotted: linear $\underline{k}_{crit}$)",
                  fontsize=9)
     fig.tight_layout()
     return FigureResult("6.26", "Limit amplitude vs damping",
@@ -142,26 +174,47 @@ def fig_6_27():
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
     cyc = limit_cycles(m, **p)
-    fig = plt.figure(figsize=(7, 6))
-    ax = fig.add_subplot(projection="3d")
+    fig = plt.figure(figsize=(12, 9))
+    ax = fig.add_subplot(2, 2, 1, projection="3d")
+    proj = [fig.add_subplot(2, 2, i) for i in (2, 3, 4)]
+    pairs = ((0, 1), (0, 2), (1, 2))            # (psi, dpsi/ds), (psi, alpha'), (dpsi/ds, alpha')
+    names = (r"$\psi$ [rad]", r"$d\psi/d\underline{s}$ [rad]", r"$\alpha'$ [rad]")
+
+    def draw(data, **kw):
+        label = kw.pop("label", None)
+        ax.plot(*data, **kw)
+        for pa, (i, j) in zip(proj, pairs):
+            pa.plot(data[i], data[j], **kw, label=label if pa is proj[0] else None)
+
     small = cyc[0]["psi_amplitude"]
     ends = []
-    for psi0, col in ((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3")):
+    for n, (psi0, col) in enumerate(((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3"))):
         tr = simulate(m, psi0, 3000, n_out=6001, **p)
-        ax.plot(tr.psi, tr.dpsi, tr.alpha, color=col, lw=0.5)
+        lab = (r"start inside the tube $\rightarrow$ rest" if n == 0 else
+               r"start outside the tube $\rightarrow$ stable cycle" if n == 2 else None)
+        draw((tr.psi, tr.dpsi, tr.alpha), color=col, lw=0.5, alpha=0.8, label=lab)
         ends.append((psi0, tr.mode[-1], tr.amplitude(0.1)))
-    for c, style in zip(cyc, ("--", "-")):
+    for c, style, lab in zip(cyc, ("--", "-"), ("unstable limit cycle (the tube's rim)", "stable limit cycle")):
         X = periodic_orbit(m, guess=c, epsilon=1e-3, **p)["trajectory"]
-        ax.plot(X[0], X[1], X[2], "k" + style, lw=1.5)
+        draw((X[0], X[1], X[2]), color="k", ls=style, lw=1.6, label=lab)
     # rest positions: alpha' = psi (the lag at rest) and |f*(psi)| <= K
     psi = np.linspace(-0.05, 0.05, 2001)
     fstar = -(aligning_torque(psi, ALPHA_SL, 0.5))
     rest = psi[np.abs(fstar) <= K_627]
-    ax.plot(rest, 0 * rest, rest, "g-", lw=3)
-    ax.set_xlabel(r"$\psi$")
-    ax.set_ylabel(r"$d\psi/d\underline{s}$")
-    ax.set_zlabel(r"$\alpha'$")
-    ax.set_title("Fig. 6.27: trajectories (blue: inside the tube -> rest, red: outside -> stable cycle)", fontsize=8)
+    draw((rest, 0 * rest, rest), color="g", lw=3, label=r"rest positions ($|f^*(\psi)| \leq K$)")
+    ax.view_init(elev=22, azim=-58)
+    ax.set_xlabel(names[0])
+    ax.set_ylabel(names[1])
+    ax.set_zlabel(names[2])
+    ax.set_title("3D view", fontsize=9)
+    for pa, (i, j) in zip(proj, pairs):
+        pa.set_xlabel(names[i])
+        pa.set_ylabel(names[j])
+        pa.set_title("projection", fontsize=8)
+    proj[0].legend(fontsize=7, loc="upper right")
+    fig.suptitle(r"Fig. 6.27: trajectories with dry friction ($K$ = 0.0035, $\underline{k}$ = 0): inside the "
+                 "tube of the unstable cycle to rest, outside to the stable cycle", fontsize=10)
+    fig.tight_layout()
     checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
@@ -195,7 +248,7 @@ def fig_6_28():
         ax.plot(c["psi_amplitude"] * np.sin(th), c["psi_amplitude"] * c["omega"] * np.cos(th), "k--" if not c["stable"]
                 else "k-", lw=1)
     ax.set_xlabel(r"$\psi$ [rad]")
-    ax.set_ylabel(r"$d\psi/d\underline{s}$")
+    ax.set_ylabel(r"$d\psi/d\underline{s}$ [rad]")
     ax.set_title("Fig. 6.28: three limit cycles with play (black: harmonic balance, dashed unstable)", fontsize=9)
     stab = [c["stable"] for c in cyc]
     checks = [quote("limit cycles with play (case 2)", "small stable, unstable, large stable", str(stab),
@@ -226,18 +279,19 @@ def fig_6_29():
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
                 R = np.array(rows)
+                join_branches(ax, R, col, lw=0.7, grid=speeds)
                 for st, mk in ((1, "."), (0, "x")):
                     sel = R[:, 2] == st
                     ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,
-                            label=f"K = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
+                            label=f"$K$ = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
             if K == 0:
                 visc = np.array(rows) if rows else np.zeros((0, 3))
             else:
                 fric = np.array(rows) if rows else np.zeros((0, 3))
         for b in bounds:
             ax.axvline(b, color="0.5", ls=":", lw=0.8)
-        ax.set_title(f"e = {e:g}, k = 0.1, kappa* = 0.3 (dotted: linear boundaries)", fontsize=9)
-        ax.set_xlabel(r"$\underline{V}$")
+        ax.set_title(rf"$\underline{{e}}$ = {e:g}, $\underline{{k}}$ = 0.1, $\underline{{\kappa}}^*$ = 0.3 (dotted: linear boundaries)", fontsize=9)
+        ax.set_xlabel(r"$\underline{V}$ [-]")
         # just inside each linear boundary (1e-3 of V) the harmonic-balance amplitude is small
         inside = []
         for b in bounds:
@@ -255,7 +309,7 @@ def fig_6_29():
                                 f"{visc[visc[:, 2] == 1, 0].max():.2f})", stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max()))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[1].legend(fontsize=7)
-    fig.suptitle("Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction (sigma = 3, cf. Fig. 6.3)",
+    fig.suptitle(r"Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction ($\underline{\sigma}$ = 3, cf. Fig. 6.3)",
                  fontsize=9)
     fig.tight_layout()
     return FigureResult("6.29", "Limit amplitude vs speed",
@@ -286,10 +340,10 @@ def fig_6_30():
                 ax.plot(r["V"], r["psi_max"], "s", mfc="none", mec=col, ms=7)
     if free:
         ax.plot(*zip(*free), "k.", ms=4, label="free limit cycle (area of self-excitation)")
-    ax.set_xlabel(r"$\underline{V}$")
-    ax.set_ylabel("yaw amplitude [rad] (band: beat envelope; squares: synchronous)")
+    ax.set_xlabel(r"$\underline{V}$ [-]")
+    ax.set_ylabel(r"yaw amplitude $\psi$ [rad] (band: beat envelope; squares: synchronous)")
     ax.legend(fontsize=7)
-    ax.set_title("Fig. 6.30 analogue: third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
+    ax.set_title("Fig. 6.30 (analogue): third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
     beat = [r["V"] for r in up if not r["synchronous"]]
     diff = max(abs(u["psi_max"] - d["psi_max"]) for u, d in zip(up, down[::-1]))
