@@ -10,7 +10,7 @@ from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
+from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, level_colors, stability_chart
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -520,7 +520,6 @@ def fig_6_17():
     plt = pyplot()
     yl = model("yaw_lateral")
     fig, ax = plt.subplots(figsize=(7, 5))
-    box = dict(x=("e", -1.5, 6), y=("c_psi", -2, 8))
     # f = e ties two model parameters together, which is not a plane of two independent parameters;
     # the chart is the model's stability verdict on a grid along e = f, compared with the printed functions.
     E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))

@@ -51,13 +51,12 @@ def stable_cpsi(m, **p):
     """Intervals of yaw stiffness (grid 1e3 ... 3e6 N m/rad, log-spaced) with stability at every speed."""
     ok = np.array([stable_all_speeds(m, c_psi=c, **p) for c in CPSI_GRID])
     intervals, start = [], None
-    for c, good in zip(CPSI_GRID, ok):
+    for i, (c, good) in enumerate(zip(CPSI_GRID, ok)):
         if good and start is None:
             start = c
         if not good and start is not None:
-            intervals.append((start, prev))
+            intervals.append((start, CPSI_GRID[i - 1]))      # the last stable stiffness before this one
             start = None
-        prev = c
     if start is not None:
         intervals.append((start, CPSI_GRID[-1]))
     return intervals

@@ -352,6 +352,10 @@ def build_parser() -> argparse.ArgumentParser:
     chart.add_argument("--no-shade", action="store_true", help="do not shade unstable areas")
     chart.add_argument("--resolution", type=int, default=160, help="grid nodes per axis of the shading")
     chart.add_argument("--title", default=None, help="chart title")
+    chart.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
+                       help="with --dimensional: unit of a speed axis (limits, curve data, label); default m/s")
+    chart.add_argument("--frequency-unit", choices=["Hz", "rad/s"], default=None,
+                       help="with --dimensional: unit of the frequency labels; default Hz")
 
     boundary = sub.add_parser("boundary", help="trace the stability boundaries and print or save them",
                               formatter_class=fmt, epilog=_epilog())
@@ -995,11 +999,13 @@ def _run(args) -> int:
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
 
-        from shimmy_sym.plotting.charts import dimensional_chart, stability_chart
+        from shimmy_sym.plotting.charts import dimensional_chart, stability_chart, unit_options
         if params is not None:
             ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
-                                   seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
+                                   seed_grid=args.seed_grid, progress=not args.quiet, **unit_options(args), **fixed)
         else:
+            if args.speed_unit or args.frequency_unit:
+                raise ValueError("--speed-unit and --frequency-unit apply to --dimensional charts only")
             ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                  frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
         if args.title:
