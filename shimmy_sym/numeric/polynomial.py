@@ -47,19 +47,22 @@ def time_to_path(s, V):
 
 
 def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
-    """Routh's criterion on coefficients balanced to unit root scale, bool (M,), for points (M, n+1).
+    """Routh's criterion on coefficients balanced to unit root scale: ``(stable, defined)``, bool (M,) each.
 
     ``b_i = a_i / (a_0 rho^i)`` with ``rho = max_i |a_i / a_0|^(1/i)`` has the roots of the polynomial divided
     by rho, so the verdict is unchanged while every entry of the Routh table is of order one.  Strict: a zero
-    in the first column (a root on the imaginary axis) is not stable.
+    in the first column (a root on the imaginary axis) is not stable.  ``defined`` is False where even the
+    balanced coefficients leave the range of a double.
     """
-    a = coeffs / coeffs[:, :1]
-    n = a.shape[1] - 1
+    n = coeffs.shape[1] - 1
     with np.errstate(all="ignore"):
+        a = coeffs / coeffs[:, :1]
         ratios = np.abs(a[:, 1:]) ** (1.0 / np.arange(1, n + 1))
-    rho = np.max(np.where(np.isfinite(ratios), ratios, 0.0), axis=1)
-    rho = np.where(rho > 0, rho, 1.0)
-    b = a / rho[:, None] ** np.arange(n + 1)
+        rho = np.max(np.where(np.isfinite(ratios), ratios, 0.0), axis=1)
+        rho = np.where(rho > 0, rho, 1.0)
+        b = a / rho[:, None] ** np.arange(n + 1)
+    defined = np.all(np.isfinite(b), axis=1)
+    b = np.where(defined[:, None], b, 0.0)
     rows = [b[:, 0::2], b[:, 1::2]]
     width = rows[0].shape[1]
     rows = [np.pad(r, ((0, 0), (0, width - r.shape[1]))) for r in rows]
@@ -70,7 +73,7 @@ def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
         with np.errstate(all="ignore"):
             new = (below[:, :1] * top[:, 1:] - top[:, :1] * below[:, 1:]) / below[:, :1]
         rows.append(np.pad(np.where(np.isfinite(new), new, 0.0), ((0, 0), (0, 1))))
-    return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0)
+    return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0), defined
 
 
 def _state_name(unknown: str, order: int, wrt: str) -> str:
@@ -287,7 +290,13 @@ class Model(LinearModel):
         suspect &= sign != 0
         if np.any(suspect):
             stable = np.array(stable)
-            stable[suspect] = _routh_stable(coeffs[suspect])
+            verdict, defined = _routh_stable(coeffs[suspect])
+            if not np.all(defined):
+                bad = np.flatnonzero(suspect.ravel())[np.argmax(~defined)]
+                raise ValueError(f"the stability of {self.key!r} cannot be decided in double precision at "
+                                 f"{self._point_text(params, bad)}: the coefficients span more than the range of a "
+                                 "double (parameter values outside the range it can evaluate)")
+            stable[suspect] = verdict
         return stable
 
     def unstable_modes(self, **params):
