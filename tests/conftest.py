@@ -1,6 +1,13 @@
 import importlib
+import os
 
 import pytest
+from hypothesis import settings
+
+# CI runs the property tests on a fixed example sequence (reproducible verdicts); local runs keep exploring
+settings.register_profile("ci", derandomize=True, print_blob=True)
+if os.environ.get("CI"):
+    settings.load_profile("ci")
 
 #: derivation check scripts: the quick ones (a few seconds each) run in the quick tier, the others are slow
 FAST_CHECK_SCRIPTS = ("check_trailing_wheel", "check_rigid_wheel", "check_energy", "check_nonlinear")
