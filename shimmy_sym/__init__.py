@@ -12,12 +12,14 @@ Numeric evaluation never imports sympy; the symbolic side
 """
 from shimmy_sym.version import __version__ as __version__
 from shimmy_sym.numeric import DelayModel, LinearModel, Model, model, models, path_to_time, time_to_path
-from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
+from shimmy_sym.stability.tracing import Boundary, trace, unstable_count, write_boundaries
+from shimmy_sym.dimensional import trace_dimensional
 from shimmy_sym.energy import mode_phasors, zero_energy_circle
 from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import limit_cycles, simulate
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
+           "write_boundaries", "trace_dimensional",
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
            "Parameters", "load_parameters", "limit_cycles", "simulate",
            "sweep", "critical_speed", "sensitivity", "shimmy_probability"]

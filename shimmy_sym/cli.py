@@ -298,6 +298,15 @@ def _wrote(args, path: Path) -> None:
         _emit(f"wrote {path}")
 
 
+def _unit_arguments(parser, frequency_what):
+    """``--speed-unit`` and ``--frequency-unit`` of the dimensional commands (chart, boundary)."""
+    parser.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
+                        help="with --dimensional: unit of a speed axis (limits, curve data, label, CSV/JSON "
+                             "columns); default m/s")
+    parser.add_argument("--frequency-unit", choices=["Hz", "rad/s"], default=None,
+                        help=f"with --dimensional: unit of {frequency_what}; default Hz")
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate, sweep)."""
     fmt = argparse.RawDescriptionHelpFormatter
@@ -352,10 +361,7 @@ def build_parser() -> argparse.ArgumentParser:
     chart.add_argument("--no-shade", action="store_true", help="do not shade unstable areas")
     chart.add_argument("--resolution", type=int, default=160, help="grid nodes per axis of the shading")
     chart.add_argument("--title", default=None, help="chart title")
-    chart.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
-                       help="with --dimensional: unit of a speed axis (limits, curve data, label); default m/s")
-    chart.add_argument("--frequency-unit", choices=["Hz", "rad/s"], default=None,
-                       help="with --dimensional: unit of the frequency labels; default Hz")
+    _unit_arguments(chart, "the frequency labels")
 
     boundary = sub.add_parser("boundary", help="trace the stability boundaries and print or save them",
                               formatter_class=fmt, epilog=_epilog())
@@ -366,6 +372,7 @@ def build_parser() -> argparse.ArgumentParser:
     boundary.add_argument("-o", "--output", default=None, metavar="FILE",
                           help="write to FILE instead of stdout; FILE.csv gives one row per point, FILE.json JSON "
                                "(no other suffix)")
+    _unit_arguments(boundary, "the frequency column (CSV, JSON; default: both rad/s and Hz)")
 
     energy = sub.add_parser("energy", help="zero-energy circles (6.74)-(6.75) and the mode phasors of a model (6.4.1)",
                             description="Energy flow of Sec. 6.4.1: Besselink's zero-energy circles (6.74)-(6.75) "
@@ -1019,30 +1026,42 @@ def _run(args) -> int:
     levels = [k for k, v in fixed.items() if isinstance(v, list)]
     if levels:
         raise ValueError(f"boundary takes one value per parameter; {levels[0]!r} has a list")
+    units = {"speed_unit": args.speed_unit, "frequency_unit": args.frequency_unit}
     if params is not None:
-        from shimmy_sym.dimensional import trace_dimensional
+        from shimmy_sym.dimensional import check_units, trace_dimensional
+        check_units(args.speed_unit or "m/s", args.frequency_unit or "Hz")
         curves = trace_dimensional(params, m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
     else:
+        if args.speed_unit or args.frequency_unit:
+            raise ValueError("--speed-unit and --frequency-unit apply to --dimensional boundaries only")
         from shimmy_sym.stability.tracing import trace
         curves = trace(m, x=args.x, y=args.y, seed_grid=args.seed_grid, **fixed)
     if output is not None and output.suffix.lower() == ".csv":
         from shimmy_sym.stability.tracing import write_boundaries
         with _atomic(output) as tmp:
-            write_boundaries(curves, tmp)
+            write_boundaries(curves, tmp, **units)
         _wrote(args, output)
         return 0
     if args.json or output is not None:          # -o FILE.json
-        text = json.dumps([b.to_dict() for b in curves])
+        text = json.dumps([b.to_dict(**units) for b in curves])
     else:
         lines = [f"{len(curves)} boundaries of {m.key} in ({args.x[0]}, {args.y[0]})"]
         for b in curves:
+            d = b.to_dict(**units)
             freq = ""
             if b.kind == "oscillatory":
-                freq = (f", f in [{b.frequency.min():.3g}, {b.frequency.max():.3g}] Hz" if params is not None
-                        else f", omega_s in [{b.omega_s.min():.3g}, {b.omega_s.max():.3g}]")
+                if params is None:
+                    freq = f", omega_s in [{b.omega_s.min():.3g}, {b.omega_s.max():.3g}]"
+                elif args.frequency_unit == "rad/s":
+                    freq = f", omega in [{min(d['omega_rad_s']):.3g}, {max(d['omega_rad_s']):.3g}] rad/s"
+                else:
+                    freq = f", f in [{min(d['frequency_hz']):.3g}, {max(d['frequency_hz']):.3g}] Hz"
+            span = []
+            for axis in ("x", "y"):
+                unit = f" {d[axis + '_unit']}" if d.get(axis + "_unit") else ""
+                span.append(f"{d[axis + '_name']} in [{min(d[axis]):.4g}, {max(d[axis]):.4g}]{unit}")
             lines.append(f"  {b.kind:<11} {'closed' if b.closed else 'open  '} {len(b):5d} points, "
-                         f"{b.x_name} in [{b.x.min():.4g}, {b.x.max():.4g}], {b.y_name} in [{b.y.min():.4g}, "
-                         f"{b.y.max():.4g}]" + freq)
+                         + ", ".join(span) + freq)
         text = "\n".join(lines)
     if output is not None:
         _write_text(output, text + "\n")

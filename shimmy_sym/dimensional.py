@@ -20,7 +20,32 @@ from shimmy_sym.stability.tracing import Boundary, check_h_max, trace_plane
 from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
 __all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point", "si_value", "parse_si_axis",
-           "dimensional_model"]
+           "dimensional_model", "check_units", "SPEED_UNITS", "FREQUENCY_UNITS"]
+
+SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6}
+"""Speed units of dimensional results (axes, labels, CSV, JSON): unit -> factor from m/s."""
+FREQUENCY_UNITS = {"Hz": 1.0 / (2 * np.pi), "rad/s": 1.0}
+"""Time-frequency units of dimensional results: unit -> factor from rad/s."""
+
+#: the per-point keys of :meth:`DimensionalBoundary.to_dict` for each unit
+_SPEED_KEYS = {"m/s": "speed_m_s", "km/h": "speed_km_h"}
+_FREQUENCY_KEYS = {"Hz": "frequency_hz", "rad/s": "omega_rad_s"}
+
+
+def check_units(speed_unit="m/s", frequency_unit="Hz"):
+    """Refuse unknown units of dimensional results (before any computation).
+
+    Parameters
+    ----------
+    speed_unit : str
+        One of :data:`SPEED_UNITS`.
+    frequency_unit : str
+        One of :data:`FREQUENCY_UNITS`.
+    """
+    if speed_unit not in SPEED_UNITS:
+        raise ValueError(f"speed_unit must be one of {list(SPEED_UNITS)}, got {speed_unit!r}")
+    if frequency_unit not in FREQUENCY_UNITS:
+        raise ValueError(f"frequency_unit must be one of {list(FREQUENCY_UNITS)}, got {frequency_unit!r}")
 
 
 @dataclass
@@ -90,13 +115,40 @@ class DimensionalBoundary:
         """
         return self.boundary.crossings(name, si_value(name, value))
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict in SI units (frequency [Hz], wavelength [m] included)."""
-        return {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
-                "x_unit": QUANTITIES[self.x_name].unit, "y_unit": QUANTITIES[self.y_name].unit,
-                "x": self.x.tolist(), "y": self.y.tolist(), "speed_m_s": self.speed.tolist(),
-                "omega_rad_s": self.omega.tolist(), "frequency_hz": self.frequency.tolist(),
-                "omega_s_rad_m": self.omega_s.tolist(), "wavelength_m": self.wavelength.tolist()}
+    def to_dict(self, speed_unit=None, frequency_unit=None) -> dict:
+        """JSON-ready dict, in SI units unless units are asked for.
+
+        Parameters
+        ----------
+        speed_unit : {"m/s", "km/h"}, optional
+            Unit of a speed axis (``x``/``y`` values and ``x_unit``/``y_unit``) and of the speed column
+            (key ``speed_m_s`` or ``speed_km_h``).  Default: m/s.
+        frequency_unit : {"Hz", "rad/s"}, optional
+            The time frequency of the crossing pair in this unit only (key ``frequency_hz`` or
+            ``omega_rad_s``).  Default: both.
+
+        Returns
+        -------
+        dict
+            ``kind, closed, x_name, y_name, x_unit, y_unit, x, y``, the speed, the time frequency,
+            ``omega_s_rad_m`` (path frequency [rad/m]) and ``wavelength_m`` [m].
+        """
+        check_units(speed_unit or "m/s", frequency_unit or "Hz")
+        speed_unit = speed_unit or "m/s"
+        out = {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name}
+        for axis, name, values in (("x", self.x_name, self.x), ("y", self.y_name, self.y)):
+            unit, factor = QUANTITIES[name].unit, 1.0
+            if QUANTITIES[name].dimension == "speed":
+                unit, factor = speed_unit, SPEED_UNITS[speed_unit]
+            out[f"{axis}_unit"] = unit
+            out[f"{axis}_values"] = (np.asarray(values) * factor).tolist()
+        out["x"], out["y"] = out.pop("x_values"), out.pop("y_values")
+        out[_SPEED_KEYS[speed_unit]] = (self.speed * SPEED_UNITS[speed_unit]).tolist()
+        for unit in ([frequency_unit] if frequency_unit else ["rad/s", "Hz"]):
+            out[_FREQUENCY_KEYS[unit]] = (self.omega * FREQUENCY_UNITS[unit]).tolist()
+        out["omega_s_rad_m"] = self.omega_s.tolist()
+        out["wavelength_m"] = self.wavelength.tolist()
+        return out
 
 
 def si_value(name, value):

@@ -110,6 +110,46 @@ def test_dimensional_boundary_csv(tmp_path):
     assert len(lines) > 10
 
 
+def _dimensional_boundary(tmp_path, name, *units):
+    out = tmp_path / name
+    assert main(["boundary", "yaw_lateral", "--params", str(ROOT / "examples" / "nose_gear.toml"), "--dimensional",
+                 "--x", "V=5:100", "--y", "e=-0.05:0.3", "-o", str(out), "--quiet", *units]) == 0
+    return out
+
+
+def test_dimensional_boundary_files_in_the_chosen_units(tmp_path):
+    """Issue 13 item 3: --speed-unit/--frequency-unit reach the CSV header and the JSON keys, with the values
+    converted (compared with the SI run: 1 m/s = 3.6 km/h, 1 Hz = 2 pi rad/s)."""
+    import csv
+    si = json.loads(_dimensional_boundary(tmp_path, "si.json").read_text())
+    kmh = json.loads(_dimensional_boundary(tmp_path, "kmh.json", "--speed-unit", "km/h", "--frequency-unit",
+                                           "rad/s").read_text())
+    assert len(si) == len(kmh) > 0
+    for a, b in zip(si, kmh):
+        assert (a["x_unit"], b["x_unit"], b["y_unit"]) == ("m/s", "km/h", "m")
+        assert "speed_km_h" in b and "speed_m_s" not in b and "frequency_hz" not in b
+        assert np.allclose(np.asarray(b["x"]), 3.6 * np.asarray(a["x"]), rtol=1e-14)
+        assert np.allclose(b["speed_km_h"], 3.6 * np.asarray(a["speed_m_s"]), rtol=1e-14)
+        assert np.allclose(b["omega_rad_s"], 2 * np.pi * np.asarray(a["frequency_hz"]), rtol=1e-12)
+        assert b["y"] == a["y"]
+    rows = list(csv.reader(_dimensional_boundary(tmp_path, "hz.csv", "--speed-unit", "km/h", "--frequency-unit",
+                                                 "Hz").open()))
+    assert rows[0] == ["curve", "kind", "closed", "V [km/h]", "e [m]", "speed_km_h", "frequency_hz", "omega_s_rad_m",
+                       "wavelength_m"]
+    first = [float(v) for v in rows[1][3:]]
+    assert first[0] == pytest.approx(3.6 * si[0]["x"][0], rel=1e-14)
+    assert first[3] == pytest.approx(si[0]["frequency_hz"][0], rel=1e-14)
+
+
+def test_units_of_a_non_dimensional_boundary_are_refused(capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(["boundary", "trailing_wheel", "--x", "V=1:10", "--y", "e=-0.5:3", "--speed-unit", "km/h"])
+    assert exc.value.code == 2 and "--dimensional" in capsys.readouterr().err
+    curves = ss.trace(ss.model("trailing_wheel"), x=("V", 1, 10), y=("e", -0.5, 3), k=0.1)
+    with pytest.raises(ValueError, match="speed_unit='km/h'.*no physical units"):
+        curves[0].to_dict(speed_unit="km/h")
+
+
 def test_dimensional_chart_with_units_and_levels(tmp_path):
     out = tmp_path / "c.png"
     assert main(["chart", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"), "--dimensional",

@@ -12,6 +12,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from shimmy_sym.dimensional import FREQUENCY_UNITS, SPEED_UNITS, check_units
 from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
@@ -20,11 +21,6 @@ __all__ = ["StabilityMap", "stability_map", "dimensional_map", "axis_label", "fo
            "tex_unit", "tex_symbol", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
 
 FREQUENCIES = ("path", "time")
-SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6}
-"""Speed units of a dimensional map's axes and data: unit -> factor from m/s."""
-FREQUENCY_UNITS = {"Hz": 1.0 / (2 * np.pi), "rad/s": 1.0}
-"""Time-frequency units of a dimensional map's labels: unit -> factor from rad/s."""
-
 #: mathtext symbols of the physical quantities (:data:`~shimmy_sym.units.QUANTITIES`)
 SI_SYMBOLS = {"a": "a", "a_ref": "a_o", "sigma": r"\sigma", "C_Falpha": r"C_{F\alpha}", "C_Malpha": r"C_{M\alpha}",
               "t": "t", "I": "I", "I_z": "I_z", "m": "m", "e": "e", "f": "f", "k": "k", "c_psi": r"c_\psi",
@@ -488,19 +484,3 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
         curves = [[replace(b, x=b.x * fx, y=b.y * fy) for b in level] for level in curves]
     return StabilityMap(m, x_axis, y_axis, *labels, swept, levels, texts, curves, X, Y, unstable, units="SI",
                         legend_labels=legend, speed_unit=speed_unit, frequency_unit=frequency_unit)
-
-
-def check_units(speed_unit="m/s", frequency_unit="Hz"):
-    """Refuse unknown units of a dimensional map (before any computation).
-
-    Parameters
-    ----------
-    speed_unit : str
-        One of :data:`SPEED_UNITS`.
-    frequency_unit : str
-        One of :data:`FREQUENCY_UNITS`.
-    """
-    if speed_unit not in SPEED_UNITS:
-        raise ValueError(f"speed_unit must be one of {list(SPEED_UNITS)}, got {speed_unit!r}")
-    if frequency_unit not in FREQUENCY_UNITS:
-        raise ValueError(f"frequency_unit must be one of {list(FREQUENCY_UNITS)}, got {frequency_unit!r}")

@@ -73,8 +73,20 @@ class Boundary:
     def __len__(self):
         return len(self.x)
 
-    def to_dict(self) -> dict:
-        """JSON-ready dict ``{kind, closed, x, y, omega, omega_s, x_name, y_name}``."""
+    def to_dict(self, speed_unit=None, frequency_unit=None) -> dict:
+        """JSON-ready dict ``{kind, closed, x, y, omega, omega_s, x_name, y_name}``.
+
+        Parameters
+        ----------
+        speed_unit, frequency_unit : None
+            Accepted for the signature of the dimensional boundaries
+            (:meth:`~shimmy_sym.dimensional.DimensionalBoundary.to_dict`) only: a non-dimensional curve has no
+            physical units, so any other value is refused.
+        """
+        for name, value in (("speed_unit", speed_unit), ("frequency_unit", frequency_unit)):
+            if value is not None:
+                raise ValueError(f"{name}={value!r}: a non-dimensional boundary has no physical units; "
+                                 "units apply to dimensional boundaries (trace_dimensional, --dimensional)")
         out = {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name,
                "x": self.x.tolist(), "y": self.y.tolist(), "omega": self.omega.tolist(),
                "omega_s": self.omega_s.tolist()}
@@ -119,7 +131,7 @@ class Boundary:
         return np.sort(np.concatenate([on, refined]))
 
 
-def write_boundaries(curves, path) -> None:
+def write_boundaries(curves, path, speed_unit=None, frequency_unit=None) -> None:
     """Write traced boundaries to ``.json`` (a list of ``to_dict()``) or ``.csv`` (one row per point).
 
     CSV columns: ``curve, kind, closed`` and then the columns of ``to_dict()`` that hold one value per point,
@@ -131,9 +143,16 @@ def write_boundaries(curves, path) -> None:
     curves : list of Boundary or DimensionalBoundary
     path : str or Path
         Output file; the suffix chooses the format.
+    speed_unit : {"m/s", "km/h"}, optional
+        Dimensional curves only: unit of a speed axis and of the speed column (``V [km/h]``, ``speed_km_h``).
+    frequency_unit : {"Hz", "rad/s"}, optional
+        Dimensional curves only: the time frequency in this unit only (``frequency_hz`` or ``omega_rad_s``;
+        default both).
     """
     path = Path(path)
-    dicts = [c.to_dict() for c in curves]
+    if path.suffix.lower() not in (".json", ".csv"):
+        raise ValueError(f"boundary file must end in .json or .csv, got {path.name!r}")
+    dicts = [c.to_dict(speed_unit=speed_unit, frequency_unit=frequency_unit) for c in curves]
     if path.suffix.lower() == ".json":
         path.write_text(json.dumps(dicts))
         return
