@@ -515,6 +515,42 @@ def points_a_b():
     return dict(e=1.0, c_psi=lo), dict(e=1.0, c_psi=hi)
 
 
+def characteristic_points(yl, V=3.0):
+    """The e-coordinates of the characteristic points of Fig. 6.17, (6.60)-(6.62), found on the model alone.
+
+    From the generated coefficients a_i and Hurwitz minors of ``yl`` along f = e (no printed function used):
+    e1 where the divergence line a5 = 0 meets H4 = 0 (a 2-D root), e2 where the two H4 = 0 branches cross
+    (a saddle of H4 on its zero set: grad H4 = 0, Richardson-extrapolated central differences), e3 where an H4 = 0 branch crosses
+    c_psi = 0 at a sign change of H4 (the other crossing near e = 4.05 is the c_psi2 branch; e3 is the one
+    where H4 falls from positive to negative with growing e, i.e. where the stable c_psi interval above 0
+    closes).  Starting points are fixed, not taken from the printed values.
+    """
+    from scipy.optimize import brentq, root
+    P = dict(V=V, **F_E)
+
+    def a5(e, c):
+        return float(yl.coefficients(e=e, f=e, c_psi=c, **P)[-1])
+
+    def H4(e, c):
+        return float(yl.hurwitz(e=e, f=e, c_psi=c, **P)[3])
+
+    z1 = root(lambda z: [a5(*z), H4(*z)], [-1.0, 0.0], method="hybr", options={"xtol": 1e-13}).x
+    def gradient(z, h=2e-3):        # central differences, Richardson-extrapolated: O(h^4), rounding ~1e-10
+        def central(i, step):
+            dz = np.eye(2)[i] * step
+            return (H4(*(z + dz)) - H4(*(z - dz))) / (2 * step)
+        return [(4 * central(i, h / 2) - central(i, h)) / 3 for i in (0, 1)]
+
+    z2 = root(gradient, [0.5, 2.0], method="hybr", options={"xtol": 1e-13}).x
+    if max(abs(a5(*z1)), abs(H4(*z1))) > 1e-9 or abs(H4(*z2)) > 1e-8:
+        raise RuntimeError(f"characteristic points not converged: {z1}, {z2}")
+    grid = np.linspace(0.0, 8.0, 161)
+    values = [H4(e, 0.0) for e in grid]
+    falls = [(a, b) for a, b, u, w in zip(grid[:-1], grid[1:], values[:-1], values[1:]) if u > 0 >= w]
+    e3 = brentq(lambda e: H4(e, 0.0), falls[0][0], falls[0][1] + 1e-9, xtol=1e-14)
+    return float(z1[0]), float(z2[0]), float(e3)
+
+
 @figure("6.17")
 def fig_6_17():
     plt = pyplot()
@@ -557,12 +593,13 @@ def fig_6_17():
     agree = float(np.mean(printed == st))
     checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of 90 000 grid points agree",
                     agree == 1.0)]
-    c1e, c2e, c3e = (np.array(x) for x in _cpsi_functions(np.array([e1, e2, e3]), **F_E))
-    checks.append(quote("(6.60) e1 = -i_z^2/(sigma + a)", f"{e1:.4f}", f"c_psi1 - c_psi2 = {c1e[0] - c2e[0]:.1e}",
-                        abs(c1e[0] - c2e[0]) < 1e-12))
-    checks.append(quote("(6.61) e2 = t/(c_y(sigma + a + t))", f"{e2:.4f}", f"c_psi2 - c_psi3 = {c2e[1] - c3e[1]:.1e}",
-                        abs(c2e[1] - c3e[1]) < 1e-12))
-    checks.append(quote("(6.62) e3 = i_z^2/t", f"{e3:.4f}", f"c_psi3 = {c3e[2]:.1e}", abs(c3e[2]) < 1e-12))
+    m1, m2, m3 = characteristic_points(yl)
+    checks.append(quote("(6.60) e1 = -i_z^2/(sigma + a)", f"{e1:.4f}",
+                        f"{m1:.10f} (model: a5 = 0 meets H4 = 0)", abs(m1 - e1) < 1e-8))
+    checks.append(quote("(6.61) e2 = t/(c_y(sigma + a + t))", f"{e2:.4f}",
+                        f"{m2:.10f} (model: the two H4 = 0 branches cross)", abs(m2 - e2) < 1e-8))
+    checks.append(quote("(6.62) e3 = i_z^2/t", f"{e3:.4f}", f"{m3:.10f} (model: H4 = 0 branch through c_psi = 0)",
+                        abs(m3 - e3) < 1e-8))
     checks.append(quote("instability between -t < e < sigma + a", "always an unstable c_psi range",
                         "yes" if all((~st[:, j]).any() for j in range(300) if -0.5 < E[0, j] < 4) else "no",
                         all((~st[:, j]).any() for j in range(300) if -0.5 < E[0, j] < 4)))

@@ -320,42 +320,109 @@ def fig_6_29():
                         "e, K, alpha_sl chosen.", checks)
 
 
+#: Fig. 6.30's speed grid: step 0.125 so that the beat band is resolved (each speed starts from the previous
+#: final state, so the smaller step also shortens the transients)
+FIG_6_30_SPEEDS = np.linspace(1.0, 6.0, 41)
+FIG_6_30_DISTANCE = 1000.0
+
+
+def _has_stable_cycle(m, V, **p):
+    return any(c["stable"] for c in limit_cycles(m, V=float(V), **p))
+
+
+def _self_excitation_edge(m, inside, outside, **p):
+    """Speed where a stable free limit cycle stops existing, by bisection (harmonic balance, 12 halvings:
+    the edge to 2.5e-4 of the initial bracket); returns the last speed found inside."""
+    for _ in range(12):
+        mid = 0.5 * (inside + outside)
+        inside, outside = (mid, outside) if _has_stable_cycle(m, mid, **p) else (inside, mid)
+    return inside
+
+
 @figure("6.30")
 def fig_6_30():
     plt = pyplot()
     m = model("trailing_wheel")
     p = dict(e=0.0, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=0.002)
-    speeds = np.linspace(1.0, 6.0, 11)
-    up = unbalance_sweep(m, speeds, 2e-3, 5.0, distance=1500, **p)
-    down = unbalance_sweep(m, speeds[::-1], 2e-3, 5.0, distance=1500, psi0=0.0, **p)
-    free = [(V, c["psi_amplitude"]) for V in np.linspace(0.5, 6.0, 12) for c in limit_cycles(m, V=float(V), **p)
-            if c["stable"]]
+    speeds = FIG_6_30_SPEEDS
+    up = unbalance_sweep(m, speeds, 2e-3, 5.0, distance=FIG_6_30_DISTANCE, **p)
+    down = unbalance_sweep(m, speeds[::-1], 2e-3, 5.0, distance=FIG_6_30_DISTANCE, psi0=0.0, **p)
+    # the area of self-excitation of the autonomous system (text after Fig. 6.29): amplitudes that grow, between
+    # the unstable free limit cycle (or zero where straight running is unstable) and the stable one (harmonic
+    # balance); its upper speed edge bisected
+    grid = np.linspace(0.25, 6.0, 24)
+
+    def amplitudes(V):
+        cs = limit_cycles(m, V=float(V), **p)
+        stable = [c["psi_amplitude"] for c in cs if c["stable"]]
+        if not stable:
+            return None
+        below = [c["psi_amplitude"] for c in cs if not c["stable"] and c["psi_amplitude"] < max(stable)]
+        return float(V), max(below, default=0.0), max(stable)
+
+    area = [row for row in map(amplitudes, grid) if row is not None]
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    for rows, col, lab in ((up, "C3", "speed up"), (down, "C0", "speed down")):
-        V = [r["V"] for r in rows]
-        ax.fill_between(V, [r["psi_min"] for r in rows], [r["psi_max"] for r in rows], color=col, alpha=0.25)
-        ax.plot(V, [r["psi_max"] for r in rows], "o-", color=col, ms=3, label=lab)
-        for r in rows:
-            if r["synchronous"]:
-                ax.plot(r["V"], r["psi_max"], "s", mfc="none", mec=col, ms=7)
-    if free:
-        ax.plot(*zip(*free), "k.", ms=4, label="free limit cycle (area of self-excitation)")
+    edges = []
+    if area:
+        i_hi = int(np.searchsorted(grid, area[-1][0]))
+        if i_hi + 1 < len(grid):        # close the area at its bisected speed edge
+            area.append(amplitudes(_self_excitation_edge(m, area[-1][0], grid[i_hi + 1], **p)))
+        Va, lo_a, hi_a = (np.array(col) for col in zip(*area))
+        edges = [float(Va.min()), float(Va.max())]
+        ax.fill_between(Va, lo_a, hi_a, color="0.82", lw=0, zorder=0,
+                        label="area of self-excitation (autonomous system, harmonic balance)")
+        ax.plot(Va, hi_a, "k-", lw=0.8, label="stable free limit cycle")
+        ax.plot(Va, lo_a, "k--", lw=0.8, label="unstable free limit cycle")
+    for rows, col, lab, dx in ((up, "C3", "speed up", -0.02), (down, "C0", "speed down", 0.02)):
+        beat = [r for r in rows if not r["synchronous"]]
+        sync = [r for r in rows if r["synchronous"]]
+        # a vertical bar per speed: the beat envelope (largest and smallest peak) at that speed
+        ax.vlines([r["V"] + dx for r in beat], [r["psi_min"] for r in beat], [r["psi_max"] for r in beat],
+                  color=col, lw=2.2, alpha=0.75, label=f"{lab}: beat, envelope of the amplitude")
+        ax.plot([r["V"] + dx for r in sync], [r["psi_max"] for r in sync], "s", mfc="none", mec=col, ms=4,
+                label=f"{lab}: synchronous (single frequency)")
     ax.set_xlabel(r"$\underline{V}$ [-]")
-    ax.set_ylabel(r"yaw amplitude $\psi$ [rad] (band: beat envelope; squares: synchronous)")
-    ax.legend(fontsize=7)
+    ax.set_ylabel(r"yaw amplitude $\psi$ [rad]")
+    ax.set_xlim(0.0, 6.2)
+    ax.legend(fontsize=6.5, loc="upper left", ncol=2)
+    ax.set_ylim(0.0, 0.3)
     ax.set_title("Fig. 6.30 (analogue): third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
     beat = [r["V"] for r in up if not r["synchronous"]]
     diff = max(abs(u["psi_max"] - d["psi_max"]) for u, d in zip(up, down[::-1]))
+
+    def ranges(vs):
+        step = speeds[1] - speeds[0]
+        out, start = [], None
+        for a, b in zip([None] + vs, vs + [None]):
+            if start is None:
+                start = b
+            elif b is None or b - a > 1.5 * step:
+                out.append(f"{start:g}-{a:g}" if a != start else f"{start:g}")
+                start = b
+        return ", ".join(out)
+
     checks = [quote("synchronous range", "single frequency (the wheel's) near the free shimmy frequency",
-                    f"V = {', '.join(f'{v:g}' for v in sync)}", len(sync) >= 2),
-              quote("beat range", "two frequencies when detuned", f"V = {', '.join(f'{v:g}' for v in beat)}", len(beat) >= 2),
+                    f"V = {ranges(sync)} (step {speeds[1] - speeds[0]:g})", len(sync) >= 2),
+              quote("beat range", "two frequencies when detuned", f"V = {ranges(beat)}", len(beat) >= 2),
               quote("hysteresis", "up and down sweeps differ", f"max difference of the upper envelope {diff:.3f} rad",
                     diff > 0.01)]
+    if edges:
+        checks.append(quote("area of self-excitation", "shown in the figure (free shimmy without unbalance)",
+                            f"stable free limit cycle from V = {edges[0]:g} (grid start) to {edges[1]:.3f}; "
+                            f"synchronous response inside it: {sum(edges[0] <= v <= edges[1] for v in sync)} of "
+                            f"{len(sync)} synchronous speeds", bool(sync) and edges[0] <= min(sync) <= edges[1]))
     return FigureResult("6.30", "Response to wheel unbalance (third-order analogue)",
                         "The response of the tenth-order system, representing a light truck with non-linear tyre and "
                         "dry friction, to wheel unbalance moment. (Here: the third-order trailing wheel.)", fig,
                         "e = 0, k = 0.1, kappa* = 0.3, alpha_sl = 0.3, K = 0.002; unbalance moment 2e-3 V^2 sin(s/r), "
-                        "r = 5 a; each speed 1500 a from the previous final state.",
+                        f"r = 5 a; speeds 1 to 6 in steps of {speeds[1] - speeds[0]:g}, each speed "
+                        f"{FIG_6_30_DISTANCE:g} a from the previous final state; shaded: the area of self-excitation "
+                        "(amplitudes between the unstable and the stable free limit cycle grow, harmonic balance).",
                         "The book's 10th-order truck model is not given; the unbalance, radius and speeds are chosen.",
-                        checks)
+                        checks,
+                        notes="Between V = 3.6 and 4.5 the response jumps from speed to speed between a small "
+                              "forced motion (psi about 0.07) and beats with the free shimmy (up to 0.2): the two "
+                              "coexist, and the state carried from the previous speed decides which one is reached "
+                              "(3000 a per speed instead of 1000 changes which speeds jump, not the two levels), so "
+                              "the band there is drawn per speed rather than as one smooth area.")

@@ -10,8 +10,17 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 @pytest.fixture(scope="module")
-def results():
-    return {r.number: r for r in gallery.build(quiet=True)}
+def fresh(tmp_path_factory):
+    """A complete fresh build: the figures' files and the gallery page, in a temporary folder."""
+    out = tmp_path_factory.mktemp("gallery")
+    built = gallery.build(out=out / "figures", quiet=True)
+    gallery.write_gallery(built, out / "figures.md")
+    return out, built
+
+
+@pytest.fixture(scope="module")
+def results(fresh):
+    return {r.number: r for r in fresh[1]}
 
 
 @pytest.mark.slow
@@ -47,6 +56,45 @@ def test_book_numbers_in_figures(results):
     assert any("Example" in c.equation for c in results["6.3"].checks + results["6.4"].checks)
 
 
+@pytest.mark.slow
+def test_committed_gallery_is_current(fresh):
+    """docs/figures.md and every PNG/SVG in docs/figures equal a fresh build byte for byte (figures are
+    written without dates; SVG ids use a fixed salt), so a change to a model or a figure that was not
+    followed by `make figures` fails here."""
+    out, built = fresh
+    stale = [name for r in built for name in (f"fig_{r.number.replace('.', '_')}{ext}" for ext in (".png", ".svg"))
+             if (out / "figures" / name).read_bytes() != (ROOT / "docs" / "figures" / name).read_bytes()]
+    assert stale == [], f"stale gallery files (run make figures): {stale}"
+    assert (out / "figures.md").read_text() == (ROOT / "docs" / "figures.md").read_text()
+
+
+def test_update_gallery_replaces_only_the_rebuilt_sections(tmp_path):
+    """Rebuilding some figures (python -m book.figures 6.x --gallery page) rewrites their sections and the
+    totals line, and leaves the rest of the page as it was."""
+    from book.checks import quote
+    from book.common import FigureResult
+    page = tmp_path / "figures.md"
+    page.write_text((ROOT / "docs" / "figures.md").read_text())
+    gallery.update_gallery([], page)
+    assert page.read_text() == (ROOT / "docs" / "figures.md").read_text()        # a no-op round trip
+    before = page.read_text()
+    total = int(before.split("Checks: ", 1)[1].split(";", 1)[0])
+    fake = FigureResult("6.11", "Replaced", "caption", None, "p", checks=[quote("a", "1", "1", True),
+                                                                           quote("b", "2", "3", False)])
+    gallery.update_gallery([fake], page)
+    after = page.read_text()
+    section = after.split("## Fig. 6.11 - ", 1)[1].split("\n## Fig. ", 1)[0]
+    assert section.startswith("Replaced") and "| b | 2 | 3 | **no** |" in section
+    old_rows = before.split("## Fig. 6.11 - ", 1)[1].split("\n## Fig. ", 1)[0].count("| yes |")
+    assert f"Checks: {total - old_rows + 2}; disagreements with the text: 5 " in after
+    assert after.split("## Fig. 6.12 - ", 1)[1] == before.split("## Fig. 6.12 - ", 1)[1]
+    assert after.split("## Fig. 6.11 - ", 1)[0].split("Checks:")[1].split("\n", 1)[1] == \
+        before.split("## Fig. 6.11 - ", 1)[0].split("Checks:")[1].split("\n", 1)[1]
+    with pytest.raises(ValueError, match="not a gallery page"):
+        (tmp_path / "x.md").write_text("# something else\n")
+        gallery.update_gallery([fake], tmp_path / "x.md")
+
+
 def test_gallery_lists_every_figure():
     text = (ROOT / "docs" / "figures.md").read_text()
     for number in figures.FIGURES:
@@ -78,3 +126,16 @@ def test_one_check_record_and_one_damping_setting_for_derivations_and_figures():
     c = quote("Table 6.1 boundary speed", "V = 1.24", "V = 1.240", True, "2 %")
     assert (c.equation, c.printed, c.derived, c.ok, c.note, c.known_disagreement) == \
         ("Table 6.1 boundary speed", "V = 1.24", "V = 1.240", True, "2 %", False)
+
+
+def test_fig_6_17_characteristic_points_come_from_the_model():
+    """(6.60)-(6.62) against the points found on the model's a5 and H4 alone (book.sec_6_3.characteristic_points:
+    root finding on the generated evaluators, no printed c_psi function), m = 0.4, c_y = 1, sigma = 3, a = 1,
+    t = 0.5 (the figure's values); the printed formulas are exact, the numerical points good to ~1e-10."""
+    import shimmy_sym as ss
+    from book.sec_6_3 import F_E, characteristic_points
+    iz2, sa, t, c_y = 1 / F_E["m"], 4.0, 0.5, F_E["c_y"]
+    e1, e2, e3 = characteristic_points(ss.model("yaw_lateral"))
+    assert e1 == pytest.approx(-iz2 / sa, abs=1e-8)                 # (6.60)
+    assert e2 == pytest.approx(t / (c_y * (sa + t)), abs=1e-8)       # (6.61)
+    assert e3 == pytest.approx(iz2 / t, abs=1e-8)                    # (6.62)
