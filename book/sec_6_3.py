@@ -607,7 +607,8 @@ def fig_6_17():
         "6.17", "c.g. behind the steer axis, f = e",
         "Basic stability diagram for the case f = e (c.g. distance e behind steer axis). Steer and tread damping are "
         "equal to zero. Gyroscopic coupling is disregarded. The functions c_psi_i(e) are defined by Eqs. (6.55, "
-        "6.58, 6.59). Eigenvalues and eigenvectors of points A and B are analysed in Figs. 6.18, 6.19.",
+        "6.58, 6.59). Eigenvalues and eigenvectors of points A and B are analysed in Figs. 6.18, 6.19. (From: "
+        "Besselink 2000).",
         fig, "(6.43) with f = e, m = 0.4, c_y = 1, k = kappa* = beta_gyr = 0; V = 3 (the conditions are speed "
         "independent). Grey: unstable by the model; lines: the printed functions.",
         "m = 0.4 and c_y = 1 are chosen (Besselink's values are not in the text; (6.56) requires m < 0.5). "

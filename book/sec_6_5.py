@@ -226,7 +226,9 @@ def fig_6_27():
     return FigureResult("6.27", "Trajectories with dry friction: the separatrix tube",
                         "Solutions in the three-dimensional state space. System with non-linear tyre and dry friction "
                         "(V = 6.66, sigma = 3, e = 0, kappa* = k = delta = 0, K = 0.0035). Line piece for possible rest "
-                        "positions, unstable and stable limit-cycle. Tube shaped separatrix.", fig,
+                        "positions, unstable and stable limit-cycle. Tube shaped separatrix separating space of "
+                        "trajectories leading to a rest position from the space of solution curves leading to the "
+                        "stable limit-cycle.", fig,
                         "brush tyre alpha_sl = 0.3; event-based stick-slip; limit cycles by shooting (tanh, eps = 1e-3).",
                         "alpha_sl chosen; initial yaw angles 0.7, 0.9, 1.2 and 2 x the unstable amplitude.", checks)
 
@@ -414,7 +416,10 @@ def fig_6_30():
                             f"{len(sync)} synchronous speeds", bool(sync) and edges[0] <= min(sync) <= edges[1]))
     return FigureResult("6.30", "Response to wheel unbalance (third-order analogue)",
                         "The response of the tenth-order system, representing a light truck with non-linear tyre and "
-                        "dry friction, to wheel unbalance moment. (Here: the third-order trailing wheel.)", fig,
+                        "dry friction, to wheel unbalance moment. The area of self-excitation of the autonomous "
+                        "system has been indicated. At nearly 75km/h violent shimmy develops. Then a range of speed "
+                        "with so-called synchronous oscillations occur. When the system is detuned too much, combined "
+                        "oscillations (beats) show up. (Here: the third-order trailing wheel.)", fig,
                         "e = 0, k = 0.1, kappa* = 0.3, alpha_sl = 0.3, K = 0.002; unbalance moment 2e-3 V^2 sin(s/r), "
                         f"r = 5 a; speeds 1 to 6 in steps of {speeds[1] - speeds[0]:g}, each speed "
                         f"{FIG_6_30_DISTANCE:g} a from the previous final state; shaded: the area of self-excitation "

@@ -139,3 +139,23 @@ def test_fig_6_17_characteristic_points_come_from_the_model():
     assert e1 == pytest.approx(-iz2 / sa, abs=1e-8)                 # (6.60)
     assert e2 == pytest.approx(t / (c_y * (sa + t)), abs=1e-8)       # (6.61)
     assert e3 == pytest.approx(iz2 / t, abs=1e-8)                    # (6.62)
+
+
+def _caption_words(text):
+    import re
+    return set(re.findall(r"[a-z]{4,}", re.sub(r"\\[a-zA-Z]+", " ", text).lower()))
+
+
+def test_gallery_quotes_every_caption_whole():
+    """Issue 13 item 8: each gallery figure quotes the book's caption whole (every word of the seed's caption,
+    book/captions.json, appears in the gallery's caption; math is rewritten in plain text, so LaTeX commands
+    are not compared)."""
+    import json
+    seed = json.loads((ROOT / "book" / "captions.json").read_text())["captions"]
+    page = (ROOT / "docs" / "figures.md").read_text()
+    quoted = {sec.split(" ", 1)[0]: sec.split("> *Book caption:* ", 1)[1].split("\n", 1)[0]
+              for sec in page.split("\n## Fig. ")[1:]}
+    checked = [n for n in figures.FIGURES if n in seed]
+    assert len(checked) >= 25
+    missing = {n: sorted(_caption_words(seed[n]["caption"]) - _caption_words(quoted[n])) for n in checked}
+    assert {n: w for n, w in missing.items() if w} == {}
