@@ -12,15 +12,24 @@ ROOT = Path(__file__).resolve().parent.parent
 @pytest.fixture(scope="module")
 def fresh(tmp_path_factory):
     """A complete fresh build: the figures' files and the gallery page, in a temporary folder."""
+    import warnings
     out = tmp_path_factory.mktemp("gallery")
-    built = gallery.build(out=out / "figures", quiet=True)
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        built = gallery.build(out=out / "figures", quiet=True)
     gallery.write_gallery(built, out / "figures.md")
-    return out, built
+    return out, built, caught
 
 
 @pytest.fixture(scope="module")
 def results(fresh):
     return {r.number: r for r in fresh[1]}
+
+
+@pytest.mark.slow
+def test_every_gallery_figure_builds_without_warnings(fresh):
+    """Issue 13: the whole gallery regenerates without a warning (numpy, matplotlib, casadi, the library's own)."""
+    assert [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in fresh[2]] == []
 
 
 @pytest.mark.slow
@@ -61,7 +70,7 @@ def test_committed_gallery_is_current(fresh):
     """docs/figures.md and every PNG/SVG in docs/figures equal a fresh build byte for byte (figures are
     written without dates; SVG ids use a fixed salt), so a change to a model or a figure that was not
     followed by `make figures` fails here."""
-    out, built = fresh
+    out, built, _ = fresh
     stale = [name for r in built for name in (f"fig_{r.number.replace('.', '_')}{ext}" for ext in (".png", ".svg"))
              if (out / "figures" / name).read_bytes() != (ROOT / "docs" / "figures" / name).read_bytes()]
     assert stale == [], f"stale gallery files (run make figures): {stale}"
