@@ -11,7 +11,10 @@ Numeric only (no sympy).  One module per concept, lowest first:
   fifth order;
 * :mod:`~shimmy_sym.nonlinear.simulation` - time simulation with stick-slip and play, unbalance and
   initial-condition sweeps;
-* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation.
+* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation;
+* :mod:`~shimmy_sym.nonlinear.criticality` - soft or hard onset at an oscillatory boundary (first Lyapunov
+  coefficient, amplitude equation of the non-smooth elements; ``ss.criticality``, not re-exported here so the
+  submodule's name stays the module).
 """
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force
