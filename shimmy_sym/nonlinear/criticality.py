@@ -47,7 +47,8 @@ from shimmy_sym.nonlinear.describing import describing_tyre
 from shimmy_sym.nonlinear.parameters import lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 
-__all__ = ["Criticality", "criticality", "BOUNDARY_TOL", "KINDS", "lyapunov_forms", "first_lyapunov"]
+__all__ = ["Criticality", "criticality", "annotate", "SpecialPoint", "TracedBoundaries", "BOUNDARY_TOL", "KINDS",
+           "NONLINEAR_NAMES", "MAX_BISECTIONS", "MAX_NEWTON", "lyapunov_forms", "first_lyapunov"]
 
 #: default tolerance of "on an oscillatory boundary": ``|Re lambda| <= BOUNDARY_TOL |lambda|`` for the critical
 #: pair (the tracer's points satisfy ~1e-12)
@@ -211,8 +212,8 @@ def _forms_function(name: str, characteristic: str):
         x, q, f = ode("nonlinear", characteristic, False)       # q = (T, *ODE_PARAMETERS); path domain
         par = q
     else:                                                          # yaw_lateral: the generated mechanism
-        from shimmy_sym.nonlinear.simulation import _mechanism
-        fn = _mechanism()
+        from shimmy_sym.nonlinear.simulation import yaw_lateral_mechanism
+        fn = yaw_lateral_mechanism()
         n_par = fn.size1_in(2) * fn.size2_in(2)
         x = ca.SX.sym("x", 5)
         par = ca.SX.sym("par", n_par + 1)                      # model parameters (in order), then alpha_sl
@@ -318,8 +319,8 @@ def _equivalent_root(model, p, alpha_sl, characteristic, amplitude, lam0, ratio)
         C = describing_tyre(alpha0, alpha_sl, p["e"], p["t"], characteristic)
         q = {**p, "t": C - p["e"]}
         return _critical_root(_path_roots(model, q), lam0)
-    from shimmy_sym.nonlinear.harmonic_balance import _fifth_equivalent
-    q, r = _fifth_equivalent(model, p, alpha_sl, 0.0, characteristic, amplitude, alpha0, 1.0)
+    from shimmy_sym.nonlinear.harmonic_balance import equivalent_parameters_fifth
+    q, r = equivalent_parameters_fifth(model, p, alpha_sl, 0.0, characteristic, amplitude, alpha0, 1.0)
     # the equivalent system runs in a time rescaled by r = sqrt(N_F): roots back to the original time, then
     # to the path domain with the original V
     roots = np.roots(np.asarray(model.coefficients(**q), dtype=float)) * r / p["V"]
@@ -449,3 +450,272 @@ def criticality(model, tol=BOUNDARY_TOL, **params) -> Criticality:
     c = c1.real * to_path / (4 * abs(q[0]) ** 2)
     return Criticality(kind=_classify(c, 3, scale / alpha_sl), coefficient=float(c), order=3, l1=float(l1),
                        method="normal form", element=f"tyre ({ch}, analytic at 0)", q=q, p=pv, **base)
+
+
+# ----------------------------------------------------------------------------- along traced boundaries
+#: bisection steps refining a change of criticality between two traced points (2^-40 of a chord)
+MAX_BISECTIONS = 40
+#: Newton steps of a codimension-two point (double Hopf, zero Hopf / Bogdanov-Takens)
+MAX_NEWTON = 30
+
+
+@dataclass(frozen=True)
+class SpecialPoint:
+    """A codimension-two point on traced boundaries.
+
+    Attributes
+    ----------
+    kind : {"bautin", "double_hopf", "zero_hopf", "bogdanov_takens"}
+        Change of criticality along an oscillatory boundary (generalised Hopf); two oscillatory boundaries
+        crossing (two imaginary pairs); an oscillatory boundary meeting a divergent one (an imaginary pair
+        and a zero root; Bogdanov-Takens where the pair's frequency is zero there, a double zero root).
+    x, y : float
+        Chart coordinates.
+    x_name, y_name : str
+    omega_s : tuple of float
+        Path frequencies of the imaginary pair(s) there.
+    residual : float
+        ``max |Re lambda| / |lambda|`` of the conditions solved (Bautin: the chord left by the bisection,
+        in box units).
+    """
+
+    kind: str
+    x: float
+    y: float
+    x_name: str
+    y_name: str
+    omega_s: tuple
+    residual: float
+
+    def to_dict(self) -> dict:
+        """Plain values for JSON."""
+        return {"kind": self.kind, "x": float(self.x), "y": float(self.y), "x_name": self.x_name,
+                "y_name": self.y_name, "omega_s": [float(w) for w in self.omega_s], "residual": float(self.residual)}
+
+
+class TracedBoundaries(list):
+    """The list of :class:`~shimmy_sym.stability.boundary.Boundary` of ``trace(..., criticality=True)``, with the
+    codimension-two points in :attr:`special_points` (a list: everything a list of boundaries does still works).
+    """
+
+    special_points: list
+
+    def __init__(self, curves=(), special_points=()):
+        super().__init__(curves)
+        self.special_points = list(special_points)
+
+
+NONLINEAR_NAMES = ("alpha_sl", "characteristic", "K", "delta")
+
+
+def _point_params(b, i_or_xy):
+    x, y = i_or_xy
+    return {**b.fixed, b.x_name: float(x), b.y_name: float(y)}
+
+
+def _coefficient_at(model, params, nonlinear):
+    try:
+        return criticality(model, tol=1e-3, **params, **nonlinear)
+    except ValueError:
+        return None
+
+
+def annotate(model, curves, **nonlinear) -> TracedBoundaries:
+    """Criticality along traced boundaries, the changes of criticality and the codimension-two points.
+
+    Each oscillatory boundary gets ``criticality`` (the coefficient ``c`` per point, NaN where undefined),
+    ``criticality_order`` and ``criticality_changes`` (the Bautin points on it, refined by bisection along
+    the branch with each trial point projected back onto the boundary by Newton, ``plane.refine``).  Double
+    Hopf points (two oscillatory branches crossing) and zero-Hopf / Bogdanov-Takens points (an oscillatory
+    branch meeting a divergent one) are found where the polylines cross (or end near each other) and refined
+    by Newton on the real parts of the critical roots.
+
+    Parameters
+    ----------
+    model : Model
+        The traced model (trailing_wheel or yaw_lateral).
+    curves : list of Boundary
+        From :func:`shimmy_sym.trace` of that model.
+    **nonlinear
+        ``alpha_sl``, ``characteristic``, ``K``, ``delta`` as for :func:`criticality`.
+
+    Returns
+    -------
+    TracedBoundaries
+    """
+    unknown = set(nonlinear) - set(NONLINEAR_NAMES)
+    if unknown:
+        raise ValueError(f"unknown non-linear parameter(s) {sorted(unknown)}; allowed: {list(NONLINEAR_NAMES)}")
+    specials = []
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    if osc:     # validates the non-linear parameters once (a ValueError names them)
+        b = osc[0]
+        split_parameters(model, {**_point_params(b, (b.x[0], b.y[0])), **nonlinear}, fifth_order=True)
+    for b in osc:
+        coef = np.full(len(b.x), np.nan)
+        order = None
+        for i in range(len(b.x)):
+            c = _coefficient_at(model, _point_params(b, (b.x[i], b.y[i])), nonlinear)
+            if c is not None:
+                coef[i] = c.coefficient if c.kind != "degenerate" or np.isfinite(c.coefficient) else np.nan
+                order = c.order
+        b.criticality = coef
+        b.criticality_order = order
+        b.criticality_changes = [_bautin(model, b, i, nonlinear, coef) for i in range(len(b.x) - 1)
+                                 if np.isfinite(coef[i]) and np.isfinite(coef[i + 1]) and order not in (None, 0)
+                                 and np.sign(coef[i]) * np.sign(coef[i + 1]) < 0]
+        specials += b.criticality_changes
+    specials += _double_hopf_points(model, osc)
+    specials += _zero_hopf_points(model, osc, [b for b in curves if b.kind == "divergent"])
+    return TracedBoundaries(curves, specials)
+
+
+def _bautin(model, b, i, nonlinear, coef):
+    """Bisection between traced points i, i+1 for the sign change of c, each trial projected on the curve."""
+    xr, yr = np.ptp(b.x_range), np.ptp(b.y_range)
+    x0, y0, x1, y1 = b.x[i], b.y[i], b.x[i + 1], b.y[i + 1]
+    along_x = abs(x1 - x0) / xr >= abs(y1 - y0) / yr      # hold the coordinate that changes more
+    chord = math.hypot((x1 - x0) / xr, (y1 - y0) / yr)
+    lo, hi, c_lo = 0.0, 1.0, coef[i]
+    pt = (x0, y0)
+    for _ in range(MAX_BISECTIONS):
+        s = 0.5 * (lo + hi)
+        xs, ys = x0 + s * (x1 - x0), y0 + s * (y1 - y0)
+        if b.plane is not None:
+            if along_x:
+                ys = float(b.plane.refine(True, xs, [ys], None, b.kind, [chord * yr])[0])
+            else:
+                xs = float(b.plane.refine(False, ys, [xs], None, b.kind, [chord * xr])[0])
+        c = _coefficient_at(model, _point_params(b, (xs, ys)), nonlinear)
+        if c is None or not np.isfinite(c.coefficient):
+            break
+        pt = (xs, ys, c.frequency)
+        if np.sign(c.coefficient) == np.sign(c_lo):
+            lo = s
+        else:
+            hi = s
+    w = pt[2] if len(pt) > 2 else float(b.omega_s[i])
+    return SpecialPoint("bautin", float(pt[0]), float(pt[1]), b.x_name, b.y_name, (float(w),), (hi - lo) * chord)
+
+
+def _roots_at(model, fixed, xn, yn, x, y):
+    return _path_roots(model, {**fixed, xn: x, yn: y})
+
+
+def _newton2(model, b, f, x, y):
+    """Newton in (x, y) (box units, finite differences) on two conditions ``f(roots) -> (r1, r2)``."""
+    xr, yr = np.ptp(b.x_range), np.ptp(b.y_range)
+    fixed = {**b.fixed}
+    base = {n: s.default for n, s in model.parameter_specs.items()}
+    fixed = {**base, **fixed}
+
+    def F(u, v):
+        try:
+            return np.asarray(f(_roots_at(model, fixed, b.x_name, b.y_name, u, v)), dtype=float)
+        except ValueError:          # a Newton step left the parameter domain (e.g. V <= 0)
+            return np.array([np.nan, np.nan])
+
+    u, v = float(x), float(y)
+    for _ in range(MAX_NEWTON):
+        r = F(u, v)
+        if not np.all(np.isfinite(r)):
+            return None
+        if np.max(np.abs(r)) < 1e-13:
+            break
+        h = 1e-7
+        J = np.column_stack([(F(u + h * xr, v) - r) / (h * xr), (F(u, v + h * yr) - r) / (h * yr)])
+        try:
+            d = np.linalg.solve(J, -r)
+        except np.linalg.LinAlgError:
+            return None
+        u, v = u + d[0], v + d[1]
+        if not (b.x_range[0] - xr <= u <= b.x_range[1] + xr and b.y_range[0] - yr <= v <= b.y_range[1] + yr):
+            return None
+    r = F(u, v)
+    inside = b.x_range[0] <= u <= b.x_range[1] and b.y_range[0] <= v <= b.y_range[1]
+    return (u, v, float(np.max(np.abs(r)))) if inside and np.max(np.abs(r)) < 1e-9 else None
+
+
+def _segment_crossings(b1, b2):
+    """Approximate intersections of two polylines (box units): list of (x, y)."""
+    xr, yr = np.ptp(b1.x_range), np.ptp(b1.y_range)
+    P = np.column_stack([(b1.x - b1.x_range[0]) / xr, (b1.y - b1.y_range[0]) / yr])
+    Q = np.column_stack([(b2.x - b1.x_range[0]) / xr, (b2.y - b1.y_range[0]) / yr])
+    out = []
+    for i in range(len(P) - 1):
+        a, da = P[i], P[i + 1] - P[i]
+        for j in range(len(Q) - 1):
+            c, dc = Q[j], Q[j + 1] - Q[j]
+            M = np.array([da, -dc]).T
+            det = np.linalg.det(M)
+            if abs(det) < 1e-14:
+                continue
+            s, t = np.linalg.solve(M, c - a)
+            if -1e-9 <= s <= 1 + 1e-9 and -1e-9 <= t <= 1 + 1e-9:
+                z = a + s * da
+                out.append((b1.x_range[0] + z[0] * xr, b1.y_range[0] + z[1] * yr))
+    return out
+
+
+def _pairs(roots):
+    up = roots[roots.imag > 1e-10 * max(1.0, np.max(np.abs(roots)))]
+    return up[np.argsort(np.abs(up.real) / np.abs(up))]
+
+
+def _double_hopf_points(model, osc):
+    out = []
+    for i, b1 in enumerate(osc):
+        for b2 in osc[i:]:
+            guesses = _segment_crossings(b1, b2) if b2 is not b1 else []
+            for gx, gy in guesses:
+                def f(r):
+                    pr = _pairs(r)
+                    return (pr[0].real / abs(pr[0]), pr[1].real / abs(pr[1])) if len(pr) >= 2 else (np.nan, np.nan)
+                sol = _newton2(model, b1, f, gx, gy)
+                if sol is not None:
+                    pr = _pairs(_roots_at(model, {**{n: s.default for n, s in model.parameter_specs.items()},
+                                                  **b1.fixed}, b1.x_name, b1.y_name, sol[0], sol[1]))
+                    out.append(SpecialPoint("double_hopf", sol[0], sol[1], b1.x_name, b1.y_name,
+                                            tuple(sorted(float(p.imag) for p in pr[:2])), sol[2]))
+    return _unique(out)
+
+
+def _zero_hopf_points(model, osc, div):
+    out = []
+    for b1 in osc:
+        for b2 in div:
+            guesses = _segment_crossings(b1, b2)
+            xr, yr = np.ptp(b1.x_range), np.ptp(b1.y_range)
+            for k in (0, -1):     # an oscillatory branch ending on (or next to) the divergent curve
+                d = np.hypot((b2.x - b1.x[k]) / xr, (b2.y - b1.y[k]) / yr)
+                if len(d) and d.min() < 0.05:
+                    guesses.append((b1.x[k], b1.y[k]))
+            for gx, gy in guesses:
+                def f(r):
+                    scale = max(np.max(np.abs(r)), 1e-300)
+                    real = r[np.abs(r.imag) <= 1e-10 * scale]
+                    pr = _pairs(r)
+                    if not len(real):
+                        return (np.nan, np.nan)
+                    rz = float(real[np.argmin(np.abs(real))].real)
+                    re_pair = float(pr[0].real) / scale if len(pr) else 0.0     # a double zero: no pair left
+                    return (re_pair, rz / scale)
+                sol = _newton2(model, b1, f, gx, gy)
+                if sol is None:
+                    continue
+                r = _roots_at(model, {**{n: s.default for n, s in model.parameter_specs.items()}, **b1.fixed},
+                              b1.x_name, b1.y_name, sol[0], sol[1])
+                pr = _pairs(r)
+                w = float(pr[0].imag) if len(pr) and abs(pr[0].real) <= 1e-8 * abs(pr[0]) else 0.0
+                kind = "zero_hopf" if w > 1e-6 * max(np.max(np.abs(r)), 1e-300) else "bogdanov_takens"
+                out.append(SpecialPoint(kind, sol[0], sol[1], b1.x_name, b1.y_name, (w,), sol[2]))
+    return _unique(out)
+
+
+def _unique(points):
+    out = []
+    for p in points:
+        if not any(q.kind == p.kind and math.isclose(q.x, p.x, rel_tol=1e-6, abs_tol=1e-9)
+                   and math.isclose(q.y, p.y, rel_tol=1e-6, abs_tol=1e-9) for q in out):
+            out.append(p)
+    return out

@@ -24,7 +24,7 @@ from shimmy_sym.nonlinear.parameters import lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
-__all__ = ["LimitCycle", "limit_cycles", "equivalent_system", "harmonic_balance_H2", "MAX_GRID", "MAX_GRID_FIFTH",
+__all__ = ["LimitCycle", "limit_cycles", "equivalent_system", "equivalent_parameters_fifth", "harmonic_balance_H2", "MAX_GRID", "MAX_GRID_FIFTH",
            "PSI_RANGE_LIMITS"]
 
 #: most grid points of :func:`limit_cycles` for the third order (vectorised, ~1 ms a point on one core)
@@ -279,9 +279,37 @@ def _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, omega):
     return q, r
 
 
+def equivalent_parameters_fifth(model, p, alpha_sl, K, ch, psi0, alpha0, omega):
+    """Equivalent linear yaw_lateral parameters and the time scale ``r = sqrt(N_F)`` (see :func:`limit_cycles`).
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("yaw_lateral")``.
+    p : dict
+        Its linear parameters (``split_parameters(..., fifth_order=True).linear``).
+    alpha_sl : float or None
+        Sliding slip angle [rad]; None: linear tyre.
+    K : float
+        Dry-friction moment.
+    ch : {"brush", "smooth"}
+    psi0, alpha0 : float
+        Yaw and slip-angle amplitudes [rad].
+    omega : float
+        Time frequency omega_ of (6.40) (for the friction's k*).
+
+    Returns
+    -------
+    q : dict
+        Parameters of the equivalent system (its time is the original one divided by r).
+    r : float
+    """
+    return _fifth_equivalent(model, p, alpha_sl, K, ch, psi0, alpha0, omega)
+
+
 def _fifth_H4(model, p, alpha_sl, K, ch, psi0):
     """H_4 (sign-normalised) of the equivalent system, path frequency and alpha'_o at amplitude psi0."""
-    from shimmy_sym.stability.tracing import crossing_frequency
+    from shimmy_sym.numeric.hurwitz_plane import crossing_frequency
     alpha0, omega = psi0, None
     n = model.order
     for _ in range(30):          # fixed point: alpha'_o from the mode shape of the equivalent system

@@ -26,7 +26,7 @@ from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
-__all__ = ["Trajectory", "IntegrationError", "simulate", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
+__all__ = ["Trajectory", "IntegrationError", "simulate", "yaw_lateral_mechanism", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
            "MAX_SAMPLES", "MAX_RHS_EVALUATIONS", "MAX_YAW", "MAX_YAW_RATE", "EPSILON_RANGE", "MAX_UNBALANCE",
            "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS"]
 
@@ -649,6 +649,15 @@ def unbalance_sweep(model, speeds, unbalance, wheel_radius, distance=3000.0, psi
         out.append({"V": V, "psi_max": hi, "psi_min": lo, "synchronous": bool(hi - lo <= 0.05 * max(hi, 1e-12)),
                     "forcing_omega": 1.0 / float(wheel_radius)})
     return out
+
+
+def yaw_lateral_mechanism():
+    """The generated yaw_lateral mechanism ``(x[5], tyre[2] = (F, M), p[14]) -> (dx[5], alpha)`` (a casadi Function).
+
+    States psi, psi', y, y', v1 in the time of (6.40); parameters in the order of the model's
+    ``parameter_specs`` (derivations/derive_mechanism.py).
+    """
+    return _mechanism()
 
 
 def _mechanism():

@@ -47,6 +47,15 @@ class Boundary:
     plane : object or None
         The boundary plane the curve was traced in (``model.boundary_plane``); it refines
         :meth:`crossings`.  ``None``: crossings are interpolated between the points.
+    criticality : ndarray or None
+        ``trace(..., criticality=True)``, oscillatory boundaries: per point the coefficient ``c`` of the
+        amplitude equation ``dA/ds = Re lambda_s A + c A^order`` (:func:`shimmy_sym.criticality`; NaN where
+        undefined); soft (supercritical) where ``c < 0`` and ``order > 1``.  None otherwise.
+    criticality_order : int or None
+        The order of that amplitude equation (3: analytic tyre characteristic, 2: brush, 0: dry friction).
+    criticality_changes : list
+        The points where the criticality changes sign along the curve (Bautin / generalised Hopf points,
+        :class:`~shimmy_sym.nonlinear.criticality.SpecialPoint`).
     """
 
     kind: str
@@ -63,6 +72,18 @@ class Boundary:
     y_range: tuple = (0.0, 1.0)
     stability: np.ndarray | None = None
     plane: object = field(default=None, repr=False, compare=False)
+    criticality: np.ndarray | None = None
+    criticality_order: int | None = None
+    criticality_changes: list = field(default_factory=list)
+
+    @property
+    def soft(self) -> np.ndarray | None:
+        """Per point True where the onset is soft (supercritical), False where hard; None without criticality."""
+        if self.criticality is None:
+            return None
+        if self.criticality_order is not None and self.criticality_order < 1:
+            return np.zeros(len(self.criticality), dtype=bool)
+        return np.asarray(self.criticality) < 0
 
     def __repr__(self):
         xs, ys = np.asarray(self.x), np.asarray(self.y)
@@ -80,6 +101,10 @@ class Boundary:
                "omega_s": self.omega_s.tolist()}
         if self.stability is not None:
             out["stability"] = [bool(s) for s in self.stability]
+        if self.criticality is not None:     # NaN (undefined) as None: valid JSON
+            out["criticality"] = [float(c) if np.isfinite(c) else None for c in self.criticality]
+            out["criticality_order"] = self.criticality_order
+            out["criticality_changes"] = {"points": [p.to_dict() for p in self.criticality_changes]}
         return out
 
     def crossings(self, name: str, value: float) -> np.ndarray:
@@ -139,14 +164,24 @@ def write_boundaries(curves, path) -> None:
         return
     if path.suffix.lower() != ".csv":
         raise ValueError(f"boundary file must end in .json or .csv, got {path.name!r}")
-    keys = [k for k, v in (dicts[0].items() if dicts else []) if isinstance(v, list)]
+    keys = []          # per-point columns of any curve (e.g. criticality on oscillatory ones only), in order
+    for d in dicts:
+        keys += [k for k, v in d.items() if isinstance(v, list) and k not in keys]
     columns = [_column_name(dicts[0], k) for k in keys]
     with path.open("w", newline="") as fh:
         w = csv.writer(fh)
         w.writerow(["curve", "kind", "closed"] + columns)
         for i, d in enumerate(dicts):
-            for row in zip(*(d[c] for c in keys)):
-                w.writerow([i, d["kind"], int(d["closed"])] + [repr(float(v)) for v in row])
+            n = len(d["x"])
+            for j in range(n):
+                w.writerow([i, d["kind"], int(d["closed"])] + [_cell(d.get(c), j) for c in keys])
+
+
+def _cell(values, j):
+    """One CSV cell: the value's repr, empty where the curve has no such column or the value is undefined."""
+    if values is None or values[j] is None:
+        return ""
+    return repr(float(values[j]))
 
 
 def _column_name(d: dict, key: str) -> str:

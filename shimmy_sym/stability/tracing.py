@@ -145,7 +145,7 @@ def unstable_count(model, **params) -> np.ndarray:
     return require_model(model).unstable_count(**params)
 
 
-def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary]:
+def trace(model, x, y, seed_grid=(41, 41), h_max=None, criticality=False, **fixed) -> list[Boundary]:
     """Trace every stability boundary of ``model`` in a rectangle of two parameters.
 
     Parameters
@@ -166,6 +166,12 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     h_max : float, optional
         Largest continuation step in box units (default: the plane's, 0.05 for the Hurwitz plane,
         0.02 for D-subdivision).
+    criticality : bool
+        Annotate the oscillatory boundaries with the soft/hard onset of the non-linear system
+        (:func:`shimmy_sym.nonlinear.criticality.annotate`): ``Boundary.criticality`` per point,
+        ``criticality_changes`` (Bautin points), and the returned list gets ``special_points`` (Bautin,
+        double-Hopf, zero-Hopf / Bogdanov-Takens points).  Needs the non-linear parameters among
+        ``**fixed``: ``alpha_sl`` (and ``characteristic``, ``K``, ``delta``).
     **fixed
         Values of the other parameters (defaults from ``model.parameters``), and the model's further
         plane options (``model.plane_options``, e.g. ``omega_max`` of a delay model).
@@ -186,6 +192,12 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     >>> curves = trace(m, x=("V", 0.05, 20), y=("e", -1, 5), k=0.2)   # doctest: +SKIP
     """
     require_model(model)
+    if not isinstance(criticality, bool):
+        raise ValueError(f"criticality must be True or False, got {criticality!r}")
+    nonlinear = {}
+    if criticality:
+        from shimmy_sym.nonlinear.criticality import NONLINEAR_NAMES
+        nonlinear = {name: fixed.pop(name) for name in NONLINEAR_NAMES if name in fixed}
     options = getattr(model, "plane_options", ())
     given = {name: fixed.pop(name) for name in list(fixed) if name in options}
     if "seed_grid" in options:
@@ -193,7 +205,11 @@ def trace(model, x, y, seed_grid=(41, 41), h_max=None, **fixed) -> list[Boundary
     x, y, fixed = validate_plane(model, x, y, fixed)
     plane = model.boundary_plane(x, y, fixed, **given)
     check_h_max(h_max)
-    return trace_plane(plane, x, y, fixed, h_max)
+    curves = trace_plane(plane, x, y, fixed, h_max)
+    if not criticality:
+        return curves
+    from shimmy_sym.nonlinear.criticality import annotate
+    return annotate(model, curves, **nonlinear)
 
 
 def trace_plane(plane, x, y, fixed, h_max=None) -> list[Boundary]:
