@@ -48,7 +48,7 @@ from shimmy_sym.nonlinear.parameters import lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 
 __all__ = ["Criticality", "criticality", "annotate", "SpecialPoint", "TracedBoundaries", "BOUNDARY_TOL", "KINDS",
-           "NONLINEAR_NAMES", "MAX_BISECTIONS", "MAX_NEWTON", "lyapunov_forms", "first_lyapunov"]
+           "NONLINEAR_NAMES", "MAX_BISECTIONS", "MAX_NEWTON", "POLE_RTOL", "lyapunov_forms", "first_lyapunov"]
 
 #: default tolerance of "on an oscillatory boundary": ``|Re lambda| <= BOUNDARY_TOL |lambda|`` for the critical
 #: pair (the tracer's points satisfy ~1e-12)
@@ -455,6 +455,9 @@ def criticality(model, tol=BOUNDARY_TOL, **params) -> Criticality:
 # ----------------------------------------------------------------------------- along traced boundaries
 #: bisection steps refining a change of criticality between two traced points (2^-40 of a chord)
 MAX_BISECTIONS = 40
+#: a refined change of sign is a Bautin point when |c| there is below this fraction of |c| at the two traced
+#: points either side (else the coefficient changed sign through a pole)
+POLE_RTOL = 1e-6
 #: Newton steps of a codimension-two point (double Hopf, zero Hopf / Bogdanov-Takens)
 MAX_NEWTON = 30
 
@@ -561,9 +564,10 @@ def annotate(model, curves, **nonlinear) -> TracedBoundaries:
                 order = c.order
         b.criticality = coef
         b.criticality_order = order
-        b.criticality_changes = [_bautin(model, b, i, nonlinear, coef) for i in range(len(b.x) - 1)
-                                 if np.isfinite(coef[i]) and np.isfinite(coef[i + 1]) and order not in (None, 0)
-                                 and np.sign(coef[i]) * np.sign(coef[i + 1]) < 0]
+        changes = [_bautin(model, b, i, nonlinear, coef) for i in range(len(b.x) - 1)
+                   if np.isfinite(coef[i]) and np.isfinite(coef[i + 1]) and order not in (None, 0)
+                   and np.sign(coef[i]) * np.sign(coef[i + 1]) < 0]
+        b.criticality_changes = [c for c in changes if c is not None]
         specials += b.criticality_changes
     specials += _double_hopf_points(model, osc)
     specials += _zero_hopf_points(model, osc, [b for b in curves if b.kind == "divergent"])
@@ -589,13 +593,14 @@ def _bautin(model, b, i, nonlinear, coef):
         c = _coefficient_at(model, _point_params(b, (xs, ys)), nonlinear)
         if c is None or not np.isfinite(c.coefficient):
             break
-        pt = (xs, ys, c.frequency)
+        pt = (xs, ys, c.frequency, c.coefficient)
         if np.sign(c.coefficient) == np.sign(c_lo):
             lo = s
         else:
             hi = s
-    w = pt[2] if len(pt) > 2 else float(b.omega_s[i])
-    return SpecialPoint("bautin", float(pt[0]), float(pt[1]), b.x_name, b.y_name, (float(w),), (hi - lo) * chord)
+    if len(pt) < 4 or abs(pt[3]) > POLE_RTOL * max(abs(coef[i]), abs(coef[i + 1])):
+        return None          # the sign changed through a pole (or the refinement failed): not a Bautin point
+    return SpecialPoint("bautin", float(pt[0]), float(pt[1]), b.x_name, b.y_name, (float(pt[2]),), (hi - lo) * chord)
 
 
 def _roots_at(model, fixed, xn, yn, x, y):
@@ -675,7 +680,7 @@ def _double_hopf_points(model, osc):
                 if sol is not None:
                     pr = _pairs(_roots_at(model, {**{n: s.default for n, s in model.parameter_specs.items()},
                                                   **b1.fixed}, b1.x_name, b1.y_name, sol[0], sol[1]))
-                    out.append(SpecialPoint("double_hopf", sol[0], sol[1], b1.x_name, b1.y_name,
+                    out.append(SpecialPoint("double_hopf", float(sol[0]), float(sol[1]), b1.x_name, b1.y_name,
                                             tuple(sorted(float(p.imag) for p in pr[:2])), sol[2]))
     return _unique(out)
 
@@ -708,7 +713,7 @@ def _zero_hopf_points(model, osc, div):
                 pr = _pairs(r)
                 w = float(pr[0].imag) if len(pr) and abs(pr[0].real) <= 1e-8 * abs(pr[0]) else 0.0
                 kind = "zero_hopf" if w > 1e-6 * max(np.max(np.abs(r)), 1e-300) else "bogdanov_takens"
-                out.append(SpecialPoint(kind, sol[0], sol[1], b1.x_name, b1.y_name, (w,), sol[2]))
+                out.append(SpecialPoint(kind, float(sol[0]), float(sol[1]), b1.x_name, b1.y_name, (w,), sol[2]))
     return _unique(out)
 
 

@@ -18,7 +18,7 @@ __all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=None, linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, level_labels=True, legend=True, **fixed):
+                    progress=False, level_labels=True, legend=True, criticality=False, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
@@ -65,6 +65,11 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         Write the level value next to each level's boundaries (where there is room: labels never overlap).
     legend : bool
         Draw the legend outside the axes on the right (redraw it after overlays with :func:`chart_legend`).
+    criticality : bool
+        Draw the soft (supercritical) and hard (subcritical) segments of the oscillatory boundaries of the
+        non-linear system and mark the Bautin, double-Hopf and zero-Hopf points
+        (:func:`shimmy_sym.plotting.criticality.draw_criticality`); the non-linear parameters
+        (``alpha_sl``, ``characteristic``, ``K``, ``delta``) go among ``**fixed``.
     **fixed
         Other parameters.  One of them may be a list of levels, e.g.
         ``k=[0, 0.1, 0.2]``: one set of boundaries per level, each labelled.
@@ -77,11 +82,25 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
     """
     if frequency not in ("path", "time"):   # before the (long) computation
         raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
+    if not isinstance(criticality, bool):
+        raise ValueError(f"criticality must be True or False, got {criticality!r}")
+    nonlinear = {}
+    if criticality:
+        from shimmy_sym.nonlinear.criticality import NONLINEAR_NAMES
+        nonlinear = {name: fixed.pop(name) for name in NONLINEAR_NAMES if name in fixed}
     result = stability_map(model, x, y, shade=shade, resolution=resolution, seed_grid=seed_grid, progress=progress,
                            **fixed)
-    return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
-                       frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
-                       level_labels=level_labels, legend=legend)
+    if criticality:
+        from shimmy_sym.nonlinear.criticality import annotate
+        result.curves[:] = [annotate(model, curves, **nonlinear) for curves in result.curves]
+    ax = result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
+                     frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
+                     level_labels=level_labels, legend=legend)
+    if criticality:
+        from shimmy_sym.plotting.criticality import draw_criticality
+        for curves in result.curves:
+            draw_criticality(ax, curves, legend=legend)
+    return ax
 
 
 def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, resolution=160, color=None,
