@@ -354,6 +354,16 @@ def build_parser() -> argparse.ArgumentParser:
     chart.add_argument("--title", default=None, help="chart title")
     chart.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
                        help="with --dimensional: unit of a speed axis (limits, curve data, label); default m/s")
+    chart.add_argument("--criticality", action="store_true",
+                       help="draw soft (supercritical) and hard (subcritical) segments of the oscillatory boundaries "
+                            "of the non-linear system and mark Bautin, double-Hopf and zero-Hopf points (needs "
+                            "--alpha-sl and/or --dry-friction; trailing_wheel and yaw_lateral)")
+    chart.add_argument("--alpha-sl", type=float, default=None, metavar="RAD",
+                       help="with --criticality: sliding slip angle of the degressive tyre [rad]")
+    chart.add_argument("--characteristic", choices=["brush", "smooth"], default="brush",
+                       help="with --criticality: tyre characteristic (default brush)")
+    chart.add_argument("--dry-friction", type=float, default=0.0, metavar="K",
+                       help="with --criticality: dry-friction moment K (like c_psi, (6.85))")
     chart.add_argument("--frequency-unit", choices=["Hz", "rad/s"], default=None,
                        help="with --dimensional: unit of the frequency labels; default Hz")
 
@@ -804,6 +814,23 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
     return model(spec, tyre, tyre_forces)
 
 
+def _criticality_options(args) -> dict:
+    """Keywords of ``stability_chart(criticality=True, ...)`` from ``--criticality`` and its options."""
+    given = args.alpha_sl is not None or args.dry_friction or args.characteristic != "brush"
+    if not args.criticality:
+        if given:
+            raise ValueError("--alpha-sl, --characteristic and --dry-friction apply with --criticality only")
+        return {}
+    if args.alpha_sl is None and not args.dry_friction:
+        raise ValueError("--criticality needs a non-linear element: --alpha-sl RAD and/or --dry-friction K")
+    out = {"criticality": True, "characteristic": args.characteristic}
+    if args.alpha_sl is not None:
+        out["alpha_sl"] = args.alpha_sl
+    if args.dry_friction:
+        out["K"] = args.dry_friction
+    return out
+
+
 def _load(args):
     """Model, fixed values and (optional) Parameters of a chart/boundary request."""
     header, params = {}, None
@@ -1001,13 +1028,16 @@ def _run(args) -> int:
 
         from shimmy_sym.plotting.charts import dimensional_chart, stability_chart, unit_options
         if params is not None:
+            if args.criticality:
+                raise ValueError("--criticality applies to non-dimensional charts (without --params)")
             ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                    seed_grid=args.seed_grid, progress=not args.quiet, **unit_options(args), **fixed)
         else:
             if args.speed_unit or args.frequency_unit:
                 raise ValueError("--speed-unit and --frequency-unit apply to --dimensional charts only")
             ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
-                                 frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
+                                 frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet,
+                                 **_criticality_options(args), **fixed)
         if args.title:
             ax.set_title(args.title)
         try:

@@ -248,3 +248,29 @@ def test_cycle_amplitude_from_shooting_approaches_the_amplitude_equation(k_crit,
         errs.append(o.psi_amplitude / A - 1)
     assert abs(errs[-1]) < 2e-3
     assert 2.5 < errs[0] / errs[1] < 6
+
+
+# ----------------------------------------------------------------------------- CLI
+def test_cli_chart_criticality(tmp_path, monkeypatch, capsys):
+    import matplotlib
+    matplotlib.use("Agg")
+    from shimmy_sym import cli
+    from shimmy_sym.plotting import charts
+    seen = {}
+    real = charts.stability_chart
+
+    def spy(*args, **kwargs):
+        seen.update(kwargs)
+        return real(*args, **kwargs)
+    monkeypatch.setattr(charts, "stability_chart", spy)
+    out = tmp_path / "c.png"
+    assert cli.main(["chart", "trailing_wheel", "--x", "V=0.05:20", "--y", "e=-1:5", "--set", "k=0.1",
+                     "--criticality", "--alpha-sl", "0.1", "--characteristic", "smooth", "--resolution", "20",
+                     "-o", str(out), "--quiet"]) == 0
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert seen["criticality"] is True and seen["alpha_sl"] == 0.1 and seen["characteristic"] == "smooth"
+    for argv, msg in ((["--alpha-sl", "0.1"], "apply with --criticality only"),
+                      (["--criticality"], "needs a non-linear element")):
+        with pytest.raises(SystemExit) as exc:
+            cli.main(["chart", "trailing_wheel", "--x", "V=0.05:20", "--y", "e=-1:5", "-o", str(out), *argv])
+        assert exc.value.code == 2 and msg in capsys.readouterr().err
