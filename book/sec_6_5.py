@@ -11,11 +11,11 @@ import numpy as np
 from book.checks import quote
 from book.common import FigureResult, equivalent_h2, pyplot
 from book.registry import figure
-from book.settings import ALPHA_SL, BASE, K_627
+from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
-__all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30"]
+__all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
 
 
 def _hb_branches(m, ks, **p):
@@ -358,4 +358,66 @@ def fig_6_30():
                         "e = 0, k = 0.1, kappa* = 0.3, alpha_sl = 0.3, K = 0.002; unbalance moment 2e-3 V^2 sin(s/r), "
                         "r = 5 a; each speed 1500 a from the previous final state.",
                         "The book's 10th-order truck model is not given; the unbalance, radius and speeds are chosen.",
+                        checks)
+
+
+@figure("6.2c")
+def fig_6_2_criticality():
+    """Soft and hard onset along the boundaries of Figs 6.2 and 6.7 with the brush tyre (issue 16)."""
+    plt = pyplot()
+    from shimmy_sym.nonlinear.criticality import criticality
+    from shimmy_sym.plotting.charts import stability_chart
+    from shimmy_sym.stability.tracing import trace
+    tw, yl = model("trailing_wheel"), model("yaw_lateral")
+    nl = dict(alpha_sl=ALPHA_SL, characteristic="brush")
+    fig, (a1, a2) = plt.subplots(1, 2, figsize=(15, 5.2), layout="constrained")
+    stability_chart(tw, ax=a1, k=[0.1, 0.3], criticality=True, resolution=90, n_labels=2, **nl, **TW_BOX)
+    a1.set_title(r"trailing wheel (Fig. 6.2), brush tyre: soft everywhere", fontsize=9)
+    gyro = dict(k=0.0, kappa=0.0, beta=0.2, c_y=1.0)
+    stability_chart(yl, ax=a2, criticality=True, resolution=90, n_labels=2, **gyro, **nl, **YL_BOX)
+    a2.set_title(r"yaw + lateral (Fig. 6.7 type, $\beta_{gyr}$ = 0.2, $\underline{c}_y$ = 1, "
+                 r"$\underline{k} = \underline{\kappa}^* = 0$), brush tyre", fontsize=9)
+    fig.suptitle("Fig. 6.2c: soft (supercritical) and hard (subcritical) onset of shimmy along the oscillatory "
+                 "boundaries; Bautin, double-Hopf and zero-Hopf points", fontsize=9)
+    checks = []
+    for k in (0.1, 0.3):
+        curves = trace(tw, k=k, criticality=True, **nl, **TW_BOX)
+        osc = [b for b in curves if b.kind == "oscillatory"]
+        n_soft = sum(int(b.soft.sum()) for b in osc)
+        n = sum(len(b) for b in osc)
+        cmax = max(float(np.max(b.criticality)) for b in osc)
+        checks.append(quote(f"Fig. 6.2, k = {k}: criticality along the boundaries (brush, alpha_sl = {ALPHA_SL})",
+                            "degressive tyre: self-excitation grows less than dissipation (text below (6.91)): soft",
+                            f"{n_soft}/{n} traced points soft, c <= {cmax:.3g}, {len(curves.special_points)} Bautin "
+                            f"points", n_soft == n and not curves.special_points,
+                            "c of dA/ds = Re(lambda_s) A + c A^2 by the describing function at A = 0+"))
+    kc = _k_crit(tw, 6.66, 0.0)
+    soft = criticality(tw, k=kc, **nl, **BASE)
+    dk = 2e-3
+    r = np.roots(tw.coefficients(k=kc - dk, **BASE))
+    re = float(max(r[r.imag > 0].real))
+    hb = limit_cycles(tw, k=kc - dk, **nl, **BASE)
+    A = soft.predicted_amplitude(re)
+    checks.append(quote(f"e = 0, V = 6.66 (Fig. 6.26 left), k = k_crit - {dk}: onset", "shimmy after a minute "
+                        "disturbance, growing to the limit amplitude (soft)",
+                        f"{soft.kind}, order {soft.order}; cycle {hb[0].psi_amplitude:.4g} rad (harmonic balance) vs "
+                        f"{A:.4g} from the amplitude equation" if hb else soft.kind,
+                        soft.kind == "supercritical" and len(hb) == 1 and abs(hb[0].psi_amplitude / A - 1) < 2 * dk / kc,
+                        "amplitude proportional to the distance; agreement to O(distance)"))
+    hard = criticality(tw, k=kc, K=K_627, **nl, **BASE)
+    checks.append(quote(f"same point with dry friction K = {K_627} (Fig. 6.27)", "centre position stable; a finite "
+                        "disturbance is needed (hard)", f"{hard.kind}, order {hard.order}, c = {hard.coefficient:.3g}",
+                        hard.kind == "subcritical"))
+    gc = trace(yl, criticality=True, **gyro, **nl, **YL_BOX)
+    pts = "; ".join(f"{p.kind} (V = {p.x:.4g}, e = {p.y:.4g})" for p in gc.special_points)
+    hard_pts = sum(int((~b.soft).sum()) for b in gc if b.soft is not None)
+    checks.append(quote("yaw + lateral, gyroscopic: special points", "not in the text (computed)", pts,
+                        hard_pts > 0 and any(p.kind == "bautin" for p in gc.special_points),
+                        f"{hard_pts} traced points hard"))
+    return FigureResult("6.2c", "Soft and hard onset along the stability boundaries (brush tyre)",
+                        "Not a figure of the book: the boundaries of Fig. 6.2 (k = 0.1, 0.3) and of a Fig. 6.7-type "
+                        "chart with the criticality of the non-linear system (Sec. 6.5).", fig,
+                        f"trailing wheel: sigma = 3, kappa* = 0, k = 0.1, 0.3; yaw + lateral: beta_gyr = 0.2, "
+                        f"c_y = 1, k = kappa* = 0; brush tyre alpha_sl = {ALPHA_SL}.",
+                        "alpha_sl (its value only scales c; the sign does not depend on it), the yaw + lateral case.",
                         checks)

@@ -222,8 +222,11 @@ def test_chart_draws_soft_and_hard_segments(gyroscopic):
     for want in (SOFT_LABEL, HARD_LABEL, "Bautin point (criticality changes)", "double-Hopf point",
                  "zero-Hopf point"):
         assert want in labels
-    hard = [ln for ln in ax.get_lines() if ln.get_label() == HARD_LABEL or (ln.get_color() == "tab:red")]
-    assert hard and all(ln.get_linestyle() == "--" for ln in hard)
+    from shimmy_sym.plotting.criticality import HARD_STYLE, SOFT_STYLE
+    hard = [ln for ln in ax.get_lines() if ln.get_color() == HARD_STYLE["color"]]
+    soft = [ln for ln in ax.get_lines() if ln.get_color() == SOFT_STYLE["color"]]
+    assert hard and soft and all(ln.get_linestyle() == "--" for ln in hard)
+    assert all(ln.get_linestyle() == "-" for ln in soft)
     import matplotlib.pyplot as plt
     plt.close(ax.figure)
     ax2 = draw_criticality(plt.figure().add_subplot(), gyroscopic)

@@ -1,7 +1,8 @@
 """Soft and hard segments of oscillatory boundaries and the codimension-two points, drawn over a chart.
 
 The boundaries come from ``ss.trace(..., criticality=True)`` (or a chart's ``criticality=True``): soft
-(supercritical) segments solid in :data:`SOFT_STYLE`, hard (subcritical) ones dashed in :data:`HARD_STYLE`,
+(supercritical) segments under a solid band (:data:`SOFT_STYLE`), hard (subcritical) ones under a dashed band in
+another colour (:data:`HARD_STYLE`),
 with legend entries; Bautin, double-Hopf, zero-Hopf and Bogdanov-Takens points marked (:data:`MARKERS`).
 """
 from __future__ import annotations
@@ -12,10 +13,12 @@ __all__ = ["draw_criticality", "SOFT_STYLE", "HARD_STYLE", "MARKERS", "SOFT_LABE
 
 SOFT_LABEL = "soft (supercritical)"
 HARD_LABEL = "hard (subcritical)"
-#: line style of the soft segments
-SOFT_STYLE = dict(color="tab:blue", linestyle="-", linewidth=2.6, alpha=0.85, zorder=4)
-#: line style of the hard segments
-HARD_STYLE = dict(color="tab:red", linestyle="--", linewidth=2.6, alpha=0.95, zorder=4)
+#: line style of the soft segments: a wide translucent band under the boundary line (whose colour keeps naming
+#: its level)
+SOFT_STYLE = dict(color="tab:blue", linestyle="-", linewidth=5.0, alpha=0.45, zorder=1.9, solid_capstyle="butt")
+#: line style of the hard segments: a dashed band in another colour
+HARD_STYLE = dict(color="tab:red", linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
+                  dash_capstyle="butt")
 #: marker and legend label per kind of special point
 MARKERS = {"bautin": dict(marker="o", color="k", label="Bautin point (criticality changes)"),
            "double_hopf": dict(marker="s", color="tab:purple", label="double-Hopf point"),
