@@ -277,3 +277,61 @@ def test_cli_chart_criticality(tmp_path, monkeypatch, capsys):
         with pytest.raises(SystemExit) as exc:
             cli.main(["chart", "trailing_wheel", "--x", "V=0.05:20", "--y", "e=-1:5", "-o", str(out), *argv])
         assert exc.value.code == 2 and msg in capsys.readouterr().err
+
+
+# ----------------------------------------------------------------------------- hard onset (yaw_lateral)
+GYRO = dict(k=0.0, kappa=0.0, beta=0.2, c_y=1.0, V=15.368)     # a hard segment of the Fig. 6.2c right panel
+
+
+@pytest.fixture(scope="module")
+def hard_point():
+    e_b = brentq(lambda e: _re(YL, e=e, **GYRO), 4.3, 4.5, xtol=1e-14)
+    return e_b, ss.criticality(YL, e=e_b, alpha_sl=0.3, characteristic="smooth", **GYRO)
+
+
+@pytest.mark.slow
+def test_hard_onset_has_the_unstable_cycle_of_harmonic_balance_on_the_stable_side(hard_point):
+    """Subcritical: A^2 = -Re lambda / c > 0 on the linearly stable side, an unstable cycle there; the fifth-order
+    harmonic balance (mode-shape fixed point, H_4 = 0) finds it, error O(distance) (measured 1.3e-2, 3.1e-3)."""
+    e_b, c = hard_point
+    assert c.kind == "subcritical" and c.coefficient > 0 and c.l1 > 0
+    errs = []
+    for de in (0.01, 0.0025):
+        r = _re(YL, e=e_b + de, **GYRO)
+        assert r < 0                                           # the stable side
+        A = c.predicted_amplitude(r)
+        hb = ss.limit_cycles(YL, psi_range=(A / 4, A * 4), n_grid=30, e=e_b + de, alpha_sl=0.3,
+                             characteristic="smooth", **GYRO)
+        assert len(hb) == 1 and not hb[0].stable
+        errs.append(hb[0].psi_amplitude / A - 1)
+        assert c.predicted_amplitude(_re(YL, e=e_b - de, **GYRO)) != c.predicted_amplitude(_re(YL, e=e_b - de, **GYRO))
+    assert abs(errs[-1]) < 1e-2 and 2.5 < errs[0] / errs[1] < 6
+
+
+def _envelope_rate(tr, s_from):
+    """Growth rate d ln A / ds of the psi peaks after s_from (least squares), and their geometric mean."""
+    x, s = np.abs(tr.psi), tr.s
+    pk = (x[1:-1] > x[:-2]) & (x[1:-1] >= x[2:])
+    ps, pa = s[1:-1][pk], x[1:-1][pk]
+    sel = ps > s_from
+    return np.polyfit(ps[sel], np.log(pa[sel]), 1)[0], float(np.exp(np.mean(np.log(pa[sel]))))
+
+
+@pytest.mark.slow
+def test_simulation_soft_settles_small_hard_grows_faster_than_linear(k_crit, hard_point):
+    """A perturbation on the unstable side.  Soft (trailing wheel, brush): settles on the small cycle of the
+    amplitude equation (k_crit - 0.02: 7 % from the boundary, so to O(7 %)).  Hard (yaw_lateral, smooth, 0.03
+    inside): the amplitude grows faster than the linear rate, by c A^2 of the amplitude equation (measured
+    excess 2.18e-5 against 2.24e-5 predicted)."""
+    dk = 0.02
+    soft = ss.criticality(TW, k=k_crit, alpha_sl=0.3, characteristic="brush", **SEC65)
+    A = soft.predicted_amplitude(_re(TW, k=k_crit - dk, **SEC65))
+    tr = ss.simulate(TW, 1e-3, 8000, k=k_crit - dk, alpha_sl=0.3, characteristic="brush", **SEC65)
+    assert tr.amplitude(0.1) == pytest.approx(A, rel=0.15)
+    e_b, hard = hard_point
+    r = _re(YL, e=e_b - 0.03, **GYRO)
+    assert r > 0
+    tr = ss.simulate(YL, 0.05, 3000, e=e_b - 0.03, alpha_sl=0.3, characteristic="smooth", **GYRO)
+    rate, Am = _envelope_rate(tr, 1000.0)     # the other pair (Re -0.011 per a_o) has decayed by then
+    assert rate > r
+    assert (rate - r) / (hard.coefficient * Am ** 2) == pytest.approx(1.0, abs=0.15)
