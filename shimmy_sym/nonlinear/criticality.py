@@ -234,7 +234,7 @@ def _forms_function(name: str, characteristic: str):
 
 @functools.lru_cache(maxsize=None)
 def _yaw_lateral_parameter_names():
-    from shimmy_sym import model
+    from shimmy_sym.numeric import model
     return tuple(model("yaw_lateral").parameter_specs)
 
 
@@ -499,6 +499,13 @@ class SpecialPoint:
 class TracedBoundaries(list):
     """The list of :class:`~shimmy_sym.stability.boundary.Boundary` of ``trace(..., criticality=True)``, with the
     codimension-two points in :attr:`special_points` (a list: everything a list of boundaries does still works).
+
+    Parameters
+    ----------
+    curves : iterable of Boundary
+        The traced boundaries.
+    special_points : iterable of SpecialPoint
+        Bautin, double-Hopf, zero-Hopf and Bogdanov-Takens points.
     """
 
     special_points: list
