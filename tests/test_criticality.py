@@ -335,3 +335,54 @@ def test_simulation_soft_settles_small_hard_grows_faster_than_linear(k_crit, har
     rate, Am = _envelope_rate(tr, 1000.0)     # the other pair (Re -0.011 per a_o) has decayed by then
     assert rate > r
     assert (rate - r) / (hard.coefficient * Am ** 2) == pytest.approx(1.0, abs=0.15)
+
+
+# ----------------------------------------------------------------------------- friction, single point
+def test_friction_coefficient_equals_the_equivalent_system_at_small_K(k_crit, hard_point):
+    """Order 0: A (Re lambda_eq(A) - Re lambda_0) -> c for a small friction moment, with the equivalent systems of
+    harmonic balance ((6.85) in (6.88); the fifth-order parameters of limit_cycles) - the friction is first order
+    in K, so at K = 1e-6 and A = 0.01 (k* / k ~ 1e-4) the difference is second order (< 1e-3 relative)."""
+    from shimmy_sym.nonlinear.harmonic_balance import equivalent_parameters_fifth, equivalent_system
+    K, A = 1e-6, 0.01
+    c = ss.criticality(TW, k=k_crit, alpha_sl=0.3, K=K, **SEC65)
+    p = split_parameters(TW, dict(k=k_crit, **SEC65)).linear
+    w = c.frequency
+    coef, _, _ = equivalent_system(TW, p, None, K, 0.0, "brush", np.array([A]), np.array([w]))
+    r = np.roots(coef[0])
+    re_eq = float(r[np.argmin(np.abs(r - 1j * w))].real)
+    assert A * re_eq == pytest.approx(c.coefficient, rel=1e-3)
+    e_b, _ = hard_point
+    cy = ss.criticality(YL, e=e_b, K=K, **GYRO)
+    assert cy.kind == "subcritical" and cy.order == 0
+    py = split_parameters(YL, dict(e=e_b, **GYRO), fifth_order=True).linear
+    q, scale = equivalent_parameters_fifth(YL, py, None, K, "brush", A, A, cy.omega)
+    r = np.roots(YL.coefficients(**q)) * scale / py["V"]
+    re_eq = float(r[np.argmin(np.abs(r - 1j * cy.frequency))].real)
+    assert A * re_eq == pytest.approx(cy.coefficient, rel=1e-3)
+
+
+def test_single_point_tyre_normal_form_equals_harmonic_balance():
+    from shimmy_sym.nonlinear import criticality as cr
+    sp = ss.model("trailing_wheel", "single_point")
+    b = [c for c in ss.trace(sp, x=("V", 0.05, 20), y=("e", -1, 5), k=0.1) if c.kind == "oscillatory"][-1]
+    i = len(b.x) // 3
+    pt = dict(k=0.1, V=b.x[i], e=b.y[i])
+    c = ss.criticality(sp, alpha_sl=0.2, characteristic="smooth", **pt)
+    p = split_parameters(sp, dict(pt)).linear
+    assert c.coefficient == pytest.approx(cr._describing_coefficient(sp, p, 0.2, "smooth", complex(c.eigenvalue), 3),
+                                          rel=1e-6)
+
+
+def test_criticality_plot_draws_the_cycle_branch(k_crit):
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    c = ss.criticality(TW, k=k_crit, alpha_sl=0.3, **SEC65)
+    ax = c.plot()
+    x, y = ax.get_lines()[0].get_data()
+    assert ax.get_lines()[0].get_linestyle() == "-"
+    assert np.all(np.isnan(y[x < 0])) and np.allclose(y[x > 0], -x[x > 0] / c.coefficient)
+    hard = ss.criticality(TW, k=k_crit, alpha_sl=0.3, K=0.0035, **SEC65)
+    ln = hard.plot().get_lines()[0]
+    assert ln.get_linestyle() == "--"
+    plt.close("all")

@@ -132,6 +132,41 @@ class Criticality:
             out = np.where(base > 0, np.abs(base) ** (1.0 / (self.order - 1)), np.nan)
         return out if r.ndim else float(out)
 
+    def plot(self, ax=None, real_part=None):
+        """The small cycle of the amplitude equation against ``Re lambda_s``: solid where stable, dashed where not.
+
+        Soft: a stable branch on the unstable side (``Re lambda_s > 0``); hard: an unstable branch on the stable
+        side; order 0 (dry friction): an unstable branch ``A = -c / Re lambda_s`` on the unstable side.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Draw here; a new figure otherwise.
+        real_part : array, optional
+            Values of ``Re lambda_s`` [1/a_o]; default +-1e-2 |lambda| (201 values).
+
+        Returns
+        -------
+        matplotlib.axes.Axes
+        """
+        import matplotlib.pyplot as plt
+        if ax is None:
+            ax = plt.figure().add_subplot()
+        r = np.linspace(-1e-2, 1e-2, 201) * abs(self.eigenvalue) if real_part is None else np.asarray(real_part)
+        if self.order == 0:
+            with np.errstate(divide="ignore", invalid="ignore"):
+                A = np.where(r > 0, -self.coefficient / r, np.nan)
+        else:
+            A = self.predicted_amplitude(r)
+        stable = self.kind == "supercritical"
+        ax.plot(r, A, "-" if stable else "--", color="k",
+                label=f"{'stable' if stable else 'unstable'} cycle ({self.kind}, order {self.order})")
+        ax.axvline(0.0, color="0.6", lw=0.6)
+        ax.set_xlabel(r"Re $\lambda_s$ [1/a$_o$] (distance from the boundary)")
+        ax.set_ylabel(r"yaw amplitude $\psi_o$ [rad]")
+        ax.legend(fontsize=8)
+        return ax
+
     def to_dict(self) -> dict:
         """Plain values (the eigenvectors as lists of complex numbers) for JSON-like output."""
         ev = complex(self.eigenvalue)
@@ -370,9 +405,8 @@ def _friction_coefficient(model, p, K, lam0):
     lo = max(p["k"] - h, 0.0)
     hi = lo + 2 * h
     dre = (re(hi) - re(lo)) / (hi - lo)
-    if model.name == "trailing_wheel":      # (6.85) with omega = V omega_s; k enters (6.88) as k V
-        return dre * 4 * K / (math.pi * p["V"] * w)
-    # yaw_lateral: k* = 4K/(pi omega_ psi_o) in the time of (6.40), omega_ = V omega_s; the root is path-domain
+    # k* = 4K/(pi omega psi_o) with the time frequency omega = V omega_s, added to k: (6.85) in (6.88) for the
+    # trailing wheel, the time of (6.40) for yaw_lateral (harmonic_balance.equivalent_parameters_fifth)
     return dre * 4 * K / (math.pi * p["V"] * w)
 
 
