@@ -64,7 +64,7 @@ def test_unknown_figure_is_a_clear_error():
 def test_every_figure_is_registered_once_in_the_gallery_order():
     from book.registry import REGISTRY, figure
     assert list(figures.FIGURES) == list(figures.GALLERY_ORDER)
-    assert set(figures.FIGURES) == set(REGISTRY) and len(REGISTRY) == 29
+    assert set(figures.FIGURES) == set(REGISTRY) and len(REGISTRY) == 30     # 29 + Fig. 6.2c (criticality)
     with pytest.raises(ValueError, match="registered twice"):
         figure("6.7")(lambda: None)
 
