@@ -386,3 +386,14 @@ def test_criticality_plot_draws_the_cycle_branch(k_crit):
     ln = hard.plot().get_lines()[0]
     assert ln.get_linestyle() == "--"
     plt.close("all")
+
+
+def test_bogdanov_takens_points_where_6_88_has_a_double_zero_root():
+    """(6.88) with k = kappa* = 0, linear tyre: a_3 = e + t + c_psi, a_2 = sigma c_psi + (e + t)(e - a); a double
+    zero root (a_3 = a_2 = 0) at e = -t, c_psi = 0 and at e = a + sigma = 4, c_psi = -(e + t) = -4.5."""
+    curves = ss.trace(TW, x=("e", -1, 6), y=("c_psi", -6, 2), V=5.0, k=0.0, criticality=True, alpha_sl=0.3,
+                      characteristic="smooth")
+    bt = sorted((p.x, p.y) for p in curves.special_points if p.kind == "bogdanov_takens")
+    assert len(bt) == 2
+    assert bt[0] == pytest.approx((-0.5, 0.0), abs=1e-9)
+    assert bt[1] == pytest.approx((4.0, -4.5), abs=1e-9)

@@ -48,7 +48,7 @@ from shimmy_sym.nonlinear.parameters import lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 
 __all__ = ["Criticality", "criticality", "annotate", "SpecialPoint", "TracedBoundaries", "BOUNDARY_TOL", "KINDS",
-           "NONLINEAR_NAMES", "MAX_BISECTIONS", "MAX_NEWTON", "POLE_RTOL", "lyapunov_forms", "first_lyapunov"]
+           "NONLINEAR_NAMES", "MAX_BISECTIONS", "MAX_NEWTON", "POLE_RTOL", "BT_REACH", "lyapunov_forms", "first_lyapunov"]
 
 #: default tolerance of "on an oscillatory boundary": ``|Re lambda| <= BOUNDARY_TOL |lambda|`` for the critical
 #: pair (the tracer's points satisfy ~1e-12)
@@ -492,6 +492,9 @@ MAX_BISECTIONS = 40
 #: a refined change of sign is a Bautin point when |c| there is below this fraction of |c| at the two traced
 #: points either side (else the coefficient changed sign through a pole)
 POLE_RTOL = 1e-6
+#: a Bogdanov-Takens point is accepted within this distance (box units) of where an oscillatory branch meets
+#: (or ends next to) a divergent one
+BT_REACH = 0.1
 #: Newton steps of a codimension-two point (double Hopf, zero Hopf / Bogdanov-Takens)
 MAX_NEWTON = 30
 
@@ -648,8 +651,9 @@ def _roots_at(model, fixed, xn, yn, x, y):
     return _path_roots(model, {**fixed, xn: x, yn: y})
 
 
-def _newton2(model, b, f, x, y):
-    """Newton in (x, y) (box units, finite differences) on two conditions ``f(roots) -> (r1, r2)``."""
+def _newton2(model, b, f, x, y, on="roots"):
+    """Newton in (x, y) (box units, finite differences) on two conditions ``f(roots) -> (r1, r2)`` (``on =
+    "coefficients"``: ``f(a_0..a_n)``)."""
     xr, yr = np.ptp(b.x_range), np.ptp(b.y_range)
     fixed = {**b.fixed}
     base = {n: s.default for n, s in model.parameter_specs.items()}
@@ -657,6 +661,9 @@ def _newton2(model, b, f, x, y):
 
     def F(u, v):
         try:
+            if on == "coefficients":
+                return np.asarray(f(np.asarray(model.coefficients(**{**fixed, b.x_name: u, b.y_name: v}),
+                                               dtype=float)), dtype=float)
             return np.asarray(f(_roots_at(model, fixed, b.x_name, b.y_name, u, v)), dtype=float)
         except ValueError:          # a Newton step left the parameter domain (e.g. V <= 0)
             return np.array([np.nan, np.nan])
@@ -737,6 +744,15 @@ def _zero_hopf_points(model, osc, div):
                 if len(d) and d.min() < 0.05:
                     guesses.append((b1.x[k], b1.y[k]))
             for gx, gy in guesses:
+                # Bogdanov-Takens: a double zero root, a_n = a_{n-1} = 0 (smooth in the coefficients, where the
+                # pair's real part is not: the pair becomes two real roots there)
+                bt = _newton2(model, b1, lambda a: (a[-1] / np.max(np.abs(a)), a[-2] / np.max(np.abs(a))), gx, gy,
+                              on="coefficients")
+                if bt is not None and math.hypot((bt[0] - gx) / xr, (bt[1] - gy) / yr) < BT_REACH:
+                    out.append(SpecialPoint("bogdanov_takens", float(bt[0]), float(bt[1]), b1.x_name, b1.y_name,
+                                            (0.0,), bt[2]))
+                    continue
+
                 def f(r):
                     scale = max(np.max(np.abs(r)), 1e-300)
                     real = r[np.abs(r.imag) <= 1e-10 * scale]
