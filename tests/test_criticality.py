@@ -156,6 +156,10 @@ def test_errors_name_the_problem(k_crit):
         ss.criticality(ss.model("trailing_wheel", tyre="von_schlippe"), k=k_crit, alpha_sl=0.1, **SEC65)
     with pytest.raises(ValueError, match="alpha_sl"):
         ss.criticality(TW, k=k_crit, alpha_sl=-1.0, **SEC65)
+    with pytest.raises(ValueError, match="needs a non-linear element"):
+        ss.trace(TW, x=("V", 1, 20), y=("e", -1, 5), criticality=True)
+    with pytest.raises(ValueError, match="unknown parameter"):
+        ss.trace(TW, x=("V", 1, 20), y=("e", -1, 5), alpha_sl=0.1)       # non-linear names need criticality=True
     with pytest.raises(ValueError, match="criticality must be True or False"):
         ss.trace(TW, x=("V", 1, 20), y=("e", -1, 5), criticality="yes", alpha_sl=0.1)
 

@@ -593,9 +593,12 @@ def annotate(model, curves, **nonlinear) -> TracedBoundaries:
     unknown = set(nonlinear) - set(NONLINEAR_NAMES)
     if unknown:
         raise ValueError(f"unknown non-linear parameter(s) {sorted(unknown)}; allowed: {list(NONLINEAR_NAMES)}")
+    if nonlinear.get("alpha_sl") is None and not nonlinear.get("K"):
+        raise ValueError("criticality needs a non-linear element: give alpha_sl (tyre characteristic) and/or "
+                         "K > 0 (dry friction)")
     specials = []
     osc = [b for b in curves if b.kind == "oscillatory"]
-    if osc:     # validates the non-linear parameters once (a ValueError names them)
+    if osc:     # validates the model and the non-linear parameters once (a ValueError names them)
         b = osc[0]
         split_parameters(model, {**_point_params(b, (b.x[0], b.y[0])), **nonlinear}, fifth_order=True)
     for b in osc:
