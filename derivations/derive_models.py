@@ -1,7 +1,8 @@
 """Derive every built-in model through the generic pipeline and write its evaluators.
 
 Outputs per model variant ``<key>``: ``<key>.casadi`` (serialised casadi Function,
-nested form), ``c/<key>.c`` (C source of its vectorised map), ``<key>.json``
+nested form), ``c/<key>.c`` (C source of its vectorised map), ``c/<key>.kernel.c`` (the SIMD
+structure-of-arrays kernel of the same graph, :mod:`shimmy_sym.symbolic.kernel`), ``<key>.json``
 (metadata read by the numeric side, LaTeX strings included) and
 ``latex/<model>.tex`` (every derived condition).
 """

@@ -15,6 +15,7 @@ import sympy as sp
 from shimmy_sym.symbolic.codegen import (BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function,
                                          laplace_function, mapped_function, quasi_function)
 from shimmy_sym.symbolic.delay import delay_symbol
+from shimmy_sym.symbolic.kernel import KERNEL_BLOCK, KernelUnsupported, kernel_source
 from shimmy_sym.symbolic.pipeline import coefficient_symbols, generic_hurwitz_minors, matrix_polynomial
 from shimmy_sym.symbolic.symbols import LATEX_NAMES, p_dist
 
@@ -93,7 +94,8 @@ def variant_files(d, script: str, default_tyre=None, job: str = "make derive") -
     Returns
     -------
     dict
-        ``{"<key>.casadi": ..., "c/<key>.c": ..., "<key>.boundary.casadi": ..., "c/<key>.boundary.c": ...,
+        ``{"<key>.casadi": ..., "c/<key>.c": ..., "c/<key>.kernel.c": ... (the structure-of-arrays kernel,
+        :mod:`shimmy_sym.symbolic.kernel`), "<key>.boundary.casadi": ..., "c/<key>.boundary.c": ...,
         "<key>.laplace.casadi": ... (if the matrix has no non-public symbols), "<key>.json": ...}``.
     """
     defn = d.definition
@@ -106,6 +108,12 @@ def variant_files(d, script: str, default_tyre=None, job: str = "make derive") -
         f"{key}.casadi": header(script, job=job) + fn.serialize() + "\n",
         f"c/{key}.c": header(script, "//", job=job) + c_source(mapped, small),
     }
+    try:
+        kernel = kernel_source(fn, cname + "_kernel")
+    except KernelUnsupported:      # an operation without a C translation: the evaluator path only
+        kernel = None
+    else:
+        files[f"c/{key}.kernel.c"] = header(script, "//", job=job) + kernel
     bfn = boundary_function(d, cname + "_boundary")
     files[f"{key}.boundary.casadi"] = header(script, job=job) + bfn.serialize() + "\n"
     files[f"c/{key}.boundary.c"] = header(script, "//", job=job) + c_source(bfn)
@@ -131,6 +139,8 @@ def variant_files(d, script: str, default_tyre=None, job: str = "make derive") -
         "small_mapped_name": small.name(), "small_block": SMALL_BLOCK,
         "boundary_function": f"{key}.boundary.casadi", "boundary_c_source": f"c/{key}.boundary.c",
         "boundary_name": bfn.name(),
+        "kernel_c_source": f"c/{key}.kernel.c" if kernel is not None else None,
+        "kernel_name": cname + "_kernel" if kernel is not None else None, "kernel_block": KERNEL_BLOCK,
         "laplace": laplace,
         "coefficients": [str(c) for c in d.coefficients],
         "conditions": [{"name": c.name, "status": c.status, "reason": c.reason} for c in d.conditions],

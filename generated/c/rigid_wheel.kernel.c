@@ -1,0 +1,108 @@
+// GENERATED FILE - DO NOT EDIT. Written by derivations/derive_models.py (make derive).
+// sympy 1.14.0, casadi 3.8.2.
+#include <float.h>
+#include <math.h>
+
+/* Structure-of-arrays kernels: 7 parameters, polynomial of order 3 (see shimmy_sym/symbolic/kernel.py).
+   Compile without fast-math and with -ffp-contract=off: the results then equal the casadi VM's bit for bit. */
+
+#define SHIMMY_KB 256
+
+/* expression block 1: the coefficients a_0..a_3 from the parameters */
+static void coefficients_block(long m, const double *restrict x0, const double *restrict x1, const double *restrict x2, const double *restrict x3, const double *restrict x4, const double *restrict x5, const double *restrict x6, double *restrict a0, double *restrict a1, double *restrict a2, double *restrict a3)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v3 = x2[i] * x2[i];
+      const double v4 = x1[i] * v3;
+      const double v5 = x0[i] + v4;
+      const double v7 = x2[i] * x1[i];
+      const double v9 = v7 * x3[i];
+      const double v10 = x4[i] + v9;
+      const double v13 = x6[i] * v3;
+      const double v14 = x5[i] + v13;
+      const double v15 = x6[i] * x2[i];
+      const double v16 = v15 * x3[i];
+      a0[i] = v5;
+      a1[i] = v10;
+      a2[i] = v14;
+      a3[i] = v16;
+  }
+}
+
+/* expression block 2: the Hurwitz minors H_1..H_3, nested in the a_i */
+static void minors_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, double *restrict h0, double *restrict h1, double *restrict h2)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v17 = a1[i] * a2[i];
+      const double v18 = a0[i] * a3[i];
+      const double v19 = v17 - v18;
+      const double v20 = a1[i] * a2[i];
+      const double v21 = v20 * a3[i];
+      const double v22 = a3[i] * a3[i];
+      const double v23 = a0[i] * v22;
+      const double v24 = v21 - v23;
+      h0[i] = a1[i];
+      h1[i] = v19;
+      h2[i] = v24;
+  }
+}
+
+/* coefficients a[0..3][0..n) and minors h[0..2][0..n) of n points; in[0..6][0..n) the parameters */
+void rigid_wheel_kernel_hurwitz(long n, const double *const *in, double *const *a, double *const *h)
+{
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, a[0] + s, a[1] + s, a[2] + s, a[3] + s);
+    minors_block(m, a[0] + s, a[1] + s, a[2] + s, a[3] + s, h[0] + s, h[1] + s, h[2] + s);
+  }
+}
+
+static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
+{
+  long flagged = 0;
+  for (long i = 0; i < m; ++i) {
+      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
+      int ok = sg != 0., slow = 0;
+      double z;
+      ok &= (h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX);
+      const int flag = (!finite) | (slow & (sg != 0.));
+      out[i] = (unsigned char)(flag ? 2 : ok);
+      flagged += flag;
+  }
+  return flagged;
+}
+
+/* strict Hurwitz verdict of n points: out[i] = 1 stable, 0 not stable, 2 slow path; returns the number of 2s */
+long rigid_wheel_kernel_stable(long n, const double *const *in, unsigned char *out)
+{
+  double a[4][SHIMMY_KB], h[3][SHIMMY_KB];
+
+  long flagged = 0;
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, a[0], a[1], a[2], a[3]);
+    minors_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2]);
+    flagged += verdict_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2], out + s);
+  }
+  return flagged;
+}
+
+/* runs every kernel on a few points (executes the instruction set the library was compiled for) */
+int rigid_wheel_kernel_selftest(void)
+{
+  double x[7][4], a[4][4], h[3][4];
+  const double *pin[7];
+  double *pa[4], *ph[3];
+  unsigned char out[4];
+  for (int j = 0; j < 7; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }
+  for (int j = 0; j < 4; ++j) pa[j] = a[j];
+  for (int j = 0; j < 3; ++j) ph[j] = h[j];
+  rigid_wheel_kernel_hurwitz(4, pin, pa, ph);
+  return rigid_wheel_kernel_stable(4, pin, out) >= 0 ? 0 : 1;
+}

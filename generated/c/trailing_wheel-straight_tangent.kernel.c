@@ -1,0 +1,127 @@
+// GENERATED FILE - DO NOT EDIT. Written by derivations/derive_models.py (make derive).
+// sympy 1.14.0, casadi 3.8.2.
+#include <float.h>
+#include <math.h>
+
+/* Structure-of-arrays kernels: 9 parameters, polynomial of order 3 (see shimmy_sym/symbolic/kernel.py).
+   Compile without fast-math and with -ffp-contract=off: the results then equal the casadi VM's bit for bit. */
+
+#define SHIMMY_KB 256
+
+/* expression block 1: the coefficients a_0..a_3 from the parameters */
+static void coefficients_block(long m, const double *restrict x0, const double *restrict x1, const double *restrict x2, const double *restrict x3, const double *restrict x4, const double *restrict x5, const double *restrict x6, const double *restrict x7, const double *restrict x8, double *restrict a0, double *restrict a1, double *restrict a2, double *restrict a3)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x1[i] * v2;
+      const double v5 = x6[i] * x1[i];
+      const double v6 = v2 + v5;
+      const double v9 = x8[i] * x3[i];
+      const double v10 = v9 * v2;
+      const double v11 = v6 + v10;
+      const double v13 = x5[i] * x4[i];
+      const double v14 = v13 * x1[i];
+      const double v15 = v11 + v14;
+      const double v17 = x8[i] * x0[i];
+      const double v18 = v17 * v2;
+      const double v19 = v15 - v18;
+      const double v20 = x3[i] * x3[i];
+      const double v21 = x6[i] + v20;
+      const double v22 = x8[i] * v2;
+      const double v23 = v21 + v22;
+      const double v25 = x7[i] * x1[i];
+      const double v26 = v23 + v25;
+      const double v28 = x3[i] * x2[i];
+      const double v29 = v26 + v28;
+      const double v30 = x5[i] * x4[i];
+      const double v31 = v29 + v30;
+      const double v32 = x3[i] * x0[i];
+      const double v33 = v31 - v32;
+      const double v34 = x2[i] * x0[i];
+      const double v35 = v33 - v34;
+      const double v36 = x7[i] + x3[i];
+      const double v37 = v36 + x2[i];
+      a0[i] = v3;
+      a1[i] = v19;
+      a2[i] = v35;
+      a3[i] = v37;
+  }
+}
+
+/* expression block 2: the Hurwitz minors H_1..H_3, nested in the a_i */
+static void minors_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, double *restrict h0, double *restrict h1, double *restrict h2)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v38 = a1[i] * a2[i];
+      const double v39 = a0[i] * a3[i];
+      const double v40 = v38 - v39;
+      const double v41 = a1[i] * a2[i];
+      const double v42 = v41 * a3[i];
+      const double v43 = a3[i] * a3[i];
+      const double v44 = a0[i] * v43;
+      const double v45 = v42 - v44;
+      h0[i] = a1[i];
+      h1[i] = v40;
+      h2[i] = v45;
+  }
+}
+
+/* coefficients a[0..3][0..n) and minors h[0..2][0..n) of n points; in[0..8][0..n) the parameters */
+void trailing_wheel_straight_tangent_kernel_hurwitz(long n, const double *const *in, double *const *a, double *const *h)
+{
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, in[7] + s, in[8] + s, a[0] + s, a[1] + s, a[2] + s, a[3] + s);
+    minors_block(m, a[0] + s, a[1] + s, a[2] + s, a[3] + s, h[0] + s, h[1] + s, h[2] + s);
+  }
+}
+
+static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
+{
+  long flagged = 0;
+  for (long i = 0; i < m; ++i) {
+      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
+      int ok = sg != 0., slow = 0;
+      double z;
+      ok &= (h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX);
+      const int flag = (!finite) | (slow & (sg != 0.));
+      out[i] = (unsigned char)(flag ? 2 : ok);
+      flagged += flag;
+  }
+  return flagged;
+}
+
+/* strict Hurwitz verdict of n points: out[i] = 1 stable, 0 not stable, 2 slow path; returns the number of 2s */
+long trailing_wheel_straight_tangent_kernel_stable(long n, const double *const *in, unsigned char *out)
+{
+  double a[4][SHIMMY_KB], h[3][SHIMMY_KB];
+
+  long flagged = 0;
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, in[7] + s, in[8] + s, a[0], a[1], a[2], a[3]);
+    minors_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2]);
+    flagged += verdict_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2], out + s);
+  }
+  return flagged;
+}
+
+/* runs every kernel on a few points (executes the instruction set the library was compiled for) */
+int trailing_wheel_straight_tangent_kernel_selftest(void)
+{
+  double x[9][4], a[4][4], h[3][4];
+  const double *pin[9];
+  double *pa[4], *ph[3];
+  unsigned char out[4];
+  for (int j = 0; j < 9; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }
+  for (int j = 0; j < 4; ++j) pa[j] = a[j];
+  for (int j = 0; j < 3; ++j) ph[j] = h[j];
+  trailing_wheel_straight_tangent_kernel_hurwitz(4, pin, pa, ph);
+  return trailing_wheel_straight_tangent_kernel_stable(4, pin, out) >= 0 ? 0 : 1;
+}

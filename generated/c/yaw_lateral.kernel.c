@@ -1,0 +1,435 @@
+// GENERATED FILE - DO NOT EDIT. Written by derivations/derive_models.py (make derive).
+// sympy 1.14.0, casadi 3.8.2.
+#include <float.h>
+#include <math.h>
+
+/* Structure-of-arrays kernels: 14 parameters, polynomial of order 5 (see shimmy_sym/symbolic/kernel.py).
+   Compile without fast-math and with -ffp-contract=off: the results then equal the casadi VM's bit for bit. */
+
+#define SHIMMY_KB 256
+
+/* expression block 1: the coefficients a_0..a_5 from the parameters */
+static void coefficients_block(long m, const double *restrict x0, const double *restrict x1, const double *restrict x2, const double *restrict x3, const double *restrict x4, const double *restrict x5, const double *restrict x6, const double *restrict x7, const double *restrict x8, const double *restrict x9, const double *restrict x10, const double *restrict x11, const double *restrict x12, const double *restrict x13, double *restrict a0, double *restrict a1, double *restrict a2, double *restrict a3, double *restrict a4, double *restrict a5)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x9[i] * x1[i];
+      const double v4 = x13[i] * x1[i];
+      const double v6 = x4[i] * x9[i];
+      const double v7 = v4 + v6;
+      const double v9 = x5[i] * x9[i];
+      const double v10 = v9 * x1[i];
+      const double v11 = v7 + v10;
+      const double v12 = x13[i] * x9[i];
+      const double v13 = v12 * x1[i];
+      const double v15 = x12[i] * x12[i];
+      const double v16 = v13 * v15;
+      const double v17 = v11 + v16;
+      const double v19 = x6[i] * x9[i];
+      const double v20 = v19 * x1[i];
+      const double v21 = v20 / x4[i];
+      const double v22 = v17 + v21;
+      const double v24 = x10[i] * x12[i];
+      const double v25 = v24 * x4[i];
+      const double v26 = v25 * x1[i];
+      const double v27 = x9[i] * x9[i];
+      const double v28 = v26 * v27;
+      const double v29 = v22 + v28;
+      const double v31 = x11[i] * x11[i];
+      const double v33 = x8[i] * x1[i];
+      const double v34 = v31 + v33;
+      const double v35 = x13[i] * x4[i];
+      const double v36 = v34 + v35;
+      const double v37 = x6[i] * x9[i];
+      const double v38 = v36 + v37;
+      const double v40 = x3[i] * x3[i];
+      const double v41 = x9[i] * v40;
+      const double v42 = v38 + v41;
+      const double v44 = x7[i] * x9[i];
+      const double v45 = v44 * x1[i];
+      const double v46 = v42 + v45;
+      const double v48 = x3[i] * x2[i];
+      const double v49 = v48 * x9[i];
+      const double v50 = v46 + v49;
+      const double v52 = x12[i] * x0[i];
+      const double v53 = v52 * x9[i];
+      const double v54 = v50 + v53;
+      const double v55 = x11[i] * x9[i];
+      const double v56 = v55 * v15;
+      const double v57 = v54 + v56;
+      const double v58 = x5[i] * x13[i];
+      const double v59 = v58 * x1[i];
+      const double v60 = v57 + v59;
+      const double v61 = x5[i] * x4[i];
+      const double v62 = v61 * x9[i];
+      const double v63 = v60 + v62;
+      const double v64 = x3[i] * x12[i];
+      const double v65 = v64 * x9[i];
+      const double v66 = v63 - v65;
+      const double v67 = x3[i] * x0[i];
+      const double v68 = v67 * x9[i];
+      const double v69 = v66 - v68;
+      const double v70 = x2[i] * x0[i];
+      const double v71 = v70 * x9[i];
+      const double v72 = v69 - v71;
+      const double v73 = x10[i] * x12[i];
+      const double v74 = x4[i] * x4[i];
+      const double v75 = v73 * v74;
+      const double v76 = v75 * v27;
+      const double v77 = v72 + v76;
+      const double v78 = x8[i] * x9[i];
+      const double v79 = v78 * x1[i];
+      const double v80 = v79 * v15;
+      const double v81 = v77 + v80;
+      const double v82 = x13[i] * x6[i];
+      const double v83 = v82 * x1[i];
+      const double v84 = v83 / x4[i];
+      const double v85 = v81 + v84;
+      const double v86 = x13[i] * x4[i];
+      const double v87 = v86 * x9[i];
+      const double v88 = v87 * v15;
+      const double v89 = v85 + v88;
+      const double v90 = x10[i] * x10[i];
+      const double v91 = x1[i] * v90;
+      const double v92 = v91 * v74;
+      const double v93 = v92 * v27;
+      const double v94 = v89 + v93;
+      const double v95 = x3[i] * x12[i];
+      const double v96 = v95 * x11[i];
+      const double v97 = v96 * x9[i];
+      const double v98 = v94 - v97;
+      const double v99 = x12[i] * x2[i];
+      const double v100 = v99 * x11[i];
+      const double v101 = v100 * x9[i];
+      const double v102 = v98 - v101;
+      const double v103 = x10[i] * x12[i];
+      const double v104 = v103 * x13[i];
+      const double v105 = v104 * x4[i];
+      const double v106 = v105 * x9[i];
+      const double v107 = v106 * x1[i];
+      const double v108 = v102 + v107;
+      const double v109 = x8[i] * x4[i];
+      const double v110 = x5[i] * v31;
+      const double v111 = v109 + v110;
+      const double v112 = x13[i] * x6[i];
+      const double v113 = v111 + v112;
+      const double v114 = x13[i] * v40;
+      const double v115 = v113 + v114;
+      const double v116 = x7[i] * x13[i];
+      const double v117 = v116 * x1[i];
+      const double v118 = v115 + v117;
+      const double v119 = x7[i] * x4[i];
+      const double v120 = v119 * x9[i];
+      const double v121 = v118 + v120;
+      const double v122 = x8[i] * x5[i];
+      const double v123 = v122 * x1[i];
+      const double v124 = v121 + v123;
+      const double v125 = x3[i] * x2[i];
+      const double v126 = v125 * x13[i];
+      const double v127 = v124 + v126;
+      const double v128 = x3[i] * x4[i];
+      const double v129 = v128 * x9[i];
+      const double v130 = v127 + v129;
+      const double v131 = x12[i] * x0[i];
+      const double v132 = v131 * x13[i];
+      const double v133 = v130 + v132;
+      const double v134 = x2[i] * x4[i];
+      const double v135 = v134 * x9[i];
+      const double v136 = v133 + v135;
+      const double v137 = x5[i] * x13[i];
+      const double v138 = v137 * x4[i];
+      const double v139 = v136 + v138;
+      const double v140 = x6[i] * v31;
+      const double v141 = v140 / x4[i];
+      const double v142 = v139 + v141;
+      const double v143 = x4[i] * x4[i];
+      const double v144 = x4[i] * v143;
+      const double v145 = v90 * v144;
+      const double v146 = v145 * v27;
+      const double v147 = v142 + v146;
+      const double v148 = x3[i] * x12[i];
+      const double v149 = v148 * x13[i];
+      const double v150 = v147 - v149;
+      const double v151 = x3[i] * x0[i];
+      const double v152 = v151 * x13[i];
+      const double v153 = v150 - v152;
+      const double v154 = x12[i] * x4[i];
+      const double v155 = v154 * x9[i];
+      const double v156 = v153 - v155;
+      const double v157 = x2[i] * x0[i];
+      const double v158 = v157 * x13[i];
+      const double v159 = v156 - v158;
+      const double v160 = x8[i] * x6[i];
+      const double v161 = v160 * x1[i];
+      const double v162 = v161 / x4[i];
+      const double v163 = v159 + v162;
+      const double v164 = x8[i] * x4[i];
+      const double v165 = v164 * x9[i];
+      const double v166 = v165 * v15;
+      const double v167 = v163 + v166;
+      const double v168 = x3[i] * x12[i];
+      const double v169 = v168 * x11[i];
+      const double v170 = v169 * x13[i];
+      const double v171 = v167 + v170;
+      const double v172 = x12[i] * x11[i];
+      const double v173 = v172 * x0[i];
+      const double v174 = v173 * x13[i];
+      const double v175 = v171 - v174;
+      const double v176 = x10[i] * x12[i];
+      const double v177 = v176 * x11[i];
+      const double v178 = v177 * x4[i];
+      const double v179 = v178 * x9[i];
+      const double v180 = v175 + v179;
+      const double v181 = x10[i] * x12[i];
+      const double v182 = v181 * x13[i];
+      const double v183 = v182 * x9[i];
+      const double v184 = v183 * v74;
+      const double v185 = v180 + v184;
+      const double v186 = x10[i] * x2[i];
+      const double v187 = v186 * x11[i];
+      const double v188 = v187 * x4[i];
+      const double v189 = v188 * x9[i];
+      const double v190 = v185 - v189;
+      const double v191 = x10[i] * x11[i];
+      const double v192 = v191 * x0[i];
+      const double v193 = v192 * x4[i];
+      const double v194 = v193 * x9[i];
+      const double v195 = v190 - v194;
+      const double v196 = x10[i] * x8[i];
+      const double v197 = v196 * x12[i];
+      const double v198 = v197 * x4[i];
+      const double v199 = v198 * x9[i];
+      const double v200 = v199 * x1[i];
+      const double v201 = v195 + v200;
+      const double v202 = x7[i] * v31;
+      const double v203 = x8[i] * x6[i];
+      const double v204 = v202 + v203;
+      const double v205 = x8[i] * v40;
+      const double v206 = v204 + v205;
+      const double v207 = x7[i] * x8[i];
+      const double v208 = v207 * x1[i];
+      const double v209 = v206 + v208;
+      const double v210 = x7[i] * x13[i];
+      const double v211 = v210 * x4[i];
+      const double v212 = v209 + v211;
+      const double v213 = x8[i] * x3[i];
+      const double v214 = v213 * x2[i];
+      const double v215 = v212 + v214;
+      const double v216 = x8[i] * x12[i];
+      const double v217 = v216 * x0[i];
+      const double v218 = v215 + v217;
+      const double v219 = x8[i] * x5[i];
+      const double v220 = v219 * x4[i];
+      const double v221 = v218 + v220;
+      const double v222 = x3[i] * x13[i];
+      const double v223 = v222 * x4[i];
+      const double v224 = v221 + v223;
+      const double v225 = x2[i] * x13[i];
+      const double v226 = v225 * x4[i];
+      const double v227 = v224 + v226;
+      const double v228 = x8[i] * x3[i];
+      const double v229 = v228 * x12[i];
+      const double v230 = v227 - v229;
+      const double v231 = x8[i] * x3[i];
+      const double v232 = v231 * x0[i];
+      const double v233 = v230 - v232;
+      const double v234 = x8[i] * x2[i];
+      const double v235 = v234 * x0[i];
+      const double v236 = v233 - v235;
+      const double v237 = x12[i] * x13[i];
+      const double v238 = v237 * x4[i];
+      const double v239 = v236 - v238;
+      const double v240 = x10[i] * x11[i];
+      const double v241 = v240 * x9[i];
+      const double v242 = v241 * v74;
+      const double v243 = v239 + v242;
+      const double v244 = x8[i] * x3[i];
+      const double v245 = v244 * x12[i];
+      const double v246 = v245 * x11[i];
+      const double v247 = v243 + v246;
+      const double v248 = x12[i] * x11[i];
+      const double v249 = v248 * x13[i];
+      const double v250 = v249 * x4[i];
+      const double v251 = v247 + v250;
+      const double v252 = x8[i] * x12[i];
+      const double v253 = v252 * x11[i];
+      const double v254 = v253 * x0[i];
+      const double v255 = v251 - v254;
+      const double v256 = x10[i] * x8[i];
+      const double v257 = v256 * x12[i];
+      const double v258 = v257 * x9[i];
+      const double v259 = v258 * v74;
+      const double v260 = v255 + v259;
+      const double v261 = x7[i] * x8[i];
+      const double v262 = v261 * x4[i];
+      const double v263 = x8[i] * x3[i];
+      const double v264 = v263 * x4[i];
+      const double v265 = v262 + v264;
+      const double v266 = x8[i] * x2[i];
+      const double v267 = v266 * x4[i];
+      const double v268 = v265 + v267;
+      const double v269 = x8[i] * x12[i];
+      const double v270 = v269 * x4[i];
+      const double v271 = v268 - v270;
+      const double v272 = x8[i] * x12[i];
+      const double v273 = v272 * x11[i];
+      const double v274 = v273 * x4[i];
+      const double v275 = v271 + v274;
+      a0[i] = v2;
+      a1[i] = v29;
+      a2[i] = v108;
+      a3[i] = v201;
+      a4[i] = v260;
+      a5[i] = v275;
+  }
+}
+
+/* expression block 2: the Hurwitz minors H_1..H_5, nested in the a_i */
+static void minors_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict a4, const double *restrict a5, double *restrict h0, double *restrict h1, double *restrict h2, double *restrict h3, double *restrict h4)
+{
+  for (long i = 0; i < m; ++i) {
+      const double v276 = a1[i] * a2[i];
+      const double v277 = a0[i] * a3[i];
+      const double v278 = v276 - v277;
+      const double v279 = a0[i] * a1[i];
+      const double v280 = v279 * a5[i];
+      const double v281 = a3[i] * a3[i];
+      const double v282 = a0[i] * v281;
+      const double v283 = a1[i] * a1[i];
+      const double v284 = a4[i] * v283;
+      const double v285 = v282 + v284;
+      const double v286 = v280 - v285;
+      const double v287 = a1[i] * a2[i];
+      const double v288 = v287 * a3[i];
+      const double v289 = v286 + v288;
+      const double v290 = a0[i] * a2[i];
+      const double v291 = v290 * a3[i];
+      const double v292 = v291 * a5[i];
+      const double v293 = a0[i] * a0[i];
+      const double v294 = a5[i] * a5[i];
+      const double v295 = v293 * v294;
+      const double v296 = a1[i] * a1[i];
+      const double v297 = a4[i] * a4[i];
+      const double v298 = v296 * v297;
+      const double v299 = v295 + v298;
+      const double v300 = a0[i] * a4[i];
+      const double v301 = a3[i] * a3[i];
+      const double v302 = v300 * v301;
+      const double v303 = v299 + v302;
+      const double v304 = a1[i] * a5[i];
+      const double v305 = a2[i] * a2[i];
+      const double v306 = v304 * v305;
+      const double v307 = v303 + v306;
+      const double v308 = v292 - v307;
+      const double v309 = a1[i] * a2[i];
+      const double v310 = v309 * a3[i];
+      const double v311 = v310 * a4[i];
+      const double v312 = v308 + v311;
+      const double v313 = a0[i] + a0[i];
+      const double v314 = v313 * a1[i];
+      const double v315 = v314 * a4[i];
+      const double v316 = v315 * a5[i];
+      const double v317 = v312 + v316;
+      const double v318 = a0[i] * a2[i];
+      const double v319 = v318 * a3[i];
+      const double v320 = a5[i] * a5[i];
+      const double v321 = v319 * v320;
+      const double v322 = a0[i] * a0[i];
+      const double v323 = a5[i] * a5[i];
+      const double v324 = a5[i] * v323;
+      const double v325 = v322 * v324;
+      const double v326 = a2[i] * a2[i];
+      const double v327 = a1[i] * v326;
+      const double v328 = v327 * v320;
+      const double v329 = v325 + v328;
+      const double v330 = a1[i] * a1[i];
+      const double v331 = a5[i] * v330;
+      const double v332 = a4[i] * a4[i];
+      const double v333 = v331 * v332;
+      const double v334 = v329 + v333;
+      const double v335 = v321 - v334;
+      const double v336 = a0[i] * a4[i];
+      const double v337 = v336 * a5[i];
+      const double v338 = a3[i] * a3[i];
+      const double v339 = v337 * v338;
+      const double v340 = v335 - v339;
+      const double v341 = a0[i] + a0[i];
+      const double v342 = v341 * a1[i];
+      const double v343 = v342 * a4[i];
+      const double v344 = v343 * v320;
+      const double v345 = v340 + v344;
+      const double v346 = a1[i] * a2[i];
+      const double v347 = v346 * a3[i];
+      const double v348 = v347 * a4[i];
+      const double v349 = v348 * a5[i];
+      const double v350 = v345 + v349;
+      h0[i] = a1[i];
+      h1[i] = v278;
+      h2[i] = v289;
+      h3[i] = v317;
+      h4[i] = v350;
+  }
+}
+
+/* coefficients a[0..5][0..n) and minors h[0..4][0..n) of n points; in[0..13][0..n) the parameters */
+void yaw_lateral_kernel_hurwitz(long n, const double *const *in, double *const *a, double *const *h)
+{
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, in[7] + s, in[8] + s, in[9] + s, in[10] + s, in[11] + s, in[12] + s, in[13] + s, a[0] + s, a[1] + s, a[2] + s, a[3] + s, a[4] + s, a[5] + s);
+    minors_block(m, a[0] + s, a[1] + s, a[2] + s, a[3] + s, a[4] + s, a[5] + s, h[0] + s, h[1] + s, h[2] + s, h[3] + s, h[4] + s);
+  }
+}
+
+static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict a4, const double *restrict a5, const double *restrict h0, const double *restrict h1, const double *restrict h2, const double *restrict h3, const double *restrict h4, unsigned char *restrict out)
+{
+  long flagged = 0;
+  for (long i = 0; i < m; ++i) {
+      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
+      int ok = sg != 0., slow = 0;
+      double z;
+      ok &= (h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h3[i] > 0.);
+      z = fabs(h3[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      ok &= (h4[i] * sg > 0.);
+      z = fabs(h4[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
+      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX) & (fabs(a4[i]) <= DBL_MAX) & (fabs(a5[i]) <= DBL_MAX);
+      const int flag = (!finite) | (slow & (sg != 0.));
+      out[i] = (unsigned char)(flag ? 2 : ok);
+      flagged += flag;
+  }
+  return flagged;
+}
+
+/* strict Hurwitz verdict of n points: out[i] = 1 stable, 0 not stable, 2 slow path; returns the number of 2s */
+long yaw_lateral_kernel_stable(long n, const double *const *in, unsigned char *out)
+{
+  double a[6][SHIMMY_KB], h[5][SHIMMY_KB];
+
+  long flagged = 0;
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, in[7] + s, in[8] + s, in[9] + s, in[10] + s, in[11] + s, in[12] + s, in[13] + s, a[0], a[1], a[2], a[3], a[4], a[5]);
+    minors_block(m, a[0], a[1], a[2], a[3], a[4], a[5], h[0], h[1], h[2], h[3], h[4]);
+    flagged += verdict_block(m, a[0], a[1], a[2], a[3], a[4], a[5], h[0], h[1], h[2], h[3], h[4], out + s);
+  }
+  return flagged;
+}
+
+/* runs every kernel on a few points (executes the instruction set the library was compiled for) */
+int yaw_lateral_kernel_selftest(void)
+{
+  double x[14][4], a[6][4], h[5][4];
+  const double *pin[14];
+  double *pa[6], *ph[5];
+  unsigned char out[4];
+  for (int j = 0; j < 14; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }
+  for (int j = 0; j < 6; ++j) pa[j] = a[j];
+  for (int j = 0; j < 5; ++j) ph[j] = h[j];
+  yaw_lateral_kernel_hurwitz(4, pin, pa, ph);
+  return yaw_lateral_kernel_stable(4, pin, out) >= 0 ? 0 : 1;
+}
