@@ -97,6 +97,27 @@ class LinearModel(abc.ABC):
             Unknown or missing parameter (naming it and its allowed range), a value outside its domain,
             NaN or inf, a non-numeric value, arrays that do not broadcast.
         """
+        values, shape = self.validated_values(**params)
+        cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
+        return cols, shape
+
+    def validated_values(self, **params):
+        """What :meth:`validate` checks, without broadcasting: each parameter's own float array, and the shape.
+
+        Streaming evaluators broadcast block by block from these (no array of the full broadcast shape).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast against each other.
+
+        Returns
+        -------
+        values : list of ndarray
+            One float64 array per parameter (in :attr:`parameter_specs` order), of its own shape.
+        shape : tuple
+            The broadcast shape.
+        """
         unknown = sorted(set(params) - set(self.parameter_specs))
         if unknown:
             raise ValueError(f"unknown parameter(s) {unknown} for model {self.key!r}; "
@@ -136,8 +157,7 @@ class LinearModel(abc.ABC):
         except ValueError:
             raise ValueError("parameter arrays do not broadcast: shapes "
                              + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
-        cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
-        return cols, shape
+        return values, shape
 
     # ------------------------------------------------------------------ stability
     @abc.abstractmethod

@@ -17,14 +17,22 @@ compilation (a broken library crashes the child, never the caller), and its SHA-
 beside it; a library is loaded only when its recorded digest matches, else it is removed and compiled
 again once.  Any OS error on the cache path means "virtual machine and one warning", never a traceback.
 
+The SIMD kernels (``generated/c/<key>.kernel.c``, :mod:`shimmy_sym.symbolic.kernel`) are a further role of
+the same cache (:func:`kernel_library`): compiled with :data:`KERNEL_CFLAGS` (the widest instruction set of
+this machine, ``-march=native``; a portable ``-O2`` build if that fails), never with fast-math, loaded with
+ctypes; their child test-load runs the kernel's self-test, so a library built for another CPU crashes the
+child only (and the native key includes this CPU's feature flags).
+
 Thread safety: casadi's ``Function.buffer()`` work memory is not shareable, so every buffer here is
 per thread (:class:`threading.local`); evaluators may be called from many threads at once.
 """
 from __future__ import annotations
 
+import ctypes
 import functools
 import hashlib
 import os
+import platform
 import shutil
 import stat
 import subprocess
@@ -40,11 +48,16 @@ import numpy as np
 from shimmy_sym.numeric.paths import cache_dir, read_generated_text
 from shimmy_sym.numeric.registry import load_metadata, model_dir
 
-__all__ = ["ROLES", "CFLAGS", "load_function", "load_generated_function", "Evaluator", "evaluator",
+__all__ = ["ROLES", "CFLAGS", "KERNEL_CFLAGS", "kernel_library", "load_function", "load_generated_function", "Evaluator", "evaluator",
            "BoundaryEvaluator", "boundary_evaluator", "compiler"]
 
 #: compiler flags of the cached libraries (no -ffast-math: results must equal the VM's)
 CFLAGS = ("-O3", "-shared", "-fPIC")
+
+#: compiler flags of the SIMD kernels, tried in order: this machine's widest instruction set, then a portable
+#: build; exact IEEE arithmetic in both (no fast-math, no contraction of a*b+c into an FMA)
+KERNEL_CFLAGS = (("-O3", "-march=native", "-ffp-contract=off", "-fno-fast-math", "-shared", "-fPIC"),
+                 ("-O2", "-ffp-contract=off", "-fno-fast-math", "-shared", "-fPIC"))
 
 #: generated function roles -> metadata keys of (serialised Function, C source); the quasi-polynomial
 #: coefficients of the delay models use the same keys as the evaluator
@@ -53,6 +66,7 @@ ROLES = {
     "boundary": ("boundary_function", "boundary_c_source"),
     "quasi": ("function", "c_source"),
     "laplace": (("laplace", "function"), None),
+    "kernel": (None, "kernel_c_source"),        # ctypes library, see kernel_library
 }
 
 _WARNED: set = set()
@@ -110,9 +124,13 @@ def _sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
 
 
-def _loads_in_child(library: Path, fname: str) -> bool:
+_CASADI_CHILD = "import sys, casadi; casadi.external(sys.argv[1], sys.argv[2])"
+# a kernel library: load it and run its self-test (executes the instructions it was compiled for)
+_KERNEL_CHILD = "import sys, ctypes; sys.exit(getattr(ctypes.CDLL(sys.argv[2]), sys.argv[1] + '_selftest')())"
+
+
+def _loads_in_child(library: Path, fname: str, code: str = _CASADI_CHILD) -> bool:
     """Load the library in a child process first: a damaged one crashes the child, not the caller."""
-    code = "import sys, casadi; casadi.external(sys.argv[1], sys.argv[2])"
     try:
         done = subprocess.run([sys.executable, "-c", code, fname, str(library)], capture_output=True, timeout=120)
     except (OSError, subprocess.SubprocessError):
@@ -136,38 +154,72 @@ def _remove(*paths: Path) -> None:
             pass
 
 
-def _compiled(source_path: Path, fname: str) -> ca.Function | None:
-    """The compiled Function ``fname`` of a generated C source, or ``None`` (then the caller uses the VM)."""
+class _CacheUnusable(Exception):
+    """Why a library cannot be compiled or loaded (the caller warns once and falls back)."""
+
+
+def _machine_tag(flags) -> str:
+    """What a ``-march=native`` build depends on: the CPU's feature flags (empty for portable flags)."""
+    if "-march=native" not in flags:
+        return ""
+    try:
+        with open("/proc/cpuinfo") as f:
+            features = next((line for line in f if line.startswith(("flags", "Features"))), "")
+    except OSError:
+        features = ""
+    return platform.machine() + (features or platform.processor())
+
+
+_NO_CACHE = "no usable compilation cache"      # _usable_cache has warned already
+
+
+def _cached_library(source_path: Path, fname: str, flags, child: str, load):
+    """``load(path)`` of the trusted cached library of a generated C source, compiled (and healed) if needed.
+
+    Raises ``_CacheUnusable`` (with the reason) when there is no compiler, no usable cache, or the source does
+    not compile into a library that loads.
+    """
     cc = compiler()
     if cc is None:
-        return None
+        raise _CacheUnusable("no C compiler")
     folder = _usable_cache()
     if folder is None:
-        return None
+        raise _CacheUnusable(_NO_CACHE)
     try:
         source = source_path.read_bytes()
     except OSError as exc:
-        _warn_once(f"the generated C source {source_path} cannot be read ({exc.strerror or exc})")
-        return None
-    key = hashlib.sha256(source + cc.encode() + " ".join(CFLAGS).encode()).hexdigest()[:16]
+        raise _CacheUnusable(f"the generated C source {source_path} cannot be read ({exc.strerror or exc})")
+    key = hashlib.sha256(source + cc.encode() + " ".join(flags).encode() + _machine_tag(flags).encode()
+                         ).hexdigest()[:16]
     library = folder / f"{source_path.stem}-{key}.so"   # one library per source, any of its functions
     record = library.with_name(library.name + ".sha256")
     for attempt in range(2):
         if library.is_file() and _trusted(library):
             try:
-                return ca.external(fname, str(library))
-            except RuntimeError:
+                return load(library)
+            except (RuntimeError, OSError):
                 pass                                   # loads no more: heal below, once
         try:
-            _build(cc, source_path, library, record, fname, heal=attempt == 0)
+            _build(cc, source_path, library, record, fname, heal=attempt == 0, flags=flags, child=child)
         except OSError as exc:
-            _warn_once(f"compiling {source_path.name} into {folder} failed ({exc.strerror or exc})")
-            return None
-    _warn_once(f"the compiled library {library} could not be loaded")
-    return None
+            raise _CacheUnusable(f"compiling {source_path.name} into {folder} failed ({exc.strerror or exc})")
+    raise _CacheUnusable(f"the compiled library {library} could not be loaded")
 
 
-def _build(cc: str, source_path: Path, library: Path, record: Path, fname: str, heal: bool) -> None:
+def _compiled(source_path: Path, fname: str) -> ca.Function | None:
+    """The compiled Function ``fname`` of a generated C source, or ``None`` (then the caller uses the VM)."""
+    if compiler() is None:
+        return None
+    try:
+        return _cached_library(source_path, fname, CFLAGS, _CASADI_CHILD, lambda lib: ca.external(fname, str(lib)))
+    except _CacheUnusable as exc:
+        if str(exc) != _NO_CACHE:
+            _warn_once(str(exc))
+        return None
+
+
+def _build(cc: str, source_path: Path, library: Path, record: Path, fname: str, heal: bool, flags=CFLAGS,
+           child: str = _CASADI_CHILD) -> None:
     """Compile into a temporary file, test-load it in a child, record its digest, move it in place."""
     import fcntl
     with open(library.with_name(library.name + ".lock"), "w") as lock:
@@ -178,16 +230,71 @@ def _build(cc: str, source_path: Path, library: Path, record: Path, fname: str, 
         with tempfile.TemporaryDirectory(dir=library.parent) as tmp:
             tmp_so = Path(tmp) / library.name
             try:
-                subprocess.run([cc, *CFLAGS, "-o", str(tmp_so), str(source_path), "-lm"],
+                subprocess.run([cc, *flags, "-o", str(tmp_so), str(source_path), "-lm"],
                                check=True, capture_output=True, timeout=600)
             except (subprocess.CalledProcessError, subprocess.TimeoutExpired) as exc:
                 raise OSError(f"{cc} failed") from exc
-            if not tmp_so.is_file() or not _loads_in_child(tmp_so, fname):
+            if not tmp_so.is_file() or not _loads_in_child(tmp_so, fname, child):
                 raise OSError(f"{cc} wrote no loadable library")
             tmp_record = Path(tmp) / record.name
             tmp_record.write_text(_sha256(tmp_so) + "\n")
             os.replace(tmp_record, record)
             os.replace(tmp_so, library)                 # atomic: no process sees half a file
+
+
+_KERNELS: dict = {}
+
+
+def kernel_library(key: str):
+    """The compiled SIMD kernel library of a polynomial model variant (ctypes), or ``None``.
+
+    ``None`` when the variant ships no kernel, when compilation is disabled or impossible
+    (``SHIMMY_SYM_NO_COMPILE=1``, no compiler, an unusable cache) or when neither the native nor the
+    portable build of :data:`KERNEL_CFLAGS` compiles and passes its self-test (one warning).  The result is
+    cached per process and cache folder (thread safe).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+
+    Returns
+    -------
+    (ctypes.CDLL, tuple) or None
+        The library and the compiler flags it was built with.
+    """
+    token = (key, str(cache_dir()), compiler())
+    with _LOCK:
+        if token in _KERNELS:
+            return _KERNELS[token]
+    meta = load_metadata(key)
+    result = None
+    source, name = meta.get("kernel_c_source"), meta.get("kernel_name")
+    if source and name and compiler() is not None:
+        reason = None
+        for flags in KERNEL_CFLAGS:
+            try:
+                lib = _cached_library(model_dir(key) / source, name, flags, _KERNEL_CHILD, ctypes.CDLL)
+            except _CacheUnusable as exc:
+                reason = str(exc)
+                if reason in ("no C compiler", _NO_CACHE):
+                    break
+                continue
+            result = (lib, tuple(flags))
+            break
+        if result is None and reason not in (None, _NO_CACHE):
+            _warn_kernel(key, reason)
+    with _LOCK:
+        return _KERNELS.setdefault(token, result)
+
+
+def _warn_kernel(key: str, reason: str) -> None:
+    with _LOCK:
+        if ("kernel", key, reason) in _WARNED:
+            return
+        _WARNED.add(("kernel", key, reason))
+    warnings.warn(f"shimmy_sym: the SIMD kernel of {key!r} is not available ({reason}); the casadi evaluators "
+                  "are used instead (same results, slower)", RuntimeWarning, stacklevel=3)
 
 
 def load_function(key: str, role: str, name: str | None = None, compiled: bool | None = None) -> ca.Function:
@@ -198,7 +305,7 @@ def load_function(key: str, role: str, name: str | None = None, compiled: bool |
     key : str
         Model variant key.
     role : {"evaluator", "boundary", "quasi", "laplace"}
-        Which generated function (see :data:`ROLES`).
+        Which generated function (see :data:`ROLES`; the ``"kernel"`` role is loaded by :func:`kernel_library`).
     name : str, optional
         Name of the compiled function in the C source (e.g. the mapped evaluator ``<key>_map``); ``None``
         gives the serialised scalar Function (always the VM).
@@ -211,6 +318,8 @@ def load_function(key: str, role: str, name: str | None = None, compiled: bool |
     casadi.Function
         ``class_name() == "External"`` when compiled.
     """
+    if role == "kernel":
+        raise ValueError("the kernel role is a ctypes library: use kernel_library(key)")
     if role not in ROLES:
         raise ValueError(f"role must be one of {sorted(ROLES)}, got {role!r}")
     meta = load_metadata(key)

@@ -1,7 +1,10 @@
 """The user-facing model object: validated, broadcasting numeric evaluators plus lazy symbolics.
 
 Numeric methods (``coefficients``, ``hurwitz``, ``is_stable``, ``eigenvalues``)
-call the generated evaluators and never import sympy.  Symbolic attributes
+call the generated evaluators and never import sympy.  Where a C compiler is available, ``coefficients``,
+``hurwitz`` and ``is_stable`` run the compiled SIMD kernel (:mod:`shimmy_sym.numeric.kernel`; same bits as
+the casadi evaluator, ``threads=`` over blocks); ``is_stable`` and ``unstable_count`` stream the points in
+blocks (memory O(block), broadcast inputs never materialised to the full grid).  Symbolic attributes
 (``char_poly``, ``equations``, ``conditions``) import sympy on first use.
 """
 from __future__ import annotations
@@ -11,6 +14,7 @@ import re
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
+from shimmy_sym.numeric.kernel import StreamedColumns, check_threads, kernel_for
 from shimmy_sym.numeric.loader import evaluator, load_function
 from shimmy_sym.numeric.registry import load_metadata, user_definition
 
@@ -229,51 +233,89 @@ class Model(LinearModel):
         cols, _ = self.validate(**params)
         return ", ".join(f"{n}={c[int(index)]:.6g}" for n, c in zip(self.parameter_specs, cols))
 
-    def _evaluate(self, params):
-        cols, shape = self.validate(**params)
-        coeffs, minors = evaluator(self.key)(cols)
+    def _columns_text(self, cols, index) -> str:
+        """``name=value, ...`` of one point of flat columns (for error messages)."""
+        return ", ".join(f"{n}={c[int(index)]:.6g}" for n, c in zip(self.parameter_specs, cols))
+
+    def _evaluate_columns(self, cols, threads=None, kernel=True):
+        """Coefficients (N, n+1) and minors (N, n) of flat columns: the kernel if available, else casadi."""
+        kern = kernel_for(self.key) if kernel else None
+        coeffs, minors = kern.hurwitz(cols, threads) if kern is not None else evaluator(self.key)(cols)
         if not np.all(np.isfinite(coeffs)):
             # finite inputs, non-finite coefficients: an overflow, never a silent inf/nan result
             bad = int(np.argmax(~np.all(np.isfinite(coeffs), axis=-1)))
-            at = ", ".join(f"{n}={c[bad]:.6g}" for n, c in zip(self.parameter_specs, cols))
-            raise ValueError(f"the characteristic coefficients of {self.key!r} overflow at {at}: the parameter "
-                             "values are outside the range a double can evaluate")
+            raise ValueError(f"the characteristic coefficients of {self.key!r} overflow at "
+                             f"{self._columns_text(cols, bad)}: the parameter values are outside the range a "
+                             "double can evaluate")
+        return coeffs, minors
+
+    def _evaluate(self, params, threads=None):
+        threads = check_threads(threads)
+        cols, shape = self.validate(**params)
+        coeffs, minors = self._evaluate_columns(cols, threads)
         return coeffs.reshape(shape + (self.order + 1,)), minors.reshape(shape + (self.order,))
 
     # ------------------------------------------------------------------ numerics
-    def coefficients(self, **params) -> np.ndarray:
+    def coefficients(self, *, threads=None, **params) -> np.ndarray:
         """Coefficients ``a_0..a_n`` [..., n+1], highest power first, normalised as printed ((6.13), (6.42), (6.31)).
 
         Parameters
         ----------
+        threads : int, optional
+            Threads of the SIMD kernel (1..64; default ``$SHIMMY_SYM_THREADS`` or 1).
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
-        return self._evaluate(params)[0]
+        return self._evaluate(params, threads)[0]
 
-    def hurwitz(self, **params) -> np.ndarray:
+    def hurwitz(self, *, threads=None, **params) -> np.ndarray:
         """Hurwitz determinants ``H_1..H_n`` [..., n] of (6.16)/(6.45), evaluated nested (a_i first).
 
         Parameters
         ----------
+        threads : int, optional
+            Threads of the SIMD kernel (1..64; default ``$SHIMMY_SYM_THREADS`` or 1).
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
-        return self._evaluate(params)[1]
+        return self._evaluate(params, threads)[1]
 
-    def is_stable(self, **params) -> np.ndarray:
+    def is_stable(self, *, threads=None, **params) -> np.ndarray:
         """Asymptotic stability by the Hurwitz criterion, bool [...].
 
         Stable iff ``a_0 H_1, a_0^2 H_2, ...`` are all positive, i.e. all minors of
         the polynomial scaled to positive ``a_0`` are positive.  ``a_0 = 0`` (a
-        root at infinity, order drop) counts as not stable.
+        root at infinity, order drop) counts as not stable.  Where the minors under- or overflow the point is
+        decided by Routh's table on balanced coefficients.  Streamed in blocks (memory O(block) whatever the
+        number of points; broadcast inputs are broadcast block by block); the compiled SIMD kernel decides
+        the points when a C compiler is available (:mod:`shimmy_sym.numeric.kernel`), the casadi evaluator
+        otherwise (or with ``SHIMMY_SYM_NO_KERNEL=1``), with the same verdicts.
 
         Parameters
         ----------
+        threads : int, optional
+            Threads over blocks of the SIMD kernel (1..64; default ``$SHIMMY_SYM_THREADS`` or 1).
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
-        coeffs, minors = self._evaluate(params)
+        threads = check_threads(threads)
+        values, shape = self.validated_values(**params)
+        source = StreamedColumns(values, shape)
+        kern = kernel_for(self.key)
+        if kern is None:
+            out = np.empty(source.size, dtype=bool)
+            for s, e, index in source.blocks():
+                out[s:e] = self._stable_columns(source.columns(s, e, index))
+            return out.reshape(shape)
+        verdict, flagged = kern.stable(source, threads)
+        if flagged:            # non-finite coefficients or under/overflowing minors: the reference path decides
+            where = np.flatnonzero(verdict == 2)
+            verdict[where] = self._stable_columns(source.take(where))
+        return verdict.view(bool).reshape(shape)
+
+    def _stable_columns(self, cols) -> np.ndarray:
+        """The reference verdict (casadi evaluator, Routh on balanced coefficients) of flat columns, bool (N,)."""
+        coeffs, minors = self._evaluate_columns(cols, kernel=False)
         sign = np.sign(coeffs[..., 0])
         stable = sign != 0
         # H_k is of degree k in the a_i: with tiny (or huge) coefficients the minors under- or overflow although
@@ -294,10 +336,30 @@ class Model(LinearModel):
             if not np.all(defined):
                 bad = np.flatnonzero(suspect.ravel())[np.argmax(~defined)]
                 raise ValueError(f"the stability of {self.key!r} cannot be decided in double precision at "
-                                 f"{self._point_text(params, bad)}: the coefficients span more than the range of a "
+                                 f"{self._columns_text(cols, bad)}: the coefficients span more than the range of a "
                                  "double (parameter values outside the range it can evaluate)")
             stable[suspect] = verdict
         return stable
+
+    def unstable_count(self, **params) -> np.ndarray:
+        """Number of characteristic roots with positive real part, int [...] (from the roots, see :meth:`unstable_modes`).
+
+        Streamed in blocks (memory O(block)); each block takes the eigenvalue path of :meth:`unstable_modes`
+        (the SIMD kernel gives its coefficients).
+
+        Parameters
+        ----------
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        values, shape = self.validated_values(**params)
+        source = StreamedColumns(values, shape)
+        names = list(self.parameter_specs)
+        out = np.empty(source.size, dtype=int)
+        for s, e, index in source.blocks():
+            pairs, real = self.unstable_modes(**dict(zip(names, source.columns(s, e, index))))
+            out[s:e] = 2 * pairs + real
+        return out.reshape(shape)
 
     def unstable_modes(self, **params):
         """Right-half-plane roots split by kind: ``(oscillatory_pairs, real_roots)``, int arrays [...].

@@ -1,0 +1,288 @@
+"""The compiled SIMD kernels of the polynomial models: streaming, multi-threaded, exact.
+
+:mod:`shimmy_sym.symbolic.kernel` writes, per polynomial model variant, a plain-C structure-of-arrays kernel
+(``generated/c/<key>.kernel.c``) replaying the evaluator's casadi graph; the loader compiles it at first use
+(:func:`~shimmy_sym.numeric.loader.kernel_library`).  This module calls it:
+
+* :class:`Kernel` ``.hurwitz`` gives the coefficients and Hurwitz minors ((6.13), (6.16), (6.45)), equal to
+  the casadi evaluator's bit for bit;
+* :class:`Kernel` ``.stable`` gives the strict Hurwitz verdict of ``Model.is_stable`` streamed over the
+  points in blocks (:class:`StreamedColumns`: memory O(block), broadcast inputs are broadcast block by block,
+  never to the full grid), the points the kernel flags (a non-finite coefficient, minors under/overflowing)
+  decided by the model's slow path.
+
+Blocks run on a thread pool (``threads=``, or ``$SHIMMY_SYM_THREADS``; default 1): a ctypes call releases
+the GIL, so two threads use two cores.  ``SHIMMY_SYM_NO_KERNEL=1`` forces the casadi path
+(:func:`kernel_for` returns ``None``), as does the absence of a C compiler.
+"""
+from __future__ import annotations
+
+import ctypes
+import os
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from shimmy_sym.numeric.loader import kernel_library
+from shimmy_sym.numeric.registry import load_metadata
+
+__all__ = ["Kernel", "StreamedColumns", "kernel_for", "kernel_enabled", "check_threads", "default_threads",
+           "MAX_THREADS", "CHUNK"]
+
+#: largest accepted ``threads=``
+MAX_THREADS = 64
+#: points per streamed block (one task of the thread pool; the C kernel works in sub-blocks of 256 inside)
+CHUNK = 1 << 15
+
+
+def check_threads(threads) -> int:
+    """``threads`` as an int in ``1..MAX_THREADS``; ``None`` gives :func:`default_threads`.
+
+    Parameters
+    ----------
+    threads : int or None
+        Threads over blocks.
+
+    Raises
+    ------
+    ValueError
+        Not an integer in ``1..MAX_THREADS``.
+    """
+    if threads is None:
+        return default_threads()
+    if isinstance(threads, (bool, np.bool_)) or not isinstance(threads, (int, np.integer)):
+        raise ValueError(f"threads must be an integer between 1 and {MAX_THREADS}, got {threads!r}")
+    if not 1 <= int(threads) <= MAX_THREADS:
+        raise ValueError(f"threads must be between 1 and {MAX_THREADS}, got {int(threads)}")
+    return int(threads)
+
+
+def default_threads() -> int:
+    """Threads when none are given: ``$SHIMMY_SYM_THREADS`` (1..MAX_THREADS), else 1."""
+    env = os.environ.get("SHIMMY_SYM_THREADS", "").strip()
+    if not env:
+        return 1
+    try:
+        value = int(env)
+    except ValueError:
+        raise ValueError(f"SHIMMY_SYM_THREADS must be an integer between 1 and {MAX_THREADS}, got {env!r}") from None
+    if not 1 <= value <= MAX_THREADS:
+        raise ValueError(f"SHIMMY_SYM_THREADS must be between 1 and {MAX_THREADS}, got {value}")
+    return value
+
+
+def kernel_enabled() -> bool:
+    """False when ``SHIMMY_SYM_NO_KERNEL`` is set (to anything but ``0``): the casadi path is forced."""
+    return os.environ.get("SHIMMY_SYM_NO_KERNEL", "") in ("", "0")
+
+
+class StreamedColumns:
+    """Parameter columns of a broadcast shape, produced block by block (never the full broadcast grid).
+
+    A block is a run of consecutive flat (C-order) indices: a range along one axis (the first whose trailing
+    dimensions exceed :data:`CHUNK` points) at fixed leading indices.  A scalar parameter is a constant
+    column, an array of the full shape a view of its flat storage, any other a broadcast copied into a
+    block-sized buffer.
+
+    Parameters
+    ----------
+    values : list of ndarray
+        Validated parameter values, each of its own shape (``LinearModel.validated_values``).
+    shape : tuple
+        Their broadcast shape.
+    chunk : int
+        Largest block.
+    """
+
+    def __init__(self, values, shape, chunk: int = CHUNK):
+        self.shape = tuple(shape)
+        self.size = int(np.prod(self.shape, dtype=np.int64))
+        self.chunk = int(chunk)
+        self._kinds = []
+        for v in values:
+            if v.size == 1:     # a constant column, shared read-only by every block
+                self._kinds.append(("const", np.full(min(self.size, self.chunk), float(v.reshape(-1)[0]))))
+            elif v.shape == self.shape:
+                self._kinds.append(("full", np.ascontiguousarray(v, dtype=float).reshape(-1)))
+            else:
+                self._kinds.append(("bcast", np.broadcast_to(v, self.shape)))
+
+    def blocks(self):
+        """``[(start, stop, index)]``: consecutive flat ranges covering every point once, in order."""
+        shape, chunk = self.shape, self.chunk
+        if self.size == 0:
+            return []
+        k, inner = len(shape), 1
+        while k > 0 and inner * shape[k - 1] <= chunk:
+            inner *= shape[k - 1]
+            k -= 1
+        if k == 0:
+            return [(0, self.size, ())]
+        axis = k - 1
+        per = max(1, chunk // inner)
+        out, start = [], 0
+        for lead in np.ndindex(*shape[:axis]):
+            for j0 in range(0, shape[axis], per):
+                j1 = min(j0 + per, shape[axis])
+                out.append((start, start + (j1 - j0) * inner, lead + (slice(j0, j1),)))
+                start += (j1 - j0) * inner
+        return out
+
+    def columns(self, start: int, stop: int, index) -> list:
+        """Contiguous float64 columns of the points ``start:stop`` (``index``: the block's index from :meth:`blocks`)."""
+        m = stop - start
+        cols = []
+        for kind, v in self._kinds:
+            if kind == "const":
+                cols.append(v[:m])
+            elif kind == "full":
+                cols.append(v[start:stop])
+            else:
+                part = v[index]
+                buf = np.empty(m)
+                np.copyto(buf.reshape(part.shape), part)
+                cols.append(buf)
+        return cols
+
+    def take(self, flat_index: np.ndarray) -> list:
+        """Columns of the points at the given flat indices (for the few points of a slow path)."""
+        out = []
+        for kind, v in self._kinds:
+            if kind == "const":
+                out.append(np.full(flat_index.size, v[0]))
+            elif kind == "full":
+                out.append(v[flat_index])
+            else:
+                out.append(np.ascontiguousarray(v.flat[flat_index]))
+        return out
+
+
+def _pointers(arrays):
+    return (ctypes.c_void_p * len(arrays))(*[a.ctypes.data for a in arrays])
+
+
+class Kernel:
+    """The compiled SIMD kernel of one polynomial model variant (thread safe: no state between calls).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+
+    Raises
+    ------
+    RuntimeError
+        The variant has no kernel or it could not be compiled (use :func:`kernel_for`, which gives ``None``).
+
+    Attributes
+    ----------
+    flags : tuple of str
+        The compiler flags of the loaded library (the native build, or the portable one).
+    """
+
+    def __init__(self, key: str):
+        meta = load_metadata(key)
+        loaded = kernel_library(key)
+        if loaded is None:
+            raise RuntimeError(f"no compiled kernel for {key!r}")
+        lib, self.flags = loaded
+        name = meta["kernel_name"]
+        self.key = key
+        self.n_inputs = len(meta["parameters"])
+        self.order = int(meta["order"])
+        self._hurwitz = getattr(lib, name + "_hurwitz")
+        self._hurwitz.restype = None
+        self._hurwitz.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
+        self._stable = getattr(lib, name + "_stable")
+        self._stable.restype = ctypes.c_long
+        self._stable.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p]
+
+    def _run(self, tasks, work, threads):
+        threads = check_threads(threads)
+        if threads == 1 or len(tasks) <= 1:
+            return [work(t) for t in tasks]
+        with ThreadPoolExecutor(max_workers=min(threads, len(tasks))) as pool:
+            return list(pool.map(work, tasks))
+
+    def hurwitz(self, columns, threads=None):
+        """Coefficients and Hurwitz minors of ``N`` points, equal to the casadi evaluator's bit for bit.
+
+        Parameters
+        ----------
+        columns : list of ndarray
+            One contiguous float64 array of length ``N`` per parameter (``LinearModel.validate``).
+        threads : int, optional
+            Threads over blocks (1..MAX_THREADS; default :func:`default_threads`).
+
+        Returns
+        -------
+        coefficients : ndarray, shape (N, n+1)
+        hurwitz : ndarray, shape (N, n)
+            Views of structure-of-arrays storage (``(n+1, N)``, ``(n, N)``).
+        """
+        threads = check_threads(threads)
+        cols = [np.ascontiguousarray(c, dtype=float) for c in columns]
+        if len(cols) != self.n_inputs:
+            raise ValueError(f"the kernel of {self.key!r} takes {self.n_inputs} columns, got {len(cols)}")
+        N = cols[0].size if cols else 0
+        a = np.empty((self.order + 1, N))
+        h = np.empty((self.order, N))
+
+        def work(se):
+            s, e = se
+            self._hurwitz(e - s, _pointers([c[s:e] for c in cols]), _pointers([r[s:e] for r in a]),
+                          _pointers([r[s:e] for r in h]))
+
+        self._run([(s, min(s + CHUNK, N)) for s in range(0, N, CHUNK)], work, threads)
+        return a.T, h.T
+
+    def stable(self, source: StreamedColumns, threads=None):
+        """Strict Hurwitz verdict of every point of ``source``, streamed block by block.
+
+        Parameters
+        ----------
+        source : StreamedColumns
+        threads : int, optional
+            Threads over blocks (1..MAX_THREADS; default :func:`default_threads`).
+
+        Returns
+        -------
+        verdict : ndarray of uint8, shape (N,)
+            1 stable, 0 not stable, 2 to be decided by the slow path (``Model.is_stable``'s Routh table or
+            its overflow error).
+        flagged : int
+            Number of 2s.
+        """
+        threads = check_threads(threads)
+        out = np.empty(source.size, dtype=np.uint8)
+        base = out.ctypes.data
+
+        def work(block):
+            s, e, index = block
+            cols = source.columns(s, e, index)
+            return self._stable(e - s, _pointers(cols), base + s)
+
+        flagged = sum(self._run(source.blocks(), work, threads))
+        return out, int(flagged)
+
+
+_CACHE: dict = {}
+
+
+def kernel_for(key: str) -> Kernel | None:
+    """The :class:`Kernel` of a model variant, or ``None`` (no kernel, no compiler, ``SHIMMY_SYM_NO_KERNEL=1``).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    """
+    if not kernel_enabled():
+        return None
+    loaded = kernel_library(key)
+    if loaded is None:
+        return None
+    kern = _CACHE.get(loaded[0]._name)
+    if kern is None:
+        kern = _CACHE.setdefault(loaded[0]._name, Kernel(key))
+    return kern
