@@ -47,6 +47,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_delay.py
 	$(PY) benchmarks/bench_nonlinear.py
 	$(PY) benchmarks/bench_sweep.py
+	$(PY) benchmarks/bench_kernel.py
 
 ## make clean-cache: delete the compilation cache ($$SHIMMY_SYM_CACHE, else $$XDG_CACHE_HOME/shimmy_sym, else ~/.cache/shimmy_sym)
 clean-cache:

@@ -1,0 +1,185 @@
+"""make bench: the SIMD kernel of yaw_lateral (issue 17, item 1) against hand-written nested numpy and casadi.
+
+Measured in one run, on the same 1e6 random points (all 14 parameters varying):
+
+* the Hurwitz minors H1..H5 with their coefficients: the compiled SIMD kernel on 1 and 2 threads, a
+  hand-written nested numpy expression (coefficients factored by hand from (6.42) with f and k_y, the minors
+  of a quintic written out in the a_i: the best a user could write in numpy; the baseline), today's casadi
+  path (compiled serial map) and the casadi VM;
+* the verdict kernel alone (what ``is_stable`` streams: no coefficient or minor arrays are written);
+* ``Model.is_stable`` end to end (validation included) with the kernel on 1 and 2 threads, and with the
+  kernel disabled (``SHIMMY_SYM_NO_KERNEL=1``: the casadi evaluator, streamed);
+* the memory of ``is_stable`` on 1e7 points, in a fresh child process (peak RSS ``VmHWM`` of
+  ``/proc/self/status``, Python allocations by ``tracemalloc``): a 2500 x 4000 broadcast grid, and 1e7 points given as a full array.
+
+Ratios are against the hand-written numpy baseline of the same run.  The machine may be shared: the load
+average is printed with the results.
+"""
+from __future__ import annotations
+
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parent.parent
+N = 1_000_000
+
+
+def best_of(fn, repeat=5):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return min(times)
+
+
+def hand_nested(a, sigma, t, e, V, k, kappa, c_psi, c_y, m, beta, zeta, f, k_y):
+    """yaw_lateral coefficients a_0..a_5 and Hurwitz minors H_1..H_5 in numpy, written by hand (nested)."""
+    G = a * (f - e - f * zeta - t) + c_psi * sigma + e * e + e * f * zeta - e * f + e * t + kappa
+    bm = beta * m
+    a0 = m * sigma
+    a1 = V * m * (bm * f * sigma + 1) + sigma * (m * (f * f * k_y + k + kappa / V) + k_y)
+    a2 = (V * V * bm * m * (beta * sigma + f)
+          + V * (bm * f * k_y * sigma + f * f * k_y * m + k * m + k_y)
+          + m * (a * (f - e - t) + c_psi * sigma + c_y * f * f * sigma + e * e - e * f * zeta - e * f + e * t
+                 + f * f * zeta - f * t * zeta + kappa)
+          + sigma * (c_y + k * k_y) + zeta * zeta + k_y * kappa * sigma / V)
+    a3 = (V * V * V * bm * bm + V * V * bm * f * k_y
+          + V * (bm * (c_y * f * sigma + zeta * (f - a - t)) + m * (c_psi + c_y * f * f + e - f + t) + c_y + k * k_y)
+          + k_y * G + c_y * k * sigma + k * zeta * zeta + kappa * (c_y * sigma + zeta * zeta) / V)
+    a4 = (V * V * bm * (c_y * f + zeta) + V * (c_psi * k_y + c_y * k + k_y * (e + f * zeta - f + t)) + c_y * G
+          + c_psi * zeta * zeta)
+    a5 = V * c_y * (c_psi + e + f * zeta - f + t)
+    a0a3 = a0 * a3
+    H1 = a1
+    H2 = a1 * a2 - a0a3
+    H3 = a3 * H2 - a1 * (a1 * a4 - a0 * a5)
+    H4 = a4 * H3 - a5 * (a1 * a2 * a2 - a0 * a1 * a4 - a0a3 * a2 + a0 * a0 * a5)
+    H5 = a5 * H4
+    return (a0, a1, a2, a3, a4, a5), (H1, H2, H3, H4, H5)
+
+
+MEMORY_CHILD = """
+import json, sys, time, tracemalloc
+import numpy as np
+
+
+def hwm():
+    # peak RSS of this process image (VmHWM; getrusage's ru_maxrss would include the parent's peak from
+    # before the exec on Linux)
+    with open("/proc/self/status") as f:
+        return next(int(line.split()[1]) for line in f if line.startswith("VmHWM")) / 1024
+
+
+
+import shimmy_sym as ss
+m = ss.model("yaw_lateral")
+case, threads = sys.argv[1], int(sys.argv[2])
+m.is_stable(V=np.linspace(0.1, 20, 10), c_y=2.0, beta=0.2, k=0.25, kappa=1.0)        # load the kernel
+if case == "grid":
+    params = dict(e=np.linspace(-1, 5, 2500)[:, None], V=np.linspace(0.1, 20, 4000)[None, :])
+else:
+    params = dict(V=np.random.default_rng(0).uniform(0.1, 20, 10_000_000), e=0.5)
+before = hwm()
+tracemalloc.start()
+t0 = time.perf_counter()
+stable = m.is_stable(threads=threads, c_y=2.0, beta=0.2, k=0.25, kappa=1.0, **params)
+elapsed = time.perf_counter() - t0
+traced = tracemalloc.get_traced_memory()[1] / 2**20
+tracemalloc.stop()
+peak = hwm()
+print(json.dumps({"points": int(stable.size), "before": before, "peak": peak, "traced": traced,
+                  "seconds": elapsed, "stable": float(stable.mean())}))
+"""
+
+
+def memory(case, threads, env):
+    done = subprocess.run([sys.executable, "-c", MEMORY_CHILD, case, str(threads)], cwd=ROOT, env=env,
+                          capture_output=True, text=True, timeout=900, check=True)
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
+def main():
+    with tempfile.TemporaryDirectory() as cache:
+        os.environ["SHIMMY_SYM_CACHE"] = cache
+        import shimmy_sym as ss
+        from shimmy_sym.numeric.kernel import StreamedColumns, kernel_for
+        from shimmy_sym.numeric.loader import Evaluator
+
+        yl = ss.model("yaw_lateral")
+        names = list(yl.parameter_specs)
+        rng = np.random.default_rng(0)
+        lo = {"V": 0.1, "sigma": 0.5, "m": 0.1}
+        cols = [np.ascontiguousarray(rng.uniform(lo.get(n, 0.0), 3.0, N)) for n in names]
+        params = dict(zip(names, cols))
+        kern = kernel_for("yaw_lateral")
+        if kern is None:
+            print("bench_kernel: no C compiler (or SHIMMY_SYM_NO_KERNEL set): nothing to measure")
+            return
+        compiled = Evaluator("yaw_lateral", compiled=True)
+        vm = Evaluator("yaw_lateral", compiled=False)
+        kern.hurwitz(cols)
+        compiled(cols)
+
+        t_hand = best_of(lambda: hand_nested(*cols))
+        t_k1 = best_of(lambda: kern.hurwitz(cols, threads=1))
+        t_k2 = best_of(lambda: kern.hurwitz(cols, threads=2))
+        t_cas = best_of(lambda: compiled(cols), repeat=3)
+        t_vm = best_of(lambda: vm(cols), repeat=1)
+        source = StreamedColumns(*yl.validated_values(**params))
+        t_v1 = best_of(lambda: kern.stable(source, threads=1))
+        t_v2 = best_of(lambda: kern.stable(source, threads=2))
+        t_s1 = best_of(lambda: yl.is_stable(threads=1, **params))
+        t_s2 = best_of(lambda: yl.is_stable(threads=2, **params))
+        os.environ["SHIMMY_SYM_NO_KERNEL"] = "1"
+        t_sref = best_of(lambda: yl.is_stable(**params), repeat=2)
+        ref = yl.is_stable(**params)
+        del os.environ["SHIMMY_SYM_NO_KERNEL"]
+        same_verdict = bool(np.array_equal(ref, yl.is_stable(**params)))
+
+        ka, kh = kern.hurwitz(cols)
+        ca, ch = compiled(cols)
+        bitwise = bool(np.array_equal(kh.view(np.uint64) if kh.flags.c_contiguous else
+                                      np.ascontiguousarray(kh).view(np.uint64), ch.view(np.uint64)))
+        _, hh = hand_nested(*cols)
+        rel = max(float(np.max(np.abs(kh[:, j] - hh[j]) / np.maximum(np.abs(hh[j]), 1e-300 + np.abs(kh[:, j]))))
+                  for j in range(5))
+
+        env = {**os.environ}
+        mem = {(case, th): memory(case, th, env) for case in ("grid", "array") for th in (1, 2)}
+
+    ns = lambda t: t / N * 1e9
+    load = os.getloadavg()
+    print(f"SIMD kernel of yaw_lateral: coefficients and Hurwitz minors H1..H5 at {N:.0e} random points "
+          f"(best of 5; flags {' '.join(kern.flags)})")
+    print(f"  load average at the end: {load[0]:.2f} {load[1]:.2f} {load[2]:.2f} on {os.cpu_count()} cores")
+    print(f"  hand-written nested numpy : {ns(t_hand):7.1f} ns/point  (baseline)")
+    print(f"  kernel, 1 thread          : {ns(t_k1):7.1f} ns/point  {t_hand / t_k1:5.1f}x faster (target >= 3)")
+    print(f"  kernel, 2 threads         : {ns(t_k2):7.1f} ns/point  {t_hand / t_k2:5.1f}x faster, "
+          f"{t_k1 / t_k2:.2f}x over 1 thread (target >= 1.8)")
+    print(f"  casadi compiled map       : {ns(t_cas):7.1f} ns/point  kernel 1 thread {t_cas / t_k1:.1f}x faster")
+    print(f"  casadi VM                 : {ns(t_vm):7.1f} ns/point  {t_vm / t_hand:.1f}x the numpy baseline")
+    print(f"  kernel == casadi bit for bit: {bitwise}; max relative difference to hand-written numpy {rel:.1e}")
+    print(f"  verdict kernel only (no coefficient/minor arrays written): 1 thread {ns(t_v1):.1f} ns/point "
+          f"({t_hand / t_v1:.1f}x the numpy baseline), 2 threads {ns(t_v2):.1f} ns/point ({t_v1 / t_v2:.2f}x)")
+    print(f"is_stable end to end at {N:.0e} points (validation of 14 full arrays included):")
+    print(f"  kernel 1 thread {ns(t_s1):.1f} ns/point, 2 threads {ns(t_s2):.1f} ns/point ({t_s1 / t_s2:.2f}x); "
+          f"casadi path (SHIMMY_SYM_NO_KERNEL=1) {ns(t_sref):.1f} ns/point ({t_sref / t_s1:.1f}x slower); "
+          f"same verdicts: {same_verdict}")
+    print("is_stable memory on 1e7 points (fresh process; RSS after imports and inputs -> peak; Python peak "
+          "allocations of the call) (target <= 200 MB peak RSS):")
+    for (case, th), r in mem.items():
+        what = "2500 x 4000 broadcast grid" if case == "grid" else "V as a full 1e7 array   "
+        print(f"  {what}, {th} thread(s): {r['before']:6.0f} MB -> {r['peak']:6.0f} MB RSS, "
+              f"call allocations {r['traced']:6.1f} MB, {r['seconds']:.2f} s ({r['stable']:.3f} stable)")
+
+
+if __name__ == "__main__":
+    main()
