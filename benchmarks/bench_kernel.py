@@ -5,7 +5,8 @@ Measured in one run, on the same 1e6 random points (all 14 parameters varying):
 * the Hurwitz minors H1..H5 with their coefficients: the compiled SIMD kernel on 1 and 2 threads, a
   hand-written nested numpy expression (coefficients factored by hand from (6.42) with f and k_y, the minors
   of a quintic written out in the a_i: the best a user could write in numpy; the baseline), today's casadi
-  path (compiled serial map) and the casadi VM;
+  path (compiled serial map), the casadi VM, and the no-compiler fallback (the same instruction list replayed
+  in numpy, :class:`~shimmy_sym.numeric.kernel.NumpyKernel`);
 * the verdict kernel alone (what ``is_stable`` streams: no coefficient or minor arrays are written);
 * ``Model.is_stable`` end to end (validation included) with the kernel on 1 and 2 threads, and with the
   kernel disabled (``SHIMMY_SYM_NO_KERNEL=1``: the casadi evaluator, streamed);
@@ -110,7 +111,7 @@ def main():
     with tempfile.TemporaryDirectory() as cache:
         os.environ["SHIMMY_SYM_CACHE"] = cache
         import shimmy_sym as ss
-        from shimmy_sym.numeric.kernel import StreamedColumns, kernel_for
+        from shimmy_sym.numeric.kernel import StreamedColumns, kernel_for, numpy_kernel
         from shimmy_sym.numeric.loader import Evaluator
 
         yl = ss.model("yaw_lateral")
@@ -133,6 +134,7 @@ def main():
         t_k2 = best_of(lambda: kern.hurwitz(cols, threads=2))
         t_cas = best_of(lambda: compiled(cols), repeat=3)
         t_vm = best_of(lambda: vm(cols), repeat=1)
+        t_np = best_of(lambda: numpy_kernel("yaw_lateral").hurwitz(cols), repeat=2)
         source = StreamedColumns(*yl.validated_values(**params))
         t_v1 = best_of(lambda: kern.stable(source, threads=1))
         t_v2 = best_of(lambda: kern.stable(source, threads=2))
@@ -166,6 +168,8 @@ def main():
           f"{t_k1 / t_k2:.2f}x over 1 thread (target >= 1.8)")
     print(f"  casadi compiled map       : {ns(t_cas):7.1f} ns/point  kernel 1 thread {t_cas / t_k1:.1f}x faster")
     print(f"  casadi VM                 : {ns(t_vm):7.1f} ns/point  {t_vm / t_hand:.1f}x the numpy baseline")
+    print(f"  numpy program (no compiler): {ns(t_np):7.1f} ns/point  {t_vm / t_np:.1f}x faster than the VM, "
+          f"{t_np / t_hand:.2f}x the numpy baseline's time")
     print(f"  kernel == casadi bit for bit: {bitwise}; max relative difference to hand-written numpy {rel:.1e}")
     print(f"  verdict kernel only (no coefficient/minor arrays written): 1 thread {ns(t_v1):.1f} ns/point "
           f"({t_hand / t_v1:.1f}x the numpy baseline), 2 threads {ns(t_v2):.1f} ns/point ({t_v1 / t_v2:.2f}x)")

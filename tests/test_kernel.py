@@ -381,3 +381,40 @@ def test_no_compiler_or_forced_fallback_uses_the_casadi_path(tmp_path, vm_minors
         out = run_child(tmp_path / "cache", **env)
         assert not out["kernel"] and out["minors"] is None
         assert not kernels(tmp_path / "cache")
+
+
+# ----------------------------------------------------------------------------- the numpy fallback
+@settings(max_examples=12, deadline=None)
+@given(key=st.sampled_from(KEYS), seed=st.integers(0, 2**32 - 1), N=st.integers(1, 20000),
+       spread=st.sampled_from([0.5, 30.0]))
+def test_numpy_kernel_equals_the_casadi_vm_bit_for_bit(key, seed, N, spread):
+    """The instruction list replayed in numpy (blocks of 8192: tails included) gives the VM's bits."""
+    m, cols = random_columns(key, np.random.default_rng(seed), N, spread)
+    a, h = K.numpy_kernel(key).hurwitz(cols)
+    va, vh = Evaluator(key, compiled=False)(cols)
+    assert np.array_equal(bits(a), bits(va)) and np.array_equal(bits(h), bits(vh))
+
+
+def test_without_a_compiler_the_model_uses_the_numpy_kernel(monkeypatch):
+    """No kernel and a VM evaluator (what SHIMMY_SYM_NO_COMPILE=1 gives): hurwitz and is_stable run on the
+    numpy program, with the VM's bits and the reference verdicts."""
+    from shimmy_sym.numeric import polynomial
+    calls = []
+    real = K.numpy_kernel
+
+    def spy(key):
+        calls.append(key)
+        return real(key)
+
+    monkeypatch.setattr(polynomial, "kernel_for", lambda key: None)
+    monkeypatch.setattr(polynomial, "evaluator", lambda key: Evaluator(key, compiled=False))
+    monkeypatch.setattr(polynomial, "numpy_kernel", spy)
+    m = ss.model("yaw_lateral")
+    p = dict(V=np.linspace(0.1, 20, 3000), e=0.5, c_y=2.0, beta=0.2, k=0.25, kappa=1.0)
+    cols, _ = m.validate(**p)
+    assert np.array_equal(bits(m.hurwitz(**p)), bits(Evaluator(m.key, compiled=False)(cols)[1]))
+    stable = m.is_stable(**p)
+    assert calls and 0 < stable.mean() < 1
+    calls.clear()
+    monkeypatch.setenv("SHIMMY_SYM_NO_KERNEL", "1")              # the casadi VM forced
+    assert np.array_equal(m.is_stable(**p), stable) and not calls

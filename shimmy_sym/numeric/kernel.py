@@ -11,6 +11,10 @@
   never to the full grid), the points the kernel flags (a non-finite coefficient, minors under/overflowing)
   decided by the model's slow path.
 
+Without a C compiler the kernel's fallback is :class:`NumpyKernel`: the same instruction list of the casadi
+evaluator replayed in numpy, one ufunc per operation over blocks of 8192 points (its work arrays stay in the
+cache), equal to the casadi VM bit for bit and several times faster than the VM's map.
+
 Blocks run on a thread pool (``threads=``, or ``$SHIMMY_SYM_THREADS``; default 1): a ctypes call releases
 the GIL, so two threads use two cores.  ``SHIMMY_SYM_NO_KERNEL=1`` forces the casadi path
 (:func:`kernel_for` returns ``None``), as does the absence of a C compiler.
@@ -18,15 +22,17 @@ the GIL, so two threads use two cores.  ``SHIMMY_SYM_NO_KERNEL=1`` forces the ca
 from __future__ import annotations
 
 import ctypes
+import functools
 import os
 from concurrent.futures import ThreadPoolExecutor
 
+import casadi as ca
 import numpy as np
 
-from shimmy_sym.numeric.loader import kernel_library
+from shimmy_sym.numeric.loader import kernel_library, load_function
 from shimmy_sym.numeric.registry import load_metadata
 
-__all__ = ["Kernel", "StreamedColumns", "kernel_for", "kernel_enabled", "check_threads", "default_threads",
+__all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "kernel_for", "kernel_enabled", "check_threads", "default_threads",
            "MAX_THREADS", "CHUNK"]
 
 #: largest accepted ``threads=``
@@ -286,3 +292,95 @@ def kernel_for(key: str) -> Kernel | None:
     if kern is None:
         kern = _CACHE.setdefault(loaded[0]._name, Kernel(key))
     return kern
+
+
+# casadi operation -> numpy, as the casadi VM evaluates it (casadi_math.hpp); (ufunc, arity, first operand twice)
+_NUMPY_OPS = {
+    ca.OP_ASSIGN: (np.copyto, 1, False), ca.OP_ADD: (np.add, 2, False), ca.OP_SUB: (np.subtract, 2, False),
+    ca.OP_MUL: (np.multiply, 2, False), ca.OP_DIV: (np.divide, 2, False), ca.OP_NEG: (np.negative, 1, False),
+    ca.OP_SQ: (np.multiply, 1, True), ca.OP_TWICE: (np.add, 1, True), ca.OP_INV: (np.reciprocal, 1, False),
+    ca.OP_SQRT: (np.sqrt, 1, False), ca.OP_FABS: (np.fabs, 1, False), ca.OP_POW: (np.power, 2, False),
+    ca.OP_CONSTPOW: (np.power, 2, False), ca.OP_FMAX: (np.fmax, 2, False), ca.OP_FMIN: (np.fmin, 2, False),
+}
+
+
+class NumpyKernel:
+    """The evaluator's casadi instruction list replayed in numpy: the fallback of :class:`Kernel` without a compiler.
+
+    The coefficients first, then the minors in the ``a_i`` (the nested graph of the generated evaluator), one
+    numpy ufunc per operation on blocks of :attr:`block` points, in casadi's work registers: the same
+    operations in the same order as the casadi VM, hence the same bits.
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    block : int
+        Points per block (the work arrays, ``sz_w x block`` doubles, stay in the cache).
+    """
+
+    def __init__(self, key: str, block: int = 8192):
+        fn = load_function(key, "evaluator")          # the serialised Function (what the VM runs)
+        self.key = key
+        self.block = int(block)
+        self.n_inputs = fn.n_in()
+        self.sizes = [fn.nnz_out(0), fn.nnz_out(1)]
+        self.registers = fn.sz_w()
+        program = []
+        for k in range(fn.n_instructions()):
+            op, args, res = fn.instruction_id(k), fn.instruction_input(k), fn.instruction_output(k)
+            if op == ca.OP_INPUT:
+                program.append(("input", args[0], res[0]))
+            elif op == ca.OP_OUTPUT:
+                program.append(("output", args[0], tuple(res)))
+            elif op == ca.OP_CONST:
+                program.append(("const", float(fn.instruction_constant(k)), res[0]))
+            elif op in _NUMPY_OPS:
+                ufunc, arity, twice = _NUMPY_OPS[op]
+                operands = (args[0], args[0]) if twice else tuple(args[:arity])
+                program.append((ufunc, operands, res[0]))
+            else:
+                raise ValueError(f"the evaluator of {key!r} uses casadi operation {op}, which has no numpy form")
+        self.program = program
+
+    def hurwitz(self, columns):
+        """Coefficients (N, n+1) and Hurwitz minors (N, n) of ``N`` points (as :meth:`Kernel.hurwitz`).
+
+        Parameters
+        ----------
+        columns : list of ndarray
+            One float64 array of length ``N`` per parameter.
+        """
+        cols = [np.asarray(c, dtype=float).reshape(-1) for c in columns]
+        if len(cols) != self.n_inputs:
+            raise ValueError(f"the evaluator of {self.key!r} takes {self.n_inputs} columns, got {len(cols)}")
+        N = cols[0].size if cols else 0
+        outs = [np.empty((k, N)) for k in self.sizes]
+        work = np.empty((self.registers, min(self.block, max(N, 1))))
+        for s in range(0, N, self.block):
+            e = min(s + self.block, N)
+            w = work[:, :e - s]
+            for op, args, res in self.program:
+                if op == "input":
+                    w[res] = cols[args][s:e]
+                elif op == "output":
+                    outs[res[0]][res[1], s:e] = w[args]
+                elif op == "const":
+                    w[res] = args
+                elif op is np.copyto:
+                    np.copyto(w[res], w[args[0]])
+                else:
+                    op(*[w[a] for a in args], out=w[res])
+        return outs[0].T, outs[1].T
+
+
+@functools.lru_cache(maxsize=None)
+def numpy_kernel(key: str) -> NumpyKernel:
+    """The cached :class:`NumpyKernel` of a model variant (stateless between calls: thread safe).
+
+    Parameters
+    ----------
+    key : str
+        Model variant key.
+    """
+    return NumpyKernel(key)

@@ -14,7 +14,7 @@ import re
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
-from shimmy_sym.numeric.kernel import StreamedColumns, check_threads, kernel_for
+from shimmy_sym.numeric.kernel import StreamedColumns, check_threads, kernel_enabled, kernel_for, numpy_kernel
 from shimmy_sym.numeric.loader import evaluator, load_function
 from shimmy_sym.numeric.registry import load_metadata, user_definition
 
@@ -240,7 +240,14 @@ class Model(LinearModel):
     def _evaluate_columns(self, cols, threads=None, kernel=True):
         """Coefficients (N, n+1) and minors (N, n) of flat columns: the kernel if available, else casadi."""
         kern = kernel_for(self.key) if kernel else None
-        coeffs, minors = kern.hurwitz(cols, threads) if kern is not None else evaluator(self.key)(cols)
+        if kern is not None:
+            coeffs, minors = kern.hurwitz(cols, threads)
+        else:
+            ev = evaluator(self.key)
+            # no compiler: the evaluator's graph replayed in numpy (same bits, faster than the casadi VM),
+            # unless the casadi path is forced (SHIMMY_SYM_NO_KERNEL=1)
+            fast = not ev.compiled and kernel_enabled()
+            coeffs, minors = numpy_kernel(self.key).hurwitz(cols) if fast else ev(cols)
         if not np.all(np.isfinite(coeffs)):
             # finite inputs, non-finite coefficients: an overflow, never a silent inf/nan result
             bad = int(np.argmax(~np.all(np.isfinite(coeffs), axis=-1)))
