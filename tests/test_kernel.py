@@ -25,7 +25,6 @@ from hypothesis import strategies as st
 import shimmy_sym as ss
 from shimmy_sym.numeric import kernel as K
 from shimmy_sym.numeric.loader import KERNEL_CFLAGS, Evaluator, compiler, load_function
-from shimmy_sym.numeric.paths import read_generated_text
 from shimmy_sym.numeric.registry import load_metadata, model_dir
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -135,7 +135,15 @@ class StreamedColumns:
         return out
 
     def columns(self, start: int, stop: int, index) -> list:
-        """Contiguous float64 columns of the points ``start:stop`` (``index``: the block's index from :meth:`blocks`)."""
+        """Contiguous float64 columns of the points ``start:stop`` of one block.
+
+        Parameters
+        ----------
+        start, stop : int
+            The block's flat range.
+        index : tuple
+            The block's index into the broadcast shape (from :meth:`blocks`).
+        """
         m = stop - start
         cols = []
         for kind, v in self._kinds:
@@ -151,7 +159,13 @@ class StreamedColumns:
         return cols
 
     def take(self, flat_index: np.ndarray) -> list:
-        """Columns of the points at the given flat indices (for the few points of a slow path)."""
+        """Columns of the points at the given flat indices (for the few points of a slow path).
+
+        Parameters
+        ----------
+        flat_index : ndarray of int
+            Flat (C-order) indices into the broadcast shape.
+        """
         out = []
         for kind, v in self._kinds:
             if kind == "const":

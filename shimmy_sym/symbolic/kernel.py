@@ -34,7 +34,16 @@ KERNEL_BLOCK = 256
 
 
 class KernelUnsupported(ValueError):
-    """The expression graph uses an operation the kernel generator does not translate."""
+    """The expression graph uses an operation the kernel generator does not translate.
+
+    Parameters
+    ----------
+    message : str
+        What cannot be translated.
+    """
+
+    def __init__(self, message: str):
+        super().__init__(message)
 
 
 def _binary(symbol):
