@@ -417,3 +417,13 @@ def test_without_a_compiler_the_model_uses_the_numpy_kernel(monkeypatch):
     calls.clear()
     monkeypatch.setenv("SHIMMY_SYM_NO_KERNEL", "1")              # the casadi VM forced
     assert np.array_equal(m.is_stable(**p), stable) and not calls
+
+
+def test_scalar_and_empty_inputs_keep_their_shapes():
+    m = ss.model("yaw_lateral")
+    one = m.is_stable(V=2.0, c_y=2.0, beta=0.2, k=0.25, kappa=1.0)
+    assert one.shape == () and one.dtype == bool
+    assert m.is_stable(V=[]).shape == (0,) and m.hurwitz(V=[]).shape == (0, 5)
+    assert m.is_stable(V=np.ones((0, 3))).shape == (0, 3) and m.unstable_count(V=[]).shape == (0,)
+    grid = m.is_stable(V=np.array([[2.0]]), e=np.zeros((1, 1, 1)))
+    assert grid.shape == (1, 1, 1) and grid.dtype == bool

@@ -145,12 +145,14 @@ class LinearModel(abc.ABC):
                 arr = np.asarray(value, dtype=float)
             except (TypeError, ValueError):
                 raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
-            if not np.all(np.isfinite(arr)):
+            # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)
+            lo, hi = (float(arr.min()), float(arr.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
+            if not (np.isfinite(lo) and np.isfinite(hi)):
                 raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
-            if spec.domain == "positive" and np.any(arr <= 0):
-                raise ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got min {arr.min()}")
-            if spec.domain == "nonnegative" and np.any(arr < 0):
-                raise ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got min {arr.min()}")
+            if spec.domain == "positive" and lo <= 0:
+                raise ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got min {lo}")
+            if spec.domain == "nonnegative" and lo < 0:
+                raise ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got min {lo}")
             values.append(arr)
         try:
             shape = np.broadcast_shapes(*(v.shape for v in values))
