@@ -41,6 +41,16 @@ def best_of(fn, repeat=5):
     return min(times)
 
 
+def cores_obtained(fn, repeat=3):
+    """Process CPU time / wall time of ``fn`` (how many cores the run actually got on a shared machine)."""
+    ratios = []
+    for _ in range(repeat):
+        w, c = time.perf_counter(), time.process_time()
+        fn()
+        ratios.append((time.process_time() - c) / (time.perf_counter() - w))
+    return max(ratios)
+
+
 def hand_nested(a, sigma, t, e, V, k, kappa, c_psi, c_y, m, beta, zeta, f, k_y):
     """yaw_lateral coefficients a_0..a_5 and Hurwitz minors H_1..H_5 in numpy, written by hand (nested)."""
     G = a * (f - e - f * zeta - t) + c_psi * sigma + e * e + e * f * zeta - e * f + e * t + kappa
@@ -138,6 +148,8 @@ def main():
         source = StreamedColumns(*yl.validated_values(**params))
         t_v1 = best_of(lambda: kern.stable(source, threads=1))
         t_v2 = best_of(lambda: kern.stable(source, threads=2))
+        got_v1 = cores_obtained(lambda: kern.stable(source, threads=1))
+        got_v2 = cores_obtained(lambda: kern.stable(source, threads=2))
         t_s1 = best_of(lambda: yl.is_stable(threads=1, **params))
         t_s2 = best_of(lambda: yl.is_stable(threads=2, **params))
         os.environ["SHIMMY_SYM_NO_KERNEL"] = "1"
@@ -173,6 +185,8 @@ def main():
     print(f"  kernel == casadi bit for bit: {bitwise}; max relative difference to hand-written numpy {rel:.1e}")
     print(f"  verdict kernel only (no coefficient/minor arrays written): 1 thread {ns(t_v1):.1f} ns/point "
           f"({t_hand / t_v1:.1f}x the numpy baseline), 2 threads {ns(t_v2):.1f} ns/point ({t_v1 / t_v2:.2f}x)")
+    print(f"  cores obtained (process CPU time / wall time) by the verdict kernel: 1 thread {got_v1:.2f}, "
+          f"2 threads {got_v2:.2f} (a 2-thread speed-up needs a second idle core)")
     print(f"is_stable end to end at {N:.0e} points (validation of 14 full arrays included):")
     print(f"  kernel 1 thread {ns(t_s1):.1f} ns/point, 2 threads {ns(t_s2):.1f} ns/point ({t_s1 / t_s2:.2f}x); "
           f"casadi path (SHIMMY_SYM_NO_KERNEL=1) {ns(t_sref):.1f} ns/point ({t_sref / t_s1:.1f}x slower); "
