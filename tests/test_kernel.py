@@ -95,10 +95,12 @@ def test_kernel_equals_the_compiled_casadi_function_and_model_hurwitz(key):
     assert np.array_equal(bits(m.coefficients(**params)), bits(ca))
 
 
-@pytest.mark.parametrize("key", ["trailing_wheel-single_point", "rigid_wheel"])
+@pytest.mark.parametrize("key", ["trailing_wheel-single_point", "rigid_wheel",
+                                 pytest.param("yaw_lateral", marks=pytest.mark.slow)])
 def test_kernel_coefficients_equal_the_sympy_expressions(key):
     """The coefficients at a few binary-fraction points against exact rational evaluation of the derived sympy
-    coefficients: within 8 ulps of the sum of the absolute terms (the rounding bound of a sum of products)."""
+    coefficients: within (terms + factors) ulps of the sum of the absolute terms, the worst-case rounding bound
+    of a sum of products in any order and nesting (Higham, Accuracy and Stability, 3.1/4.2)."""
     from shimmy_sym.symbolic.pipeline import derive
     name, _, tyre = key.partition("-")
     d = derive(name, tyre or None)
@@ -112,8 +114,10 @@ def test_kernel_coefficients_equal_the_sympy_expressions(key):
         for c, g in zip(d.coefficients, got):
             expanded = c.expand()
             value = Fraction(str(expanded.subs(exact)))
-            size = sum(abs(Fraction(str(term.subs(exact)))) for term in expanded.as_ordered_terms())
-            assert abs(Fraction(g) - value) <= 8 * np.finfo(float).eps * size
+            terms = expanded.as_ordered_terms()
+            size = sum(abs(Fraction(str(term.subs(exact)))) for term in terms)
+            factors = max(sum(abs(int(e)) for e in term.as_powers_dict().values()) for term in terms)
+            assert abs(Fraction(g) - value) <= (len(terms) + factors) * np.finfo(float).eps * size
 
 
 # ----------------------------------------------------------------------------- verdicts
