@@ -431,3 +431,23 @@ def test_scalar_and_empty_inputs_keep_their_shapes():
     assert m.is_stable(V=np.ones((0, 3))).shape == (0, 3) and m.unstable_count(V=[]).shape == (0,)
     grid = m.is_stable(V=np.array([[2.0]]), e=np.zeros((1, 1, 1)))
     assert grid.shape == (1, 1, 1) and grid.dtype == bool
+
+
+@needs_cc
+@pytest.mark.slow
+def test_user_models_get_a_kernel_equal_to_their_vm(tmp_path, monkeypatch):
+    """D.build writes the kernel with the other generated files (shimmy_sym.symbolic.generate.variant_files)."""
+    monkeypatch.setenv("SHIMMY_SYM_CACHE", str(tmp_path / "cache"))       # a fresh build, not a cached one
+    sys.path.insert(0, str(ROOT / "examples"))
+    try:
+        from landing_gear import landing_gear
+    finally:
+        sys.path.remove(str(ROOT / "examples"))
+    from shimmy_sym.symbolic import define as D
+    m = D.build(landing_gear())
+    kern = K.kernel_for(m.key)
+    assert m._meta["kernel_c_source"] and kern is not None
+    cols = [np.random.default_rng(2).uniform(0.5, 2.0, 1000) for _ in m.parameter_specs]
+    a, h = kern.hurwitz(cols)
+    va, vh = Evaluator(m.key, compiled=False)(cols)
+    assert np.array_equal(bits(a), bits(va)) and np.array_equal(bits(h), bits(vh))
