@@ -11,7 +11,8 @@ Measured in one run, on the same 1e6 random points (all 14 parameters varying):
 * ``Model.is_stable`` end to end (validation included) with the kernel on 1 and 2 threads, and with the
   kernel disabled (``SHIMMY_SYM_NO_KERNEL=1``: the casadi evaluator, streamed);
 * the memory of ``is_stable`` on 1e7 points, in a fresh child process (peak RSS ``VmHWM`` of
-  ``/proc/self/status``, Python allocations by ``tracemalloc``): a 2500 x 4000 broadcast grid, and 1e7 points given as a full array.
+  ``/proc/self/status``, Python allocations by ``tracemalloc``): a 2500 x 4000 broadcast grid, and 1e7
+  points given as a full array; and of ``unstable_count`` (eigenvalues, streamed) on a 1000 x 1000 grid.
 
 Ratios are against the hand-written numpy baseline of the same run.  The machine may be shared: the load
 average is printed with the results.
@@ -94,14 +95,18 @@ import shimmy_sym as ss
 m = ss.model("yaw_lateral")
 case, threads = sys.argv[1], int(sys.argv[2])
 m.is_stable(V=np.linspace(0.1, 20, 10), c_y=2.0, beta=0.2, k=0.25, kappa=1.0)        # load the kernel
+method = m.is_stable
 if case == "grid":
     params = dict(e=np.linspace(-1, 5, 2500)[:, None], V=np.linspace(0.1, 20, 4000)[None, :])
+elif case == "count":               # unstable_count (eigenvalues per block) on a 1e6-point grid
+    params = dict(e=np.linspace(-1, 5, 1000)[:, None], V=np.linspace(0.1, 20, 1000)[None, :])
+    method = lambda threads, **p: m.unstable_count(**p)
 else:
     params = dict(V=np.random.default_rng(0).uniform(0.1, 20, 10_000_000), e=0.5)
 before = hwm()
 tracemalloc.start()
 t0 = time.perf_counter()
-stable = m.is_stable(threads=threads, c_y=2.0, beta=0.2, k=0.25, kappa=1.0, **params)
+stable = method(threads=threads, c_y=2.0, beta=0.2, k=0.25, kappa=1.0, **params)
 elapsed = time.perf_counter() - t0
 traced = tracemalloc.get_traced_memory()[1] / 2**20
 tracemalloc.stop()
@@ -168,6 +173,7 @@ def main():
 
         env = {**os.environ}
         mem = {(case, th): memory(case, th, env) for case in ("grid", "array") for th in (1, 2)}
+        count = memory("count", 1, env)
 
     ns = lambda t: t / N * 1e9
     load = os.getloadavg()
@@ -197,6 +203,8 @@ def main():
         what = "2500 x 4000 broadcast grid" if case == "grid" else "V as a full 1e7 array   "
         print(f"  {what}, {th} thread(s): {r['before']:6.0f} MB -> {r['peak']:6.0f} MB RSS, "
               f"call allocations {r['traced']:6.1f} MB, {r['seconds']:.2f} s ({r['stable']:.3f} stable)")
+    print(f"unstable_count (eigenvalue path, streamed) on a 1000 x 1000 grid: {count['before']:.0f} MB -> "
+          f"{count['peak']:.0f} MB RSS, call allocations {count['traced']:.1f} MB, {count['seconds']:.1f} s")
 
 
 if __name__ == "__main__":

@@ -451,3 +451,17 @@ def test_user_models_get_a_kernel_equal_to_their_vm(tmp_path, monkeypatch):
     a, h = kern.hurwitz(cols)
     va, vh = Evaluator(m.key, compiled=False)(cols)
     assert np.array_equal(bits(a), bits(va)) and np.array_equal(bits(h), bits(vh))
+
+
+@needs_cc
+def test_model_methods_run_on_the_kernel(monkeypatch):
+    """With a compiler, is_stable and hurwitz go through the kernel (not silently through the casadi path)."""
+    calls = []
+    for name in ("stable", "hurwitz"):
+        real = getattr(K.Kernel, name)
+        monkeypatch.setattr(K.Kernel, name, lambda self, *a, _real=real, _name=name, **kw:
+                            calls.append(_name) or _real(self, *a, **kw))
+    m = ss.model("yaw_lateral")
+    m.is_stable(V=np.linspace(0.1, 20, 50), c_y=2.0)
+    m.hurwitz(V=np.linspace(0.1, 20, 50), c_y=2.0)
+    assert calls == ["stable", "hurwitz"]
