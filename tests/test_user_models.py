@@ -232,6 +232,11 @@ def test_other_malformed_models(builder, match):
 def test_bad_parameters():
     with pytest.raises(ValueError, match="Python identifier"):
         D.parameter("c y")
+    with pytest.raises(ValueError, match="not a keyword"):
+        D.parameter("lambda")
+    for name in ("threads", "inputs", "time", "control"):     # keywords of is_stable / state_space
+        with pytest.raises(ValueError, match=f"parameter name '{name}' is reserved"):
+            D.parameter(name)
     with pytest.raises(ValueError, match="domain must be one of"):
         D.parameter("c", domain="odd")
     with pytest.raises(ValueError, match="not made by"):

@@ -5,6 +5,8 @@ functions; :mod:`shimmy_sym.symbolic.define` is the public facade (with ``build`
 """
 from __future__ import annotations
 
+import keyword
+
 from dataclasses import dataclass
 
 import sympy as sp
@@ -13,11 +15,15 @@ from shimmy_sym.numeric.parameters import DOMAINS, ParameterSpec
 from shimmy_sym.symbolic.symbols import LATEX_NAMES, TIME, ModelDefinition, s_time
 from shimmy_sym.symbolic.tyres import straight_tangent_tyre
 
-__all__ = ["TIME", "parameter", "state", "tyre", "TyreBlock", "define_model"]
+__all__ = ["TIME", "parameter", "state", "tyre", "TyreBlock", "define_model", "RESERVED_PARAMETER_NAMES"]
 
 _ASSUME = {"real": {"real": True}, "positive": {"positive": True}, "nonnegative": {"nonnegative": True, "real": True}}
 #: symbol -> its ParameterSpec, for symbols made by :func:`parameter`
 _SPECS: dict = {}
+
+#: keywords the numeric model methods take besides the parameters (``is_stable(threads=...)``,
+#: ``state_space(inputs=..., time=..., control=...)``): a parameter of that name could not be passed
+RESERVED_PARAMETER_NAMES = frozenset({"threads", "inputs", "time", "control", "self"})
 
 
 def parameter(name: str, default: float | None = None, unit: str = "[-]", description: str = "",
@@ -39,8 +45,11 @@ def parameter(name: str, default: float | None = None, unit: str = "[-]", descri
     latex : str, optional
         LaTeX symbol (default: the name).
     """
-    if not isinstance(name, str) or not name.isidentifier():
-        raise ValueError(f"parameter name must be a Python identifier, got {name!r}")
+    if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
+        raise ValueError(f"parameter name must be a Python identifier (not a keyword), got {name!r}")
+    if name in RESERVED_PARAMETER_NAMES:
+        raise ValueError(f"parameter name {name!r} is reserved: the model methods take it as a keyword "
+                         f"(reserved: {sorted(RESERVED_PARAMETER_NAMES)}); choose another name")
     if domain not in DOMAINS:
         raise ValueError(f"parameter {name!r}: domain must be one of {sorted(DOMAINS)}, got {domain!r}")
     if default is not None:
