@@ -296,7 +296,7 @@ def test_split_parameters_is_public_and_rejects_models_without_hurwitz_minors():
     p, alpha_sl, K, delta, ch = split                       # still unpacks like the old tuple
     assert p["V"] == 6.66 and set(p) == set(TW.parameter_specs)
     with pytest.raises(ValueError, match="third-order trailing_wheel"):
-        nl.limit_cycles(ss.model("trailing_wheel", "von_schlippe"), V=6.0)    # tyre memory: a delay model
+        nl.limit_cycles(ss.model("trailing_wheel", "exact_string"), V=6.0)    # exact string: no non-linear model
     with pytest.raises(ValueError, match="third-order trailing_wheel"):
         nl.periodic_orbit(ss.model("yaw_lateral"), V=6.0)                    # shooting: third order only
     from shimmy_sym.nonlinear import analysis           # the names book/figures_nonlinear.py uses today

@@ -19,8 +19,9 @@ from dataclasses import dataclass, fields
 import numpy as np
 
 from shimmy_sym.nonlinear._checks import count, real
+from shimmy_sym.nonlinear.delayed import limit_cycles_delayed
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
-from shimmy_sym.nonlinear.parameters import lag, split_parameters
+from shimmy_sym.nonlinear.parameters import has_memory_counterpart, lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
@@ -221,7 +222,10 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     Parameters
     ----------
     model : Model
-        ``ss.model("trailing_wheel")`` (or ``tyre="single_point"``), or ``ss.model("yaw_lateral")``.
+        ``ss.model("trailing_wheel")`` (or ``tyre="single_point"``), or ``ss.model("yaw_lateral")``; or the
+        Von Schlippe trailing wheel ``ss.model("trailing_wheel", tyre="von_schlippe")``: harmonic balance
+        with the delay in the frequency response
+        (:func:`shimmy_sym.nonlinear.delayed.limit_cycles_delayed`; no dry friction there).
     psi_range : (float, float)
         Amplitudes searched [rad], ``0 < lo < hi`` within :data:`PSI_RANGE_LIMITS`.
     n_grid : int
@@ -246,6 +250,10 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
         outside :data:`PSI_RANGE_LIMITS`), a model without a non-linear counterpart.
     """
     require_model(model)
+    if has_memory_counterpart(model):
+        return [LimitCycle(psi_amplitude=c.psi_amplitude, alpha_amplitude=c.alpha_amplitude, omega=c.omega,
+                           stable=c.stable, dH2=c.slope)
+                for c in limit_cycles_delayed(model, psi_range, n_grid, **params)]
     if model.name == "yaw_lateral":
         return _limit_cycles_fifth(model, psi_range, n_grid, params)
     p, alpha_sl, K, delta, ch = split_parameters(model, params)

@@ -16,7 +16,7 @@ from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
-__all__ = ["SplitParameters", "split_parameters", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
+__all__ = ["SplitParameters", "split_parameters", "has_memory_counterpart", "MEMORY_TYRES", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
 
 #: largest half play delta [rad]: the play is a clearance in the steering, smaller than a quarter turn
 MAX_PLAY = math.pi / 2
@@ -33,6 +33,8 @@ MIN_POSITIVE = 1e-6
 #: models with a non-linear counterpart: third order (everything) and fifth order (harmonic balance, simulation)
 THIRD_ORDER = ("trailing_wheel",)
 FIFTH_ORDER = ("trailing_wheel", "yaw_lateral")
+#: tyres with memory that have a non-linear counterpart (:mod:`shimmy_sym.nonlinear.delayed`): trailing wheel
+MEMORY_TYRES = ("von_schlippe",)
 
 
 class SplitParameters(NamedTuple):
@@ -59,13 +61,27 @@ class SplitParameters(NamedTuple):
     characteristic: str
 
 
-def _has_nonlinear_counterpart(model, fifth_order):
-    """A built-in polynomial model (Hurwitz minors: the equivalent system of (6.88)) with the right name."""
+def _has_nonlinear_counterpart(model, fifth_order, memory=False):
+    """A built-in polynomial model (Hurwitz minors: the equivalent system of (6.88)) with the right name; with
+    ``memory`` the trailing wheel with the Von Schlippe tyre."""
+    if memory:
+        return model.name == "trailing_wheel" and getattr(model, "tyre", None) in MEMORY_TYRES
     allowed = FIFTH_ORDER if fifth_order else THIRD_ORDER
     return model.name in allowed and callable(getattr(model, "hurwitz", None))
 
 
-def split_parameters(model, params, fifth_order=False) -> SplitParameters:
+def has_memory_counterpart(model) -> bool:
+    """True for a model whose non-linear counterpart has tyre memory (:mod:`shimmy_sym.nonlinear.delayed`):
+    the trailing wheel with the Von Schlippe tyre.
+
+    Parameters
+    ----------
+    model : LinearModel
+    """
+    return _has_nonlinear_counterpart(model, False, memory=True)
+
+
+def split_parameters(model, params, fifth_order=False, memory=False) -> SplitParameters:
     """Validated linear and non-linear parameters of a non-linear shimmy problem.
 
     Parameters
@@ -79,6 +95,8 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
         ``characteristic`` ("brush" or "smooth").
     fifth_order : bool
         Accept the fifth-order yaw_lateral model (harmonic balance and simulation).
+    memory : bool
+        Accept (only) the trailing wheel with the Von Schlippe tyre (:mod:`shimmy_sym.nonlinear.delayed`).
 
     Returns
     -------
@@ -97,10 +115,11 @@ def split_parameters(model, params, fifth_order=False) -> SplitParameters:
     require_model(model)
     if not isinstance(params, dict):
         raise TypeError(f"params must be a dict of parameter values, got {type(params).__name__}")
-    if not _has_nonlinear_counterpart(model, fifth_order):
+    if not _has_nonlinear_counterpart(model, fifth_order, memory):
         raise ValueError(f"non-linear shimmy is implemented for the third-order trailing_wheel (straight_tangent "
-                         f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}, "
-                         f"got {model.key!r}")
+                         f"or single_point tyre){' and yaw_lateral (harmonic balance)' if fifth_order else ''}"
+                         f"; with tyre memory for the trailing_wheel with the Von Schlippe tyre (tyre='von_schlippe': "
+                         f"simulate and limit_cycles), got {model.key!r}")
     p = dict(params)
     characteristic = p.pop("characteristic", "brush")
     check_characteristic(characteristic)

@@ -19,10 +19,11 @@ from typing import NamedTuple, Optional
 import numpy as np
 
 from shimmy_sym.nonlinear._checks import choice, count, real
+from shimmy_sym.nonlinear.delayed import simulate_delayed
 from shimmy_sym.nonlinear.elements import (MATH, NUMPY, SCALAR, friction_moment, self_aligning_torque, side_force,
                                            steer_moment)
 from shimmy_sym.nonlinear.equations import Wheel
-from shimmy_sym.nonlinear.parameters import split_parameters
+from shimmy_sym.nonlinear.parameters import has_memory_counterpart, split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
@@ -184,6 +185,9 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         the integrator fails or the state is not finite.
     """
     require_model(model)
+    if has_memory_counterpart(model):
+        return _simulate_memory(model, psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance,
+                                wheel_radius, phi0, params)
     fifth = model.name == "yaw_lateral"
     p, alpha_sl, K, delta, ch = split_parameters(model, params, fifth_order=fifth)
     run = _run_arguments(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, wheel_radius, phi0,
@@ -197,6 +201,27 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         raise ValueError(f"distance = {run.distance:g} a_o needs more than MAX_RHS_EVALUATIONS = "
                          f"{MAX_RHS_EVALUATIONS} evaluations of the right-hand side (stopped at s = "
                          f"{budget.s * budget.scale:.6g}): the motion is too fast or stiff for this distance; shorten it") from None
+
+
+def _simulate_memory(model, psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, wheel_radius, phi0,
+                     params):
+    """:func:`simulate` of the Von Schlippe trailing wheel (:func:`shimmy_sym.nonlinear.delayed.simulate_delayed`)."""
+    _, _, K, delta, _ = split_parameters(model, params, memory=True)
+    if K or delta:
+        raise ValueError("dry friction (K) and play (delta) are not implemented for the Von Schlippe tyre: "
+                         "give K = 0 and delta = 0 (or use the straight_tangent trailing wheel)")
+    if friction != "event" or epsilon is not None:
+        raise ValueError("friction and epsilon set the dry-friction law, which the Von Schlippe tyre does not have "
+                         "(K = 0): drop them")
+    run = _run_arguments(psi0, distance, dpsi0, alpha0, friction, epsilon, n_out, unbalance, wheel_radius, phi0,
+                         K, delta)
+    try:
+        r = simulate_delayed(model, run.psi0, run.distance, run.dpsi0, run.alpha0, run.n_out, run.unbalance,
+                             run.inv_r, **params)
+    except OverflowError as exc:
+        raise IntegrationError(str(exc)) from None
+    return Trajectory(r.s, r.psi, r.dpsi, r.alpha, np.zeros(len(r.s)), np.array(["smooth"] * len(r.s)), dict(params),
+                      final_state=r.final_state)
 
 
 class _Run(NamedTuple):
