@@ -5,6 +5,9 @@
   string's own trail (string forces);
 * steady state: ``F(0)`` of every variant equals ``a_3`` of (6.13), ``e + t + c_psi`` (6.18) (with the
   string trail for the string forces), so the divergent boundary is the same for every tyre model;
+* the yaw-lateral system (6.35)-(6.40) with the memory tyres: the same tangent limit gives back the
+  straight-tangent fifth-order polynomial of :func:`shimmy_sym.symbolic.models.yaw_lateral` with
+  ``s_ = V p`` (coefficient by coefficient: ``c_0k = a_{5-k} V^k``), and ``F(0)`` equals its ``a_5``;
 * the string's own trail ``t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2`` is 0.771 a at sigma = 3a;
 * the characteristic functions are of retarded type (asserted by the derivation).
 """
@@ -12,8 +15,8 @@ from __future__ import annotations
 
 import sympy as sp
 
-from shimmy_sym.symbolic.delay import (DELAY_TYRES, TYRE_FORCES, derive_quasi_polynomial, quasi_polynomial_of,
-                                       string_trail, trailing_wheel_delay)
+from shimmy_sym.symbolic.delay import (DELAY_MODELS, DELAY_TYRES, TYRE_FORCES, derive_quasi_polynomial,
+                                       quasi_polynomial_of, string_trail)
 from shimmy_sym.symbolic.pipeline import derive
 
 from derivations._common import Check, equal, print_table
@@ -21,9 +24,9 @@ from derivations._common import Check, equal, print_table
 SCRIPT = "derivations/check_delay.py"
 
 
-def tangent_limit(tyre_forces: str):
+def tangent_limit(tyre_forces: str, model: str = "trailing_wheel"):
     """Quasi-polynomial of the Von Schlippe model with ``v2 = v1 (1 + 2a/sigma)`` (no delay left)."""
-    defn = trailing_wheel_delay("von_schlippe", tyre_forces)
+    defn = DELAY_MODELS[model]("von_schlippe", tyre_forces)
     v2_eq = next(i for i, (label, _) in enumerate(defn.equations) if label.startswith("v2"))
     v2 = defn.equations[v2_eq][1].lhs
     v1 = next(u for u in defn.unknowns if str(u.func) == "v_1")
@@ -59,11 +62,37 @@ def main():
             trail = t if forces == "normalised" else string_trail(a, sigma)
             checks.append(Check(f"(6.18) steady state, {tyre} ({forces})", equal(steady_state(q), e + trail + c_psi),
                                 "F(0) = e + t + c_psi = a_3 of (6.13): the divergent boundary of every tyre model"))
+    checks += _yaw_lateral_checks()
     value = float(string_trail(sp.Integer(1), sp.Integer(3)))
     checks.append(Check("string trail t(sigma = 3a)", abs(value - 0.77) < 0.005,
                         f"t = a (sigma^2 + a sigma + a^2/3)/(sigma + a)^2 = {value:.4f} a (docs/tyre_memory.md: ~0.77 a)"))
     title = "Tyre models with memory: Von Schlippe and exact string (Pacejka ch. 5; docs/tyre_memory.md)"
     return title, checks
+
+
+def _yaw_lateral_checks():
+    yl = derive("yaw_lateral")
+    sym = yl.definition.symbols
+    a, sigma, t, V = (sym[n] for n in ("a", "sigma", "t", "V"))
+    n = yl.order
+    checks = []
+    for forces in TYRE_FORCES:
+        trail = t if forces == "normalised" else string_trail(a, sigma)
+        printed = [sp.expand(c.subs(t, trail)) for c in yl.coefficients]      # a_0 ... a_5 in s_
+        q = tangent_limit(forces, "yaw_lateral")
+        derived = [q.coefficients.get((0, k), 0) for k in range(n, -1, -1)]  # c_05 ... c_00 in p
+        ok = (q.delay_power == 0 and q.order == n
+              and all(equal(d, c * V**(n - i)) for i, (d, c) in enumerate(zip(derived, printed))))
+        checks.append(Check(f"yaw-lateral (6.35)-(6.40) from Von Schlippe, tangent limit ({forces} forces)", ok,
+                            "v2 = v1 (1 + 2a/sigma): the quasi-polynomial in p is the fifth-order polynomial in "
+                            "s_ = V p, c_0k = a_(5-k) V^k" + ("" if forces == "normalised" else
+                                                              " (string trail t(sigma, a))")))
+        for tyre in DELAY_TYRES:
+            q = derive_quasi_polynomial(tyre, forces, model="yaw_lateral")
+            checks.append(Check(f"yaw-lateral steady state, {tyre} ({forces})", equal(steady_state(q), printed[-1]),
+                                "F(0) = a_5 of the straight-tangent yaw-lateral polynomial: the same divergent "
+                                "boundary for every tyre model"))
+    return checks
 
 
 if __name__ == "__main__":

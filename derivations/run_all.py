@@ -37,7 +37,7 @@ def run(out: Path) -> dict:
     manifest["models"] = [name if tyre is None else f"{name}-{tyre}" for name, tyre in derive_models.VARIANTS]
     files = derive_delay.main(out)
     manifest["scripts"]["derivations/derive_delay.py"] = sorted(str(f.relative_to(out)) for f in files)
-    manifest["delay_models"] = [f"trailing_wheel-{t}-{f}" for t, f in derive_delay.VARIANTS]
+    manifest["delay_models"] = list(derive_delay.KEYS)
     files = derive_mechanism.main(out)
     manifest["scripts"]["derivations/derive_mechanism.py"] = sorted(str(f.relative_to(out)) for f in files)
     results = []

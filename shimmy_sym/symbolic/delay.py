@@ -38,10 +38,12 @@ import sympy as sp
 from shimmy_sym.numeric.parameters import ParameterSpec
 from shimmy_sym.numeric.registry import DELAY_TYRES, TYRE_FORCES
 from shimmy_sym.symbolic.symbols import (
-    CFa, CMa, Cgyr_d, I_d, LATEX_NAMES, P_A, P_CGYR, P_CPSI, P_E, P_K, P_KAPPA, P_SIGMA, P_T, P_V, TIME, V_d, a_d,
-    a_o, cpsi_d, e_d, k_d, kappa_d, nondimensional_symbol, p_dist, s_time, sigma_d, time_function)
+    CFa, CMa, Cgyr_d, I_d, Iz_d, LATEX_NAMES, P_A, P_BETA, P_CGYR, P_CPSI, P_CY, P_E, P_F, P_K, P_KAPPA, P_KY, P_M,
+    P_SIGMA, P_T, P_V, P_ZETA, TIME, V_d, a_d, a_o, cpsi_d, cy_d, e_d, f_d, k_d, kappa_d, ky_d, m_d,
+    nondimensional_symbol, p_dist, s_time, sigma_d, time_function)
 
-__all__ = ["DELAY_TYRES", "TYRE_FORCES", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
+__all__ = ["DELAY_TYRES", "TYRE_FORCES", "DELAY_MODELS", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
+           "yaw_lateral_delay", "memory_tyre",
            "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]
 
 #: tyre models with memory (the string's contact line remembers the path)
@@ -107,21 +109,30 @@ class DelayDefinition:
         return f"{self.name}-{self.tyre}-{self.tyre_forces}"
 
 
-def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> DelayDefinition:
-    """Trailing wheel of Fig. 6.1, (6.1), (6.3)-(6.10), (6.23), with a tyre model that has memory.
-
-    Parameters
-    ----------
-    tyre : {"von_schlippe", "exact_string"}
-    tyre_forces : {"normalised", "string"}
-        Force law (see the module docstring).
-    """
+def _check_variant(tyre, tyre_forces):
     if tyre not in DELAY_TYRES:
         raise ValueError(f"tyre must be one of {DELAY_TYRES}, got {tyre!r}")
     if tyre_forces not in TYRE_FORCES:
         raise ValueError(f"tyre_forces must be one of {TYRE_FORCES}, got {tyre_forces!r}")
+
+
+def memory_tyre(psi, ybar, tyre: str = "von_schlippe", tyre_forces: str = "normalised"):
+    """The tyre with memory as a block of equations: ``(equations, unknowns, F_y, M_z)``.
+
+    The force law ``F_y``, the moment ``M_z`` with the tread-width damping (6.3)-(6.5), the lag of the
+    leading point (6.7), the leading point's road position ``y1`` and the trailing point one contact length
+    ``2a`` behind in path (module docstring); unknowns ``[F_y, M_z, v_1, v_2, y_1]``.  Used by the trailing
+    wheel and by the yaw-lateral system in place of the straight-tangent block (6.2)-(6.7).
+
+    Parameters
+    ----------
+    psi, ybar : sympy functions of TIME
+        Yaw angle of the wheel plane and lateral displacement of the contact centre.
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+    """
+    _check_variant(tyre, tyre_forces)
     d = sp.Derivative
-    psi, ybar, Mgyr = time_function("psi", r"\psi"), time_function("ybar", r"\bar{y}"), time_function("M_gyr", "M_{z,gyr}")
     Fy, Mz, v1, v2, y1 = (time_function("F_y", "F_{y}"), time_function("M_z", "M_{z}"), time_function("v_1", "v_{1}"),
                           time_function("v_2", "v_{2}"), time_function("y_1", "y_{1}"))
     c_c = CFa / (2 * (sigma_d + a_d)**2)          # string stiffness per length from C_Falpha (steady state)
@@ -139,19 +150,45 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
         M_law = M_string * CMa / (CFa * t_string) if tyre_forces == "normalised" else M_string
         force_label = "string"
     eqs = [
-        ("6.1", sp.Eq(I_d * d(psi, TIME, 2) + k_d * d(psi, TIME) + cpsi_d * psi, -Fy * e_d + Mz + Mgyr)),
         (f"F_y ({force_label})", sp.Eq(Fy, F_law)),
         ("6.3-6.5", sp.Eq(Mz, M_law - kappa_d * d(psi, TIME) / V_d)),
         ("6.7", sp.Eq(d(v1, TIME) / V_d + v1 / sigma_d, psi - a_d * d(psi, TIME) / V_d - d(ybar, TIME) / V_d)),
         ("y1", sp.Eq(y1, ybar + a_d * psi + v1)),
         ("v2 (delay 2a)", sp.Eq(v2, delayed_y1 - ybar + a_d * psi)),
+    ]
+    return eqs, [Fy, Mz, v1, v2, y1], Fy, Mz
+
+
+def _memory_specs(specs, tyre_forces):
+    """``a > 0`` (the delay is 2a); no ``t`` with the string's own force law."""
+    p_a = ParameterSpec(P_A.name, P_A.latex, P_A.description, P_A.unit, P_A.default, "positive")
+    specs = [p_a if s.name == "a" else s for s in specs]
+    return [s for s in specs if s.name != "t"] if tyre_forces == "string" else specs
+
+
+_TYRE_NAMES = {"von_schlippe": "Von Schlippe", "exact_string": "exact string"}
+
+
+def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> DelayDefinition:
+    """Trailing wheel of Fig. 6.1, (6.1), (6.3)-(6.10), (6.23), with a tyre model that has memory.
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+        Force law (see the module docstring).
+    """
+    _check_variant(tyre, tyre_forces)
+    d = sp.Derivative
+    psi, ybar, Mgyr = time_function("psi", r"\psi"), time_function("ybar", r"\bar{y}"), time_function("M_gyr", "M_{z,gyr}")
+    tyre_eqs, tyre_unknowns, Fy, Mz = memory_tyre(psi, ybar, tyre, tyre_forces)
+    eqs = [
+        ("6.1", sp.Eq(I_d * d(psi, TIME, 2) + k_d * d(psi, TIME) + cpsi_d * psi, -Fy * e_d + Mz + Mgyr)),
+        *tyre_eqs,
         ("6.9", sp.Eq(ybar, -e_d * psi)),
         ("6.23", sp.Eq(Mgyr, -Cgyr_d * V_d * d(Fy, TIME))),
     ]
-    p_a = ParameterSpec(P_A.name, P_A.latex, P_A.description, P_A.unit, P_A.default, "positive")
-    specs = [p_a, P_SIGMA, P_T, P_E, P_V, P_K, P_KAPPA, P_CPSI, P_CGYR]
-    if tyre_forces == "string":
-        specs = [s for s in specs if s.name != "t"]
+    specs = _memory_specs([P_A, P_SIGMA, P_T, P_E, P_V, P_K, P_KAPPA, P_CPSI, P_CGYR], tyre_forces)
     sym = {p.name: nondimensional_symbol(p) for p in specs}
     a, sigma, e, V = (nondimensional_symbol(s) for s in (P_A, P_SIGMA, P_E, P_V))
     nondim = {
@@ -160,13 +197,69 @@ def trailing_wheel_delay(tyre: str = "von_schlippe", tyre_forces: str = "normali
         cpsi_d: nondimensional_symbol(P_CPSI) * CFa * a_o, Cgyr_d: nondimensional_symbol(P_CGYR) * I_d / (a_o * CFa),
     }
     nondim[CMa] = (nondimensional_symbol(P_T) * a_o * CFa) if tyre_forces == "normalised" else string_trail(a, sigma) * a_o * CFa
-    name = {"von_schlippe": "Von Schlippe", "exact_string": "exact string"}[tyre]
     return DelayDefinition(
         name="trailing_wheel", tyre=tyre, tyre_forces=tyre_forces,
-        title=f"Trailing wheel with yaw freedom, {name} tyre ({tyre_forces} forces) (Sec. 6.2)",
-        equations=eqs, unknowns=[psi, ybar, Mgyr, Fy, Mz, v1, v2, y1], parameters=specs, symbols=sym,
+        title=f"Trailing wheel with yaw freedom, {_TYRE_NAMES[tyre]} tyre ({tyre_forces} forces) (Sec. 6.2)",
+        equations=eqs, unknowns=[psi, ybar, Mgyr, *tyre_unknowns], parameters=specs, symbols=sym,
         nondimensional=nondim, leading_coefficient=sigma * V**2,
         citation="(6.1), (6.3)-(6.10), (6.23); tyre: Pacejka ch. 5 (stretched string), docs/tyre_memory.md")
+
+
+def yaw_lateral_delay(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> DelayDefinition:
+    """Fifth-order yaw + lateral system of Fig. 6.5, (6.35)-(6.40), with a tyre model that has memory.
+
+    The equations of motion (6.37), (6.38) and the contact-centre displacement (6.39) of
+    :func:`shimmy_sym.symbolic.models.yaw_lateral`, with the straight-tangent block (6.2)-(6.7) replaced by
+    :func:`memory_tyre` (the side force and aligning torque of the contact line with memory).  The
+    quasi-polynomial is in the path variable ``p = s a_o / V`` of (6.12) (so the delay factor is
+    ``E = e^{-2 a p}`` as for the trailing wheel); (6.40)'s time variable is ``s_ = V p``.  Normalised so
+    the undelayed leading coefficient is ``m sigma V^5`` (the ``a_0 = m sigma`` of the straight-tangent
+    polynomial in ``s_``, times ``V^5``).
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+        Force law (see the module docstring).
+    """
+    _check_variant(tyre, tyre_forces)
+    d = sp.Derivative
+    psi, y, ybar = time_function("psi", r"\psi"), time_function("y", "y"), time_function("ybar", r"\bar{y}")
+    beta_s, zeta_s = nondimensional_symbol(P_BETA), nondimensional_symbol(P_ZETA)
+    tyre_eqs, tyre_unknowns, Fy, Mz = memory_tyre(psi, ybar, tyre, tyre_forces)
+    eqs = [
+        ("6.37", sp.Eq(m_d * (d(y, TIME, 2) - f_d * d(psi, TIME, 2)) + ky_d * d(y, TIME) + cy_d * y
+                       - m_d * beta_s * V_d * d(psi, TIME), zeta_s * Fy)),
+        ("6.38", sp.Eq(Iz_d * d(psi, TIME, 2) + k_d * d(psi, TIME) + cpsi_d * psi
+                       + m_d * beta_s * V_d * d(y, TIME) + f_d * ky_d * d(y, TIME) + f_d * cy_d * y,
+                       -Fy * (e_d - f_d) + Mz)),
+        *tyre_eqs,
+        ("6.39", sp.Eq(ybar, zeta_s * y - e_d * psi)),
+    ]
+    specs = _memory_specs([P_A, P_SIGMA, P_T, P_E, P_V, P_K, P_KAPPA, P_CPSI, P_CY, P_M, P_BETA, P_ZETA, P_F, P_KY],
+                          tyre_forces)
+    sym = {p.name: nondimensional_symbol(p) for p in specs}
+    n = {name: nondimensional_symbol(s) for name, s in
+         (("a", P_A), ("sigma", P_SIGMA), ("e", P_E), ("V", P_V), ("m", P_M), ("f", P_F))}
+    nondim = {  # (6.40) solved for the dimensional quantities; reference a_o, I_z, C_Falpha
+        a_d: n["a"] * a_o, sigma_d: n["sigma"] * a_o, e_d: n["e"] * a_o, f_d: n["f"] * a_o,
+        V_d: n["V"] * sp.sqrt(CFa * a_o**3 / Iz_d), kappa_d: nondimensional_symbol(P_KAPPA) * CFa * a_o**2,
+        k_d: nondimensional_symbol(P_K) * sp.sqrt(Iz_d * CFa * a_o), cpsi_d: nondimensional_symbol(P_CPSI) * CFa * a_o,
+        cy_d: nondimensional_symbol(P_CY) * CFa / a_o, m_d: n["m"] * Iz_d / a_o**2,
+        ky_d: nondimensional_symbol(P_KY) * sp.sqrt(Iz_d * CFa * a_o) / a_o**2,
+    }
+    nondim[CMa] = ((nondimensional_symbol(P_T) * a_o * CFa) if tyre_forces == "normalised"
+                   else string_trail(n["a"], n["sigma"]) * a_o * CFa)
+    return DelayDefinition(
+        name="yaw_lateral", tyre=tyre, tyre_forces=tyre_forces,
+        title=f"Yaw and lateral freedom, {_TYRE_NAMES[tyre]} tyre ({tyre_forces} forces), fifth order (Sec. 6.3)",
+        equations=eqs, unknowns=[psi, y, ybar, *tyre_unknowns], parameters=specs, symbols=sym,
+        nondimensional=nondim, leading_coefficient=n["m"] * n["sigma"] * n["V"]**5,
+        citation="(6.35)-(6.43); tyre: Pacejka ch. 5 (stretched string), docs/tyre_memory.md")
+
+
+#: the models with a memory-tyre variant
+DELAY_MODELS = {"trailing_wheel": trailing_wheel_delay, "yaw_lateral": yaw_lateral_delay}
 
 
 def _transform(expr, unknowns, X, s):
@@ -271,8 +364,9 @@ def _exp_to_delay(expr, unit):
 
 
 @functools.lru_cache(maxsize=None)
-def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "normalised") -> QuasiPolynomial:
-    """Derive the characteristic quasi-polynomial of the trailing wheel with a memory tyre.
+def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "normalised",
+                            model: str = "trailing_wheel") -> QuasiPolynomial:
+    """Derive the characteristic quasi-polynomial of a model with a memory tyre (trailing wheel by default).
 
     ``det M(s)`` of the dimensional matrix, (6.10) substituted, ``s = p V / a_o`` (6.12), ``exp(-2ap)``
     replaced by E, denominators cleared, normalised so the undelayed leading coefficient is ``sigma V^2``.
@@ -281,8 +375,11 @@ def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "norm
     ----------
     tyre : {"von_schlippe", "exact_string"}
     tyre_forces : {"normalised", "string"}
+    model : {"trailing_wheel", "yaw_lateral"}
     """
-    return quasi_polynomial_of(trailing_wheel_delay(tyre, tyre_forces))
+    if model not in DELAY_MODELS:
+        raise ValueError(f"model must be one of {sorted(DELAY_MODELS)}, got {model!r}")
+    return quasi_polynomial_of(DELAY_MODELS[model](tyre, tyre_forces))
 
 
 def quasi_polynomial_of(defn: DelayDefinition) -> QuasiPolynomial:
