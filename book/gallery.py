@@ -16,7 +16,7 @@ from book.registry import REGISTRY
 
 __all__ = ["FIGURES", "GALLERY_ORDER", "build", "write_gallery", "main"]
 
-GALLERY_ORDER = ("6.2", "6.3", "6.4", "6.6", "6.7", "6.8", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15",
+GALLERY_ORDER = ("6.2", "6.3", "6.4", "6.6", "6.7", "6.8", "6.6m", "6.7m", "6.8m", "6.9", "6.10", "6.11", "6.12", "6.13", "6.14", "6.15",
                  "6.16", "6.17", "6.18", "6.19", "6.20", "6.21", "6.22", "6.23", "5.27", "6.2b", "6.25", "6.26", "6.27", "6.28",
                  "6.29", "6.30")
 """The gallery's order: the linear sections, the two supplements (Fig. 5.27's tyre responses, the low-speed

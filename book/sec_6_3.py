@@ -14,7 +14,7 @@ from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, level
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
-           "fig_6_15", "fig_6_16", "fig_6_17", "fig_6_18", "fig_6_19", "points_a_b"]
+           "fig_6_15", "fig_6_16", "fig_6_17", "fig_6_18", "fig_6_19", "points_a_b", "fig_6_6m", "fig_6_7m", "fig_6_8m"]
 
 
 # ----------------------------------------------------------------------------- 6.6 - 6.8
@@ -660,3 +660,159 @@ def fig_6_19():
     return FigureResult("6.19", "Modes along speed, case B", "Natural frequencies, damping and mode shapes for Case B of "
                         "Fig.6.17.", fig, f"Fig. 6.17's system at point B (e = f = 1, c_psi = {B['c_psi']:.4f}), "
                         "V = 0.5 ... 10.", "As Fig. 6.17.", _mode_checks(rows, 2))
+
+
+# ----------------------------------------------------------------------------- 6.6m - 6.8m: memory tyres
+MEMORY_GRID = dict(n=90)
+"""Points per axis of the memory-tyre comparison grids over :data:`~book.settings.YL_BOX` (root counts)."""
+UNSAFE_TOLERANCE = 0.005
+"""Box fraction (half a grid row) below which the tangent's chart counts as 'on the safe side': less than
+that is a boundary shift within one grid cell."""
+_MEMORY_CASES = {
+    "6.6m": ("6.6", dict(beta=0.0, **TABLE_DAMPING), r"$\beta_{gyr} = 0$, damped $\underline{k} = 0.25$, "
+             r"$\underline{\kappa}^* = 1$", "(6.43) as Fig. 6.6 (main panel): beta_gyr = 0, k = 0.25, kappa* = 1"),
+    "6.7m": ("6.7", dict(beta=0.2, **TABLE_DAMPING), r"$\beta_{gyr} = 0.2$, damped $\underline{k} = 0.25$, "
+             r"$\underline{\kappa}^* = 1$", "(6.43) as Fig. 6.7: beta_gyr = 0.2, k = 0.25, kappa* = 1"),
+    "6.8m": ("6.8", dict(beta=0.2), r"$\beta_{gyr} = 0.2$, no damping",
+             "(6.43) as Fig. 6.8: beta_gyr = 0.2, k = kappa* = 0"),
+}
+
+
+def _memory_masks(fixed, c_y):
+    """Unstable masks of the straight tangent, Von Schlippe and exact string on the comparison grid."""
+    n = MEMORY_GRID["n"]
+    (_, v0, v1), (_, e0, e1) = YL_BOX["x"], YL_BOX["y"]
+    V, E = np.meshgrid(np.linspace(v0, v1, n), np.linspace(e0, e1, n))
+    masks = {}
+    for name, m in (("tangent", model("yaw_lateral")), ("Von Schlippe", model("yaw_lateral", tyre="von_schlippe")),
+                    ("exact string", model("yaw_lateral", tyre="exact_string"))):
+        masks[name] = m.unstable_count(V=V, e=E, c_y=c_y, **fixed) > 0
+    return V, E, masks
+
+
+def _memory_figure(number):
+    base, fixed, title, params = _MEMORY_CASES[number]
+    plt = pyplot()
+    from matplotlib.colors import ListedColormap
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    fig, axs = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, sharey=True)
+    checks = []
+    rows = []
+    for ax, cy in zip(axs.flat, (1, 2, 4, 8)):
+        V, E, mk = _memory_masks(fixed, cy)
+        st, vs, ex = mk["tangent"], mk["Von Schlippe"], mk["exact string"]
+        # 0 stable in both, 1 unstable in both, 2 tangent only (conservative), 3 memory tyre only (unsafe)
+        code = np.where(st & vs, 1, np.where(st & ~vs, 2, np.where(vs & ~st, 3, 0)))
+        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", "0.72", "#9ecae1", "#de2d26"]), vmin=-0.5, vmax=3.5,
+                      shading="nearest", rasterized=True)
+        ax.contour(V, E, ex.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
+        ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
+        ax.label_outer()
+        frac = {n: float(np.mean(m)) for n, m in mk.items()}
+        unsafe = {n: float(np.mean(mk[n] & ~st)) for n in ("Von Schlippe", "exact string")}
+        conservative = float(np.mean(st & ~vs))
+        rows.append((cy, frac, unsafe, conservative))
+        ok = max(unsafe.values()) < UNSAFE_TOLERANCE
+        checks.append(quote(
+            f"memory tyres, c_y = {cy}: straight tangent on the safe side",
+            "Sec. 6.2 (trailing wheel): the straight-tangent approximation is on the safe side",
+            f"unstable box fractions tangent {frac['tangent']:.3f}, Von Schlippe {frac['Von Schlippe']:.3f}, exact "
+            f"string {frac['exact string']:.3f}; unstable only with the memory tyre: VS {unsafe['Von Schlippe']:.4f}, "
+            f"exact {unsafe['exact string']:.4f}; only with the tangent: {conservative:.4f}", ok,
+            f"safe: memory-only area < {UNSAFE_TOLERANCE} of the box ({MEMORY_GRID['n']}^2 grid)"
+            + ("" if ok else "; finding: the fifth-order system is NOT on the safe side here"),
+            known_disagreement=not ok))
+        # divergence is a steady-state property: all three models share a_5 (derivations/check_delay.py)
+        div_st = model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
+        div_vs = model("yaw_lateral", tyre="von_schlippe").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
+        checks.append(quote(f"memory tyres, c_y = {cy}: divergent area", "the same for every tyre model (F(0) = a_5)",
+                            f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))
+    fig.legend([Patch(color="0.72"), Patch(color="#9ecae1"), Patch(color="#de2d26"),
+                Line2D([], [], color="k", ls="--", lw=0.6)],
+               ["unstable with both", "unstable with the straight tangent only (conservative)",
+                "unstable with Von Schlippe only (tangent unsafe)", "exact string: stability boundary"],
+               loc="lower center", ncol=2, fontsize=7, frameon=False)
+    for ax in axs[-1]:
+        ax.set_xlabel(r"$\underline{V}$ [-]", fontsize=9)
+    for ax in axs[:, 0]:
+        ax.set_ylabel(r"$\underline{e}$ [-]", fontsize=9)
+    fig.suptitle(f"Fig. {base} with the tyre memory: {title}; straight tangent vs Von Schlippe (exact string dashed)",
+                 fontsize=10)
+    fig.tight_layout(rect=(0, 0.07, 1, 0.95))
+    if number == "6.7m":
+        checks += _table_6_1_memory()
+    worst = max(rows, key=lambda r: max(r[2].values()))
+    summary = (f"Largest memory-only unstable area at c_y = {worst[0]}: {max(worst[2].values()):.4f} of the box. ")
+    notes = ""
+    if number == "6.8m":
+        pt = dict(V=1.5, e=5.0, c_y=8, **fixed)
+        tangent = np.roots(model("yaw_lateral").coefficients(**pt)) / pt["V"]      # s_ = V p (6.40)
+        tangent = tangent[np.argsort(-tangent.real)]
+        memory = model("yaw_lateral", tyre="von_schlippe").rightmost_roots(**pt)
+        same = tangent[np.argmin(np.abs(tangent - memory[0]))]               # the tangent's root of that mode
+        notes = ("**Finding (Fig. 6.8m, c_y = 8).** Without damping the memory tyres destabilise a low-speed region "
+                 "the straight tangent calls stable (V < 3, e > 4.2). At V = 1.5, e = 5 the mode at path frequency "
+                 f"{memory[0].imag:.2f} has the root {memory[0]:.4f} with Von Schlippe (Newton, checked against the "
+                 f"argument-principle count) and {same:.4f} with the tangent (whose rightmost root is "
+                 f"{tangent[0]:.4f}): a path wavelength 2 pi / {memory[0].imag:.2f} = "
+                 f"{2 * math.pi / memory[0].imag:.1f} a, where the tangent "
+                 "approximation is poor (Sec. 6.2: appreciable deviations at low speed). With the damping of "
+                 "Figs 6.6-6.7 the tangent's chart contains the memory tyres' unstable areas to the grid's resolution.")
+    return FigureResult(
+        number, f"Fig. {base} recomputed with the Von Schlippe and exact-string tyres",
+        f"Not in the book: Fig. {base}'s chart for the fifth-order system (6.35)-(6.40) with the tyre memory of "
+        "Sec. 6.2 (ss.model('yaw_lateral', tyre='von_schlippe' / 'exact_string')), compared cell by cell with the "
+        "straight-tangent chart.",
+        fig, params + f"; c_y = 1, 2, 4, 8; a = 1, sigma = 3, t = 0.5, m = 0.5 (normalised forces); root counts on a "
+        f"{MEMORY_GRID['n']} x {MEMORY_GRID['n']} grid over V = 0.2-30, e = -1-6.",
+        summary + "The safe-side criterion (memory-only area below half a grid row) is this reproduction's.",
+        checks, notes=notes)
+
+
+def _count_changes(m, V, **p):
+    """Speeds where the unstable-root count of ``m`` changes along ``V`` (grid, then bisection to 1e-7)."""
+    n = m.unstable_count(V=V, **p)
+    out = []
+    for i in np.nonzero(np.diff(n) != 0)[0]:
+        lo, hi, n_lo = V[i], V[i + 1], n[i]
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if m.unstable_count(V=mid, **p) == n_lo else (lo, mid)
+        out.append(0.5 * (lo + hi))
+    return np.array(out)
+
+
+def _table_6_1_memory():
+    """Table 6.1's boundary speeds at e = 0.5, c_y = 2, beta = 0.2 with the memory tyres."""
+    p = dict(e=0.5, beta=0.2, c_y=2, **TABLE_DAMPING)
+    V = np.linspace(0.2, 30.0, 1200)
+    models = {"tangent": model("yaw_lateral"), "Von Schlippe": model("yaw_lateral", tyre="von_schlippe"),
+              "exact string": model("yaw_lateral", tyre="exact_string")}
+    speeds = {name: _count_changes(m, V, **p) for name, m in models.items()}
+    unstable = {name: m.unstable_count(V=V, **p) > 0 for name, m in models.items()}
+    st = speeds["tangent"]
+    table = [row[0] for row in TABLE_6_1]
+    ok = len(st) == 4 and all(within(v, t, rel=0.02) for v, t in zip(st, table))
+    checks = [quote("Table 6.1 speeds by root counts (straight tangent)", ", ".join(f"{v}" for v in table),
+                    ", ".join(f"{v:.3f}" for v in st), ok, "the speeds traced in Fig. 6.7 (2 %)")]
+    for name in ("Von Schlippe", "exact string"):
+        sp = speeds[name]
+        safe = len(sp) == len(st) and not np.any(unstable[name] & ~unstable["tangent"])
+        shift = ", ".join(f"{(x / y - 1) * 100:+.1f} %" for x, y in zip(sp, st)) if len(sp) == len(st) else "-"
+        checks.append(quote(f"Table 6.1 speeds with the {name} tyre (e = 0.5, c_y = 2)",
+                            "straight tangent: " + ", ".join(f"{v:.3f}" for v in st),
+                            ", ".join(f"{v:.3f}" for v in sp) + f" (vs tangent {shift})", safe,
+                            "safe side: every speed unstable with the memory tyre is unstable with the tangent"))
+    return checks
+
+
+def _register_memory_figure(number):
+    @figure(number)
+    def build():
+        return _memory_figure(number)
+    build.__name__ = build.__qualname__ = f"fig_{number.replace('.', '_')}"
+    return build
+
+
+fig_6_6m, fig_6_7m, fig_6_8m = (_register_memory_figure(n) for n in _MEMORY_CASES)

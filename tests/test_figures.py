@@ -28,10 +28,13 @@ def test_reported_disagreements_are_the_known_ones(results):
     # Fig. 6.2: the single-point area at k = 0.6 (text: vanishes), and at k = 0.1 the single point is not
     # 'too stable' against Von Schlippe (its area is larger) - see docs/figures.md
     # Fig. 6.7: Table 6.1's phase at the two higher speeds is 18-20 deg more than the text's 'about 90 deg'
+    # Fig. 6.8m: undamped, c_y = 8: the memory tyres are unstable where the straight tangent is stable
+    # (V < 3, e > 4.2; 2.4 % of the box): the tangent is not on the safe side for the fifth-order system there
     assert known == [("6.2", "single point, k = 0.6: unstable area"),
                      ("6.2", "unstable area at k = 0.1: single point vs Von Schlippe"),
                      ("6.7", "Table 6.1 at V = 9.6: phase lag of ybar behind psi"),
-                     ("6.7", "Table 6.1 at V = 28.5: phase lag of ybar behind psi")]
+                     ("6.7", "Table 6.1 at V = 28.5: phase lag of ybar behind psi"),
+                     ("6.8m", "memory tyres, c_y = 8: straight tangent on the safe side")]
     assert not results["6.2"].checks[0].ok
 
 
@@ -64,7 +67,7 @@ def test_unknown_figure_is_a_clear_error():
 def test_every_figure_is_registered_once_in_the_gallery_order():
     from book.registry import REGISTRY, figure
     assert list(figures.FIGURES) == list(figures.GALLERY_ORDER)
-    assert set(figures.FIGURES) == set(REGISTRY) and len(REGISTRY) == 29
+    assert set(figures.FIGURES) == set(REGISTRY) and len(REGISTRY) == 32
     with pytest.raises(ValueError, match="registered twice"):
         figure("6.7")(lambda: None)
 
