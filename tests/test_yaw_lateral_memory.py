@@ -119,3 +119,24 @@ def test_argument_principle_count_equals_newton_roots_on_random_configurations()
             roots = model.rightmost_roots(**P)
             n = int(np.sum(np.where(roots.imag > 0, 2, 1)[roots.real > 0]))
             assert n == model.unstable_count(**P)
+
+
+@pytest.mark.slow
+def test_traced_boundaries_cross_table_6_1_line_where_the_count_changes():
+    """D-subdivision tracing of the fifth-order Von Schlippe model (ss.trace) and the argument-principle count
+    along e = 0.5 (bisection of count changes) give the same four speeds (measured 2.2779, 3.7826, 10.655,
+    26.314; agreement to 1e-5, the bisection's resolution is 3e-8)."""
+    from book.common import crossings
+    curves = ss.trace(YL_VS, x=("V", 0.2, 30), y=("e", -1, 6), **{k: v for k, v in TABLE_6_1.items() if k != "e"})
+    traced = crossings(curves, "e", 0.5)
+    V = np.linspace(0.2, 30.0, 600)
+    n = YL_VS.unstable_count(V=V, **TABLE_6_1)
+    counted = []
+    for i in np.nonzero(np.diff(n) != 0)[0]:
+        lo, hi = V[i], V[i + 1]
+        for _ in range(30):
+            mid = 0.5 * (lo + hi)
+            lo, hi = (mid, hi) if YL_VS.unstable_count(V=mid, **TABLE_6_1) == n[i] else (lo, mid)
+        counted.append(0.5 * (lo + hi))
+    assert len(traced) == len(counted) == 4
+    assert np.allclose(traced, counted, atol=1e-5)
