@@ -11,7 +11,9 @@ Numeric only (no sympy).  One module per concept, lowest first:
   fifth order;
 * :mod:`~shimmy_sym.nonlinear.simulation` - time simulation with stick-slip and play, unbalance and
   initial-condition sweeps;
-* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation.
+* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation;
+* :mod:`~shimmy_sym.nonlinear.delayed` - the trailing wheel with the Von Schlippe contact line (tyre memory):
+  delayed simulation and harmonic balance with the delay (behind ``simulate`` and ``limit_cycles``).
 """
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force

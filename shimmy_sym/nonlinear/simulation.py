@@ -139,7 +139,10 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
         generated mechanism ``generated/yaw_lateral.mechanism.casadi``: states psi, psi', y, y', v1 in the
         time of (6.40), started from ``y = y' = 0``, ``v1 = sigma alpha0``; dry friction there only with
         ``friction="tanh"``, no play; the unbalance moment acts on the wheel like the tyre's aligning moment;
-        the result is reported against the distance ``s = V_ t_``).
+        the result is reported against the distance ``s = V_ t_``); or the Von Schlippe trailing wheel
+        ``ss.model("trailing_wheel", tyre="von_schlippe")`` (the delayed system of
+        :mod:`shimmy_sym.nonlinear.delayed`: Runge-Kutta on a step dividing the contact length 2a, the
+        tyre's non-linearity only - no dry friction, play, ``friction`` or ``epsilon``; ``alpha`` is ``v1/sigma``).
     psi0 : float
         Initial yaw angle [rad], ``|psi0| <`` :data:`MAX_YAW` (pi/2: the equations use the small-angle
         kinematics of (6.11); at a quarter turn the wheel would roll sideways).

@@ -1,4 +1,4 @@
-"""Trailing wheel with tyre memory (Von Schlippe, exact string): quasi-polynomial numerics, no sympy.
+"""Models with tyre memory (Von Schlippe, exact string; trailing wheel and yaw-lateral): quasi-polynomial numerics, no sympy.
 
 ``make derive`` (``derivations/derive_delay.py``) writes, per variant, the coefficients ``c_jk`` of the
 characteristic quasi-polynomial ``Q(p) = sum_jk c_jk p^k E^j``, ``E = e^{-2 a p}`` (path variable p of
@@ -30,7 +30,7 @@ __all__ = ["DelayModel"]
 
 
 class DelayModel(LinearModel):
-    """Trailing wheel with the Von Schlippe or exact-string tyre: a model with a quasi-polynomial.
+    """Trailing wheel or yaw-lateral system with the Von Schlippe or exact-string tyre: a quasi-polynomial.
 
     Parameters are those of the straight-tangent trailing wheel (``a > 0`` here; no ``t`` with
     ``tyre_forces="string"``); arrays broadcast.  Roots are path-Laplace roots p (6.12).

@@ -19,7 +19,8 @@ def model(name: str, tyre: str | None = None, tyre_forces: str | None = None):
     tyre : {"straight_tangent", "single_point", "von_schlippe", "exact_string"}, optional
         Tyre model of ``trailing_wheel`` (default ``"straight_tangent"``).  The two tyres with memory
         give a :class:`~shimmy_sym.numeric.delay.DelayModel` (characteristic quasi-polynomial with the delay
-        ``e^{-2 a p}``; same parameter names).
+        ``e^{-2 a p}``; same parameter names), for ``trailing_wheel`` and ``yaw_lateral`` (whose default is
+        its straight tangent (6.35)-(6.40)).
     tyre_forces : {"normalised", "string"}, optional
         Force law of the memory tyres (default ``"normalised"``: C_Falpha and t as given; ``"string"``:
         the physical string's own trail, t not a parameter).

@@ -1,4 +1,5 @@
-"""Tyre models with memory: the trailing wheel with the Von Schlippe and the exact stretched-string tyre.
+"""Tyre models with memory: the trailing wheel (and the yaw-lateral system of Sec. 6.3, :func:`yaw_lateral_delay`)
+with the Von Schlippe and the exact stretched-string tyre.
 
 Equations written once, dimensional and in time like the other models (:mod:`.models`), with the
 string's memory as delayed arguments (Pacejka ch. 5: the stretched string and the Von Schlippe model;
