@@ -145,5 +145,7 @@ def test_limits_and_other_memory_tyres():
         ss.limit_cycles(VS, V=3.0, alpha_sl=ALPHA_SL, psi_range=(0.1, 0.01))
     with pytest.raises(ValueError, match="Von Schlippe"):
         ss.limit_cycles(ss.model("trailing_wheel", tyre="exact_string"), V=3.0, alpha_sl=ALPHA_SL)
+    with pytest.raises(ValueError, match="distance"):
+        delayed.simulate_delayed(VS, 0.01, -1.0, V=3.0)              # the module's own entry checks too
     assert ss.limit_cycles(VS, V=3.0) == []                        # linear tyre: no limit cycle
     assert ss.simulate(VS, 0.0, 5.0, V=3.0).amplitude() == 0.0     # at rest it stays at rest

@@ -233,6 +233,13 @@ def simulate_delayed(model, psi0, distance, dpsi0=0.0, alpha0=0.0, n_out=20001, 
     """
     p, alpha_sl, K, delta, ch = split_parameters(model, params, memory=True)
     _check_no_friction(K, delta)
+    psi0 = real("psi0", psi0, lo=-math.pi / 2, hi=math.pi / 2, lo_open=True, hi_open=True, what="initial yaw angle [rad]")
+    distance = real("distance", distance, lo=0.0, lo_open=True, unit="[a_o]")
+    dpsi0 = real("dpsi0", dpsi0, what="initial dpsi/ds [rad per a_o]")
+    alpha0 = real("alpha0", alpha0, lo=-math.pi / 2, hi=math.pi / 2, lo_open=True, hi_open=True,
+                  what="initial angle v1/sigma of the leading point [rad]")
+    n_out = count("n_out", n_out, lo=2, hi=10 ** 6, what="output samples")
+    unbalance, inv_r = real("unbalance", unbalance), real("inv_r", inv_r, lo=0.0, what="1 / wheel radius")
     w = VonSchlippeWheel.of(model, p)
     L = w.delay
     h_max = min(DELAY_STEP, 0.05 / w.scale())
