@@ -15,6 +15,8 @@ Numeric only (no sympy).  One module per concept, lowest first:
 * :mod:`~shimmy_sym.nonlinear.criticality` - soft or hard onset at an oscillatory boundary (first Lyapunov
   coefficient, amplitude equation of the non-smooth elements; ``ss.criticality``, not re-exported here so the
   submodule's name stays the module).
+* :mod:`~shimmy_sym.nonlinear.delayed` - the trailing wheel with the Von Schlippe contact line (tyre memory):
+  delayed simulation and harmonic balance with the delay (behind ``simulate`` and ``limit_cycles``).
 """
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force
