@@ -25,6 +25,8 @@ import numpy as np
 from shimmy_sym.numeric.base import LinearModel
 from shimmy_sym.numeric.loader import load_function
 from shimmy_sym.numeric.registry import load_metadata
+from shimmy_sym.numeric.spectral import (MAX_NODES, DelayStateSpace, SpectralApproximation, characteristic_dde,
+                                         generator_matrix, nodes_for, root_bound)
 
 __all__ = ["DelayModel"]
 
@@ -194,98 +196,182 @@ class DelayModel(LinearModel):
     #: most phase samples per parameter point of the argument-principle count (memory and time stay bounded)
     MAX_PHASE_SAMPLES = 200_000
 
+    #: geometric intervals of ``[R 1e-5, R]`` on which the dominance of the undelayed part is tested
+    N_INTERVALS = 16
+    #: fewest phase steps per interval where the delayed terms may dominate
+    MIN_STEPS = 3
+
     def _counts(self, P):
-        """Right-half-plane zero counts and the real-root parity for parameter vectors P (N, n)."""
+        """Right-half-plane zero counts and the real-root parity for parameter vectors P (N, n).
+
+        The argument principle along the imaginary axis, vectorised over points and intervals.  With the
+        characteristic DDE of :func:`~shimmy_sym.numeric.spectral.characteristic_dde`,
+        ``F = P_0(p) (1 + r(p))``: ``P_0`` the undelayed polynomial (its roots by a batched companion
+        eigenvalue problem), ``r`` the delayed and distributed terms over ``P_0``.  ``[0, R]`` (R the root
+        bound of :func:`~shimmy_sym.numeric.spectral.root_bound`; beyond it ``|r| < 1/2`` and the leading
+        term fixes the rest of the phase) is cut into ``[0, 1e-3 R]`` and :attr:`N_INTERVALS` geometric
+        intervals.  On each, a rigorous bound ``|r| <= sum |b_jk| w_hi^k + int |w| / (|b_0d| prod dist(r_i,
+        interval))`` is taken: where it is below 1/2, ``1 + r`` cannot wind, so the phase change is that of
+        ``P_0`` (exact, from its roots) plus the principal change of ``F/P_0`` between the interval's ends;
+        elsewhere the phase of F is followed on 16 samples per turn of the delay term (at least
+        :attr:`MIN_STEPS` per interval), steps above 0.3 rad bisected.  ``N = d/2 - (1/pi) [arg F]_0^inf`` must come out an integer.
+        """
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         if not len(P):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=bool)
-        c = self.coefficient_arrays(P)
-        a = P[:, list(self.parameter_specs).index("a")]
-        omega_tail = self._tail_frequency(c)
-        # the delay term e^{-2 a i w} turns once per pi/a in w: sample at least 16 times per turn, so a phase
-        # step can never alias a whole turn (the refinement below only splits steps it can see)
-        turn = math.pi / np.maximum(a, 1e-300)
-        n_lin = np.maximum(401, np.ceil(np.minimum(omega_tail, 40.0) / (turn / 16.0)) + 1)
-        with np.errstate(divide="ignore", invalid="ignore"):
-            n_geo = np.where(omega_tail > 40.0, np.ceil(np.log(omega_tail / 40.0)
-                                                         / -np.log1p(-np.minimum(turn / 16.0 / omega_tail, 0.5))) + 1,
-                             0.0)
-        # the geometric part keeps its 121 samples where the linear part needs no more than its default (the
-        # range the cross-checks against Newton cover); only long delays get the finer sampling there too
-        n_geo = np.where(n_lin > 401, np.maximum(121, n_geo), 121)
-        need = n_lin + n_geo
-        if np.any(need > self.MAX_PHASE_SAMPLES):
-            i = int(np.argmax(need))
-            raise ValueError(f"parameter 'a' = {a[i]:.6g} (with these coefficients) makes the delay term "
-                             f"e^(-2 a p) turn {int(need[i] / 16)} times before the leading term dominates: a "
-                             f"reliable root count would need {int(need[i])} phase samples (more than "
-                             f"{self.MAX_PHASE_SAMPLES}); allowed range: a * omega_tail <= "
-                             f"{self.MAX_PHASE_SAMPLES * math.pi / 16:.0f}")
-        n_lin, n_geo = int(n_lin.max()), int(n_geo.max())
-        if n_lin == 401 and n_geo == 121:
-            return self._counts_on_grid(P, c, a, omega_tail, n_lin, n_geo)
-        # long delays: the count is taken on the grid and on one twice as fine; they must agree
-        counts, odd = [], []
-        step = max(1, 4_000_000 // (2 * (n_lin + n_geo)))   # points per chunk: O(4e6) samples in memory
+        counts = np.empty(len(P), dtype=int)
+        odd = np.empty(len(P), dtype=bool)
+        step = 20000
         for s in range(0, len(P), step):
             sl = slice(s, s + step)
-            n, o = self._counts_on_grid(P[sl], c[sl], a[sl], omega_tail[sl], n_lin, n_geo)
-            n2, _ = self._counts_on_grid(P[sl], c[sl], a[sl], omega_tail[sl], 2 * n_lin - 1, 2 * n_geo - 1)
-            if np.any(n != n2):
-                i = s + int(np.argmax(n != n2))
-                raise ValueError(f"the root count at a = {a[i]:.6g} does not converge with the phase grid "
-                                 f"({n[i - s]} vs {n2[i - s]} roots): a is outside the range where the count is "
-                                 "reliable")
-            counts.append(n)
-            odd.append(o)
-        return np.concatenate(counts), np.concatenate(odd)
+            counts[sl], odd[sl] = self._counts_block(P[sl])
+        return counts, odd
 
-    def _counts_on_grid(self, P, c, a, omega_tail, n_lin, n_geo):
-        """:meth:`_counts` with ``n_lin`` linear samples up to ``min(tail, 40)`` and ``n_geo`` geometric beyond."""
-        d = self.order
-        K1 = self.shape[1]
-        # base grid: fine linear part (delay term period pi/a), geometric beyond
-        w_lin = np.linspace(0.0, 1.0, n_lin)[None, :] * np.minimum(omega_tail, 40.0)[:, None]
-        ratio = np.maximum(omega_tail / 40.0, 1.0)
-        w_geo = 40.0 * ratio[:, None] ** np.linspace(0.0, 1.0, n_geo)[None, 1:]
-        w = np.concatenate([w_lin, np.where(omega_tail[:, None] > 40.0, w_geo, w_lin[:, -1:])], axis=1)
-        w[:, 0] = 0.0
+    def _axis_phase_values(self, c, tau, w):
+        """``G(w) = Q(i w) (-i)^m`` (same phase as ``F(i w)`` for w > 0) in real arithmetic: ``(re, im)``.
+
+        ``c`` (M, J+1, K+1), ``tau`` (M,), ``w`` (M, W) real.
+        """
+        J1, K1 = self.shape
+        w2 = w * w
+        re = np.zeros_like(w)
+        im = np.zeros_like(w)
+        for j in range(J1):
+            A = np.zeros_like(w)
+            B = np.zeros_like(w)
+            for k in range((K1 - 1) // 2 * 2, -1, -2):          # even powers: (i w)^k = (-1)^(k/2) w^k
+                A = A * w2 + ((-1) ** (k // 2)) * c[:, j, k][:, None]
+            for k in range((K1 - 2) // 2 * 2 + 1, 0, -2):       # odd powers: i (-1)^((k-1)/2) w^k
+                B = B * w2 + ((-1) ** ((k - 1) // 2)) * c[:, j, k][:, None]
+            B = B * w
+            if j == 0:
+                re += A
+                im += B
+            else:
+                th = j * tau[:, None] * w
+                cs, sn = np.cos(th), np.sin(th)
+                re += A * cs + B * sn
+                im += B * cs - A * sn
+        m = self.p_power % 4
+        if m == 1:
+            re, im = im, -re
+        elif m == 2:
+            re, im = -re, -im
+        elif m == 3:
+            re, im = -im, re
+        return re, im
+
+    def _counts_block(self, P):
+        """:meth:`_counts` for one block of points."""
+        c = self.coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        tau = 2.0 * a
+        b, kernel = characteristic_dde(c, tau, self.p_power)
+        R = root_bound(b, kernel, tau, 0.0)
+        N, J1, d1 = b.shape
+        d = d1 - 1
+        J = max(J1 - 1, 1)
+        lead = b[:, 0, d]
+        # roots of the undelayed polynomial P_0 (companion matrices, batched)
+        comp = np.zeros((N, d, d))
+        comp[:, 0, :] = -b[:, 0, d - 1::-1] / lead[:, None]
+        comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+        r0 = np.linalg.eigvals(comp) if d > 1 else comp[:, :, 0].astype(complex)     # (N, d)
+        edges = np.concatenate([np.zeros((N, 1)), R[:, None] * np.geomspace(1e-3, 1.0, self.N_INTERVALS + 1)[None, :]],
+                               axis=1)                                               # (N, n_int + 2)
+        lo, hi = edges[:, :-1], edges[:, 1:]
+        # bound of |r| on every interval
+        num = np.zeros_like(hi)
+        for j in range(1, J1):
+            for k in range(d):
+                num += np.abs(b[:, j, k])[:, None] * hi ** k
+        if kernel.shape[1] and kernel.shape[2]:
+            jt = tau[:, None] * np.arange(1, J1)[None, :]
+            n = np.arange(1, kernel.shape[2] + 1)
+            fact = np.array([math.factorial(int(q)) for q in n], dtype=float)
+            num += (np.abs(kernel) * jt[:, :, None] ** n[None, None, :] / fact).sum(axis=(1, 2))[:, None]
+        den = np.abs(lead)[:, None] * np.ones_like(hi)
+        for i in range(d):
+            x, y = r0[:, i].real[:, None], r0[:, i].imag[:, None]
+            den = den * np.hypot(x, y - np.minimum(np.maximum(y, lo), hi))
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dense = ~(num < 0.5 * den)
+        dense[:, 0] = True                                   # [0, 1e-3 R] always sampled (F(0) from its series)
         F0 = self._F_at_zero(c, a)
-        Fw = np.empty(w.shape, dtype=complex)
-        Fw[:, 0] = F0
-        Fw[:, 1:] = self._F(c, a, 1j * w[:, 1:])
-        # phase steps; steps above 0.3 rad are bisected (all points at once) until every piece is small
-        darg = np.angle(Fw[:, 1:] / np.where(Fw[:, :-1] == 0, 1e-300, Fw[:, :-1]))
-        big = np.abs(darg) > 0.3
-        total = np.where(big, 0.0, darg).sum(axis=1)
-        pid, col = np.nonzero(big)
-        w0, w1, f0, f1 = w[pid, col], w[pid, col + 1], Fw[pid, col], Fw[pid, col + 1]
-        for _ in range(48):
-            if not len(pid):
-                break
-            wm = 0.5 * (w0 + w1)
-            fm = self._F(c[pid], a[pid], 1j * wm[:, None])[:, 0]
-            left = np.angle(fm / np.where(f0 == 0, 1e-300, f0))
-            right = np.angle(f1 / np.where(fm == 0, 1e-300, fm))
-            done_l, done_r = np.abs(left) <= 0.3, np.abs(right) <= 0.3
-            np.add.at(total, pid[done_l], left[done_l])
-            np.add.at(total, pid[done_r], right[done_r])
-            pid = np.concatenate([pid[~done_l], pid[~done_r]])
-            w0, w1 = np.concatenate([w0[~done_l], wm[~done_r]]), np.concatenate([wm[~done_l], w1[~done_r]])
-            f0, f1 = np.concatenate([f0[~done_l], fm[~done_r]]), np.concatenate([fm[~done_l], f1[~done_r]])
-        if len(pid):   # a zero on the axis to rounding: take the remaining steps as they are
-            np.add.at(total, pid, np.angle(f1 / np.where(f0 == 0, 1e-300, f0)))
-        # tail: phase of the leading term c_0K (i w)^d at w -> inf, reached within (-pi/2, pi/2)
-        lead = c[:, 0, K1 - 1]
+        total = np.zeros(N)
+        with np.errstate(all="ignore"):
+            gr, gi = self._axis_phase_values(c, tau, edges)
+            Ge = gr + 1j * gi
+            Ge[:, 0] = F0
+            # intervals where 1 + r cannot wind: P_0's exact phase change plus the principal change of F / P_0
+            # (over the whole (N, intervals) array: cheaper than gathering the few dense ones out)
+            Zr = 1j * edges[:, :, None] - r0[:, None, :]                                # (N, E, d)
+            dp = np.angle(Zr[:, 1:, :] / Zr[:, :-1, :]).sum(axis=2)
+            g = Ge / Zr.prod(axis=2)
+            smooth = dp + np.angle(g[:, 1:] / g[:, :-1])
+            total += np.where(dense, 0.0, smooth).sum(axis=1)
+            # dense intervals: samples, 16 per turn of e^{-i w J tau}, at least MIN_STEPS steps
+            qi, qk = np.nonzero(dense)
+            length = hi[qi, qk] - lo[qi, qk]
+            steps = np.maximum(self.MIN_STEPS, np.ceil(16.0 * length * J * tau[qi] / (2 * math.pi))).astype(np.int64)
+            if np.any(steps > self.MAX_PHASE_SAMPLES):
+                i = qi[int(np.argmax(steps))]
+                raise ValueError(f"parameter 'a' = {a[i]:.6g} (with these coefficients) makes the delay term "
+                                 f"e^(-2 a p) turn {int(steps.max() / 16)} times where the delayed terms matter: a "
+                                 f"reliable root count would need more than {self.MAX_PHASE_SAMPLES} phase samples; "
+                                 f"allowed range: a * root bound <= {self.MAX_PHASE_SAMPLES * math.pi / 16 / J:.0f}")
+            # interior samples only (the ends are the edges): owner interval of every interior sample
+            inner = steps - 1
+            owner = np.repeat(np.arange(len(qi)), inner)
+            first = np.repeat(np.cumsum(inner) - inner, inner)
+            frac = (np.arange(len(owner)) - first + 1) / steps[owner]
+            pid = qi[owner]
+            ws = lo[qi, qk][owner] + frac * length[owner]
+            sr, si = self._axis_phase_values(c[pid], tau[pid], ws[:, None])
+            # the sequence per interval: left edge, interior samples, right edge
+            seq_len = steps + 1
+            pos = np.cumsum(seq_len) - seq_len
+            vals = np.empty(int(seq_len.sum()), dtype=complex)
+            wv = np.empty(len(vals))
+            vals[pos] = Ge[qi, qk]
+            wv[pos] = lo[qi, qk]
+            vals[pos + steps] = Ge[qi, qk + 1]
+            wv[pos + steps] = hi[qi, qk]
+            mid = np.ones(len(vals), dtype=bool)
+            mid[pos] = False
+            mid[pos + steps] = False
+            vals[mid] = sr[:, 0] + 1j * si[:, 0]
+            wv[mid] = ws
+            owner_all = np.repeat(np.arange(len(qi)), seq_len)
+            same = owner_all[1:] == owner_all[:-1]
+            f0, f1 = vals[:-1][same], vals[1:][same]
+            w0, w1 = wv[:-1][same], wv[1:][same]
+            pid = qi[owner_all[:-1][same]]
+            for _ in range(48):
+                darg = np.angle(f1 / np.where(f0 == 0, 1e-300, f0))
+                done = np.abs(darg) <= 0.3
+                total += np.bincount(pid[done], darg[done], minlength=N)
+                pid, w0, w1, f0, f1 = pid[~done], w0[~done], w1[~done], f0[~done], f1[~done]
+                if not len(pid):
+                    break
+                wm = 0.5 * (w0 + w1)
+                mr, mi = self._axis_phase_values(c[pid], tau[pid], wm[:, None])
+                fm = mr[:, 0] + 1j * mi[:, 0]
+                pid = np.concatenate([pid, pid])
+                w0, w1 = np.concatenate([w0, wm]), np.concatenate([wm, w1])
+                f0, f1 = np.concatenate([f0, fm]), np.concatenate([fm, f1])
+            if len(pid):   # a zero on the axis to rounding: take the remaining steps as they are
+                total += np.bincount(pid, np.angle(f1 / np.where(f0 == 0, 1e-300, f0)), minlength=N)
+        # tail beyond R: phase of the leading term b_0d (i w)^d at w -> inf, reached within (-pi/2, pi/2)
         end = np.angle(lead * 1j ** d)
-        total = total + np.angle(np.exp(1j * (end - np.angle(Fw[:, -1]))))
-        N = d / 2.0 - total / math.pi     # an integer up to rounding unless a zero sits on the axis
-        if not np.all(np.isfinite(N)):
-            bad = int(np.argmax(~np.isfinite(N)))
+        total = total + np.angle(np.exp(1j * (end - np.angle(Ge[:, -1]))))
+        Nr = d / 2.0 - total / math.pi     # an integer up to rounding unless a zero sits on the axis
+        if not np.all(np.isfinite(Nr)):
+            bad = int(np.argmax(~np.isfinite(Nr)))
             at = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.parameter_specs, P[bad]))
             raise ValueError(f"the root count of {self.key!r} is not defined at {at}: the characteristic function "
                              "overflows there (parameter values outside the range a double can evaluate)")
-        counts = np.rint(N).astype(int)
+        counts = np.rint(Nr).astype(int)
         odd_real = np.sign(F0) != np.sign(lead.real)   # odd number of real positive roots
         return counts, odd_real
 
@@ -348,36 +434,246 @@ class DelayModel(LinearModel):
         cols, _ = self.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})
         return DelayPlane(self, x, y, [c[0] for c in cols], **options)
 
-    def state_space(self, inputs=None, time: bool = True, control: bool = False, **params):
-        """Not available: the characteristic function is a quasi-polynomial (infinitely many roots).
+    # ------------------------------------------------------------------ spectral discretisation
+    def _spectral_setup(self, params, name):
+        P, shape = self._params_matrix(params)
+        if shape != ():
+            raise ValueError(f"{name} takes scalar parameters")
+        c = self.coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        return P, c, a
+
+    def _refine(self, c, a, z, iterations=40):
+        """Newton on the exact F from the points z (N, W): (refined z, converged bool)."""
+        z = np.array(z, dtype=complex)
+        with np.errstate(all="ignore"):
+            for _ in range(iterations):
+                step = self._F(c, a, z) / self._dF(c, a, z)
+                step = np.where(np.isfinite(step), step, 0.0)
+                z = z - step
+                if np.all(np.abs(step) <= 1e-14 * np.maximum(1.0, np.abs(z))):
+                    break
+            res = np.abs(self._F(c, a, z))
+            ok = np.isfinite(z) & (np.abs(step) <= 1e-10 * np.maximum(1.0, np.abs(z)))
+        return z, ok & np.isfinite(res)
+
+    def spectral(self, re_min: float = -1.0, n_nodes=None, **params) -> SpectralApproximation:
+        """Rightmost characteristic roots by the spectral (infinitesimal-generator) discretisation, refined.
+
+        The collocated generator of :mod:`shimmy_sym.numeric.spectral` (Chebyshev nodes on the delay
+        interval ``[-J 2a, 0]``, the ``p^m`` factor removed exactly, patch integrals by Gauss-Legendre
+        quadrature) gives a matrix whose eigenvalues in the disc ``|p| <= R`` (no root with
+        ``Re p >= re_min`` lies outside it) approximate the characteristic roots there; each is refined by
+        Newton on the exact ``F = Q / p^m``.  The number of roots with ``Re p > 0`` is checked against the
+        argument principle (:meth:`unstable_count`): a disagreement raises ``RuntimeError``.
 
         Parameters
         ----------
-        inputs, time, control, **params
-            As for :meth:`shimmy_sym.numeric.polynomial.Model.state_space`.
-        """
-        self._unavailable("state_space", "it has a quasi-polynomial (a delay system: no finite state space)")
-
-    def mode_shapes(self, **params) -> list:
-        """Not available: the characteristic function is a quasi-polynomial.
-
-        Parameters
-        ----------
+        re_min : float
+            Roots with ``Re p > re_min`` are returned (``<= 0``).
+        n_nodes : int, optional
+            Chebyshev collocation degree N (default from the root bound, see
+            :func:`~shimmy_sym.numeric.spectral.nodes_for`).
         **params
             Scalar parameter values.
+
+        Returns
+        -------
+        SpectralApproximation
         """
-        self._unavailable("mode_shapes", "it has a quasi-polynomial (no finite set of eigenvectors); use the "
-                          "zero-energy circles of its tyre (zero_energy_circle)")
+        if not (isinstance(re_min, (int, float)) and math.isfinite(re_min) and -50.0 <= re_min <= 0.0):
+            raise ValueError(f"re_min must be a real number in [-50, 0], got {re_min!r}")
+        P, c, a = self._spectral_setup(params, "spectral")
+        tau = 2.0 * a
+        b, kernel = characteristic_dde(c, tau, self.p_power)
+        R = float(root_bound(b, kernel, tau, re_min)[0])
+        J = max(self.shape[0] - 1, 1)
+        if n_nodes is None:
+            n_nodes = nodes_for(R, J * float(tau[0]))
+            if n_nodes > MAX_NODES:
+                raise ValueError(f"the roots right of Re p = {re_min} reach |p| = {R:.4g}: resolving them needs "
+                                 f"{n_nodes} Chebyshev nodes, more than MAX_NODES = {MAX_NODES}; allowed range: "
+                                 f"a larger re_min or a higher speed V")
+        A = generator_matrix(b, kernel, tau, n_nodes)[0]
+        eig = np.linalg.eigvals(A)
+        cand = eig[(eig.real > re_min - 0.5) & (np.abs(eig) <= 1.05 * R) & (eig.imag >= -1e-9 * np.abs(eig))]
+        z, ok = self._refine(c, a, cand[None, :])
+        z, ok = z[0], ok[0]
+        keep = ok & (np.abs(z - cand) <= 1e-2 * np.maximum(1.0, np.abs(cand))) & (z.real > re_min)
+        approx, roots = cand[keep], z[keep]
+        roots = np.where(np.abs(roots.imag) < 1e-10 * np.maximum(1.0, np.abs(roots)), roots.real + 0j, roots)
+        order = np.argsort(-roots.real)
+        approx, roots = approx[order], roots[order]
+        uniq = []
+        for i, r in enumerate(roots):
+            if all(abs(r - roots[q]) > 1e-8 * max(1.0, abs(r)) for q in uniq):
+                uniq.append(i)
+        approx, roots = approx[uniq], roots[uniq]
+        scale = np.maximum(1.0, np.abs(roots))
+        n_rhp = int(np.sum(np.where(roots.imag > 0, 2, 1)[roots.real > 1e-9 * scale]))
+        expected = int(self._counts(P)[0][0])
+        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale))
+        if n_rhp != expected and not near_axis:
+            raise RuntimeError(f"the spectral discretisation (N = {n_nodes}) finds {n_rhp} right-half-plane roots, "
+                               f"the argument principle counts {expected}: increase n_nodes")
+        error = float(np.max(np.abs(approx - roots) / scale)) if len(roots) else 0.0
+        return SpectralApproximation(matrix=A, n_nodes=int(n_nodes), eigenvalues=eig, roots=roots,
+                                     approximations=approx, error=error, root_bound=R, re_min=float(re_min),
+                                     delay=J * float(tau[0]))
+
+    def rightmost_batch(self, re_min: float = -1.0, n_roots: int = 8, **params) -> np.ndarray:
+        """The ``n_roots`` rightmost characteristic roots at many points, conjugates included, complex [..., n_roots].
+
+        Eigenvalues of the spectral discretisation (stacked matrices, one node count per batch) in the
+        region ``Re p > re_min``, refined by Newton on F; slots without a root hold ``-inf``.  What
+        :func:`shimmy_sym.sweeps.sweep` uses for the spectral abscissa, damping ratio and frequency.
+
+        Parameters
+        ----------
+        re_min : float
+            Left edge of the region (``<= 0``).
+        n_roots : int
+            Roots kept per point (1 to 64).
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        if isinstance(n_roots, bool) or not isinstance(n_roots, (int, np.integer)) or not 1 <= n_roots <= 64:
+            raise ValueError(f"n_roots must be an integer in [1, 64], got {n_roots!r}")
+        if not (isinstance(re_min, (int, float)) and math.isfinite(re_min) and -50.0 <= re_min <= 0.0):
+            raise ValueError(f"re_min must be a real number in [-50, 0], got {re_min!r}")
+        P, shape = self._params_matrix(params)
+        out = np.full((len(P), n_roots), -np.inf + 0j)
+        if not len(P):
+            return out.reshape(shape + (n_roots,))
+        c = self.coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        tau = 2.0 * a
+        b, kernel = characteristic_dde(c, tau, self.p_power)
+        R = root_bound(b, kernel, tau, re_min)
+        J = max(self.shape[0] - 1, 1)
+        need = np.array([nodes_for(r, J * t) for r, t in zip(R, tau)])
+        if np.any(need > MAX_NODES):
+            i = int(np.argmax(need))
+            raise ValueError(f"at V = {P[i, list(self.parameter_specs).index('V')]:.4g} the roots right of "
+                             f"Re p = {re_min} reach |p| = {R[i]:.4g}: more than MAX_NODES = {MAX_NODES} "
+                             "Chebyshev nodes; allowed range: a larger re_min or a higher V")
+        group = np.ceil(need / 8.0).astype(int)
+        for g in np.unique(group):
+            idx = np.nonzero(group == g)[0]
+            N = int(need[idx].max())
+            step = max(1, 2_000_000 // (self.order * (N + 1)) ** 2)
+            for s in range(0, len(idx), step):
+                sl = idx[s:s + step]
+                eig = np.linalg.eigvals(generator_matrix(b[sl], kernel[sl], tau[sl], N))
+                inside = (eig.real > re_min) & (np.abs(eig) <= 1.05 * R[sl, None])
+                z, ok = self._refine(c[sl], a[sl], np.where(inside, eig, 0.0))
+                good = inside & ok & (np.abs(z - eig) <= 1e-2 * np.maximum(1.0, np.abs(eig)))
+                z = np.where(good, z, -np.inf + 0j)
+                z = np.take_along_axis(z, np.argsort(-z.real, axis=1), axis=1)[:, :n_roots]
+                out[sl, :z.shape[1]] = z
+        return out.reshape(shape + (n_roots,))
+
+    def spectral_unstable_count(self, n_nodes=None, **params) -> np.ndarray:
+        """Right-half-plane roots counted among the spectral matrix's eigenvalues, int [...] (batched).
+
+        The independent check of :meth:`unstable_count` (argument principle): eigenvalues of the
+        collocated generator with ``Re > 0`` inside the root bound, without refinement.
+
+        Parameters
+        ----------
+        n_nodes : int, optional
+            Collocation degree (default: per point from its root bound, points grouped by it).
+        **params
+            Parameter values by name; arrays broadcast.
+        """
+        P, shape = self._params_matrix(params)
+        if not len(P):
+            return np.zeros(shape, dtype=int)
+        c = self.coefficient_arrays(P)
+        a = P[:, list(self.parameter_specs).index("a")]
+        tau = 2.0 * a
+        b, kernel = characteristic_dde(c, tau, self.p_power)
+        R = root_bound(b, kernel, tau, 0.0)
+        J = max(self.shape[0] - 1, 1)
+        if n_nodes is None:
+            need = np.array([nodes_for(r, J * t) for r, t in zip(R, tau)])
+            if np.any(need > MAX_NODES):
+                i = int(np.argmax(need))
+                raise ValueError(f"at V = {P[i, list(self.parameter_specs).index('V')]:.4g} the right-half-plane "
+                                 f"roots may reach |p| = {R[i]:.4g}: more than MAX_NODES = {MAX_NODES} Chebyshev "
+                                 "nodes; allowed range: a higher V")
+        else:
+            need = np.full(len(P), int(n_nodes))
+        counts = np.empty(len(P), dtype=int)
+        group = np.ceil(need / 8.0).astype(int)            # one node count per group (its largest)
+        for g in np.unique(group):
+            idx = np.nonzero(group == g)[0]
+            N = int(need[idx].max())
+            step = max(1, 2_000_000 // (self.order * (N + 1)) ** 2)
+            for s in range(0, len(idx), step):
+                sl = idx[s:s + step]
+                eig = np.linalg.eigvals(generator_matrix(b[sl], kernel[sl], tau[sl], N))
+                counts[sl] = np.sum((eig.real > 0) & (np.abs(eig) <= 1.05 * R[sl, None]), axis=1)
+        return counts.reshape(shape)
+
+    def state_space(self, inputs=None, time: bool = True, control: bool = False, n_nodes=None,
+                    **params) -> DelayStateSpace:
+        """A finite-dimensional approximation ``x' = A x``: the spectrally collocated generator.
+
+        The state is the characteristic DDE's ``(x, x', ..., x^(d-1))`` at the ``N + 1`` Chebyshev nodes of
+        the delay interval (order ``d (N + 1)``); its eigenvalues in the resolved disc approximate the
+        rightmost roots (:meth:`spectral`), the others are artefacts of the discretisation.  The result
+        states the order and the error estimate (largest relative distance of the matrix's rightmost
+        eigenvalues from the Newton-refined roots).
+
+        Parameters
+        ----------
+        inputs : None
+            Only ``None``: the state belongs to the characteristic equation, not to the mechanism's
+            equations, so there are no physical inputs.
+        time : bool
+            ``True``: derivatives in non-dimensional time (6.40) (``A`` scaled by V, roots ``s_ = V p``);
+            ``False``: in the path ``s/a_o`` (roots p, (6.12)).
+        control : bool
+            Return a python-control ``StateSpace`` (no inputs, output ``x``).
+        n_nodes : int, optional
+            Collocation degree N.
+        **params
+            Scalar parameter values.
+
+        Returns
+        -------
+        DelayStateSpace (or ``control.StateSpace``)
+        """
+        if inputs is not None:
+            raise ValueError("inputs must be None for a delay model: the approximation's state is that of the "
+                             "characteristic equation, with no physical inputs")
+        approx = self.spectral(n_nodes=n_nodes, **params)
+        V = float(self._params_matrix(params)[0][0, list(self.parameter_specs).index("V")])
+        scale = V if time else 1.0
+        A = approx.matrix * scale
+        result = DelayStateSpace(A=A, order=A.shape[0], n_nodes=approx.n_nodes, roots=approx.roots * scale,
+                                 error=approx.error, time=bool(time), characteristic_order=self.order)
+        if control:
+            try:
+                import control as ct
+            except ImportError:
+                raise ValueError("control=True needs python-control: pip install 'shimmy_sym[control]'") from None
+            n = A.shape[0]
+            C = np.zeros((1, n))
+            C[0, 0] = 1.0
+            return ct.ss(A, np.zeros((n, 0)), C, np.zeros((1, 0)))
+        return result
 
     def rightmost(self, **params) -> np.ndarray:
-        """Characteristic roots right of ``Re p = -1`` (see :meth:`rightmost_roots`).
+        """Characteristic roots right of ``Re p = -1``, decreasing real part, ``Im >= 0`` (see :meth:`spectral`).
 
         Parameters
         ----------
         **params
             Scalar parameter values.
         """
-        return self.rightmost_roots(**params)
+        return self.spectral(**params).roots
 
     # ------------------------------------------------------------------ roots
     def rightmost_roots(self, re_min=-1.0, im_max=None, starts=(24, 80), **params) -> np.ndarray:
