@@ -269,7 +269,7 @@ def fig_6_2_low_speed():
     for ax, k in zip(axs, (0.0, 0.02)):
         X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))
         shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
-        curves = trace_delay(ex, **box, omega_max=80, n_omega=300, seed_grid=11, k=k)
+        curves = trace_delay(ex, **box, k=k)        # frequency range from the box, count-grid second seeding
         for b in curves:
             ax.plot(b.x, b.y, color="C3", lw=0.4, ls=":")
             ax.plot(b.x, np.where(b.stability, b.y, np.nan), color="C3", lw=1.0)
@@ -285,8 +285,10 @@ def fig_6_2_low_speed():
         if k == 0.0:
             checks.append(quote("k = 0, e = 3, V = 0.1-2: stable speed ranges", "alternating stable and unstable "
                                 "ranges with the exact theory (Stepan 1997); none for the tangent model (6.20)",
-                                text, windows["exact"] >= 5 and windows["tangent"] == 0,
+                                text + " (counts cut off at V = 0.1, see the next rows)",
+                                windows["exact"] >= 5 and windows["tangent"] == 0,
                                 "Von Schlippe shows the same alternation"))
+            checks += _low_speed_window_checks(ex, vs)
         else:
             cr = np.sort(np.concatenate([b.crossings("e", 3.0) for b in curves if b.kind == "oscillatory"]))
             ch = V[:-1][np.diff(unstable_count(ex, V=V, e=3.0, k=k)) != 0]
@@ -304,5 +306,72 @@ def fig_6_2_low_speed():
         "unstable ranges appear to arise when the exact theory is applied (Stepan 1997).", fig,
         "a = 1, sigma = 3, t = 0.5 (exact string with the moment normalised to t), c_psi = kappa* = 0; "
         "k = 0 and 0.02; shading by the argument-principle root count, red: D-subdivision stability boundaries.",
-        "Damping levels and the line e = 3 chosen.", checks)
+        "Damping levels and the line e = 3 chosen; the window counts extend to V = 0.02 (below the chart).", checks)
+
+
+def _low_speed_window_checks(ex, vs):
+    """k = 0, e = 3: the stable windows repeat without end as V -> 0 (issue 18, item 4).
+
+    Large-frequency form of the crossing condition: with F = sum b_jk p^k E^j (+ vanishing distributed
+    terms) at k = 0, a root p = i w with w -> infinity as V -> 0 needs Im F = 0: b_03 w^3 = b_01 w + O(1),
+    b_03 = sigma V^2, so V w -> W = sqrt(b_01 V^2 / b_03); and Re F = 0: b_02 w^2 - b_00 = b_10 cos(2 a w),
+    b_02 = V^2, so cos(2 a w) -> C = (W^2 - b_00) / b_10.  Hence the crossings
+    1/V_n = (2 pi n +- arccos C) / (2 a W), one window per pi / (a W) in 1/V.
+    """
+    from shimmy_sym.numeric.spectral import characteristic_dde
+    checks = []
+    inv = np.linspace(0.5, 50.0, 40000)                 # V = 2 ... 0.02
+    V = 1.0 / inv
+    edges, pred, npred = {}, {}, {}
+    for name, m in (("exact", ex), ("VS", vs)):
+        n = unstable_count(m, V=V, e=3.0, k=0.0)
+        ch = np.nonzero(np.diff(n))[0]
+        edges[name] = 0.5 * (inv[ch] + inv[ch + 1])
+        P, _ = m._params_matrix(dict(V=1.0, e=3.0, k=0.0))
+        b, _ = characteristic_dde(m.coefficient_arrays(P), 2 * P[:, 0], m.p_power)
+        b = b[0] / b[0, 0, 3]                            # V = 1: b_03 = sigma V^2 / sigma -> V^2 = 1
+        W = math.sqrt(b[0, 1])
+        C = (W ** 2 * b[0, 2] - b[0, 0]) / b[1, 0]
+        a = float(P[0, 0])
+        th = math.acos(C)
+        n_max = int(inv[-1] * 2 * a * W / (2 * math.pi)) + 2
+        cand = np.sort(np.concatenate([(2 * math.pi * np.arange(n_max) + th), (2 * math.pi * np.arange(1, n_max) - th)]))
+        pred[name] = cand / (2 * a * W)
+        npred[name] = math.pi / (a * W)
+        stable = n == 0
+        windows = int(np.sum(np.diff(stable.astype(int)) == 1) + int(stable[0]))
+        low = edges[name][edges[name] > 20.0]            # V < 0.05
+        spacing = float(np.mean(np.diff(low[::2])))
+        near = np.array([np.min(np.abs(pred[name] - x)) for x in low])
+        checks.append(quote(f"{name}, k = 0, e = 3: stable windows V = 0.02-2",
+                            "repeat as V -> 0: one per pi/(a W) in 1/V (large-frequency crossing condition, "
+                            f"W = V omega_s -> {W:.4f}: {npred[name]:.4f})",
+                            f"{windows} windows ({len(edges[name])} crossings); spacing below V = 0.05: {spacing:.4f}; "
+                            f"crossings off the predicted 1/V_n by <= {near.max() / npred[name]:.3f} of a period",
+                            abs(spacing / npred[name] - 1) < 0.01 and near.max() < 0.05 * npred[name]
+                            and windows >= 20))
+    k_ = min(len(edges["exact"]), len(edges["VS"]))
+    dev = float(np.max(np.abs(edges["exact"][:k_] - edges["VS"][:k_])) / npred["VS"])
+    checks.append(quote("exact string vs Von Schlippe windows, V = 0.02-2", "match one to one within a few per cent",
+                        f"{len(edges['exact'])} and {len(edges['VS'])} crossings; largest difference {dev:.3f} of a "
+                        "period in 1/V", len(edges["exact"]) == len(edges["VS"]) and dev < 0.05))
+    # the spectral discretisation's own count at the middle of every window above V = 0.05
+    mids = 0.5 * (edges["exact"][:-1] + edges["exact"][1:])
+    mids = np.concatenate([[0.5 * (inv[0] + edges["exact"][0])], mids])
+    mids = mids[mids < 20.0]
+    spec = ex.spectral_unstable_count(V=1.0 / mids, e=3.0, k=0.0)
+    arg = unstable_count(ex, V=1.0 / mids, e=3.0, k=0.0)
+    checks.append(quote("spectral root count in every window, V = 0.05-2", "the argument-principle count",
+                        f"{int(np.sum(spec == arg))} of {len(mids)} windows agree ({int(np.sum(spec == 0))} stable)",
+                        bool(np.all(spec == arg))))
+    # the tracer with default settings down to V = 0.02
+    from shimmy_sym.stability.dsubdivision import trace_delay
+    curves = trace_delay(ex, x=("V", 0.02, 0.3), y=("e", 2.0, 4.0), k=0.0)
+    cr = np.sort(np.concatenate([b.crossings("e", 3.0) for b in curves if b.kind == "oscillatory"]))
+    ref = 1.0 / edges["exact"][(edges["exact"] > 1 / 0.3) & (edges["exact"] < 1 / 0.02)][::-1]
+    ok = len(cr) == len(ref) and np.allclose(cr, ref, rtol=2e-3)
+    checks.append(quote("D-subdivision with default settings, V = 0.02-0.3, e = 3", "every crossing of the count",
+                        f"{len(cr)} traced, {len(ref)} count changes (omega_max {curves[0].plane.omega_max:.0f} from "
+                        "the box)", ok))
+    return checks
 

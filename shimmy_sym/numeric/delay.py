@@ -48,7 +48,7 @@ class DelayModel(LinearModel):
 
     kind = "delay"
     #: options of :meth:`boundary_plane` that :func:`~shimmy_sym.stability.tracing.trace` passes on
-    plane_options = ("omega_max", "n_omega")
+    plane_options = ("omega_max", "n_omega", "count_grid")
 
     def __init__(self, key: str):
         meta = load_metadata(key)
@@ -422,8 +422,9 @@ class DelayModel(LinearModel):
         fixed : dict
             Scalar values of the other parameters.
         **options
-            ``omega_max`` (top of the path-frequency sweep [1/a_o], default 30), ``n_omega`` (frequencies
-            of the sweep, 160), ``seed_grid`` (Newton starts per axis at each frequency, 9); see
+            ``omega_max`` (top of the path-frequency sweep [1/a_o], default from the box), ``n_omega``
+            (frequencies of the sweep), ``seed_grid`` (Newton starts per axis at each frequency, 9),
+            ``count_grid`` (root-count grid of the second seeding pass, 41); see
             :class:`~shimmy_sym.numeric.delay_plane.DelayPlane`.
 
         Returns
@@ -433,6 +434,28 @@ class DelayModel(LinearModel):
         from shimmy_sym.numeric.delay_plane import DelayPlane
         cols, _ = self.validate(**{**fixed, x[0]: x[1], y[0]: y[1]})
         return DelayPlane(self, x, y, [c[0] for c in cols], **options)
+
+    def mapped_boundary_plane(self, x, y, base, transform, **options):
+        """The D-subdivision plane in coordinates ``(X, Y)`` that ``transform`` maps onto parameter vectors.
+
+        Used by SI tracing (:func:`shimmy_sym.dimensional.trace_dimensional`); the Jacobian with respect to
+        the chart coordinates by central differences of ``transform``.
+
+        Parameters
+        ----------
+        x, y : tuple (name, lo, hi)
+            The axes (SI quantities).
+        base : ndarray
+            A parameter vector of the plane (at the box corner).
+        transform : callable
+            ``transform(X, Y) -> parameter vectors (..., P)``.
+        **options
+            As for :meth:`boundary_plane`; ``seed_grid`` given as the Hurwitz seed grid (a pair) is ignored.
+        """
+        from shimmy_sym.numeric.delay_plane import DelayPlane
+        if not isinstance(options.get("seed_grid", 9), (int, np.integer)):
+            options.pop("seed_grid")
+        return DelayPlane(self, x, y, np.asarray(base, dtype=float), transform=transform, **options)
 
     # ------------------------------------------------------------------ spectral discretisation
     def _spectral_setup(self, params, name):
@@ -664,6 +687,18 @@ class DelayModel(LinearModel):
             C[0, 0] = 1.0
             return ct.ss(A, np.zeros((n, 0)), C, np.zeros((1, 0)))
         return result
+
+    def mode_shapes(self, **params) -> list:
+        """Not available yet: the generated files hold the quasi-polynomial's coefficients, not its matrix.
+
+        Parameters
+        ----------
+        **params
+            Scalar parameter values.
+        """
+        self._unavailable("mode_shapes", "only its quasi-polynomial (not the Laplace matrix with the delay) is "
+                          "generated; the spectral state space (state_space) has the characteristic "
+                          "equation's state, not the mechanism's variables")
 
     def rightmost(self, **params) -> np.ndarray:
         """Characteristic roots right of ``Re p = -1``, decreasing real part, ``Im >= 0`` (see :meth:`spectral`).

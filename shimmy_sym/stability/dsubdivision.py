@@ -18,7 +18,7 @@ from shimmy_sym.stability.tracing import trace_plane, validate_plane
 __all__ = ["trace_delay", "OMEGA_MAX"]
 
 
-def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9, h_max=None, **fixed) -> list:
+def trace_delay(model, x, y, omega_max=None, n_omega=None, seed_grid=9, h_max=None, **fixed) -> list:
     """D-subdivision boundaries of a :class:`~shimmy_sym.numeric.delay.DelayModel` in a parameter box.
 
     Parameters
@@ -27,11 +27,13 @@ def trace_delay(model, x, y, omega_max=OMEGA_MAX, n_omega=160, seed_grid=9, h_ma
         E.g. ``ss.model("trailing_wheel", tyre="von_schlippe")``.
     x, y : tuple (name, lo, hi)
         Chart parameters and ranges (any two parameters, ``a`` included).
-    omega_max : float
+    omega_max : float, optional
         Highest path frequency ``omega_s`` [1/a_o] of the seed sweep and of the traced curves
-        (a curve reaching it ends there).
-    n_omega : int
-        Frequencies of the seed sweep (geometric from ``2e-3 omega_max``).
+        (a curve reaching it ends there); default from the box: 1.1 x the largest root bound on a grid
+        of it, at least ``OMEGA_MAX`` (:func:`~shimmy_sym.numeric.delay_plane.box_omega_max`).
+    n_omega : int, optional
+        Frequencies of the seed sweep (geometric from ``min(0.06, 2e-3 omega_max)``; default 160 per
+        factor 500 of the range).
     seed_grid : int
         Newton starts per axis of the box at each seed frequency.  Narrow tongues (e.g. the exact string at
         zero damping and V < 0.2) may need more seeds; the chart shading (argument principle) does not
