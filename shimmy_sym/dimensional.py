@@ -266,7 +266,7 @@ def operating_point(params: Parameters, model, tyre=None, **overrides) -> dict:
     over = {k: si_value(k, v) for k, v in overrides.items()}
     nd = params.nondimensional(m.name, over)
     nd = {k: float(v) for k, v in nd.items() if k in m.parameter_specs}
-    roots = m.eigenvalues(**nd)
+    roots = np.asarray(m.rightmost(**nd))   # every root (polynomial); those right of Re p = -1 (delay)
     if m.variable == "p":           # path roots: time roots s_ = V_ p (6.40)
         roots = roots * nd["V"]
     osc = roots[np.abs(roots.imag) > 1e-12 * np.maximum(np.abs(roots), 1e-300)]

@@ -185,12 +185,15 @@ def _evaluate(model, params, variables, N):
             roots = np.asarray(model.eigenvalues(**params)).reshape(N, -1)
             out.update(_root_variables(roots, wanted))
         else:
-            # no finite root set (a quasi-polynomial): counts by the model's own argument principle
+            # a quasi-polynomial (infinitely many roots): counts by the model's own argument principle, the
+            # other variables from its rightmost roots (spectral discretisation, Re p > -1)
             if "unstable_count" in wanted:
                 out["unstable_count"] = np.asarray(model.unstable_count(**params)).reshape(N)
-            for v in wanted:
-                if v != "unstable_count":
-                    out[v] = np.full(N, np.nan)
+            rest = [v for v in wanted if v != "unstable_count"]
+            if rest:
+                roots = np.asarray(model.rightmost_batch(**params)).reshape(N, -1)   # conjugates included
+                with np.errstate(invalid="ignore"):
+                    out.update(_root_variables(roots, rest))
     return out
 
 
@@ -323,8 +326,12 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         the roots), ``damping_ratio`` (smallest ``-Re/|root|`` over the oscillatory roots; NaN without one)
         and ``frequency`` (``|Im|`` of the least damped oscillatory root, in the model's :attr:`variable`:
         a path frequency for ``p``, a time frequency for ``s_`` and ``s``; the attribute ``meaning`` says
-        which).  For a delay model (quasi-polynomial) only ``stable`` and ``unstable_count`` are computed;
-        the other three are NaN.  Coordinates carry ``unit``, ``latex`` and ``description``; every
+        which).  For a delay model (quasi-polynomial) ``unstable_count`` is the argument-principle count
+        and the other three come from its roots right of ``Re p = -1`` (:meth:`DelayModel.rightmost_batch`,
+        spectral discretisation refined by Newton): the damping ratio and frequency are those of the
+        least damped oscillatory root there (further left, a retarded quasi-polynomial has infinitely many
+        roots whose damping ratio tends to 0; NaN without an oscillatory root in the region).  Coordinates
+        carry ``unit``, ``latex`` and ``description``; every
         parameter that is not swept is a scalar coordinate.
 
     Raises
@@ -460,7 +467,7 @@ def _variable_attrs(model, v):
     if v == "unstable_count":
         return {"description": "number of characteristic roots with positive real part", "unit": "[-]"}
     polynomial = callable(getattr(model, "eigenvalues", None))
-    na = "" if polynomial else " (not computed for a quasi-polynomial: NaN)"
+    na = "" if polynomial else " (a quasi-polynomial: over its roots with Re p > -1, spectral discretisation)"
     if v == "spectral_abscissa":
         return {"description": f"largest real part of the characteristic roots in {var}" + na,
                 "unit": "[rad/s]" if var == "s" else "[-]", "latex": r"\max \mathrm{Re}\," + var}

@@ -153,16 +153,45 @@ def test_cli_chart_and_boundary_with_von_schlippe(tmp_path, capsys):
     assert {c["kind"] for c in curves} == {"oscillatory", "divergent"} and all("stability" in c for c in curves)
 
 
-def test_delay_models_refuse_what_they_do_not_support():
+def test_delay_models_refuse_mode_shapes():
     from shimmy_sym.energy import mode_phasors
     with pytest.raises(ValueError, match="quasi-polynomial"):
         mode_phasors(VS, V=5.0)
-    with pytest.raises(ValueError, match="dimensional tracing is not available"):
-        from shimmy_sym.dimensional import trace_dimensional
-        from shimmy_sym.units import load_parameters
-        from pathlib import Path
-        _, params = load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
-        trace_dimensional(params, VS, x=("V", 1.0, 30.0), y=("e", -0.05, 0.1))
+
+
+def test_dimensional_round_trip():
+    """SI chart of the Von Schlippe wheel (caster_wheel.toml): its crossings of V = 10 m/s, mapped to the groups
+    (6.10), are the crossings of the non-dimensional D-subdivision trace; F(i omega_s) = 0 on every SI point."""
+    from shimmy_sym.dimensional import trace_dimensional, operating_point
+    from shimmy_sym.units import load_parameters
+    from pathlib import Path
+    _, params = load_parameters(Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml")
+    curves = trace_dimensional(params, VS, x=("V", 1.0, 30.0), y=("e", -0.05, 0.1))
+    osc = [b for b in curves if b.kind == "oscillatory"]
+    assert osc
+    plane = osc[0].boundary.plane
+    for b in osc:
+        z = np.stack([(b.x - 1.0) / 29.0, (b.y + 0.05) / 0.15], axis=-1)
+        P = plane.params(z)
+        for row, w in zip(P[::10], b.boundary.omega_s[::10]):
+            kw = dict(zip(VS.parameter_specs, row))
+            F = VS.characteristic_function(1j * w, **kw)
+            scale = np.sum(np.abs(VS.coefficients(**kw)) * np.abs(1j * w) ** np.arange(VS.shape[1]))
+            assert abs(F) < 1e-8 * scale
+    nd = params.nondimensional("trailing_wheel")
+    v_scale = params.values["V"] / nd["V"]
+    a_o = params.values["a"]
+    fixed = {k: v for k, v in nd.items() if k in VS.parameter_specs and k not in ("V", "e")}
+    ref = ss.trace(VS, x=("V", 1.0 / v_scale, 30.0 / v_scale), y=("e", -0.05 / a_o, 0.1 / a_o), **fixed)
+    e_nd = np.sort(np.concatenate([b.crossings("V", 10.0 / v_scale) for b in ref if b.kind == "oscillatory"]))
+    e_si = np.sort(np.concatenate([b.boundary.crossings("V", 10.0) for b in osc]))
+    assert len(e_si) == len(e_nd) >= 1
+    np.testing.assert_allclose(e_si / a_o, e_nd, atol=1e-8)
+    # an SI operating point: growth rate sign = the argument-principle verdict
+    op = operating_point(params, VS, V=10.0, e=0.02)
+    kw = params.nondimensional("trailing_wheel", {"V": 10.0, "e": 0.02})
+    kw = {k: v for k, v in kw.items() if k in VS.parameter_specs}
+    assert op["stable"] == bool(VS.is_stable(**kw)) == (op["growth"] < 0)
 
 
 def test_trace_passes_the_d_subdivision_options_and_ignores_seed_grid():

@@ -89,13 +89,23 @@ def test_monte_carlo_and_sobol_samples_are_reproducible_coordinates(tw):
     assert s.stable.dims == ("sample",) and s.attrs["seed"] == 2 and s.k.attrs["distribution"].startswith("uniform")
 
 
-def test_delay_models_give_stable_and_counts_only():
+def test_delay_models_sweep_every_variable():
+    """Delay models: counts by the argument principle, the root variables from the Newton-grid roots (an
+    independent root finder: DelayModel.rightmost_roots) at every point."""
     dm = ss.model("trailing_wheel", tyre="von_schlippe")
-    ds = sweep(dm, e=np.array([-0.5, 0.3, 1.0]), V=np.array([1.0, 4.0]), k=0.2)
-    np.testing.assert_array_equal(ds.stable.values, dm.is_stable(e=np.array([-0.5, 0.3, 1.0])[:, None],
-                                                                 V=np.array([1.0, 4.0]), k=0.2))
+    e, V = np.array([-0.4, 0.3, 1.0]), np.array([1.0, 4.0])     # (e = -t = -0.5 is the divergent boundary)
+    ds = sweep(dm, e=e, V=V, k=0.2)
+    np.testing.assert_array_equal(ds.stable.values, dm.is_stable(e=e[:, None], V=V, k=0.2))
     np.testing.assert_array_equal(ds.unstable_count.values == 0, ds.stable.values)
-    assert np.all(np.isnan(ds.spectral_abscissa.values)) and "NaN" in ds.damping_ratio.attrs["description"]
+    for i, ee in enumerate(e):
+        for j, vv in enumerate(V):
+            r = dm.rightmost_roots(e=ee, V=vv, k=0.2)
+            assert abs(ds.spectral_abscissa.values[i, j] - r[0].real) < 1e-9
+            osc = r[np.abs(r.imag) > 1e-9]
+            best = osc[np.argmin(-osc.real / np.abs(osc))]
+            assert abs(ds.damping_ratio.values[i, j] + best.real / abs(best)) < 1e-9
+            assert abs(ds.frequency.values[i, j] - abs(best.imag)) < 1e-9
+    assert "Re p > -1" in ds.damping_ratio.attrs["description"]
 
 
 def test_blocks_do_not_change_the_result(tw):

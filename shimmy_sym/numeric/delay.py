@@ -47,6 +47,8 @@ class DelayModel(LinearModel):
     """
 
     kind = "delay"
+    #: SI charts (:func:`shimmy_sym.dimensional.trace_dimensional`) through :meth:`mapped_boundary_plane`
+    si_tracing = True
     #: options of :meth:`boundary_plane` that :func:`~shimmy_sym.stability.tracing.trace` passes on
     plane_options = ("omega_max", "n_omega", "count_grid")
 
