@@ -9,6 +9,17 @@ e in [-1, 5]), one damping level k = 0.3.  Measured in one run:
   :meth:`DelayModel.rightmost_roots`) at every node of a 40 x 40 grid, contour of its real part,
 * error of each at three crossing points (e on the lines V = 2, 8, 15) against a reference bisection
   on the sign of the rightmost root to 1e-11.
+
+Root counts per point (issue 18, item 5), same run: today's argument principle (dominance intervals,
+:meth:`DelayModel.unstable_count`), the earlier one (522 phase samples per point,
+``benchmarks/_delay_baseline.py``) and the spectral matrix's eigenvalues
+(:meth:`DelayModel.spectral_unstable_count`), on the Fig. 6.2 box (100 x 100, k = 0.3) and along e = 3 at
+k = 0 (V = 0.05 ... 3, 2000 points); the counts must agree.
+
+D-subdivision seeding: today's defaults (frequency range from the box, count-grid second pass) against the
+earlier ones (``omega_max = 30``, 160 frequencies, no second pass), on the Fig. 6.2 box (k = 0.3) and on the
+low-speed box V = 0.02 ... 0.3, e = 2 ... 4 (k = 0, exact string): time and crossings of e = 3 found
+against the count changes along it.
 """
 from __future__ import annotations
 
@@ -20,6 +31,7 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # this checkout's package, not another install
 import shimmy_sym as ss  # noqa: E402
+from _delay_baseline import BaselineDelayModel  # noqa: E402
 
 FIXED = dict(k=0.3)
 BOX = dict(x=("V", 0.05, 20.0), y=("e", -1.0, 5.0))
@@ -67,7 +79,57 @@ def grid_crossings(lines, V):
     return np.sort([x for x in out if x > -0.45])
 
 
+def _best(fn, repeat=3):
+    times = []
+    for _ in range(repeat):
+        t0 = time.perf_counter()
+        out = fn()
+        times.append(time.perf_counter() - t0)
+    return min(times), out
+
+
+def counts_per_point():
+    print("Root counts per point (trailing wheel), microseconds per point, best of 3")
+    V, e = np.meshgrid(np.linspace(0.05, 20, 100), np.linspace(-1, 5, 100))
+    cases = [("Fig. 6.2 box 100x100, k = 0.3", dict(V=V, e=e, k=0.3)),
+             ("e = 3, k = 0, V = 0.05-3 (2000)", dict(V=np.linspace(0.05, 3.0, 2000), e=3.0, k=0.0))]
+    print(f"  {'tyre / points':<46}{'earlier AP':>12}{'today AP':>10}{'spectral':>10}{'AP gain':>9}{'agree':>7}")
+    for tyre in ("von_schlippe", "exact_string"):
+        m = ss.model("trailing_wheel", tyre=tyre)
+        old = BaselineDelayModel(m.key)
+        for label, kw in cases:
+            n = np.size(kw["V"]) if np.ndim(kw["V"]) else 1
+            m.unstable_count(**kw)       # warm-up: the evaluator's map for this point count
+            t_old, c_old = _best(lambda: old.unstable_count(**kw))
+            t_new, c_new = _best(lambda: m.unstable_count(**kw))
+            t_sp, c_sp = _best(lambda: m.spectral_unstable_count(**kw), repeat=1)
+            agree = bool(np.array_equal(c_old, c_new) and np.array_equal(c_new, c_sp))
+            print(f"  {tyre + ', ' + label:<46}{t_old / n * 1e6:12.1f}{t_new / n * 1e6:10.1f}{t_sp / n * 1e6:10.1f}"
+                  f"{t_old / t_new:8.1f}x{'yes' if agree else 'NO':>7}")
+
+
+def seeding():
+    print("D-subdivision seeding: today's defaults vs the earlier (omega_max = 30, 160 frequencies, one pass)")
+    earlier = dict(omega_max=30.0, n_omega=160, count_grid=0)
+    print(f"  {'case':<44}{'time [s]':>10}{'crossings of e = 3':>20}")
+    for tyre, box, k in (("von_schlippe", dict(x=("V", 0.05, 20.0), y=("e", -1.0, 5.0)), 0.3),
+                         ("exact_string", dict(x=("V", 0.02, 0.3), y=("e", 2.0, 4.0)), 0.0)):
+        m = ss.model("trailing_wheel", tyre=tyre)
+        inv = np.linspace(1 / box["x"][2], 1 / box["x"][1], 20000)
+        n = m.unstable_count(V=1 / inv, e=3.0, k=k)
+        changes = int(np.sum(np.diff(n) != 0))
+        for name, opts in (("today", {}), ("earlier", earlier)):
+            t0 = time.perf_counter()
+            curves = ss.trace(m, **box, k=k, **opts)
+            dt = time.perf_counter() - t0
+            found = sum(len(b.crossings("e", 3.0)) for b in curves if b.kind == "oscillatory")
+            label = f"{tyre}, V {box['x'][1]:g}-{box['x'][2]:g}, k = {k:g}, {name}"
+            print(f"  {label:<44}{dt:10.2f}{f'{found} of {changes}':>20}")
+
+
 def main():
+    counts_per_point()
+    seeding()
     m = ss.model("trailing_wheel", tyre="von_schlippe")
     ss.trace(m, **BOX, **FIXED)   # warm-up
     times = []

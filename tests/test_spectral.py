@@ -174,3 +174,32 @@ def test_bad_options(models):
         m.rightmost_batch(n_roots=0, V=1.0)
     with pytest.raises(ValueError, match="takes scalar parameters"):
         m.spectral(V=[1.0, 2.0])
+
+
+def test_frequency_range_follows_from_the_box(models):
+    """omega_max of the default plane bounds the crossing path frequencies of the box: at V_min = 0.02 the
+    large-frequency crossing condition gives omega_s = W / V with W = sqrt(b_01 / b_03 V^2) (Fig. 6.2b check)."""
+    m = models["von_schlippe"]
+    plane = m.boundary_plane(("V", 0.02, 0.3), ("e", 2.0, 4.0), dict(m.parameters, k=0.0))
+    c = m.coefficients(V=1.0, e=3.0)
+    W = math.sqrt(c[0, 1] / c[0, 3])
+    assert plane.omega_max > W / 0.02 and plane.omega_max <= 5000
+    # a box at ordinary speeds keeps today's lower limit
+    assert m.boundary_plane(("V", 2.0, 20.0), ("e", -1.0, 5.0), dict(m.parameters, k=0.3)).omega_max == 30.0
+    with pytest.raises(ValueError, match="MAX_OMEGA"):
+        m.boundary_plane(("V", 1e-4, 0.3), ("e", 2.0, 4.0), dict(m.parameters, k=0.0))
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("tyre", TYRES)
+def test_default_tracer_finds_every_crossing_to_low_speed(models, tyre):
+    """k = 0, e = 3, V = 0.02-0.3: every change of the root count (fine 1/V grid) is a traced crossing."""
+    m = models[tyre]
+    curves = ss.trace(m, x=("V", 0.02, 0.3), y=("e", 2.0, 4.0), k=0.0)
+    cr = np.sort(np.concatenate([b.crossings("e", 3.0) for b in curves if b.kind == "oscillatory"]))
+    inv = np.linspace(1 / 0.3, 1 / 0.02, 20000)
+    n = m.unstable_count(V=1 / inv, e=3.0, k=0.0)
+    ch = np.nonzero(np.diff(n))[0]
+    ref = np.sort(2.0 / (inv[ch] + inv[ch + 1]))
+    assert len(cr) == len(ref) > 40
+    np.testing.assert_allclose(cr, ref, rtol=2 * (inv[1] - inv[0]) / inv[0])

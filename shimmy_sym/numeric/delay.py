@@ -199,7 +199,7 @@ class DelayModel(LinearModel):
     MAX_PHASE_SAMPLES = 200_000
 
     #: geometric intervals of ``[R 1e-5, R]`` on which the dominance of the undelayed part is tested
-    N_INTERVALS = 16
+    N_INTERVALS = 8
     #: fewest phase steps per interval where the delayed terms may dominate
     MIN_STEPS = 3
 
@@ -275,10 +275,7 @@ class DelayModel(LinearModel):
         J = max(J1 - 1, 1)
         lead = b[:, 0, d]
         # roots of the undelayed polynomial P_0 (companion matrices, batched)
-        comp = np.zeros((N, d, d))
-        comp[:, 0, :] = -b[:, 0, d - 1::-1] / lead[:, None]
-        comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
-        r0 = np.linalg.eigvals(comp) if d > 1 else comp[:, :, 0].astype(complex)     # (N, d)
+        r0 = _polynomial_roots(b[:, 0, :])                                           # (N, d)
         edges = np.concatenate([np.zeros((N, 1)), R[:, None] * np.geomspace(1e-3, 1.0, self.N_INTERVALS + 1)[None, :]],
                                axis=1)                                               # (N, n_int + 2)
         lo, hi = edges[:, :-1], edges[:, 1:]
@@ -775,3 +772,48 @@ class DelayModel(LinearModel):
             raise RuntimeError(f"rightmost_roots found {n_rhp} right-half-plane roots, the argument principle "
                                f"counts {expected}: increase starts or im_max")
         return roots
+
+
+def _polynomial_roots(coef):
+    """Roots (N, d) of the polynomials ``sum_k coef[:, k] p^k`` (N, d+1), leading coefficient nonzero.
+
+    Cubics in closed form (Cardano, vectorised) polished by two Newton steps; other degrees by the
+    eigenvalues of stacked companion matrices.
+    """
+    N, d1 = coef.shape
+    d = d1 - 1
+    mon = coef[:, :d] / coef[:, d:d + 1]                   # monic: p^d + sum_{k<d} mon_k p^k
+    if d == 1:
+        return -mon[:, :1].astype(complex)
+    if d != 3:
+        comp = np.zeros((N, d, d))
+        comp[:, 0, :] = -mon[:, ::-1]
+        comp[:, np.arange(1, d), np.arange(d - 1)] = 1.0
+        return np.linalg.eigvals(comp)
+    A, B, C = mon[:, 2], mon[:, 1], mon[:, 0]
+    Q = (3.0 * B - A * A) / 9.0
+    R = (9.0 * A * B - 27.0 * C - 2.0 * A ** 3) / 54.0
+    sq = np.sqrt((Q ** 3 + R * R).astype(complex))
+    big = np.where(np.abs(R + sq) >= np.abs(R - sq), R + sq, R - sq)
+    S = big ** (1.0 / 3.0)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        T = np.where(S != 0, -Q / S, 0.0)
+    h = 0.5j * math.sqrt(3.0) * (S - T)
+    x = np.stack([S + T, -0.5 * (S + T) + h, -0.5 * (S + T) - h], axis=1) - A[:, None] / 3.0
+    with np.errstate(all="ignore"):
+        for _ in range(2):                                 # Newton polish on the monic cubic
+            f = ((x + A[:, None]) * x + B[:, None]) * x + C[:, None]
+            df = (3.0 * x + 2.0 * A[:, None]) * x + B[:, None]
+            step = np.where(df != 0, f / df, 0.0)
+            x = np.where(np.isfinite(step), x - step, x)
+        # Vieta's relations must hold to rounding; where they do not (cancellation), the companion matrix
+        e1, e2, e3 = x.sum(axis=1), x[:, 0] * x[:, 1] + x[:, 0] * x[:, 2] + x[:, 1] * x[:, 2], x.prod(axis=1)
+        m1, m2 = np.abs(x).sum(axis=1), np.abs(x[:, 0] * x[:, 1]) + np.abs(x[:, 0] * x[:, 2]) + np.abs(x[:, 1] * x[:, 2])
+        bad = ~((np.abs(e1 + A) <= 1e-10 * (np.abs(A) + m1)) & (np.abs(e2 - B) <= 1e-10 * (np.abs(B) + m2))
+                & (np.abs(e3 + C) <= 1e-10 * (np.abs(C) + np.abs(x).prod(axis=1))))
+    if np.any(bad):
+        comp = np.zeros((int(bad.sum()), 3, 3))
+        comp[:, 0, :] = -mon[bad, ::-1]
+        comp[:, [1, 2], [0, 1]] = 1.0
+        x[bad] = np.linalg.eigvals(comp)
+    return x
