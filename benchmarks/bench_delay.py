@@ -89,7 +89,7 @@ def _best(fn, repeat=3):
 
 
 def counts_per_point():
-    print("Root counts per point (trailing wheel), microseconds per point, best of 3")
+    print("Root counts per point (trailing wheel), microseconds per point, best of 3 (spectral: every 10th point, once)")
     V, e = np.meshgrid(np.linspace(0.05, 20, 100), np.linspace(-1, 5, 100))
     cases = [("Fig. 6.2 box 100x100, k = 0.3", dict(V=V, e=e, k=0.3)),
              ("e = 3, k = 0, V = 0.05-3 (2000)", dict(V=np.linspace(0.05, 3.0, 2000), e=3.0, k=0.0))]
@@ -102,8 +102,12 @@ def counts_per_point():
             m.unstable_count(**kw)       # warm-up: the evaluator's map for this point count
             t_old, c_old = _best(lambda: old.unstable_count(**kw))
             t_new, c_new = _best(lambda: m.unstable_count(**kw))
-            t_sp, c_sp = _best(lambda: m.spectral_unstable_count(**kw), repeat=1)
-            agree = bool(np.array_equal(c_old, c_new) and np.array_equal(c_new, c_sp))
+            # the spectral count on every 10th point (its matrices grow like 1/V: slow at low speed)
+            sub = {k: (np.ravel(v)[::10] if np.ndim(v) else v) for k, v in kw.items()}
+            n_sub = len(sub["V"])
+            t_sp, c_sp = _best(lambda: m.spectral_unstable_count(**sub), repeat=1)
+            t_sp *= n / n_sub
+            agree = bool(np.array_equal(c_old, c_new) and np.array_equal(np.ravel(c_new)[::10], c_sp))
             print(f"  {tyre + ', ' + label:<46}{t_old / n * 1e6:12.1f}{t_new / n * 1e6:10.1f}{t_sp / n * 1e6:10.1f}"
                   f"{t_old / t_new:8.1f}x{'yes' if agree else 'NO':>7}")
 
