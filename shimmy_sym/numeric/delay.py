@@ -229,6 +229,17 @@ class DelayModel(LinearModel):
             counts[sl], odd[sl] = self._counts_block(P[sl])
         return counts, odd
 
+    def _check_dde(self, P, b, R):
+        """ValueError naming the point where the leading coefficient vanishes or the root bound overflows."""
+        lead = b[:, 0, -1]
+        bad = ~(np.isfinite(R) & (np.abs(lead) > 1e-300) & np.isfinite(lead))
+        if np.any(bad):
+            i = int(np.argmax(bad))
+            at = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.parameter_specs, P[i]))
+            raise ValueError(f"the characteristic function of {self.key!r} degenerates at {at}: its leading "
+                             f"coefficient is {lead[i]:.3g} (the root bound {R[i]:.3g}); the parameter values are "
+                             "outside the range a double can evaluate (e.g. V too small)")
+
     def _axis_phase_values(self, c, tau, w):
         """``G(w) = Q(i w) (-i)^m`` (same phase as ``F(i w)`` for w > 0) in real arithmetic: ``(re, im)``.
 
@@ -269,7 +280,9 @@ class DelayModel(LinearModel):
         a = P[:, list(self.parameter_specs).index("a")]
         tau = 2.0 * a
         b, kernel = characteristic_dde(c, tau, self.p_power)
-        R = root_bound(b, kernel, tau, 0.0)
+        with np.errstate(all="ignore"):
+            R = root_bound(b, kernel, tau, 0.0)
+        self._check_dde(P, b, R)
         N, J1, d1 = b.shape
         d = d1 - 1
         J = max(J1 - 1, 1)
@@ -508,7 +521,10 @@ class DelayModel(LinearModel):
         P, c, a = self._spectral_setup(params, "spectral")
         tau = 2.0 * a
         b, kernel = characteristic_dde(c, tau, self.p_power)
-        R = float(root_bound(b, kernel, tau, re_min)[0])
+        with np.errstate(all="ignore"):
+            Rv = root_bound(b, kernel, tau, re_min)
+        self._check_dde(P, b, Rv)
+        R = float(Rv[0])
         J = max(self.shape[0] - 1, 1)
         if n_nodes is None:
             n_nodes = nodes_for(R, J * float(tau[0]))
@@ -571,7 +587,9 @@ class DelayModel(LinearModel):
         a = P[:, list(self.parameter_specs).index("a")]
         tau = 2.0 * a
         b, kernel = characteristic_dde(c, tau, self.p_power)
-        R = root_bound(b, kernel, tau, re_min)
+        with np.errstate(all="ignore"):
+            R = root_bound(b, kernel, tau, re_min)
+        self._check_dde(P, b, R)
         J = max(self.shape[0] - 1, 1)
         need = np.array([nodes_for(r, J * t) for r, t in zip(R, tau)])
         if np.any(need > MAX_NODES):
@@ -615,7 +633,9 @@ class DelayModel(LinearModel):
         a = P[:, list(self.parameter_specs).index("a")]
         tau = 2.0 * a
         b, kernel = characteristic_dde(c, tau, self.p_power)
-        R = root_bound(b, kernel, tau, 0.0)
+        with np.errstate(all="ignore"):
+            R = root_bound(b, kernel, tau, 0.0)
+        self._check_dde(P, b, R)
         J = max(self.shape[0] - 1, 1)
         if n_nodes is None:
             need = np.array([nodes_for(r, J * t) for r, t in zip(R, tau)])
