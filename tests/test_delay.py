@@ -159,6 +159,19 @@ def test_delay_models_refuse_mode_shapes():
         mode_phasors(VS, V=5.0)
 
 
+def test_cli_dimensional_chart_with_von_schlippe(tmp_path):
+    """shimmy chart --tyre von_schlippe --dimensional draws (SI tracing of a delay model)."""
+    from shimmy_sym.cli import main
+    from pathlib import Path
+    import matplotlib.image as mpimg
+    toml = Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml"
+    out = tmp_path / "vs_si.png"
+    assert main(["chart", "trailing_wheel", "--tyre", "von_schlippe", "--params", str(toml), "--dimensional",
+                 "--x", "V=1:30", "--y", "e=-0.05:0.1", "-o", str(out), "--quiet"]) == 0
+    pixels = mpimg.imread(out)
+    assert 0.01 < np.mean(np.abs(pixels[..., :3] - 1.0).sum(axis=-1) > 0.1) < 0.9
+
+
 def test_dimensional_round_trip():
     """SI chart of the Von Schlippe wheel (caster_wheel.toml): its crossings of V = 10 m/s, mapped to the groups
     (6.10), are the crossings of the non-dimensional D-subdivision trace; F(i omega_s) = 0 on every SI point."""
