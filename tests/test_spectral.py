@@ -203,3 +203,36 @@ def test_default_tracer_finds_every_crossing_to_low_speed(models, tyre):
     ref = np.sort(2.0 / (inv[ch] + inv[ch + 1]))
     assert len(cr) == len(ref) > 40
     np.testing.assert_allclose(cr, ref, rtol=2 * (inv[1] - inv[0]) / inv[0])
+
+
+def test_generic_order_and_two_delays():
+    """A fifth-order retarded quasi-polynomial with delays tau and 2 tau (no model behind it, as yaw_lateral with
+    a memory tyre will be): every matrix eigenvalue in the resolved disc refines (Newton on F written out here)
+    to a root within the discretisation error; Q = p F (p_power 1) gives the same eigenvalues."""
+    rng = np.random.default_rng(5)
+    b = np.zeros((1, 3, 6))
+    b[0, 0] = [2.0, 3.0, 4.0, 3.0, 2.0, 1.0]
+    b[0, 1, :5] = 0.4 * rng.normal(size=5)
+    b[0, 2, :5] = 0.2 * rng.normal(size=5)
+    tau = np.array([0.7])
+
+    def F(p):
+        return sum(b[0, j, k] * p ** k * np.exp(-j * tau[0] * p) for j in range(3) for k in range(6))
+
+    def dF(p):
+        return sum(b[0, j, k] * (k * p ** (k - 1) - j * tau[0] * p ** k) * np.exp(-j * tau[0] * p)
+                   for j in range(3) for k in range(6))
+
+    # N = 24 resolves these roots (|p| < 2 on a delay interval of 1.4); the default N follows the crude root
+    # bound (42 here) and would cost more
+    ev, N, R = spectral.spectral_eigenvalues(b, tau, 0, n_nodes=24, re_min=-1.0)
+    ev = ev[0][(ev[0].real > -1.0) & (np.abs(ev[0]) <= R[0])]
+    assert len(ev) == 6
+    for z0 in ev:
+        z = z0
+        for _ in range(30):
+            z = z - F(z) / dF(z)
+        assert abs(F(z)) < 1e-10 and abs(z - z0) < 1e-8 * max(1.0, abs(z))
+    c = np.concatenate([np.zeros((1, 3, 1)), b], axis=2)          # Q = p F
+    ev2 = spectral.spectral_eigenvalues(c, tau, 1, n_nodes=N)[0][0]
+    assert all(np.min(np.abs(ev2 - z)) < 1e-9 * max(1.0, abs(z)) for z in ev)
