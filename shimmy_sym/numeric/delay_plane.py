@@ -186,15 +186,18 @@ class DelayPlane:
         F = np.sum(c * basis, axis=(1, 2))
         dF = np.einsum("njk,njkq->nq", basis, dc)                       # d/d(parameters)
         dF[:, self.ia] += np.sum(c * basis * (-2.0 * self.j * p), axis=(1, 2))
-        dFdw = 1j * np.sum(c * basis * (self.k / p - 2.0 * a * self.j), axis=(1, 2))
-        G = np.stack([F.real / scale, F.imag / (w * scale)], axis=-1)
-        J = np.empty((len(z), 2, 3))
-        du, dv = self._box_derivatives(z)
-        for col, d in ((0, np.sum(dF * du, axis=1)), (1, np.sum(dF * dv, axis=1))):
-            J[:, 0, col] = d.real / scale
-            J[:, 1, col] = d.imag / (w * scale)
-        J[:, 0, 2] = dFdw.real / scale * self.omega_max
-        J[:, 1, 2] = (dFdw.imag / w - F.imag / w ** 2) / scale * self.omega_max
+        # a corrector step may reach w = 0 (where an oscillatory branch meets the divergent one): the residual
+        # is then not finite, which the continuation engine rejects as a failed step (no warning wanted)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            dFdw = 1j * np.sum(c * basis * (self.k / p - 2.0 * a * self.j), axis=(1, 2))
+            G = np.stack([F.real / scale, F.imag / (w * scale)], axis=-1)
+            J = np.empty((len(z), 2, 3))
+            du, dv = self._box_derivatives(z)
+            for col, d in ((0, np.sum(dF * du, axis=1)), (1, np.sum(dF * dv, axis=1))):
+                J[:, 0, col] = d.real / scale
+                J[:, 1, col] = d.imag / (w * scale)
+            J[:, 0, 2] = dFdw.real / scale * self.omega_max
+            J[:, 1, 2] = (dFdw.imag / w - F.imag / w ** 2) / scale * self.omega_max
         return G, J
 
     def divergent(self, z):
