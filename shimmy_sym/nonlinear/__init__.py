@@ -11,15 +11,18 @@ Numeric only (no sympy).  One module per concept, lowest first:
   fifth order;
 * :mod:`~shimmy_sym.nonlinear.simulation` - time simulation with stick-slip and play, unbalance and
   initial-condition sweeps;
-* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation.
+* :mod:`~shimmy_sym.nonlinear.periodic` - periodic orbits by shooting, Floquet multipliers, continuation;
+* :mod:`~shimmy_sym.nonlinear.cycles` - branches of cycles by pseudo-arclength continuation through folds.
 """
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force
 from shimmy_sym.nonlinear.harmonic_balance import LimitCycle, limit_cycles
 from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.nonlinear.periodic import PeriodicOrbit, continue_orbits, ode, periodic_orbit
+from shimmy_sym.nonlinear.cycles import CycleBranch, CyclePoint, continue_cycles, harmonic_balance_folds
 from shimmy_sym.nonlinear.simulation import Trajectory, initial_condition_sweep, simulate, unbalance_sweep
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
            "limit_cycles", "LimitCycle", "simulate", "Trajectory", "unbalance_sweep", "initial_condition_sweep",
-           "PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "split_parameters"]
+           "PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "split_parameters",
+           "continue_cycles", "CycleBranch", "CyclePoint", "harmonic_balance_folds"]

@@ -30,7 +30,8 @@ from shimmy_sym.nonlinear.simulation import EPSILON_RANGE, sweep_values
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
-__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "ODE_PARAMETERS", "parameter_vector"]
+__all__ = ["PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "ODE_PARAMETERS", "parameter_vector",
+           "QuietSolver"]
 
 
 @dataclass(frozen=True, eq=False, repr=False)
@@ -189,7 +190,7 @@ def parameter_vector(model, p, alpha_sl, K, epsilon):
     return np.array([float(vals[n]) for n in ODE_PARAMETERS])
 
 
-class _Quiet:
+class QuietSolver:
     """Silence the C-level output of a failing CVODES run (the Python exception still reports it)."""
 
     def __enter__(self):
@@ -300,7 +301,7 @@ def periodic_orbit(model, guess=None, epsilon=1e-3, **params) -> PeriodicOrbit:
           guess.get("period", 2 * math.pi / w)]
     G, flow, mono_fn = _functions("nonlinear" if alpha_sl else "linear", ch, bool(K))
     par = parameter_vector(model, p, alpha_sl, K, epsilon)
-    with _Quiet():
+    with QuietSolver():
         zs, resid = _damped_newton(lambda zz: G(zz, par), np.array(z0, dtype=float))
     if zs is None or resid > 1e-8 or abs(zs[0]) < 1e-3 * abs(z0[0]):    # not the trivial psi = 0
         raise RuntimeError(f"shooting did not converge (residual {resid:.1e}) from psi_o = {z0[0]:.4g}")

@@ -1,0 +1,741 @@
+"""Branches of limit cycles of the non-linear trailing wheel by pseudo-arclength continuation through folds.
+
+The periodic orbits of :mod:`shimmy_sym.nonlinear.periodic` (single shooting over one period with the
+casadi CVODES integrator and its exact forward sensitivities) are followed in one parameter ``mu``:
+unknowns ``z = (psi(0), alpha'(0), T, mu)`` with the phase condition ``psi'(0) = 0`` built in (the start
+state ``(psi(0), 0, alpha'(0))`` is an extreme yaw angle), three equations ``Phi(x0, T; mu) - x0 = 0`` and
+the arclength condition ``tau . (z - z_pred) = 0`` (scaled variables).  Tangent predictor (the null vector
+of the 3 x 4 shooting Jacobian), Newton corrector, step control by the corrector's iteration count and the
+turn of the tangent; every loop is bounded (:data:`MAX_STEPS`, :data:`MAX_NEWTON`, :data:`MAX_REFINE`).
+
+* Start: by default at the Hopf point of the linearised equations inside the range (the largest real part of
+  a complex pair of ``d f/d x`` at ``x = 0`` changes sign; refined by the Illinois method), the first cycle
+  from the critical eigenvector at a small amplitude with ``mu`` solved for (no guess needed); or at a given
+  parameter value (from harmonic balance + shooting), a :class:`~shimmy_sym.nonlinear.PeriodicOrbit` or a
+  :class:`~shimmy_sym.nonlinear.LimitCycle`.
+* Folds of cycles: the parameter component of the tangent changes sign; refined along the arc (Illinois)
+  to ``|tau_mu| < 1e-9``; there a second Floquet multiplier passes through +1.
+* Period doublings: ``det(M + I)`` (``M`` the monodromy matrix) changes sign - a real multiplier through -1.
+* Floquet multipliers: eigenvalues of the monodromy ``dPhi/dx0`` (one is 1: the phase), stable when the
+  others lie inside the unit circle.
+
+Dry friction is the regularised law ``K tanh(psi'/epsilon)`` of :func:`shimmy_sym.nonlinear.periodic_orbit`
+(smooth shooting); event-segmented shooting with exact stick/slip switching and the play are not
+implemented here (play: a ``ValueError``).  The yaw amplitude is ``|psi(0)|``: the equations are odd in the
+state (odd tyre characteristic and friction law), so the orbit's other extreme is ``-psi(0)``.
+"""
+from __future__ import annotations
+
+import functools
+import math
+from dataclasses import dataclass, field
+from typing import Optional
+
+import casadi as ca
+import numpy as np
+
+from shimmy_sym.nonlinear._checks import count, real
+from shimmy_sym.nonlinear.harmonic_balance import LimitCycle, harmonic_balance_H2, limit_cycles
+from shimmy_sym.nonlinear.parameters import split_parameters
+from shimmy_sym.nonlinear.periodic import PeriodicOrbit, QuietSolver, ode, parameter_vector, periodic_orbit
+from shimmy_sym.nonlinear.simulation import EPSILON_RANGE
+from shimmy_sym.numeric.base import require_model
+from shimmy_sym.numeric.roots import illinois
+
+__all__ = ["CycleBranch", "CyclePoint", "continue_cycles", "harmonic_balance_folds", "MAX_STEPS", "MAX_NEWTON",
+           "MAX_REFINE", "NONLINEAR_PARAMETERS",
+           "ABSTOL", "RELTOL"]
+
+#: most continuation steps of one branch direction
+MAX_STEPS = 2000
+#: most Newton iterations of one corrector
+MAX_NEWTON = 12
+#: most Illinois steps refining one fold, period doubling or Hopf point
+MAX_REFINE = 40
+#: parameters of the non-linear elements that may be continued (besides the linear model's)
+NONLINEAR_PARAMETERS = ("alpha_sl", "K")
+
+#: CVODES tolerances of the shooting (absolute, relative)
+ABSTOL, RELTOL = 1e-10, 1e-9
+_AMPLITUDE_SCALE = 0.1          # rad: the yaw amplitudes of Sec. 6.5 are O(0.01 - 0.3)
+_TOL_G = 1e-6                   # shooting residual (max norm) of a converged point (integrator: 1e-10, 1e-9;
+                                # its error grows with the period to ~3e-7 at T = 270)
+_TOL_STEP = 1e-6                # last Newton step (scaled, max norm) of a converged point
+
+
+@dataclass(frozen=True)
+class CyclePoint:
+    """A special point of a :class:`CycleBranch`: a fold of cycles, a period doubling or a Hopf point.
+
+    Attributes
+    ----------
+    kind : {"fold", "period_doubling", "hopf"}
+    parameter : float
+        The continuation parameter's value.
+    amplitude : float
+        Yaw amplitude psi_o [rad] (0 at a Hopf point).
+    period : float
+        Period T [a_o].
+    multipliers : ndarray
+        Floquet multipliers there.
+    index : int
+        Its index in the branch's arrays.
+    """
+
+    kind: str
+    parameter: float
+    amplitude: float
+    period: float
+    multipliers: np.ndarray
+    index: int
+
+    def to_dict(self) -> dict:
+        """Plain values (multipliers as [re, im] pairs)."""
+        return {"kind": self.kind, "parameter": self.parameter, "amplitude": self.amplitude, "period": self.period,
+                "multipliers": [[float(m.real), float(m.imag)] for m in self.multipliers], "index": self.index}
+
+
+@dataclass(frozen=True, eq=False)
+class CycleBranch:
+    """A branch of limit cycles in one parameter (:func:`continue_cycles`).
+
+    Attributes
+    ----------
+    name : str
+        The continuation parameter.
+    parameter, amplitude, alpha0, period : ndarray
+        Per point: the parameter's value, the yaw amplitude psi_o = |psi(0)| [rad], alpha'(0) [rad] and the
+        period T [a_o].
+    multipliers : ndarray
+        Floquet multipliers, shape (n_points, 3), complex.
+    stable : ndarray
+        bool per point: the non-trivial multipliers inside the unit circle.
+    folds, period_doublings, hopf : list of CyclePoint
+        Refined special points (also points of the arrays, at ``index``).
+    status : str
+        Why each end of the branch stopped.
+    params : dict
+        The other parameters passed.
+    epsilon : float
+        Friction regularisation used.
+    """
+
+    name: str
+    parameter: np.ndarray
+    amplitude: np.ndarray
+    alpha0: np.ndarray
+    period: np.ndarray
+    multipliers: np.ndarray
+    stable: np.ndarray
+    folds: list
+    period_doublings: list
+    hopf: list
+    status: str
+    params: dict = field(default_factory=dict)
+    epsilon: float = 1e-3
+    model: object = field(default=None, repr=False)
+
+    def __len__(self):
+        return len(self.parameter)
+
+    @property
+    def omega(self) -> np.ndarray:
+        """Path frequency 2 pi / T [1/a_o] per point."""
+        return 2 * np.pi / self.period
+
+    def amplitudes_at(self, value) -> list:
+        """The cycles of the branch at a parameter value, by linear interpolation between its points.
+
+        Parameters
+        ----------
+        value : float
+            The continuation parameter's value.
+
+        Returns
+        -------
+        list of (float, bool)
+            (amplitude psi_o [rad], stable) per crossing of the branch, by increasing amplitude.
+        """
+        v = real("value", value, what=f"value of {self.name!r}")
+        out = []
+        for i in range(len(self) - 1):
+            a, b = self.parameter[i], self.parameter[i + 1]
+            if a == b or not (min(a, b) <= v <= max(a, b)) or (v == b and i + 1 < len(self) - 1):
+                continue
+            f = (v - a) / (b - a)
+            st = bool(self.stable[i]) if f < 0.5 else bool(self.stable[i + 1])
+            out.append((float(self.amplitude[i] + f * (self.amplitude[i + 1] - self.amplitude[i])), st))
+        return sorted(out)
+
+    def separatrix(self, value) -> Optional[float]:
+        """Amplitude of the unstable cycle at a parameter value (the separatrix of Fig. 6.27), or None.
+
+        Parameters
+        ----------
+        value : float
+            The continuation parameter's value.
+        """
+        unstable = [a for a, st in self.amplitudes_at(value) if not st and a > 0]
+        return min(unstable) if unstable else None
+
+    def orbit(self, i) -> PeriodicOrbit:
+        """The periodic orbit at point ``i`` (re-solved by :func:`~shimmy_sym.nonlinear.periodic_orbit`, with its
+        trajectory).
+
+        Parameters
+        ----------
+        i : int
+            Index into the arrays (not a Hopf point of zero amplitude).
+        """
+        i = count("i", i, lo=-len(self), hi=len(self) - 1, what="point index")
+        if self.amplitude[i] <= 0:
+            raise ValueError(f"point {i} is a Hopf point (zero amplitude): no orbit to draw")
+        guess = {"psi_amplitude": float(self.amplitude[i]), "omega": float(self.omega[i]),
+                 "alpha0": float(self.alpha0[i]), "period": float(self.period[i])}
+        return periodic_orbit(self.model, guess=guess, epsilon=self.epsilon,
+                              **{**self.params, self.name: float(self.parameter[i])})
+
+    def rows(self) -> list:
+        """One dict per point: parameter, amplitude, period, omega, stable, |largest non-trivial multiplier|."""
+        out = []
+        for i in range(len(self)):
+            mult = _nontrivial(self.multipliers[i])
+            out.append({self.name: float(self.parameter[i]), "amplitude": float(self.amplitude[i]),
+                        "period": float(self.period[i]), "omega": float(self.omega[i]), "stable": bool(self.stable[i]),
+                        "multiplier": float(np.max(np.abs(mult))) if len(mult) else math.nan})
+        return out
+
+    def to_dict(self) -> dict:
+        """Plain values for JSON: the arrays as lists, multipliers as [re, im] pairs, the special points."""
+        return {"name": self.name, "parameter": self.parameter.tolist(), "amplitude": self.amplitude.tolist(),
+                "period": self.period.tolist(), "stable": [bool(s) for s in self.stable],
+                "multipliers": [[[float(m.real), float(m.imag)] for m in row] for row in self.multipliers],
+                "folds": [f.to_dict() for f in self.folds],
+                "period_doublings": [f.to_dict() for f in self.period_doublings],
+                "hopf": [f.to_dict() for f in self.hopf], "status": self.status,
+                "params": dict(self.params), "epsilon": self.epsilon}
+
+    def plot(self, ax=None, color="k", label=None, markers=True):
+        """Amplitude against the parameter: solid stable, dashed unstable; folds (triangles), period doublings
+        (squares) and Hopf points (circles) marked.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+            Drawn into (a new figure when omitted).
+        color : str
+            Line colour.
+        label : str, optional
+            Legend label of the stable part.
+        markers : bool
+            Mark the special points.
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        if ax is None:
+            import matplotlib.pyplot as plt
+            _, ax = plt.subplots(figsize=(6, 4))
+        st = np.asarray(self.stable, bool)
+        special = {p.index for p in self.folds + self.period_doublings + self.hopf}
+        first = {True: True, False: True}
+        for i in range(len(self) - 1):
+            # a special point's stability is ambiguous: the segment takes its other end's
+            s = bool(st[i + 1]) if i in special else bool(st[i]) if i + 1 in special else bool(st[i] and st[i + 1])
+            lab = None
+            if first[s]:
+                lab = (label or "continuation") + (", stable" if s else ", unstable")
+                first[s] = False
+            ax.plot(self.parameter[i:i + 2], self.amplitude[i:i + 2], color=color, ls="-" if s else "--",
+                    lw=1.2 if s else 0.9, label=lab)
+        if markers:
+            for pts, mk, name in ((self.folds, "v", "fold"), (self.period_doublings, "s", "period doubling"),
+                                  (self.hopf, "o", "Hopf point")):
+                if pts:
+                    ax.plot([p.parameter for p in pts], [p.amplitude for p in pts], mk, mfc="none", mec=color, ms=6,
+                            label=f"{name} ({label})" if label else name)
+        ax.set_xlabel(self.name)
+        ax.set_ylabel(r"limit amplitude $\psi_o$ [rad]")
+        return ax
+
+
+def _nontrivial(mult):
+    mult = np.asarray(mult)
+    return np.delete(mult, np.argmin(np.abs(mult - 1))) if len(mult) else mult
+
+
+@functools.lru_cache(maxsize=None)
+def _functions(tyre_model: str, ch: str, friction: bool):
+    """(flow + its sensitivities to psi(0), alpha'(0), mu; right-hand side; linearisation at x = 0) as casadi
+    Functions, built once per structure.
+
+    Only three forward-sensitivity directions are integrated: ``d x(T)/dT = f(x(T))`` and the monodromy
+    column of psi'(0) follows from ``M f(x0) = f(x(T))`` (exact for an autonomous flow; ``f_0(x0) = psi'(0) = 0``).
+    Without friction the equations are not stiff (Adams, functional iteration); the regularised friction
+    law is (BDF, Newton).
+    """
+    x, q, rhs = ode(tyre_model, ch, friction)
+    opts = {"abstol": ABSTOL, "reltol": RELTOL, "max_num_steps": 50000, "show_eval_warnings": False,
+            "verbose": False, "print_stats": False, "disable_internal_warnings": True}
+    if not friction:
+        opts.update(linear_multistep_method="adams", nonlinear_solver_iteration="functional")
+    flow = ca.integrator("cycle_flow", "cvodes", {"x": x, "p": q, "ode": rhs}, 0.0, 1.0, opts)
+    n = q.shape[0] - 1
+    a, b, T, mu = (ca.MX.sym(s) for s in ("psi0", "alpha0", "T", "mu"))
+    par0 = ca.MX.sym("par0", n)
+    dpar = ca.MX.sym("dpar", n)
+    xT = flow(x0=ca.vertcat(a, 0, b), p=ca.vertcat(T, par0 + mu * dpar))["xf"]
+    F = ca.Function("cycle_shoot", [a, b, T, mu, par0, dpar], [xT, ca.jacobian(xT, ca.vertcat(a, b, mu))])
+    f = ca.Function("cycle_rhs", [x, q], [rhs])
+    lin = ca.Function("cycle_lin", [x, q], [ca.jacobian(rhs, x)])
+    return F, f, lin
+
+
+class _Shooting:
+    """The shooting problem of one continuation: ``par(mu) = par_lo + (mu - lo) dpar`` (the groups are affine
+    in every parameter)."""
+
+    def __init__(self, model, name, lo, hi, params, epsilon):
+        self.model, self.name, self.lo, self.hi, self.epsilon = model, name, lo, hi, epsilon
+        self.params = params
+        splits = [split_parameters(model, {**params, name: v}) for v in (lo, 0.5 * (lo + hi), hi)]
+        _, alpha_sl, K, delta, ch = splits[0]
+        if any(s.delta for s in splits):
+            raise ValueError("continue_cycles needs a smooth system: play (delta > 0) is not supported "
+                             "(use limit_cycles or simulate)")
+        self.tyre = "nonlinear" if alpha_sl is not None else "linear"
+        self.friction = any(s.K > 0 for s in splits) or name == "K"
+        self.characteristic = ch
+        vecs = [parameter_vector(model, s.linear, s.alpha_sl, s.K, epsilon) for s in splits]
+        self.par_lo = vecs[0]
+        self.dpar = (vecs[2] - vecs[0]) / (hi - lo)
+        if not np.any(self.dpar):
+            raise ValueError(f"parameter {name!r} does not enter the equations of motion of {model.key!r}")
+        if not np.allclose(vecs[1], 0.5 * (vecs[0] + vecs[2]), rtol=1e-12, atol=1e-14):
+            raise ValueError(f"parameter {name!r} enters the equations non-affinely; not supported")
+        self.F, self.f, self.lin = _functions(self.tyre, ch, self.friction)
+        self.evaluations = 0
+
+    def par(self, mu):
+        return self.par_lo + (mu - self.lo) * self.dpar
+
+    def evaluate(self, z):
+        """(G, Jz (3 x 4), monodromy) at z = (psi0, alpha0, T, mu), or None where the integrator fails."""
+        self.evaluations += 1
+        try:
+            with QuietSolver():
+                xT, J = self.F(z[0], z[1], z[2], z[3] - self.lo, self.par_lo, self.dpar)
+        except RuntimeError:
+            return None
+        xT, J = np.array(xT).ravel(), np.array(J)
+        if not (np.all(np.isfinite(xT)) and np.all(np.isfinite(J))):
+            return None
+        x0 = np.array([z[0], 0.0, z[1]])
+        q = np.concatenate([[1.0], self.par(z[3])])
+        f0, fT = (np.array(self.f(v, q)).ravel() for v in (x0, xT))
+        if f0[1] == 0:
+            return None
+        M = np.column_stack([J[:, 0], (fT - f0[2] * J[:, 1]) / f0[1], J[:, 1]])
+        G = xT - x0
+        Jz = np.column_stack([J[:, 0] - [1, 0, 0], J[:, 1] - [0, 0, 1], fT, J[:, 2]])
+        return G, Jz, M
+
+    def jacobian0(self, mu):
+        """d f / d x at x = 0 (the linearised equations, path domain)."""
+        q = np.concatenate([[1.0], self.par(mu)])
+        return np.array(self.lin(np.zeros(3), q))
+
+
+def _correct(sh, zp, S, tau=None, fix=None):
+    """Newton corrector from zp: arclength row ``tau . (z - zp)/S = 0`` or ``z[fix[0]] = fix[1]``.
+
+    Returns (z, Jz, monodromy, iterations) or None."""
+    z = np.array(zp, float)
+    for it in range(1, MAX_NEWTON + 1):
+        r = sh.evaluate(z)
+        if r is None:
+            return None
+        G, Jz, M = r
+        if fix is None:
+            row, rr = tau / S, float(tau @ ((z - zp) / S))
+        else:
+            row = np.zeros(4)
+            row[fix[0]] = 1.0
+            rr = z[fix[0]] - fix[1]
+        A = np.vstack([Jz, row])
+        try:
+            dz = np.linalg.solve(A, -np.concatenate([G, [rr]]))
+        except np.linalg.LinAlgError:
+            return None
+        if not np.all(np.isfinite(dz)):
+            return None
+        z = z + dz
+        if z[2] <= 0 or np.max(np.abs(dz / S)) > 10:
+            return None
+        if np.max(np.abs(G)) < _TOL_G and np.max(np.abs(dz / S)) < _TOL_STEP:
+            return z, Jz, M, it      # the last step is below the tolerance: Jacobian and monodromy of z - dz
+    return None
+
+
+def _tangent(Jz, S, orientation):
+    """Unit tangent in scaled variables (null vector of Jz S) with ``sign det [Jz S; t] = orientation`` (a sign
+    kept through folds; 0: unoriented)."""
+    Js = Jz * S
+    _, _, vt = np.linalg.svd(Js)
+    t = vt[-1]
+    if orientation and np.linalg.det(np.vstack([Js, t])) * orientation < 0:
+        t = -t
+    return t
+
+
+def _orientation(Jz, S, t):
+    """The sign of ``det [Jz S; t]``."""
+    return float(np.sign(np.linalg.det(np.vstack([Jz * S, t]))))
+
+
+def _hopf_points(sh, n=81):
+    """Parameter values in [lo, hi] where a complex pair of the linearisation crosses the imaginary axis,
+    with the frequency and the eigenvectors there."""
+    def g(mu):
+        ev = np.linalg.eigvals(sh.jacobian0(float(mu)))
+        cx = ev[np.abs(ev.imag) > 1e-12]
+        return float(np.max(cx.real)) if len(cx) else math.nan
+    mus = np.linspace(sh.lo, sh.hi, n)
+    vals = np.array([g(m) for m in mus])
+    out = []
+    for i in np.nonzero(np.isfinite(vals[:-1]) & np.isfinite(vals[1:]) & (np.sign(vals[:-1]) * np.sign(vals[1:]) < 0))[0]:
+        mu = float(illinois(lambda x: np.array([g(v) for v in x]), mus[i:i + 1], mus[i + 1:i + 2], vals[i:i + 1],
+                            vals[i + 1:i + 2], iters=MAX_REFINE, rtol=1e-14)[0])
+        ev, vec = np.linalg.eig(sh.jacobian0(mu))
+        j = int(np.argmax(np.where(ev.imag > 1e-12, -np.abs(ev.real), -np.inf)))
+        v = vec[:, j] / vec[0, j]
+        out.append((mu, float(ev[j].imag), v, ev, float(np.sign(vals[i + 1] - vals[i]))))
+    return out
+
+
+@dataclass
+class _Point:
+    z: np.ndarray
+    tau: np.ndarray
+    M: np.ndarray
+    kind: str = ""
+    sign: float = 0.0       # orientation of the tangent: sign det [J S; tau]
+
+
+def _mults(M):
+    return np.linalg.eigvals(M)
+
+
+def _pd_test(M):
+    return float(np.linalg.det(M + np.eye(3)))
+
+
+def _refine(sh, a, h, S, fun):
+    """Zero of ``fun(point)`` along the arc from point a (step h in scaled arclength); the refined _Point."""
+    cache = {}
+
+    def at(s):
+        s = float(s)
+        if s not in cache:
+            r = _correct(sh, a.z + s * S * a.tau, S, tau=a.tau)
+            if r is None:
+                cache[s] = None
+            else:
+                z, Jz, M, _ = r
+                cache[s] = _Point(z, _tangent(Jz, S, a.sign), M, sign=a.sign)
+        return cache[s]
+
+    def f(arr):
+        out = []
+        for s in arr:
+            p = at(s)
+            out.append(math.nan if p is None else fun(p))
+        return np.array(out)
+    f0, f1 = fun(a), f([h])[0]
+    if not (np.isfinite(f1) and f0 * f1 < 0):
+        return None
+    s = illinois(f, np.array([0.0]), np.array([h]), np.array([f0]), np.array([f1]), iters=MAX_REFINE, rtol=1e-9)[0]
+    return at(s)
+
+
+def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
+    """Continue from ``start`` (a _Point) along ``direction * start.tau``; (points, status)."""
+    pts = [_Point(start.z, direction * start.tau, start.M, sign=direction * start.sign)]
+    h = h0
+    status = f"max_steps = {max_steps} reached"
+    for _ in range(max_steps):
+        a = pts[-1]
+        r = _correct(sh, a.z + h * S * a.tau, S, tau=a.tau)
+        ok = r is not None
+        if ok:
+            z, Jz, M, its = r
+            t = _tangent(Jz, S, a.sign)
+            ok = float(t @ a.tau) > 0.9 and np.max(np.abs((z - a.z) / S)) < 2.5 * h
+        if not ok:
+            h *= 0.5
+            if h < 1e-7:
+                status = "step size underflow (corrector fails)"
+                break
+            continue
+        b = _Point(z, t, M, sign=a.sign)
+        # leaving the parameter range: the end point on the boundary
+        if not (sh.lo <= z[3] <= sh.hi):
+            bound = sh.hi if z[3] > sh.hi else sh.lo
+            f = (bound - a.z[3]) / (z[3] - a.z[3])
+            r = _correct(sh, a.z + f * (z - a.z), S, fix=(3, bound))
+            if r is not None:
+                pts.append(_Point(r[0], _tangent(r[1], S, a.sign), r[2], sign=a.sign))
+            status = f"reached {sh.name} = {bound:g}"
+            break
+        # special points between a and b
+        for kind, fun in (("fold", lambda p: p.tau[3]), ("period_doubling", lambda p: _pd_test(p.M))):
+            if fun(a) * fun(b) < 0:
+                p = _refine(sh, a, h, S, fun)
+                if p is not None and np.max(np.abs((p.z - a.z) / S)) < np.max(np.abs((b.z - a.z) / S)):
+                    p.kind = kind
+                    pts.append(p)
+        pts.append(b)
+        if abs(z[0]) < amp_min:
+            status = "returned to the trivial solution (amplitude -> 0)"
+            break
+        if sh.friction and abs(z[0]) * 2 * math.pi / z[2] < 3 * sh.epsilon:
+            status = "yaw-rate amplitude below 3 epsilon (the regularised friction law is no longer dry friction)"
+            break
+        if abs(z[0]) > math.pi / 2:
+            status = "amplitude beyond pi/2 rad"
+            break
+        if z[2] > 8 * S[2]:
+            status = "period beyond 8 x its start value (the cycle approaches equilibria: period -> infinity)"
+            break
+        h = min(h_max, h * 1.6) if its <= 3 else (h * 0.6 if its >= 6 else h)
+    return pts, status
+
+
+def _check_parameter(model, parameter):
+    if isinstance(parameter, (str, bytes)) or not hasattr(parameter, "__len__") or len(parameter) != 3:
+        raise TypeError(f"parameter must be a tuple (name, lo, hi), got {parameter!r}")
+    name, lo, hi = parameter
+    allowed = tuple(n for n in model.parameter_specs if n != "C_gyr") + NONLINEAR_PARAMETERS
+    if not isinstance(name, str) or name not in allowed:
+        raise ValueError(f"parameter name must be one of {', '.join(allowed)}, got {name!r}")
+    lo = real("parameter lo", lo, what=f"lower end of the range of {name!r}")
+    hi = real("parameter hi", hi, what=f"upper end of the range of {name!r}")
+    if not lo < hi:
+        raise ValueError(f"parameter range must satisfy lo < hi, got ({lo!r}, {hi!r})")
+    return name, lo, hi
+
+
+def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, step=0.05, max_step=0.3,
+                    **params) -> CycleBranch:
+    """Follow a branch of limit cycles through folds by pseudo-arclength continuation of shooting solutions.
+
+    See the module docstring for the method.  Starting at a Hopf point the branch begins with the Hopf point
+    itself (amplitude 0, multipliers ``exp(lambda T)`` of the linearisation); it ends where it leaves the
+    parameter range (a point exactly on the boundary), returns to the trivial solution (another Hopf point),
+    or after ``max_steps`` steps.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")``.
+    parameter : (str, float, float)
+        The continuation parameter and its range, e.g. ``("k", 0.0, 0.3)``: a linear parameter of the model
+        (not C_gyr) or ``"alpha_sl"``, ``"K"``.
+    start : None, float, PeriodicOrbit or LimitCycle
+        None: the first Hopf point of the linearised equations in the range (``ValueError`` if there is none,
+        e.g. with dry friction, whose regularised law makes the centre linearly stable).  A float: a value in
+        the range; the largest harmonic-balance cycle there, shot; on a range end the branch goes inward,
+        inside it both ways.  A cycle: its parameter value is ``start.value`` (a PeriodicOrbit from
+        :func:`~shimmy_sym.nonlinear.continue_orbits`) or ``params[name]``.
+    epsilon : float
+        Regularisation of the dry friction ``K tanh(psi'/epsilon)``, in
+        :data:`~shimmy_sym.nonlinear.simulation.EPSILON_RANGE`.  With friction a branch stops where the yaw-rate
+        amplitude ``omega psi_o`` falls below ``3 epsilon`` (there the law is a viscous damper, not dry
+        friction; with epsilon = 1e-3 the unstable branch of Fig. 6.26 folds back there, an artefact).
+    max_steps : int
+        Most steps per direction, 1 ... :data:`MAX_STEPS`.
+    step, max_step : float
+        First and largest step in scaled arclength (amplitude per 0.1 rad, period per its start value,
+        parameter per the range), 1e-4 ... 1.
+    **params
+        The other linear and non-linear parameters (``V`` required unless continued): ``alpha_sl``,
+        ``K``, ``characteristic``; ``delta`` (play) must be 0.
+
+    Returns
+    -------
+    CycleBranch
+
+    Raises
+    ------
+    TypeError, ValueError
+        Wrong types or values (naming the argument), play, no Hopf point in the range for ``start=None``,
+        the continued parameter also given in ``params`` (except with a cycle as ``start``).
+    RuntimeError
+        The first cycle could not be computed.
+    """
+    require_model(model)
+    name, lo, hi = _check_parameter(model, parameter)
+    epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+                   what="regularisation of the tanh friction law [rad per a_o]")
+    max_steps = count("max_steps", max_steps, lo=1, hi=MAX_STEPS, what="continuation steps per direction")
+    step = real("step", step, lo=1e-4, hi=1.0, what="first step in scaled arclength")
+    max_step = real("max_step", max_step, lo=step, hi=1.0, what="largest step in scaled arclength (>= step)")
+    value_given = params.pop(name, None)
+    if value_given is not None and not isinstance(start, (PeriodicOrbit, LimitCycle)):
+        raise ValueError(f"parameter {name!r} is continued over [{lo:g}, {hi:g}]; do not also pass {name}= "
+                         "(only with a cycle as start, to say where it was computed)")
+    if name == "alpha_sl" and lo <= 0:
+        raise ValueError(f"parameter range of 'alpha_sl' must be positive, got ({lo!r}, {hi!r})")
+    sh = _Shooting(model, name, lo, hi, params, epsilon)
+    hopf_all = _hopf_points(sh)
+    amp_min = 2e-4
+    hopf_pts = []
+    if start is None:
+        if not hopf_all:
+            raise ValueError(f"no Hopf point of the linearised equations for {name} in [{lo:g}, {hi:g}]"
+                             + (" (the regularised dry friction makes the centre linearly stable)" if sh.friction
+                                else "") + "; give start= (a parameter value or a cycle)")
+        mu, w, v, ev, _ = hopf_all[0]
+        T = 2 * math.pi / w
+        S = np.array([_AMPLITUDE_SCALE, _AMPLITUDE_SCALE, T, hi - lo])
+        eps = 2e-3
+        r = _correct(sh, np.array([eps, eps * v[2].real, T, mu]), S, fix=(0, eps))
+        if r is None:
+            raise RuntimeError(f"no small cycle near the Hopf point {name} = {mu:.6g}")
+        t = _tangent(r[1], S, 0)
+        t = t if t[0] > 0 else -t
+        first = _Point(r[0], t, r[2], sign=_orientation(r[1], S, t))
+        hopf_pts.append(_Point(np.array([0.0, 0.0, T, mu]), t, np.diag(np.exp(ev * T)), "hopf"))
+        directions = (1,)
+    else:
+        first, S, directions = _start_cycle(model, sh, start, value_given, lo, hi, name, params, epsilon)
+    sides = []
+    statuses = []
+    for d in directions:
+        pts, status = _run(sh, first, S, d, max_steps, step, max_step, amp_min)
+        sides.append(pts)
+        statuses.append(status)
+    if len(sides) == 2:
+        pts = sides[1][::-1][:-1] + sides[0]
+    else:
+        pts = hopf_pts + sides[0]
+    if pts[-1].kind != "hopf" and abs(pts[-1].z[0]) < amp_min and hopf_all:
+        mu_end = min(hopf_all, key=lambda hp: abs(hp[0] - pts[-1].z[3]))
+        T = 2 * math.pi / mu_end[1]
+        pts.append(_Point(np.array([0.0, 0.0, T, mu_end[0]]), pts[-1].tau, np.diag(np.exp(mu_end[3] * T)), "hopf"))
+    return _branch(sh, pts, "; ".join(statuses), params, model, epsilon)
+
+
+def _start_cycle(model, sh, start, value_given, lo, hi, name, params, epsilon):
+    """The first point, scales and directions for a start value or cycle."""
+    if isinstance(start, (PeriodicOrbit, LimitCycle)):
+        value = start.value if isinstance(start, PeriodicOrbit) and start.value is not None else value_given
+        if value is None:
+            raise ValueError(f"start cycle: give {name}= (the value at which it was computed)")
+        value = real(name, value, lo=lo, hi=hi, what=f"value of the start cycle within [{lo:g}, {hi:g}]")
+        orbit = start if isinstance(start, PeriodicOrbit) else \
+            periodic_orbit(model, guess=start, epsilon=epsilon, **{**params, name: value})
+    elif isinstance(start, (int, float)) and not isinstance(start, bool):
+        value = real("start", start, lo=lo, hi=hi, what=f"start value of {name!r} within [{lo:g}, {hi:g}]")
+        orbit = periodic_orbit(model, epsilon=epsilon, **{**params, name: value})
+    else:
+        raise TypeError(f"start must be None, a parameter value, a PeriodicOrbit or a LimitCycle, got "
+                        f"{type(start).__name__}")
+    S = np.array([_AMPLITUDE_SCALE, _AMPLITUDE_SCALE, orbit.period, hi - lo])
+    z0 = np.array([orbit.x0[0], orbit.alpha0, orbit.period, value])
+    r = _correct(sh, z0, S, fix=(3, value))
+    if r is None:
+        raise RuntimeError(f"the start cycle at {name} = {value:g} did not converge")
+    t = _tangent(r[1], S, 0)
+    if value <= lo:
+        t = t if t[3] > 0 else -t
+        directions = (1,)
+    elif value >= hi:
+        t = t if t[3] < 0 else -t
+        directions = (1,)
+    else:
+        t = t if t[3] > 0 else -t
+        directions = (1, -1)
+    return _Point(r[0], t, r[2], sign=_orientation(r[1], S, t)), S, directions
+
+
+def _branch(sh, pts, status, params, model, epsilon):
+    Z = np.array([p.z for p in pts])
+    mult = np.array([_mults(p.M) for p in pts])
+    stable = np.array([bool(np.all(np.abs(_nontrivial(m)) < 1)) for m in mult])
+    for i, p in enumerate(pts):          # a Hopf point takes the stability of the cycles next to it
+        if p.kind == "hopf":
+            stable[i] = stable[i + 1] if i + 1 < len(pts) else stable[i - 1]
+    special = {"fold": [], "period_doubling": [], "hopf": []}
+    for i, p in enumerate(pts):
+        if p.kind:
+            special[p.kind].append(CyclePoint(p.kind, float(p.z[3]), float(abs(p.z[0])), float(p.z[2]), mult[i], i))
+    return CycleBranch(name=sh.name, parameter=Z[:, 3].copy(), amplitude=np.abs(Z[:, 0]), alpha0=Z[:, 1] * np.sign(
+        np.where(Z[:, 0] == 0, 1.0, Z[:, 0])), period=Z[:, 2].copy(), multipliers=mult, stable=stable,
+        folds=special["fold"], period_doublings=special["period_doubling"], hopf=special["hopf"], status=status,
+        params=dict(params), epsilon=epsilon, model=model)
+
+
+def harmonic_balance_folds(model, parameter, n=41, **params) -> list:
+    """Folds of the harmonic-balance cycles in one parameter: ``H_2 = 0`` and ``dH_2/dpsi_o = 0``.
+
+    Where the number of cycles of :func:`~shimmy_sym.nonlinear.limit_cycles` changes by two between
+    neighbouring values of a grid, the extremum of ``H_2`` in psi_o between the merging pair is found
+    (bounded scalar minimisation in log psi_o) and its value's zero in the parameter refined (Illinois).
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")``.
+    parameter : (str, float, float)
+        Name and range.
+    n : int
+        Grid values, 3 ... 1000.
+    **params
+        The other parameters.
+
+    Returns
+    -------
+    list of (float, float)
+        (parameter value, amplitude psi_o) per fold.
+    """
+    from scipy.optimize import minimize_scalar
+    require_model(model)
+    name, lo, hi = _check_parameter(model, parameter)
+    n = count("n", n, lo=3, hi=1000, what="grid values")
+    grid = np.linspace(lo, hi, n)
+    cyc = [limit_cycles(model, **{**params, name: float(v)}) for v in grid]
+    out = []
+    for i in range(n - 1):
+        A, B = cyc[i], cyc[i + 1]
+        if abs(len(A) - len(B)) != 2:
+            continue
+        more, v_more, v_less = (A, grid[i], grid[i + 1]) if len(A) > len(B) else (B, grid[i + 1], grid[i])
+        amps = [c.psi_amplitude for c in more]
+        less = [c.psi_amplitude for c in (B if more is A else A)]
+        j = min(range(len(amps) - 1), key=lambda j: sum(min((abs(x - y) for y in less), default=0)
+                                                         for x in np.delete(amps, [j, j + 1])))
+        lo_u, hi_u = math.log(amps[j]) - 0.7, math.log(amps[j + 1]) + 0.7
+
+        def extremum(v):
+            p, asl, K, delta, ch = split_parameters(model, {**params, name: float(v)})
+            # H_2 rises through a stable cycle (dH_2/dpsi_o > 0): between a smaller stable and a larger unstable
+            # cycle H_2 > 0 (its maximum), between a smaller unstable and a larger stable one H_2 < 0 (its
+            # minimum); the extremum, signed to be > 0 while both exist, passes through 0 at the fold
+            sgn = 1.0 if more[j].stable else -1.0
+
+            def h(u):
+                val = harmonic_balance_H2(model, p, asl, K, delta, ch, np.array([math.exp(u)]))[0][0]
+                return -sgn * val if np.isfinite(val) else 1e300
+            res = minimize_scalar(h, bounds=(lo_u, hi_u), method="bounded", options={"xatol": 1e-10, "maxiter": 200})
+            return -res.fun, math.exp(res.x)
+
+        f = np.vectorize(lambda v: extremum(v)[0])
+        fa, fb = f(v_more), f(v_less)
+        if not fa * fb < 0:
+            continue
+        v = float(illinois(lambda x: f(x), np.array([v_more]), np.array([v_less]), np.array([fa]), np.array([fb]),
+                           iters=MAX_REFINE, rtol=1e-12)[0])
+        out.append((v, extremum(v)[1]))
+    return out
