@@ -118,6 +118,8 @@ class CycleBranch:
         The other parameters passed.
     epsilon : float
         Friction regularisation used.
+    model : Model
+        The model (for :meth:`orbit`).
     """
 
     name: str
