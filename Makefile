@@ -46,6 +46,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_orders.py
 	$(PY) benchmarks/bench_delay.py
 	$(PY) benchmarks/bench_nonlinear.py
+	$(PY) benchmarks/bench_cycles.py
 	$(PY) benchmarks/bench_sweep.py
 
 ## make clean-cache: delete the compilation cache ($$SHIMMY_SYM_CACHE, else $$XDG_CACHE_HOME/shimmy_sym, else ~/.cache/shimmy_sym)

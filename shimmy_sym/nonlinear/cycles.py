@@ -43,24 +43,28 @@ from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
 __all__ = ["CycleBranch", "CyclePoint", "continue_cycles", "harmonic_balance_folds", "MAX_STEPS", "MAX_NEWTON",
-           "MAX_REFINE", "NONLINEAR_PARAMETERS",
-           "ABSTOL", "RELTOL"]
+           "MAX_REFINE", "MAX_CHORD", "NONLINEAR_PARAMETERS",
+           "RTOL", "RTOL_RANGE"]
 
 #: most continuation steps of one branch direction
 MAX_STEPS = 2000
 #: most Newton iterations of one corrector
 MAX_NEWTON = 12
+#: most chord iterations (previous Jacobian, no sensitivities) before a corrector falls back to Newton
+MAX_CHORD = 8
 #: most Illinois steps refining one fold, period doubling or Hopf point
 MAX_REFINE = 40
 #: parameters of the non-linear elements that may be continued (besides the linear model's)
 NONLINEAR_PARAMETERS = ("alpha_sl", "K")
 
-#: CVODES tolerances of the shooting (absolute, relative)
-ABSTOL, RELTOL = 1e-10, 1e-9
+#: default relative CVODES tolerance of the shooting (absolute: a tenth of it)
+RTOL = 1e-11
+#: allowed relative tolerances
+RTOL_RANGE = (1e-13, 1e-5)
 _AMPLITUDE_SCALE = 0.1          # rad: the yaw amplitudes of Sec. 6.5 are O(0.01 - 0.3)
-_TOL_G = 1e-6                   # shooting residual (max norm) of a converged point (integrator: 1e-10, 1e-9;
-                                # its error grows with the period to ~3e-7 at T = 270)
-_TOL_STEP = 1e-6                # last Newton step (scaled, max norm) of a converged point
+_TOL_G = 1e-5                   # shooting residual (max norm) of a converged point per unit yaw amplitude
+                                # (at rtol 1e-9 the integrator's error grows with the period to ~3e-7 at T = 270)
+_TOL_STEP = 1e-6                # last Newton step (scaled, max norm) of a converged point at psi_o >= 0.1 rad
 
 
 @dataclass(frozen=True)
@@ -268,7 +272,7 @@ def _nontrivial(mult):
 
 
 @functools.lru_cache(maxsize=None)
-def _functions(tyre_model: str, ch: str, friction: bool):
+def _functions(tyre_model: str, ch: str, friction: bool, rtol: float):
     """(flow + its sensitivities to psi(0), alpha'(0), mu; right-hand side; linearisation at x = 0) as casadi
     Functions, built once per structure.
 
@@ -278,7 +282,7 @@ def _functions(tyre_model: str, ch: str, friction: bool):
     law is (BDF, Newton).
     """
     x, q, rhs = ode(tyre_model, ch, friction)
-    opts = {"abstol": ABSTOL, "reltol": RELTOL, "max_num_steps": 50000, "show_eval_warnings": False,
+    opts = {"abstol": 0.1 * rtol, "reltol": rtol, "max_num_steps": 50000, "show_eval_warnings": False,
             "verbose": False, "print_stats": False, "disable_internal_warnings": True}
     if not friction:
         opts.update(linear_multistep_method="adams", nonlinear_solver_iteration="functional")
@@ -289,16 +293,17 @@ def _functions(tyre_model: str, ch: str, friction: bool):
     dpar = ca.MX.sym("dpar", n)
     xT = flow(x0=ca.vertcat(a, 0, b), p=ca.vertcat(T, par0 + mu * dpar))["xf"]
     F = ca.Function("cycle_shoot", [a, b, T, mu, par0, dpar], [xT, ca.jacobian(xT, ca.vertcat(a, b, mu))])
+    P = ca.Function("cycle_flow", [a, b, T, mu, par0, dpar], [xT])
     f = ca.Function("cycle_rhs", [x, q], [rhs])
     lin = ca.Function("cycle_lin", [x, q], [ca.jacobian(rhs, x)])
-    return F, f, lin
+    return F, P, f, lin
 
 
 class _Shooting:
     """The shooting problem of one continuation: ``par(mu) = par_lo + (mu - lo) dpar`` (the groups are affine
     in every parameter)."""
 
-    def __init__(self, model, name, lo, hi, params, epsilon):
+    def __init__(self, model, name, lo, hi, params, epsilon, rtol=RTOL):
         self.model, self.name, self.lo, self.hi, self.epsilon = model, name, lo, hi, epsilon
         self.params = params
         splits = [split_parameters(model, {**params, name: v}) for v in (lo, 0.5 * (lo + hi), hi)]
@@ -316,8 +321,19 @@ class _Shooting:
             raise ValueError(f"parameter {name!r} does not enter the equations of motion of {model.key!r}")
         if not np.allclose(vecs[1], 0.5 * (vecs[0] + vecs[2]), rtol=1e-12, atol=1e-14):
             raise ValueError(f"parameter {name!r} enters the equations non-affinely; not supported")
-        self.F, self.f, self.lin = _functions(self.tyre, ch, self.friction)
+        self.F, self.P, self.f, self.lin = _functions(self.tyre, ch, self.friction, rtol)
         self.evaluations = 0
+        self.flows = 0
+
+    def residual(self, z):
+        """G = Phi(x0, T) - x0 only (no sensitivities, ~1/5 of :meth:`evaluate`), or None."""
+        self.flows += 1
+        try:
+            with QuietSolver():
+                xT = np.array(self.P(z[0], z[1], z[2], z[3] - self.lo, self.par_lo, self.dpar)).ravel()
+        except RuntimeError:
+            return None
+        return xT - np.array([z[0], 0.0, z[1]]) if np.all(np.isfinite(xT)) else None
 
     def par(self, mu):
         return self.par_lo + (mu - self.lo) * self.dpar
@@ -349,11 +365,54 @@ class _Shooting:
         return np.array(self.lin(np.zeros(3), q))
 
 
-def _correct(sh, zp, S, tau=None, fix=None):
-    """Newton corrector from zp: arclength row ``tau . (z - zp)/S = 0`` or ``z[fix[0]] = fix[1]``.
+def _tol(z):
+    """Residual tolerance: relative to the yaw amplitude (near a Hopf point the amplitude is sensitive)."""
+    return _TOL_G * max(abs(z[0]), 1e-4)
+
+
+def _tol_step(z):
+    """Newton-step tolerance (scaled): relative to the yaw amplitude below 0.1 rad."""
+    return _TOL_STEP * min(1.0, max(abs(z[0]) / _AMPLITUDE_SCALE, 1e-3))
+
+
+def _chord(sh, zp, S, tau, J0):
+    """Chord iterations (the Jacobian J0 of the previous point, residuals without sensitivities) from zp on the
+    arclength row; the converged z or None."""
+    A = np.vstack([J0, tau / S])
+    try:
+        lu = np.linalg.inv(A)
+    except np.linalg.LinAlgError:
+        return None
+    z = np.array(zp, float)
+    prev = math.inf
+    for _ in range(MAX_CHORD):
+        G = sh.residual(z)
+        if G is None:
+            return None
+        dz = -lu @ np.concatenate([G, [float(tau @ ((z - zp) / S))]])
+        size = float(np.max(np.abs(dz / S)))
+        if not np.isfinite(size) or size > 0.5 * prev:      # not contracting: leave it to Newton
+            return None
+        z = z + dz
+        prev = size
+        if np.max(np.abs(G)) < _tol(z) and size < _tol_step(z):
+            return z
+    return None
+
+
+def _correct(sh, zp, S, tau=None, fix=None, J0=None):
+    """Corrector from zp: arclength row ``tau . (z - zp)/S = 0`` or ``z[fix[0]] = fix[1]``; with ``J0`` (the
+    previous point's Jacobian) chord iterations first, then one evaluation with sensitivities at the result.
 
     Returns (z, Jz, monodromy, iterations) or None."""
     z = np.array(zp, float)
+    if J0 is not None and fix is None:
+        zc = _chord(sh, zp, S, tau, J0)
+        if zc is not None:
+            r = sh.evaluate(zc)
+            if r is not None and np.max(np.abs(r[0])) < _tol(zc):
+                return zc, r[1], r[2], 1
+        # chord failed: full Newton from the predictor
     for it in range(1, MAX_NEWTON + 1):
         r = sh.evaluate(z)
         if r is None:
@@ -375,7 +434,7 @@ def _correct(sh, zp, S, tau=None, fix=None):
         z = z + dz
         if z[2] <= 0 or np.max(np.abs(dz / S)) > 10:
             return None
-        if np.max(np.abs(G)) < _TOL_G and np.max(np.abs(dz / S)) < _TOL_STEP:
+        if np.max(np.abs(G)) < _tol(z) and np.max(np.abs(dz / S)) < _tol_step(z):
             return z, Jz, M, it      # the last step is below the tolerance: Jacobian and monodromy of z - dz
     return None
 
@@ -423,6 +482,7 @@ class _Point:
     M: np.ndarray
     kind: str = ""
     sign: float = 0.0       # orientation of the tangent: sign det [J S; tau]
+    J: Optional[np.ndarray] = None
 
 
 def _mults(M):
@@ -440,7 +500,7 @@ def _refine(sh, a, h, S, fun):
     def at(s):
         s = float(s)
         if s not in cache:
-            r = _correct(sh, a.z + s * S * a.tau, S, tau=a.tau)
+            r = _correct(sh, a.z + s * S * a.tau, S, tau=a.tau, J0=a.J)
             if r is None:
                 cache[s] = None
             else:
@@ -463,12 +523,12 @@ def _refine(sh, a, h, S, fun):
 
 def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
     """Continue from ``start`` (a _Point) along ``direction * start.tau``; (points, status)."""
-    pts = [_Point(start.z, direction * start.tau, start.M, sign=direction * start.sign)]
+    pts = [_Point(start.z, direction * start.tau, start.M, sign=direction * start.sign, J=start.J)]
     h = h0
     status = f"max_steps = {max_steps} reached"
     for _ in range(max_steps):
         a = pts[-1]
-        r = _correct(sh, a.z + h * S * a.tau, S, tau=a.tau)
+        r = _correct(sh, a.z + h * S * a.tau, S, tau=a.tau, J0=a.J)
         ok = r is not None
         if ok:
             z, Jz, M, its = r
@@ -480,7 +540,7 @@ def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
                 status = "step size underflow (corrector fails)"
                 break
             continue
-        b = _Point(z, t, M, sign=a.sign)
+        b = _Point(z, t, M, sign=a.sign, J=Jz)
         # leaving the parameter range: the end point on the boundary
         if not (sh.lo <= z[3] <= sh.hi):
             bound = sh.hi if z[3] > sh.hi else sh.lo
@@ -529,7 +589,7 @@ def _check_parameter(model, parameter):
 
 
 def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, step=0.05, max_step=0.3,
-                    **params) -> CycleBranch:
+                    rtol=RTOL, **params) -> CycleBranch:
     """Follow a branch of limit cycles through folds by pseudo-arclength continuation of shooting solutions.
 
     See the module docstring for the method.  Starting at a Hopf point the branch begins with the Hopf point
@@ -560,6 +620,11 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     step, max_step : float
         First and largest step in scaled arclength (amplitude per 0.1 rad, period per its start value,
         parameter per the range), 1e-4 ... 1.
+    rtol : float
+        Relative tolerance of the integrator (absolute: rtol/10), in :data:`RTOL_RANGE`.  The default 1e-11
+        (periodic_orbit's) gives amplitudes to ~1e-5 relative next to a Hopf point (psi_o = 0.002, where the
+        amplitude is ill-conditioned) and ~1e-6 elsewhere; 1e-9 to 1e-4 and 2e-6 in about the same time
+        (benchmarks/bench_cycles.py).
     **params
         The other linear and non-linear parameters (``V`` required unless continued): ``alpha_sl``,
         ``K``, ``characteristic``; ``delta`` (play) must be 0.
@@ -583,13 +648,14 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     max_steps = count("max_steps", max_steps, lo=1, hi=MAX_STEPS, what="continuation steps per direction")
     step = real("step", step, lo=1e-4, hi=1.0, what="first step in scaled arclength")
     max_step = real("max_step", max_step, lo=step, hi=1.0, what="largest step in scaled arclength (>= step)")
+    rtol = real("rtol", rtol, lo=RTOL_RANGE[0], hi=RTOL_RANGE[1], what="relative integrator tolerance")
     value_given = params.pop(name, None)
     if value_given is not None and not isinstance(start, (PeriodicOrbit, LimitCycle)):
         raise ValueError(f"parameter {name!r} is continued over [{lo:g}, {hi:g}]; do not also pass {name}= "
                          "(only with a cycle as start, to say where it was computed)")
     if name == "alpha_sl" and lo <= 0:
         raise ValueError(f"parameter range of 'alpha_sl' must be positive, got ({lo!r}, {hi!r})")
-    sh = _Shooting(model, name, lo, hi, params, epsilon)
+    sh = _Shooting(model, name, lo, hi, params, epsilon, rtol)
     hopf_all = _hopf_points(sh)
     amp_min = 2e-4
     hopf_pts = []
@@ -607,7 +673,7 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
             raise RuntimeError(f"no small cycle near the Hopf point {name} = {mu:.6g}")
         t = _tangent(r[1], S, 0)
         t = t if t[0] > 0 else -t
-        first = _Point(r[0], t, r[2], sign=_orientation(r[1], S, t))
+        first = _Point(r[0], t, r[2], sign=_orientation(r[1], S, t), J=r[1])
         hopf_pts.append(_Point(np.array([0.0, 0.0, T, mu]), t, np.diag(np.exp(ev * T)), "hopf"))
         directions = (1,)
     else:
@@ -659,7 +725,7 @@ def _start_cycle(model, sh, start, value_given, lo, hi, name, params, epsilon):
     else:
         t = t if t[3] > 0 else -t
         directions = (1, -1)
-    return _Point(r[0], t, r[2], sign=_orientation(r[1], S, t)), S, directions
+    return _Point(r[0], t, r[2], sign=_orientation(r[1], S, t), J=r[1]), S, directions
 
 
 def _branch(sh, pts, status, params, model, epsilon):
