@@ -15,6 +15,7 @@ Examples
     shimmy limit-cycles yaw_lateral --set V=6 c_y=4 beta=0.2 alpha_sl=0.3
     shimmy energy yaw_lateral --set V=6 c_y=4 beta=0.2
     shimmy energy --circle von_schlippe --wavelength 6 12 60
+    shimmy cycles trailing_wheel --continue k=0.02:0.32 --set V=6.66 alpha_sl=0.3 --plot branch.png
 """
 from __future__ import annotations
 
@@ -177,7 +178,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 #: suffixes of the ``-o`` files each subcommand writes (images: every format matplotlib can save)
-_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",)}
+_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": (".csv", ".json")}
 
 
 def _output_suffixes(command: str) -> tuple:
@@ -299,7 +300,8 @@ def _wrote(args, path: Path) -> None:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate, sweep)."""
+    """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate, cycles,
+    sweep)."""
     fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
         prog="shimmy", formatter_class=fmt,
@@ -432,6 +434,25 @@ def build_parser() -> argparse.ArgumentParser:
                      help="image of psi(s) and the phase portrait (.png, .svg, .pdf); without it a summary is printed")
     sim.add_argument("--json", action="store_true", help="print JSON {s, psi, alpha, amplitude} (every 10th sample)")
     sim.add_argument("--quiet", action="store_true", help="no messages")
+    cyc = sub.add_parser("cycles", help="a branch of limit cycles of the non-linear trailing wheel by pseudo-arclength "
+                         "continuation (shooting) through folds, with Floquet multipliers", formatter_class=fmt)
+    cyc.add_argument("model", metavar="MODEL", help="trailing_wheel (third order, (6.11))")
+    cyc.add_argument("--tyre", default=None, help="tyre: straight_tangent (default) or single_point")
+    cyc.add_argument("--continue", dest="parameter", type=_axis, required=True, metavar="NAME=LO:HI",
+                     help="the continued parameter and its range, e.g. k=0:0.3 (a model parameter, alpha_sl or K)")
+    cyc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    cyc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
+    cyc.add_argument("--start", type=_finite, default=None, metavar="VALUE",
+                     help="start at this value of the continued parameter (largest harmonic-balance cycle there); "
+                          "default: the Hopf point of the linearised equations in the range")
+    cyc.add_argument("--epsilon", type=_finite, default=1e-4,
+                     help="dry friction regularisation K tanh(psi'/epsilon) (default 1e-4)")
+    cyc.add_argument("--max-steps", type=int, default=400, help="most continuation steps per direction (default 400)")
+    cyc.add_argument("-o", "--output", default=None, metavar="FILE",
+                     help="the branch as .csv (one row per point) or .json (arrays, multipliers, folds)")
+    cyc.add_argument("--plot", default=None, metavar="FILE", help="image of amplitude vs the parameter (.png, .svg, .pdf)")
+    cyc.add_argument("--json", action="store_true", help="print the branch as JSON")
+    cyc.add_argument("--quiet", action="store_true", help="no messages")
     add_sweep_parser(sub)               # shimmy sweep: design-space sweeps (shimmy_sym.sweep_cli)
     return parser
 
@@ -961,10 +982,73 @@ def _nonlinear(args) -> int:
     return 0
 
 
+def _cycles(args, output) -> int:
+    """``shimmy cycles``: continue_cycles, a table / CSV / JSON and an optional plot."""
+    from shimmy_sym.nonlinear import continue_cycles
+    if args.model != "trailing_wheel":
+        raise ValueError(f"cycles takes trailing_wheel (the third-order non-linear wheel of Sec. 6.5), got {args.model!r}")
+    plot = None
+    if args.plot is not None:
+        try:
+            plot = _check_output(argparse.Namespace(command="cycles-plot", output=args.plot, model=args.model))
+        except ValueError as exc:
+            raise ValueError(str(exc).replace("-o ", "--plot ", 1).replace("cycles-plot writes", "--plot writes")) \
+                from None
+        if output is not None and _same_file(plot, output):
+            raise ValueError(f"--plot {args.plot}: the same file as -o")
+    m = model(args.model, args.tyre)
+    fixed = _single_values(_numeric(_fixed(args.set), "--set"), "one branch at a time")
+    name, lo, hi = args.parameter
+    branch = continue_cycles(m, (name, lo, hi), start=args.start, epsilon=args.epsilon, max_steps=args.max_steps,
+                             characteristic=args.characteristic, **fixed)
+    rows = branch.rows()
+    if output is not None and output.suffix.lower() == ".csv":
+        import csv
+        with _atomic(output) as tmp:
+            with open(tmp, "w", newline="") as fh:
+                w = csv.DictWriter(fh, fieldnames=list(rows[0]))
+                w.writeheader()
+                w.writerows(rows)
+        _wrote(args, output)
+    elif output is not None:
+        _write_text(output, json.dumps(branch.to_dict()) + "\n")
+        _wrote(args, output)
+    if plot is not None:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        ax = branch.plot()
+        ax.legend(fontsize=7)
+        ax.set_title(f"{m.key}: {', '.join(f'{k}={v:g}' for k, v in fixed.items())}", fontsize=9)
+        try:
+            _save_figure(ax.figure, plot, dpi=120, bbox_inches="tight")
+        finally:
+            plt.close(ax.figure)
+        _wrote(args, plot)
+    if args.json:
+        _emit(json.dumps(branch.to_dict()))
+    elif not args.quiet or (output is None and plot is None):
+        lines = [f"{len(branch)} points, {name} in [{branch.parameter.min():.5g}, {branch.parameter.max():.5g}]; "
+                 f"{branch.status}"]
+        for kind, pts in (("Hopf point", branch.hopf), ("fold", branch.folds), ("period doubling",
+                                                                                  branch.period_doublings)):
+            for p in pts:
+                lines.append(f"  {kind}: {name} = {p.parameter:.6g}, psi_o = {p.amplitude:.5g} rad, T = {p.period:.5g}")
+        if output is None and plot is None:
+            lines.append(f"{name:>10} {'psi_o':>10} {'T':>10} {'omega_s':>9} {'|m|max':>9}  stable")
+            for r in rows:
+                lines.append(f"{r[name]:10.5g} {r['amplitude']:10.5g} {r['period']:10.5g} {r['omega']:9.5g} "
+                             f"{r['multiplier']:9.4g}  {'yes' if r['stable'] else 'no'}")
+        _emit("\n".join(lines))
+    return 0
+
+
 def _run(args) -> int:
     if args.command == "sweep":            # checks its own output path before computing
         return args.command_function(args)
     output = _check_output(args)           # before anything is computed
+    if args.command == "cycles":
+        return _cycles(args, output)
     if args.command == "energy":
         return _energy(args)
     if args.command in ("limit-cycles", "simulate"):
@@ -1077,8 +1161,8 @@ def main(argv=None) -> int:
     except (ValueError, TypeError) as exc:   # bad input (values, files, models): usage error
         _settle_stdout()
         parser.exit(2, f"shimmy: error: {_one_line(exc)}\n")
-    except OSError as exc:               # the run failed: writing a file or stdout, missing generated files
-        _settle_stdout()
+    except (OSError, RuntimeError) as exc:   # the run failed: writing a file or stdout, missing generated files,
+        _settle_stdout()                        # a computation that did not converge
         parser.exit(1, f"shimmy: error: {_one_line(exc)}\n")
     except KeyboardInterrupt:
         _settle_stdout()

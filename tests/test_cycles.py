@@ -164,3 +164,38 @@ def test_bad_input_names_the_argument(kwargs, match):
 def test_bad_start_type():
     with pytest.raises(TypeError, match="start"):
         nl.continue_cycles(TW, ("k", 0.0, 0.3), start="hopf", alpha_sl=ALPHA_SL, **FIG_6_26)
+
+
+CLI = ["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "alpha_sl=0.3", "--max-steps", "3"]
+
+
+def test_cli_table_csv_and_json(tmp_path, capsys):
+    import csv
+    import json
+
+    from shimmy_sym.cli import main
+    assert main(CLI) == 0
+    out = capsys.readouterr().out
+    assert "Hopf point: k = 0.27544" in out and "stable" in out
+    f = tmp_path / "b.csv"
+    assert main(CLI + ["-o", str(f), "--quiet"]) == 0
+    rows = list(csv.DictReader(open(f)))
+    assert len(rows) == 5 and float(rows[0]["amplitude"]) == 0.0 and float(rows[1]["amplitude"]) == pytest.approx(2e-3)
+    assert main(CLI + ["--json"]) == 0
+    d = json.loads(capsys.readouterr().out)
+    assert d["name"] == "k" and len(d["parameter"]) == 5
+
+
+@pytest.mark.parametrize("extra, message", [
+    (["K=0.001"], "no Hopf point"),              # (appended to --set's list below)
+    (["--plot", "x.txt"], "--plot x.txt: --plot writes"),
+    (["-o", "x.png"], "cycles writes .csv, .json files"),
+    (["--start", "0.5"], "start"),
+])
+def test_cli_errors_are_one_line(extra, message, capsys):
+    from shimmy_sym.cli import main
+    argv = CLI[:7] + extra + CLI[7:] if extra[0].startswith("K=") else CLI + extra
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    err = capsys.readouterr().err
+    assert exc.value.code == 2 and message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
