@@ -103,7 +103,7 @@ def fig_6_25():
 @figure("6.26")
 def fig_6_26():
     plt = pyplot()
-    from shimmy_sym.nonlinear.periodic import continue_orbits
+    from shimmy_sym.nonlinear import continue_cycles, harmonic_balance_folds
     m = model("trailing_wheel")
     kc = _k_crit(m, 6.66, 0.0)
     ks = np.linspace(0.02, 0.32, 31)
@@ -113,34 +113,47 @@ def fig_6_26():
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
-        join_branches(ax, rows, "0.3", grid=ks)
-        for stable, style in ((True, "o"), (False, "x")):
-            sel = rows[:, 2] == stable if len(rows) else []
-            if len(rows):
-                ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else "C3", ms=3,
-                        label=f"harmonic balance, {'stable' if stable else 'unstable'}")
+        if extra.get("delta"):
+            # play: not continued (continue_cycles needs a smooth system); harmonic balance sampled and joined
+            join_branches(ax, rows, "0.3", grid=ks)
+            for stable, style in ((True, "o"), (False, "x")):
+                sel = rows[:, 2] == stable if len(rows) else []
+                if len(rows):
+                    ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else "C3", ms=3,
+                            label=f"harmonic balance, {'stable' if stable else 'unstable'}")
+        else:
+            join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
+            ax.plot([], [], color="0.65", lw=0.7, label="harmonic balance (31 levels)")
+            branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, **BASE, **extra)
+            branch.plot(ax, color="C1", label="continuation")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
+        ax.set_ylabel("")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
             ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
         if not extra.get("K"):
-            orbs = continue_orbits(m, "k", np.linspace(kc - 0.005, 0.03, 20), **BASE, **extra)
-            ax.plot([o["value"] for o in orbs], [o["psi_amplitude"] for o in orbs], "-", color="C1", lw=1,
-                    label="continuation (shooting)")
             sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
                        if any(abs(r[0] - k) < 1e-9 for r in rows)]
             small = [r for r in rows if r[0] > kc - 0.02]
+            hopf = branch.hopf[0].parameter if branch.hopf else float("nan")
             checks.append(quote("non-linear tyre: limit amplitude -> 0 at the linear boundary", f"k_crit = {kc:.4f} "
-                                "(linear analysis)", f"largest k with a cycle {rows[:, 0].max():.3f}, its amplitude "
-                                f"{min(r[1] for r in small):.2e}" if small else "none", len(small) > 0 and rows[:, 0].max() < kc))
+                                "(linear analysis)", f"continuation starts at its Hopf point k = {hopf:.4f}, stable; "
+                                f"harmonic balance: largest k with a cycle {rows[:, 0].max():.3f}, its amplitude "
+                                f"{min(r[1] for r in small):.2e}" if small else "none",
+                                len(small) > 0 and rows[:, 0].max() < kc and abs(hopf - kc) < 1e-6 and
+                                bool(branch.stable[1])))
             checks.append(quote("harmonic balance vs simulation, k >= 0.15 (weakly non-linear)", "within a few percent",
                                 "max " + f"{max(sim_err):.3f}" if sim_err else "n/a", bool(sim_err) and max(sim_err) < 0.05))
-            cont_err = max(abs(o["psi_amplitude"] - nl_amp) / o["psi_amplitude"] for o, nl_amp in
-                           ((o, limit_cycles(m, k=o["value"], **BASE, **extra)[0]["psi_amplitude"]) for o in orbs[::5]))
+            diff = [(k, (a - limit_cycles(m, k=float(k), **BASE, **extra)[0]["psi_amplitude"]) / a)
+                    for k, a in zip(branch.parameter[1::4], branch.amplitude[1::4])]
+            at_015 = min(diff, key=lambda d: abs(d[0] - 0.15))
             checks.append(quote("continuation vs harmonic balance", "stated difference",
-                                f"max relative difference {cont_err:.3f} (grows as the damping falls)", cont_err < 0.2))
+                                f"relative difference {min(d[1] for d in diff):.4f} near the Hopf point, {at_015[1]:.3f} at "
+                                f"k = {at_015[0]:.3f}, {diff[-1][1]:.3f} at k = {diff[-1][0]:.3f} (the branch ends at "
+                                f"k = {branch.parameter[-1]:.4f}: the period grows without bound)",
+                                max(abs(d[1]) for d in diff) < 0.35))
         elif not extra.get("delta"):
             centre = []
             for k in ks:
@@ -149,20 +162,31 @@ def fig_6_26():
                                 f"H_2 > 0 at psi_o = 1e-4 for all {len(ks)} damping levels: {min(centre) > 0}; "
                                 f"unstable branch present: {bool(np.any(rows[:, 2] == 0))}",
                                 min(centre) > 0 and bool(np.any(rows[:, 2] == 0))))
+            hb_fold = harmonic_balance_folds(m, ("k", 0.1, 0.2), n=11, **BASE, **extra)
+            fold = branch.folds[0] if branch.folds else None
+            checks.append(quote("dry friction: stable and unstable cycle meet in a fold (the 'nose')",
+                                "harmonic balance fold (dH_2/dpsi_o = 0), stated difference",
+                                (f"continuation fold k = {fold.parameter:.4f}, psi_o = {fold.amplitude:.4f}; harmonic "
+                                 f"balance k = {hb_fold[0][0]:.4f}, psi_o = {hb_fold[0][1]:.4f}") if fold and hb_fold
+                                else "no fold", bool(fold and hb_fold) and abs(fold.parameter - hb_fold[0][0]) < 0.02 *
+                                hb_fold[0][0] and not branch.stable[-1]))
         else:
             n3 = max((int(np.sum(rows[:, 0] == k)) for k in ks), default=0)
             checks.append(quote("play: up to three limit cycles", "small stable, unstable, large stable (case 2)",
                                 f"max {n3} cycles at one damping level", n3 == 3))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
-    axs[0].legend(fontsize=7)
+    for ax in axs:
+        ax.legend(fontsize=6)
     fig.suptitle(r"Fig. 6.26: limit amplitudes vs damping ($\underline{V}$ = 6.66, $\underline{\sigma}$ = 3, $\underline{e}$ = 0, "
-                 r"$\underline{\kappa}^*$ = 0; dotted: linear $\underline{k}_{crit}$)",
-                 fontsize=9)
+                 r"$\underline{\kappa}^*$ = 0; dotted: linear $\underline{k}_{crit}$; continued branches: solid stable, "
+                 "dashed unstable, triangle: fold)", fontsize=9)
     fig.tight_layout()
     return FigureResult("6.26", "Limit amplitude vs damping",
                         "Limit amplitudes as a function of damping for increasing number of non-linear elements: "
                         "non-linear tyre, dry friction and play (V = 6.66, sigma = 3, e = 0, kappa* = 0).", fig,
                         "brush tyre alpha_sl = 0.3; K = 0.001 (middle), the same with delta = 0.002 (right); "
+                        "branches by pseudo-arclength continuation of shooting solutions (continue_cycles; friction "
+                        "K tanh(psi'/1e-4)), through the fold; play: harmonic balance only; "
                         "Fig. 6.27's K = 0.0035 leaves a stable cycle only below k = 0.03 here.",
                         "alpha_sl, K and delta are chosen.", checks)
 
@@ -170,10 +194,13 @@ def fig_6_26():
 @figure("6.27")
 def fig_6_27():
     plt = pyplot()
-    from shimmy_sym.nonlinear.periodic import periodic_orbit
+    from shimmy_sym.nonlinear import continue_cycles
     m = model("trailing_wheel")
     p = dict(**BASE, k=0.0, alpha_sl=ALPHA_SL, K=K_627)
     cyc = limit_cycles(m, **p)
+    # the branch in k from the stable cycle at k = 0 through its fold back to k = 0: the unstable (separatrix) cycle
+    branch = continue_cycles(m, ("k", 0.0, 0.06), start=0.0, **{n: v for n, v in p.items() if n != "k"})
+    at = {"stable": 0, "unstable": len(branch) - 1}
     fig = plt.figure(figsize=(12, 9))
     ax = fig.add_subplot(2, 2, 1, projection="3d")
     proj = [fig.add_subplot(2, 2, i) for i in (2, 3, 4)]
@@ -186,7 +213,7 @@ def fig_6_27():
         for pa, (i, j) in zip(proj, pairs):
             pa.plot(data[i], data[j], **kw, label=label if pa is proj[0] else None)
 
-    small = cyc[0]["psi_amplitude"]
+    small = float(branch.amplitude[at["unstable"]])
     ends = []
     for n, (psi0, col) in enumerate(((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3"))):
         tr = simulate(m, psi0, 3000, n_out=6001, **p)
@@ -194,8 +221,11 @@ def fig_6_27():
                r"start outside the tube $\rightarrow$ stable cycle" if n == 2 else None)
         draw((tr.psi, tr.dpsi, tr.alpha), color=col, lw=0.5, alpha=0.8, label=lab)
         ends.append((psi0, tr.mode[-1], tr.amplitude(0.1)))
-    for c, style, lab in zip(cyc, ("--", "-"), ("unstable limit cycle (the tube's rim)", "stable limit cycle")):
-        X = periodic_orbit(m, guess=c, epsilon=1e-3, **p)["trajectory"]
+    orbits = {}
+    for key, style, lab in (("unstable", "--", "unstable limit cycle (the tube's rim, continued)"),
+                            ("stable", "-", "stable limit cycle")):
+        orbits[key] = branch.orbit(at[key])
+        X = orbits[key].trajectory
         draw((X[0], X[1], X[2]), color="k", ls=style, lw=1.6, label=lab)
     # rest positions: alpha' = psi (the lag at rest) and |f*(psi)| <= K
     psi = np.linspace(-0.05, 0.05, 2001)
@@ -219,15 +249,23 @@ def fig_6_27():
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
               quote("start outside the tube", "the stable limit cycle is reached",
-                    f"amplitudes {ends[2][2]:.4f}, {ends[3][2]:.4f} (harmonic balance {cyc[1]['psi_amplitude']:.4f})",
+                    f"amplitudes {ends[2][2]:.4f}, {ends[3][2]:.4f} (continuation {orbits['stable'].psi_amplitude:.4f}, "
+                    f"harmonic balance {cyc[1]['psi_amplitude']:.4f})",
                     abs(ends[2][2] - ends[3][2]) < 1e-3 * ends[3][2] and ends[2][2] > 0),
+              quote("the separatrix: unstable cycle continued from the stable one through the fold",
+                    "unstable limit cycle on the tube", f"fold at k = {branch.folds[0].parameter:.4f} (psi_o = "
+                    f"{branch.folds[0].amplitude:.4f}); at k = 0 psi_o = {small:.4f}, unstable "
+                    f"(harmonic balance {cyc[0]['psi_amplitude']:.4f})" if branch.folds else "no fold",
+                    bool(branch.folds) and not branch.stable[-1] and branch.parameter[-1] == 0.0),
               quote("rest positions", "a line piece around the centre", f"|psi| <= {rest.max():.4f} rad",
                     0 < rest.max() < small)]
     return FigureResult("6.27", "Trajectories with dry friction: the separatrix tube",
                         "Solutions in the three-dimensional state space. System with non-linear tyre and dry friction "
                         "(V = 6.66, sigma = 3, e = 0, kappa* = k = delta = 0, K = 0.0035). Line piece for possible rest "
                         "positions, unstable and stable limit-cycle. Tube shaped separatrix.", fig,
-                        "brush tyre alpha_sl = 0.3; event-based stick-slip; limit cycles by shooting (tanh, eps = 1e-3).",
+                        "brush tyre alpha_sl = 0.3; event-based stick-slip; limit cycles by continuation of shooting "
+                        "solutions in k (tanh, eps = 1e-4) from the stable cycle at k = 0 through the fold to the "
+                        "unstable one.",
                         "alpha_sl chosen; initial yaw angles 0.7, 0.9, 1.2 and 2 x the unstable amplitude.", checks)
 
 
@@ -267,8 +305,10 @@ def fig_6_28():
 def fig_6_29():
     plt = pyplot()
     from shimmy_sym.stability.tracing import trace
+    from shimmy_sym.nonlinear import continue_cycles
     m = model("trailing_wheel")
     speeds = np.linspace(0.3, 20, 28)
+    branches = {}
     fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     checks = []
     for ax, e in zip(axs, (0.0, 3.0)):
@@ -279,11 +319,13 @@ def fig_6_29():
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
                 R = np.array(rows)
-                join_branches(ax, R, col, lw=0.7, grid=speeds)
-                for st, mk in ((1, "."), (0, "x")):
-                    sel = R[:, 2] == st
-                    ax.plot(R[sel, 0], R[sel, 1], mk, color=col, ms=3,
-                            label=f"$K$ = {K:g}, {'stable' if st else 'unstable'}" if e == 3.0 else None)
+                join_branches(ax, R, col, lw=0.5, grid=speeds)     # harmonic balance, thin, for comparison
+            # the continued branch: from the Hopf point (viscous); with friction (no Hopf point: the centre is
+            # linearly stable) from the largest harmonic-balance cycle at V = 0.3 (e = 0) or V = 10 (e = 3)
+            br = continue_cycles(m, ("V", 0.3, 20.0), start=None if K == 0 else (0.3 if e == 0 else 10.0), e=e, k=0.1,
+                                 kappa=0.3, alpha_sl=ALPHA_SL, K=K)
+            branches[(e, K)] = br
+            br.plot(ax, color=col, label=f"$K$ = {K:g}" if e == 3.0 else None, markers=True)
             if K == 0:
                 visc = np.array(rows) if rows else np.zeros((0, 3))
             else:
@@ -298,15 +340,25 @@ def fig_6_29():
             for dV in (1e-3, -1e-3):
                 cyc = limit_cycles(m, V=float(b + dV), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, psi_range=(1e-7, 1.0))
                 inside += [c["psi_amplitude"] for c in cyc if c["stable"]]
+        hopf = [h.parameter for h in branches[(e, 0.0)].hopf]
         checks.append(quote(f"e = {e:g}: viscous limit amplitude at the linear boundaries",
                             "shimmy arises beyond the critical speed / dies out at the higher boundary",
                             f"boundaries V = {', '.join(f'{b:.3f}' for b in bounds)}; amplitude 1e-3 inside: "
-                            + ", ".join(f"{a:.4f}" for a in inside), bool(inside) and max(inside) < 0.01))
+                            + ", ".join(f"{a:.4f}" for a in inside) + "; continued branch starts at the Hopf point V = "
+                            + ", ".join(f"{h:.3f}" for h in hopf), bool(inside) and max(inside) < 0.01 and
+                            len(hopf) == 1 and min(abs(hopf[0] - b) for b in bounds) < 1e-5))
         if len(fric):
             stable_speeds = fric[fric[:, 2] == 1, 0]
+            bv, bf = branches[(e, 0.0)], branches[(e, 0.002)]
             checks.append(quote(f"e = {e:g}: dry friction", "smaller area of self-excitation",
-                                f"stable cycles up to V = {stable_speeds.max():.2f} (viscous only: "
-                                f"{visc[visc[:, 2] == 1, 0].max():.2f})", stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max()))
+                                f"harmonic balance: stable cycles up to V = {stable_speeds.max():.2f} (viscous only: "
+                                f"{visc[visc[:, 2] == 1, 0].max():.2f}); continuation: stable V = "
+                                f"{bf.parameter[bf.stable].min():.2f} ... {bf.parameter[bf.stable].max():.2f}, folds at V = "
+                                + ", ".join(f"{f.parameter:.3f}" for f in bf.folds) + " (viscous: "
+                                f"{bv.parameter[bv.stable].min():.2f} ... {bv.parameter[bv.stable].max():.2f}; "
+                                f"{bv.status.split(' (')[0]})",
+                                stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max() and
+                                np.ptp(bf.parameter[bf.stable]) < np.ptp(bv.parameter[bv.stable])))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[1].legend(fontsize=7)
     fig.suptitle(r"Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction ($\underline{\sigma}$ = 3, cf. Fig. 6.3)",
@@ -316,7 +368,9 @@ def fig_6_29():
                         "Boundary of area of self-excitation representing the course of limit-amplitudes of steer "
                         "angle psi as function of speed for system with non-linear tyre and viscous damping (left and "
                         "right) and dry friction (right) (sigma = 3, cf. Fig.6.3).", fig,
-                        "k = 0.1, kappa* = 0.3 (Fig. 6.3), e = 0 and 3, alpha_sl = 0.3, K = 0 and 0.002.",
+                        "k = 0.1, kappa* = 0.3 (Fig. 6.3), e = 0 and 3, alpha_sl = 0.3, K = 0 and 0.002; branches "
+                        "by pseudo-arclength continuation of shooting solutions through their folds (thin: harmonic "
+                        "balance at 28 speeds); friction K tanh(psi'/1e-4).",
                         "e, K, alpha_sl chosen.", checks)
 
 

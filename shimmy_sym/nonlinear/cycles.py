@@ -359,6 +359,10 @@ class _Shooting:
         Jz = np.column_stack([J[:, 0] - [1, 0, 0], J[:, 1] - [0, 0, 1], fT, J[:, 2]])
         return G, Jz, M
 
+    def speed(self, mu):
+        """V at mu: the time period (6.10) is the path period / V."""
+        return float(self.par(mu)[0])
+
     def jacobian0(self, mu):
         """d f / d x at x = 0 (the linearised equations, path domain)."""
         q = np.concatenate([[1.0], self.par(mu)])
@@ -558,6 +562,11 @@ def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
                     p.kind = kind
                     pts.append(p)
         pts.append(b)
+        back = np.max(np.abs((z - start.z) / S))
+        if len(pts) > 4 and back < h and float(t @ pts[0].tau) > 0.9:
+            pts.append(_Point(start.z, pts[0].tau, start.M, sign=a.sign, J=start.J))
+            status = CLOSED
+            break
         if abs(z[0]) < amp_min:
             status = "returned to the trivial solution (amplitude -> 0)"
             break
@@ -567,11 +576,15 @@ def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
         if abs(z[0]) > math.pi / 2:
             status = "amplitude beyond pi/2 rad"
             break
-        if z[2] > 8 * S[2]:
+        if z[2] / sh.speed(z[3]) > 8 * start.z[2] / sh.speed(start.z[3]):
             status = "period beyond 8 x its start value (the cycle approaches equilibria: period -> infinity)"
             break
         h = min(h_max, h * 1.6) if its <= 3 else (h * 0.6 if its >= 6 else h)
     return pts, status
+
+
+#: the status of a branch that returned to its start (a closed curve, an isola of cycles)
+CLOSED = "closed branch (returned to its start: an isola of cycles)"
 
 
 def _check_parameter(model, parameter):
@@ -595,7 +608,7 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     See the module docstring for the method.  Starting at a Hopf point the branch begins with the Hopf point
     itself (amplitude 0, multipliers ``exp(lambda T)`` of the linearisation); it ends where it leaves the
     parameter range (a point exactly on the boundary), returns to the trivial solution (another Hopf point),
-    or after ``max_steps`` steps.
+    returns to its start (a closed branch, an isola: ``status`` says so), or after ``max_steps`` steps.
 
     Parameters
     ----------
@@ -684,6 +697,8 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
         pts, status = _run(sh, first, S, d, max_steps, step, max_step, amp_min)
         sides.append(pts)
         statuses.append(status)
+        if status == CLOSED:
+            break
     if len(sides) == 2:
         pts = sides[1][::-1][:-1] + sides[0]
     else:
