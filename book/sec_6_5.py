@@ -360,6 +360,7 @@ def fig_6_29():
                                 stable_speeds.max() <= visc[visc[:, 2] == 1, 0].max() and
                                 np.ptp(bf.parameter[bf.stable]) < np.ptp(bv.parameter[bv.stable])))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
+    axs[1].plot([], [], color="0.3", lw=0.5, label="harmonic balance (thin)")
     axs[1].legend(fontsize=7)
     fig.suptitle(r"Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction ($\underline{\sigma}$ = 3, cf. Fig. 6.3)",
                  fontsize=9)

@@ -15,11 +15,11 @@ from shimmy_sym.numeric import DelayModel, LinearModel, Model, model, models, pa
 from shimmy_sym.stability.tracing import Boundary, trace, unstable_count
 from shimmy_sym.energy import mode_phasors, zero_energy_circle
 from shimmy_sym.units import Parameters, load_parameters
-from shimmy_sym.nonlinear import CycleBranch, continue_cycles, limit_cycles, simulate
+from shimmy_sym.nonlinear import CycleBranch, continue_cycles, cycle_folds, limit_cycles, simulate
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
-           "Parameters", "load_parameters", "limit_cycles", "simulate", "continue_cycles", "CycleBranch",
+           "Parameters", "load_parameters", "limit_cycles", "simulate", "continue_cycles", "CycleBranch", "cycle_folds",
            "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])

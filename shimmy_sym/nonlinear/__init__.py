@@ -19,10 +19,12 @@ from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque,
 from shimmy_sym.nonlinear.harmonic_balance import LimitCycle, limit_cycles
 from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.nonlinear.periodic import PeriodicOrbit, continue_orbits, ode, periodic_orbit
-from shimmy_sym.nonlinear.cycles import CycleBranch, CyclePoint, continue_cycles, harmonic_balance_folds
+from shimmy_sym.nonlinear.cycles import (CycleBranch, CycleFolds, CyclePoint, FoldCurve, continue_cycles, cycle_folds,
+                                         harmonic_balance_folds)
 from shimmy_sym.nonlinear.simulation import Trajectory, initial_condition_sweep, simulate, unbalance_sweep
 
 __all__ = ["TYRE_CHARACTERISTICS", "tyre_force", "aligning_torque", "describing_tyre", "describing_friction",
            "limit_cycles", "LimitCycle", "simulate", "Trajectory", "unbalance_sweep", "initial_condition_sweep",
            "PeriodicOrbit", "periodic_orbit", "continue_orbits", "ode", "split_parameters",
-           "continue_cycles", "CycleBranch", "CyclePoint", "harmonic_balance_folds"]
+           "continue_cycles", "CycleBranch", "CyclePoint", "harmonic_balance_folds", "cycle_folds", "CycleFolds",
+           "FoldCurve"]

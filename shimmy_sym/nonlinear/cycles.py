@@ -42,7 +42,8 @@ from shimmy_sym.nonlinear.simulation import EPSILON_RANGE
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
-__all__ = ["CycleBranch", "CyclePoint", "continue_cycles", "harmonic_balance_folds", "MAX_STEPS", "MAX_NEWTON",
+__all__ = ["CycleBranch", "CyclePoint", "continue_cycles", "harmonic_balance_folds", "cycle_folds", "CycleFolds",
+           "FoldCurve", "MAX_FOLD_POINTS", "MAX_STEPS", "MAX_NEWTON",
            "MAX_REFINE", "MAX_CHORD", "NONLINEAR_PARAMETERS",
            "RTOL", "RTOL_RANGE"]
 
@@ -822,3 +823,325 @@ def harmonic_balance_folds(model, parameter, n=41, **params) -> list:
                            iters=MAX_REFINE, rtol=1e-12)[0])
         out.append((v, extremum(v)[1]))
     return out
+
+
+# ----------------------------------------------------------------------------- folds of cycles in two parameters
+#: most points of one fold curve (per direction)
+MAX_FOLD_POINTS = 500
+
+
+@dataclass(frozen=True, eq=False)
+class FoldCurve:
+    """A curve of folds of cycles in two parameters (:func:`cycle_folds`).
+
+    Attributes
+    ----------
+    x, y : ndarray
+        The two parameters along the curve.
+    amplitude, period : ndarray
+        Yaw amplitude psi_o [rad] and period T [a_o] of the cycle at the fold.
+    status : str
+        Why each end stopped.
+    """
+
+    x: np.ndarray
+    y: np.ndarray
+    amplitude: np.ndarray
+    period: np.ndarray
+    status: str
+
+    def __len__(self):
+        return len(self.x)
+
+
+@dataclass(frozen=True, eq=False)
+class CycleFolds:
+    """Fold-of-cycles curves in two parameters: the boundary of the region where a stable large cycle and the
+    unstable (separatrix) cycle exist together (:func:`cycle_folds`).
+
+    Attributes
+    ----------
+    x_name, y_name : str
+        The two parameters.
+    curves : list of FoldCurve
+        One per fold followed.
+    seed : CycleBranch
+        The branch in x (at the seed value of y) whose folds were followed.
+    params : dict
+        The other parameters.
+    epsilon : float
+        Friction regularisation.
+    model : Model
+        The model.
+    """
+
+    x_name: str
+    y_name: str
+    curves: list
+    seed: CycleBranch
+    params: dict
+    epsilon: float = 1e-4
+    model: object = field(default=None, repr=False)
+
+    def separatrix(self, x, y) -> Optional[float]:
+        """Amplitude [rad] of the smallest unstable cycle at (x, y) (harmonic balance refined by shooting), or
+        None where there is none.
+
+        Parameters
+        ----------
+        x, y : float
+            Values of the two parameters.
+        """
+        p = {**self.params, self.x_name: real(self.x_name, x), self.y_name: real(self.y_name, y)}
+        for c in limit_cycles(self.model, **p):
+            if not c.stable:
+                try:
+                    return periodic_orbit(self.model, guess=c, epsilon=self.epsilon, **p).psi_amplitude
+                except RuntimeError:
+                    return c.psi_amplitude
+        return None
+
+    def plot(self, ax=None, color="C3", label="fold of cycles"):
+        """The fold curves in the (x, y) plane.
+
+        Parameters
+        ----------
+        ax : matplotlib Axes, optional
+        color : str
+        label : str
+
+        Returns
+        -------
+        matplotlib Axes
+        """
+        if ax is None:
+            import matplotlib.pyplot as plt
+            _, ax = plt.subplots(figsize=(6, 4))
+        for i, c in enumerate(self.curves):
+            ax.plot(c.x, c.y, color=color, lw=1.3, ls="-.", label=label if i == 0 else None)
+        ax.set_xlabel(self.x_name)
+        ax.set_ylabel(self.y_name)
+        return ax
+
+
+class _TwoShooting:
+    """The shooting problem with a second parameter y: ``par = par_x(mu_x) + (y - y_lo) dpar_y`` (affine)."""
+
+    def __init__(self, model, x, y, params, epsilon, rtol):
+        (xn, xlo, xhi), (yn, ylo, yhi) = x, y
+        self.sh = _Shooting(model, xn, xlo, xhi, {**params, yn: ylo}, epsilon, rtol)
+        other = _Shooting(model, xn, xlo, xhi, {**params, yn: yhi}, epsilon, rtol)
+        if (other.tyre, other.friction) != (self.sh.tyre, self.sh.friction):
+            raise ValueError(f"the structure of the equations changes over {yn} in [{ylo:g}, {yhi:g}]")
+        self.base = self.sh.par_lo.copy()
+        self.dpy = (other.par_lo - self.base) / (yhi - ylo)
+        if not np.allclose(other.dpar, self.sh.dpar, rtol=1e-12, atol=1e-14):
+            raise ValueError(f"parameters {xn!r} and {yn!r} enter the equations together (not separably affine)")
+        if not np.any(self.dpy):
+            raise ValueError(f"parameter {yn!r} does not enter the equations of motion of {model.key!r}")
+        self.ylo = ylo
+
+    def _set(self, w):
+        self.sh.par_lo = self.base + (w[4] - self.ylo) * self.dpy
+
+    def evaluate(self, w):
+        self._set(w)
+        return self.sh.evaluate(w[:4])
+
+    def residual(self, w):
+        self._set(w)
+        return self.sh.residual(w[:4])
+
+
+def _fold_system(two, w, S):
+    """(F (4,), J (4 x 5)) of G = 0 and det of the scaled (psi0, alpha0, T) Jacobian = 0, or None.  The y column of
+    G and the gradient of the determinant by finite differences."""
+    r = two.evaluate(w)
+    if r is None:
+        return None
+    G, Jz, _ = r
+
+    def det(jz):
+        return float(np.linalg.det(jz[:, :3] * S[:3]))
+    g = det(Jz)
+    J = np.zeros((4, 5))
+    J[:3, :4] = Jz
+    hy = 1e-6 * S[4]
+    Gy = two.residual(w + np.array([0, 0, 0, 0, hy]))
+    if Gy is None:
+        return None
+    J[:3, 4] = (Gy - G) / hy
+    for i in range(5):
+        h = 1e-6 * S[i]
+        r2 = two.evaluate(w + h * np.eye(5)[i])
+        if r2 is None:
+            return None
+        J[3, i] = (det(r2[1]) - g) / h
+    return np.concatenate([G, [g]]), J
+
+
+def _fold_correct(two, wp, S, tau=None, fix=None):
+    w = np.array(wp, float)
+    for _ in range(MAX_NEWTON):
+        r = _fold_system(two, w, S)
+        if r is None:
+            return None
+        F, J = r
+        if fix is None:
+            row, rr = tau / S, float(tau @ ((w - wp) / S))
+        else:
+            row = np.zeros(5)
+            row[fix[0]] = 1.0
+            rr = w[fix[0]] - fix[1]
+        try:
+            dw = np.linalg.solve(np.vstack([J, row]), -np.concatenate([F, [rr]]))
+        except np.linalg.LinAlgError:
+            return None
+        if not np.all(np.isfinite(dw)) or np.max(np.abs(dw / S)) > 1:
+            return None
+        w = w + dw
+        if w[2] <= 0:
+            return None
+        if np.max(np.abs(F[:3])) < _tol(w) and np.max(np.abs(dw / S)) < _tol_step(w):
+            return w, J
+    return None
+
+
+def _fold_tangent(J, S, prev):
+    _, _, vt = np.linalg.svd(J * S)
+    t = vt[-1]
+    return -t if prev is not None and t @ prev < 0 else t
+
+
+def _follow_fold(two, w0, J0, S, box, direction, max_points, h0=0.05, h_max=0.2):
+    t = direction * _fold_tangent(J0, S, None)
+    pts = [w0]
+    tau = t
+    h = h0
+    status = f"max_points = {max_points} reached"
+    (xlo, xhi), (ylo, yhi) = box
+    for _ in range(4 * max_points):
+        if len(pts) > max_points:
+            break
+        r = _fold_correct(two, pts[-1] + h * S * tau, S, tau=tau)
+        ok = r is not None
+        if ok:
+            w, J = r
+            tn = _fold_tangent(J, S, tau)
+            ok = float(tn @ tau) > 0.9
+        if not ok:
+            h *= 0.5
+            if h < 1e-5:
+                status = "step size underflow (corrector fails)"
+                break
+            continue
+        out = [(3, xlo if w[3] < xlo else xhi)] if not xlo <= w[3] <= xhi else []
+        out += [(4, ylo if w[4] < ylo else yhi)] if not ylo <= w[4] <= yhi else []
+        if out:
+            i, bound = out[0]
+            f = (bound - pts[-1][i]) / (w[i] - pts[-1][i])
+            rb = _fold_correct(two, pts[-1] + f * (w - pts[-1]), S, fix=(i, bound))
+            if rb is not None:
+                pts.append(rb[0])
+            status = "left the parameter box"
+            break
+        pts.append(w)
+        tau = tn
+        if abs(w[0]) < 2e-4:
+            status = "fold amplitude -> 0 (the fold meets a Hopf point: a generalised Hopf point)"
+            break
+        if len(pts) > 4 and np.max(np.abs((w - pts[0]) / S)) < h:
+            pts.append(pts[0])
+            status = "closed curve"
+            break
+        h = min(h_max, 1.5 * h)
+    return pts, status
+
+
+def cycle_folds(model, x, y, epsilon=1e-4, max_points=60, rtol=RTOL, **params) -> CycleFolds:
+    """Curves of folds of cycles in two parameters, continued from the folds of a branch in ``x``.
+
+    A branch of cycles in x (:func:`continue_cycles` at the seed value of y) gives the folds; each is followed
+    in (x, y) by pseudo-arclength continuation of the augmented shooting system: the periodicity conditions
+    (3), and the fold condition ``det d(Phi - x0)/d(psi(0), alpha'(0), T) = 0`` (a second Floquet multiplier
+    1), unknowns ``(psi(0), alpha'(0), T, x, y)``; the Jacobian row of the determinant and the y column by
+    finite differences.  A curve ends on the box, where the fold's amplitude goes to zero (a generalised
+    Hopf point: the Hopf bifurcation changes from sub- to supercritical), when it closes, or after
+    ``max_points``.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")``.
+    x, y : (str, float, float)
+        The two parameters and their ranges.
+    epsilon : float
+        Friction regularisation (as :func:`continue_cycles`).
+    max_points : int
+        Most points per direction of a curve, 1 ... :data:`MAX_FOLD_POINTS`.
+    rtol : float
+        Integrator tolerance (as :func:`continue_cycles`).
+    **params
+        The other parameters; ``params[y_name]`` (optional, default the middle of its range) is the seed value
+        of y.
+
+    Returns
+    -------
+    CycleFolds
+
+    Raises
+    ------
+    TypeError, ValueError
+        Bad input (naming the argument), the same parameter twice, a seed branch without a fold.
+    """
+    require_model(model)
+    xn, xlo, xhi = _check_parameter(model, x)
+    yn, ylo, yhi = _check_parameter(model, y)
+    if xn == yn:
+        raise ValueError(f"x and y must be different parameters, got {xn!r} twice")
+    if xn in params:
+        raise ValueError(f"parameter {xn!r} is the x axis; do not also pass {xn}=")
+    max_points = count("max_points", max_points, lo=1, hi=MAX_FOLD_POINTS, what="points per direction of a fold curve")
+    epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+                   what="regularisation of the tanh friction law [rad per a_o]")
+    rtol = real("rtol", rtol, lo=RTOL_RANGE[0], hi=RTOL_RANGE[1], what="relative integrator tolerance")
+    params = dict(params)
+    y0 = real(yn, params.pop(yn, 0.5 * (ylo + yhi)), lo=ylo, hi=yhi, what=f"seed value of y within [{ylo:g}, {yhi:g}]")
+    seed, errors = None, []
+    for start in (None, xlo, xhi):
+        try:
+            seed = continue_cycles(model, (xn, xlo, xhi), start=start, epsilon=epsilon, rtol=rtol, **{**params, yn: y0})
+        except (ValueError, RuntimeError) as exc:
+            errors.append(str(exc))
+            continue
+        if seed.folds:
+            break
+    if seed is None or not seed.folds:
+        raise ValueError(f"no fold of cycles on the branch in {xn} at {yn} = {y0:g}"
+                         + (f" ({errors[-1]})" if errors and seed is None else ""))
+    two = _TwoShooting(model, (xn, xlo, xhi), (yn, ylo, yhi), params, epsilon, rtol)
+    curves, done = [], []
+    for fold in seed.folds:
+        if any(abs(fold.parameter - d) < 1e-6 * (xhi - xlo) for d in done):
+            continue
+        done.append(fold.parameter)
+        i = fold.index
+        w0 = np.array([seed.amplitude[i] * np.sign(seed.alpha0[i] or 1.0), seed.alpha0[i], seed.period[i],
+                       fold.parameter, y0])
+        w0[0] = abs(w0[0])
+        S = np.array([_AMPLITUDE_SCALE, _AMPLITUDE_SCALE, fold.period, xhi - xlo, yhi - ylo])
+        r = _fold_correct(two, w0, S, fix=(4, y0))
+        if r is None:
+            continue
+        sides, statuses = [], []
+        for d in (1, -1):
+            pts, st = _follow_fold(two, r[0], r[1], S, ((xlo, xhi), (ylo, yhi)), d, max_points)
+            sides.append(pts)
+            statuses.append(st)
+            if st == "closed curve":
+                break
+        pts = sides[1][::-1][:-1] + sides[0] if len(sides) == 2 else sides[0]
+        W = np.array(pts)
+        curves.append(FoldCurve(x=W[:, 3].copy(), y=W[:, 4].copy(), amplitude=np.abs(W[:, 0]), period=W[:, 2].copy(),
+                                status="; ".join(statuses)))
+    return CycleFolds(x_name=xn, y_name=yn, curves=curves, seed=seed, params={**params}, epsilon=epsilon, model=model)

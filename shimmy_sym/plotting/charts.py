@@ -7,6 +7,8 @@ draws).  Matplotlib is imported by the plotting package only; the rest of the pa
 """
 from __future__ import annotations
 
+import numpy as np
+
 from shimmy_sym.plotting.draw import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors
 from shimmy_sym.plotting.maps import (FREQUENCY_UNITS, SPEED_UNITS, StabilityMap, axis_label, check_units,
                                       dimensional_map, stability_map)
@@ -18,7 +20,7 @@ __all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=None, linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, level_labels=True, legend=True, **fixed):
+                    progress=False, level_labels=True, legend=True, cycles=False, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
@@ -65,6 +67,13 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         Write the level value next to each level's boundaries (where there is room: labels never overlap).
     legend : bool
         Draw the legend outside the axes on the right (redraw it after overlays with :func:`chart_legend`).
+    cycles : bool
+        Also shade the bistable region - locally stable straight running (the linear model stable, or dry
+        friction K > 0 holding the centre), but a stable limit cycle exists ("shimmy after a large
+        disturbance") - bounded by the fold-of-cycles curves, which are drawn
+        (:func:`~shimmy_sym.plotting.cycle_chart.overlay_bistable`); the non-linear trailing wheel only,
+        with ``alpha_sl`` / ``K`` / ``characteristic`` / ``epsilon`` in ``fixed``, one level.  The Axes gets
+        ``cycle_folds`` (its ``separatrix(x, y)`` gives the unstable cycle's amplitude at any point).
     **fixed
         Other parameters.  One of them may be a list of levels, e.g.
         ``k=[0, 0.1, 0.2]``: one set of boundaries per level, each labelled.
@@ -77,11 +86,26 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
     """
     if frequency not in ("path", "time"):   # before the (long) computation
         raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
+    nonlinear = {}
+    if cycles:
+        from shimmy_sym.plotting.cycle_chart import NONLINEAR_KEYWORDS
+        nonlinear = {k: fixed.pop(k) for k in NONLINEAR_KEYWORDS if k in fixed}
+        if not nonlinear.get("alpha_sl") and not nonlinear.get("K"):
+            raise ValueError("cycles=True needs a non-linear element: alpha_sl (degressive tyre) and/or K (friction)")
+        listed = [k for k, v in fixed.items() if isinstance(v, (list, tuple, np.ndarray))]
+        if listed:
+            raise ValueError(f"cycles=True draws one level; {listed[0]!r} has several values")
     result = stability_map(model, x, y, shade=shade, resolution=resolution, seed_grid=seed_grid, progress=progress,
                            **fixed)
-    return result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
-                       frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
-                       level_labels=level_labels, legend=legend)
+    ax = result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
+                     frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
+                     level_labels=level_labels, legend=legend)
+    if cycles:
+        from shimmy_sym.plotting.cycle_chart import overlay_bistable
+        overlay_bistable(ax, model, x, y, nonlinear, fixed)
+        if legend:
+            chart_legend(ax)
+    return ax
 
 
 def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, resolution=160, color=None,
