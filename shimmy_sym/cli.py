@@ -352,6 +352,10 @@ def build_parser() -> argparse.ArgumentParser:
                        help="frequency written along oscillatory boundaries: path frequency omega_s_ = a omega_s "
                             "((6.22), Figs 6.2-6.3) or time frequency omega_ (Table 6.1); Hz with --dimensional")
     chart.add_argument("--no-shade", action="store_true", help="do not shade unstable areas")
+    chart.add_argument("--cycles", action="store_true",
+                       help="non-linear trailing wheel (--set alpha_sl=... and/or K=...): also shade the bistable "
+                            "region (locally stable, but a stable limit cycle exists: shimmy after a large "
+                            "disturbance) bounded by the fold-of-cycles curves, which are drawn")
     chart.add_argument("--resolution", type=int, default=160, help="grid nodes per axis of the shading")
     chart.add_argument("--title", default=None, help="chart title")
     chart.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
@@ -1084,6 +1088,8 @@ def _run(args) -> int:
         import matplotlib.pyplot as plt
 
         from shimmy_sym.plotting.charts import dimensional_chart, stability_chart, unit_options
+        if params is not None and args.cycles:
+            raise ValueError("--cycles is for non-dimensional charts (not with --params)")
         if params is not None:
             ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                    seed_grid=args.seed_grid, progress=not args.quiet, **unit_options(args), **fixed)
@@ -1091,7 +1097,8 @@ def _run(args) -> int:
             if args.speed_unit or args.frequency_unit:
                 raise ValueError("--speed-unit and --frequency-unit apply to --dimensional charts only")
             ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
-                                 frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet, **fixed)
+                                 frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet,
+                                 cycles=args.cycles, **fixed)
         if args.title:
             ax.set_title(args.title)
         try:

@@ -199,3 +199,61 @@ def test_cli_errors_are_one_line(extra, message, capsys):
         main(argv)
     err = capsys.readouterr().err
     assert exc.value.code == 2 and message in err and "Traceback" not in err and len(err.strip().splitlines()) == 1
+
+
+@pytest.mark.slow
+def test_fold_curve_points_are_folds_of_one_parameter_branches():
+    """A point of the (k, K) fold curve (augmented system with the determinant condition) is the fold that
+    continue_cycles finds (tangent condition, refined along the arc) in k at that point's K; at K = 0.001 the
+    curve passes the fold of Fig. 6.26 (k = 0.1466)."""
+    cf = nl.cycle_folds(TW, x=("k", 0.02, 0.32), y=("K", 0.0005, 0.004), K=0.001, max_points=12, alpha_sl=ALPHA_SL,
+                        **FIG_6_26)
+    assert len(cf.curves) == 1 and len(cf.curves[0]) > 5
+    c = cf.curves[0]
+    j = int(np.argmin(np.abs(c.y - 0.0025)))
+    b = nl.continue_cycles(TW, ("k", 0.02, 0.32), start=0.02, alpha_sl=ALPHA_SL, K=float(c.y[j]), **FIG_6_26)
+    assert len(b.folds) == 1
+    assert b.folds[0].parameter == pytest.approx(c.x[j], abs=1e-5)
+    assert b.folds[0].amplitude == pytest.approx(c.amplitude[j], rel=1e-4)
+    i = int(np.argmin(np.abs(c.y - 0.001)))
+    assert c.y[i] == pytest.approx(0.001, abs=1e-9) and c.x[i] == pytest.approx(0.1466, abs=1e-4)
+    # the separatrix at a point inside: the unstable cycle, below the stable one
+    sep = cf.separatrix(0.05, 0.002)
+    stable = [a for a, st in nl.continue_cycles(TW, ("k", 0.02, 0.32), start=0.02, max_steps=3, alpha_sl=ALPHA_SL,
+                                                 K=0.002, **FIG_6_26).amplitudes_at(0.02) if st]
+    assert sep is not None and 0 < sep < stable[0]
+
+
+@pytest.mark.slow
+def test_chart_with_cycles_shades_the_region_left_of_the_fold_curve():
+    """Chart (V, k), e = 0, kappa* = 0.3, K = 0.002 (Fig. 6.29's friction case): the region where a stable cycle
+    exists although dry friction holds the centre ends on the fold curve, which at k = 0.1 is Fig. 6.29's fold
+    (V = 4.461 by continue_cycles in V)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    p = dict(e=0.0, kappa=0.3, alpha_sl=ALPHA_SL, K=0.002)
+    ax = ss.stability_chart(TW, x=("V", 0.3, 20.0), y=("k", 0.02, 0.3), resolution=40, cycles=True, **p)
+    cf = ax.cycle_folds
+    assert cf is not None and len(cf.curves) == 1
+    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    assert any("large disturbance" in t for t in labels) and "fold of cycles" in labels
+    c = cf.curves[0]
+    j = int(np.argmin(np.abs(c.y - 0.1)))
+    b = nl.continue_cycles(TW, ("V", 0.3, 20.0), start=0.3, k=float(c.y[j]), **p)
+    assert b.folds and b.folds[0].parameter == pytest.approx(c.x[j], abs=1e-4)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(x=("k", 0, 0.3), y=("k", 0, 1)), "different parameters"),
+    (dict(x=("k", 0, 0.3), y=("K", 0, 1), k=0.1), "do not also pass"),
+    (dict(x=("k", 0, 0.3), y=("K", 0, 1), max_points=0), "max_points"),
+    (dict(x=("k", 0, 0.3), y=("K", 0.001, 0.002), K=0.5), "seed value"),
+])
+def test_cycle_folds_bad_input(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        nl.cycle_folds(TW, **{**dict(alpha_sl=ALPHA_SL, **FIG_6_26), **kwargs})
+
+
+def test_chart_cycles_needs_a_nonlinear_element():
+    with pytest.raises(ValueError, match="non-linear element"):
+        ss.stability_chart(TW, x=("V", 1, 10), y=("k", 0, 0.3), cycles=True, e=0.0)
