@@ -68,6 +68,11 @@ def test_amplitude_is_half_the_peak_to_peak_yaw(short_branch):
     orbit = short_branch.orbit(i)
     assert orbit.psi_amplitude == pytest.approx(short_branch.amplitude[i], rel=1e-5)   # 201 samples: peak to 1e-5
     assert orbit.period == pytest.approx(short_branch.period[i], rel=1e-5)
+    # Floquet multipliers: periodic_orbit's from its full three-direction monodromy (BDF) vs the continuation's
+    # (two directions + the column of psi'(0) from M f(x0) = f(x(T)))
+    def largest(m):
+        return np.max(np.abs(np.delete(m, np.argmin(np.abs(m - 1)))))
+    assert largest(short_branch.multipliers[i]) == pytest.approx(largest(orbit.multipliers), rel=1e-4)
 
 
 @pytest.mark.slow
