@@ -124,7 +124,8 @@ def fig_6_26():
         else:
             join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             ax.plot([], [], color="0.65", lw=0.7, label="harmonic balance (31 levels)")
-            branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, **BASE, **extra)
+            branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, max_step=0.15,
+                                     **BASE, **extra)
             branch.plot(ax, color="C1", label="continuation")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
@@ -323,7 +324,7 @@ def fig_6_29():
             # the continued branch: from the Hopf point (viscous); with friction (no Hopf point: the centre is
             # linearly stable) from the largest harmonic-balance cycle at V = 0.3 (e = 0) or V = 10 (e = 3)
             br = continue_cycles(m, ("V", 0.3, 20.0), start=None if K == 0 else (0.3 if e == 0 else 10.0), e=e, k=0.1,
-                                 kappa=0.3, alpha_sl=ALPHA_SL, K=K)
+                                 kappa=0.3, alpha_sl=ALPHA_SL, K=K, max_step=0.15)      # small steps: smooth lines
             branches[(e, K)] = br
             br.plot(ax, color=col, label=f"$K$ = {K:g}" if e == 3.0 else None, markers=True)
             if K == 0:

@@ -602,7 +602,7 @@ def _check_parameter(model, parameter):
     return name, lo, hi
 
 
-def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, step=0.05, max_step=0.3,
+def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, step=0.1, max_step=0.5,
                     rtol=RTOL, **params) -> CycleBranch:
     """Follow a branch of limit cycles through folds by pseudo-arclength continuation of shooting solutions.
 
@@ -637,8 +637,8 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     rtol : float
         Relative tolerance of the integrator (absolute: rtol/10), in :data:`RTOL_RANGE`.  The default 1e-11
         (periodic_orbit's) gives amplitudes to ~1e-5 relative next to a Hopf point (psi_o = 0.002, where the
-        amplitude is ill-conditioned) and ~1e-6 elsewhere; 1e-9 to 1e-4 and 2e-6 in about the same time
-        (benchmarks/bench_cycles.py).
+        amplitude is ill-conditioned) and ~1e-6 elsewhere; 1e-9 to 1e-4 and 1e-6, and is not faster (the
+        corrector meets the integrator's noise; benchmarks/bench_cycles.py).
     **params
         The other linear and non-linear parameters (``V`` required unless continued): ``alpha_sl``,
         ``K``, ``characteristic``; ``delta`` (play) must be 0.
