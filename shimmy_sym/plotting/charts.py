@@ -7,6 +7,8 @@ draws).  Matplotlib is imported by the plotting package only; the rest of the pa
 """
 from __future__ import annotations
 
+import numpy as np
+
 from shimmy_sym.plotting.draw import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors
 from shimmy_sym.plotting.maps import (FREQUENCY_UNITS, SPEED_UNITS, StabilityMap, axis_label, check_units,
                                       dimensional_map, stability_map)
@@ -18,7 +20,7 @@ __all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=None, linestyle="-",
                     label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, level_labels=True, legend=True, criticality=False, **fixed):
+                    progress=False, level_labels=True, legend=True, criticality=False, cycles=False, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
@@ -70,6 +72,13 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         non-linear system and mark the Bautin, double-Hopf and zero-Hopf points
         (:func:`shimmy_sym.plotting.criticality.draw_criticality`); the non-linear parameters
         (``alpha_sl``, ``characteristic``, ``K``, ``delta``) go among ``**fixed``.
+    cycles : bool
+        Also shade the bistable region - locally stable straight running (the linear model stable, or dry
+        friction K > 0 holding the centre), but a stable limit cycle exists ("shimmy after a large
+        disturbance") - bounded by the fold-of-cycles curves, which are drawn
+        (:func:`~shimmy_sym.plotting.cycle_chart.overlay_bistable`); the non-linear trailing wheel only,
+        with ``alpha_sl`` / ``K`` / ``characteristic`` / ``epsilon`` in ``fixed``, one level.  The Axes gets
+        ``cycle_folds`` (its ``separatrix(x, y)`` gives the unstable cycle's amplitude at any point).
     **fixed
         Other parameters.  One of them may be a list of levels, e.g.
         ``k=[0, 0.1, 0.2]``: one set of boundaries per level, each labelled.
@@ -84,15 +93,28 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
     if not isinstance(criticality, bool):
         raise ValueError(f"criticality must be True or False, got {criticality!r}")
-    nonlinear = {}
+    if not isinstance(cycles, bool):
+        raise ValueError(f"cycles must be True or False, got {cycles!r}")
+    names = set()
     if criticality:
         from shimmy_sym.nonlinear.criticality import NONLINEAR_NAMES
-        nonlinear = {name: fixed.pop(name) for name in NONLINEAR_NAMES if name in fixed}
+        names |= set(NONLINEAR_NAMES)
+    if cycles:
+        from shimmy_sym.plotting.cycle_chart import NONLINEAR_KEYWORDS
+        names |= set(NONLINEAR_KEYWORDS)
+    nonlinear = {k: fixed.pop(k) for k in list(fixed) if k in names}
+    if cycles:
+        if not nonlinear.get("alpha_sl") and not nonlinear.get("K"):
+            raise ValueError("cycles=True needs a non-linear element: alpha_sl (degressive tyre) and/or K (friction)")
+        listed = [k for k, v in fixed.items() if isinstance(v, (list, tuple, np.ndarray))]
+        if listed:
+            raise ValueError(f"cycles=True draws one level; {listed[0]!r} has several values")
     result = stability_map(model, x, y, shade=shade, resolution=resolution, seed_grid=seed_grid, progress=progress,
                            **fixed)
     if criticality:
         from shimmy_sym.nonlinear.criticality import annotate
-        result.curves[:] = [annotate(model, curves, **nonlinear) for curves in result.curves]
+        options = {k: v for k, v in nonlinear.items() if k in NONLINEAR_NAMES}
+        result.curves[:] = [annotate(model, curves, **options) for curves in result.curves]
     ax = result.plot(ax, shade=shade, color=color, linestyle=linestyle, label=label,
                      frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
                      level_labels=level_labels, legend=legend)
@@ -100,6 +122,11 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         from shimmy_sym.plotting.criticality import draw_criticality
         for curves in result.curves:
             draw_criticality(ax, curves, legend=legend)
+    if cycles:
+        from shimmy_sym.plotting.cycle_chart import overlay_bistable
+        overlay_bistable(ax, model, x, y, {k: v for k, v in nonlinear.items() if k in NONLINEAR_KEYWORDS}, fixed)
+        if legend:
+            chart_legend(ax)
     return ax
 
 
