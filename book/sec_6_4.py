@@ -272,10 +272,12 @@ def _phasor_figure(number, mode, name, V_text):
     pc = pts[speeds.index(round(Vx, 2))]
     ax.annotate(f"{name}: $\\underline{{V}}$ = {Vx:.2f}", (pc["x"], pc["y"]), xytext=(12, -14),
                 textcoords="offset points", fontsize=8, arrowprops=dict(arrowstyle="-", lw=0.5))
-    pad = 0.6 * span
-    ax.set_xlim(xs.min() - pad, xs.max() + pad)
-    ax.set_ylim(ys.min() - pad, ys.max() + pad)
-    ax.set_aspect("equal", adjustable="datalim")
+    # a square window around the points (equal scales without matplotlib overriding a fixed limit)
+    half = 0.5 * max(np.ptp(xs), np.ptp(ys)) + 0.6 * span
+    cx, cy = 0.5 * (xs.min() + xs.max()), 0.5 * (ys.min() + ys.max())
+    ax.set_xlim(cx - half, cx + half)
+    ax.set_ylim(cy - half, cy + half)
+    ax.set_aspect("equal", adjustable="box")
     ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
     ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
     inside_side = "inside" if pts[0]["inside"] else "outside"

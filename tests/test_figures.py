@@ -12,13 +12,21 @@ ROOT = Path(__file__).resolve().parent.parent
 @pytest.fixture(scope="module")
 def fresh(tmp_path_factory):
     """A complete fresh build: the figures' files and the gallery page, in a temporary folder."""
+    import logging
     import warnings
     out = tmp_path_factory.mktemp("gallery")
-    with warnings.catch_warnings(record=True) as caught:
-        warnings.simplefilter("always")
-        built = gallery.build(out=out / "figures", quiet=True)
+    logged = []                        # matplotlib reports some problems (e.g. a limit it ignores) by logging
+    handler = logging.Handler(logging.WARNING)
+    handler.emit = lambda record: logged.append(f"matplotlib log: {record.getMessage()}")
+    logging.getLogger("matplotlib").addHandler(handler)
+    try:
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            built = gallery.build(out=out / "figures", quiet=True)
+    finally:
+        logging.getLogger("matplotlib").removeHandler(handler)
     gallery.write_gallery(built, out / "figures.md")
-    return out, built, caught
+    return out, built, [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in caught] + logged
 
 
 @pytest.fixture(scope="module")
@@ -29,7 +37,7 @@ def results(fresh):
 @pytest.mark.slow
 def test_every_gallery_figure_builds_without_warnings(fresh):
     """Issue 13: the whole gallery regenerates without a warning (numpy, matplotlib, casadi, the library's own)."""
-    assert [f"{w.category.__name__}: {w.message} ({w.filename}:{w.lineno})" for w in fresh[2]] == []
+    assert fresh[2] == []
 
 
 @pytest.mark.slow
