@@ -23,6 +23,11 @@ AGREE = ["(6.13)", "(6.17)", "(6.18)", "(6.19)", "(6.15)-(6.19) reduction", "(6.
          "(6.13) from Von Schlippe, tangent limit (string forces)",
          "(6.18) steady state, von_schlippe (normalised)", "(6.18) steady state, von_schlippe (string)",
          "(6.18) steady state, exact_string (normalised)", "(6.18) steady state, exact_string (string)",
+         # the yaw-lateral system with the memory tyres (derivations/check_delay.py, issue 18 item 3)
+         "yaw-lateral (6.35)-(6.40) from Von Schlippe, tangent limit (normalised forces)",
+         "yaw-lateral (6.35)-(6.40) from Von Schlippe, tangent limit (string forces)",
+         "yaw-lateral steady state, von_schlippe (normalised)", "yaw-lateral steady state, von_schlippe (string)",
+         "yaw-lateral steady state, exact_string (normalised)", "yaw-lateral steady state, exact_string (string)",
          "string trail t(sigma = 3a)",
          # Sec. 6.4.2 energy balance (derivations/check_energy.py)
          "(6.81)", "(6.83)", "(6.79) with the lag (6.7)",
