@@ -5,7 +5,8 @@ Outputs per variant ``<key>`` (``<model>-<tyre>-<tyre_forces>``, model ``trailin
 source ``c/<key>.quasi.c``, compiled at first use)
 (casadi Function ``p[P] -> (c, dc)``: the coefficients ``c_jk`` of the quasi-polynomial
 ``Q = sum c_jk p^k E^j``, ``E = exp(-2 a p)``, flattened row-major over (j, k), and their Jacobian
-with respect to the parameters) and ``<key>.json`` (metadata); ``latex/<model>_delay.tex``.
+with respect to the parameters), ``<key>.laplace.casadi`` (the Laplace matrix ``M(p, E)`` before the
+determinant, coefficients of ``p^k E^j`` per entry, for the mode shapes) and ``<key>.json`` (metadata); ``latex/<model>_delay.tex``.
 The derivation is :func:`shimmy_sym.symbolic.delay.derive_quasi_polynomial`, the code generation
 :func:`shimmy_sym.symbolic.generate.delay_variant_files`; this script only orchestrates.
 """
@@ -13,7 +14,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from shimmy_sym.symbolic.delay import DELAY_TYRES, TYRE_FORCES, derive_quasi_polynomial
+from shimmy_sym.symbolic.delay import DELAY_TYRES, TYRE_FORCES, derive_delay_matrix, derive_quasi_polynomial
 from shimmy_sym.symbolic.generate import delay_variant_files, tex_text
 
 from derivations._common import header, write_text
@@ -27,7 +28,8 @@ KEYS = [f"{m}-{t}-{f}" for m in MODELS for t, f in VARIANTS]
 
 
 def variant_files(tyre: str, forces: str, model: str = "trailing_wheel") -> tuple[dict, dict]:
-    return delay_variant_files(derive_quasi_polynomial(tyre, forces, model=model), SCRIPT)
+    return delay_variant_files(derive_quasi_polynomial(tyre, forces, model=model), SCRIPT,
+                               matrix=derive_delay_matrix(tyre, forces, model=model))
 
 
 def main(out: Path) -> list[Path]:

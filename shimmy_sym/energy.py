@@ -75,6 +75,11 @@ def tyre_response(tyre: str, omega_s, a=1.0, sigma=3.0, t=0.5):
     return _responses_at(tyre, 1j * w, a, sigma, t)   # harmonic motion: d/ds -> i omega_s
 
 
+def _string_trail(a, sigma):
+    """Trail of the stretched string with a straight contact line (:func:`shimmy_sym.symbolic.delay.string_trail`)."""
+    return a * (sigma ** 2 + a * sigma + a ** 2 / 3) / (sigma + a) ** 2
+
+
 def _responses_at(tyre, p, a, sigma, t):
     """Tyre responses at a complex path Laplace variable p (d/ds -> p); p = i omega_s is the harmonic case.
 
@@ -87,7 +92,7 @@ def _responses_at(tyre, p, a, sigma, t):
         # whole contact line v(x) = y1 e^{-(a - x) p} - ybar - x psi; string forces, moment scaled to trail t
         E = np.exp(-2 * a * p)
         cc = 1.0 / (2 * (sigma + a) ** 2)                      # c_c / C_Falpha (steady state)
-        t_string = a * (sigma ** 2 + a * sigma + a ** 2 / 3) / (sigma + a) ** 2
+        t_string = _string_trail(a, sigma)
         # patch integrals int e^{-(a-x)p} dx = (1 - E)/p and int x e^{-(a-x)p} dx = a(1 + E)/p - (1 - E)/p^2;
         # Taylor series in z = 2ap where |z| is small (the closed forms cancel catastrophically there)
         z = 2 * a * p
@@ -180,9 +185,12 @@ def mode_phasors(model, **params) -> list:
     """Mode-shape phasors ``(eta, xi)`` of the oscillatory modes of a model, and whether each lies inside
     its zero-energy circle (Figs 6.21-6.23).
 
-    ``eta e^(i xi) = ybar / psi`` of the mode (lengths in a_o), from :meth:`~shimmy_sym.numeric.polynomial.Model.mode_shapes`;
-    the wavelength is ``2 pi V_ / omega_`` (time roots) or ``2 pi / omega_s_`` (path roots); the circle is
-    that of the model's tyre (straight tangent or single point) with the model's a, sigma, t.
+    ``eta e^(i xi) = ybar / psi`` of the mode (lengths in a_o), from :meth:`~shimmy_sym.numeric.polynomial.Model.mode_shapes`
+    (or :meth:`~shimmy_sym.numeric.delay.DelayModel.mode_shapes` for the memory tyres: the rightmost roots,
+    ``Re p > -1``); the wavelength is ``2 pi V_ / omega_`` (time roots) or ``2 pi / omega_s_`` (path roots);
+    the circle is that of the model's tyre (straight tangent, single point, Von Schlippe or exact string)
+    with the model's a, sigma, t (``tyre_forces="string"``: the string's own trail
+    ``a (sigma^2 + a sigma + a^2/3) / (sigma + a)^2``).
 
     ``inside`` is the book's construction: the harmonic work (6.69) at the mode's wavelength is positive.
     It is exact *on* the stability boundary (there W = 0 and Re = 0 together) and agrees with the sign of
@@ -213,6 +221,8 @@ def mode_phasors(model, **params) -> list:
                          f"got {model.name!r}")
     tyre = model.tyre or "straight_tangent"
     p = {n: (params[n] if n in params else s.default) for n, s in model.parameter_specs.items()}
+    if "t" not in p:    # memory tyre with the string's own force law: its trail is the string's
+        p["t"] = _string_trail(p["a"], p["sigma"])
     out = []
     for mode in model.mode_shapes(**params):
         root = mode["root"]

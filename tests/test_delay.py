@@ -153,12 +153,6 @@ def test_cli_chart_and_boundary_with_von_schlippe(tmp_path, capsys):
     assert {c["kind"] for c in curves} == {"oscillatory", "divergent"} and all("stability" in c for c in curves)
 
 
-def test_delay_models_refuse_mode_shapes():
-    from shimmy_sym.energy import mode_phasors
-    with pytest.raises(ValueError, match="quasi-polynomial"):
-        mode_phasors(VS, V=5.0)
-
-
 def test_cli_dimensional_chart_with_von_schlippe(tmp_path):
     """shimmy chart --tyre von_schlippe --dimensional draws (SI tracing of a delay model)."""
     from shimmy_sym.cli import main

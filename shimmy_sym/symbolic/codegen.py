@@ -12,7 +12,7 @@ import sympy as sp
 
 from shimmy_sym.symbolic.pipeline import DerivedModel, coefficient_symbols, generic_hurwitz_minors
 
-__all__ = ["to_casadi", "quasi_function", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
+__all__ = ["to_casadi", "quasi_function", "delay_matrix_function", "evaluator_function", "boundary_function", "laplace_function", "mapped_function", "c_source", "BLOCK",
            "SMALL_BLOCK"]
 
 #: points per call of the mapped (vectorised) evaluator
@@ -204,3 +204,27 @@ def quasi_function(q, name: str) -> tuple[ca.Function, tuple[int, int]]:
                for j in range(J + 1) for k in range(K + 1)]
     c = ca.densify(ca.vertcat(*entries))
     return ca.Function(name, [x], [c, ca.densify(ca.jacobian(c, x))], ["p"], ["c", "dc"]), (J + 1, K + 1)
+
+
+def delay_matrix_function(dm, name: str) -> ca.Function:
+    """casadi Function ``p[P] -> C[rows cols (J+1) (K+1)]`` of a delay model's Laplace matrix ``M(p, E)``.
+
+    The coefficients ``C[i, l, j, k]`` of ``p^{m_i} M_il = sum_jk C p^k E^j`` (``E = e^{-2 a p}``),
+    flattened row-major over (i, l, j, k) (see :class:`shimmy_sym.symbolic.delay.DelayMatrix`).
+
+    Parameters
+    ----------
+    dm : DelayMatrix
+        From :func:`shimmy_sym.symbolic.delay.derive_delay_matrix`.
+    name : str
+        Name of the Function.
+    """
+    defn = dm.definition
+    names = [p.name for p in defn.parameters]
+    x = ca.SX.sym("p", len(names))
+    symbols = {defn.symbols[n]: x[i] for i, n in enumerate(names)}
+    rows, cols, J1, K1 = dm.shape
+    cache: dict = {}
+    entries = [to_casadi(dm.coefficients.get((i, l, j, k), sp.Integer(0)), symbols, cache)
+               for i in range(rows) for l in range(cols) for j in range(J1) for k in range(K1)]
+    return ca.Function(name, [x], [ca.densify(ca.vertcat(*entries))], ["p"], ["C"])

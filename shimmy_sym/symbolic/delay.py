@@ -45,7 +45,8 @@ from shimmy_sym.symbolic.symbols import (
 
 __all__ = ["DELAY_TYRES", "TYRE_FORCES", "DELAY_MODELS", "DelayDefinition", "QuasiPolynomial", "trailing_wheel_delay",
            "yaw_lateral_delay", "memory_tyre",
-           "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol"]
+           "quasi_laplace_matrix", "derive_quasi_polynomial", "quasi_polynomial_of", "string_trail", "delay_symbol",
+           "DelayMatrix", "derive_delay_matrix", "delay_matrix_of"]
 
 #: tyre models with memory (the string's contact line remembers the path)
 #: force laws: normalised to the chosen C_Falpha and t, or the physical string's own
@@ -421,3 +422,98 @@ def quasi_polynomial_of(defn: DelayDefinition) -> QuasiPolynomial:
         if c != 0:
             coeffs[key] = c
     return QuasiPolynomial(definition=defn, coefficients=coeffs, p_power=m, order=order)
+
+
+@dataclass
+class DelayMatrix:
+    """The Laplace matrix of a delay model in the path variable, ``M(p, E) X = 0`` (mode shapes).
+
+    ``p^{m_i}`` times row i of the non-dimensional :func:`quasi_laplace_matrix` (``s = p V / a_o`` (6.12),
+    (6.10)/(6.40) substituted, the reference quantities a_o, C_Falpha, I set to 1, so lengths are in
+    a_o) is a polynomial in p and ``E = e^{-2 a p}``: ``sum_{j,k} C[i, l, j, k] p^k E^j``.  Multiplying a row
+    by ``p^{m_i}`` (the exact string's patch integrals bring ``1/p``, ``1/p^2``) leaves the null vector at a
+    root ``p != 0`` unchanged.
+
+    Attributes
+    ----------
+    definition : DelayDefinition
+    coefficients : dict
+        ``(i, l, j, k) -> C`` (sympy expressions in the non-dimensional parameters).
+    shape : tuple
+        ``(rows, cols, J + 1, K + 1)``.
+    row_powers : list of int
+        ``m_i``.
+    degrees : list of int
+        Highest power of p in each column of the unscaled matrix (0: an algebraic unknown such as a force),
+        as :func:`shimmy_sym.symbolic.pipeline.matrix_polynomial`'s degrees.
+    """
+
+    definition: DelayDefinition
+    coefficients: dict
+    shape: tuple
+    row_powers: list
+    degrees: list
+
+
+def _laurent_form(expr):
+    """``expr`` (a polynomial in p, 1/p and E) as ``(Poly in (p, E), m)`` with ``expr = poly / p^m``."""
+    num, den = sp.fraction(sp.cancel(sp.together(expr)))
+    den_poly = sp.Poly(sp.expand(den), p_dist, delay_symbol)
+    if len(den_poly.monoms()) != 1 or den_poly.monoms()[0][1] != 0:
+        raise ValueError(f"matrix entry {expr} is not a polynomial in p, 1/p and E")
+    (m, _), = den_poly.monoms()
+    return sp.Poly(sp.expand(num / den_poly.coeffs()[0]), p_dist, delay_symbol), int(m)
+
+
+@functools.lru_cache(maxsize=None)
+def derive_delay_matrix(tyre: str = "von_schlippe", tyre_forces: str = "normalised",
+                        model: str = "trailing_wheel") -> DelayMatrix:
+    """The non-dimensional Laplace matrix ``M(p, E)`` of a memory-tyre model, before its determinant is taken.
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+    model : {"trailing_wheel", "yaw_lateral"}
+    """
+    if model not in DELAY_MODELS:
+        raise ValueError(f"model must be one of {sorted(DELAY_MODELS)}, got {model!r}")
+    return delay_matrix_of(DELAY_MODELS[model](tyre, tyre_forces))
+
+
+def delay_matrix_of(defn: DelayDefinition) -> DelayMatrix:
+    """:func:`derive_delay_matrix` for any :class:`DelayDefinition`.
+
+    Parameters
+    ----------
+    defn : DelayDefinition
+    """
+    M = quasi_laplace_matrix(defn)
+    public = set(defn.symbols.values())
+    # the reference quantities of (6.10)/(6.40): what the non-dimensional map brings besides the parameters
+    refs = set().union(*(sp.sympify(v).free_symbols for v in defn.nondimensional.values())) - public
+    ones = {r: 1 for r in refs}
+    M = M.xreplace({s_time: p_dist * V_d / a_o}).xreplace(defn.nondimensional).xreplace(ones)
+    M = M.applyfunc(lambda x: sp.expand(sp.powsimp(sp.expand(x), force=True)))
+    stray = M.free_symbols - public - {p_dist, delay_symbol}
+    if stray:
+        raise ValueError(f"{defn.key}: the Laplace matrix contains {sorted(map(str, stray))}, which are not "
+                         "public parameters")
+    forms = [[_laurent_form(M[i, l]) if M[i, l] != 0 else None for l in range(M.cols)] for i in range(M.rows)]
+    row_powers = [max((f[1] for f in row if f is not None), default=0) for row in forms]
+    degrees = [max((forms[i][l][0].degree(p_dist) - forms[i][l][1] for i in range(M.rows) if forms[i][l] is not None),
+                   default=0) for l in range(M.cols)]
+    coeffs = {}
+    for i in range(M.rows):
+        for l in range(M.cols):
+            if forms[i][l] is None:
+                continue
+            poly, m = forms[i][l]
+            for (k, j), c in zip(poly.monoms(), poly.coeffs()):
+                c = sp.cancel(c)
+                if c != 0:
+                    coeffs[(i, l, j, k + row_powers[i] - m)] = c
+    J = max(j for (_, _, j, _) in coeffs)
+    K = max(k for (_, _, _, k) in coeffs)
+    return DelayMatrix(definition=defn, coefficients=coeffs, shape=(M.rows, M.cols, J + 1, K + 1),
+                       row_powers=row_powers, degrees=degrees)

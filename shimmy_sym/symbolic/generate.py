@@ -13,7 +13,8 @@ import casadi
 import sympy as sp
 
 from shimmy_sym.symbolic.codegen import (BLOCK, SMALL_BLOCK, boundary_function, c_source, evaluator_function,
-                                         laplace_function, mapped_function, quasi_function)
+                                         laplace_function, mapped_function, quasi_function,
+                                         delay_matrix_function)
 from shimmy_sym.symbolic.delay import delay_symbol
 from shimmy_sym.symbolic.kernel import KERNEL_BLOCK, KernelUnsupported, kernel_source
 from shimmy_sym.symbolic.pipeline import coefficient_symbols, generic_hurwitz_minors, matrix_polynomial
@@ -163,16 +164,19 @@ def tex_text(text: str) -> str:
     return text
 
 
-def delay_variant_files(q, script: str, job: str = "make derive") -> tuple[dict, dict]:
+def delay_variant_files(q, script: str, job: str = "make derive", matrix=None) -> tuple[dict, dict]:
     """Generated files of a delay (memory-tyre) variant: ``{relative path: text}`` and its metadata.
 
     ``<key>.quasi.casadi`` (the coefficients of the quasi-polynomial and their Jacobian), its C source
-    ``c/<key>.quasi.c`` and ``<key>.json``.
+    ``c/<key>.quasi.c``, ``<key>.laplace.casadi`` (the Laplace matrix ``M(p, E)`` for the mode shapes,
+    if ``matrix`` is given) and ``<key>.json``.
 
     Parameters
     ----------
     q : QuasiPolynomial
         From :func:`shimmy_sym.symbolic.delay.derive_quasi_polynomial`.
+    matrix : DelayMatrix, optional
+        From :func:`shimmy_sym.symbolic.delay.derive_delay_matrix` (same variant).
     script : str
         The script named in the "do not edit" headers.
     job : str
@@ -200,6 +204,17 @@ def delay_variant_files(q, script: str, job: str = "make derive") -> tuple[dict,
                   "equations": r" \\ ".join(f"{tex(eq.lhs)} = {tex(eq.rhs)} \\quad (\\text{{{tex_text(num)}}})"
                                             for num, eq in defn.equations)},
     }
-    return {f"{key}.quasi.casadi": header(script, "#", job) + fn.serialize() + "\n",
-            f"c/{key}.quasi.c": header(script, "//", job) + c_source(fn),
-            f"{key}.json": json.dumps(meta, indent=1, sort_keys=True) + "\n"}, meta
+    files = {f"{key}.quasi.casadi": header(script, "#", job) + fn.serialize() + "\n",
+             f"c/{key}.quasi.c": header(script, "//", job) + c_source(fn)}
+    meta["laplace"] = None
+    if matrix is not None:
+        if matrix.definition.key != key:
+            raise ValueError(f"matrix of {matrix.definition.key!r} given for {key!r}")
+        lfn = delay_matrix_function(matrix, key.replace("-", "_") + "_laplace")
+        files[f"{key}.laplace.casadi"] = header(script, "#", job) + lfn.serialize() + "\n"
+        meta["laplace"] = {"function": f"{key}.laplace.casadi", "shape": list(matrix.shape),
+                           "row_powers": list(matrix.row_powers), "degrees": list(matrix.degrees),
+                           "unknowns": [str(u.func) for u in defn.unknowns],
+                           "equations": [num for num, _ in defn.equations]}
+    files[f"{key}.json"] = json.dumps(meta, indent=1, sort_keys=True) + "\n"
+    return files, meta
