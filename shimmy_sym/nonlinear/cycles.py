@@ -19,9 +19,10 @@ turn of the tangent; every loop is bounded (:data:`MAX_STEPS`, :data:`MAX_NEWTON
 * Floquet multipliers: eigenvalues of the monodromy ``dPhi/dx0`` (one is 1: the phase), stable when the
   others lie inside the unit circle.
 
-Dry friction is the regularised law ``K tanh(psi'/epsilon)`` of :func:`shimmy_sym.nonlinear.periodic_orbit`
-(smooth shooting); event-segmented shooting with exact stick/slip switching and the play are not
-implemented here (play: a ``ValueError``).  The yaw amplitude is ``|psi(0)|``: the equations are odd in the
+Dry friction is by default the regularised law ``K tanh(psi'/epsilon)`` of
+:func:`shimmy_sym.nonlinear.periodic_orbit` (smooth shooting; play: a ``ValueError``); ``method="hybrid"``
+is event-segmented shooting with exact stick/slip and gap switching, with play
+(:mod:`shimmy_sym.nonlinear.hybrid`).  The yaw amplitude is ``|psi(0)|``: the equations are odd in the
 state (odd tyre characteristic and friction law), so the orbit's other extreme is ``-psi(0)``.
 """
 from __future__ import annotations
@@ -34,10 +35,11 @@ from typing import Optional
 import casadi as ca
 import numpy as np
 
-from shimmy_sym.nonlinear._checks import count, real
+from shimmy_sym.nonlinear._checks import choice, count, real
 from shimmy_sym.nonlinear.harmonic_balance import LimitCycle, harmonic_balance_H2, limit_cycles
 from shimmy_sym.nonlinear.parameters import split_parameters
 from shimmy_sym.nonlinear.periodic import PeriodicOrbit, QuietSolver, ode, parameter_vector, periodic_orbit
+from shimmy_sym.nonlinear.hybrid import continue_hybrid
 from shimmy_sym.nonlinear.simulation import EPSILON_RANGE
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
@@ -45,7 +47,7 @@ from shimmy_sym.numeric.roots import illinois
 __all__ = ["CycleBranch", "CyclePoint", "continue_cycles", "harmonic_balance_folds", "cycle_folds", "CycleFolds",
            "FoldCurve", "MAX_FOLD_POINTS", "MAX_STEPS", "MAX_NEWTON",
            "MAX_REFINE", "MAX_CHORD", "NONLINEAR_PARAMETERS",
-           "RTOL", "RTOL_RANGE"]
+           "RTOL", "RTOL_RANGE", "HYBRID_RTOL"]
 
 #: most continuation steps of one branch direction
 MAX_STEPS = 2000
@@ -62,6 +64,8 @@ NONLINEAR_PARAMETERS = ("alpha_sl", "K")
 RTOL = 1e-11
 #: allowed relative tolerances
 RTOL_RANGE = (1e-13, 1e-5)
+#: default relative LSODA tolerance of method="hybrid" (the event return map)
+HYBRID_RTOL = 1e-10
 _AMPLITUDE_SCALE = 0.1          # rad: the yaw amplitudes of Sec. 6.5 are O(0.01 - 0.3)
 _TOL_G = 1e-5                   # shooting residual (max norm) of a converged point per unit yaw amplitude
                                 # (at rtol 1e-9 the integrator's error grows with the period to ~3e-7 at T = 270)
@@ -122,9 +126,15 @@ class CycleBranch:
     params : dict
         The other parameters passed.
     epsilon : float
-        Friction regularisation used.
+        Friction regularisation used (0 with ``method="hybrid"``: the exact law).
     model : Model
         The model (for :meth:`orbit`).
+    method : {"tanh", "hybrid"}
+        Smooth shooting on the regularised friction law, or event-segmented shooting with exact
+        stick/slip/gap switching (:mod:`shimmy_sym.nonlinear.hybrid`).
+    section : ndarray or None
+        ``method="hybrid"``: per point the state (psi', alpha', phi) where psi passes through 0 upwards
+        (the return map's section; phi the friction element, -delta in contact); ``alpha0`` is alpha' there.
     """
 
     name: str
@@ -141,6 +151,8 @@ class CycleBranch:
     params: dict = field(default_factory=dict)
     epsilon: float = 1e-3
     model: object = field(default=None, repr=False)
+    method: str = "tanh"
+    section: Optional[np.ndarray] = None
 
     def __len__(self):
         return len(self.parameter)
@@ -185,9 +197,10 @@ class CycleBranch:
         unstable = [a for a, st in self.amplitudes_at(value) if not st and a > 0]
         return min(unstable) if unstable else None
 
-    def orbit(self, i) -> PeriodicOrbit:
-        """The periodic orbit at point ``i`` (re-solved by :func:`~shimmy_sym.nonlinear.periodic_orbit`, with its
-        trajectory).
+    def orbit(self, i):
+        """The periodic orbit at point ``i``: re-solved by :func:`~shimmy_sym.nonlinear.periodic_orbit` (a
+        :class:`~shimmy_sym.nonlinear.PeriodicOrbit` with its trajectory); with ``method="hybrid"`` one period
+        of the event simulation from the section state (a :class:`~shimmy_sym.nonlinear.Trajectory`).
 
         Parameters
         ----------
@@ -197,6 +210,13 @@ class CycleBranch:
         i = count("i", i, lo=-len(self), hi=len(self) - 1, what="point index")
         if self.amplitude[i] <= 0:
             raise ValueError(f"point {i} is a Hopf point (zero amplitude): no orbit to draw")
+        if self.method == "hybrid":
+            from shimmy_sym.nonlinear.simulation import simulate
+            p = {**self.params, self.name: float(self.parameter[i])}
+            v, a, phi = self.section[i]
+            extra = {"phi0": float(phi)} if split_parameters(self.model, p).delta > 0 else {}
+            return simulate(self.model, 0.0, float(self.period[i]), dpsi0=float(v), alpha0=float(a), n_out=2001,
+                            **extra, **p)
         guess = {"psi_amplitude": float(self.amplitude[i]), "omega": float(self.omega[i]),
                  "alpha0": float(self.alpha0[i]), "period": float(self.period[i])}
         return periodic_orbit(self.model, guess=guess, epsilon=self.epsilon,
@@ -220,7 +240,7 @@ class CycleBranch:
                 "folds": [f.to_dict() for f in self.folds],
                 "period_doublings": [f.to_dict() for f in self.period_doublings],
                 "hopf": [f.to_dict() for f in self.hopf], "status": self.status,
-                "params": dict(self.params), "epsilon": self.epsilon}
+                "params": dict(self.params), "epsilon": self.epsilon, "method": self.method}
 
     def plot(self, ax=None, color="k", label=None, markers=True):
         """Amplitude against the parameter: solid stable, dashed unstable; folds (triangles), period doublings
@@ -602,8 +622,8 @@ def _check_parameter(model, parameter):
     return name, lo, hi
 
 
-def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, step=0.1, max_step=0.5,
-                    rtol=RTOL, **params) -> CycleBranch:
+def continue_cycles(model, parameter, start=None, epsilon=None, max_steps=400, step=0.1, max_step=0.5,
+                    rtol=None, method="tanh", **params) -> CycleBranch:
     """Follow a branch of limit cycles through folds by pseudo-arclength continuation of shooting solutions.
 
     See the module docstring for the method.  Starting at a Hopf point the branch begins with the Hopf point
@@ -624,8 +644,8 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
         the range; the largest harmonic-balance cycle there, shot; on a range end the branch goes inward,
         inside it both ways.  A cycle: its parameter value is ``start.value`` (a PeriodicOrbit from
         :func:`~shimmy_sym.nonlinear.continue_orbits`) or ``params[name]``.
-    epsilon : float
-        Regularisation of the dry friction ``K tanh(psi'/epsilon)``, in
+    epsilon : float, optional
+        Regularisation of the dry friction ``K tanh(psi'/epsilon)`` (default 1e-4; ``method="tanh"`` only), in
         :data:`~shimmy_sym.nonlinear.simulation.EPSILON_RANGE`.  With friction a branch stops where the yaw-rate
         amplitude ``omega psi_o`` falls below ``3 epsilon`` (there the law is a viscous damper, not dry
         friction; with epsilon = 1e-3 the unstable branch of Fig. 6.26 folds back there, an artefact).
@@ -634,14 +654,22 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     step, max_step : float
         First and largest step in scaled arclength (amplitude per 0.1 rad, period per its start value,
         parameter per the range), 1e-4 ... 1.
-    rtol : float
-        Relative tolerance of the integrator (absolute: rtol/10), in :data:`RTOL_RANGE`.  The default 1e-11
+    rtol : float, optional
+        Relative tolerance of the integrator (absolute: rtol/10; hybrid: LSODA, absolute rtol/1000), in
+        :data:`RTOL_RANGE`; default :data:`RTOL` (tanh), :data:`HYBRID_RTOL` (hybrid).  The tanh default 1e-11
         (periodic_orbit's) gives amplitudes to ~1e-5 relative next to a Hopf point (psi_o = 0.002, where the
         amplitude is ill-conditioned) and ~1e-6 elsewhere; 1e-9 to 1e-4 and 1e-6, and is not faster (the
         corrector meets the integrator's noise; benchmarks/bench_cycles.py).
+    method : {"tanh", "hybrid"}
+        ``"tanh"`` (default): smooth shooting on the regularised law (CVODES sensitivities, above).
+        ``"hybrid"``: event-segmented shooting with exact stick/slip and gap switching - fixed points of the
+        event simulation's return map on ``psi = 0, psi' > 0`` (:mod:`shimmy_sym.nonlinear.hybrid`; Jacobian
+        and Floquet multipliers by finite differences of the map); needs dry friction ``K > 0``, allows play
+        ``delta > 0``, and a ``start`` value or LimitCycle (the exact law has no Hopf point); no ``epsilon``,
+        no period doublings or Hopf points on the branch.
     **params
         The other linear and non-linear parameters (``V`` required unless continued): ``alpha_sl``,
-        ``K``, ``characteristic``; ``delta`` (play) must be 0.
+        ``K``, ``characteristic``; ``delta`` (play) must be 0 with ``method="tanh"``.
 
     Returns
     -------
@@ -657,12 +685,19 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
     """
     require_model(model)
     name, lo, hi = _check_parameter(model, parameter)
-    epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
+    method = choice("method", method, ("tanh", "hybrid"))
+    if method == "hybrid" and epsilon is not None:
+        raise ValueError("epsilon is the regularisation of method='tanh'; method='hybrid' uses the exact "
+                         "stick/slip law: drop epsilon")
+    epsilon = real("epsilon", 1e-4 if epsilon is None else epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
                    what="regularisation of the tanh friction law [rad per a_o]")
     max_steps = count("max_steps", max_steps, lo=1, hi=MAX_STEPS, what="continuation steps per direction")
     step = real("step", step, lo=1e-4, hi=1.0, what="first step in scaled arclength")
     max_step = real("max_step", max_step, lo=step, hi=1.0, what="largest step in scaled arclength (>= step)")
-    rtol = real("rtol", rtol, lo=RTOL_RANGE[0], hi=RTOL_RANGE[1], what="relative integrator tolerance")
+    rtol = real("rtol", (RTOL if method == "tanh" else HYBRID_RTOL) if rtol is None else rtol, lo=RTOL_RANGE[0],
+                hi=RTOL_RANGE[1], what="relative integrator tolerance")
+    if method == "hybrid":
+        return _continue_hybrid(model, name, lo, hi, start, params, max_steps, step, max_step, rtol)
     value_given = params.pop(name, None)
     if value_given is not None and not isinstance(start, (PeriodicOrbit, LimitCycle)):
         raise ValueError(f"parameter {name!r} is continued over [{lo:g}, {hi:g}]; do not also pass {name}= "
@@ -709,6 +744,33 @@ def continue_cycles(model, parameter, start=None, epsilon=1e-4, max_steps=400, s
         T = 2 * math.pi / mu_end[1]
         pts.append(_Point(np.array([0.0, 0.0, T, mu_end[0]]), pts[-1].tau, np.diag(np.exp(mu_end[3] * T)), "hopf"))
     return _branch(sh, pts, "; ".join(statuses), params, model, epsilon)
+
+
+def _continue_hybrid(model, name, lo, hi, start, params, max_steps, step, max_step, rtol):
+    """continue_cycles(method="hybrid"): the branch of :func:`shimmy_sym.nonlinear.hybrid.continue_hybrid`."""
+    if start is None:
+        raise ValueError("method='hybrid' needs start= (a parameter value or a LimitCycle): the exact dry-friction "
+                         "law has no Hopf point to start from (the friction holds the centre)")
+    if isinstance(start, LimitCycle):
+        if name not in params:
+            raise ValueError(f"start cycle: give {name}= (the value at which it was computed)")
+        real(name, params[name], lo=lo, hi=hi, what=f"value of the start cycle within [{lo:g}, {hi:g}]")
+    elif isinstance(start, (int, float)) and not isinstance(start, bool):
+        if name in params:
+            raise ValueError(f"parameter {name!r} is continued over [{lo:g}, {hi:g}]; do not also pass {name}=")
+        start = real("start", start, lo=lo, hi=hi, what=f"start value of {name!r} within [{lo:g}, {hi:g}]")
+    else:
+        raise TypeError(f"start must be a parameter value or a LimitCycle with method='hybrid', got "
+                        f"{type(start).__name__}")
+    d = continue_hybrid(model, name, lo, hi, start, params, max_steps, step, max_step, rtol)
+    mult = d.multipliers
+    stable = np.array([bool(np.all(np.abs(_nontrivial(m)) < 1)) for m in mult])
+    folds = [CyclePoint("fold", float(d.parameter[i]), float(d.amplitude[i]), float(d.period[i]), mult[i], i)
+             for i in d.folds]
+    rest = {k: v for k, v in params.items() if k != name}
+    return CycleBranch(name=name, parameter=d.parameter, amplitude=d.amplitude, alpha0=d.section[:, 1].copy(),
+                       period=d.period, multipliers=mult, stable=stable, folds=folds, period_doublings=[], hopf=[],
+                       status=d.status, params=rest, epsilon=0.0, model=model, method="hybrid", section=d.section)
 
 
 def _start_cycle(model, sh, start, value_given, lo, hi, name, params, epsilon):

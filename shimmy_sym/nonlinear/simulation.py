@@ -29,7 +29,7 @@ from shimmy_sym.progress import progress as _progress
 
 __all__ = ["Trajectory", "IntegrationError", "simulate", "yaw_lateral_mechanism", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
            "MAX_SAMPLES", "MAX_RHS_EVALUATIONS", "MAX_YAW", "MAX_YAW_RATE", "EPSILON_RANGE", "MAX_UNBALANCE",
-           "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS"]
+           "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS", "EventReturnMap", "MAX_SECTION_SWITCHES"]
 
 
 #: largest distance of one run [a_o]: cost and memory grow linearly (the event law keeps the interpolant of
@@ -774,3 +774,120 @@ def initial_condition_sweep(model, psi0_values, distance=3000.0, progress=False,
         out.append({"psi0": psi0, "amplitude": tr.amplitude(0.1), "final_mode": str(tr.mode[-1]),
                     "final_psi": float(tr.psi[-1])})
     return out
+
+
+# ----------------------------------------------------------------------------- return map of the event model
+#: most mode switches on one return to the section (a period of Sec. 6.5's cycles has 2 - 8)
+MAX_SECTION_SWITCHES = 200
+
+
+class EventReturnMap:
+    """The return map of the event-driven (exact stick/slip/gap) trailing wheel on the section ``psi = 0``,
+    ``psi' > 0`` (the yaw angle passing through zero upwards).
+
+    The section lies away from every switching surface of the hybrid element: there the wheel moves
+    (``psi' > 0``, not the stick/slip surface ``psi' = 0`` of the extreme yaw angle) and is either sliding
+    with the element in contact (``slide+``; with play ``phi = psi - delta``) or inside the clearance
+    (``gap``, ``|psi - phi| < delta``).  On the section the hybrid state is ``y = (psi', alpha')`` in
+    ``slide+`` and ``y = (psi', alpha', phi)`` in ``gap``; the flow from one crossing to the next is smooth in
+    ``y`` as long as the switching events stay transversal, so the map can be differentiated by finite
+    differences.
+
+    Parameters
+    ----------
+    model : Model
+        ``ss.model("trailing_wheel")`` (straight_tangent or single_point tyre).
+    rtol : float
+        Relative tolerance of the LSODA integration (absolute: ``rtol / 1000``), 1e-13 ... 1e-5.
+    **params
+        Linear and non-linear parameters, as for :func:`simulate`.
+    """
+
+    def __init__(self, model, rtol=1e-10, **params):
+        require_model(model)
+        if has_memory_counterpart(model) or model.name == "yaw_lateral":
+            raise ValueError("EventReturnMap is the third-order trailing_wheel's (straight_tangent or single_point "
+                             "tyre)")
+        p, alpha_sl, K, delta, ch = split_parameters(model, params)
+        self.rtol = real("rtol", rtol, lo=1e-13, hi=1e-5, what="relative integrator tolerance")
+        self.K, self.delta = K, delta
+        self.wheel = Wheel.of(model, p)
+        self.other, self.lag, self.clock = _moments(self.wheel, alpha_sl, ch, 0.0, 0.0)
+
+    def dimension(self, mode) -> int:
+        """Unknowns on the section in ``mode``: 2 in ``slide+`` (psi', alpha'), 3 in ``gap`` (+ phi)."""
+        return {"slide+": 2, "gap": 3}[choice("mode", mode, ("slide+", "gap"))]
+
+    def state(self, y, mode) -> np.ndarray:
+        """The full state (psi, psi', alpha', phi) of section coordinates ``y`` in ``mode``."""
+        if mode == "slide+":
+            return np.array([0.0, y[0], y[1], -self.delta])
+        return np.array([0.0, y[0], y[1], y[2]])
+
+    def __call__(self, y, mode, max_distance=2000.0):
+        """One return to the section.
+
+        Parameters
+        ----------
+        y : array_like
+            Section coordinates (``psi' > 0``; in gap mode ``|phi| < delta``).
+        mode : {"slide+", "gap"}
+        max_distance : float
+            Longest return [a_o], 0 < ... <= :data:`MAX_DISTANCE`.
+
+        Returns
+        -------
+        tuple or None
+            ``(y_next, mode_next, distance, psi_max, psi_min)`` - the next crossing's coordinates (in
+            ``mode_next``'s layout), the return distance and the extreme yaw angles on the way; None when the
+            motion does not come back (it sticks for good, leaves ``|psi| < pi/2``, or needs more than
+            :data:`MAX_SECTION_SWITCHES` switches or ``max_distance``).
+        """
+        from scipy.integrate import solve_ivp
+        x = self.state(np.asarray(y, float), mode)
+        if not x[1] > 0 or (mode == "gap" and not abs(x[3]) < self.delta):
+            return None
+        K, delta, other, lag, wheel, clock = self.K, self.delta, self.other, self.lag, self.wheel, self.clock
+        s, stage, ext = 0.0, 0, [0.0]
+        for _ in range(MAX_SECTION_SWITCHES):
+            rhs, events = _mode_system(mode, K, delta, other, lag, wheel, clock)
+
+            def section(t, z):
+                return z[0]
+            section.terminal, section.direction = True, (-1 if stage == 0 else 1)
+            evs = events + [section]
+            if mode == "gap":       # a turn inside the clearance (an extreme yaw angle without an event)
+                def turn(t, z):
+                    return z[1]
+                moving = x[1] if x[1] != 0 else wheel.acceleration(other(x), 0.0)
+                turn.direction = -1.0 if moving > 0 else 1.0    # not the start itself (psi' = 0 entering the gap)
+                evs.append(turn)
+            sol = solve_ivp(rhs, (s, max_distance), x, events=evs, method="LSODA", rtol=self.rtol,
+                            atol=1e-3 * self.rtol)
+            if sol.status < 0 or not np.all(np.isfinite(sol.y)) or np.max(np.abs(sol.y[0])) > MAX_YAW:
+                return None
+            if mode == "gap" and len(sol.t_events[-1]):
+                ext.extend(sol.y_events[-1][:, 0].tolist())
+            if sol.status != 1:
+                return None
+            hits = [(float(te[0]), i) for i, te in enumerate(sol.t_events[:len(events) + 1]) if len(te)]
+            s, which = min(hits)
+            x = np.array(sol.y_events[which][0], dtype=float)
+            ext.append(float(x[0]))
+            if which == len(events):           # the section
+                if stage == 0:
+                    stage = 1
+                    continue
+                if x[1] <= 0:
+                    return None
+                x[0] = 0.0
+                if mode == "slide+":
+                    return np.array([x[1], x[2]]), mode, s, max(ext), min(ext)
+                if mode == "gap":
+                    return np.array([x[1], x[2], x[3]]), mode, s, max(ext), min(ext)
+                return None
+            clock[0] = s
+            mode, x = _switch(mode, which, x, K, delta, other)
+            if mode == "stick" and lag(x) == 0 and abs(other(x)) < K:
+                return None                   # at rest for good
+        return None
