@@ -114,8 +114,12 @@ def fig_6_26():
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
         if extra.get("delta"):
-            # play: not continued (continue_cycles needs a smooth system); harmonic balance sampled and joined
-            join_branches(ax, rows, "0.3", grid=ks)
+            # play: harmonic balance sampled and joined; the branch by hybrid (event-segmented) shooting with exact
+            # stick/slip/gap switching from the large cycle at k = 0.02 through both folds
+            join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
+            play_branch = continue_cycles(m, ("k", 0.02, 0.32), start=0.02, method="hybrid", max_step=0.15,
+                                          **BASE, **extra)
+            play_branch.plot(ax, color="C1", label="hybrid continuation")
             for stable, style in ((True, "o"), (False, "x")):
                 sel = rows[:, 2] == stable if len(rows) else []
                 if len(rows):
@@ -175,6 +179,13 @@ def fig_6_26():
             n3 = max((int(np.sum(rows[:, 0] == k)) for k in ks), default=0)
             checks.append(quote("play: up to three limit cycles", "small stable, unstable, large stable (case 2)",
                                 f"max {n3} cycles at one damping level", n3 == 3))
+            pf = sorted((f.parameter, f.amplitude) for f in play_branch.folds)
+            checks.append(quote("play: the continued branch folds twice (three cycles between the folds)",
+                                "large stable -> unstable -> small stable",
+                                "folds at " + ", ".join(f"k = {k:.4f} (psi_o = {a:.4f})" for k, a in pf)
+                                + f"; the branch ends at k = {play_branch.parameter[-1]:.4f}, psi_o = "
+                                f"{play_branch.amplitude[-1]:.4f} ~ 2 delta ({play_branch.status})",
+                                len(pf) == 2 and bool(play_branch.stable[0]) and bool(play_branch.stable[-1])))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     for ax in axs:
         ax.legend(fontsize=6)
@@ -187,7 +198,8 @@ def fig_6_26():
                         "non-linear tyre, dry friction and play (V = 6.66, sigma = 3, e = 0, kappa* = 0).", fig,
                         "brush tyre alpha_sl = 0.3; K = 0.001 (middle), the same with delta = 0.002 (right); "
                         "branches by pseudo-arclength continuation of shooting solutions (continue_cycles; friction "
-                        "K tanh(psi'/1e-4)), through the fold; play: harmonic balance only; "
+                        "K tanh(psi'/1e-4)), through the fold; play: hybrid shooting (exact stick/slip/gap "
+                        "switching, continue_cycles(method='hybrid')) through both folds, harmonic balance markers; "
                         "Fig. 6.27's K = 0.0035 leaves a stable cycle only below k = 0.03 here.",
                         "alpha_sl, K and delta are chosen.", checks)
 

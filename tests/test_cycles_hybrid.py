@@ -102,10 +102,14 @@ def test_play_branch_two_folds_three_cycles_and_simulation():
     assert k is not None
     cyc = b.amplitudes_at(k)
     assert [st for _, st in cyc] == [True, False, True]
-    hb = nl.limit_cycles(TW, k=k, **PLAY)
-    assert len(hb) == 3
-    # harmonic balance vs hybrid: the unstable and large cycles within 5 % (first-harmonic approximation)
-    for (a, _), c in zip(cyc[1:], hb[1:]):
+    assert len(nl.limit_cycles(TW, k=k, **PLAY)) == 3
+    # harmonic balance vs hybrid at k = 0.1 (Fig. 6.28): the unstable and the large cycle within 5 % (first-harmonic
+    # approximation; measured 1.2 % and 2.4 %).  Harmonic balance's small stable cycle there (0.0028 < 2 delta)
+    # is not on the hybrid branch, which ends where the small cycle's amplitude reaches 2 delta (see the docs)
+    hb = nl.limit_cycles(TW, k=0.1, **PLAY)
+    at = b.amplitudes_at(0.1)
+    assert [st for _, st in at] == [False, True] and [c.stable for c in hb] == [True, False, True]
+    for (a, _), c in zip(at, hb[1:]):
         assert a == pytest.approx(c.psi_amplitude, rel=0.05)
     # the last point (small stable cycle): event simulation from near it settles onto it (multiplier ~0.86)
     j = len(b) - 1
