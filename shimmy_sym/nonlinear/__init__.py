@@ -18,6 +18,8 @@ Numeric only (no sympy).  One module per concept, lowest first:
 * :mod:`~shimmy_sym.nonlinear.delayed` - the trailing wheel with the Von Schlippe contact line (tyre memory):
   delayed simulation and harmonic balance with the delay (behind ``simulate`` and ``limit_cycles``).
 * :mod:`~shimmy_sym.nonlinear.cycles` - branches of cycles by pseudo-arclength continuation through folds.
+* :mod:`~shimmy_sym.nonlinear.hybrid` - the same with exact dry friction and play: event-segmented shooting on
+  the return map of the event simulation (``continue_cycles(..., method="hybrid")``).
 """
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
 from shimmy_sym.nonlinear.elements import TYRE_CHARACTERISTICS, aligning_torque, tyre_force
