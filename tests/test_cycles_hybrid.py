@@ -116,3 +116,16 @@ def test_play_branch_two_folds_three_cycles_and_simulation():
     tr = nl.simulate(TW, float(b.amplitude[j]), 8000, n_out=80001, k=float(b.parameter[j]), **PLAY)
     assert tr.amplitude(0.1) == pytest.approx(b.amplitude[j], rel=1e-3)
     assert np.mean(np.diff(_zero_crossings(tr)[-5:])) == pytest.approx(b.period[j], rel=1e-3)
+
+
+def test_event_return_map_bad_input():
+    m = nl.simulation.EventReturnMap(TW, k=0.1, **FRICTION)
+    with pytest.raises(ValueError, match="mode"):
+        m([0.006, -0.02], "stick")
+    with pytest.raises(ValueError, match="section coordinates"):
+        m([0.006, -0.02, 0.0], "slide+")
+    with pytest.raises(ValueError, match="max_distance"):
+        m([0.006, -0.02], "slide+", max_distance=-1.0)
+    with pytest.raises(ValueError, match="rtol"):
+        nl.simulation.EventReturnMap(TW, rtol=0.1, k=0.1, **FRICTION)
+    assert m([-0.006, -0.02], "slide+") is None          # psi' < 0: not on the section's side

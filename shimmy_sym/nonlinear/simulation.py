@@ -801,6 +801,11 @@ class EventReturnMap:
         Relative tolerance of the LSODA integration (absolute: ``rtol / 1000``), 1e-13 ... 1e-5.
     **params
         Linear and non-linear parameters, as for :func:`simulate`.
+
+    Notes
+    -----
+    An instance keeps the forcing clock of its moments: use one instance per thread
+    (:func:`~shimmy_sym.nonlinear.continue_cycles` builds its own).
     """
 
     def __init__(self, model, rtol=1e-10, **params):
@@ -844,7 +849,13 @@ class EventReturnMap:
             :data:`MAX_SECTION_SWITCHES` switches or ``max_distance``).
         """
         from scipy.integrate import solve_ivp
-        x = self.state(np.asarray(y, float), mode)
+        mode = choice("mode", mode, ("slide+", "gap"))
+        max_distance = real("max_distance", max_distance, lo=0.0, lo_open=True, hi=MAX_DISTANCE, unit="[a_o]")
+        y = np.asarray(y, float)
+        if y.shape != (self.dimension(mode),) or not np.all(np.isfinite(y)):
+            raise ValueError(f"y must be {self.dimension(mode)} finite section coordinates in mode {mode!r}, "
+                             f"got {y!r}")
+        x = self.state(y, mode)
         if not x[1] > 0 or (mode == "gap" and not abs(x[3]) < self.delta):
             return None
         K, delta, other, lag, wheel, clock = self.K, self.delta, self.other, self.lag, self.wheel, self.clock
