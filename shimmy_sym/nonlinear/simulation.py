@@ -820,11 +820,25 @@ class EventReturnMap:
         self.other, self.lag, self.clock = _moments(self.wheel, alpha_sl, ch, 0.0, 0.0)
 
     def dimension(self, mode) -> int:
-        """Unknowns on the section in ``mode``: 2 in ``slide+`` (psi', alpha'), 3 in ``gap`` (+ phi)."""
+        """Unknowns on the section in ``mode``: 2 in ``slide+`` (psi', alpha'), 3 in ``gap`` (+ phi).
+
+        Parameters
+        ----------
+        mode : {"slide+", "gap"}
+            The element's mode on the section.
+        """
         return {"slide+": 2, "gap": 3}[choice("mode", mode, ("slide+", "gap"))]
 
     def state(self, y, mode) -> np.ndarray:
-        """The full state (psi, psi', alpha', phi) of section coordinates ``y`` in ``mode``."""
+        """The full state (psi, psi', alpha', phi) of section coordinates ``y`` in ``mode``.
+
+        Parameters
+        ----------
+        y : array_like
+            Section coordinates (:meth:`dimension` of them).
+        mode : {"slide+", "gap"}
+            The element's mode on the section.
+        """
         if mode == "slide+":
             return np.array([0.0, y[0], y[1], -self.delta])
         return np.array([0.0, y[0], y[1], y[2]])
