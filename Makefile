@@ -18,9 +18,11 @@ $(STAMP): pyproject.toml
 derive: $(STAMP)
 	$(PY) -m derivations.run_all --out generated
 
-## make test: run the whole test suite (slow tests included; what CI runs)
+## make test: run the whole test suite (slow tests included; what CI runs), one worker per core
+## (pytest-xdist, a test file per worker: module fixtures such as the gallery build run once); TEST_WORKERS=0: serial
+TEST_WORKERS ?= 2
 test: $(STAMP)
-	$(PY) -m pytest -v --durations=15
+	$(PY) -m pytest -v --durations=15 -n $(TEST_WORKERS) --dist loadfile
 
 ## make check: the quick tier for day-to-day work (everything not marked slow)
 check: $(STAMP)
