@@ -20,7 +20,12 @@ HOSTILE = [None, "5", "abc", np.nan, np.inf, -np.inf, 1e300, -1e300, 1e-320, [],
            np.ma.array([1.0, 2.0], mask=[0, 1]), object()]
 
 
-@pytest.mark.parametrize("value", HOSTILE, ids=repr)
+def _hostile_id(value):
+    """A stable test id (a bare object's repr holds its address, which differs between xdist workers)."""
+    return "object()" if type(value) is object else repr(value)
+
+
+@pytest.mark.parametrize("value", HOSTILE, ids=_hostile_id)
 @pytest.mark.parametrize("method", ["coefficients", "hurwitz", "is_stable", "eigenvalues", "unstable_count"])
 def test_hostile_speed_gives_a_result_or_a_named_error(method, value):
     try:
@@ -32,7 +37,7 @@ def test_hostile_speed_gives_a_result_or_a_named_error(method, value):
     assert np.all(np.isfinite(out)) if out.dtype.kind in "fc" else True
 
 
-@pytest.mark.parametrize("value", HOSTILE, ids=repr)
+@pytest.mark.parametrize("value", HOSTILE, ids=_hostile_id)
 def test_hostile_speed_on_a_delay_model(value):
     try:
         out = VS.unstable_count(e=0.5, V=value)
