@@ -246,9 +246,10 @@ def _consistent(draw_args):
     the hostile replacements are kept as drawn."""
     a = dict(draw_args)
     valid = {name: isinstance(v, float) and name in SIMULATE_ARGS for name, v in a.items()}
-    if a["friction"] == "event" and valid["epsilon"]:
+    law = a["friction"] if isinstance(a["friction"], str) else None      # a hostile law (e.g. an array) stays
+    if law == "event" and valid["epsilon"]:
         a.pop("epsilon")
-    if a["friction"] == "tanh" and valid["delta"]:
+    if law == "tanh" and valid["delta"]:
         a["delta"] = 0.0
     if valid["delta"] and valid["K"] and a["delta"] > 0 and a["K"] == 0:
         a["K"] = 1e-3

@@ -185,7 +185,8 @@ def simulate(model, psi0, distance, dpsi0=0.0, alpha0=0.0, friction="event", eps
     ValueError
         A value NaN, infinite or outside its documented range; a keyword the model cannot honour; more than
         :data:`MAX_RHS_EVALUATIONS` right-hand-side evaluations; :class:`IntegrationError` (a ValueError) when
-        the integrator fails or the state is not finite.
+        the integrator fails, the state is not finite or the stick-slip switching stops advancing (a
+        chattering point).
     """
     require_model(model)
     if has_memory_counterpart(model):
@@ -302,7 +303,8 @@ def _solved(sol, scale):
     """``sol.y`` of a finished solve_ivp run; :class:`IntegrationError` if it failed or is not finite."""
     if sol.status < 0 or not np.all(np.isfinite(sol.y)):
         bad = ~np.all(np.isfinite(sol.y), axis=0)
-        where = sol.t[np.argmax(bad)] if np.any(bad) else sol.t[-1]
+        # a run that fails before the first output point has no outputs at all (sol.t empty)
+        where = sol.t[np.argmax(bad)] if np.any(bad) else (sol.t[-1] if len(sol.t) else 0.0)
         why = "non-finite state" if np.any(bad) else sol.message.strip().rstrip(".")
         raise IntegrationError(f"the integration failed near s = {where * scale:.6g} ({why}): the inputs are beyond "
                                "what the integrator resolves (e.g. subnormal initial states or an overflowing motion)")
@@ -435,8 +437,8 @@ def _simulate_events(wheel, psi0, dpsi0, alpha0, distance, s_out, K, delta, othe
         s_new = float(sol.t_events[which][0])
         stalled = stalled + 1 if s_new <= s else 0
         if stalled > 50:
-            raise RuntimeError(f"stick-slip switching does not advance at s = {s:.6g} (mode {mode}): a chattering "
-                               "point; try friction='tanh'")
+            raise IntegrationError(f"stick-slip switching does not advance at s = {s:.6g} (mode {mode}): a "
+                                   "chattering point; try friction='tanh'")
         s = s_new
         x = np.array(sol.y_events[which][0], dtype=float)
         clock[0] = s
