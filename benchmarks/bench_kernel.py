@@ -7,7 +7,12 @@ Measured in one run, on the same 1e6 random points (all 14 parameters varying):
   of a quintic written out in the a_i: the best a user could write in numpy; the baseline), today's casadi
   path (compiled serial map), the casadi VM, and the no-compiler fallback (the same instruction list replayed
   in numpy, :class:`~shimmy_sym.numeric.kernel.NumpyKernel`);
-* the verdict kernel alone (what ``is_stable`` streams: no coefficient or minor arrays are written);
+* the verdict kernel alone (what ``is_stable`` streams: no coefficient or minor arrays are written), on the
+  1e6 random points and on a 2500 x 4000 design grid (e and V varying, broadcast: the compute-bound case, where
+  the 2-thread target applies), against the hand-written numpy verdict of the same grid (1000 x 1000);
+* the memory bound of the full-array ``hurwitz``: it moves 200 bytes per point (14 columns read, 11
+  written into fresh arrays), so the machine's own stream bandwidth (a numpy copy on 1 and 2 threads) and the
+  cost of first-touching fresh output pages, measured in the same run, give its fastest possible time;
 * ``Model.is_stable`` end to end (validation included) with the kernel on 1 and 2 threads, and with the
   kernel disabled (``SHIMMY_SYM_NO_KERNEL=1``: the casadi evaluator, streamed);
 * the memory of ``is_stable`` on 1e7 points, in a fresh child process (peak RSS ``VmHWM`` of
@@ -25,6 +30,7 @@ import subprocess
 import sys
 import tempfile
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import numpy as np
@@ -122,6 +128,43 @@ def memory(case, threads, env):
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
+def hand_verdict(a, h):
+    """The strict Hurwitz verdict of Model.is_stable from hand-written coefficients and minors (numpy)."""
+    sign = np.sign(a[0])
+    stable = np.broadcast_to(sign != 0, np.broadcast_shapes(*[np.shape(x) for x in (*a, *h)])).copy()
+    for k, column in enumerate(h):
+        stable &= (column * sign if k % 2 == 0 else column) > 0
+    return stable
+
+
+def split_run(threads, parts, fn):
+    """``fn(part)`` for every part, on ``threads`` threads (numpy releases the GIL in its loops)."""
+    if threads == 1:
+        for part in parts:
+            fn(part)
+    else:
+        with ThreadPoolExecutor(threads) as pool:
+            list(pool.map(fn, parts))
+
+
+def bandwidth(threads, n=50_000_000):
+    """Stream bandwidth [GB/s] of a numpy copy of n doubles split over ``threads`` threads (read + write)."""
+    src, dst = np.ones(n), np.zeros(n)
+    edges = np.linspace(0, n, 17).astype(int)
+    parts = list(zip(edges[:-1], edges[1:]))
+    t = best_of(lambda: split_run(threads, parts, lambda se: np.copyto(dst[se[0]:se[1]], src[se[0]:se[1]])))
+    return 16 * n / t / 1e9
+
+
+def first_touch(threads, n=11 * N):
+    """Seconds to allocate and write n doubles of fresh memory (what Kernel.hurwitz's outputs cost)."""
+    def once():
+        def part(_):
+            np.empty(n // threads).fill(1.0)
+        split_run(threads, list(range(threads)), part)
+    return best_of(once)
+
+
 def main():
     with tempfile.TemporaryDirectory() as cache:
         os.environ["SHIMMY_SYM_CACHE"] = cache
@@ -155,6 +198,20 @@ def main():
         t_v2 = best_of(lambda: kern.stable(source, threads=2))
         got_v1 = cores_obtained(lambda: kern.stable(source, threads=1))
         got_v2 = cores_obtained(lambda: kern.stable(source, threads=2))
+        grid = dict(e=np.linspace(-1, 5, 2500)[:, None], V=np.linspace(0.1, 20, 4000)[None, :], c_y=2.0, beta=0.2,
+                    k=0.25, kappa=1.0)
+        grid_source = StreamedColumns(*yl.validated_values(**grid))
+        # per point of the grid, in units of the 1e6-point times (ns() divides by N)
+        t_g1 = best_of(lambda: kern.stable(grid_source, threads=1)) * N / grid_source.size
+        t_g2 = best_of(lambda: kern.stable(grid_source, threads=2)) * N / grid_source.size
+        got_g1 = cores_obtained(lambda: kern.stable(grid_source, threads=1))
+        got_g2 = cores_obtained(lambda: kern.stable(grid_source, threads=2))
+        small = dict(grid, e=np.linspace(-1, 5, 1000)[:, None], V=np.linspace(0.1, 20, 1000)[None, :])
+        full = {n: (small[n] if n in small else yl.parameters[n]) for n in names}
+        t_hand_grid = best_of(lambda: hand_verdict(*hand_nested(**full)), repeat=3)   # 1e6 points: ns() as is
+        same_grid = bool(np.array_equal(hand_verdict(*hand_nested(**full)), yl.is_stable(**small)))
+        bw1, bw2 = bandwidth(1), bandwidth(2)
+        touch1, touch2 = first_touch(1), first_touch(2)
         t_s1 = best_of(lambda: yl.is_stable(threads=1, **params))
         t_s2 = best_of(lambda: yl.is_stable(threads=2, **params))
         os.environ["SHIMMY_SYM_NO_KERNEL"] = "1"
@@ -193,6 +250,21 @@ def main():
           f"({t_hand / t_v1:.1f}x the numpy baseline), 2 threads {ns(t_v2):.1f} ns/point ({t_v1 / t_v2:.2f}x)")
     print(f"  cores obtained (process CPU time / wall time) by the verdict kernel: 1 thread {got_v1:.2f}, "
           f"2 threads {got_v2:.2f} (a 2-thread speed-up needs a second idle core)")
+    print("  memory bound of the full-array kernel (200 bytes per point: 14 columns read, 11 written fresh):")
+    print(f"    stream bandwidth (numpy copy): 1 thread {bw1:.1f} GB/s, 2 threads {bw2:.1f} GB/s ({bw2 / bw1:.2f}x); "
+          f"first touch of the 88 MB of fresh output: 1 thread {ns(touch1):.1f} ns/point, 2 threads "
+          f"{ns(touch2):.1f} ns/point ({touch1 / touch2:.2f}x)")
+    # the traffic at the copy's bandwidth, plus the first touch of the outputs
+    bound1, bound2 = ns(200 * N / (bw1 * 1e9) + touch1), ns(200 * N / (bw2 * 1e9) + touch2)
+    print(f"    fastest possible full-array kernel: 1 thread {bound1:.1f} ns/point, 2 threads {bound2:.1f} ns/point "
+          f"(at most {bound1 / bound2:.2f}x from a second thread); the kernel takes {ns(t_k1) / bound1:.2f} and "
+          f"{ns(t_k2) / bound2:.2f} times that")
+    print("verdict kernel on a 2500 x 4000 design grid (e, V broadcast; 8 other parameters fixed: compute-bound):")
+    print(f"  1 thread {ns(t_g1):.1f} ns/point, 2 threads {ns(t_g2):.1f} ns/point: {t_g1 / t_g2:.2f}x over 1 thread "
+          f"(target >= 1.8); cores obtained {got_g1:.2f} / {got_g2:.2f}")
+    print(f"  hand-written numpy verdict of a 1000 x 1000 grid (broadcast into full arrays): {ns(t_hand_grid):.1f} "
+          f"ns/point; kernel 1 thread {t_hand_grid / t_g1:.1f}x, 2 threads {t_hand_grid / t_g2:.1f}x faster; "
+          f"same verdicts as is_stable: {same_grid}")
     print(f"is_stable end to end at {N:.0e} points (validation of 14 full arrays included):")
     print(f"  kernel 1 thread {ns(t_s1):.1f} ns/point, 2 threads {ns(t_s2):.1f} ns/point ({t_s1 / t_s2:.2f}x); "
           f"casadi path (SHIMMY_SYM_NO_KERNEL=1) {ns(t_sref):.1f} ns/point ({t_sref / t_s1:.1f}x slower); "

@@ -235,6 +235,68 @@ def test_blocks_cover_every_point_once_in_order():
         assert np.array_equal(a + b, x.ravel()[s:e]) and np.array_equal(d, x.ravel()[s:e]) and np.all(c == 3.0)
 
 
+def _layout(draw_value, rng, shape):
+    """A parameter array broadcastable to ``shape`` in a random memory layout: a scalar, a broadcast or full
+    array, C or Fortran order, reversed, a strided slice of a larger array, or a field of a record array."""
+    own = tuple(n if rng.random() < 0.6 else 1 for n in shape)
+    own = own[int(rng.integers(0, len(own) + 1)):] if own else own     # fewer leading axes (broadcasting)
+    x = draw_value(own)
+    kind = rng.integers(0, 5)
+    if kind == 1 and x.ndim >= 2:
+        x = np.asfortranarray(x)
+    elif kind == 2 and x.ndim >= 1:
+        x = np.ascontiguousarray(x[::-1])[::-1]
+    elif kind == 3 and x.ndim >= 1:
+        big = np.empty(x.shape[:-1] + (3 * x.shape[-1],))
+        big[..., ::3] = x
+        x = big[..., ::3]
+    elif kind == 4:
+        rec = np.zeros(x.shape, dtype=[("pad", "i1"), ("value", "f8")])   # packed: a 9-byte stride
+        rec["value"] = x
+        x = rec["value"]
+    return x
+
+
+@needs_cc
+@settings(max_examples=25, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), threads=st.sampled_from([1, 2, 3]))
+def test_strided_verdict_walks_any_broadcast_layout(seed, threads):
+    """The strided verdict kernel reads every parameter through its own strides (broadcast axes, Fortran
+    order, reversed, sliced, unaligned record fields; short and long runs along the last axis, several
+    tasks): the same verdicts as the reference path on the materialised columns."""
+    rng = np.random.default_rng(seed)
+    m = ss.model("yaw_lateral")
+    ndim = int(rng.integers(0, 4))
+    shape = tuple(int(n) for n in rng.choice([1, 2, 5, 33, 300, 1100], size=ndim))
+    while int(np.prod(shape)) > 400_000:
+        shape = shape[1:]
+    params = {}
+    for name, spec in m.parameter_specs.items():
+        if name == "V" or rng.random() < 0.4:
+            lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
+            params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
+    got = m.is_stable(threads=threads, **params)
+    values, full = m.validated_values(**params)
+    assert got.shape == full
+    cols = [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]
+    ref = m._stable_columns(cols).reshape(full)
+    assert np.array_equal(got, ref)
+
+
+def test_strided_layout_merges_the_axes_every_parameter_walks_contiguously():
+    """A full C-order array and scalars walk as one axis; a broadcast along an axis keeps it (stride 0);
+    axes of length 1 are dropped; a reversed array keeps its negative strides."""
+    full = np.arange(24.0).reshape(2, 3, 4)
+    shape, _, strides, _ = K.StreamedColumns([full, np.array(1.0)], (2, 3, 4)).strided()
+    assert shape.tolist() == [24] and strides.tolist() == [[1], [0]]
+    shape, _, strides, _ = K.StreamedColumns([full, np.ones((1, 3, 1))], (2, 3, 4)).strided()
+    assert shape.tolist() == [2, 3, 4] and strides.tolist() == [[12, 4, 1], [0, 1, 0]]
+    shape, _, strides, _ = K.StreamedColumns([np.ones((5, 1, 7))], (5, 1, 7)).strided()
+    assert shape.tolist() == [35] and strides.tolist() == [[1]]
+    shape, _, strides, _ = K.StreamedColumns([np.arange(6.0)[::-1, None], np.ones((6, 2))], (6, 2)).strided()
+    assert shape.tolist() == [6, 2] and strides.tolist() == [[-1, 0], [2, 1]]
+
+
 @needs_cc
 def test_many_threads_at_once_give_the_serial_results():
     m = ss.model("yaw_lateral")

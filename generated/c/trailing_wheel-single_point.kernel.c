@@ -7,6 +7,7 @@
    Compile without fast-math and with -ffp-contract=off: the results then equal the casadi VM's bit for bit. */
 
 #define SHIMMY_KB 256
+#define SHIMMY_MAXDIM 64
 
 /* expression block 1: the coefficients a_0..a_3 from the parameters */
 static void coefficients_block(long m, const double *restrict x0, const double *restrict x1, const double *restrict x2, const double *restrict x3, const double *restrict x4, const double *restrict x5, const double *restrict x6, const double *restrict x7, const double *restrict x8, double *restrict a0, double *restrict a1, double *restrict a2, double *restrict a3)
@@ -114,6 +115,68 @@ long trailing_wheel_single_point_kernel_stable(long n, const double *const *in, 
   return flagged;
 }
 
+/* strict Hurwitz verdict (as trailing_wheel_single_point_kernel_stable) of the flat C-order points start..start+n of a broadcast grid:
+   ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
+   (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
+   are gathered into local columns run by run along the last axis (read in place where a block is one
+   contiguous run), so nothing of grid size is ever allocated, and one call covers a whole task (no per-block
+   call from Python). */
+long trailing_wheel_single_point_kernel_stable_strided(long start, long n, long ndim, const long *shape, const double *const *base,
+                          const long *strides, unsigned char *out)
+{
+  double x[9][SHIMMY_KB], a[4][SHIMMY_KB], h[3][SHIMMY_KB];
+  const double *xp[9];                        /* where block j's parameter column is read from */
+  long idx[SHIMMY_MAXDIM], off[9], fixed[9];
+  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0) return -1;
+  for (int j = 0; j < 9; ++j) {
+    fixed[j] = 1;
+    for (long d = 0; d < ndim; ++d) fixed[j] &= strides[j * ndim + d] == 0;
+  }
+  /* unravel start into idx and the offsets */
+  long rest = start;
+  for (long d = ndim - 1; d >= 0; --d) { idx[d] = rest % shape[d]; rest /= shape[d]; }
+  for (int j = 0; j < 9; ++j) {
+    off[j] = 0;
+    for (long d = 0; d < ndim; ++d) off[j] += idx[d] * strides[j * ndim + d];
+    xp[j] = x[j];
+    if (fixed[j]) for (long i = 0; i < SHIMMY_KB; ++i) x[j][i] = base[j][0];   /* a constant: filled once */
+  }
+  const long last = ndim - 1, inner = shape[last];
+  long flagged = 0;
+  for (long s = 0; s < n; s += SHIMMY_KB) {
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    for (long filled = 0; filled < m;) {
+      long run = inner - idx[last];
+      if (run > m - filled) run = m - filled;
+      for (int j = 0; j < 9; ++j) {
+        if (fixed[j]) continue;
+        const double *restrict p = base[j] + off[j];
+        double *restrict dst = x[j] + filled;
+        const long st = strides[j * ndim + last];
+        if (st == 1 && run == m) xp[j] = p;       /* one contiguous run: read in place, no copy */
+        else {
+          xp[j] = x[j];
+          if (st == 0) { const double v = *p; for (long i = 0; i < run; ++i) dst[i] = v; }
+          else if (st == 1) { for (long i = 0; i < run; ++i) dst[i] = p[i]; }
+          else { for (long i = 0; i < run; ++i) dst[i] = p[i * st]; }
+        }
+        off[j] += run * st;
+      }
+      filled += run;
+      idx[last] += run;
+      for (long d = last; d > 0 && idx[d] == shape[d]; --d) {   /* carry into the axes before */
+        idx[d] = 0;
+        ++idx[d - 1];
+        for (int j = 0; j < 9; ++j) off[j] += strides[j * ndim + d - 1] - shape[d] * strides[j * ndim + d];
+      }
+    }
+    coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], xp[7], xp[8], a[0], a[1], a[2], a[3]);
+    minors_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2]);
+    flagged += verdict_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2], out + s);
+  }
+  return flagged;
+}
+
 /* runs every kernel on a few points (executes the instruction set the library was compiled for) */
 int trailing_wheel_single_point_kernel_selftest(void)
 {
@@ -124,6 +187,10 @@ int trailing_wheel_single_point_kernel_selftest(void)
   for (int j = 0; j < 9; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }
   for (int j = 0; j < 4; ++j) pa[j] = a[j];
   for (int j = 0; j < 3; ++j) ph[j] = h[j];
+  const long shape[2] = {2, 2};
+  long strides[9 * 2];
+  for (int j = 0; j < 9; ++j) { strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }
   trailing_wheel_single_point_kernel_hurwitz(4, pin, pa, ph);
-  return trailing_wheel_single_point_kernel_stable(4, pin, out) >= 0 ? 0 : 1;
+  if (trailing_wheel_single_point_kernel_stable(4, pin, out) < 0) return 1;
+  return trailing_wheel_single_point_kernel_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
 }

@@ -7,16 +7,18 @@
 * :class:`Kernel` ``.hurwitz`` gives the coefficients and Hurwitz minors ((6.13), (6.16), (6.45)), equal to
   the casadi evaluator's bit for bit;
 * :class:`Kernel` ``.stable`` gives the strict Hurwitz verdict of ``Model.is_stable`` streamed over the
-  points in blocks (:class:`StreamedColumns`: memory O(block), broadcast inputs are broadcast block by block,
-  never to the full grid), the points the kernel flags (a non-finite coefficient, minors under/overflowing)
-  decided by the model's slow path.
+  points (:class:`StreamedColumns`: memory O(block), broadcast inputs are never broadcast to the full grid):
+  the kernel's strided entry point reads every parameter through its own strides and gathers each block of
+  256 points itself, so a whole task is one C call; the points the kernel flags (a non-finite coefficient,
+  minors under/overflowing) are decided by the model's slow path.
 
 Without a C compiler the kernel's fallback is :class:`NumpyKernel`: the same instruction list of the casadi
 evaluator replayed in numpy, one ufunc per operation over blocks of 8192 points (its work arrays stay in the
 cache), equal to the casadi VM bit for bit and several times faster than the VM's map.
 
-Blocks run on a thread pool (``threads=``, or ``$SHIMMY_SYM_THREADS``; default 1): a ctypes call releases
-the GIL, so two threads use two cores.  ``SHIMMY_SYM_NO_KERNEL=1`` forces the casadi path
+Tasks run on a thread pool (``threads=``, or ``$SHIMMY_SYM_THREADS``; default 1): one contiguous range of
+points on one thread, up to four ranges per thread otherwise, each a single ctypes call (which releases the
+GIL), so two threads use two cores with no Python work per block.  ``SHIMMY_SYM_NO_KERNEL=1`` forces the casadi path
 (:func:`kernel_for` returns ``None``), as does the absence of a C compiler.
 """
 from __future__ import annotations
@@ -158,6 +160,50 @@ class StreamedColumns:
                 cols.append(buf)
         return cols
 
+    def strided(self):
+        """The grid as the strided C verdict walks it: ``(shape, bases, strides, keep)``.
+
+        Each parameter is its broadcast view over :attr:`shape` (stride 0 along a broadcast axis), given by a
+        base pointer and its strides in elements; axes of length 1 are dropped and axes every parameter walks
+        contiguously are merged (a full array becomes one axis), so the kernel's runs along the last axis are
+        as long as possible.  ``keep`` holds the arrays the pointers point into (keep it alive during the call).
+
+        Returns
+        -------
+        shape : ndarray of int64, shape (ndim,)
+        bases : ctypes array of void pointers, one per parameter
+        strides : ndarray of int64, shape (parameters, ndim)
+        keep : list of ndarray
+        """
+        views, keep = [], []
+        for kind, v in self._kinds:
+            if kind == "const":
+                v = v[:1].reshape((1,) * len(self.shape))
+            elif kind == "full":
+                v = v.reshape(self.shape)
+            if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
+                v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
+            view = np.broadcast_to(v, self.shape)
+            views.append(view)
+            keep.append(view)
+        axes = [d for d, length in enumerate(self.shape) if length != 1]
+        shape = [self.shape[d] for d in axes]
+        strides = [[view.strides[d] // 8 for d in axes] for view in views]
+        k = len(shape) - 1
+        while k > 0:            # merge axis k into k-1 where every parameter walks the pair as one axis
+            if all(st[k - 1] == st[k] * shape[k] for st in strides):
+                shape[k - 1] *= shape[k]
+                del shape[k]
+                for st in strides:
+                    st[k - 1] = st[k]
+                    del st[k]
+            k -= 1
+        if not shape:
+            shape, strides = [1], [[0] for _ in views]
+        bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
+        return (np.array(shape, dtype=np.int64), bases,
+                np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), keep)
+
     def take(self, flat_index: np.ndarray) -> list:
         """Columns of the points at the given flat indices (for the few points of a slow path).
 
@@ -175,6 +221,17 @@ class StreamedColumns:
             else:
                 out.append(np.ascontiguousarray(v.flat[flat_index]))
         return out
+
+
+def _tasks(N: int, threads: int) -> list:
+    """Contiguous ``(start, stop)`` ranges of ``N`` points: one C call each, nothing per block from Python.
+
+    One range on one thread; otherwise up to four per thread (of at least :data:`CHUNK` points), so that a
+    slower core (a shared machine) does not hold the others back at the end.
+    """
+    tasks = 1 if threads == 1 else min(4 * threads, max(1, N // CHUNK))
+    edges = [N * i // tasks for i in range(tasks + 1)]
+    return [(s, e) for s, e in zip(edges, edges[1:]) if e > s]
 
 
 def _pointers(arrays):
@@ -216,6 +273,10 @@ class Kernel:
         self._stable = getattr(lib, name + "_stable")
         self._stable.restype = ctypes.c_long
         self._stable.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p]
+        self._strided = getattr(lib, name + "_stable_strided")
+        self._strided.restype = ctypes.c_long
+        self._strided.argtypes = [ctypes.c_long, ctypes.c_long, ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p,
+                                  ctypes.c_void_p, ctypes.c_void_p]
 
     def _run(self, tasks, work, threads):
         threads = check_threads(threads)
@@ -253,11 +314,14 @@ class Kernel:
             self._hurwitz(e - s, _pointers([c[s:e] for c in cols]), _pointers([r[s:e] for r in a]),
                           _pointers([r[s:e] for r in h]))
 
-        self._run([(s, min(s + CHUNK, N)) for s in range(0, N, CHUNK)], work, threads)
+        self._run(_tasks(N, threads), work, threads)
         return a.T, h.T
 
     def stable(self, source: StreamedColumns, threads=None):
-        """Strict Hurwitz verdict of every point of ``source``, streamed block by block.
+        """Strict Hurwitz verdict of every point of ``source``, streamed block by block in the kernel.
+
+        The strided entry point walks the broadcast grid (:meth:`StreamedColumns.strided`): memory O(block)
+        besides the one-byte-per-point answer, one C call per task of :func:`_tasks`.
 
         Parameters
         ----------
@@ -275,14 +339,20 @@ class Kernel:
         """
         threads = check_threads(threads)
         out = np.empty(source.size, dtype=np.uint8)
-        base = out.ctypes.data
+        if source.size == 0:
+            return out, 0
+        shape, bases, strides, keep = source.strided()
+        ndim, base = len(shape), out.ctypes.data
 
-        def work(block):
-            s, e, index = block
-            cols = source.columns(s, e, index)
-            return self._stable(e - s, _pointers(cols), base + s)
+        def work(se):
+            s, e = se
+            got = self._strided(s, e - s, ndim, shape.ctypes.data, bases, strides.ctypes.data, base + s)
+            if got < 0:
+                raise RuntimeError(f"the strided kernel of {self.key!r} refused its arguments (ndim {ndim})")
+            return got
 
-        flagged = sum(self._run(source.blocks(), work, threads))
+        flagged = sum(self._run(_tasks(source.size, threads), work, threads))
+        del keep
         return out, int(flagged)
 
 

@@ -18,6 +18,10 @@ code, which the compiler vectorises (SIMD over the points).  Three entry points:
 * ``<name>_stable(n, in, verdict)``: the strict Hurwitz verdict of ``Model.is_stable``, one byte per point:
   1 stable, 0 not stable, 2 "decide on the slow path" (a non-finite coefficient, or a minor so small or large
   that ``Model.is_stable`` decides it by Routh's table on balanced coefficients); returns the number of 2s;
+* ``<name>_stable_strided(start, n, ndim, shape, base, strides, verdict)``: the same verdict of the flat points
+  ``start..start+n`` of a broadcast grid, each parameter given by a base pointer and its strides (0 along a
+  broadcast axis): the parameters of a block are gathered in the kernel, so one call covers a whole task of
+  the thread pool with nothing of grid size allocated;
 * ``<name>_selftest()``: evaluates a few points (the loader runs it in a child process before trusting a
   library: an instruction set the CPU lacks crashes the child, not the caller).
 """
@@ -27,10 +31,12 @@ import re
 
 import casadi as ca
 
-__all__ = ["KERNEL_BLOCK", "kernel_source", "KernelUnsupported"]
+__all__ = ["KERNEL_BLOCK", "KERNEL_MAXDIM", "kernel_source", "KernelUnsupported"]
 
 #: points per inner block of the generated kernels (their a_i and H_k fit the L1 cache)
 KERNEL_BLOCK = 256
+#: most axes of a broadcast grid ``<name>_stable_strided`` walks (numpy's own limit)
+KERNEL_MAXDIM = 64
 
 
 class KernelUnsupported(ValueError):
@@ -198,13 +204,16 @@ def kernel_source(f: ca.Function, name: str) -> str:
                          + [f"const double *restrict t{j}" for j in range(len(temps))] + [f"double *restrict h{k}" for k in range(n)])
     params_v = ", ".join([f"const double *restrict a{j}" for j in range(n1)] + [f"const double *restrict h{k}" for k in range(n)])
 
-    def args(a_arr, h_arr, t_arr, inputs, coefs, with_h):
-        out = [f"in[{i}] + s" for i in inputs] + [a_arr.format(j) for j in coefs] + [t_arr.format(j) for j in range(len(temps))]
+    def args(a_arr, h_arr, t_arr, inputs, coefs, with_h, x_arr="in[{}] + s"):
+        out = [x_arr.format(i) for i in inputs] + [a_arr.format(j) for j in coefs] + [t_arr.format(j) for j in range(len(temps))]
         return ", ".join(out + ([h_arr.format(k) for k in range(n)] if with_h else []))
     args_a_out = args("a[{}] + s", "", "t[{}]", range(P), range(n1), False)
     args_b_out = args("a[{}] + s", "h[{}] + s", "t[{}]", used_b, used_a, True)
     args_a_local = args("a[{}]", "", "t[{}]", range(P), range(n1), False)
     args_b_local = args("a[{}]", "h[{}]", "t[{}]", used_b, used_a, True)
+    # the strided verdict reads its parameters through xp[j] (gathered columns, or the input in place)
+    args_a_gathered = args("a[{}]", "", "t[{}]", range(P), range(n1), False, x_arr="xp[{}]")
+    args_b_gathered = args("a[{}]", "h[{}]", "t[{}]", used_b, used_a, True, x_arr="xp[{}]")
     args_v_local = ", ".join([f"a[{j}]" for j in range(n1)] + [f"h[{k}]" for k in range(n)])
     t_decl = f"  double t[{len(temps)}][SHIMMY_KB];\n" if temps else ""
     # the stability verdict, as Model.is_stable: sign(a_0) != 0 and sign(a_0)^(k+1) H_(k+1) > 0 for all k;
@@ -223,6 +232,7 @@ def kernel_source(f: ca.Function, name: str) -> str:
    Compile without fast-math and with -ffp-contract=off: the results then equal the casadi VM's bit for bit. */
 
 #define SHIMMY_KB {KERNEL_BLOCK}
+#define SHIMMY_MAXDIM {KERNEL_MAXDIM}
 
 /* expression block 1: the coefficients a_0..a_{n} from the parameters */
 static void coefficients_block(long m, {params_a})
@@ -281,6 +291,68 @@ long {name}_stable(long n, const double *const *in, unsigned char *out)
   return flagged;
 }}
 
+/* strict Hurwitz verdict (as {name}_stable) of the flat C-order points start..start+n of a broadcast grid:
+   ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
+   (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
+   are gathered into local columns run by run along the last axis (read in place where a block is one
+   contiguous run), so nothing of grid size is ever allocated, and one call covers a whole task (no per-block
+   call from Python). */
+long {name}_stable_strided(long start, long n, long ndim, const long *shape, const double *const *base,
+                          const long *strides, unsigned char *out)
+{{
+  double x[{P}][SHIMMY_KB], a[{n1}][SHIMMY_KB], h[{n}][SHIMMY_KB];
+{t_decl}  const double *xp[{P}];                        /* where block j's parameter column is read from */
+  long idx[SHIMMY_MAXDIM], off[{P}], fixed[{P}];
+  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0) return -1;
+  for (int j = 0; j < {P}; ++j) {{
+    fixed[j] = 1;
+    for (long d = 0; d < ndim; ++d) fixed[j] &= strides[j * ndim + d] == 0;
+  }}
+  /* unravel start into idx and the offsets */
+  long rest = start;
+  for (long d = ndim - 1; d >= 0; --d) {{ idx[d] = rest % shape[d]; rest /= shape[d]; }}
+  for (int j = 0; j < {P}; ++j) {{
+    off[j] = 0;
+    for (long d = 0; d < ndim; ++d) off[j] += idx[d] * strides[j * ndim + d];
+    xp[j] = x[j];
+    if (fixed[j]) for (long i = 0; i < SHIMMY_KB; ++i) x[j][i] = base[j][0];   /* a constant: filled once */
+  }}
+  const long last = ndim - 1, inner = shape[last];
+  long flagged = 0;
+  for (long s = 0; s < n; s += SHIMMY_KB) {{
+    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
+    for (long filled = 0; filled < m;) {{
+      long run = inner - idx[last];
+      if (run > m - filled) run = m - filled;
+      for (int j = 0; j < {P}; ++j) {{
+        if (fixed[j]) continue;
+        const double *restrict p = base[j] + off[j];
+        double *restrict dst = x[j] + filled;
+        const long st = strides[j * ndim + last];
+        if (st == 1 && run == m) xp[j] = p;       /* one contiguous run: read in place, no copy */
+        else {{
+          xp[j] = x[j];
+          if (st == 0) {{ const double v = *p; for (long i = 0; i < run; ++i) dst[i] = v; }}
+          else if (st == 1) {{ for (long i = 0; i < run; ++i) dst[i] = p[i]; }}
+          else {{ for (long i = 0; i < run; ++i) dst[i] = p[i * st]; }}
+        }}
+        off[j] += run * st;
+      }}
+      filled += run;
+      idx[last] += run;
+      for (long d = last; d > 0 && idx[d] == shape[d]; --d) {{   /* carry into the axes before */
+        idx[d] = 0;
+        ++idx[d - 1];
+        for (int j = 0; j < {P}; ++j) off[j] += strides[j * ndim + d - 1] - shape[d] * strides[j * ndim + d];
+      }}
+    }}
+    coefficients_block(m, {args_a_gathered});
+    minors_block(m, {args_b_gathered});
+    flagged += verdict_block(m, {args_v_local}, out + s);
+  }}
+  return flagged;
+}}
+
 /* runs every kernel on a few points (executes the instruction set the library was compiled for) */
 int {name}_selftest(void)
 {{
@@ -291,7 +363,11 @@ int {name}_selftest(void)
   for (int j = 0; j < {P}; ++j) {{ for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }}
   for (int j = 0; j < {n1}; ++j) pa[j] = a[j];
   for (int j = 0; j < {n}; ++j) ph[j] = h[j];
+  const long shape[2] = {{2, 2}};
+  long strides[{P} * 2];
+  for (int j = 0; j < {P}; ++j) {{ strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }}
   {name}_hurwitz(4, pin, pa, ph);
-  return {name}_stable(4, pin, out) >= 0 ? 0 : 1;
+  if ({name}_stable(4, pin, out) < 0) return 1;
+  return {name}_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
 }}
 """
