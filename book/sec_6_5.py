@@ -531,6 +531,18 @@ def fig_6_2_criticality():
                             f"{n_soft}/{n} traced points soft, c <= {cmax:.3g}, {len(curves.special_points)} Bautin "
                             f"points", n_soft == n and not curves.special_points,
                             "c of dA/ds = Re(lambda_s) A + c A^2 by the describing function at A = 0+"))
+    # the red strip at the left edge of the left panel: the unstable pair of the low-speed region turns into two
+    # real roots there (still unstable, no boundary crossed)
+    Vs = np.linspace(TW_BOX["x"][1], 1.0, 2000)
+    pairs, real = tw.unstable_modes(V=Vs, e=0.0, k=0.1)
+    split = Vs[real >= 2]
+    checks.append(quote("trailing wheel, k = 0.1, e = 0, lowest speeds: the red strip at the left edge",
+                        "not in the text (computed)",
+                        f"two real roots in the right half-plane for V <= {split.max():.3g} (box edge V = "
+                        f"{Vs[0]:g}), one unstable pair above: the low-speed unstable mode turns aperiodic inside "
+                        "the unstable region; no boundary is crossed",
+                        split.size > 0 and real[0] == 2 and bool(np.all(pairs[real >= 2] == 0))
+                        and bool(np.all(pairs + real > 0))))
     kc = _k_crit(tw, 6.66, 0.0)
     soft = criticality(tw, k=kc, **nl, **BASE)
     dk = 2e-3

@@ -65,6 +65,35 @@ def test_readme_chart_levels_have_their_colours_and_legend():
     plt.close(ax.figure)
 
 
+def test_shaded_areas_are_named_in_the_legend():
+    """A red (divergent) area has its own legend entry in its colour, as dark as the overlaid levels draw it
+    (Fig. 6.7: four levels at alpha 0.125 each); a one-level chart names its grey oscillatory area too; the
+    hard band of the criticality overlay is not the red of a divergent area."""
+    from shimmy_sym.plotting.criticality import HARD_STYLE
+    from shimmy_sym.plotting.draw import (DIVERGENT_AREA_LABEL, DIVERGENT_COLOR, OSCILLATORY_AREA_LABEL,
+                                          OSCILLATORY_COLOR)
+    ax = readme_chart()
+    leg = ax.get_legend()
+    entries = dict(zip([t.get_text() for t in leg.get_texts()], leg.legend_handles))
+    patch = entries[DIVERGENT_AREA_LABEL]
+    assert matplotlib.colors.to_hex(patch.get_facecolor()) == DIVERGENT_COLOR
+    assert patch.get_alpha() == pytest.approx(1 - (1 - 0.125) ** 4)
+    assert OSCILLATORY_AREA_LABEL not in entries          # several levels: the level colours name those areas
+    plt.close(ax.figure)
+    one = ss.stability_chart(ss.model("yaw_lateral"), x=("V", 0.2, 30), y=("e", -1, 6), beta=0.2, c_y=2, k=0.25,
+                             kappa=1.0, resolution=40)
+    labels = [t.get_text() for t in one.get_legend().get_texts()]
+    assert OSCILLATORY_AREA_LABEL in labels and DIVERGENT_AREA_LABEL in labels
+    plt.close(one.figure)
+    stable_only = ss.stability_chart(ss.model("trailing_wheel"), x=("V", 1, 2), y=("e", 1.0, 1.2), k=0.3,
+                                     resolution=20)
+    legend = stable_only.get_legend()
+    assert legend is None or DIVERGENT_AREA_LABEL not in [t.get_text() for t in legend.get_texts()]
+    plt.close(stable_only.figure)
+    assert matplotlib.colors.to_hex(HARD_STYLE["color"]) != DIVERGENT_COLOR
+    assert matplotlib.colors.to_hex(HARD_STYLE["color"]) != OSCILLATORY_COLOR
+
+
 def test_one_formatter_for_level_values():
     from shimmy_sym.plotting.maps import format_levels
     assert format_levels([0, 0.1, 0.25]) == ["0", "0.1", "0.25"]

@@ -16,13 +16,13 @@ HARD_LABEL = "hard (subcritical)"
 #: line style of the soft segments: a wide translucent band under the boundary line (whose colour keeps naming
 #: its level)
 SOFT_STYLE = dict(color="tab:blue", linestyle="-", linewidth=5.0, alpha=0.45, zorder=1.9, solid_capstyle="butt")
-#: line style of the hard segments: a dashed band in another colour
-HARD_STYLE = dict(color="tab:red", linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
+#: line style of the hard segments: a dashed band in another colour (not the red of a divergent area)
+HARD_STYLE = dict(color="tab:orange", linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
                   dash_capstyle="butt")
 #: marker and legend label per kind of special point
 MARKERS = {"bautin": dict(marker="o", color="k", label="Bautin point (criticality changes)"),
            "double_hopf": dict(marker="s", color="tab:purple", label="double-Hopf point"),
-           "zero_hopf": dict(marker="D", color="tab:orange", label="zero-Hopf point"),
+           "zero_hopf": dict(marker="D", color="tab:cyan", label="zero-Hopf point"),
            "bogdanov_takens": dict(marker="^", color="tab:green", label="Bogdanov-Takens point")}
 
 

@@ -19,7 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
-           "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE"]
+           "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
+           "DIVERGENT_AREA_LABEL"]
 
 OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
 DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
@@ -27,6 +28,8 @@ SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
 """Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
 SEPARATING_LABEL = "separates unstable regions only"
 DIVERGENT_LABEL = "divergent boundary"
+OSCILLATORY_AREA_LABEL = "unstable: oscillatory modes only (shimmy)"
+DIVERGENT_AREA_LABEL = "unstable: a real root (divergent)"
 LEVEL_CMAP = "viridis"
 LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
 
@@ -84,6 +87,11 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
         Transparency of each shaded layer.
     color : str, optional
         Colour of the oscillatory areas (a level's colour on a multi-level chart); default grey.
+
+    Returns
+    -------
+    dict
+        Which areas were shaded: ``{"oscillatory": bool, "divergent": bool}``.
     """
     color = OSCILLATORY_COLOR if color is None else color
     osc_only = np.where((pairs > 0) & (real == 0), pairs, 0)
@@ -94,6 +102,7 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
             ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
     if real.max() > 0:
         ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
+    return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
 
 
 # ----------------------------------------------------------------------------- label layout
@@ -477,9 +486,11 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     fmt = result.frequency_formats[frequency]
     drawn = {"divergent": False, "separating": False}
     handles = _handles(ax)
+    shaded = {"oscillatory": 0, "divergent": 0}        # levels that shaded each kind of area
     for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
         if shade_areas:
-            shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i])
+            got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i])
+            shaded = {k: shaded[k] + got[k] for k in shaded}
         found[level] = curves
         sides = result.sides[i] if result.sides is not None else None
         d = draw_curves(ax, curves, lambda b: result.frequencies(b, frequency), x=result.x, y=result.y,
@@ -498,6 +509,15 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
         handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", linestyle="--", linewidth=1.3))
     if drawn["separating"]:
         handles.setdefault(SEPARATING_LABEL, dict(color="0.3", **SEPARATING_STYLE))
+    # the shaded areas are named too (a red area is read, not guessed); several levels tint their oscillatory
+    # areas in the level's colour, named by the level's entry.  The patch shows the layers overlaid, as the
+    # area where every level shades it looks.
+    from matplotlib.patches import Patch
+    if shaded["oscillatory"] and n == 1:
+        handles.setdefault(OSCILLATORY_AREA_LABEL, Patch(facecolor=OSCILLATORY_COLOR, alpha=alpha))
+    if shaded["divergent"]:
+        handles.setdefault(DIVERGENT_AREA_LABEL, Patch(facecolor=DIVERGENT_COLOR,
+                                                       alpha=1 - (1 - alpha) ** shaded["divergent"]))
     ax.boundaries = found
     ax.set_xlim(result.x[1], result.x[2])
     ax.set_ylim(result.y[1], result.y[2])
