@@ -13,7 +13,7 @@ machine may be shared: the ratios are what to read):
    ``is_stable`` alone (the same speed grid for the scan, then 50 halvings of every bracket at once), with
    the largest relative difference between the two.
 
-``N_MC`` is 1e6 here (not 1e7) on the shared 2-core machine.
+``N_MC`` = 1e7 and ``N_CRIT`` = 1e5, the sizes of issue 17.
 """
 from __future__ import annotations
 
@@ -24,8 +24,8 @@ from scipy import stats
 
 import shimmy_sym as ss
 
-N_MC = 10 ** 6
-N_CRIT = 10 ** 4
+N_MC = 10 ** 7
+N_CRIT = 10 ** 5
 REPEAT = 2
 SAMPLE = dict(k=stats.uniform(0.0, 0.4), e=stats.uniform(-0.5, 3.0), kappa=stats.uniform(0.0, 0.3),
               sigma=stats.uniform(2.0, 2.0))
@@ -42,7 +42,7 @@ def best(fn, repeat=REPEAT):
 
 def samples(m, n, seed=0):
     u = np.random.default_rng(seed).random((n, len(SAMPLE)))
-    return {k: d.ppf(u[:, j]) for j, (k, d) in enumerate(SAMPLE.items())}
+    return {k: d.ppf(np.ascontiguousarray(u[:, j])) for j, (k, d) in enumerate(SAMPLE.items())}
 
 
 def bench_sweep(m):

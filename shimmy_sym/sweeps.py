@@ -28,6 +28,7 @@ import numpy as np
 
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.factory import model as _builtin_model
+from shimmy_sym.numeric.kernel import kernel_for
 from shimmy_sym.numeric.loader import boundary_evaluator, evaluator
 from shimmy_sym.numeric.roots import illinois
 
@@ -38,6 +39,9 @@ __all__ = ["VARIABLES", "DEFAULT_BLOCK", "MAX_POINTS", "sweep", "CriticalSpeed",
 VARIABLES = ("stable", "unstable_count", "spectral_abscissa", "damping_ratio", "frequency")
 #: points evaluated at once (temporaries are O(block))
 DEFAULT_BLOCK = 2 ** 16
+#: (point, grid speed) pairs of one block of the critical-speed scan: its verdicts are one byte each (1 MB),
+#: and the per-call cost of a verdict (validation, kernel lookup) is spread over this many
+SCAN_BLOCK = 2 ** 20
 #: largest number of points a single sweep accepts
 MAX_POINTS = 2 ** 33
 #: largest speed grid of :func:`critical_speed`
@@ -269,7 +273,9 @@ class _Sampler:
 
     def values(self, start, stop):
         u = self.unit(start, stop)
-        return {name: np.asarray(dist.ppf(u[:, j]), dtype=float)
+        # contiguous columns: scipy's ppf is some 30x slower on a strided column (1e7 uniform draws: 7.5 s
+        # against 0.25 s), the same values
+        return {name: np.asarray(dist.ppf(np.ascontiguousarray(u[:, j])), dtype=float)
                 for j, (name, dist) in enumerate(zip(self.names, self.dists))}
 
 
@@ -535,8 +541,12 @@ def _hurwitz_capable(model, what):
 
 
 def _conditions(model, cols):
-    """(stable, g_a, g_h) at columns: the sign-normalised a_n and H_{n-1} (positive where stable)."""
-    coeffs, minors = evaluator(model.key)(cols)
+    """(g_a, g_h) at columns: the sign-normalised a_n and H_{n-1} (positive where stable).
+
+    The SIMD kernel where the model has one (the same bits as the casadi evaluator, several times faster).
+    """
+    kern = kernel_for(model.key)
+    coeffs, minors = kern.hurwitz(cols) if kern is not None else evaluator(model.key)(cols)
     n = model.order
     s = np.sign(coeffs[:, 0])
     g_a = s * coeffs[:, n]
@@ -638,7 +648,7 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     speed = np.full(N, np.nan)
     cond = np.full(N, "", dtype=object)
     ranges = np.empty(N, dtype=object)
-    step = max(1, DEFAULT_BLOCK // nV)
+    step = max(1, SCAN_BLOCK // nV)
     first, last, pts, js, gs = np.zeros(N, dtype=bool), np.zeros(N, dtype=bool), [], [], []
     for s in range(0, N, step):                                  # scan in blocks of points: O(block) temporaries
         e = min(s + step, N)
@@ -654,14 +664,20 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     where, cd = _refine(model, names, P[pt], grid[j], grid[j + 1], g, onset) if pt.size else (np.zeros(0), pt)
     low = first
     bounds = np.searchsorted(pt, np.arange(N + 1))
+    # a point stable at the lowest speed loses stability at its first crossing
+    onsets = first & (np.diff(bounds) > 0)
+    speed[onsets] = where[bounds[:-1][onsets]]
+    cond[onsets] = np.array(_CONDITIONS, dtype=object)[np.asarray(cd, dtype=int)[bounds[:-1][onsets]]]
+    # the ends of the unstable ranges, point by point in order: lo (unstable at the lowest speed), the
+    # crossings, hi (unstable at the highest): start, end, start, end, ...
+    lead, trail = ~first, ~last
+    offset = np.concatenate([[0], np.cumsum(np.diff(bounds) + lead + trail)])
+    ends = np.empty(offset[-1])
+    ends[offset[:-1][lead]] = lo
+    ends[offset[1:][trail] - 1] = hi
+    ends[offset[pt] + lead[pt] + k] = where
     for i in range(N):                                            # bounded: one pass over the points
-        w, o, c = where[bounds[i]:bounds[i + 1]], onset[bounds[i]:bounds[i + 1]], cd[bounds[i]:bounds[i + 1]]
-        if first[i] and o.size:
-            speed[i] = w[0]
-            cond[i] = _CONDITIONS[c[0]]
-        starts = list(w[o]) if first[i] else [lo] + list(w[o])
-        ends = list(w[~o]) + ([hi] if not last[i] else [])
-        ranges[i] = np.array(list(zip(starts, ends)), dtype=float).reshape(-1, 2)
+        ranges[i] = ends[offset[i]:offset[i + 1]].reshape(-1, 2)
     return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
                          ranges.reshape(shape), (lo, hi, nV))
 
@@ -842,7 +858,8 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     names = list(distributions)
     d = len(names)
     u = np.random.default_rng(seed).random((int(n), d))
-    mc = {k: np.asarray(distributions[k].ppf(u[:, j]), dtype=float) for j, k in enumerate(names)}
+    mc = {k: np.asarray(distributions[k].ppf(np.ascontiguousarray(u[:, j])), dtype=float)
+          for j, k in enumerate(names)}                      # contiguous: see _Sampler.values
     unstable = _unstable_on(model, speeds, mc, fixed, transform, block)
     p, lower, upper = wilson_interval(unstable.sum(axis=0), int(n), level)
     ds = xr.Dataset({"probability": ("V", p), "lower": ("V", lower), "upper": ("V", upper)},
@@ -858,7 +875,8 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         A, B = w[:, :d], w[:, d:]
         design = [A, B] + [np.where(np.arange(d) == i, B, A) for i in range(d)]
         U = np.concatenate(design)
-        values = {k: np.asarray(distributions[k].ppf(U[:, j]), dtype=float) for j, k in enumerate(names)}
+        values = {k: np.asarray(distributions[k].ppf(np.ascontiguousarray(U[:, j])), dtype=float)
+                  for j, k in enumerate(names)}
         f = _unstable_on(model, speeds, values, fixed, transform, block).astype(float)
         f = f.reshape(d + 2, int(n_sobol), speeds.size)
         S = sobol_first_order(f[0], f[1], f[2:])                        # (d, nV)

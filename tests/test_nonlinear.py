@@ -311,6 +311,16 @@ def test_illinois_vectorised_and_lag_geometry():
     lo, hi = np.zeros(4), np.full(4, 11.0)
     root = illinois(lambda x: x ** 3 - c, lo, hi, lo ** 3 - c, hi ** 3 - c, iters=100)
     np.testing.assert_allclose(root, np.cbrt(c), rtol=1e-12)
+    # an exact zero ends its bracket (it stalled there until iters before: the far end never moved); the
+    # others go on to their tolerance
+    calls = []
+
+    def line(x):
+        calls.append(x.copy())
+        return x - np.array([0.5, 0.3])
+    got = illinois(line, np.zeros(2), np.array([1.0, 1.0]), np.array([-0.5, -0.3]), np.array([0.5, 0.7]),
+                   iters=60, rtol=1e-14)
+    assert got[0] == 0.5 and abs(got[1] - 0.3) <= 1e-14 and len(calls) < 10
     assert lag_geometry("straight_tangent", 1.0, 3.0) == (1.0, 3.0)
     assert lag_geometry("single_point", 1.0, 3.0) == (0.0, 4.0)       # text under (6.13)
     with pytest.raises(ValueError, match="tyre must be one of"):

@@ -39,14 +39,18 @@ def illinois(f, lo, hi, flo, fhi, iters=40, rtol=1e-13):
     """
     side = np.zeros(lo.shape)
     for _ in range(iters):
-        x = (lo * fhi - hi * flo) / (fhi - flo)
+        with np.errstate(invalid="ignore", divide="ignore"):     # 0/0 on a collapsed bracket: the midpoint
+            x = (lo * fhi - hi * flo) / (fhi - flo)
         x = np.where(np.isfinite(x), x, 0.5 * (lo + hi))
         fx = f(x)
         left = np.sign(fx) == np.sign(flo)
+        # an exact zero is the root: the bracket collapses onto it (else every later secant point is that end
+        # again, the other end never moves, and the bracket never meets the tolerance)
+        exact = fx == 0
         # Illinois: halve the function value kept twice in a row
-        flo_new = np.where(left, fx, np.where(side == -1, flo * 0.5, flo))
+        flo_new = np.where(left | exact, fx, np.where(side == -1, flo * 0.5, flo))
         fhi_new = np.where(~left, fx, np.where(side == 1, fhi * 0.5, fhi))
-        lo, hi = np.where(left, x, lo), np.where(left, hi, x)
+        lo, hi = np.where(left | exact, x, lo), np.where(left, hi, x)
         flo, fhi = flo_new, fhi_new
         side = np.where(left, 1, -1)
         if np.all(np.abs(hi - lo) <= rtol * np.abs(hi)):
