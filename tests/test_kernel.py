@@ -527,3 +527,16 @@ def test_model_methods_run_on_the_kernel(monkeypatch):
     m.is_stable(V=np.linspace(0.1, 20, 50), c_y=2.0)
     m.hurwitz(V=np.linspace(0.1, 20, 50), c_y=2.0)
     assert calls == ["stable", "hurwitz"]
+
+
+def test_a_strided_layout_outside_the_parameter_memory_is_refused_before_the_kernel():
+    """The C kernel trusts the strides it is given: a layout reaching past a parameter's memory raises in
+    Python instead of reading out of bounds (e.g. the two axes of a 7 x 9 grid merged although e is
+    broadcast along the second: its 7 values walked as 63)."""
+    e = np.broadcast_to(np.linspace(-1, 5, 7)[:, None], (7, 9))
+    K._check_reach(e, [7, 9], [1, 0])                       # the true layout
+    K._check_reach(e[::-1], [7, 9], [-1, 0])                # reversed: negative strides reach below the base
+    with pytest.raises(RuntimeError, match="leaves its memory"):
+        K._check_reach(e, [63], [1])
+    with pytest.raises(RuntimeError, match="leaves its memory"):
+        K._check_reach(e, [7, 9], [-1, 0])

@@ -200,6 +200,8 @@ class StreamedColumns:
             k -= 1
         if not shape:
             shape, strides = [1], [[0] for _ in views]
+        for view, st in zip(views, strides):
+            _check_reach(view, shape, st)
         bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
         return (np.array(shape, dtype=np.int64), bases,
                 np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), keep)
@@ -221,6 +223,35 @@ class StreamedColumns:
             else:
                 out.append(np.ascontiguousarray(v.flat[flat_index]))
         return out
+
+
+# numpy >= 2 moved byte_bounds to numpy.lib.array_utils (the pyproject floor is numpy 1.24)
+_byte_bounds = getattr(getattr(np.lib, "array_utils", None), "byte_bounds", None) or getattr(np, "byte_bounds")
+
+
+def _check_reach(view: np.ndarray, shape, strides) -> None:
+    """Refuse a layout whose offsets leave the memory of ``view`` (the C kernel trusts the strides it gets: a
+    wrong layout is a clear error here, never a read out of bounds).
+
+    Parameters
+    ----------
+    view : ndarray
+        The parameter's broadcast view (its base pointer is the kernel's).
+    shape, strides : sequence of int
+        The walked axes and the parameter's strides along them, in elements.
+
+    Raises
+    ------
+    RuntimeError
+        Some reachable offset lies outside ``view``'s memory (an internal error).
+    """
+    reach = [(n - 1) * d for n, d in zip(shape, strides)]
+    lowest = view.ctypes.data + 8 * sum(r for r in reach if r < 0)
+    highest = view.ctypes.data + 8 * sum(r for r in reach if r > 0) + 8
+    low, high = _byte_bounds(view)
+    if lowest < low or highest > high:
+        raise RuntimeError(f"the strided layout of a parameter leaves its memory (shape {list(shape)}, strides "
+                           f"{list(strides)}): an internal error of shimmy_sym")
 
 
 def _tasks(N: int, threads: int) -> list:
@@ -441,20 +472,23 @@ class NumpyKernel:
         N = cols[0].size if cols else 0
         outs = [np.empty((k, N)) for k in self.sizes]
         work = np.empty((self.registers, min(self.block, max(N, 1))))
-        for s in range(0, N, self.block):
-            e = min(s + self.block, N)
-            w = work[:, :e - s]
-            for op, args, res in self.program:
-                if op == "input":
-                    w[res] = cols[args][s:e]
-                elif op == "output":
-                    outs[res[0]][res[1], s:e] = w[args]
-                elif op == "const":
-                    w[res] = args
-                elif op is np.copyto:
-                    np.copyto(w[res], w[args[0]])
-                else:
-                    op(*[w[a] for a in args], out=w[res])
+        # IEEE results as the VM's (inf, nan) without numpy's warnings: the model refuses non-finite
+        # coefficients with a clear error
+        with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
+            for s in range(0, N, self.block):
+                e = min(s + self.block, N)
+                w = work[:, :e - s]
+                for op, args, res in self.program:
+                    if op == "input":
+                        w[res] = cols[args][s:e]
+                    elif op == "output":
+                        outs[res[0]][res[1], s:e] = w[args]
+                    elif op == "const":
+                        w[res] = args
+                    elif op is np.copyto:
+                        np.copyto(w[res], w[args[0]])
+                    else:
+                        op(*[w[a] for a in args], out=w[res])
         return outs[0].T, outs[1].T
 
 
