@@ -540,3 +540,21 @@ def test_a_strided_layout_outside_the_parameter_memory_is_refused_before_the_ker
         K._check_reach(e, [63], [1])
     with pytest.raises(RuntimeError, match="leaves its memory"):
         K._check_reach(e, [7, 9], [-1, 0])
+
+
+@needs_cc
+def test_a_kernel_library_without_an_entry_point_falls_back_with_a_warning(monkeypatch):
+    """A library an older generator wrote (no strided entry point) is not used: a warning names it, and the
+    verdicts come from the casadi path, equal to the reference."""
+    def old_library(key):
+        raise AttributeError(f"undefined symbol: {key}_kernel_stable_strided")
+    monkeypatch.setattr(K, "Kernel", old_library)
+    monkeypatch.setattr(K, "_CACHE", {})
+    m = ss.model("trailing_wheel")
+    with pytest.warns(RuntimeWarning, match="lacks an entry point"):
+        assert K.kernel_for(m.key) is None
+    e = np.linspace(-1, 5, 61)
+    with pytest.warns(RuntimeWarning, match="lacks an entry point"):
+        got = m.is_stable(e=e, V=4.0)
+    monkeypatch.setenv("SHIMMY_SYM_NO_KERNEL", "1")
+    assert np.array_equal(got, m.is_stable(e=e, V=4.0))

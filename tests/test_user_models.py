@@ -245,3 +245,35 @@ def test_bad_parameters():
         D.build("trailing_wheel")
     with pytest.raises(ValueError, match="has no function 'nope'"):
         D.load_factory(str(ROOT / "examples" / "landing_gear.py") + ":nope")
+
+
+def test_a_built_user_model_is_keyed_by_every_generator_module():
+    """A user model's cached files are reused only while the code that wrote them is unchanged: every module
+    of shimmy_sym.symbolic that generation imports (the SIMD kernel writer among them) keys the cache, and a
+    changed module text gives another key (found by CI: a clean clone reused kernels an older generator had
+    compiled into ~/.cache, which lacked the strided entry point)."""
+    import sys
+
+    import shimmy_sym.symbolic.build as B
+    import shimmy_sym.symbolic.generate  # noqa: F401  (imports what generation needs)
+    keyed = {Path(f).resolve() for f in B.generator_sources()}
+    used = {Path(mod.__file__).resolve() for name, mod in list(sys.modules.items())
+            if name.startswith("shimmy_sym.symbolic.") and getattr(mod, "__file__", None)}
+    assert used and used <= keyed
+    assert any(f.name == "kernel.py" for f in keyed)
+
+
+def test_a_changed_generator_module_gives_another_cache_key(tmp_path, monkeypatch):
+    import shimmy_sym.symbolic.build as B
+    defn = random_model(3, 1)
+    copies = []
+    for f in B.generator_sources():
+        copy = tmp_path / f.name
+        copy.write_text(f.read_text())
+        copies.append(copy)
+    monkeypatch.setattr(B, "generator_sources", lambda: copies)
+    before = B._digest(defn)
+    assert before == B._digest(defn)
+    kernel = tmp_path / "kernel.py"
+    kernel.write_text(kernel.read_text() + "\n# a new entry point\n")
+    assert B._digest(defn) != before

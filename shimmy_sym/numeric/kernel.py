@@ -26,6 +26,7 @@ from __future__ import annotations
 import ctypes
 import functools
 import os
+import warnings
 from concurrent.futures import ThreadPoolExecutor
 
 import casadi as ca
@@ -405,7 +406,13 @@ def kernel_for(key: str) -> Kernel | None:
         return None
     kern = _CACHE.get(loaded[0]._name)
     if kern is None:
-        kern = _CACHE.setdefault(loaded[0]._name, Kernel(key))
+        try:
+            kern = _CACHE.setdefault(loaded[0]._name, Kernel(key))
+        except AttributeError as exc:       # a library an older generator wrote (an entry point missing)
+            warnings.warn(f"shimmy_sym: the SIMD kernel of {key!r} lacks an entry point ({exc}); the casadi "
+                          "evaluators are used instead (regenerate the model's files)", RuntimeWarning,
+                          stacklevel=2)
+            return None
     return kern
 
 

@@ -27,11 +27,19 @@ def _digest(defn: ModelDefinition) -> str:
              sp.srepr(defn.variable), sp.srepr(defn.laplace_substitution), sp.srepr(defn.leading_coefficient),
              sp.srepr(sorted((sp.srepr(k), sp.srepr(v)) for k, v in (defn.nondimensional or {}).items())),
              sp.__version__, casadi.__version__, __version__]
-    # the generator's own code: a changed pipeline or code generator regenerates cached models
-    here = Path(__file__).resolve().parent
-    parts += [(here / f).read_text() for f in ("pipeline.py", "codegen.py", "generate.py", "symbols.py", "tyres.py",
-                                               "definitions.py")]
+    # the generator's own code: a changed pipeline, code generator or kernel writer regenerates cached models
+    parts += [f.read_text() for f in generator_sources()]
     return hashlib.sha256("\n".join(parts).encode()).hexdigest()[:12]
+
+
+def generator_sources() -> list:
+    """The source files whose text keys a built user model: every module of :mod:`shimmy_sym.symbolic`.
+
+    A user model's generated files (evaluators, SIMD kernel, metadata) are cached under a digest of its
+    definition and of these files, so a new version of any of them (e.g. a kernel with a new entry point)
+    builds the model again instead of loading files an older generator wrote.
+    """
+    return sorted(Path(__file__).resolve().parent.glob("*.py"))
 
 
 def build(defn: ModelDefinition, directory=None):
