@@ -130,3 +130,42 @@ def test_event_return_map_bad_input():
     with pytest.raises(ValueError, match="rtol"):
         nl.simulation.EventReturnMap(TW, rtol=0.1, k=0.1, **FRICTION)
     assert m([-0.006, -0.02], "slide+") is None          # psi' < 0: not on the section's side
+
+
+def test_hybrid_multipliers_are_the_eigenvalues_of_the_return_map_derivative():
+    """k = 0.1, K = 0.001 (quick): the cycle's non-trivial Floquet multipliers equal the eigenvalues of the
+    return map's derivative at its fixed point, taken here by central differences of EventReturnMap itself
+    (independent of continue_cycles' forward-difference Jacobian and its Newton iteration).  Measured 0.4711
+    and ~1e-8; the difference steps' error is O(rtol / h) ~ 1e-5."""
+    b = nl.continue_cycles(TW, ("k", 0.1, 0.2), start=0.1, method="hybrid", max_steps=1, **FRICTION)
+    P = nl.simulation.EventReturnMap(TW, k=0.1, **FRICTION)
+    y = np.asarray(b.section[0][:2], float)
+    back = P(y, "slide+")
+    assert back[1] == "slide+" and np.allclose(back[0], y, rtol=1e-7, atol=1e-10)     # a fixed point
+    D = np.empty((2, 2))
+    for i in range(2):
+        h = 1e-5 * max(abs(y[i]), 1e-3)
+        up, down = P(y + h * np.eye(2)[i], "slide+"), P(y - h * np.eye(2)[i], "slide+")
+        D[:, i] = (up[0] - down[0]) / (2 * h)
+    want = np.sort(np.abs(np.linalg.eigvals(D)))
+    got = np.sort(np.abs(b.multipliers[0][1:]))
+    assert got[-1] == pytest.approx(want[-1], rel=1e-3) and got[0] == pytest.approx(want[0], abs=1e-3)
+    assert 0.3 < want[-1] < 0.7                                    # a stable cycle, multiplier ~0.47
+
+
+def test_play_return_map_is_the_event_simulation_from_the_section():
+    """delta = 0.002 (quick): one return of the section map from the play cycle's section point (sliding, the
+    friction element trailing the wheel by the clearance: phi = -delta at psi = 0) equals the event simulation
+    started there - the distance to the next upward zero crossing and psi', alpha' at it (samples 0.005 a_o
+    apart, linear interpolation of the crossing: ~1e-5)."""
+    b = nl.continue_cycles(TW, ("k", 0.1, 0.2), start=0.1, method="hybrid", max_steps=1, **PLAY)
+    P = nl.simulation.EventReturnMap(TW, k=0.1, **PLAY)
+    y = np.asarray(b.section[0][:2], float)
+    y1, mode, T, hi, lo = P(y, "slide+")
+    tr = nl.simulate(TW, 0.0, 1.1 * T, dpsi0=float(y[0]), alpha0=float(y[1]), phi0=-PLAY["delta"],
+                     n_out=int(1.1 * T / 0.005) + 1, k=0.1, **PLAY)
+    up = _zero_crossings(tr)
+    up = up[up > 0.5 * T]
+    assert up.size == 1 and up[0] == pytest.approx(T, rel=1e-5)
+    assert np.interp(up[0], tr.s, tr.dpsi) == pytest.approx(y1[0], rel=1e-3)
+    assert tr.psi.max() == pytest.approx(hi, rel=1e-4) and tr.psi.min() == pytest.approx(lo, rel=1e-4)

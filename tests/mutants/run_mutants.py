@@ -67,13 +67,17 @@ def apply(copy: Path, mutant: dict) -> str | None:
     return None
 
 
-FAILED_RE = re.compile(r"^(?:FAILED|ERROR) (\S+)", re.M)
+# the test id runs to " - " (pytest's separator before the message): parametrize ids may hold spaces
+FAILED_RE = re.compile(r"^(?:FAILED|ERROR) (.+?)(?: - .*)?$", re.M)
+#: tests that read the mutants' snippets themselves: any applied mutation fails them, so they kill nothing
+SNIPPET_TESTS = ("tests/test_mutants_list.py",)
 
 
 def ordered_test_files(copy: Path, hints: list[str]) -> list[str]:
-    """Every test file of the quick tier, the hints first (pytest keeps the order of explicit files; given a
-    folder after a file it would collect in folder order)."""
-    files = sorted(str(p.relative_to(copy)) for p in (copy / "tests").glob("test_*.py"))
+    """Every test file of the quick tier but :data:`SNIPPET_TESTS`, the hints first (pytest keeps the order of
+    explicit files; given a folder after a file it would collect in folder order)."""
+    files = sorted(str(p.relative_to(copy)) for p in (copy / "tests").glob("test_*.py")
+                   if str(p.relative_to(copy)) not in SNIPPET_TESTS)
     return [h for h in hints if h in files] + [f for f in files if f not in hints]
 
 
