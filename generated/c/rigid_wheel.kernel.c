@@ -79,22 +79,8 @@ static long verdict_block(long m, const double *restrict a0, const double *restr
   return flagged;
 }
 
-/* strict Hurwitz verdict of n points: out[i] = 1 stable, 0 not stable, 2 slow path; returns the number of 2s */
-long rigid_wheel_kernel_stable(long n, const double *const *in, unsigned char *out)
-{
-  double a[4][SHIMMY_KB], h[3][SHIMMY_KB];
-
-  long flagged = 0;
-  for (long s = 0; s < n; s += SHIMMY_KB) {
-    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
-    coefficients_block(m, in[0] + s, in[1] + s, in[2] + s, in[3] + s, in[4] + s, in[5] + s, in[6] + s, a[0], a[1], a[2], a[3]);
-    minors_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2]);
-    flagged += verdict_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2], out + s);
-  }
-  return flagged;
-}
-
-/* strict Hurwitz verdict (as rigid_wheel_kernel_stable) of the flat C-order points start..start+n of a broadcast grid:
+/* strict Hurwitz verdict of the flat C-order points start..start+n of a broadcast grid (out[i] = 1 stable,
+   0 not stable, 2 slow path; returns the number of 2s, or -1 for a bad argument):
    ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
    (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
    are gathered into local columns run by run along the last axis (read in place where a block is one
@@ -170,6 +156,5 @@ int rigid_wheel_kernel_selftest(void)
   long strides[7 * 2];
   for (int j = 0; j < 7; ++j) { strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }
   rigid_wheel_kernel_hurwitz(4, pin, pa, ph);
-  if (rigid_wheel_kernel_stable(4, pin, out) < 0) return 1;
   return rigid_wheel_kernel_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
 }

@@ -162,21 +162,22 @@ class StreamedColumns:
         return cols
 
     def strided(self):
-        """The grid as the strided C verdict walks it: ``(shape, bases, strides, keep)``.
+        """The grid as the strided C verdict walks it: ``(shape, bases, strides, views)``.
 
         Each parameter is its broadcast view over :attr:`shape` (stride 0 along a broadcast axis), given by a
         base pointer and its strides in elements; axes of length 1 are dropped and axes every parameter walks
         contiguously are merged (a full array becomes one axis), so the kernel's runs along the last axis are
-        as long as possible.  ``keep`` holds the arrays the pointers point into (keep it alive during the call).
+        as long as possible.
 
         Returns
         -------
         shape : ndarray of int64, shape (ndim,)
         bases : ctypes array of void pointers, one per parameter
         strides : ndarray of int64, shape (parameters, ndim)
-        keep : list of ndarray
+        views : list of ndarray
+            The broadcast views the pointers point into (keep them alive during the call).
         """
-        views, keep = [], []
+        views = []
         for kind, v in self._kinds:
             if kind == "const":
                 v = v[:1].reshape((1,) * len(self.shape))
@@ -184,9 +185,7 @@ class StreamedColumns:
                 v = v.reshape(self.shape)
             if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
                 v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
-            view = np.broadcast_to(v, self.shape)
-            views.append(view)
-            keep.append(view)
+            views.append(np.broadcast_to(v, self.shape))
         axes = [d for d, length in enumerate(self.shape) if length != 1]
         shape = [self.shape[d] for d in axes]
         strides = [[view.strides[d] // 8 for d in axes] for view in views]
@@ -205,7 +204,7 @@ class StreamedColumns:
             _check_reach(view, shape, st)
         bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
         return (np.array(shape, dtype=np.int64), bases,
-                np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), keep)
+                np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), views)
 
     def take(self, flat_index: np.ndarray) -> list:
         """Columns of the points at the given flat indices (for the few points of a slow path).
@@ -302,9 +301,6 @@ class Kernel:
         self._hurwitz = getattr(lib, name + "_hurwitz")
         self._hurwitz.restype = None
         self._hurwitz.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
-        self._stable = getattr(lib, name + "_stable")
-        self._stable.restype = ctypes.c_long
-        self._stable.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p]
         self._strided = getattr(lib, name + "_stable_strided")
         self._strided.restype = ctypes.c_long
         self._strided.argtypes = [ctypes.c_long, ctypes.c_long, ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p,
@@ -373,7 +369,7 @@ class Kernel:
         out = np.empty(source.size, dtype=np.uint8)
         if source.size == 0:
             return out, 0
-        shape, bases, strides, keep = source.strided()
+        shape, bases, strides, views = source.strided()
         ndim, base = len(shape), out.ctypes.data
 
         def work(se):
@@ -384,7 +380,7 @@ class Kernel:
             return got
 
         flagged = sum(self._run(_tasks(source.size, threads), work, threads))
-        del keep
+        del views                      # alive until every call has returned
         return out, int(flagged)
 
 

@@ -15,13 +15,13 @@ when the minors' loop reads them; every array is a ``restrict`` pointer and the 
 code, which the compiler vectorises (SIMD over the points).  Three entry points:
 
 * ``<name>_hurwitz(n, in, a, h)``: coefficients and minors into the caller's arrays (structure of arrays);
-* ``<name>_stable(n, in, verdict)``: the strict Hurwitz verdict of ``Model.is_stable``, one byte per point:
-  1 stable, 0 not stable, 2 "decide on the slow path" (a non-finite coefficient, or a minor so small or large
-  that ``Model.is_stable`` decides it by Routh's table on balanced coefficients); returns the number of 2s;
-* ``<name>_stable_strided(start, n, ndim, shape, base, strides, verdict)``: the same verdict of the flat points
-  ``start..start+n`` of a broadcast grid, each parameter given by a base pointer and its strides (0 along a
-  broadcast axis): the parameters of a block are gathered in the kernel, so one call covers a whole task of
-  the thread pool with nothing of grid size allocated;
+* ``<name>_stable_strided(start, n, ndim, shape, base, strides, verdict)``: the strict Hurwitz verdict of
+  ``Model.is_stable`` of the flat points ``start..start+n`` of a broadcast grid, one byte per point: 1 stable,
+  0 not stable, 2 "decide on the slow path" (a non-finite coefficient, or a minor so small or large that
+  ``Model.is_stable`` decides it by Routh's table on balanced coefficients); returns the number of 2s.  Each
+  parameter is a base pointer and its strides (0 along a broadcast axis; a contiguous column is one axis of
+  stride 1): the parameters of a block are gathered in the kernel, so one call covers a whole task of the
+  thread pool with nothing of grid size allocated;
 * ``<name>_selftest()``: evaluates a few points (the loader runs it in a child process before trusting a
   library: an instruction set the CPU lacks crashes the child, not the caller).
 """
@@ -141,7 +141,8 @@ def kernel_source(f: ca.Function, name: str) -> str:
     f : casadi.Function
         The scalar evaluator ``(params...) -> (coefficients[n+1], hurwitz[n])`` (SX, nested form).
     name : str
-        C identifier prefix; the entry points are ``<name>_hurwitz``, ``<name>_stable``, ``<name>_selftest``.
+        C identifier prefix; the entry points are ``<name>_hurwitz``, ``<name>_stable_strided``,
+        ``<name>_selftest``.
 
     Raises
     ------
@@ -209,8 +210,6 @@ def kernel_source(f: ca.Function, name: str) -> str:
         return ", ".join(out + ([h_arr.format(k) for k in range(n)] if with_h else []))
     args_a_out = args("a[{}] + s", "", "t[{}]", range(P), range(n1), False)
     args_b_out = args("a[{}] + s", "h[{}] + s", "t[{}]", used_b, used_a, True)
-    args_a_local = args("a[{}]", "", "t[{}]", range(P), range(n1), False)
-    args_b_local = args("a[{}]", "h[{}]", "t[{}]", used_b, used_a, True)
     # the strided verdict reads its parameters through xp[j] (gathered columns, or the input in place)
     args_a_gathered = args("a[{}]", "", "t[{}]", range(P), range(n1), False, x_arr="xp[{}]")
     args_b_gathered = args("a[{}]", "h[{}]", "t[{}]", used_b, used_a, True, x_arr="xp[{}]")
@@ -276,22 +275,8 @@ static long verdict_block(long m, {params_v}, unsigned char *restrict out)
   return flagged;
 }}
 
-/* strict Hurwitz verdict of n points: out[i] = 1 stable, 0 not stable, 2 slow path; returns the number of 2s */
-long {name}_stable(long n, const double *const *in, unsigned char *out)
-{{
-  double a[{n1}][SHIMMY_KB], h[{n}][SHIMMY_KB];
-{t_decl}
-  long flagged = 0;
-  for (long s = 0; s < n; s += SHIMMY_KB) {{
-    const long m = n - s < SHIMMY_KB ? n - s : SHIMMY_KB;
-    coefficients_block(m, {args_a_local});
-    minors_block(m, {args_b_local});
-    flagged += verdict_block(m, {args_v_local}, out + s);
-  }}
-  return flagged;
-}}
-
-/* strict Hurwitz verdict (as {name}_stable) of the flat C-order points start..start+n of a broadcast grid:
+/* strict Hurwitz verdict of the flat C-order points start..start+n of a broadcast grid (out[i] = 1 stable,
+   0 not stable, 2 slow path; returns the number of 2s, or -1 for a bad argument):
    ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
    (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
    are gathered into local columns run by run along the last axis (read in place where a block is one
@@ -367,7 +352,6 @@ int {name}_selftest(void)
   long strides[{P} * 2];
   for (int j = 0; j < {P}; ++j) {{ strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }}
   {name}_hurwitz(4, pin, pa, ph);
-  if ({name}_stable(4, pin, out) < 0) return 1;
   return {name}_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
 }}
 """
