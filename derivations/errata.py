@@ -24,9 +24,21 @@ def summary(results, errata_path="generated/ERRATA.md") -> str:
         E.g. ``"142 checks: 137 agree, 5 errata - see generated/ERRATA.md"``.
     """
     checks = [c for _, _, cs in results for c in cs]
-    n_err = sum(1 for c in checks if not c.ok)
-    noun = "erratum" if n_err == 1 else "errata"
-    return f"{len(checks)} checks: {len(checks) - n_err} agree, {n_err} {noun} \u2014 see {errata_path}"
+    return summary_line(len(checks), sum(1 for c in checks if not c.ok), errata_path)
+
+
+def summary_line(n_checks: int, n_errata: int, errata_path="generated/ERRATA.md") -> str:
+    """:func:`summary` from the counts (as kept in MANIFEST.json when the checks were not re-run).
+
+    Parameters
+    ----------
+    n_checks, n_errata : int
+        Number of check records, and of those that disagree with the print.
+    errata_path : str
+        Where the errata were written.
+    """
+    noun = "erratum" if n_errata == 1 else "errata"
+    return f"{n_checks} checks: {n_checks - n_errata} agree, {n_errata} {noun} \u2014 see {errata_path}"
 
 
 def write_checks_and_errata(out: Path, results) -> list[Path]:

@@ -7,7 +7,7 @@ from pathlib import Path
 import pytest
 
 from derivations import errata, run_all
-from derivations._common import Check
+from derivations._common import Check, write_text
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -71,3 +71,81 @@ def test_no_title_doc_or_help_cites_a_file_the_user_does_not_have(capsys):
             main([command, "--help"])
         found += [f"shimmy {command} --help: {m.group(0)}" for m in OUTSIDE.finditer(capsys.readouterr().out)]
     assert not found, found
+
+
+def _counting_scripts(monkeypatch, calls):
+    """The real derivation/check modules' names (so their inputs are digested), with mains that write one file."""
+    def fake_main(mod):
+        def main(out):
+            calls.append(mod.SCRIPT)
+            return [write_text(out / f"{mod.__name__.split('.')[-1]}.txt", f"from {mod.SCRIPT}\n")]
+        return main
+    for mod in run_all.DERIVE_SCRIPTS:
+        monkeypatch.setattr(mod, "main", fake_main(mod))
+    checks = []
+    for mod in run_all.CHECK_SCRIPTS:
+        def check(mod=mod):
+            calls.append(mod.SCRIPT)
+            return mod.SCRIPT, [Check(f"({mod.SCRIPT})", True, "note")]
+        checks.append(types.SimpleNamespace(SCRIPT=mod.SCRIPT, __name__=mod.__name__, main=check))
+    monkeypatch.setattr(run_all, "CHECK_SCRIPTS", checks)
+
+
+def test_unchanged_rerun_does_nothing_and_rewrites_nothing(tmp_path, monkeypatch, capsys):
+    calls = []
+    _counting_scripts(monkeypatch, calls)
+    run_all.main(["--out", str(tmp_path)])
+    assert len(calls) == len(run_all.DERIVE_SCRIPTS) + len(run_all.CHECK_SCRIPTS)
+    first = capsys.readouterr().out
+    stamps = {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")}
+    calls.clear()
+    run_all.main(["--out", str(tmp_path)])
+    out = capsys.readouterr().out
+    assert calls == []
+    assert "is up to date" in out
+    assert {p: p.stat().st_mtime_ns for p in tmp_path.rglob("*")} == stamps
+    # the same tables and summary as the run that computed them
+    assert re.findall(r"^### .*$", out, flags=re.M) == re.findall(r"^### .*$", first, flags=re.M)
+    assert out.rstrip().splitlines()[-1] == first.rstrip().splitlines()[-1]
+
+
+def test_a_damaged_output_or_changed_input_reruns_only_what_it_concerns(tmp_path, monkeypatch, capsys):
+    calls = []
+    _counting_scripts(monkeypatch, calls)
+    run_all.main(["--out", str(tmp_path)])
+    calls.clear()
+    (tmp_path / "derive_delay.txt").write_text("edited by hand\n")
+    run_all.main(["--out", str(tmp_path)])
+    # only the delay derivation runs again: a hand-edited output changes no input, so the checks stay current
+    assert calls == ["derivations/derive_delay.py"]
+    assert (tmp_path / "derive_delay.txt").read_text() == "from derivations/derive_delay.py\n"
+    calls.clear()
+    real = run_all.inputs_digest
+    monkeypatch.setattr(run_all, "inputs_digest",
+                        lambda names, extra="": real(names, extra) + ("*" if "derivations.derive_models" in names else ""))
+    run_all.main(["--out", str(tmp_path)])
+    assert calls[0] == "derivations/derive_models.py" and "derivations/derive_delay.py" not in calls
+    assert set(calls[1:]) == {s.SCRIPT for s in run_all.CHECK_SCRIPTS}   # the checks depend on the derivations
+    calls.clear()
+    run_all.main(["--out", str(tmp_path), "--force"])
+    assert len(calls) == len(run_all.DERIVE_SCRIPTS) + len(run_all.CHECK_SCRIPTS)
+    capsys.readouterr()
+
+
+def test_import_closure_follows_imports_inside_functions():
+    from derivations._inputs import import_closure
+    closure = import_closure("derivations.derive_delay")
+    assert "shimmy_sym/symbolic/delay.py" in closure and "derivations/_common.py" in closure
+    assert "book/checks.py" in closure                      # imported by derivations/_common.py
+    # shimmy_sym/__init__.py imports shimmy_sym.sweeps only inside __getattr__
+    assert "shimmy_sym/sweeps.py" in closure
+
+
+def test_write_text_leaves_identical_files_alone(tmp_path):
+    path = tmp_path / "a" / "f.txt"
+    write_text(path, "x\n")
+    stat = path.stat()
+    write_text(path, "x\n")
+    assert path.stat().st_mtime_ns == stat.st_mtime_ns and path.stat().st_ino == stat.st_ino
+    write_text(path, "y\n")
+    assert path.read_text() == "y\n" and sorted(p.name for p in path.parent.iterdir()) == ["f.txt"]

@@ -21,7 +21,15 @@ def test_regeneration_is_byte_identical(tmp_path):
     committed = sorted(p.relative_to(GEN) for p in GEN.rglob("*") if p.is_file())
     assert fresh == committed
     for rel in fresh:
+        if str(rel) == "MANIFEST.json":
+            continue
         assert (tmp_path / rel).read_bytes() == (GEN / rel).read_bytes(), f"{rel} is stale: run make derive"
+    # the manifest's input digests are make derive's cache key (any source edit changes them), not an output:
+    # everything else in it - the file lists and every output's SHA-256 - must be current
+    manifest = {k: v for k, v in json.loads((tmp_path / "MANIFEST.json").read_text()).items() if k != "inputs"}
+    committed_manifest = json.loads((GEN / "MANIFEST.json").read_text())
+    assert set(committed_manifest.get("inputs", {})) == set(json.loads((tmp_path / "MANIFEST.json").read_text())["inputs"])
+    assert manifest == {k: v for k, v in committed_manifest.items() if k != "inputs"}, "MANIFEST.json is stale"
 
 
 def test_headers_and_manifest():
@@ -29,6 +37,9 @@ def test_headers_and_manifest():
     listed = {f for files in manifest["scripts"].values() for f in files}
     on_disk = {str(p.relative_to(GEN)) for p in GEN.rglob("*") if p.is_file()} - {"MANIFEST.json"}
     assert listed == on_disk
+    # every output's SHA-256 is recorded (make derive's unchanged-inputs test compares them)
+    import hashlib
+    assert manifest["outputs"] == {rel: hashlib.sha256((GEN / rel).read_bytes()).hexdigest() for rel in on_disk}
     for rel in on_disk:
         text = (GEN / rel).read_text()
         assert "DO NOT EDIT" in text[:400], rel

@@ -381,41 +381,98 @@ def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "norm
     """
     if model not in DELAY_MODELS:
         raise ValueError(f"model must be one of {sorted(DELAY_MODELS)}, got {model!r}")
-    return quasi_polynomial_of(DELAY_MODELS[model](tyre, tyre_forces))
+    return _quasi_polynomial(*_variant_forms(tyre, tyre_forces, model))
+
+
+def _sparse_det(rows, ring):
+    """Determinant of a square matrix of ring elements by Laplace expansion with memoised minors.
+
+    Division-free, and cheap for the sparse Laplace matrices here (most rows are algebraic relations with
+    two or three entries): rows are expanded sparsest first, and each minor is identified by its set of
+    remaining columns, so at most ``2^n`` minors are formed (Bareiss' exact divisions of large multivariate
+    polynomials cost far more on these matrices).
+    """
+    n = len(rows)
+    order = sorted(range(n), key=lambda i: sum(1 for x in rows[i] if x))
+    sign = 1   # parity of the row permutation
+    perm = list(order)
+    for i in range(n):
+        while perm[i] != i:
+            j = perm[i]
+            perm[i], perm[j] = perm[j], perm[i]
+            sign = -sign
+    rows = [rows[i] for i in order]
+    memo = {}
+
+    def minor(i, cols):
+        if i == n:
+            return ring.one
+        if cols in memo:
+            return memo[cols]
+        total = ring.zero
+        for pos, c in enumerate(cols):
+            x = rows[i][c]
+            if x:
+                sub = minor(i + 1, cols[:pos] + cols[pos + 1:])
+                if sub:
+                    total = total + x * sub if pos % 2 == 0 else total - x * sub
+        memo[cols] = total
+        return total
+
+    det = minor(0, tuple(range(n)))
+    return det if sign > 0 else -det
 
 
 def quasi_polynomial_of(defn: DelayDefinition) -> QuasiPolynomial:
     """The pipeline of :func:`derive_quasi_polynomial` for any :class:`DelayDefinition` (e.g. a modified one).
 
+    The determinant is taken of the non-dimensional Laplace matrix (:func:`_path_matrix`: ``s = p V / a_o``
+    (6.12), (6.10)/(6.40) substituted, reference quantities 1), each row made polynomial by ``p^{m_i}`` and
+    the parameter denominators of its entries, division-free (:func:`_sparse_det`) in the sparse polynomial
+    ring of the parameters, p and E; ``p^m`` of the entire function ``Q / p^m`` is what the row powers leave after the
+    determinant's own power of p.  Row scalings multiply the determinant by a parameter-only factor that the
+    normalisation (undelayed leading coefficient = ``defn.leading_coefficient``) removes.
+
     Parameters
     ----------
     defn : DelayDefinition
     """
-    M = quasi_laplace_matrix(defn)
-    det = M.det(method="berkowitz")
-    scale = V_d / a_o                       # s = p V / a_o, dimensional V
-    det = det.xreplace({s_time: p_dist * scale})
-    det = sp.expand(det.xreplace(defn.nondimensional))
-    det = sp.powsimp(sp.expand(det), force=True)
-    num, den = sp.fraction(sp.cancel(sp.together(det)))
-    num_poly = sp.Poly(sp.expand(num), p_dist, delay_symbol)
-    den_poly = sp.Poly(sp.expand(den), p_dist)
-    # den = (p^m) * (something without RHP roots); only the power of p matters for the roots
-    m = min(k for (k,) in den_poly.monoms())
-    rest = sp.factor(sp.cancel(den / p_dist**m))
-    if rest.has(p_dist):
-        raise ValueError(f"{defn.key}: denominator {rest} depends on p beyond p^m")  # not expected here
-    terms = {}
-    for (k, j), c in zip(num_poly.monoms(), num_poly.coeffs()):
-        terms[(j, k)] = c
+    return _quasi_polynomial(defn, *_path_matrix(defn))
+
+
+def _quasi_polynomial(defn, forms, row_powers) -> QuasiPolynomial:
+    rows = []
+    for i, row in enumerate(forms):
+        entries = [sp.Integer(0) if f is None else sp.expand(f[0].as_expr() * p_dist**(row_powers[i] - f[1]))
+                   for f in row]
+        # clear the parameter denominators of the row (a factor of the determinant without p or E)
+        den = functools.reduce(sp.lcm, (sp.denom(sp.together(c)) for f in row if f is not None
+                                        for c in f[0].coeffs()), sp.Integer(1))
+        rows.append([sp.expand(sp.cancel(x * den)) for x in entries])
+    gens = sorted(set().union(*(x.free_symbols for r in rows for x in r)) - {p_dist, delay_symbol}, key=str)
+    ring = sp.QQ[tuple(gens) + (p_dist, delay_symbol)]
+    det = _sparse_det([[ring.from_sympy(x) for x in r] for r in rows], ring)
+    if det == ring.zero:
+        raise ValueError(f"{defn.key}: the characteristic determinant vanishes identically")
+    n = len(gens)
+    grouped = {}
+    for monom, coeff in det.items():
+        grouped.setdefault((monom[n + 1], monom[n]), {})[monom[:n]] = coeff    # (j: power of E, k: power of p)
+    r = min(k for _, k in grouped)
+    shift = min(r, sum(row_powers))
+    m = sum(row_powers) - shift                       # the entire function is Q / p^m
+    base = sp.QQ[tuple(gens)]
+    terms = {(j, k - shift): base.ring.from_dict(poly) for (j, k), poly in grouped.items()}
     order = max(k for (j, k) in terms if j == 0)
     if any(k >= order for (j, k) in terms if j > 0):  # noqa: E501 (retarded: delayed terms of lower degree)
         raise ValueError(f"{defn.key}: not of retarded type")
-    factor = sp.cancel(terms[(0, order)] / defn.leading_coefficient)
+    # normalise: c_jk * leading / c_0,order, reduced by its gcd in the ring before sympy's canonical cancel
+    leading = base.ring.from_expr(defn.leading_coefficient)
     allowed = set(defn.symbols.values())
     coeffs = {}
     for key, c in terms.items():
-        c = sp.expand(sp.cancel(sp.powsimp(sp.expand(c / factor), force=True)))
+        _, num, den = (c * leading).cofactors(terms[(0, order)])
+        c = sp.expand(sp.cancel(base.to_sympy(num) / base.to_sympy(den)))
         extra = c.free_symbols - allowed
         if extra:
             raise ValueError(f"{defn.key}: coefficient {key} depends on {sorted(map(str, extra))}")
@@ -465,28 +522,13 @@ def _laurent_form(expr):
     return sp.Poly(sp.expand(num / den_poly.coeffs()[0]), p_dist, delay_symbol), int(m)
 
 
-@functools.lru_cache(maxsize=None)
-def derive_delay_matrix(tyre: str = "von_schlippe", tyre_forces: str = "normalised",
-                        model: str = "trailing_wheel") -> DelayMatrix:
-    """The non-dimensional Laplace matrix ``M(p, E)`` of a memory-tyre model, before its determinant is taken.
+def _path_matrix(defn: DelayDefinition):
+    """The non-dimensional Laplace matrix in the path variable, entry by entry as ``(Poly in (p, E), m)``.
 
-    Parameters
-    ----------
-    tyre : {"von_schlippe", "exact_string"}
-    tyre_forces : {"normalised", "string"}
-    model : {"trailing_wheel", "yaw_lateral"}
-    """
-    if model not in DELAY_MODELS:
-        raise ValueError(f"model must be one of {sorted(DELAY_MODELS)}, got {model!r}")
-    return delay_matrix_of(DELAY_MODELS[model](tyre, tyre_forces))
-
-
-def delay_matrix_of(defn: DelayDefinition) -> DelayMatrix:
-    """:func:`derive_delay_matrix` for any :class:`DelayDefinition`.
-
-    Parameters
-    ----------
-    defn : DelayDefinition
+    ``s = p V / a_o`` (6.12) and (6.10)/(6.40) substituted into :func:`quasi_laplace_matrix`, the reference
+    quantities (a_o, C_Falpha, I) set to 1 (lengths in a_o); entry ``(i, l)`` is ``poly / p^m`` (``None`` for
+    a zero entry); ``row_powers[i]`` is the largest ``m`` of row i.  Shared by the determinant
+    (:func:`quasi_polynomial_of`) and the mode shapes (:func:`delay_matrix_of`).
     """
     M = quasi_laplace_matrix(defn)
     public = set(defn.symbols.values())
@@ -501,11 +543,50 @@ def delay_matrix_of(defn: DelayDefinition) -> DelayMatrix:
                          "public parameters")
     forms = [[_laurent_form(M[i, l]) if M[i, l] != 0 else None for l in range(M.cols)] for i in range(M.rows)]
     row_powers = [max((f[1] for f in row if f is not None), default=0) for row in forms]
-    degrees = [max((forms[i][l][0].degree(p_dist) - forms[i][l][1] for i in range(M.rows) if forms[i][l] is not None),
-                   default=0) for l in range(M.cols)]
+    return forms, row_powers
+
+
+@functools.lru_cache(maxsize=None)
+def _variant_forms(tyre, tyre_forces, model):
+    """``(definition, forms, row_powers)`` of a built-in variant: one Laplace matrix for its determinant and its
+    mode shapes (the exact string's patch integrals are the costly part)."""
+    defn = DELAY_MODELS[model](tyre, tyre_forces)
+    return (defn, *_path_matrix(defn))
+
+
+@functools.lru_cache(maxsize=None)
+def derive_delay_matrix(tyre: str = "von_schlippe", tyre_forces: str = "normalised",
+                        model: str = "trailing_wheel") -> DelayMatrix:
+    """The non-dimensional Laplace matrix ``M(p, E)`` of a memory-tyre model, before its determinant is taken.
+
+    Parameters
+    ----------
+    tyre : {"von_schlippe", "exact_string"}
+    tyre_forces : {"normalised", "string"}
+    model : {"trailing_wheel", "yaw_lateral"}
+    """
+    if model not in DELAY_MODELS:
+        raise ValueError(f"model must be one of {sorted(DELAY_MODELS)}, got {model!r}")
+    return _delay_matrix(*_variant_forms(tyre, tyre_forces, model))
+
+
+def delay_matrix_of(defn: DelayDefinition) -> DelayMatrix:
+    """:func:`derive_delay_matrix` for any :class:`DelayDefinition`.
+
+    Parameters
+    ----------
+    defn : DelayDefinition
+    """
+    return _delay_matrix(defn, *_path_matrix(defn))
+
+
+def _delay_matrix(defn, forms, row_powers) -> DelayMatrix:
+    rows, cols = len(forms), len(forms[0])
+    degrees = [max((forms[i][l][0].degree(p_dist) - forms[i][l][1] for i in range(rows) if forms[i][l] is not None),
+                   default=0) for l in range(cols)]
     coeffs = {}
-    for i in range(M.rows):
-        for l in range(M.cols):
+    for i in range(rows):
+        for l in range(cols):
             if forms[i][l] is None:
                 continue
             poly, m = forms[i][l]
@@ -515,5 +596,5 @@ def delay_matrix_of(defn: DelayDefinition) -> DelayMatrix:
                     coeffs[(i, l, j, k + row_powers[i] - m)] = c
     J = max(j for (_, _, j, _) in coeffs)
     K = max(k for (_, _, _, k) in coeffs)
-    return DelayMatrix(definition=defn, coefficients=coeffs, shape=(M.rows, M.cols, J + 1, K + 1),
+    return DelayMatrix(definition=defn, coefficients=coeffs, shape=(rows, cols, J + 1, K + 1),
                        row_powers=row_powers, degrees=degrees)

@@ -6,6 +6,7 @@ Everything here is deterministic (no timestamps, sorted JSON) so regenerating gi
 from __future__ import annotations
 
 import json
+import threading
 import re
 from dataclasses import asdict
 
@@ -52,6 +53,12 @@ def tex(expr) -> str:
     return sp.latex(expr, symbol_names=LATEX_NAMES)
 
 
+#: latex_entries per derived model (``derive`` returns one cached object per variant; the expanded minors'
+#: factorisation is the costly part and both the evaluator metadata and the LaTeX document need it)
+_LATEX_ENTRIES: dict = {}
+_LATEX_LOCK = threading.Lock()
+
+
 def latex_entries(d) -> dict:
     """LaTeX of the polynomial, coefficients, minors and governing conditions.
 
@@ -59,6 +66,17 @@ def latex_entries(d) -> dict:
     ----------
     d : DerivedModel
     """
+    with _LATEX_LOCK:
+        hit = _LATEX_ENTRIES.get(id(d))
+    if hit is not None and hit[0] is d:
+        return dict(hit[1])
+    out = _latex_entries(d)
+    with _LATEX_LOCK:
+        _LATEX_ENTRIES[id(d)] = (d, out)     # keeps d alive, so its id is not reused
+    return dict(out)
+
+
+def _latex_entries(d) -> dict:
     v = d.variable
     n = d.order
     a = coefficient_symbols(n)

@@ -1,0 +1,52 @@
+"""The memory-tyre quasi-polynomials of ``make derive`` (shimmy_sym/symbolic/delay.py): the sparse,
+division-free determinant of the non-dimensional Laplace matrix gives the same characteristic function as an
+independent route - sympy's Berkowitz determinant of the *dimensional* matrix, (6.10) and s = p V / a_o (6.12)
+substituted afterwards, normalised by hand in the test."""
+import random
+
+import pytest
+import sympy as sp
+
+from shimmy_sym.symbolic import delay
+from shimmy_sym.symbolic.symbols import a_o, p_dist, s_time, V_d
+
+
+def _dimensional_route(defn):
+    """Q(p) normalised to the undelayed leading coefficient, the way the derivation did it before (no sharing)."""
+    M = delay.quasi_laplace_matrix(defn)
+    det = M.det(method="berkowitz").xreplace({s_time: p_dist * V_d / a_o}).xreplace(defn.nondimensional)
+    num, _ = sp.fraction(sp.cancel(sp.together(sp.powsimp(sp.expand(det), force=True))))
+    poly = sp.Poly(sp.expand(num), p_dist, delay.delay_symbol)
+    terms = {(j, k): c for (k, j), c in zip(poly.monoms(), poly.coeffs())}
+    low = min(k for _, k in terms)                   # a common power of p is not a root of interest
+    terms = {(j, k - low): c for (j, k), c in terms.items()}
+    order = max(k for j, k in terms if j == 0)
+    lead = terms[(0, order)] / defn.leading_coefficient
+    return {key: sp.cancel(c / lead) for key, c in terms.items()}
+
+
+@pytest.mark.parametrize("tyre, forces", [("von_schlippe", "normalised"),
+                                          pytest.param("exact_string", "string", marks=pytest.mark.slow)])
+def test_quasi_polynomial_equals_the_dimensional_determinant(tyre, forces):
+    defn = delay.trailing_wheel_delay(tyre, forces)
+    q = delay.quasi_polynomial_of(defn)
+    expected = _dimensional_route(delay.trailing_wheel_delay(tyre, forces))
+    # p_power aside (Q / p^m is the entire function), the coefficient sets agree term by term
+    shift = min(k for _, k in q.coefficients) - min(k for _, k in expected)
+    assert shift == 0
+    assert set(q.coefficients) == {key for key, c in expected.items() if c != 0}
+    for key, c in q.coefficients.items():
+        assert sp.cancel(c - expected[key]) == 0, key
+    assert q.p_power == (2 if tyre == "exact_string" else 0)   # the patch integrals bring 1/p and 1/p^2
+
+
+def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
+    x, y, z = sp.symbols("x y z")
+    ring = sp.QQ[x, y, z]
+    rng = random.Random(5)
+    for n in (1, 2, 3, 5, 7):
+        for _ in range(4):
+            M = sp.Matrix(n, n, lambda i, j: 0 if rng.random() < 0.5 else
+                          rng.randint(-3, 3) * x**rng.randint(0, 2) + rng.randint(-2, 2) * y * z + sp.Rational(1, rng.randint(1, 3)))
+            got = delay._sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
+            assert sp.expand(ring.to_sympy(got) - M.det(method="bareiss")) == 0
