@@ -18,13 +18,14 @@ from shimmy_sym.energy import mode_phasors, zero_energy_circle
 from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import CycleBranch, continue_cycles, cycle_folds, limit_cycles, simulate
 from shimmy_sym.nonlinear.criticality import Criticality, criticality
+from shimmy_sym.tyres import TirFile, TyreLinear, read_tir
 
 __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_time", "time_to_path", "Boundary", "trace", "unstable_count",
            "write_boundaries", "trace_dimensional",
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
            "Parameters", "load_parameters", "limit_cycles", "simulate", "criticality", "Criticality",
            "continue_cycles", "CycleBranch", "cycle_folds",
-           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability", "read_tir", "TirFile", "TyreLinear"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
