@@ -32,7 +32,7 @@ from shimmy_sym.numeric.kernel import kernel_for
 from shimmy_sym.numeric.loader import boundary_evaluator, evaluator
 from shimmy_sym.numeric.roots import illinois
 
-__all__ = ["VARIABLES", "DEFAULT_BLOCK", "MAX_POINTS", "sweep", "CriticalSpeed", "critical_speed", "sensitivity",
+__all__ = ["VARIABLES", "DEFAULT_BLOCK", "MAX_POINTS", "TYRE_AXES", "MAX_SI_POINTS", "sweep", "CriticalSpeed", "critical_speed", "sensitivity",
            "wilson_interval", "sobol_first_order", "shimmy_probability"]
 
 #: the variables a sweep can compute
@@ -292,7 +292,7 @@ def _seed_int(seed):
 
 # ---------------------------------------------------------------------- sweep
 def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunks=None, block: int = DEFAULT_BLOCK,
-          variables=None, **axes_and_fixed):
+          variables=None, si=None, **axes_and_fixed):
     """Stability and modal quantities over a parameter grid or sample, as an ``xarray.Dataset``.
 
     ``ss.sweep(m, e=np.linspace(-1, 5, 61), V=np.linspace(0.1, 20, 50), k=0.1)`` has the dimensions ``e`` and
@@ -320,6 +320,12 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         Points evaluated at once (temporaries are O(block)); default :data:`DEFAULT_BLOCK`.
     variables : list of str, optional
         A subset of :data:`VARIABLES` (default: all).  ``stable`` alone needs no roots (Hurwitz only).
+    si : Parameters, optional
+        A dimensional parameter set (:func:`shimmy_sym.load_parameters`).  Given, the axes and fixed values
+        are SI quantities of :data:`shimmy_sym.units.QUANTITIES` (numbers in SI or strings with a unit: ``V``
+        in m/s, ``e`` in m, ...) and, for a set with a ``[tir]`` table, the tyre's ``load`` [N] and
+        ``pressure`` [Pa] (:data:`TYRE_AXES`): a, sigma, t and C_Falpha then come from the tyre file at every
+        grid point and are data variables of the result.  Grid only.
     **axes_and_fixed
         Per parameter: a 1-D array of values or a ``(lo, hi, n)`` range (a grid dimension), a distribution
         (anything with ``ppf`` and ``rvs``, e.g. ``scipy.stats.norm(1, 0.1)``) or a ``(lo, hi)`` range
@@ -351,6 +357,20 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
     """
     xr = _xarray()
     model = require_model(model)
+    if si is not None or any(k in axes_and_fixed for k in TYRE_AXES):   # SI quantities, a tyre's load/pressure
+        if si is None:
+            raise ValueError("load and pressure are axes of a tyre file: give si= a Parameters with a [tir] "
+                             "table (ss.load_parameters)")
+        if method != "grid" or n is not None or seed is not None or chunks is not None:
+            raise ValueError("a sweep with si= (SI quantities) is a grid: method, n, seed and chunks do not "
+                             "apply")
+        variables = list(VARIABLES if variables is None else ([variables] if isinstance(variables, str) else variables))
+        bad = [v for v in variables if v not in VARIABLES]
+        if bad or not variables:
+            raise ValueError(f"variables must be a non-empty subset of {list(VARIABLES)}, got {bad or variables}")
+        if isinstance(block, bool) or not isinstance(block, (int, np.integer)) or not 1 <= block <= 2 ** 24:
+            raise ValueError(f"block must be an integer in [1, {2 ** 24}], got {block!r}")
+        return _sweep_si(model, si, variables, block, axes_and_fixed)
     if method not in ("grid", "monte_carlo", "sobol"):
         raise ValueError(f"method must be 'grid', 'monte_carlo' or 'sobol', got {method!r}")
     if isinstance(block, bool) or not isinstance(block, (int, np.integer)) or not 1 <= block <= 2 ** 24:
@@ -603,7 +623,7 @@ def _refine(model, names, Pe, x0, x1, g, low_stable):
     return where, cond
 
 
-def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpeed:
+def critical_speed(model, V=None, n_speeds: int = 256, *, si=None, **params) -> CriticalSpeed:
     """Lowest speed of instability and every speed interval of instability, per parameter point.
 
     The stability verdict (:meth:`is_stable`) is scanned on ``n_speeds`` speeds between ``V = (lo, hi)``
@@ -622,6 +642,11 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
         Speed range ``(lo, hi)`` or ``(lo, hi, n)`` in the model's units of ``V``, ``0 < lo < hi``.
     n_speeds : int
         Number of grid speeds (2 to :data:`MAX_SPEEDS`; overridden by ``n`` in ``V``).
+    si : Parameters, optional
+        A dimensional parameter set: ``V`` and the speeds of the result are then in m/s and ``**params`` are
+        SI quantities, among them a ``[tir]`` set's tyre ``load`` [N] and ``pressure`` [Pa] (arrays
+        broadcast; a, sigma, t, C_Falpha follow the tyre at each point; each point is scanned on its own
+        ``n_speeds`` speeds between ``lo`` and ``hi``).
     **params
         The other parameters; arrays broadcast (the result has their broadcast shape).
 
@@ -637,6 +662,10 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     """
     model = require_model(model)
     _hurwitz_capable(model, "critical_speed")
+    if si is not None or any(k in params for k in TYRE_AXES):
+        if si is None:
+            raise ValueError("load and pressure are axes of a tyre file: give si= a Parameters with a [tir] table")
+        return _critical_speed_si(model, si, V, n_speeds, params)
     if V is None:
         raise ValueError("critical_speed needs a speed range V=(lo, hi)")
     lo, hi, nV = _speed_range(model, V, n_speeds)
@@ -904,3 +933,133 @@ class _LazyLength:
 
     def __len__(self):
         return self.n
+
+
+# ---------------------------------------------------------------------- SI sweeps over a tyre's load and pressure
+#: the axes of an SI sweep besides the quantities of :data:`shimmy_sym.units.QUANTITIES`: the tyre's operating point
+TYRE_AXES = {"load": ("N", "vertical wheel load of the tyre file"),
+             "pressure": ("Pa", "inflation pressure of the tyre file")}
+#: largest number of points of an SI critical-speed request (one scan per point: each has its own speed scale)
+MAX_SI_POINTS = 100_000
+
+
+def _si_value(name, value):
+    """An SI axis value: numbers are SI; strings carry their unit."""
+    from shimmy_sym.tyres.setting import parse_load, parse_pressure
+    from shimmy_sym.units import parse_quantity
+    if isinstance(value, str):
+        if name == "load":
+            return parse_load(value)
+        if name == "pressure":
+            return parse_pressure(value)
+        return parse_quantity(name, value)
+    arr = np.asarray(value, dtype=float)
+    if not np.all(np.isfinite(arr)):
+        raise ValueError(f"parameter {name!r}: values must be finite, got {value!r}")
+    return arr
+
+
+def _si_overrides(model, params, values: dict, what: str):
+    """Non-dimensional parameters of ``model`` at SI ``values`` (arrays broadcast), the tyre quantities too."""
+    from shimmy_sym.units import QUANTITIES, Parameters
+    if not isinstance(params, Parameters):
+        raise ValueError(f"si must be a shimmy_sym.Parameters (e.g. from ss.load_parameters), got {params!r}")
+    unknown = sorted(set(values) - set(QUANTITIES) - set(TYRE_AXES))
+    if unknown:
+        raise ValueError(f"unknown quantity {unknown} of an SI {what}; known: {sorted(QUANTITIES)} and "
+                         f"{list(TYRE_AXES)}")
+    overrides = {k: v for k, v in values.items() if k not in TYRE_AXES}
+    tyre_q = {}
+    if "load" in values or "pressure" in values:
+        if params.tyre is None:
+            raise ValueError("load and pressure are axes of a tyre file: give si= a Parameters with a [tir] table "
+                             "(ss.load_parameters of a TOML file with [tir] file = ..., load = ...)")
+        tyre_q = params.tyre.quantities(values.get("load"), values.get("pressure"))
+        clash = sorted(set(tyre_q) & set(overrides))
+        if clash:
+            raise ValueError(f"{', '.join(clash)} {'is' if len(clash) == 1 else 'are'} given by the tyre at each "
+                             "load and pressure; do not sweep or fix them as well")
+        overrides.update(tyre_q)
+    nd = params.nondimensional(model.name, overrides)
+    dropped = sorted(set(nd) - set(model.parameter_specs))
+    if dropped:
+        raise ValueError(f"{model.key} has no parameter {', '.join(dropped)} (from the parameter set's quantities)")
+    return nd, tyre_q
+
+
+def _sweep_si(model, params, variables, block, axes):
+    """:func:`sweep` over SI quantities and a tyre's load and pressure (grid only)."""
+    from shimmy_sym.units import QUANTITIES
+    xr = _xarray()
+    grid, fixed = {}, {}
+    for name, value in axes.items():
+        v = _si_value(name, value)
+        if np.ndim(v) == 0:
+            fixed[name] = float(v)
+        elif np.ndim(v) == 1 and len(v) > 0:
+            grid[name] = np.asarray(v, dtype=float)
+        else:
+            raise ValueError(f"parameter {name!r}: give a scalar or a 1-D array of values, got shape {np.shape(v)}")
+    if not grid:
+        raise ValueError("nothing to sweep: give at least one quantity as a 1-D array of values")
+    names = list(grid)
+    sizes = tuple(len(grid[n]) for n in names)
+    total = int(np.prod(sizes, dtype=np.int64))
+    if total > MAX_POINTS:
+        raise ValueError(f"the sweep has {total} points, more than MAX_POINTS = {MAX_POINTS}")
+    mesh = np.meshgrid(*(grid[n] for n in names), indexing="ij")
+    values = {**fixed, **dict(zip(names, mesh))}
+    nd, tyre_q = _si_overrides(model, params, values, "sweep")
+    cols, shape = model.validate(**{k: np.broadcast_to(v, sizes) for k, v in nd.items()})
+    flat = {name: c for name, c in zip(model.parameter_specs, cols)}
+    out = {v: np.empty(total, dtype=_DTYPES[v]) for v in variables}
+    for s in range(0, total, int(block)):                         # bounded temporaries, as the grid sweep
+        e = min(s + int(block), total)
+        for v, arr in _evaluate(model, {k: c[s:e] for k, c in flat.items()}, variables, e - s).items():
+            out[v][s:e] = arr
+    data = {v: (tuple(names), out[v].reshape(sizes)) for v in variables}
+    unit = lambda n: TYRE_AXES[n][0] if n in TYRE_AXES else QUANTITIES[n].unit
+    text = lambda n: TYRE_AXES[n][1] if n in TYRE_AXES else QUANTITIES[n].description
+    coords = {n: xr.Variable((n,), grid[n], attrs={"unit": unit(n), "description": text(n)}) for n in names}
+    for n, v in fixed.items():
+        coords[n] = xr.Variable((), v, attrs={"unit": unit(n), "description": text(n)})
+    ds = xr.Dataset(data, coords=coords)
+    for v in variables:
+        ds[v].attrs.update(_variable_attrs(model, v))
+    for k, v in tyre_q.items():
+        ds[k] = (tuple(names), np.broadcast_to(v, sizes).copy())
+        ds[k].attrs.update({"unit": QUANTITIES[k].unit, "description": QUANTITIES[k].description + " (tyre file)"})
+    ds.attrs.update({"model": model.key, "title": model.title, "method": "grid", "variable": model.variable,
+                     "created_by": "shimmy_sym.sweeps", "units": "SI"})
+    if params.tyre is not None:
+        ds.attrs["tyre"] = params.tyre.describe()
+    return ds
+
+
+def _critical_speed_si(model, params, V, n_speeds, axes) -> CriticalSpeed:
+    """:func:`critical_speed` with ``V`` in m/s and SI quantities (a tyre's load and pressure), broadcast."""
+    if V is None:
+        raise ValueError("critical_speed needs a speed range V=(lo, hi) [m/s]")
+    lo, hi, nV = _speed_range(model, V, n_speeds)
+    values = {k: _si_value(k, v) for k, v in axes.items()}
+    if "V" in values:
+        raise ValueError("V is the scanned speed range; do not give it as a quantity")
+    shape = np.broadcast_shapes(*(np.shape(v) for v in values.values())) if values else ()
+    N = int(np.prod(shape, dtype=np.int64)) if shape else 1
+    if N > MAX_SI_POINTS:
+        raise ValueError(f"{N} points, more than MAX_SI_POINTS = {MAX_SI_POINTS} (each point is one speed scan)")
+    values = {k: np.broadcast_to(v, shape) for k, v in values.items()}
+    nd, _ = _si_overrides(model, params, {**values, "V": np.ones(shape)}, "critical speed")
+    per_ms = np.broadcast_to(nd.pop("V"), shape).ravel()          # non-dimensional V of 1 m/s, per point
+    nd = {k: np.broadcast_to(v, shape).ravel() for k, v in nd.items()}
+    speed, cond = np.full(N, np.nan), np.full(N, "", dtype=object)
+    low, ranges = np.zeros(N, dtype=bool), np.empty(N, dtype=object)
+    for i in range(N):                                             # bounded by MAX_SI_POINTS
+        one = critical_speed(model, V=(lo * per_ms[i], hi * per_ms[i], nV), **{k: v[i] for k, v in nd.items()})
+        speed[i] = float(one.speed) / per_ms[i]
+        cond[i] = str(one.condition)
+        low[i] = bool(one.stable_at_low)
+        r = one.ranges.item() if isinstance(one.ranges, np.ndarray) else one.ranges
+        ranges[i] = np.asarray(r, dtype=float).reshape(-1, 2) / per_ms[i]
+    return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
+                         ranges.reshape(shape), (lo, hi, nV))

@@ -213,6 +213,10 @@ class Parameters:
         if "t" in si and "C_Malpha" in si:
             raise ValueError("give either t or C_Malpha, not both")
         self.values = si
+        #: quantity -> where its value came from (:meth:`listing`); a [tir] table adds the tyre's
+        self.sources = {k: "given" for k in si}
+        #: the tyre file and operating point of a [tir] table (a :class:`shimmy_sym.tyres.setting.TyreSetting`)
+        self.tyre = None
 
     @staticmethod
     def _si(key, value, a=None):
@@ -242,7 +246,20 @@ class Parameters:
         """
         merged = dict(self.values)
         merged.update(quantities)
-        return Parameters(self.inertia_includes_caster, self.name, **merged)
+        out = Parameters(self.inertia_includes_caster, self.name, **merged)
+        out.sources.update({k: v for k, v in self.sources.items() if k not in quantities})
+        out.tyre = self.tyre
+        return out
+
+    def listing(self) -> str:
+        """One line per quantity: name, SI value, unit and where the value came from.
+
+        Returns
+        -------
+        str
+        """
+        return "\n".join(f"{k:<9} = {v:<14.8g} {QUANTITIES[k].unit:<9} ({self.sources.get(k, 'given')})"
+                         for k, v in self.values.items())
 
     # ------------------------------------------------------------------ references
     def _need(self, *keys):
@@ -565,7 +582,7 @@ def load_parameters(path) -> tuple[dict, Parameters]:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    known = {"name", "model", "tyre", "inertia_includes_caster", "parameters", "description"}
+    known = {"name", "model", "tyre", "inertia_includes_caster", "parameters", "description", "tir"}
     unknown = sorted(set(data) - known)
     if unknown:
         raise ValueError(f"{path}: unknown top-level key(s) {unknown}; allowed: {sorted(known)}")
@@ -593,8 +610,35 @@ def load_parameters(path) -> tuple[dict, Parameters]:
             q = QUANTITIES[key]
             raise ValueError(f"{path}: key {key!r}: {value!r} has no unit; write it with its unit, e.g. "
                              f"{key} = \"{value} {q.unit}\" (accepted: {', '.join(UNITS[q.dimension])})")
+    setting, from_tyre = _tir_table(path, data)
     try:
-        params = Parameters(includes_caster, data.get("name", path.stem), **data["parameters"])
+        params = Parameters(includes_caster, data.get("name", path.stem), **data["parameters"], **from_tyre)
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
+    _tir_sources(path, params, setting, from_tyre)
     return header, params
+
+
+# ---------------------------------------------------------------------- [tir]: a tyre file (issue 25)
+def _tir_table(path: Path, data: dict):
+    """The ``[tir]`` table: (TyreSetting or None, the quantities it gives in SI)."""
+    if "tir" not in data:
+        return None, {}
+    from shimmy_sym.tyres.setting import tyre_setting
+    setting = tyre_setting(data["tir"], path.parent, data["parameters"], str(path))
+    return setting, {k: float(v) for k, v in setting.quantities().items()}
+
+
+def _tir_sources(path: Path, params: Parameters, setting, from_tyre: dict) -> None:
+    """Where each value came from: the file's [parameters], the tyre, or [parameters] overriding the tyre."""
+    for k in params.values:
+        params.sources[k] = f"{path.name} [parameters]"
+    if setting is None:
+        return
+    where = setting.describe()
+    for k in from_tyre:
+        params.sources[k] = where
+    for k in setting.override:
+        name = "C_Malpha" if k == "t" and "C_Malpha" in params.values else k
+        params.sources[name] = f"{path.name} [parameters], overriding the {where}"
+    params.tyre = setting
