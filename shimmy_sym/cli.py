@@ -475,6 +475,7 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--json", action="store_true", help="print the branch as JSON")
     cyc.add_argument("--quiet", action="store_true", help="no messages")
     add_sweep_parser(sub)               # shimmy sweep: design-space sweeps (shimmy_sym.sweep_cli)
+    _add_tyre_parser(sub, fmt)          # shimmy tyre: a Magic Formula .tir file's linear tyre (issue 25)
     return parser
 
 
@@ -1081,9 +1082,53 @@ def _cycles(args, output) -> int:
     return 0
 
 
+def _add_tyre_parser(sub, fmt) -> None:
+    tyre = sub.add_parser("tyre", formatter_class=fmt,
+                          help="the chapter's tyre parameters (C_Falpha, C_Malpha, t, sigma, a, ...) of a Magic Formula "
+                               ".tir file at a wheel load and pressure, or where each value of a --params file came from",
+                          epilog="examples:\n  shimmy tyre examples/tyres/passenger_205_55R16.tir --load 4.2kN "
+                                 "--pressure 2.4bar\n  shimmy tyre --params examples/caster_wheel_tyre.toml")
+    tyre.add_argument("file", metavar="FILE", nargs="?", default=None, help="the .tir file")
+    tyre.add_argument("--load", default=None, help="vertical wheel load with unit, e.g. 4.2kN or '4200 N'")
+    tyre.add_argument("--pressure", default=None,
+                      help="inflation pressure with unit, e.g. 2.4bar (default: the file's INFLPRES, else NOMPRES)")
+    tyre.add_argument("--camber", default=None, help="inclination angle with unit, e.g. '1 deg' (default 0)")
+    tyre.add_argument("--params", metavar="FILE", default=None,
+                      help="instead of FILE: a TOML parameter file; lists every quantity and where it came from")
+    tyre.add_argument("--json", action="store_true", help="print JSON")
+
+
+def _tyre(args) -> int:
+    """``shimmy tyre``: thin over :meth:`shimmy_sym.TirFile.linear` and :meth:`shimmy_sym.Parameters.listing`."""
+    import json
+    if args.params is not None:
+        if args.file or args.load or args.pressure or args.camber:
+            raise ValueError("--params lists a parameter file; give FILE, --load, --pressure, --camber without it")
+        from shimmy_sym.units import QUANTITIES, load_parameters
+        _, params = load_parameters(args.params)
+        if args.json:
+            _emit(json.dumps({k: {"value": v, "unit": QUANTITIES[k].unit, "source": params.sources.get(k)}
+                              for k, v in params.values.items()}, indent=1))
+        else:
+            _emit(params.listing())
+        return 0
+    if args.file is None or args.load is None:
+        raise ValueError("shimmy tyre needs FILE and --load (e.g. shimmy tyre front.tir --load 4.2kN), or --params")
+    from shimmy_sym.tyres.setting import parse_camber, parse_load, parse_pressure
+    from shimmy_sym.tyres.tir import read_tir
+    load = parse_load(args.load)
+    pressure = parse_pressure(args.pressure) if args.pressure is not None else None
+    camber = parse_camber(args.camber) if args.camber is not None else 0.0
+    lin = read_tir(args.file).linear(load, pressure, camber)
+    _emit(json.dumps(lin.as_dict(), indent=1) if args.json else lin.table())
+    return 0
+
+
 def _run(args) -> int:
     if args.command == "sweep":            # checks its own output path before computing
         return args.command_function(args)
+    if args.command == "tyre":
+        return _tyre(args)
     output = _check_output(args)           # before anything is computed
     if args.command == "cycles":
         return _cycles(args, output)

@@ -349,3 +349,123 @@ def test_mf52_nose_gear_file():
     assert lin.C_Malpha == pytest.approx(Mz.imag / h, rel=1e-13)
     with pytest.raises(ValueError, match="MF 5.2 file .* has no inflation-pressure dependence"):
         tyre.linear(c["FNOMIN"], pressure=5e5)
+
+
+# ---------------------------------------------------------------------- into the workflow: [tir], shimmy tyre, sweeps
+CASE = ROOT / "examples" / "caster_wheel_tyre.toml"
+
+
+def _case(tmp_path, tir_table: str, parameters: str) -> Path:
+    (tmp_path / "tyres").mkdir(exist_ok=True)
+    (tmp_path / "tyres" / "front.tir").write_text(PASSENGER.read_text())
+    p = tmp_path / "case.toml"
+    p.write_text(f'model = "trailing_wheel"\n[tir]\n{tir_table}\n[parameters]\n{parameters}\n')
+    return p
+
+
+def test_tir_table_gives_the_tyre_quantities_and_says_where_they_came_from(tmp_path, tyre):
+    p = _case(tmp_path, 'file = "tyres/front.tir"\nload = "4.2 kN"\npressure = "2.4 bar"',
+              'I = "1.2 kg m^2"\nV = "60 km/h"')
+    _, params = ss.load_parameters(p)
+    lin = tyre.linear(4200.0, pressure=240000.0)
+    for k in ("a", "sigma", "t", "C_Falpha"):
+        assert params[k] == pytest.approx(getattr(lin, k), rel=1e-15), k
+        assert params.sources[k] == "tyre front.tir at Fz = 4200 N, p = 240000 Pa"
+    assert params.sources["I"] == "case.toml [parameters]"
+    listing = params.listing()
+    assert re.search(r"sigma\s+= 0\.3426\d+\s+m\s+\(tyre front.tir at Fz = 4200 N, p = 240000 Pa\)", listing)
+    assert params.tyre.load == 4200.0 and params.tyre.pressure == 240000.0
+
+
+def test_a_value_given_twice_is_an_error_unless_overridden(tmp_path):
+    table = 'file = "tyres/front.tir"\nload = "4 kN"'
+    with pytest.raises(ValueError, match=r"case.toml: key 'sigma' is given in \[parameters\] and by the tyre file "
+                                         r"tyres/front.tir \(\[tir\]\).*override = \[\"sigma\"\]"):
+        ss.load_parameters(_case(tmp_path, table, 'I = "1 kg m^2"\nsigma = "0.3 m"'))
+    with pytest.raises(ValueError, match=r"key 'C_Malpha' is given in \[parameters\] and by the tyre"):
+        ss.load_parameters(_case(tmp_path, table, 'I = "1 kg m^2"\nC_Malpha = "2000 N m/rad"'))
+    _, params = ss.load_parameters(_case(tmp_path, table + '\noverride = ["sigma"]', 'I = "1 kg m^2"\nsigma = "3 a"'))
+    assert params["sigma"] == pytest.approx(3 * params["a"], rel=1e-15)       # "3 a" with the tyre's a
+    assert params.sources["sigma"].startswith("case.toml [parameters], overriding the tyre front.tir")
+
+
+@pytest.mark.parametrize("table, message", [
+    ('file = "tyres/front.tir"', r"\[tir\] needs key 'load'"),
+    ('file = "tyres/front.tir"\nload = "4 kg"', r"\[tir\] load: unit 'kg' is not accepted; accepted: N, kN"),
+    ('file = "tyres/front.tir"\nload = "4 kN"\npressure = "2"', r"\[tir\] pressure: cannot read '2'"),
+    ('file = "tyres/front.tir"\nload = "4 kN"\nwheel = 1', r"\[tir\] has unknown key\(s\) \['wheel'\]"),
+    ('file = "tyres/none.tir"\nload = "4 kN"', r"\[tir\] tyre file '.*none.tir' not found"),
+    ('file = "tyres/front.tir"\nload = "4 kN"\noverride = ["sigma"]', r"override 'sigma': \[parameters\] gives no"),
+    ('file = "tyres/front.tir"\nload = "4 kN"\noverride = ["I"]', r"override \['I'\]: the tyre gives only"),
+])
+def test_bad_tir_tables_are_refused(tmp_path, table, message):
+    with pytest.raises(ValueError, match=message):
+        ss.load_parameters(_case(tmp_path, table, 'I = "1 kg m^2"'))
+
+
+def test_shimmy_tyre_prints_the_table_and_json(capsys, tyre):
+    import json
+
+    from shimmy_sym.cli import main
+    assert main(["tyre", str(PASSENGER), "--load", "4.2kN", "--pressure", "2.4bar", "--json"]) == 0
+    got = json.loads(capsys.readouterr().out)
+    lin = tyre.linear(4200.0, pressure=240000.0)
+    for k in ("C_Falpha", "C_Malpha", "K_yalpha", "t", "C_Fy", "sigma", "a"):
+        assert got[k] == getattr(lin, k), k
+    assert got["units"]["sigma"] == "m"
+    assert main(["tyre", str(PASSENGER), "--load", "4200 N"]) == 0
+    text = capsys.readouterr().out
+    assert re.search(r"C_Falpha\s+6\d{4}\.\d N/rad", text) and "Magic Formula 6.1" in text
+    assert main(["tyre", "--params", str(CASE)]) == 0
+    assert "(tyre passenger_205_55R16.tir at Fz = 4000 N, p = 230000 Pa)" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as exc:
+        main(["tyre", str(PASSENGER), "--load", "4.2"])
+    assert exc.value.code == 2
+    assert "load: cannot read '4.2'" in capsys.readouterr().err
+
+
+def test_sweep_over_load_matches_pointwise_parameter_sets():
+    pytest.importorskip("xarray")
+    _, params = ss.load_parameters(CASE)
+    m = ss.model("trailing_wheel")
+    loads = np.array([1000.0, 2500.0, 4000.0, 6000.0, 8000.0])
+    speeds = np.array([2.0, 8.0, 20.0, 40.0])
+    ds = ss.sweep(m, si=params, load=loads, V=speeds, variables=["stable", "spectral_abscissa"])
+    assert ds["stable"].dims == ("load", "V") and ds["load"].attrs["unit"] == "N"
+    for i, Fz in enumerate(loads):
+        q = params.tyre.linear(Fz).quantities()
+        assert float(ds["sigma"][i, 0]) == q["sigma"]
+        one = params.replace(**q)
+        for j, V in enumerate(speeds):
+            nd = one.nondimensional("trailing_wheel", {"V": V})
+            roots = np.asarray(m.eigenvalues(**nd)).ravel()
+            assert bool(ds["stable"][i, j]) == bool(np.max(roots.real) < 0)     # the roots, not the verdict
+
+
+def test_critical_speed_against_load_is_where_a_root_crosses():
+    _, params = ss.load_parameters(CASE)
+    m = ss.model("trailing_wheel")
+    loads = np.array([1500.0, 3000.0, 5000.0, 7000.0])
+    crit = ss.critical_speed(m, V=(0.5, 80.0), si=params, load=loads, e="0.1 m")
+    assert crit.speed.shape == (4,)
+    found = 0
+    for i, Fz in enumerate(loads):
+        one = params.replace(e=0.1, **params.tyre.linear(Fz).quantities())
+        if not np.isfinite(crit.speed[i]):
+            continue
+        found += 1
+        V = crit.speed[i]
+        below = np.asarray(m.eigenvalues(**one.nondimensional("trailing_wheel", {"V": V * (1 - 1e-6)}))).ravel()
+        above = np.asarray(m.eigenvalues(**one.nondimensional("trailing_wheel", {"V": V * (1 + 1e-6)}))).ravel()
+        assert np.max(below.real) < 0 < np.max(above.real), Fz
+    assert found >= 2
+
+
+def test_load_axes_need_a_tyre():
+    pytest.importorskip("xarray")
+    m = ss.model("trailing_wheel")
+    with pytest.raises(ValueError, match="load and pressure are axes of a tyre file"):
+        ss.sweep(m, load=np.array([1000.0, 2000.0]), V=np.array([1.0, 2.0]))
+    plain = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")[1]
+    with pytest.raises(ValueError, match="load and pressure are axes of a tyre file"):
+        ss.critical_speed(m, V=(1.0, 50.0), si=plain, load=np.array([1000.0, 2000.0]))

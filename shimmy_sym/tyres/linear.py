@@ -26,7 +26,12 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from shimmy_sym.tyres.magic_formula import COEFFICIENTS, SCALING, casadi_ops, pure_side_slip
+from shimmy_sym.tyres.magic_formula import (
+    COEFFICIENTS,
+    SCALING,
+    casadi_ops,
+    pure_side_slip,
+)
 
 __all__ = ["TyreLinear", "CHAPTER_QUANTITIES", "linearise", "curves", "coefficients"]
 
@@ -206,16 +211,21 @@ def _pressure(tir, pressure):
     return p, (p - nom) / nom
 
 
+def _span(x, unit):
+    lo, hi = float(np.min(x)), float(np.max(x))
+    return f"{lo:.6g} {unit}" if lo == hi else f"{lo:.6g}..{hi:.6g} {unit}"
+
+
 def _check_ranges(tir, Fz, p):
     if "FZMIN" in tir and "FZMAX" in tir and tir.has_value("FZMIN") and tir.has_value("FZMAX"):
         lo, hi = tir.value("FZMIN"), tir.value("FZMAX")
         if np.any(Fz < lo) or np.any(Fz > hi):
-            tir.warn_once("load", f"{tir.path}: load {np.min(Fz):.6g}..{np.max(Fz):.6g} N outside FZMIN-FZMAX = "
+            tir.warn_once("load", f"{tir.path}: load {_span(Fz, 'N')} outside FZMIN-FZMAX = "
                                   f"{lo:.6g}-{hi:.6g} N: the Magic Formula fit is extrapolated")
     if p is not None and tir.has_value("PRESMIN") and tir.has_value("PRESMAX"):
         lo, hi = tir.value("PRESMIN"), tir.value("PRESMAX")
         if np.any(p < lo) or np.any(p > hi):
-            tir.warn_once("pressure", f"{tir.path}: pressure {np.min(p):.6g}..{np.max(p):.6g} Pa outside "
+            tir.warn_once("pressure", f"{tir.path}: pressure {_span(p, 'Pa')} outside "
                                       f"PRESMIN-PRESMAX = {lo:.6g}-{hi:.6g} Pa: the Magic Formula fit is "
                                       "extrapolated")
 

@@ -14,8 +14,6 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import numpy as np
-
 from shimmy_sym.tyres.linear import CHAPTER_QUANTITIES, TyreLinear
 from shimmy_sym.tyres.tir import TirFile, read_tir
 

@@ -26,7 +26,7 @@ import math
 import re
 import threading
 import warnings
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["MAX_BYTES", "MAX_LINE", "MAX_LINES", "FITTYP_VERSIONS", "UNIT_FACTORS", "KEY_DIMENSIONS",
@@ -303,7 +303,7 @@ class TirFile:
             if kind in self._warned:
                 return
             self._warned.add(kind)
-        warnings.warn(message, UserWarning, stacklevel=3)
+        warnings.warn(message, UserWarning, stacklevel=5)   # the caller of TirFile.linear
 
     # ------------------------------------------------------------------ the tyre
     def linear(self, Fz, pressure=None, camber=0.0):
