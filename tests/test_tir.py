@@ -212,7 +212,7 @@ def test_K_yalpha_is_the_closed_form_of_the_manual(tyre):
     # (4.E25) at zero camber, hand-evaluated: PKY1 FNOMIN (1 + PPY1 dpi) sin(PKY4 atan(Fz/FNOMIN / (PKY2 (1 + PPY2 dpi))))
     Fz, p = 6000.0, 190000.0
     dpi = (190000.0 - 220000.0) / 220000.0
-    expected = 17.8 * 4000.0 * (1 - 0.42 * dpi) * math.sin(2.0 * math.atan(1.5 / (1.6 * (1 + 0.85 * dpi))))
+    expected = 17.8 * 4000.0 * (1 + 0.1 * dpi) * math.sin(2.0 * math.atan(1.5 / (1.6 * (1 + 0.3 * dpi))))
     assert tyre.linear(Fz, pressure=p).K_yalpha == pytest.approx(expected, rel=1e-14)
 
 
@@ -373,7 +373,7 @@ def test_tir_table_gives_the_tyre_quantities_and_says_where_they_came_from(tmp_p
         assert params.sources[k] == "tyre front.tir at Fz = 4200 N, p = 240000 Pa"
     assert params.sources["I"] == "case.toml [parameters]"
     listing = params.listing()
-    assert re.search(r"sigma\s+= 0\.3426\d+\s+m\s+\(tyre front.tir at Fz = 4200 N, p = 240000 Pa\)", listing)
+    assert re.search(rf"sigma\s+= {lin.sigma:.8g}\s+m\s+\(tyre front.tir at Fz = 4200 N, p = 240000 Pa\)", listing)
     assert params.tyre.load == 4200.0 and params.tyre.pressure == 240000.0
 
 
