@@ -48,7 +48,7 @@ def figure(path: Path, crit, ranges, loads_kn=LOADS_KN, pressures_bar=PRESSURES_
     import matplotlib.pyplot as plt
 
     from shimmy_sym.plotting.draw import level_colors
-    fig, ax = plt.subplots(figsize=(7.5, 4.6), layout="constrained")
+    fig, ax = plt.subplots(figsize=(9.0, 4.6), layout="constrained")
     colors = level_colors(len(pressures_bar))
     for i, (p, color) in enumerate(zip(pressures_bar, colors)):
         if any(len(r) > 1 for r in ranges[i]):
@@ -56,16 +56,18 @@ def figure(path: Path, crit, ranges, loads_kn=LOADS_KN, pressures_bar=PRESSURES_
         lo = np.array([r[0, 0] if len(r) else np.nan for r in ranges[i]])
         hi = np.array([r[0, 1] if len(r) else np.nan for r in ranges[i]])
         has = np.isfinite(lo)
-        ax.fill_between(loads_kn, lo, hi, where=has, color=color, alpha=0.18, linewidth=0)
-        ax.plot(loads_kn, lo, color=color, linewidth=2.0, label=f"p = {p:g} bar: critical speed (onset of shimmy)")
-        ax.plot(loads_kn, np.where(hi < SPEED_KMH[1], hi, np.nan), color=color, linewidth=1.4, linestyle="--",
-                label=f"p = {p:g} bar: end of the unstable range")
+        ax.fill_between(loads_kn, lo, hi, where=has, color=color, alpha=0.15, linewidth=0,
+                        label=f"p = {p:g} bar: unstable (shimmy)")
+        ax.plot(loads_kn, lo, color=color, linewidth=2.0)
+        ax.plot(loads_kn, np.where(hi < SPEED_KMH[1], hi, np.nan), color=color, linewidth=1.4, linestyle="--")
+    ax.plot([], [], color="k", linewidth=2.0, label="critical speed (onset)")
+    ax.plot([], [], color="k", linewidth=1.4, linestyle="--", label="end of the unstable range")
     ax.set_xlabel("wheel load $F_z$ [kN]")
     ax.set_ylabel("speed $V$ [km/h]")
     ax.set_xlim(loads_kn[0], loads_kn[-1])
     ax.set_ylim(0, SPEED_KMH[1])
     ax.set_title("Caster wheel on the 205/55 R16 example tyre: unstable (shimmy) speed range, shaded", fontsize=10)
-    ax.legend(fontsize=8, loc="upper right", framealpha=0.95)
+    ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(alpha=0.3)
     fig.savefig(path, dpi=200)
     plt.close(fig)
@@ -100,6 +102,12 @@ def tables(params, loads_kn=LOADS_KN, pressures_bar=PRESSURES_BAR, ranges=None) 
         q = tyre.tir.linear(4000.0, pressure=1e5 * p)
         out.append(f"| {p:g} | {q.C_Falpha:.0f} | {1e3 * q.t:.2f} | {q.C_Fy:.0f} | {1e3 * q.sigma:.1f} | "
                    f"{1e3 * q.a:.1f} | {q.sigma / q.a:.2f} | {q.t / q.a:.3f} |")
+    q = {p: tyre.tir.linear(4000.0, pressure=1e5 * p) for p in (pressures_bar[0], pressures_bar[1])}
+    low, nom = q[pressures_bar[0]], q[pressures_bar[1]]
+    change = ", ".join(f"{name} {100 * (getattr(low, k) / getattr(nom, k) - 1):+.1f} %"
+                       for name, k in (("a", "a"), ("t", "t"), ("C_Fy", "C_Fy"), ("sigma", "sigma"),
+                                       ("C_Falpha", "C_Falpha")))
+    out += ["", f"From {pressures_bar[1]:g} to {pressures_bar[0]:g} bar at 4 kN: {change}."]
     if ranges is not None:
         index = [int(np.argmin(np.abs(np.asarray(loads_kn) - L))) for L in TABLE_LOADS_KN]
         out += ["", "**Table 3.** Unstable (shimmy) speed range [km/h] of the caster wheel, scanned "
@@ -109,6 +117,15 @@ def tables(params, loads_kn=LOADS_KN, pressures_bar=PRESSURES_BAR, ranges=None) 
         for L, j in zip(TABLE_LOADS_KN, index):
             out.append(f"| {loads_kn[j]:g} | " + " | ".join(_range_text(ranges[i][j])
                                                           for i in range(len(pressures_bar))) + " |")
+        onset = {i: [r[0, 0] if len(r) else np.nan for r in ranges[i]] for i in range(len(pressures_bar))}
+        lower = all(not np.isfinite(onset[1][j]) or onset[0][j] < onset[1][j] for j in range(len(loads_kn)))
+        lighter = (np.nanmin(np.where(np.isfinite(onset[0]), loads_kn, np.nan))
+                   <= np.nanmin(np.where(np.isfinite(onset[1]), loads_kn, np.nan)))
+        out += ["", f"On the {len(loads_kn)} loads computed, the critical speed at {pressures_bar[0]:g} bar is "
+                    f"{'below' if lower else 'not everywhere below'} the one at {pressures_bar[1]:g} bar, and shimmy "
+                    f"{'starts at a lighter or equal' if lighter else 'does not start at a lighter'} load "
+                    f"({np.nanmin(np.where(np.isfinite(onset[0]), loads_kn, np.nan)):g} kN against "
+                    f"{np.nanmin(np.where(np.isfinite(onset[1]), loads_kn, np.nan)):g} kN)."]
     return "\n".join(out)
 
 
