@@ -469,3 +469,28 @@ def test_load_axes_need_a_tyre():
     plain = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")[1]
     with pytest.raises(ValueError, match="load and pressure are axes of a tyre file"):
         ss.critical_speed(m, V=(1.0, 50.0), si=plain, load=np.array([1000.0, 2000.0]))
+
+
+def test_camber_coefficients_are_needed_only_at_camber(tmp_path, tyre):
+    # real MF 6.1/6.2 files often have no QBZ6: straight running does not need it, a camber angle does
+    p = tmp_path / "t.tir"
+    p.write_text(PASSENGER.read_text().replace("QBZ6                     = 0.0 ", ""))
+    other = ss.read_tir(p)
+    assert "QBZ6" not in other
+    assert other.linear(4000.0).C_Malpha == tyre.linear(4000.0).C_Malpha
+    with pytest.raises(ValueError, match=r"t.tir: camber != 0 needs QBZ6 \(MF 6.1 camber coefficients\)"):
+        other.linear(4000.0, camber=0.01)
+    with pytest.raises(ValueError, match="needs QBZ6"):
+        other.forces(0.01, 4000.0, camber=-0.01)
+
+
+def test_worked_example_page_quotes_this_code(monkeypatch):
+    """docs/tyre_files.md's generated block is what examples/tyre_shimmy.py computes now (freshness)."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location("tyre_shimmy", ROOT / "examples" / "tyre_shimmy.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    params, _, ranges = mod.study()
+    page = (ROOT / "docs" / "tyre_files.md").read_text()
+    block = page.split(mod.BEGIN, 1)[1].split(mod.END, 1)[0].strip()
+    assert block == mod.tables(params, ranges=ranges), "run: python examples/tyre_shimmy.py --out docs"

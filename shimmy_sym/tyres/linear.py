@@ -26,12 +26,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from shimmy_sym.tyres.magic_formula import (
-    COEFFICIENTS,
-    SCALING,
-    casadi_ops,
-    pure_side_slip,
-)
+from shimmy_sym.tyres.magic_formula import CAMBER_ONLY, COEFFICIENTS, SCALING, casadi_ops, pure_side_slip
 
 __all__ = ["TyreLinear", "CHAPTER_QUANTITIES", "linearise", "curves", "coefficients"]
 
@@ -167,7 +162,9 @@ def coefficients(tir) -> tuple[dict, tuple]:
     ValueError
         A needed coefficient is missing, empty or not a number (naming key, file and line).
     """
-    c = {k: tir.value(k) for k in COEFFICIENTS[tir.mf_version] + ("FNOMIN", "UNLOADED_RADIUS")}
+    camber_only = CAMBER_ONLY[tir.mf_version]
+    c = {k: (tir.value(k) if k not in camber_only or k in tir else 0.0)     # absent camber terms: checked by
+         for k in COEFFICIENTS[tir.mf_version] + ("FNOMIN", "UNLOADED_RADIUS")}   # camber_check at camber != 0
     absent = tuple(k for k in SCALING[tir.mf_version] if k not in tir)
     for k in SCALING[tir.mf_version]:
         c[k] = tir.value(k, default=1.0)
@@ -230,6 +227,15 @@ def _check_ranges(tir, Fz, p):
                                       "extrapolated")
 
 
+def _camber_check(tir, camber) -> None:
+    """A camber angle needs the camber coefficients the file may leave out at straight running."""
+    if np.any(np.asarray(camber) != 0):
+        absent = [k for k in CAMBER_ONLY[tir.mf_version] if k not in tir]
+        if absent:
+            raise ValueError(f"{tir.path}: camber != 0 needs {', '.join(absent)} (MF {tir.mf_version} camber "
+                             f"coefficients) and the file has no {'such key' if len(absent) == 1 else 'such keys'}")
+
+
 def _structural(tir, key):
     """SI value of a structural key, or the reason it cannot be used."""
     if key not in tir:
@@ -268,6 +274,7 @@ def linearise(tir, Fz, pressure=None, camber=0.0) -> TyreLinear:
     if not np.all(np.isfinite(g_a)) or np.any(np.abs(g_a) >= math.pi / 2):
         raise ValueError(f"camber must be finite with |camber| < pi/2 [rad], got {camber!r}")
     p_a, dpi = _pressure(tir, pressure)
+    _camber_check(tir, g_a)
     shape = np.broadcast_shapes(Fz_a.shape, g_a.shape, np.shape(dpi))
     Fz_b = np.broadcast_to(Fz_a, shape)
     g_b = np.broadcast_to(g_a, shape)
@@ -354,6 +361,7 @@ def curves(tir, alpha, Fz, pressure=None, camber=0.0):
     """
     c, _ = coefficients(tir)
     _, dpi = _pressure(tir, pressure)
+    _camber_check(tir, camber)
     r = pure_side_slip(c, tir.mf_version, np.asarray(alpha), np.asarray(Fz, dtype=float), dpi,
                        np.asarray(camber, dtype=float))
     return r["Fy0"], r["Mz0"]

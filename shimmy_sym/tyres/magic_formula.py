@@ -20,7 +20,7 @@ from types import SimpleNamespace
 
 import numpy as np
 
-__all__ = ["COEFFICIENTS", "SCALING", "NUMPY_OPS", "casadi_ops", "pure_side_slip", "EPS"]
+__all__ = ["COEFFICIENTS", "CAMBER_ONLY", "SCALING", "NUMPY_OPS", "casadi_ops", "pure_side_slip", "EPS"]
 
 #: the epsilon of the manuals that keeps B = K/(C D) finite at D = 0
 EPS = 1e-6
@@ -40,6 +40,16 @@ COEFFICIENTS = {
             "QHZ1", "QHZ2", "QHZ3", "QHZ4", "PPZ1", "PPZ2"),
 }
 COEFFICIENTS["6.2"] = COEFFICIENTS["6.1"]
+
+#: the coefficients that only multiply the camber angle: at zero camber they do not enter F_y0, M_z0, so a file
+#: without them (real MF 6.1/6.2 files often lack QBZ6) still gives the straight-running tyre
+CAMBER_ONLY = {
+    "5.2": ("PDY3", "PEY4", "PKY3", "PHY3", "PVY3", "PVY4", "QBZ4", "QBZ5", "QDZ3", "QDZ4", "QDZ8", "QDZ9", "QEZ5",
+            "QHZ3", "QHZ4"),
+    "6.1": ("PDY3", "PEY4", "PEY5", "PKY3", "PKY5", "PKY6", "PKY7", "PVY3", "PVY4", "PPY5", "QBZ5", "QBZ6", "QDZ3",
+            "QDZ4", "QDZ8", "QDZ9", "QDZ10", "QDZ11", "QEZ5", "QHZ3", "QHZ4", "PPZ2"),
+}
+CAMBER_ONLY["6.2"] = CAMBER_ONLY["6.1"]
 
 #: scaling factors each version uses (absent from a file: 1, the format's neutral value; reported as defaults)
 SCALING = {"5.2": ("LFZO", "LCY", "LMUY", "LEY", "LKY", "LHY", "LVY", "LTR", "LRES", "LGAY", "LGAZ"),
