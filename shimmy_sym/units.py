@@ -545,6 +545,13 @@ def load_parameters(path) -> tuple[dict, Parameters]:
     Every key is used or rejected; the TOML types are strict (``"false"`` in quotes is a string, not a
     boolean).  Errors name the file, the key and what is expected.
 
+    An optional table ``[tir]`` takes ``a``, ``sigma``, ``t`` and ``C_Falpha`` from a Magic Formula tyre
+    file: ``file`` (relative to the TOML file), ``load = "4.2 kN"``, optional ``pressure = "2.4 bar"``,
+    ``camber = "0 deg"`` and ``override = ["sigma"]`` (keep a ``[parameters]`` value the tyre also gives;
+    without it a quantity given twice is an error naming the key).  ``params.sources`` and
+    ``params.listing()`` say where each value came from; ``params.tyre`` keeps the tyre for sweeps over
+    ``load`` and ``pressure`` (docs/tyre_files.md).
+
     Parameters
     ----------
     path : str or Path

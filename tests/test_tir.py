@@ -494,3 +494,14 @@ def test_worked_example_page_quotes_this_code(monkeypatch):
     page = (ROOT / "docs" / "tyre_files.md").read_text()
     block = page.split(mod.BEGIN, 1)[1].split(mod.END, 1)[0].strip()
     assert block == mod.tables(params, ranges=ranges), "run: python examples/tyre_shimmy.py --out docs"
+
+
+def test_linear_is_thread_safe(tmp_path):
+    from concurrent.futures import ThreadPoolExecutor
+    p = tmp_path / "t.tir"
+    p.write_text(PASSENGER.read_text())
+    tyre = ss.read_tir(p)                          # fresh file: the evaluator is built under the threads
+    loads = np.linspace(1000.0, 8000.0, 16)
+    with ThreadPoolExecutor(max_workers=8) as pool:
+        got = list(pool.map(lambda Fz: tyre.linear(Fz).C_Malpha, loads))
+    assert got == [ss.read_tir(PASSENGER).linear(Fz).C_Malpha for Fz in loads]
