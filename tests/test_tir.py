@@ -505,3 +505,13 @@ def test_linear_is_thread_safe(tmp_path):
     with ThreadPoolExecutor(max_workers=8) as pool:
         got = list(pool.map(lambda Fz: tyre.linear(Fz).C_Malpha, loads))
     assert got == [ss.read_tir(PASSENGER).linear(Fz).C_Malpha for Fz in loads]
+
+
+def test_mf52_nose_gear_parameter_file_gives_what_the_tyre_has():
+    _, params = ss.load_parameters(ROOT / "examples" / "nose_gear_tyre.toml")
+    lin = ss.read_tir(NOSE).linear(3000.0)
+    assert "a" in lin.missing and params.sources["a"] == "nose_gear_tyre.toml [parameters]"
+    for k in ("sigma", "t", "C_Falpha"):
+        assert params[k] == getattr(lin, k) and params.sources[k] == "tyre nose_gear_5.00-5.tir at Fz = 3000 N"
+    nd = params.nondimensional("yaw_lateral")
+    assert nd["sigma"] == pytest.approx(lin.sigma / 0.06, rel=1e-15)
