@@ -28,7 +28,7 @@ test: $(STAMP)
 check: $(STAMP)
 	$(PY) -m pytest -q -m "not slow"
 
-## make mutants: apply the deliberate mistakes of shimmy_sym/**/mutants.toml to a copy, each must fail the quick tier
+## make mutants: apply the deliberate mistakes of shimmy_sym/**/mutants.toml to a copy, each must fail a behaviour test of the quick tier (tests that read source text are left out; the report names the killing test and its time)
 mutants: $(STAMP)
 	$(PY) tests/mutants/run_mutants.py --python $(PY) --report mutants-report.md
 

@@ -17,7 +17,8 @@ The mutants live next to the code they mutate, in ``mutants.toml`` files inside 
 For every mutant the runner copies nothing new: one temporary copy of the repository (without .git, .venv,
 caches) is made once; the mutant is applied, ``python -m pytest -q -m "not slow" -x <hints> tests`` runs in
 the copy (cwd = the copy, so the copy's package is the one imported), the file is restored.  A mutant is
-killed when pytest fails; the first failing test id and that test's own time are reported.  At the end the
+killed when pytest fails; the first failing test id and that test's own time are reported (the hint files
+run first on their own, then the rest of the tier).  At the end the
 killing tests are run on the unmutated copy: they must pass there (otherwise the kill proves nothing).
 
 Only behaviour counts as a kill: tests that read source text rather than run the code (lint, layering,
@@ -135,19 +136,35 @@ def clean_env() -> dict:
     return {k: v for k, v in os.environ.items() if k not in ("MAKEFLAGS", "MFLAGS", "MAKELEVEL", "MAKEOVERRIDES")}
 
 
-def run_quick_tier(python: str, copy: Path, hints: list[str], timeout: float, deselect=(), stop_first=True,
-                   junit: Path | None = None) -> tuple[int, str, float]:
-    """The quick tier in the copy without the source-text tests (the baseline and the mutant runs alike)."""
-    files = ordered_test_files(copy, hints)
-    deselect = [*deselect, *SOURCE_TEXT_TESTS]
+def _pytest(python: str, copy: Path, files: list[str], timeout: float, deselect, stop_first: bool,
+            junit: Path | None) -> tuple[int, str]:
     cmd = [python, "-m", "pytest", "-q", "-m", "not slow", *(["-x"] if stop_first else []), "-p", "no:cacheprovider",
            *([f"--junitxml={junit}"] if junit else []), *[f"--deselect={d}" for d in deselect], *files]
-    t0 = time.monotonic()
     try:
         proc = subprocess.run(cmd, cwd=copy, capture_output=True, text=True, timeout=timeout, env=clean_env())
-        return proc.returncode, proc.stdout + proc.stderr, time.monotonic() - t0
+        return proc.returncode, proc.stdout + proc.stderr
     except subprocess.TimeoutExpired as exc:
-        return -1, f"timeout after {timeout:.0f} s\n{exc.stdout or ''}", time.monotonic() - t0
+        return -1, f"timeout after {timeout:.0f} s\n{exc.stdout or ''}"
+
+
+def run_quick_tier(python: str, copy: Path, hints: list[str], timeout: float, deselect=(), stop_first=True,
+                   junit: Path | None = None) -> tuple[int, str, float]:
+    """The quick tier in the copy without the source-text tests (the baseline and the mutant runs alike).
+
+    A mutant run (``stop_first``) runs its hint files first on their own (collecting the whole tier costs tens
+    of seconds per mutant), then, if they all pass, the rest of the tier: the same tests, stopped at the
+    first failure."""
+    files = ordered_test_files(copy, hints)
+    deselect = [*deselect, *SOURCE_TEXT_TESTS]
+    t0 = time.monotonic()
+    first = [f for f in files if f in hints] if stop_first else []
+    if first:
+        rc, out = _pytest(python, copy, first, timeout, deselect, stop_first, junit)
+        if rc not in (0, 5):                       # 5: no test collected (the hints' tests are all slow)
+            return rc, out, time.monotonic() - t0
+        files = [f for f in files if f not in first]
+    rc, out = _pytest(python, copy, files, timeout, deselect, stop_first, junit)
+    return rc, out, time.monotonic() - t0
 
 
 def failed_test_time(junit: Path, test_id: str) -> float | None:
