@@ -182,6 +182,11 @@ def failed_test_time(junit: Path, test_id: str) -> float | None:
     return None
 
 
+def _cell(text: str) -> str:
+    """Text for a Markdown table cell (a description may hold ``|q_psi|``)."""
+    return text.replace("|", "\\|")
+
+
 def first_failure(output: str) -> str:
     m = FAILED_RE.search(output)
     if m:
@@ -288,7 +293,7 @@ def main(argv=None) -> int:
              "|---|---|---|---|---|---|"]
     for i, (m, status, what, dt, test_dt) in enumerate(rows, 1):
         regen = f", regenerated {', '.join(m['regenerate'])}" if m["regenerate"] else ""
-        lines.append(f"| {i} | {m['description']} (`{m['file']}`{regen}) | {status} | `{what}` | "
+        lines.append(f"| {i} | {_cell(m['description'])} (`{m['file']}`{regen}) | {status} | `{_cell(what)}` | "
                      f"{'' if test_dt is None else f'{test_dt:.1f}'} | {dt:.0f} |")
     lines.append("")
     lines.append(f"killers pass on the unmutated code: {'yes' if clean_ok else 'NO'}")
