@@ -22,13 +22,13 @@ from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 __all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point", "si_value", "parse_si_axis",
            "dimensional_model", "check_units", "SPEED_UNITS", "FREQUENCY_UNITS"]
 
-SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6}
+SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6, "mph": 1 / 0.44704, "kn": 3600 / 1852}
 """Speed units of dimensional results (axes, labels, CSV, JSON): unit -> factor from m/s."""
 FREQUENCY_UNITS = {"Hz": 1.0 / (2 * np.pi), "rad/s": 1.0}
 """Time-frequency units of dimensional results: unit -> factor from rad/s."""
 
 #: the per-point keys of :meth:`DimensionalBoundary.to_dict` for each unit
-_SPEED_KEYS = {"m/s": "speed_m_s", "km/h": "speed_km_h"}
+_SPEED_KEYS = {"m/s": "speed_m_s", "km/h": "speed_km_h", "mph": "speed_mph", "kn": "speed_kn"}
 _FREQUENCY_KEYS = {"Hz": "frequency_hz", "rad/s": "omega_rad_s"}
 
 

@@ -490,20 +490,29 @@ def _variable_attrs(model, v):
 class CriticalSpeed:
     """The result of :func:`critical_speed` (arrays of the broadcast shape of the parameters).
 
+    Three cases, told apart by ``status`` (never by NaN): ``"onset"`` - stable at the lowest speed of the
+    range, unstable from ``speed`` on; ``"unstable_at_low"`` - already unstable at the lowest speed:
+    ``speed`` is the range's lower end and ``stable_at_low`` is False (this is *not* stable: see
+    ``ranges``); ``"stable"`` - stable throughout the range: ``speed`` is ``inf``.
+
     Attributes
     ----------
     speed : ndarray of float
-        Lowest speed in the range at which a configuration stable at the lowest speed of the range loses
-        stability; NaN where it is not stable there or stays stable.
+        Lowest speed in the range at which the configuration is unstable: the crossing where a configuration
+        stable at the lowest speed loses stability (``status == "onset"``); the range's lower end where it
+        is unstable there (``"unstable_at_low"``); ``inf`` where it stays stable (``"stable"``).
+    status : ndarray of str
+        ``"onset"``, ``"unstable_at_low"`` or ``"stable"`` per point.
     condition : ndarray of str
         The crossing condition at ``speed``: ``"a_n"`` (a real root through zero), ``"H_{n-1}"`` (a pair of
         roots through the imaginary axis), ``"bisection"`` (neither changed sign alone between two grid
-        speeds: located by bisection on the stability verdict), ``""`` where ``speed`` is NaN.
+        speeds: located by bisection on the stability verdict), ``""`` where there is no crossing at ``speed``.
     stable_at_low : ndarray of bool
         Stable at the lowest speed of the range.
-    ranges : ndarray of object
+    ranges : ndarray of object, or list
         Per point an array (k, 2) of the speed intervals of instability within the range (a start at the
-        range's lower end or an end at its upper end is that end, not a crossing).
+        range's lower end or an end at its upper end is that end, not a crossing); for scalar parameters
+        (one point) a list of ``(start, end)`` pairs.
     V : tuple
         The speed range ``(lo, hi)`` and the number of grid speeds.
     """
@@ -513,6 +522,18 @@ class CriticalSpeed:
     stable_at_low: np.ndarray
     ranges: np.ndarray
     V: tuple
+    status: np.ndarray = None
+
+    def __repr__(self):
+        if np.ndim(self.speed) == 0:
+            return (f"CriticalSpeed({self.status}: speed = {float(self.speed):.6g}, condition {self.condition!r}, "
+                    f"unstable in {[(round(a, 6), round(b, 6)) for a, b in self.ranges]}, V range {self.V})")
+        counts = {k: int(np.sum(self.status == k)) for k in _STATUSES}
+        return f"CriticalSpeed({np.shape(self.speed)} points: {counts}, V range {self.V})"
+
+
+#: the statuses of :class:`CriticalSpeed`
+_STATUSES = ("onset", "unstable_at_low", "stable")
 
 
 _CONDITIONS = ("a_n", "H_{n-1}", "bisection")
@@ -606,6 +627,10 @@ def _refine(model, names, Pe, x0, x1, g, low_stable):
 def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpeed:
     """Lowest speed of instability and every speed interval of instability, per parameter point.
 
+    ``status`` tells the three cases apart: ``"onset"`` (stable at the range's lowest speed, unstable from
+    ``speed`` on), ``"unstable_at_low"`` (``speed`` is the lowest speed ``lo`` and ``stable_at_low`` is False:
+    unstable already there - not stable) and ``"stable"`` (never unstable in the range: ``speed = inf``).
+
     The stability verdict (:meth:`is_stable`) is scanned on ``n_speeds`` speeds between ``V = (lo, hi)``
     for every point; each change between two grid speeds is refined on the crossing condition that
     changed sign there, ``a_n`` (a real root through zero) or ``H_{n-1}`` (a pair of roots through the
@@ -628,7 +653,8 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     Returns
     -------
     CriticalSpeed
-        ``speed``, ``condition``, ``stable_at_low``, ``ranges``.
+        ``speed``, ``status``, ``condition``, ``stable_at_low``, ``ranges`` (a list of intervals for scalar
+        parameters).
 
     Raises
     ------
@@ -678,8 +704,14 @@ def critical_speed(model, V=None, n_speeds: int = 256, **params) -> CriticalSpee
     ends[offset[pt] + lead[pt] + k] = where
     for i in range(N):                                            # bounded: one pass over the points
         ranges[i] = ends[offset[i]:offset[i + 1]].reshape(-1, 2)
+    status = np.where(onsets, "onset", np.where(first, "stable", "unstable_at_low"))
+    speed[~first] = lo                                            # unstable at the lowest speed: from lo on
+    speed[first & ~onsets] = np.inf                               # never unstable in the range
+    ranges = ranges.reshape(shape)
+    if shape == ():
+        ranges = [(float(a), float(b)) for a, b in ranges[()]]
     return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
-                         ranges.reshape(shape), (lo, hi, nV))
+                         ranges, (lo, hi, nV), status.reshape(shape))
 
 
 def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
@@ -705,7 +737,8 @@ def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
     -------
     dict
         ``"V_crit"``: the critical speed; then per parameter other than ``V`` the derivative ``dV_crit/dp``
-        (arrays of the broadcast shape; NaN where there is no critical speed or it was located by
+        (arrays of the broadcast shape; NaN where there is no onset in the range - ``status`` of
+        :func:`critical_speed` not ``"onset"``, ``V_crit`` then ``lo`` or ``inf`` - or it was located by
         bisection).
     """
     crit = critical_speed(model, V=V, n_speeds=n_speeds, **params)
@@ -713,7 +746,7 @@ def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
     iv = names.index("V")
     cols, shape = model.validate(**{**params, "V": V[0]})
     P = np.stack(cols, axis=-1)
-    speed, cond = crit.speed.ravel(), crit.condition.ravel()
+    speed, cond = np.asarray(crit.speed).ravel(), np.asarray(crit.condition).ravel()
     out = np.full((P.shape[0], len(names)), np.nan)
     be = boundary_evaluator(model.key)
     for i in np.nonzero(np.isin(cond, _CONDITIONS[:2]))[0]:         # bounded: one call per point

@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["QUANTITIES", "UNITS", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
+__all__ = ["QUANTITIES", "UNITS", "UNIT_ALIASES", "normalise_unit", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class Quantity:
 #: accepted units per dimension: unit string -> factor to SI ("a": multiples of the half contact length)
 UNITS = {
     "length": {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "a": None},
-    "speed": {"m/s": 1.0, "km/h": 1 / 3.6},
+    "speed": {"m/s": 1.0, "km/h": 1 / 3.6, "mph": 0.44704, "kn": 1852 / 3600},
     "force/angle": {"N/rad": 1.0, "kN/rad": 1e3, "N/deg": 180 / math.pi, "kN/deg": 180e3 / math.pi},
     "moment/angle": {"N m/rad": 1.0, "kN m/rad": 1e3, "N m/deg": 180 / math.pi},
     "inertia": {"kg m^2": 1.0},
@@ -96,13 +96,36 @@ QUANTITIES = {q.name: q for q in _Q}
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 
+#: common spellings of units, each read as the written-out unit (``Nm`` -> ``N m``; ``kph`` -> ``km/h``)
+UNIT_ALIASES = {"Nm": "N m", "kNm": "kN m", "Nms": "N m s", "kNms": "kN m s", "Ns": "N s", "kgm^2": "kg m^2",
+                "Nm^2": "N m^2", "kph": "km/h", "kmh": "km/h", "kmph": "km/h", "knots": "kn", "knot": "kn",
+                "kt": "kn", "kts": "kn", "mi/h": "mph", "m/sec": "m/s", "sec^2": "s^2", "radian": "rad",
+                "radians": "rad", "degree": "deg", "degrees": "deg", "°": "deg"}
+
 
 def _normalise_unit(unit: str) -> str:
     u = unit.strip().replace("·", " ").replace("*", " ").replace("²", "^2").replace("  ", " ")
     u = re.sub(r"\s+", " ", u)
     u = re.sub(r"\^\s*", "^", u)
     u = re.sub(r"(?<=[a-zA-Z])2\b", "^2", u)   # kg m2 -> kg m^2
-    return u
+    if u in UNIT_ALIASES:
+        return UNIT_ALIASES[u]
+    parts = [" ".join(UNIT_ALIASES.get(t, t) for t in side.split(" ")) for side in u.split("/")]
+    return "/".join(parts)
+
+
+_ALIAS_HINT = "Nm, Nms/rad, kgm^2, kph, knots"
+
+
+def normalise_unit(unit: str) -> str:
+    """A unit as the tables spell it: spaces between factors, ``^2`` for squares, common spellings read
+    (:data:`UNIT_ALIASES`: ``"Nms/rad"`` -> ``"N m s/rad"``).
+
+    Parameters
+    ----------
+    unit : str
+    """
+    return _normalise_unit(unit)
 
 
 def parse_quantity(name: str, value, a: float | None = None) -> float:
@@ -156,7 +179,7 @@ def parse_quantity(name: str, value, a: float | None = None) -> float:
         raise ValueError(f"key {name!r}: missing unit; expected {q.unit} (accepted: {expected})")
     if unit not in allowed:
         raise ValueError(f"key {name!r}: unit {unit!r} is not a unit of {q.description}; expected {q.unit} "
-                         f"(accepted: {expected})")
+                         f"(accepted: {expected}; also spelled {_ALIAS_HINT})")
     factor = allowed[unit]
     if factor is None:  # multiples of the half contact length
         if a is None:
@@ -166,6 +189,18 @@ def parse_quantity(name: str, value, a: float | None = None) -> float:
     if q.positive and si <= 0:
         raise ValueError(f"key {name!r}: {q.description} must be > 0, got {value!r}")
     return si
+
+
+def _given_unit(value) -> str:
+    """The unit a quantity was written with ("" for a plain number)."""
+    if isinstance(value, dict):
+        return _normalise_unit(str(value.get("unit", "")))
+    if isinstance(value, (tuple, list)) and len(value) == 2:
+        return _normalise_unit(str(value[1]))
+    if isinstance(value, str):
+        m = re.fullmatch(rf"\s*({_NUMBER})\s*(.*?)\s*", value)
+        return _normalise_unit(m.group(2)) if m else ""
+    return ""
 
 
 def _plain(values: dict) -> dict:
@@ -213,6 +248,15 @@ class Parameters:
         if "t" in si and "C_Malpha" in si:
             raise ValueError("give either t or C_Malpha, not both")
         self.values = si
+        #: the unit each quantity was written in (strings, pairs, tables; SI floats: none)
+        self.given_units = {k: u for k, u in ((k, _given_unit(v)) for k, v in quantities.items()) if u}
+
+    @property
+    def speed_unit(self) -> str:
+        """The unit the set's speed ``V`` was written in (``"km/h"``, ``"mph"``, ``"kn"``; else ``"m/s"``):
+        the unit speeds are reported in by the analyses (:mod:`shimmy_sym.si`)."""
+        u = self.given_units.get("V", "m/s")
+        return u if u in UNITS["speed"] else "m/s"
 
     @staticmethod
     def _si(key, value, a=None):
@@ -242,7 +286,9 @@ class Parameters:
         """
         merged = dict(self.values)
         merged.update(quantities)
-        return Parameters(self.inertia_includes_caster, self.name, **merged)
+        out = Parameters(self.inertia_includes_caster, self.name, **merged)
+        out.given_units = {**{k: u for k, u in self.given_units.items() if k not in quantities}, **out.given_units}
+        return out
 
     # ------------------------------------------------------------------ references
     def _need(self, *keys):

@@ -23,7 +23,7 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 LAYER = {"numeric": 0, "progress": 0, "version": 0,
-         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4,
+         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4, "si": 3,
          "dimensional": 2, "plotting": 3, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 

@@ -190,7 +190,7 @@ def test_import_shimmy_sym_does_not_import_xarray_and_missing_xarray_names_the_e
 def test_ss_sweep_is_the_function_also_after_importing_the_submodule(tw):
     import shimmy_sym.sweeps  # noqa: F401
     assert ss.sweep(tw, e=E[:2], V=5.0).stable.shape == (2,)
-    assert ss.critical_speed is critical_speed
+    assert ss.critical_speed.__wrapped__ is critical_speed      # through the conversion layer (shimmy_sym.si)
 
 
 # ---------------------------------------------------------------------- critical speed and sensitivity
@@ -218,7 +218,9 @@ def test_critical_speed_agrees_with_bisection_on_is_stable(tw):
             roots = tw.eigenvalues(V=cs.speed[i] * np.array([1 - 1e-6, 1 + 1e-6]), e=e[i], k=0.1, kappa=0.05)
             assert roots[0].real.max() < 0 < roots[1].real.max()
     assert np.isfinite(cs.speed[:2]).all()
-    assert not cs.stable_at_low[3] and np.isnan(cs.speed[3]) and cs.ranges[3][0, 0] == 0.05
+    # unstable already at the lowest speed: speed = lo with its own status, never NaN (issue 29, item 2)
+    assert not cs.stable_at_low[3] and cs.speed[3] == 0.05 and cs.ranges[3][0, 0] == 0.05
+    assert cs.status[3] == "unstable_at_low" and list(cs.status[:2]) == ["onset", "onset"]
 
 
 def test_critical_speed_ranges_agree_with_a_fine_grid(tw):

@@ -33,7 +33,7 @@ def test_units_are_converted_to_si(name, text, si):
 
 @pytest.mark.parametrize("name, value, match", [
     ("C_Falpha", "70000 N/m", "unit 'N/m' is not a unit of cornering stiffness.*expected N/rad"),
-    ("V", "120 mph", "expected m/s"),
+    ("V", "120 furlong/h", "expected m/s"),
     ("V", 120, "has no unit"),
     ("V", "fast", "cannot read"),
     ("a", "-0.1 m", "must be > 0"),
@@ -270,7 +270,7 @@ def test_inertia_including_caster_reinterpretation():
     (dict(x=("speed", 1, 5), y=("e", 0, 1)), "unknown quantity 'speed'"),
     (dict(x=("V", 1, 5), y=("e", 0, 1), e="0.1 m"), "given twice"),
     (dict(x=("V", 1, 5), y=("c_y", 1, 5)), "does not enter model"),
-    (dict(x=("V", "1 mph", 5), y=("e", 0, 1)), "expected m/s"),
+    (dict(x=("V", "1 furlong/h", 5), y=("e", 0, 1)), "expected m/s"),
 ])
 def test_bad_dimensional_requests(kwargs, match):
     with pytest.raises(ValueError, match=match):
@@ -336,3 +336,29 @@ def test_unused_quantities_are_listed():
     assert gear.unused("yaw_lateral") == ["I_p"] and gear.replace(m="60 kg", h="1 m").unused("yaw_lateral") == []
     with pytest.raises(ValueError, match="'trailing_wheel' or 'yaw_lateral'"):
         example().unused("rigid_wheel")
+
+
+@pytest.mark.parametrize("name, text, si", [
+    # the common spellings of issue 29 item 8, each against its SI value by hand
+    ("V", "60 mph", 60 * 0.44704),          # 1 mile = 1609.344 m
+    ("V", "120 kph", 120 / 3.6),
+    ("V", "140 knots", 140 * 1852 / 3600),  # 1 nautical mile = 1852 m
+    ("V", "140 kn", 140 * 1852 / 3600),
+    ("c_psi", "5000 Nm/rad", 5000.0),
+    ("k", "57.5 Nms/rad", 57.5),
+    ("I", "5.4 kgm^2", 5.4),
+    ("kappa", "411.6 Nm^2/rad", 411.6),
+])
+def test_common_unit_spellings(name, text, si):
+    assert parse_quantity(name, text) == pytest.approx(si, rel=1e-15)
+
+
+def test_unit_error_lists_the_accepted_units_and_spellings():
+    with pytest.raises(ValueError, match=r"accepted: m/s, km/h, mph, kn; also spelled .*knots"):
+        parse_quantity("V", "3 furlong/s")
+
+
+def test_speed_unit_is_the_unit_v_was_written_in():
+    assert Parameters(V="120 kph").speed_unit == "km/h"
+    assert Parameters(V="120 knots").replace(k="1 N m s/rad").speed_unit == "kn"
+    assert Parameters(V=33.0).speed_unit == "m/s"
