@@ -32,6 +32,7 @@ from pathlib import Path
 import numpy as np
 
 from shimmy_sym.dimensional import dimensional_model
+from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
 from shimmy_sym.sweep_cli import add_sweep_parser
@@ -434,6 +435,11 @@ def build_parser() -> argparse.ArgumentParser:
     lc.add_argument("model", metavar="MODEL", help=nl_models)
     lc.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
     lc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    lc.add_argument("--params", metavar="FILE", default=None,
+                       help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
+                            "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
+                            "; results in SI "
+                            "(speeds in the file's speed unit)")
     lc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"],
                     help="degressive tyre characteristic: brush (Pacejka ch. 3, parabolic pressure; "
                          "docs/nonlinear.md) or smooth (tanh side force, rational aligning torque)")
@@ -446,9 +452,15 @@ def build_parser() -> argparse.ArgumentParser:
     sim.add_argument("model", metavar="MODEL", help=nl_models)
     sim.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
     sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    sim.add_argument("--params", metavar="FILE", default=None,
+                       help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
+                            "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
+                            ", --distance is in m; results in SI "
+                            "(speeds in the file's speed unit)")
     sim.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
     sim.add_argument("--psi0", type=_finite, required=True, help="initial yaw angle [rad]")
-    sim.add_argument("--distance", type=_finite, default=3000.0, help="distance travelled s/a_o (default 3000)")
+    sim.add_argument("--distance", type=_finite, default=None,
+                     help="distance travelled s/a_o (default 3000); with --params in metres (default 3000 a_o)")
     sim.add_argument("--friction", choices=["event", "tanh"], default="event",
                      help="dry friction: exact stick-slip events (default) or K tanh(psi'/epsilon)")
     sim.add_argument("-o", "--output", default=None, metavar="FILE",
@@ -462,6 +474,11 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--continue", dest="parameter", type=_axis, required=True, metavar="NAME=LO:HI",
                      help="the continued parameter and its range, e.g. k=0:0.3 (a model parameter, alpha_sl or K)")
     cyc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    cyc.add_argument("--params", metavar="FILE", default=None,
+                       help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
+                            "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
+                            ", --continue/--start in physical units; results in SI "
+                            "(speeds in the file's speed unit)")
     cyc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
     cyc.add_argument("--start", type=_finite, default=None, metavar="VALUE",
                      help="start at this value of the continued parameter (largest harmonic-balance cycle there); "
@@ -962,8 +979,32 @@ def _energy(args) -> int:
     return 0
 
 
+def _nonlinear_setup(args):
+    """Model, --set values and the dimensional set of a non-linear request (limit-cycles, simulate, cycles)."""
+    header, params = {}, None
+    if getattr(args, "params", None):
+        from shimmy_sym.units import load_parameters
+        header, params = load_parameters(args.params)
+        if header.get("model") and header["model"] != args.model:
+            raise ValueError(f"{args.params}: model {header['model']!r} does not match {args.model!r}")
+    tyre = args.tyre if args.tyre is not None else header.get("tyre")
+    m = model(args.model, tyre)
+    fixed = _single_values(_fixed(args.set), "one value per parameter here")
+    if params is None:
+        _numeric(fixed, "--set")
+    return m, fixed, params
+
+
+def _si_cycle_line(c) -> str:
+    si = c.si
+    return (f"psi_o = {si['psi_amplitude_rad']:.5f} rad ({math.degrees(si['psi_amplitude_rad']):.2f} deg), "
+            f"alpha'_o = {si['alpha_amplitude_rad']:.5f} rad, f = {si['frequency_hz']:.4g} Hz "
+            f"(omega = {si['omega_rad_s']:.4g} rad/s), wavelength {si['wavelength_m']:.4g} m, "
+            f"{'stable' if c.stable else 'unstable'}")
+
+
 def _nonlinear(args) -> int:
-    from shimmy_sym.nonlinear import limit_cycles, simulate
+    import shimmy_sym as ss
     if args.model not in NONLINEAR_MODELS:
         if _is_user_model(args.model):
             raise ValueError(f"{args.command} takes a built-in model ({' or '.join(NONLINEAR_MODELS)}); the "
@@ -971,14 +1012,23 @@ def _nonlinear(args) -> int:
         if args.model in _model_names():
             raise ValueError(f"{args.command} takes {' or '.join(NONLINEAR_MODELS)} (the non-linear shimmy "
                              f"models of Sec. 6.5), got {args.model!r}")
-    m = model(args.model, args.tyre)
-    fixed = _single_values(_numeric(_fixed(args.set), "--set"), "levels are for charts")
+    m, fixed, params = _nonlinear_setup(args)
+    extra = {} if params is None else {"params": params}
     if args.command == "limit-cycles":
-        cycles = limit_cycles(m, characteristic=args.characteristic, **fixed)
+        import warnings
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore", UserWarning)      # said below, next to the cycle
+            cycles = ss.limit_cycles(m, characteristic=args.characteristic, **extra, **fixed)
         linear = all(not fixed.get(k) for k in ("alpha_sl", "K", "delta"))
         if args.json:
-            _emit(json.dumps([{k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
-                              for c in cycles]))
+            rows = []
+            for c in cycles:
+                row = {k: c[k] for k in ("psi_amplitude", "alpha_amplitude", "omega", "stable")}
+                row["small_angle"] = c.small_angle
+                if params is not None:
+                    row.update({k: v for k, v in c.si.items() if k != "small_angle"})
+                rows.append(row)
+            _emit(json.dumps(rows))
         elif not cycles and linear:
             _emit("no limit cycle: without alpha_sl, K or delta the model is linear (oscillations grow or decay "
                   "exponentially, at no particular amplitude); set alpha_sl (degressive tyre), K (dry friction) "
@@ -987,28 +1037,56 @@ def _nonlinear(args) -> int:
             _emit("no limit cycle (harmonic balance) in psi_o = 1e-4 ... 1 rad")
         else:
             for c in cycles:
-                _emit(f"psi_o = {c['psi_amplitude']:.5f} rad, alpha'_o = {c['alpha_amplitude']:.5f} rad, "
-                      f"omega_s = {c['omega']:.5f} (lambda = {2 * np.pi / c['omega']:.1f} a), "
-                      f"{'stable' if c['stable'] else 'unstable'}")
+                if params is not None:
+                    _emit(_si_cycle_line(c))
+                else:
+                    _emit(f"psi_o = {c['psi_amplitude']:.5f} rad, alpha'_o = {c['alpha_amplitude']:.5f} rad, "
+                          f"omega_s = {c['omega']:.5f} (lambda = {2 * np.pi / c['omega']:.1f} a), "
+                          f"{'stable' if c['stable'] else 'unstable'}")
+                if not c.small_angle:
+                    _emit("  " + _small_angle_note(c.psi_amplitude))
         return 0
-    tr = simulate(m, args.psi0, args.distance, friction=args.friction, characteristic=args.characteristic, **fixed)
+    distance = args.distance
+    if distance is None:
+        distance = 3000.0 if params is None else None
+    if params is not None:
+        if distance is None:
+            nd = params.nondimensional(m.name)
+            distance = 3000.0 * params.a_ref
+            del nd
+        tr = ss.simulate(m, args.psi0, distance, friction=args.friction, characteristic=args.characteristic,
+                         params=params, **fixed)
+    else:
+        tr = ss.simulate(m, args.psi0, distance, friction=args.friction, characteristic=args.characteristic, **fixed)
+    si_units = getattr(tr, "units", None)
     amp = tr.amplitude(0.1)
     if args.json:
-        _emit(json.dumps({"s": tr.s[::10].tolist(), "psi": tr.psi[::10].tolist(), "alpha": tr.alpha[::10].tolist(),
-                          "amplitude": amp}))
+        out = {"s": tr.s[::10].tolist(), "psi": tr.psi[::10].tolist(), "alpha": tr.alpha[::10].tolist(),
+               "amplitude": amp, "settling": tr.settling(0.1)}
+        if si_units is not None:
+            out.update({"distance_m": tr.si["distance_m"][::10].tolist(), "time_s": tr.si["time_s"][::10].tolist()})
+        _emit(json.dumps(out))
     if args.output:
         import matplotlib
         matplotlib.use("Agg")
         import matplotlib.pyplot as plt
         fig, (a1, a2) = plt.subplots(1, 2, figsize=(10, 4))
-        a1.plot(tr.s, tr.psi, lw=0.6)
-        a1.set_xlabel("s/a_o")
+        if si_units is not None:
+            a1.plot(tr.si["distance_m"], tr.psi, lw=0.6)
+            a1.set_xlabel("distance s [m]")
+            a2.plot(tr.psi, tr.si["dpsi_rad_m"], lw=0.5)
+            a2.set_ylabel("dpsi/ds [rad/m]")
+            shown = ", ".join(f"{k}={v}" for k, v in fixed.items())
+        else:
+            a1.plot(tr.s, tr.psi, lw=0.6)
+            a1.set_xlabel("s/a_o")
+            a2.plot(tr.psi, tr.dpsi, lw=0.5)
+            a2.set_ylabel("dpsi/ds [rad per a_o]")
+            shown = " ".join(f"{k}={v:g}" for k, v in fixed.items())
         a1.set_ylabel("psi [rad]")
-        a2.plot(tr.psi, tr.dpsi, lw=0.5)
         a2.set_xlabel("psi [rad]")
-        a2.set_ylabel("dpsi/ds")
         label = {"trailing_wheel": "trailing wheel", "yaw_lateral": "yaw-lateral system (fifth order)"}[m.name]
-        fig.suptitle(f"{label}, {' '.join(f'{k}={v:g}' for k, v in fixed.items())}, psi0 = {args.psi0:g}")
+        fig.suptitle(f"{label}, {shown}, psi0 = {args.psi0:g} rad")
         fig.tight_layout()
         try:
             _save_figure(fig, Path(args.output))
@@ -1016,8 +1094,31 @@ def _nonlinear(args) -> int:
             plt.close(fig)
         _wrote(args, Path(args.output))
     if not args.json and not args.quiet:
-        _emit(f"settled amplitude (last 10 %): {amp:.5f} rad; final friction state: {tr.mode[-1]}")
+        _emit(_settling_line(tr, si_units) + f"; final friction state: {tr.mode[-1]}")
     return 0
+
+
+def _settling_line(tr, units=None) -> str:
+    """What the end of a run says: a settled amplitude only when the envelope has settled (issue 29)."""
+    st = tr.settling(0.1)
+    amp = f"{st['amplitude']:.5f} rad"
+    if st["state"] == "settled":
+        text = f"settled amplitude: {amp} (envelope settled: {st['criterion']})"
+    elif st["state"] == "undetermined":
+        text = (f"amplitude (half peak-to-peak, last 10 %): {amp}; not oscillating there (fewer than 3 half-waves): "
+                "settling not determined")
+    else:
+        text = (f"not settled: the motion is still {st['state']} by {100 * abs(st['change_per_cycle']):.2g} % per "
+                f"cycle (last peak {amp}; settled means {st['criterion']}); run a longer --distance")
+    if st["amplitude"] > SMALL_ANGLE_LIMIT:
+        text += "\n" + _small_angle_note(st["amplitude"])
+    return text
+
+
+def _small_angle_note(amplitude) -> str:
+    return (f"warning: amplitude {amplitude:.3g} rad ({math.degrees(amplitude):.0f} deg) exceeds SMALL_ANGLE_LIMIT = "
+            f"{SMALL_ANGLE_LIMIT:g} rad ({math.degrees(SMALL_ANGLE_LIMIT):.0f} deg): the equations of Sec. 6.5 use "
+            "small-angle kinematics, so this amplitude is outside their validity")
 
 
 def _cycles(args, output) -> int:
@@ -1034,12 +1135,23 @@ def _cycles(args, output) -> int:
                 from None
         if output is not None and _same_file(plot, output):
             raise ValueError(f"--plot {args.plot}: the same file as -o")
-    m = model(args.model, args.tyre)
-    fixed = _single_values(_numeric(_fixed(args.set), "--set"), "one branch at a time")
+    import shimmy_sym as ss
+    m, fixed, params = _nonlinear_setup(args)
     name, lo, hi = args.parameter
-    branch = continue_cycles(m, (name, lo, hi), start=args.start, epsilon=args.epsilon, max_steps=args.max_steps,
-                             characteristic=args.characteristic, **fixed)
-    rows = branch.rows()
+    if params is None:
+        _numeric({name: [lo, hi]}, "--continue")
+        branch = continue_cycles(m, (name, lo, hi), start=args.start, epsilon=args.epsilon,
+                                 max_steps=args.max_steps, characteristic=args.characteristic, **fixed)
+        rows = branch.rows()
+    else:
+        epsilon = args.epsilon / params.a_ref     # the regularisation is per a_o: in rad/m
+        branch = ss.continue_cycles(m, (name, lo, hi), start=args.start, epsilon=epsilon, max_steps=args.max_steps,
+                                    characteristic=args.characteristic, params=params, **fixed)
+        si = branch.si
+        key = next(k for k in si if k.startswith(name + "_") or k == name)
+        rows = [{key: float(si[key][i]), "amplitude_rad": float(branch.amplitude[i]),
+                 "period_s": float(si["period_s"][i]), "frequency_hz": float(si["frequency_hz"][i]),
+                 "multiplier": r["multiplier"], "stable": r["stable"]} for i, r in enumerate(branch.rows())]
     if output is not None and output.suffix.lower() == ".csv":
         import csv
         with _atomic(output) as tmp:
@@ -1057,7 +1169,8 @@ def _cycles(args, output) -> int:
         import matplotlib.pyplot as plt
         ax = branch.plot()
         ax.legend(fontsize=7)
-        ax.set_title(f"{m.key}: {', '.join(f'{k}={v:g}' for k, v in fixed.items())}", fontsize=9)
+        if params is None:
+            ax.set_title(f"{m.key}: {', '.join(f'{k}={v:g}' for k, v in fixed.items())}", fontsize=9)
         try:
             _save_figure(ax.figure, plot, dpi=120, bbox_inches="tight")
         finally:
@@ -1066,13 +1179,28 @@ def _cycles(args, output) -> int:
     if args.json:
         _emit(json.dumps(branch.to_dict()))
     elif not args.quiet or (output is None and plot is None):
-        lines = [f"{len(branch)} points, {name} in [{branch.parameter.min():.5g}, {branch.parameter.max():.5g}]; "
+        shown = branch.parameter if params is None else branch.si[key]
+        unit = "" if params is None else f" {branch.units.unit(name)}"
+        lines = [f"{len(branch)} points, {name} in [{shown.min():.5g}, {shown.max():.5g}]{unit}; "
                  f"{branch.status}"]
         for kind, pts in (("Hopf point", branch.hopf), ("fold", branch.folds), ("period doubling",
                                                                                   branch.period_doublings)):
             for p in pts:
-                lines.append(f"  {kind}: {name} = {p.parameter:.6g}, psi_o = {p.amplitude:.5g} rad, T = {p.period:.5g}")
-        if output is None and plot is None:
+                if params is None:
+                    lines.append(f"  {kind}: {name} = {p.parameter:.6g}, psi_o = {p.amplitude:.5g} rad, "
+                                 f"T = {p.period:.5g}")
+                else:
+                    u = branch.units
+                    T = p.period * u.length / (float(branch.params.get("V", p.parameter if name == "V" else 1.0))
+                                               * u.speed)
+                    lines.append(f"  {kind}: {name} = {float(u.physical(name, p.parameter)):.6g}{unit}, "
+                                 f"psi_o = {p.amplitude:.5g} rad, T = {T:.5g} s")
+        if output is None and plot is None and params is not None:
+            lines.append(f"{key:>14} {'psi_o [rad]':>11} {'T [s]':>10} {'f [Hz]':>9} {'|m|max':>9}  stable")
+            for r in rows:
+                lines.append(f"{r[key]:14.5g} {r['amplitude_rad']:11.5g} {r['period_s']:10.5g} "
+                             f"{r['frequency_hz']:9.5g} {r['multiplier']:9.4g}  {'yes' if r['stable'] else 'no'}")
+        elif output is None and plot is None:
             lines.append(f"{name:>10} {'psi_o':>10} {'T':>10} {'omega_s':>9} {'|m|max':>9}  stable")
             for r in rows:
                 lines.append(f"{r[name]:10.5g} {r['amplitude']:10.5g} {r['period']:10.5g} {r['omega']:9.5g} "

@@ -34,15 +34,13 @@ import re
 import numpy as np
 
 from shimmy_sym.dimensional import SPEED_UNITS
+from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT
 from shimmy_sym.units import QUANTITIES, UNITS, Parameters, normalise_unit as _normalise_unit, parse_quantity
 
 __all__ = ["Units", "RUN_QUANTITIES", "SPEED_UNITS", "analysis", "prepare", "si_key", "parse_distribution",
-           "SMALL_ANGLE_LIMIT"]
+           "SMALL_ANGLE_LIMIT", "warn_large_cycles", "traced", "charted"]
 
 
-#: a yaw amplitude above this [rad] (about 15 deg) is outside the small-angle kinematics of (6.11), (6.35):
-#: sin(psi) differs from psi by more than 1 %, cos(psi) from 1 by more than 3 % (see :mod:`shimmy_sym.nonlinear`)
-SMALL_ANGLE_LIMIT = 0.25
 
 #: the quantities of a non-linear run or analysis that are not model parameters: name -> (meaning, SI unit, units)
 RUN_QUANTITIES = {
@@ -615,6 +613,27 @@ def _has_units(kwargs):
     return any(unitful(v) for k, v in kwargs.items() if k != "characteristic")
 
 
+def warn_large_cycles(cycles):
+    """A ``UserWarning`` for limit cycles above :data:`SMALL_ANGLE_LIMIT` (outside the small-angle equations);
+    the cycles returned as they are.
+
+    Parameters
+    ----------
+    cycles : list of LimitCycle
+    """
+    import warnings
+    large = [c.psi_amplitude for c in cycles if c.psi_amplitude > SMALL_ANGLE_LIMIT]
+    if large:
+        warnings.warn(f"limit cycle(s) of {', '.join(f'{a:.3g}' for a in large)} rad above SMALL_ANGLE_LIMIT = "
+                      f"{SMALL_ANGLE_LIMIT:g} rad ({math.degrees(SMALL_ANGLE_LIMIT):.0f} deg): the equations use "
+                      "small-angle kinematics, so these amplitudes are outside their validity", UserWarning,
+                      stacklevel=3)
+    return cycles
+
+
+_POST = {"limit_cycles": warn_large_cycles}
+
+
 def analysis(function, roles=(), result=None, speed_unit_kw=False):
     """Make ``function(model, ..., **params)`` accept a dimensional configuration (this module's layer).
 
@@ -643,21 +662,23 @@ def analysis(function, roles=(), result=None, speed_unit_kw=False):
     roles = dict(roles)
     kind = result or function.__name__
     import inspect
-    names = list(inspect.signature(function).parameters)[1:]
+    sig = inspect.signature(function).parameters
+    names = [n for n, q in sig.items() if q.kind not in (q.VAR_KEYWORD, q.VAR_POSITIONAL)][1:]
 
     @functools.wraps(function)
     def wrapper(model, *args, **kwargs):
         parameters, args, kwargs = _find_parameters(args, kwargs)
         speed_unit = kwargs.pop("speed_unit", None)
         model_obj = model
+        post = _POST.get(kind, lambda r: r)
         if parameters is None and not _has_units(kwargs) and speed_unit is None:
-            return function(model, *args, **kwargs)
+            return post(function(model, *args, **kwargs))
         if isinstance(model, str):
             from shimmy_sym.numeric import model as get_model
             model_obj = get_model(model)
         bound = dict(zip(names, args))
         for k in list(kwargs):
-            if k in roles or k in names[:len(args)]:
+            if k in roles or k in names:
                 bound[k] = kwargs.pop(k)
         call = {}
         quantities = {}
@@ -703,7 +724,7 @@ def analysis(function, roles=(), result=None, speed_unit_kw=False):
         if kind == "sensitivity":
             res = function(model_obj, **call, **kw)
             return _sensitivity_si(res, units)
-        out = function(model_obj, **call, **kw)
+        out = post(function(model_obj, **call, **kw))
         return _convert_result(kind, out, units, call)
 
     wrapper.__doc__ = (function.__doc__ or "") + _DOC_NOTE
@@ -822,7 +843,11 @@ def traced(trace):
     def wrapper(model, *args, **kwargs):
         parameters, args, kwargs = _find_parameters(args, kwargs)
         if parameters is None:
-            return trace(model, *args, **kwargs)
+            user = _user_call(model, args, kwargs)
+            if user is None:
+                return trace(model, *args, **kwargs)
+            m, args, kwargs, units = user
+            return [_attach(b, units, _boundary_si(b, units)) for b in trace(m, *args, **kwargs)]
         if kwargs.pop("criticality", False):
             raise ValueError("criticality=True traces in the model's groups: call without params")
         return _trace_call(trace, model, *args, params=parameters, **kwargs)
@@ -841,9 +866,47 @@ def charted(chart):
     def wrapper(model, *args, **kwargs):
         parameters, args, kwargs = _find_parameters(args, kwargs)
         if parameters is None:
-            return chart(model, *args, **kwargs)
+            user = _user_call(model, args, kwargs)
+            if user is None:
+                return chart(model, *args, **kwargs)
+            m, args, kwargs, _ = user
+            return chart(m, *args, **kwargs)
         from shimmy_sym.plotting.charts import dimensional_chart
         kwargs.setdefault("speed_unit", parameters.speed_unit)
         return dimensional_chart(parameters, model, *args, **kwargs)
     wrapper.__doc__ = (chart.__doc__ or "") + _DOC_NOTE
     return wrapper
+
+
+def _user_call(model, args, kwargs):
+    """A trace or chart call on a dimensional (user) model with values carrying units: the call in the
+    model's declared units, or None when nothing carries a unit (or the model is a built-in)."""
+    axes = [a for a in args[:2]] + [kwargs.get("x"), kwargs.get("y")]
+    fixed = {k: v for k, v in kwargs.items() if k not in ("x", "y")}
+    axis_units = any(isinstance(a, tuple) and len(a) == 3 and any(isinstance(v, str) for v in a[1:]) for a in axes)
+    if not axis_units and not _has_units({k: v for k, v in fixed.items() if not isinstance(v, (list, tuple))}):
+        return None
+    from shimmy_sym.numeric import LinearModel, model as get_model
+    m = model if isinstance(model, LinearModel) else get_model(model)
+    if _builtin(m):
+        raise ValueError(f"values with units for {m.key!r} need its dimensional set: pass params=ss.Parameters(...)")
+    units = Units.for_model(m)
+
+    def axis(a):
+        if isinstance(a, tuple) and len(a) == 3:
+            return (a[0], float(_declared(m, a[0], a[1])), float(_declared(m, a[0], a[2])))
+        return a
+    args = tuple(axis(a) for a in args)
+    out = {k: (axis(v) if k in ("x", "y") else _declared(m, k, v) if k in m.parameter_specs else v)
+           for k, v in kwargs.items()}
+    units.point = {k: v for k, v in out.items() if k in m.parameter_specs}
+    return m, args, out, units
+
+
+def _boundary_si(b, units):
+    """A user model's boundary in its units: the axes and, for an oscillatory one, rad/s and Hz."""
+    out = {"x_name": b.x_name, "y_name": b.y_name, si_key(b.x_name, units.unit(b.x_name)): b.x,
+           si_key(b.y_name, units.unit(b.y_name)): b.y}
+    if b.kind == "oscillatory" and b.omega is not None:
+        out.update(units.frequencies("omega", b.omega))
+    return out

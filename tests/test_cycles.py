@@ -142,7 +142,8 @@ def test_plot_and_table(short_branch):
     import matplotlib
     matplotlib.use("Agg")
     ax = short_branch.plot(label="tyre")
-    assert ax.get_xlabel() == "k" and len(ax.lines) >= 2
+    assert ax.get_xlabel() == "k (non-dimensional group of (6.10))" and len(ax.lines) >= 2
+    assert ax.get_legend() is not None and ax.get_title().startswith("limit cycles of trailing_wheel")
     rows = short_branch.rows()
     assert len(rows) == len(short_branch) and rows[0]["amplitude"] == 0.0
     d = short_branch.to_dict()

@@ -171,7 +171,8 @@ def test_bad_simulation_requests():
 
 
 def test_public_names():
-    assert ss.limit_cycles is nl.limit_cycles and ss.simulate is nl.simulate
+    # the public names go through the conversion layer (shimmy_sym.si) to the same functions
+    assert ss.limit_cycles.__wrapped__ is nl.limit_cycles and ss.simulate.__wrapped__ is nl.simulate
     tr = ss.simulate(TW, 0.01, 100.0, V=6.66, k=0.2, alpha_sl=ALPHA_SL)
     assert tr.s.shape == tr.psi.shape == tr.alpha.shape
     cyc = ss.limit_cycles(TW, V=6.66, k=0.2, alpha_sl=ALPHA_SL)

@@ -260,10 +260,21 @@ class CycleBranch:
         Returns
         -------
         matplotlib Axes
+
+        Notes
+        -----
+        A branch computed with physical units (``ss.continue_cycles(..., params=P)``, :mod:`shimmy_sym.si`)
+        is drawn against the parameter in its unit (speeds in the set's speed unit); otherwise against the
+        model's parameter, labelled as a non-dimensional group.  Drawn into a figure of its own (``ax``
+        omitted) it gets a legend and a title naming the fixed quantities.
         """
+        new = ax is None               # a figure of its own gets a title and a legend; a given Axes is the caller's
         if ax is None:
             import matplotlib.pyplot as plt
             _, ax = plt.subplots(figsize=(6, 4))
+        units = getattr(self, "units", None)
+        x = self.parameter if units is None else units.physical(self.name, self.parameter)
+        xp = (lambda v: v) if units is None else (lambda v: float(units.physical(self.name, v)))
         st = np.asarray(self.stable, bool)
         special = {p.index for p in self.folds + self.period_doublings + self.hopf}
         first = {True: True, False: True}
@@ -274,15 +285,26 @@ class CycleBranch:
             if first[s]:
                 lab = (label or "continuation") + (", stable" if s else ", unstable")
                 first[s] = False
-            ax.plot(self.parameter[i:i + 2], self.amplitude[i:i + 2], color=color, ls="-" if s else "--",
+            ax.plot(x[i:i + 2], self.amplitude[i:i + 2], color=color, ls="-" if s else "--",
                     lw=1.2 if s else 0.9, label=lab)
         if markers:
             for pts, mk, name in ((self.folds, "v", "fold"), (self.period_doublings, "s", "period doubling"),
                                   (self.hopf, "o", "Hopf point")):
                 if pts:
-                    ax.plot([p.parameter for p in pts], [p.amplitude for p in pts], mk, mfc="none", mec=color, ms=6,
-                            label=f"{name} ({label})" if label else name)
-        ax.set_xlabel(self.name)
+                    ax.plot([xp(p.parameter) for p in pts], [p.amplitude for p in pts], mk, mfc="none", mec=color,
+                            ms=6, label=f"{name} ({label})" if label else name)
+        shown = [k for k in ("V", "k", "e", "c_psi", "K", "delta", "alpha_sl")
+                 if k != self.name and k in self.params and np.ndim(self.params[k]) == 0]
+        key = getattr(self.model, "key", "the model")
+        if units is None:
+            ax.set_xlabel(f"{self.name} (non-dimensional group of (6.10))")
+            fixed = ", ".join(f"{k} = {float(self.params[k]):.4g}" for k in shown)
+        else:
+            ax.set_xlabel(units.label(self.name))
+            fixed = ", ".join(f"{k} = {float(units.physical(k, self.params[k])):.4g} {units.unit(k)}" for k in shown)
+        if new:
+            ax.set_title(f"limit cycles of {key}" + (f": {fixed}" if fixed else ""), fontsize=9)
+            ax.legend(fontsize=7)
         ax.set_ylabel(r"limit amplitude $\psi_o$ [rad]")
         return ax
 

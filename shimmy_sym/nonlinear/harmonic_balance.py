@@ -21,7 +21,7 @@ import numpy as np
 from shimmy_sym.nonlinear._checks import count, real
 from shimmy_sym.nonlinear.delayed import limit_cycles_delayed
 from shimmy_sym.nonlinear.describing import describing_friction, describing_tyre
-from shimmy_sym.nonlinear.parameters import has_memory_counterpart, lag, split_parameters
+from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT, has_memory_counterpart, lag, split_parameters
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.roots import illinois
 
@@ -69,6 +69,12 @@ class LimitCycle(Mapping):
     def to_dict(self) -> dict:
         """The fields as a plain dict (floats and a bool: ready for ``json.dumps``)."""
         return {f.name: getattr(self, f.name) for f in fields(self)}
+
+    @property
+    def small_angle(self) -> bool:
+        """True when the amplitude is within :data:`~shimmy_sym.nonlinear.parameters.SMALL_ANGLE_LIMIT` (the
+        small-angle kinematics of (6.11), (6.35) hold to about 1 %)."""
+        return self.psi_amplitude <= SMALL_ANGLE_LIMIT
 
     def __getitem__(self, key):
         if key not in _LIMIT_CYCLE_KEYS:
@@ -240,6 +246,9 @@ def limit_cycles(model, psi_range=(1e-4, 1.0), n_grid=200, **params) -> list:
     list of LimitCycle
         Sorted by amplitude: ``psi_amplitude`` [rad], ``alpha_amplitude`` [rad], ``omega`` (path frequency
         omega_s, 1/a_o), ``stable`` (bool), ``dH2`` (slope); item access ``c["psi_amplitude"]`` still works.
+        ``ss.limit_cycles`` warns (``UserWarning``) of a cycle above
+        :data:`~shimmy_sym.nonlinear.parameters.SMALL_ANGLE_LIMIT` (:attr:`LimitCycle.small_angle` False):
+        outside the small-angle kinematics the equations are written in.
 
     Raises
     ------

@@ -16,13 +16,17 @@ from shimmy_sym.nonlinear.elements import check_alpha_sl, check_characteristic
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.numeric.geometry import lag_geometry
 
-__all__ = ["SplitParameters", "split_parameters", "has_memory_counterpart", "MEMORY_TYRES", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
+__all__ = ["SMALL_ANGLE_LIMIT", "SplitParameters", "split_parameters", "has_memory_counterpart", "MEMORY_TYRES", "lag", "MAX_PLAY", "MIN_PLAY", "MAX_MAGNITUDE", "MIN_POSITIVE"]
 
 #: largest half play delta [rad]: the play is a clearance in the steering, smaller than a quarter turn
 MAX_PLAY = math.pi / 2
 #: smallest non-zero half play delta [rad]: a clearance below 1e-9 rad is not resolved by the contact events
 #: of the simulation (the yaw angle's rounding)
 MIN_PLAY = 1e-9
+#: largest yaw amplitude [rad] (about 14 deg) the small-angle kinematics of (6.11), (6.35) represent to about 1 %:
+#: sin(0.25) = 0.2474 (1.0 % below 0.25), cos(0.25) = 0.969 (3 % below 1); a limit cycle or a motion above it
+#: is reported with a warning (its amplitude is outside the validity of the equations)
+SMALL_ANGLE_LIMIT = 0.25
 #: largest |value| of a linear parameter in a non-linear problem: the groups of (6.10)/(6.40) are O(0.01 - 100);
 #: beyond 1e6 the equations overflow or are too stiff for the integrators' tolerances
 MAX_MAGNITUDE = 1e6

@@ -27,7 +27,7 @@ from shimmy_sym.nonlinear.parameters import has_memory_counterpart, split_parame
 from shimmy_sym.numeric.base import require_model
 from shimmy_sym.progress import progress as _progress
 
-__all__ = ["Trajectory", "IntegrationError", "simulate", "yaw_lateral_mechanism", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
+__all__ = ["Trajectory", "IntegrationError", "simulate", "SETTLED_TOL", "yaw_lateral_mechanism", "right_hand_side", "unbalance_sweep", "initial_condition_sweep", "MAX_DISTANCE",
            "MAX_SAMPLES", "MAX_RHS_EVALUATIONS", "MAX_YAW", "MAX_YAW_RATE", "EPSILON_RANGE", "MAX_UNBALANCE",
            "MIN_SAMPLES_PER_FORCING_PERIOD", "PHI_SLACK", "MAX_SWEEP_POINTS", "EventReturnMap", "MAX_SECTION_SWITCHES"]
 
@@ -43,6 +43,8 @@ MAX_SAMPLES = 10 ** 6
 MAX_RHS_EVALUATIONS = 10 ** 6
 #: bound of the initial yaw angle and slip angle [rad], exclusive: the small-angle kinematics of (6.11)
 MAX_YAW = math.pi / 2
+#: :meth:`Trajectory.settling`: the envelope has settled when its yaw peaks change by at most this per cycle
+SETTLED_TOL = 1e-3
 #: bound of the initial dpsi/ds [rad per a_o]: a quarter turn within 1/60 of the contact half-length
 MAX_YAW_RATE = 100.0
 #: allowed regularisation epsilon of the tanh friction law [rad per a_o]: below 1e-8 the law is a step the
@@ -104,6 +106,54 @@ class Trajectory:
         last = real("last", last, lo=0.0, lo_open=True, hi=1.0, what="fraction of the distance")
         sel = self.s >= self.s[-1] - last * (self.s[-1] - self.s[0])
         return 0.5 * float(np.ptp(self.psi[sel]))
+
+    def settling(self, last=0.1, tol=SETTLED_TOL) -> dict:
+        """Whether the yaw oscillation has settled at the end of the run, and its trend per cycle.
+
+        The envelope is the sequence of yaw peaks (the largest ``|psi|`` of each whole half-wave between zero
+        crossings).  Its change per cycle is ``(P_end / P_start)^(1/n) - 1`` between two peaks of the same
+        sign n cycles apart, over the half-waves in the last fraction ``last`` of the distance (at least the
+        last five half-waves).  The motion has *settled* when that change is within ``tol`` in magnitude
+        (0.1 % per cycle by default); otherwise it is ``"growing"`` or ``"decaying"``; ``"undetermined"``
+        with fewer than three half-waves in the whole run (e.g. a sticking or non-oscillating wheel, whose
+        amplitude is then the half peak-to-peak of :meth:`amplitude`).
+
+        Parameters
+        ----------
+        last : float
+            Fraction of the distance (0 < last <= 1).
+        tol : float
+            Largest |relative change per cycle| still counted as settled (> 0).
+
+        Returns
+        -------
+        dict
+            ``state`` ("settled", "growing", "decaying", "undetermined"), ``amplitude`` (the last peak
+            [rad], or half the peak-to-peak without peaks), ``change_per_cycle`` (relative, NaN when
+            undetermined), ``peaks`` (number of half-waves used), ``criterion`` (a sentence).
+        """
+        last = real("last", last, lo=0.0, lo_open=True, hi=1.0, what="fraction of the distance")
+        tol = real("tol", tol, lo=0.0, lo_open=True, what="relative change per cycle")
+        psi, s = np.asarray(self.psi, dtype=float), np.asarray(self.s, dtype=float)
+        sign = np.signbit(psi)
+        cuts = np.nonzero(sign[1:] != sign[:-1])[0] + 1
+        bounds = list(zip(np.r_[0, cuts][1:-1], cuts[1:])) if cuts.size >= 2 else []   # whole half-waves only
+        peaks = np.array([np.max(np.abs(psi[i:j])) for i, j in bounds])
+        ends = np.array([s[j - 1] for _, j in bounds])
+        window = ends >= s[-1] - last * (s[-1] - s[0])
+        if window.sum() < 5:
+            window = np.arange(len(peaks)) >= len(peaks) - 5
+        peaks = peaks[window]
+        crit = (f"|change of the yaw peaks per cycle| <= {tol:.2g} over the last {max(len(peaks), 0)} half-waves "
+                f"(at least the last {last:.0%} of the distance)")
+        if len(peaks) < 3 or np.min(peaks) <= 0:
+            return {"state": "undetermined", "amplitude": self.amplitude(last), "change_per_cycle": math.nan,
+                    "peaks": int(len(peaks)), "criterion": crit}
+        cycles = (len(peaks) - 1) // 2             # compare half-waves of the same sign: whole cycles apart
+        per_cycle = float((peaks[-1] / peaks[-1 - 2 * cycles]) ** (1.0 / cycles) - 1.0)
+        state = "settled" if abs(per_cycle) <= tol else ("growing" if per_cycle > 0 else "decaying")
+        return {"state": state, "amplitude": float(peaks[-1]), "change_per_cycle": per_cycle,
+                "peaks": int(len(peaks)), "criterion": crit}
 
     def __repr__(self):
         if len(self.s) == 0:
