@@ -607,9 +607,17 @@ def _find_parameters(args, kwargs):
 
 
 def _has_units(kwargs):
-    def unitful(v):
-        return isinstance(v, str) and bool(re.search(r"\d\s*[A-Za-z]", v)) or \
-            (isinstance(v, tuple) and any(unitful(x) for x in v))
+    """Whether any value (or an item of a tuple, list, dict or object array) is a string carrying a unit."""
+    def unitful(v, depth=0):
+        if isinstance(v, str):
+            return bool(re.search(r"\d\s*[A-Za-z]", v))
+        if depth > 2:
+            return False
+        if isinstance(v, dict):
+            return any(unitful(x, depth + 1) for x in v.values())
+        if isinstance(v, (tuple, list)) or (isinstance(v, np.ndarray) and v.dtype.kind in "OU"):
+            return any(unitful(x, depth + 1) for x in list(v)[:1000])
+        return False
     return any(unitful(v) for k, v in kwargs.items() if k != "characteristic")
 
 
