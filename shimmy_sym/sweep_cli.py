@@ -15,13 +15,15 @@ from __future__ import annotations
 
 import os
 import re
+import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
 
 from shimmy_sym.numeric import model as build_model
-from shimmy_sym.sweeps import VARIABLES, sweep
+from shimmy_sym.sweeps import VARIABLES
 
 __all__ = ["add_sweep_parser", "sweep_command", "parse_axis", "parse_sample", "DISTRIBUTIONS", "MAX_CSV_ROWS"]
 
@@ -103,17 +105,50 @@ def parse_sample(text: str):
     return name, stats.triang((mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
 
 
-def _parse_set(items):
+def _parse_set(items, units=False):
     fixed = {}
     for text in items or []:
-        m = re.fullmatch(rf"\s*({_NAME})\s*=\s*(\S+)\s*", text)
+        m = re.fullmatch(rf"\s*({_NAME})\s*=\s*(\S+)\s*" if not units else rf"\s*({_NAME})\s*=\s*(.+?)\s*", text)
         try:
             if not m:
                 raise ValueError
-            fixed[m.group(1)] = float(m.group(2))
+            try:
+                fixed[m.group(1)] = float(m.group(2))
+            except ValueError:
+                if not units:
+                    raise
+                fixed[m.group(1)] = m.group(2)            # a value with its unit (--params, user models)
         except ValueError:
-            raise ValueError(f"--set {text!r}: expected NAME=number") from None
+            raise ValueError(f"--set {text!r}: expected NAME=number" + (" or NAME='value unit'" if units else "")) \
+                from None
     return fixed
+
+
+def _parse_axis_units(text: str):
+    """``NAME=lo:hi:n`` or ``NAME=v1,v2,...`` whose values may carry units -> ``(name, values or (lo, hi, n))``."""
+    m = re.fullmatch(rf"\s*({_NAME})\s*=\s*(.+)", text)
+    if not m:
+        raise ValueError(f"--axis {text!r}: expected NAME=lo:hi:n or NAME=v1,v2,...")
+    name, spec = m.group(1), m.group(2)
+    if ":" in spec:
+        parts = [p.strip() for p in spec.split(":")]
+        try:
+            if len(parts) != 3 or int(parts[2]) < 1:
+                raise ValueError
+            n = int(parts[2])
+        except ValueError:
+            raise ValueError(f"--axis {text!r}: expected NAME=lo:hi:n (n an integer >= 1)") from None
+        return name, (parts[0], parts[1], n)
+    return name, np.array([v.strip() for v in spec.split(",")], dtype=object)
+
+
+def _parse_sample_units(text: str):
+    """``NAME=law(args)`` whose arguments may carry units: kept as text for the conversion layer."""
+    m = re.fullmatch(rf"\s*({_NAME})\s*=\s*([a-z]+\(.*\))\s*", text)
+    if not m:
+        laws = ", ".join(v[1] for v in DISTRIBUTIONS.values())
+        raise ValueError(f"--sample {text!r}: expected NAME=law(args) with law one of {laws}")
+    return m.group(1), m.group(2)
 
 
 def add_sweep_parser(subparsers):
@@ -133,7 +168,14 @@ def add_sweep_parser(subparsers):
         "sweep", help="stability over a parameter grid or sample (NetCDF or CSV)",
         description="Evaluate stable, unstable_count, spectral_abscissa, damping_ratio and frequency over a grid "
                     "(--axis) or a Monte Carlo / Sobol sample (--sample) of the model's parameters.")
-    p.add_argument("model", metavar="MODEL", help="built-in model (trailing_wheel, rigid_wheel, yaw_lateral)")
+    p.add_argument("model", metavar="MODEL", help="built-in model (trailing_wheel, rigid_wheel, yaw_lateral) or a "
+                   "user model path/to/file.py:factory")
+    p.add_argument("--params", metavar="FILE", default=None,
+                   help="a dimensional configuration (TOML, docs/user_guide.md) of trailing_wheel or yaw_lateral: "
+                        "--axis, --sample and --set are then physical quantities with units, e.g. "
+                        "--axis 'k=20 N m s/rad:80 N m s/rad:7' --sample 'k=normal(50 N m s/rad, 5 N m s/rad)'; "
+                        "the result's coordinates are in SI (speeds in the file's speed unit), frequencies in "
+                        "rad/s and Hz.  A user model takes values with units without --params")
     p.add_argument("--tyre", default=None, help="tyre model of trailing_wheel")
     p.add_argument("--tyre-forces", default=None, choices=["normalised", "string"],
                    help="force law of a tyre with memory")
@@ -149,7 +191,7 @@ def add_sweep_parser(subparsers):
     p.add_argument("--variables", nargs="+", default=None, choices=list(VARIABLES), help="default: all")
     p.add_argument("-o", "--output", default=None, type=Path,
                    help="result file: .nc (NetCDF) or .csv (at most %d points); default: a summary" % MAX_CSV_ROWS)
-    p.add_argument("--quiet", action="store_true", help="no message after writing")
+    p.add_argument("--quiet", action="store_true", help="no progress and no message after writing")
     p.set_defaults(command_function=sweep_command)
     return p
 
@@ -181,9 +223,15 @@ def sweep_command(args) -> int:
     int
         Exit status 0; bad input raises ``ValueError`` (the CLI's usage error), a failed write ``OSError``.
     """
-    axes = dict(parse_axis(a) for a in args.axis)
-    samples = dict(parse_sample(s) for s in args.sample)
-    fixed = _parse_set(args.set)
+    header, params = {}, None
+    if getattr(args, "params", None):
+        from shimmy_sym.units import load_parameters
+        header, params = load_parameters(args.params)
+    user = ":" in args.model and ".py" in args.model
+    physical = params is not None or user
+    axes = dict((_parse_axis_units if physical else parse_axis)(a) for a in args.axis)
+    samples = dict((_parse_sample_units if physical else parse_sample)(s) for s in args.sample)
+    fixed = _parse_set(args.set, units=physical)
     twice = sorted((set(axes) & set(samples)) | (set(axes) & set(fixed)) | (set(samples) & set(fixed)))
     if twice:
         raise ValueError(f"parameter(s) {twice} given more than once (--axis, --sample, --set)")
@@ -199,9 +247,34 @@ def sweep_command(args) -> int:
             raise ValueError(f"-o {output}: the result is written as .nc (NetCDF) or .csv, got {suffix or 'no suffix'!r}")
         if not Path(os.path.realpath(output)).parent.is_dir():
             raise ValueError(f"-o {output}: the folder {output.parent} does not exist")
-    m = build_model(args.model, args.tyre, args.tyre_forces)
+    if user:
+        if args.tyre or args.tyre_forces:
+            raise ValueError("--tyre/--tyre-forces apply to the built-in models; a user model chooses its tyre "
+                             "inside the factory")
+        if params is not None:
+            raise ValueError("--params converts to trailing_wheel or yaw_lateral; a user model is dimensional "
+                             "already: give values with units in --axis/--sample/--set")
+        from shimmy_sym.symbolic.define import load_factory
+        if not args.quiet:
+            print(f"loading user model {args.model} (built and cached on first use)", file=sys.stderr)
+        m = load_factory(args.model)
+    else:
+        if header.get("model") and header["model"] != args.model:
+            raise ValueError(f"{args.params}: model {header['model']!r} does not match {args.model!r}")
+        tyre = args.tyre if args.tyre is not None else header.get("tyre")
+        m = build_model(args.model, tyre, args.tyre_forces)
     kwargs = {"n": args.n, "seed": args.seed} if method != "grid" else {}
-    ds = sweep(m, method=method, variables=args.variables, **kwargs, **axes, **samples, **fixed)
+    if params is not None:
+        kwargs["params"] = params
+    import shimmy_sym as ss
+    if not args.quiet:
+        print(f"sweeping {m.key} ...", file=sys.stderr)
+    started = time.perf_counter()
+    ds = ss.sweep(m, method=method, variables=args.variables, progress=not args.quiet, **kwargs, **axes, **samples,
+                  **fixed)
+    if not args.quiet:
+        total = int(np.prod(list(ds.sizes.values())))
+        print(f"swept {total} points in {time.perf_counter() - started:.1f} s", file=sys.stderr)
     if output is None:
         stable = ds["stable"].values if "stable" in ds else None
         dims = " x ".join(f"{d} {n}" for d, n in ds.sizes.items())

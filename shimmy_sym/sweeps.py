@@ -201,12 +201,16 @@ def _evaluate(model, params, variables, N):
     return out
 
 
-def _evaluate_dims(model, dims, fixed, variables, block):
+def _evaluate_dims(model, dims, fixed, variables, block, progress=False):
     """The variables on the outer product of ``dims`` (list of {param: 1-D values}), streamed in blocks."""
     sizes = tuple(len(next(iter(d.values()))) for d in dims)
     total = int(np.prod(sizes, dtype=np.int64))
     out = {v: np.empty(total, dtype=_DTYPES[v]) for v in variables}
-    for start in range(0, total, block):
+    starts = range(0, total, block)
+    if progress:
+        from shimmy_sym.progress import progress as _bar
+        starts = _bar(starts, desc=f"sweep {model.key}: {total} points")
+    for start in starts:
         stop = min(start + block, total)
         idx = np.unravel_index(np.arange(start, stop), sizes)
         params = dict(fixed)
@@ -292,7 +296,7 @@ def _seed_int(seed):
 
 # ---------------------------------------------------------------------- sweep
 def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunks=None, block: int = DEFAULT_BLOCK,
-          variables=None, **axes_and_fixed):
+          variables=None, progress: bool = False, **axes_and_fixed):
     """Stability and modal quantities over a parameter grid or sample, as an ``xarray.Dataset``.
 
     ``ss.sweep(m, e=np.linspace(-1, 5, 61), V=np.linspace(0.1, 20, 50), k=0.1)`` has the dimensions ``e`` and
@@ -320,6 +324,9 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         Points evaluated at once (temporaries are O(block)); default :data:`DEFAULT_BLOCK`.
     variables : list of str, optional
         A subset of :data:`VARIABLES` (default: all).  ``stable`` alone needs no roots (Hurwitz only).
+    progress : bool
+        A progress bar over the blocks on stderr (serial sweeps, ``chunks=None``; the blocks are then at most
+        a twentieth of the points, so the bar moves).
     **axes_and_fixed
         Per parameter: a 1-D array of values or a ``(lo, hi, n)`` range (a grid dimension), a distribution
         (anything with ``ppf`` and ``rvs``, e.g. ``scipy.stats.norm(1, 0.1)``) or a ``(lo, hi)`` range
@@ -415,7 +422,9 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         if name not in grid and name not in sampled:
             coords[name] = xr.Variable((), value, attrs=_spec_attrs(model, name))
     if chunks is None:
-        res = _evaluate_dims(model, dims, _without(fixed_all, grid, sampled), variables, int(block))
+        if progress:
+            block = max(1, min(int(block), -(-total // 20)))
+        res = _evaluate_dims(model, dims, _without(fixed_all, grid, sampled), variables, int(block), bool(progress))
         data = {v: (dim_names, res[v]) for v in variables}
     else:
         da = _dask_array()

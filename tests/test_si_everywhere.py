@@ -294,3 +294,60 @@ def test_print_the_table():
         lines.append(f"| {a} | {q} | {s:.10g} | {h:.10g} | {u} | {rel:.1e} |")
     sys.stdout.write("\n" + "\n".join(lines) + "\n")
     assert all(rel < 1e-6 for *_, rel in ROWS)
+
+
+# ---------------------------------------------------------------------- the command line in physical units
+def _cli(argv, capsys):
+    from shimmy_sym.cli import main
+    assert main(argv) == 0
+    return capsys.readouterr()
+
+
+def test_cli_limit_cycles_with_params_prints_si(capsys):
+    import json
+    out = _cli(["limit-cycles", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"),
+                "--set", "alpha_sl=0.3 rad", "k=30 N m s/rad", "--json"], capsys).out
+    rows = json.loads(out)
+    ref = ss.limit_cycles(ss.model("trailing_wheel", "straight_tangent"), alpha_sl=0.3, **nd(k=30.0))
+    assert rows[0]["psi_amplitude_rad"] == pytest.approx(ref[0].psi_amplitude, rel=1e-12)
+    assert rows[0]["frequency_hz"] == pytest.approx(ref[0].omega * nd()["V"] / TIME / (2 * np.pi), rel=1e-12)
+
+
+def test_cli_simulate_with_params_and_the_settling_verdict(capsys):
+    out = _cli(["simulate", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"),
+                "--set", "alpha_sl=0.3 rad", "k=30 N m s/rad", "--psi0", "0.02", "--distance", "20"], capsys).out
+    assert out.startswith("not settled: the motion is still growing by")      # 20 m: the cycle is still forming
+    # the issue's command (yaw_lateral, 300 a_o): growing, not "settled" at 0.061 rad; 3000 a_o: settled 0.1265
+    short = _cli(["simulate", "yaw_lateral", "--set", "V=6", "c_y=4", "beta=0.2", "e=0", "alpha_sl=0.3",
+                  "--psi0", "0.01", "--distance", "300"], capsys).out
+    assert short.startswith("not settled: the motion is still growing")
+    long = _cli(["simulate", "yaw_lateral", "--set", "V=6", "c_y=4", "beta=0.2", "e=0", "alpha_sl=0.3",
+                 "--psi0", "0.01", "--distance", "3000"], capsys).out
+    assert long.startswith("settled amplitude: 0.1264")       # issue 29: 0.12648 at 3000 a_o (harmonic balance 0.1196)
+
+
+def test_cli_cycles_with_params(capsys):
+    out = _cli(["cycles", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"),
+                "--continue", "k=20 N m s/rad:100 N m s/rad", "--set", "alpha_sl=0.3 rad", "--max-steps", "10"],
+               capsys).out
+    hopf = next(line for line in out.splitlines() if "Hopf point" in line)
+    ref = ss.continue_cycles(ss.model("trailing_wheel", "straight_tangent"), ("k", 20 / KSCALE, 100 / KSCALE),
+                             alpha_sl=0.3, max_steps=10, **{k: v for k, v in nd().items() if k != "k"})
+    assert f"k = {ref.parameter[0] * KSCALE:.6g} N m s/rad" in hopf and "T = " in hopf and hopf.endswith(" s")
+
+
+def test_cli_sweep_with_params_units_and_a_user_model(tmp_path, capsys):
+    import xarray as xr
+    out = tmp_path / "k.nc"
+    err = _cli(["sweep", "trailing_wheel", "--params", str(ROOT / "examples" / "caster_wheel.toml"),
+                "--axis", "k=20 N m s/rad:80 N m s/rad:4", "--axis", "V=30 km/h:200 km/h:3", "-o", str(out)],
+               capsys).err
+    assert "swept 12 points in" in err                                  # progress on stderr
+    ds = xr.open_dataset(out)
+    assert np.allclose(ds.k.values, [20, 40, 60, 80]) and ds.V.attrs["unit"] == "km/h"
+    ref = ss.sweep(ss.model("trailing_wheel", "straight_tangent"), k=np.array([20, 40, 60, 80.0]) / KSCALE,
+                   V=np.array([30, 115, 200.0]) / KMH / SPEED, **{k: v for k, v in nd().items() if k not in ("k", "V")})
+    assert np.array_equal(ds.stable.values, ref.stable.values)
+    summary = _cli(["sweep", str(ROOT / "examples" / "landing_gear.py") + ":landing_gear", "--axis",
+                    "V=18 km/h:360 km/h:4", "--set", "c_psi=50 kN m/rad", "--quiet"], capsys).out
+    assert summary.startswith("landing_gear@") and "V 4 = 4 points" in summary
