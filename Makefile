@@ -9,20 +9,26 @@ export PYTHONHASHSEED := 0
 .PHONY: derive test check bench figures docs clean-cache mutants
 
 $(STAMP): pyproject.toml
+	@echo "== setting up $(VENV) (first run or pyproject.toml changed): creating the virtualenv ..."
 	$(PYTHON) -m venv $(VENV)
+	@echo "== installing pip, then shimmy_sym with its [dev] extras (sympy, casadi, numpy, scipy, matplotlib, pytest ...); 1-3 minutes, quiet ..."
 	$(PY) -m pip install --quiet --upgrade pip
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
+	@echo "== $(VENV) ready"
 
 ## make derive: regenerate generated/ (evaluators, C code, LaTeX, checks, errata, manifest)
 derive: $(STAMP)
+	@echo "== deriving every model from its equations of motion into generated/ (sympy, then code generation) ..."
 	$(PY) -m derivations.run_all --out generated
 
 ## make test: run the whole test suite (slow tests included; what CI runs), one worker per core
 ## (pytest-xdist, a test file per worker: module fixtures such as the gallery build run once); TEST_WORKERS=0: serial
 TEST_WORKERS ?= 2
 test: $(STAMP)
+	@command -v pdflatex >/dev/null 2>&1 || echo "== note: pdflatex is not installed, so the LaTeX compilation tests will be skipped; for the full run install it (Debian/Ubuntu: sudo apt-get install texlive-latex-base, as .ci/run does) and run make test again"
 	$(PY) -m pytest -v --durations=15 -n $(TEST_WORKERS) --dist loadfile
+	@command -v pdflatex >/dev/null 2>&1 || echo "== note: LaTeX compilation tests were skipped (no pdflatex): sudo apt-get install texlive-latex-base for the full run"
 
 ## make check: the quick tier for day-to-day work (everything not marked slow)
 check: $(STAMP)
@@ -37,9 +43,10 @@ figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m book.figures --out docs/figures --gallery docs/figures.md
 	MPLBACKEND=Agg $(PY) examples/landing_gear_study.py --out docs
 
-## make docs: the API reference docs/api.md from the docstrings
+## make docs: the API reference docs/api.md from the docstrings, and the parameter-file key table of docs/user_guide.md
 docs: $(STAMP)
 	$(PY) -m shimmy_sym._apidoc docs/api.md
+	$(PY) -c "from shimmy_sym.units import write_key_table; write_key_table('docs/user_guide.md')"
 
 ## make bench: benchmarks, ratios measured against baselines in the same run
 bench: $(STAMP)

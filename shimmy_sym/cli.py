@@ -31,7 +31,7 @@ from pathlib import Path
 
 import numpy as np
 
-from shimmy_sym.dimensional import dimensional_model
+from shimmy_sym.dimensional import SPEED_UNITS, dimensional_model
 from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
@@ -302,9 +302,9 @@ def _wrote(args, path: Path) -> None:
 
 def _unit_arguments(parser, frequency_what):
     """``--speed-unit`` and ``--frequency-unit`` of the dimensional commands (chart, boundary)."""
-    parser.add_argument("--speed-unit", choices=["m/s", "km/h"], default=None,
+    parser.add_argument("--speed-unit", choices=list(SPEED_UNITS), default=None,
                         help="with --dimensional: unit of a speed axis (limits, curve data, label, CSV/JSON "
-                             "columns); default m/s")
+                             "columns); default the unit of V in the --params file (m/s if it has none)")
     parser.add_argument("--frequency-unit", choices=["Hz", "rad/s"], default=None,
                         help=f"with --dimensional: unit of {frequency_what}; default Hz")
 
@@ -1244,6 +1244,8 @@ def _run(args) -> int:
             _emit(text)
         return 0
     m, fixed, params = _load(args)
+    if params is not None and args.speed_unit is None:
+        args.speed_unit = params.speed_unit           # the file's speed unit (V = "120 km/h": km/h)
     if args.command == "chart":
         import matplotlib
         matplotlib.use("Agg")

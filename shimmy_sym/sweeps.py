@@ -878,7 +878,9 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     -------
     xarray.Dataset
         ``probability``, ``lower``, ``upper`` over ``V``; ``first_order`` (parameter, V) and
-        ``first_order_total`` (parameter) - the aggregated index - with the attribute ``ranking`` (names by
+        ``first_order_total`` (parameter) - the first-order index aggregated over the speeds, not a total-order
+        index; estimates scatter by about 1/sqrt(n_sobol), so a small negative value means no measurable
+        effect - with the attribute ``ranking`` (names by
         decreasing aggregated index).
     """
     xr = _xarray()
@@ -928,8 +930,10 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ds["first_order"] = (("parameter", "V"), S)
         ds["first_order_total"] = ("parameter", total)
         ds["first_order"].attrs["description"] = "first-order Sobol index of the instability indicator per speed"
-        ds["first_order_total"].attrs["description"] = ("first-order Sobol index aggregated over the speeds, "
-                                                       "weighted by the indicator's variance")
+        ds["first_order_total"].attrs["description"] = (
+            "first-order Sobol index aggregated over the speeds, weighted by the indicator's variance (not the "
+            "total-order index S_T); an estimate: about +-1/sqrt(n_sobol) around 0 for a parameter without "
+            "effect, so small negative values mean no measurable effect")
         ds.attrs["ranking"] = ", ".join(names[i] for i in np.argsort(-np.nan_to_num(total, nan=-np.inf)))
     ds.attrs.update({"model": model.key, "n": int(n), "level": level,
                      "distributions": "; ".join(f"{k}: {_describe(v)}" for k, v in distributions.items())})

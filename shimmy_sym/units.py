@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["QUANTITIES", "UNITS", "UNIT_ALIASES", "normalise_unit", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
+__all__ = ["QUANTITIES", "UNITS", "UNIT_ALIASES", "normalise_unit", "FILE_KEYS", "key_table", "write_key_table", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
 
 
 @dataclass(frozen=True)
@@ -544,6 +544,56 @@ class Parameters:
         return cls(**out)
 
 
+#: the top-level keys of a parameter file: key -> (TOML type, meaning) (:func:`load_parameters`)
+FILE_KEYS = {
+    "name": ("string", "label of the configuration (default: the file name)"),
+    "description": ("string", "free text"),
+    "model": ("string", "the model the file is for: trailing_wheel or yaw_lateral (checked against MODEL)"),
+    "tyre": ("string", "tyre variant of that model, e.g. single_point (the CLI uses it unless --tyre is given)"),
+    "inertia_includes_caster": ("boolean", "trailing wheel: I = I_z + m e^2 (text after Fig. 6.4) instead of I"),
+    "parameters": ("table", "the quantities below, each a string with its unit or {value = .., unit = ..}"),
+}
+
+_TABLE_BEGIN = "<!-- BEGIN parameter-file keys: generated from shimmy_sym.units (make docs); do not edit -->"
+_TABLE_END = "<!-- END parameter-file keys -->"
+
+
+def key_table() -> str:
+    """The keys of a parameter file as Markdown: the top-level keys and every quantity of ``[parameters]``
+    with its SI unit, the units accepted and its meaning - generated from :data:`FILE_KEYS`,
+    :data:`QUANTITIES` and :data:`UNITS` (the tables the code checks against)."""
+    lines = ["| top-level key | TOML type | meaning |", "|---|---|---|"]
+    lines += [f"| `{k}` | {t} | {m} |" for k, (t, m) in FILE_KEYS.items()]
+    lines += ["", "| `[parameters]` key | SI unit | units accepted | meaning |", "|---|---|---|---|"]
+    for q in QUANTITIES.values():
+        accepted = ", ".join(f"`{u}`" if u != "a" else "`a` (multiples of the half contact length)"
+                             for u in UNITS[q.dimension])
+        lines.append(f"| `{q.name}` | {q.unit} | {accepted} | {q.description}{'; > 0' if q.positive else ''} |")
+    aliases = ", ".join(f"`{k}` = `{v}`" for k, v in UNIT_ALIASES.items())
+    lines += ["", f"Common spellings are read as the units above: {aliases}."]
+    return "\n".join(lines)
+
+
+def write_key_table(path) -> bool:
+    """Replace the generated key table between its markers in a Markdown file; True if it changed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The page (docs/user_guide.md) holding the markers.
+    """
+    path = Path(path)
+    text = path.read_text()
+    if _TABLE_BEGIN not in text or _TABLE_END not in text:
+        raise ValueError(f"{path}: no generated key table (markers {_TABLE_BEGIN!r} ... {_TABLE_END!r})")
+    head, rest = text.split(_TABLE_BEGIN, 1)
+    _, tail = rest.split(_TABLE_END, 1)
+    new = f"{head}{_TABLE_BEGIN}\n{key_table()}\n{_TABLE_END}{tail}"
+    if new != text:
+        path.write_text(new)
+    return new != text
+
+
 #: the models a dimensional set converts to (:meth:`Parameters.nondimensional`)
 _DIMENSIONAL_MODELS = ("trailing_wheel", "yaw_lateral")
 
@@ -611,7 +661,7 @@ def load_parameters(path) -> tuple[dict, Parameters]:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    known = {"name", "model", "tyre", "inertia_includes_caster", "parameters", "description"}
+    known = set(FILE_KEYS)
     unknown = sorted(set(data) - known)
     if unknown:
         raise ValueError(f"{path}: unknown top-level key(s) {unknown}; allowed: {sorted(known)}")
@@ -644,3 +694,4 @@ def load_parameters(path) -> tuple[dict, Parameters]:
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
     return header, params
+

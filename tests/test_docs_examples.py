@@ -1,7 +1,8 @@
 """Every code block of every docs/*.md page runs as written.
 
-* ```python blocks of a page run in order in one fresh namespace per page (a later block may use the names of
-  an earlier one, as a reader typing them into one session would);
+* every ```python block runs on its own as a script (``python block.py`` in a fresh process, ``__name__ ==
+  "__main__"``), as a reader pastes it into a file: it has its own imports and needs no earlier block, and a
+  ``dask.distributed`` cluster needs its ``if __name__ == "__main__":`` guard (issue 29);
 * ```sh blocks: every command that calls ``shimmy`` (or ``.venv/bin/shimmy``) runs through the CLI's
   :func:`shimmy_sym.cli.main` in a temporary folder (``examples/`` linked into it) and must succeed;
 * a block that cannot run (a cluster address, the set-up commands) carries a visible ``<!-- no-run: why -->``
@@ -47,19 +48,20 @@ def _cases():
     python, shell, skipped = [], [], []
     for path in DOCS:
         name = path.relative_to(ROOT).as_posix()
-        if any(lang == "python" and reason is None for lang, _, reason in page_blocks(path)):
-            python.append(name)
         for i, (lang, code, reason) in enumerate(page_blocks(path)):
             if lang not in ("python", "sh", "bash", "console", "shell"):
                 continue
             if reason is not None:
                 skipped.append((name, i, reason))
-            elif lang != "python":
+            elif lang == "python":
+                python.append((name, i))
+            else:
                 shell += [(name, i, line) for line in _commands(code)]
     return python, shell, skipped
 
 
-PYTHON_PAGES, SHELL_COMMANDS, SKIPPED = _cases()
+PYTHON_BLOCKS, SHELL_COMMANDS, SKIPPED = _cases()
+PYTHON_PAGES = sorted({page for page, _ in PYTHON_BLOCKS})
 
 
 @pytest.fixture
@@ -77,14 +79,19 @@ def test_the_pages_have_code_to_run():
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("page", PYTHON_PAGES)
-def test_python_blocks_of_a_page_run(page, workdir):
-    namespace = {"__name__": "__docs__"}
-    for i, (lang, code, reason) in enumerate(page_blocks(ROOT / page)):
-        if lang == "python" and reason is None:
-            exec(compile(code, f"{page}[{i}]", "exec"), namespace)
-    import matplotlib.pyplot as plt
-    plt.close("all")
+@pytest.mark.parametrize("page, index", PYTHON_BLOCKS)
+def test_python_block_runs_as_a_script(page, index, workdir):
+    import os
+    import subprocess
+    import sys
+    code = page_blocks(ROOT / page)[index][1]
+    script = workdir / f"{Path(page).stem}_{index}.py"
+    script.write_text(code)
+    env = {**os.environ, "MPLBACKEND": "Agg", "PYTHONPATH": os.pathsep.join(
+        [str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])}
+    r = subprocess.run([sys.executable, script.name], cwd=workdir, capture_output=True, text=True, env=env,
+                       timeout=1800)
+    assert r.returncode == 0, f"{page} block {index} fails as a script:\n{r.stderr[-3000:]}"
 
 
 @pytest.mark.slow

@@ -228,8 +228,10 @@ def test_cycle_folds(caster):
                                                                        if k not in ("k", "V")})
     assert len(folds.curves) == len(ref.curves)
     for c, r in zip(folds.curves, ref.curves):
-        assert np.allclose(c.si["k_N_m_s_rad"], r.x * KSCALE, rtol=1e-12)
-        row("cycle_folds", "first fold k", c.si["k_N_m_s_rad"][0], r.x[0] * KSCALE, "N m s/rad")
+        # the fold curves come from Newton on finite-difference Jacobians of shooting (RTOL = 1e-11 integrations):
+        # inputs equal to rounding give curves equal to the solver's tolerance, not to rounding
+        assert np.allclose(c.si["k_N_m_s_rad"], r.x * KSCALE, rtol=1e-6)
+        assert row("cycle_folds", "first fold k", c.si["k_N_m_s_rad"][0], r.x[0] * KSCALE, "N m s/rad") < 1e-6
 
 
 # ---------------------------------------------------------------------- the landing gear (a user model, SI)

@@ -362,3 +362,15 @@ def test_speed_unit_is_the_unit_v_was_written_in():
     assert Parameters(V="120 kph").speed_unit == "km/h"
     assert Parameters(V="120 knots").replace(k="1 N m s/rad").speed_unit == "kn"
     assert Parameters(V=33.0).speed_unit == "m/s"
+
+
+def test_user_guide_key_table_is_generated_from_the_code_tables():
+    """docs/user_guide.md documents every key of a parameter file from QUANTITIES, UNITS and FILE_KEYS (make docs)."""
+    from shimmy_sym.units import FILE_KEYS, QUANTITIES, UNITS, key_table
+    text = (Path(__file__).resolve().parent.parent / "docs" / "user_guide.md").read_text()
+    table = key_table()
+    assert table in text, "docs/user_guide.md's key table is stale: run make docs"
+    for q in QUANTITIES.values():
+        assert f"| `{q.name}` | {q.unit} |" in table and q.description in table
+        assert all(f"`{u}`" in table for u in UNITS[q.dimension])
+    assert all(f"| `{k}` |" in table for k in FILE_KEYS)
