@@ -34,6 +34,7 @@ def commands(path):
 @pytest.fixture
 def workdir(tmp_path, monkeypatch):
     (tmp_path / "examples").symlink_to(ROOT / "examples")
+    (tmp_path / "out").mkdir()                    # the quick start's `mkdir -p out`
     monkeypatch.chdir(tmp_path)
     import matplotlib
     matplotlib.use("Agg")
@@ -59,8 +60,21 @@ def test_readme_cli_commands_run(line, workdir):
     r = subprocess.run([sys.executable, "-m", "shimmy_sym.cli", *args, "--quiet"], capture_output=True, text=True,
                        env={**os.environ, "MPLBACKEND": "Agg"})
     assert r.returncode == 0, r.stderr
-    out = args[args.index("-o") + 1]
-    assert (workdir / out).stat().st_size > 0
+    if "-o" in args:
+        out = args[args.index("-o") + 1]
+        assert out.startswith("out/"), "the quick start writes into out/ (ignored by git)"
+        assert (workdir / out).stat().st_size > 0
+    else:
+        assert r.stdout.strip()
+
+
+def test_quick_start_leaves_no_file_git_would_see():
+    """Every output of the README goes to out/, which .gitignore covers (issue 29, item 10)."""
+    outputs = [shlex.split(c)[shlex.split(c).index("-o") + 1] for c in commands("README.md")
+               if c.startswith(".venv/bin/shimmy") and " -o " in c]
+    outputs += re.findall(r'savefig\("([^"]+)"', "".join(blocks("README.md", "python")))
+    assert outputs and all(o.startswith("out/") for o in outputs), outputs
+    assert "out/" in (ROOT / ".gitignore").read_text().split()
 
 
 @pytest.mark.parametrize("path, index", [("README.md", i) for i in range(len(blocks("README.md", "python")))] +
