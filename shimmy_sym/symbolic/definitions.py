@@ -15,7 +15,8 @@ from shimmy_sym.numeric.parameters import DOMAINS, ParameterSpec
 from shimmy_sym.symbolic.symbols import LATEX_NAMES, TIME, ModelDefinition, s_time
 from shimmy_sym.symbolic.tyres import straight_tangent_tyre
 
-__all__ = ["TIME", "parameter", "state", "tyre", "TyreBlock", "define_model", "RESERVED_PARAMETER_NAMES"]
+__all__ = ["TIME", "parameter", "state", "tyre", "TyreBlock", "define_model", "RESERVED_PARAMETER_NAMES",
+           "latex_symbol", "GREEK"]
 
 _ASSUME = {"real": {"real": True}, "positive": {"positive": True}, "nonnegative": {"nonnegative": True, "real": True}}
 #: symbol -> its ParameterSpec, for symbols made by :func:`parameter`
@@ -24,6 +25,58 @@ _SPECS: dict = {}
 #: keywords the numeric model methods take besides the parameters (``is_stable(threads=...)``,
 #: ``state_space(inputs=..., time=..., control=...)``): a parameter of that name could not be passed
 RESERVED_PARAMETER_NAMES = frozenset({"threads", "inputs", "time", "control", "self"})
+
+
+#: Greek letters a name may spell (``psi`` -> ``\psi``, ``Omega`` -> ``\Omega``); ``varphi`` etc. as LaTeX has them
+GREEK = ("alpha", "beta", "gamma", "delta", "epsilon", "varepsilon", "zeta", "eta", "theta", "vartheta", "iota",
+         "kappa", "lambda", "mu", "nu", "xi", "pi", "rho", "varrho", "sigma", "tau", "upsilon", "phi", "varphi",
+         "chi", "psi", "omega", "Gamma", "Delta", "Theta", "Lambda", "Xi", "Pi", "Sigma", "Upsilon", "Phi", "Psi",
+         "Omega")
+_GREEK_BY_LENGTH = sorted(GREEK, key=len, reverse=True)
+_ACCENTS = {"bar": r"\bar", "dot": r"\dot", "hat": r"\hat", "tilde": r"\tilde"}
+
+
+def _latex_part(text: str) -> str:
+    r"""One part of a name: a Greek letter, letters ending in one (``Falpha`` -> ``F\alpha``), a single letter
+    or digits as they are, a longer word upright (``\mathrm{wheel}``)."""
+    if text in GREEK:
+        return "\\" + text
+    if not text:
+        return text
+    for g in _GREEK_BY_LENGTH:           # a prefix and a Greek letter: C_Falpha -> F\alpha
+        if text.endswith(g) and len(text) > len(g) and text[:-len(g)].isalpha() and len(text[:-len(g)]) <= 2:
+            return text[:-len(g)] + "\\" + g
+    if len(text) == 1 or text.isdigit():
+        return text
+    if len(text) <= 3 and text[0].isalpha() and text[1:].isdigit():
+        return text
+    return f"\\mathrm{{{text}}}"
+
+
+def latex_symbol(name: str) -> str:
+    r"""The LaTeX symbol of a parameter or state name: Greek names as letters, the parts after ``_`` as a
+    subscript (``c_psi`` -> ``c_{\psi}``, ``C_Falpha`` -> ``C_{F\alpha}``, ``k_phi`` -> ``k_{\phi}``,
+    ``I_z`` -> ``I_{z}``, ``sigma`` -> ``\sigma``, ``ybar`` -> ``\bar{y}``), longer words upright.
+
+    The default of :func:`parameter` and :func:`state` (issue 29): a name's LaTeX is then a symbol, so the
+    products of the derived expressions read as products (``\kappa m \sigma``, not ``kappamsigma``).
+
+    Parameters
+    ----------
+    name : str
+        A Python identifier.
+    """
+    head, *subs = [p for p in name.split("_") if p != ""] or [name]
+    base = None
+    for suffix, accent in _ACCENTS.items():
+        if head.endswith(suffix) and len(head) > len(suffix):
+            base = f"{accent}{{{_latex_part(head[:-len(suffix)])}}}"
+            break
+    if base is None:
+        base = _latex_part(head)
+    if not subs:
+        return base
+    return f"{base}_{{{','.join(_latex_part(p) for p in subs)}}}"
 
 
 def parameter(name: str, default: float | None = None, unit: str = "[-]", description: str = "",
@@ -43,7 +96,7 @@ def parameter(name: str, default: float | None = None, unit: str = "[-]", descri
     domain : {"real", "positive", "nonnegative"}
         Allowed values (checked on input; also the sympy assumption).
     latex : str, optional
-        LaTeX symbol (default: the name).
+        LaTeX symbol (default: :func:`latex_symbol` of the name, e.g. ``c_{\\psi}`` for ``c_psi``).
     """
     if not isinstance(name, str) or not name.isidentifier() or keyword.iskeyword(name):
         raise ValueError(f"parameter name must be a Python identifier (not a keyword), got {name!r}")
@@ -54,7 +107,7 @@ def parameter(name: str, default: float | None = None, unit: str = "[-]", descri
         raise ValueError(f"parameter {name!r}: domain must be one of {sorted(DOMAINS)}, got {domain!r}")
     if default is not None:
         default = float(default)
-    spec = ParameterSpec(name=name, latex=latex or name, description=description or name, unit=unit,
+    spec = ParameterSpec(name=name, latex=latex or latex_symbol(name), description=description or name, unit=unit,
                          default=default, domain=domain)
     symbol = sp.Symbol(name, **_ASSUME[domain])
     # sympy symbols are identified by name and assumptions: the spec of the latest parameter() call is the
@@ -71,11 +124,12 @@ def state(name: str, latex: str | None = None):
     ----------
     name : str
     latex : str, optional
+        LaTeX symbol (default: :func:`latex_symbol` of the name).
     """
     if not isinstance(name, str) or not name.isidentifier():
         raise ValueError(f"state name must be a Python identifier, got {name!r}")
     f = sp.Function(name, real=True)(TIME)
-    LATEX_NAMES[f] = latex or name
+    LATEX_NAMES[f] = latex or latex_symbol(name)
     return f
 
 
