@@ -21,7 +21,8 @@ The conversion of the groups is :meth:`Parameters.nondimensional` ((6.10), (6.40
 second way here: a group's factor is measured on it (a quantity maps to the group of its name linearly; one
 that changes several groups, like ``I`` or ``C_Falpha``, may be fixed or sampled but not be a sweep axis).
 A function that takes a model and a parameter set (e.g. a future ``ss.modes``) gets the same behaviour by
-``si.analysis(function, roles)``: see :func:`analysis`.
+``si.analysis(function, roles)`` and, for its results, a converter given to :func:`register`; see
+:func:`analysis`.
 
 No sympy here.
 """
@@ -38,7 +39,7 @@ from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT
 from shimmy_sym.units import QUANTITIES, UNITS, Parameters, normalise_unit as _normalise_unit, parse_quantity
 
 __all__ = ["Units", "RUN_QUANTITIES", "SPEED_UNITS", "analysis", "prepare", "si_key", "parse_distribution",
-           "SMALL_ANGLE_LIMIT", "warn_large_cycles", "traced", "charted"]
+           "SMALL_ANGLE_LIMIT", "warn_large_cycles", "traced", "charted", "register", "attach", "CONVERTERS"]
 
 
 
@@ -565,12 +566,51 @@ def _convert_result(kind, result, units, call):
             conv = np.empty(result.ranges.shape, dtype=object)
             for i in np.ndindex(result.ranges.shape):
                 conv[i] = units.speed_of(result.ranges[i])
+        status = result.status if np.ndim(result.status) else str(result.status)
         si = {si_key("speed", units.speed_unit): _out(units.speed_of(result.speed)),
-              si_key("ranges", units.speed_unit): conv, "status": result.status}
+              si_key("ranges", units.speed_unit): conv, "status": status}
         return _attach(result, units, si)
     if kind == "trace":
         return [_attach(b, units, b.to_dict(speed_unit=units.speed_unit)) for b in result]
-    return result
+    if kind in CONVERTERS:
+        return CONVERTERS[kind](result, units)
+    return _attach(result, units, {})        # a new analysis without a converter yet: its units still travel
+
+
+#: converters of further analyses: kind (the function's name) -> ``converter(result, units) -> result`` that
+#: attaches ``result.units`` and ``result.si`` (see :func:`register`)
+CONVERTERS = {}
+
+
+def register(kind, converter):
+    """Register the physical-units converter of an analysis (e.g. ``modes``): the hook of this layer.
+
+    An analysis ``f(model, ..., **params)`` in the model's units becomes unit-aware with
+    ``ss_f = analysis(f)`` (``params=`` a Parameters set, values with units) and, for its results,
+    ``register("f", lambda result, units: ...)`` computing the result's physical values from
+    :class:`Units` (``units.speed_of``, ``units.omega``, ``units.frequencies``, ``units.physical``) and attaching
+    them (``result.units``, ``result.si``).  Without a converter the result carries ``.units`` only.
+
+    Parameters
+    ----------
+    kind : str
+        The analysis function's ``__name__``.
+    converter : callable
+        ``converter(result, units) -> result``.
+    """
+    CONVERTERS[kind] = converter
+
+
+def attach(result, units, si):
+    """Attach ``units`` and the dict ``si`` of physical values to a result (for converters); the result.
+
+    Parameters
+    ----------
+    result : object
+    units : Units
+    si : dict
+    """
+    return _attach(result, units, si)
 
 
 # ---------------------------------------------------------------------- the wrapper

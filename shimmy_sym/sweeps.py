@@ -535,7 +535,7 @@ class CriticalSpeed:
 
     def __repr__(self):
         if np.ndim(self.speed) == 0:
-            return (f"CriticalSpeed({self.status}: speed = {float(self.speed):.6g}, condition {self.condition!r}, "
+            return (f"CriticalSpeed({self.status}: speed = {float(self.speed):.6g}, condition {str(self.condition)!r}, "
                     f"unstable in {[(round(a, 6), round(b, 6)) for a, b in self.ranges]}, V range {self.V})")
         counts = {k: int(np.sum(self.status == k)) for k in _STATUSES}
         return f"CriticalSpeed({np.shape(self.speed)} points: {counts}, V range {self.V})"

@@ -286,18 +286,6 @@ def test_values_with_units_need_a_set_for_builtin_models():
         ss.critical_speed(ss.model("trailing_wheel"), V=(0.1, 5.0), k="50 N m s/rad")
 
 
-def test_print_the_table():
-    """The comparison table (run with -s); every row's relative difference was asserted where it was made."""
-    if not ROWS:
-        pytest.skip("no comparisons ran")
-    lines = ["| analysis | quantity | SI call | model-unit call converted by hand | unit | rel. difference |",
-             "|---|---|---|---|---|---|"]
-    for a, q, s, h, u, rel in ROWS:
-        lines.append(f"| {a} | {q} | {s:.10g} | {h:.10g} | {u} | {rel:.1e} |")
-    sys.stdout.write("\n" + "\n".join(lines) + "\n")
-    assert all(rel < 1e-6 for *_, rel in ROWS)
-
-
 # ---------------------------------------------------------------------- the command line in physical units
 def _cli(argv, capsys):
     from shimmy_sym.cli import main
@@ -353,3 +341,38 @@ def test_cli_sweep_with_params_units_and_a_user_model(tmp_path, capsys):
     summary = _cli(["sweep", str(ROOT / "examples" / "landing_gear.py") + ":landing_gear", "--axis",
                     "V=18 km/h:360 km/h:4", "--set", "c_psi=50 kN m/rad", "--quiet"], capsys).out
     assert summary.startswith("landing_gear@") and "V 4 = 4 points" in summary
+
+
+def test_a_new_analysis_gets_units_through_the_hook(caster):
+    """The hook for analyses added later (e.g. ss.modes): si.analysis + si.register, nothing per function."""
+    from shimmy_sym import si
+    P, m = caster
+
+    def least_damped(model, **params):                 # a stand-in analysis in the model's units
+        roots = model.eigenvalues(**params)
+        return {"root": complex(roots[0])}
+
+    class Result(dict):
+        pass
+
+    si.register("least_damped", lambda r, u: si.attach(Result(r), u, {
+        **u.frequencies("omega", r["root"].imag * u.point["V"])}))   # path root: omega_ = V_ Im p
+    f = si.analysis(least_damped)
+    out = f(m, P, k="30 N m s/rad")
+    ref = least_damped(m, **nd(k=30.0))
+    assert out.units.speed_unit == "km/h"
+    assert row("a registered analysis", "frequency of the least damped root", out.si["frequency_hz"],
+               ref["root"].imag * nd()["V"] / TIME / (2 * np.pi), "Hz") < 1e-12
+    assert f(m, k=0.1, V=5.0) == least_damped(m, k=0.1, V=5.0)         # without units: the function itself
+
+
+def test_print_the_table():
+    """The comparison table (run with -s); every row's relative difference was asserted where it was made."""
+    if not ROWS:
+        pytest.skip("no comparisons ran")
+    lines = ["| analysis | quantity | SI call | model-unit call converted by hand | unit | rel. difference |",
+             "|---|---|---|---|---|---|"]
+    for a, q, s, h, u, rel in ROWS:
+        lines.append(f"| {a} | {q} | {s:.10g} | {h:.10g} | {u} | {rel:.1e} |")
+    sys.stdout.write("\n" + "\n".join(lines) + "\n")
+    assert all(rel < 1e-6 for *_, rel in ROWS)
