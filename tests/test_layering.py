@@ -80,7 +80,7 @@ def test_layers_are_respected():
                 if other not in ("numeric", "version"):
                     bad.append(f"{me}:{line} imports {target} (symbolic may import the numeric layer only)")
             elif other == "symbolic":
-                if mine not in ("cli", ""):
+                if mine not in ("cli", "", "sweep_cli"):      # the CLI and its sweep subcommand load user models
                     bad.append(f"{me}:{line} imports {target} (the numeric side does not import sympy code)")
             elif LAYER[other] > LAYER[mine]:
                 bad.append(f"{me}:{line} imports {target} (layer {other} is above {mine})")
