@@ -136,7 +136,7 @@ def test_dimensional_chart_is_exported_and_checks_units():
     from shimmy_sym.plotting.charts import dimensional_chart, unit_options
     assert ss.dimensional_chart is dimensional_chart
     with pytest.raises(ValueError, match="speed_unit"):
-        _dimensional(speed_unit="mph")
+        _dimensional(speed_unit="furlong/h")
     with pytest.raises(ValueError, match="frequency_unit"):
         _dimensional(frequency_unit="rpm")
     import argparse

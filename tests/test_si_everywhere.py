@@ -232,6 +232,11 @@ def test_cycle_folds(caster):
         # inputs equal to rounding give curves equal to the solver's tolerance, not to rounding
         assert np.allclose(c.si["k_N_m_s_rad"], r.x * KSCALE, rtol=1e-6)
         assert row("cycle_folds", "first fold k", c.si["k_N_m_s_rad"][0], r.x[0] * KSCALE, "N m s/rad") < 1e-6
+    import matplotlib
+    matplotlib.use("Agg")
+    ax = folds.plot()
+    assert ax.get_xlabel() == "k [N m s/rad]" and ax.get_ylabel() == "V [km/h]"
+    matplotlib.pyplot.close(ax.figure)
 
 
 # ---------------------------------------------------------------------- the landing gear (a user model, SI)

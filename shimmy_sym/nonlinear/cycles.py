@@ -1001,10 +1001,12 @@ class CycleFolds:
         if ax is None:
             import matplotlib.pyplot as plt
             _, ax = plt.subplots(figsize=(6, 4))
+        units = getattr(self, "units", None)          # computed in physical units (shimmy_sym.si): drawn in them
         for i, c in enumerate(self.curves):
-            ax.plot(c.x, c.y, color=color, lw=1.3, ls="-.", label=label if i == 0 else None)
-        ax.set_xlabel(self.x_name)
-        ax.set_ylabel(self.y_name)
+            x, y = (c.x, c.y) if units is None else (units.physical(self.x_name, c.x), units.physical(self.y_name, c.y))
+            ax.plot(x, y, color=color, lw=1.3, ls="-.", label=label if i == 0 else None)
+        ax.set_xlabel(self.x_name if units is None else units.label(self.x_name))
+        ax.set_ylabel(self.y_name if units is None else units.label(self.y_name))
         return ax
 
 
