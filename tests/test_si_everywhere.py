@@ -228,10 +228,17 @@ def test_cycle_folds(caster):
                                                                        if k not in ("k", "V")})
     assert len(folds.curves) == len(ref.curves)
     for c, r in zip(folds.curves, ref.curves):
-        # the fold curves come from Newton on finite-difference Jacobians of shooting (RTOL = 1e-11 integrations):
-        # inputs equal to rounding give curves equal to the solver's tolerance, not to rounding
-        assert np.allclose(c.si["k_N_m_s_rad"], r.x * KSCALE, rtol=1e-6)
-        assert row("cycle_folds", "first fold k", c.si["k_N_m_s_rad"][0], r.x[0] * KSCALE, "N m s/rad") < 1e-6
+        # the same start (the seed branch's fold) to the corrector's tolerance; further on, the continuation's
+        # adaptive steps may place its points elsewhere on the same curve (measured: up to 4e-6 in k between
+        # the two calls): every SI point must lie on the converted curve, to 1e-6 of the box
+        assert row("cycle_folds", "first fold k", c.si["k_N_m_s_rad"][0], r.x[0] * KSCALE, "N m s/rad") < 1e-7
+        box = np.array([55.0, 40.0])                                  # the box's widths: k [N m s/rad], V [km/h]
+        pts = np.column_stack([c.si["k_N_m_s_rad"], c.si["V_km_h"]]) / box
+        ref_pts = np.column_stack([r.x * KSCALE, r.y * SPEED * KMH]) / box
+        a, b = ref_pts[:-1], ref_pts[1:]
+        t = np.clip(np.einsum("ijk,jk->ij", pts[:, None] - a[None], b - a) / np.sum((b - a) ** 2, axis=1), 0, 1)
+        dist = np.linalg.norm(pts[:, None] - (a[None] + t[..., None] * (b - a)[None]), axis=2).min(axis=1)
+        assert dist.max() < 1e-6, dist.max()
     import matplotlib
     matplotlib.use("Agg")
     ax = folds.plot()

@@ -374,3 +374,10 @@ def test_user_guide_key_table_is_generated_from_the_code_tables():
         assert f"| `{q.name}` | {q.unit} |" in table and q.description in table
         assert all(f"`{u}`" in table for u in UNITS[q.dimension])
     assert all(f"| `{k}` |" in table for k in FILE_KEYS)
+
+
+def test_dir_lists_the_lazy_names():
+    """Completion finds every name of __all__, also those served lazily (issue 29, item 7)."""
+    assert set(ss.__all__) <= set(dir(ss))
+    for name in ("stability_chart", "sweep", "critical_speed", "shimmy_probability", "stability_map"):
+        assert name in dir(ss)
