@@ -144,14 +144,15 @@ def test_sweep_samples_a_distribution_in_units(caster):
 def test_shimmy_probability(caster):
     P, m = caster
     from scipy import stats
-    speeds = np.array([20.0, 60.0, 120.0])
+    speeds = np.array([25.0, 30.0, 35.0, 60.0])       # around the onset of k = 150 N m s/rad (30.6 km/h)
     ds = ss.shimmy_probability(m, P, speeds=[f"{v} km/h" for v in speeds], n=512, n_sobol=None, seed=5,
-                               distributions={"k": "normal(50 N m s/rad, 5 N m s/rad)"}, e="0.2 m")
-    ref = ss.shimmy_probability(m, speeds / KMH / SPEED, {"k": stats.norm(50 / KSCALE, 5 / KSCALE)}, n=512,
+                               distributions={"k": "normal(150 N m s/rad, 20 N m s/rad)"}, e="0.2 m")
+    ref = ss.shimmy_probability(m, speeds / KMH / SPEED, {"k": stats.norm(150 / KSCALE, 20 / KSCALE)}, n=512,
                                 n_sobol=None, seed=5, **{k: v for k, v in nd(e=0.2).items() if k not in ("k", "V")})
     assert np.allclose(ds.V.values, speeds, rtol=1e-14) and ds.V.attrs["unit"] == "km/h"
     assert np.array_equal(ds.probability.values, ref.probability.values)
-    row("shimmy_probability", "P(unstable) at 60 km/h", ds.probability.values[1], ref.probability.values[1], "-")
+    assert 0.1 < ds.probability.values[1] < 0.9                  # a draw-by-draw comparison, not 0 = 0 or 1 = 1
+    row("shimmy_probability", "P(unstable) at 30 km/h", ds.probability.values[1], ref.probability.values[1], "-")
 
 
 def test_limit_cycles_simulate_and_energy(caster):
@@ -262,6 +263,8 @@ def test_user_model_critical_speed_sensitivity_and_sweep(gear):
     s = ss.sensitivity(gear, V=("18 km/h", "360 km/h"), c_psi="50 kN m/rad")
     s_ref = ss.sensitivity(gear, V=(18 / KMH, 360 / KMH), c_psi=5.0e4)
     np.testing.assert_equal(s["V_crit_m_s"], s_ref["V_crit"])
+    assert row("sensitivity (landing gear)", "dV_crit/dk_psi", s["k_psi [m/s per N m s/rad]"], s_ref["k_psi"],
+               "m/s per N m s/rad") < 1e-12
     ds = ss.sweep(gear, V=np.array(["36 km/h", "180 km/h"]), e=("-0.1 m", "0.3 m", 5))
     ref_ds = ss.sweep(gear, V=np.array([10.0, 50.0]), e=(-0.1, 0.3, 5))
     assert np.array_equal(ds.stable.values, ref_ds.stable.values)
@@ -276,15 +279,19 @@ def test_user_model_trace_and_probability(gear):
     assert len(curves) == len(ref)
     for b, r in zip(curves, ref):
         assert np.array_equal(b.x, r.x) and np.array_equal(b.y, r.y)
-    if curves and curves[0].kind == "oscillatory":
-        row("trace (landing gear)", "boundary frequency at its first point", curves[0].si["frequency_hz"][0],
-            ref[0].omega[0] / (2 * np.pi), "Hz")
-    ds = ss.shimmy_probability(gear, speeds=["36 km/h", "180 km/h"], n=256, n_sobol=None, seed=2,
-                               distributions={"k_psi": "uniform(100 N m s/rad, 500 N m s/rad)"})
-    ref_p = ss.shimmy_probability(gear, [10.0, 50.0], {"k_psi": stats.uniform(100, 400)}, n=256, n_sobol=None,
-                                  seed=2)
+    osc = [(b, r) for b, r in zip(curves, ref) if b.kind == "oscillatory"]
+    assert osc
+    b, r = osc[0]
+    assert row("trace (landing gear)", "boundary frequency at its first point", b.si["frequency_hz"][0],
+               r.omega[0] / (2 * np.pi), "Hz") < 1e-12
+    ds = ss.shimmy_probability(gear, speeds=["70 km/h", "80 km/h", "90 km/h"], n=256, n_sobol=None, seed=2,
+                               distributions={"k_psi": "uniform(100 N m s/rad, 500 N m s/rad)"},
+                               c_psi="50 kN m/rad")
+    ref_p = ss.shimmy_probability(gear, np.array([70.0, 80.0, 90.0]) / KMH, {"k_psi": stats.uniform(100, 400)},
+                                  n=256, n_sobol=None, seed=2, c_psi=5.0e4)
     assert np.array_equal(ds.probability.values, ref_p.probability.values)
-    row("shimmy_probability (landing gear)", "P(unstable) at 180 km/h", ds.probability.values[1],
+    assert 0.1 < ds.probability.values[1] < 0.9                  # around the onset (22.08 m/s = 79.5 km/h)
+    row("shimmy_probability (landing gear)", "P(unstable) at 80 km/h", ds.probability.values[1],
         ref_p.probability.values[1], "-")
 
 
@@ -368,13 +375,13 @@ def test_a_new_analysis_gets_units_through_the_hook(caster):
         pass
 
     si.register("least_damped", lambda r, u: si.attach(Result(r), u, {
-        **u.frequencies("omega", r["root"].imag * u.point["V"])}))   # path root: omega_ = V_ Im p
+        **u.frequencies("omega", abs(r["root"].imag) * u.point["V"])}))   # path root: omega_ = V_ |Im p|
     f = si.analysis(least_damped)
     out = f(m, P, k="30 N m s/rad")
     ref = least_damped(m, **nd(k=30.0))
     assert out.units.speed_unit == "km/h"
     assert row("a registered analysis", "frequency of the least damped root", out.si["frequency_hz"],
-               ref["root"].imag * nd()["V"] / TIME / (2 * np.pi), "Hz") < 1e-12
+               abs(ref["root"].imag) * nd()["V"] / TIME / (2 * np.pi), "Hz") < 1e-12
     assert f(m, k=0.1, V=5.0) == least_damped(m, k=0.1, V=5.0)         # without units: the function itself
 
 
