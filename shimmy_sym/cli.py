@@ -1047,13 +1047,9 @@ def _nonlinear(args) -> int:
                     _emit("  " + _small_angle_note(c.psi_amplitude))
         return 0
     distance = args.distance
-    if distance is None:
-        distance = 3000.0 if params is None else None
+    if distance is None:                    # 3000 a_o; with --params the distance is in metres
+        distance = 3000.0 if params is None else 3000.0 * params.a_ref
     if params is not None:
-        if distance is None:
-            nd = params.nondimensional(m.name)
-            distance = 3000.0 * params.a_ref
-            del nd
         tr = ss.simulate(m, args.psi0, distance, friction=args.friction, characteristic=args.characteristic,
                          params=params, **fixed)
     else:
