@@ -482,6 +482,11 @@ def prepare(model, parameters, quantities: dict, speed_unit=None):
     nd = parameters.nondimensional(model.name, over)
     kw = {k: v for k, v in nd.items() if k in model.parameter_specs}
     units = Units.for_parameters(model, parameters, over, kw, speed_unit)
+    for k, v in over.items():          # one set of scales per call: an array may not change them
+        if np.ndim(v) and k not in units.factors:
+            raise ValueError(f"quantity {k!r} changes the reference scales of (6.10)/(6.40) (time, speed), so it "
+                             "takes one value per call here; call once per value, or sample it with "
+                             "shimmy_probability (which converts every draw)")
     for k, v in run.items():
         if k in _MODEL_FREE:
             kw[k] = v

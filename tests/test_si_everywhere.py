@@ -300,6 +300,18 @@ def test_user_model_units_are_checked(gear):
         ss.critical_speed(gear, V=("18 km/h", "360 km/h"), c_psi="50 kg")
 
 
+def test_arrays_of_scale_quantities_are_refused(caster):
+    """One set of reference scales per call: an array of I (which changes the speed scale) is refused, not
+    converted with the scales of its first value."""
+    P, m = caster
+    with pytest.raises(ValueError, match="'I' changes the reference scales"):
+        ss.critical_speed(m, P, V=("2 km/h", "300 km/h"), I=np.array([5.0, 6.0]))
+    with pytest.raises(ValueError, match="group of several quantities"):
+        ss.sweep(m, P, C_Falpha=np.array([6e4, 7e4]))
+    cs = ss.critical_speed(m, P, V=("2 km/h", "300 km/h"), k=np.array([150.0, 20.0]), e="0.2 m")   # k: one group
+    assert list(cs.status) == ["onset", "onset"]
+
+
 def test_values_with_units_need_a_set_for_builtin_models():
     with pytest.raises(ValueError, match="need its dimensional set"):
         ss.critical_speed(ss.model("trailing_wheel"), V=(0.1, 5.0), k="50 N m s/rad")
