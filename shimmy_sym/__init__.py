@@ -19,6 +19,7 @@ from shimmy_sym.units import Parameters, load_parameters
 from shimmy_sym.nonlinear import CycleBranch, continue_cycles as _continue_cycles, cycle_folds as _cycle_folds
 from shimmy_sym.nonlinear import limit_cycles as _limit_cycles, simulate as _simulate
 from shimmy_sym.nonlinear.criticality import Criticality, criticality as _criticality
+from shimmy_sym.tyres import TirFile, TyreLinear, read_tir
 from shimmy_sym import si as _si
 
 # The public analyses, through the one conversion layer (shimmy_sym.si): each also takes a dimensional
@@ -37,7 +38,7 @@ __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_tim
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
            "Parameters", "load_parameters", "limit_cycles", "simulate", "criticality", "Criticality",
            "continue_cycles", "CycleBranch", "cycle_folds",
-           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability", "read_tir", "TirFile", "TyreLinear"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")

@@ -721,9 +721,18 @@ def analysis(function, roles=(), result=None, speed_unit_kw=False):
     @functools.wraps(function)
     def wrapper(model, *args, **kwargs):
         parameters, args, kwargs = _find_parameters(args, kwargs)
+        post = _POST.get(kind, lambda r: r)
+        tyre_axes = [k for k in ("load", "pressure") if k in kwargs]
+        if kwargs.get("si") is not None or (tyre_axes and kind in ("sweep", "critical_speed")):
+            # a tyre's load/pressure as axes: the tyre-aware SI path of shimmy_sym.sweeps (issue 25; a, sigma,
+            # t, C_Falpha follow the tyre file of the set's [tir] table at every point; speeds in m/s)
+            if parameters is not None:
+                if kwargs.get("si") is not None:
+                    raise ValueError("give the Parameters set once (params= or si=)")
+                kwargs["si"] = parameters
+            return post(function(model, *args, **kwargs))
         speed_unit = kwargs.pop("speed_unit", None)
         model_obj = model
-        post = _POST.get(kind, lambda r: r)
         if parameters is None and not _has_units(kwargs) and speed_unit is None:
             return post(function(model, *args, **kwargs))
         if isinstance(model, str):

@@ -248,6 +248,10 @@ class Parameters:
         if "t" in si and "C_Malpha" in si:
             raise ValueError("give either t or C_Malpha, not both")
         self.values = si
+        #: quantity -> where its value came from (:meth:`listing`); a [tir] table adds the tyre's
+        self.sources = {k: "given" for k in si}
+        #: the tyre file and operating point of a [tir] table (a :class:`shimmy_sym.tyres.setting.TyreSetting`)
+        self.tyre = None
         #: the unit each quantity was written in (strings, pairs, tables; SI floats: none)
         self.given_units = {k: u for k, u in ((k, _given_unit(v)) for k, v in quantities.items()) if u}
 
@@ -288,7 +292,19 @@ class Parameters:
         merged.update(quantities)
         out = Parameters(self.inertia_includes_caster, self.name, **merged)
         out.given_units = {**{k: u for k, u in self.given_units.items() if k not in quantities}, **out.given_units}
+        out.sources.update({k: v for k, v in self.sources.items() if k not in quantities})
+        out.tyre = self.tyre
         return out
+
+    def listing(self) -> str:
+        """One line per quantity: name, SI value, unit and where the value came from.
+
+        Returns
+        -------
+        str
+        """
+        return "\n".join(f"{k:<9} = {v:<14.8g} {QUANTITIES[k].unit:<9} ({self.sources.get(k, 'given')})"
+                         for k, v in self.values.items())
 
     # ------------------------------------------------------------------ references
     def _need(self, *keys):
@@ -552,6 +568,8 @@ FILE_KEYS = {
     "tyre": ("string", "tyre variant of that model, e.g. single_point (the CLI uses it unless --tyre is given)"),
     "inertia_includes_caster": ("boolean", "trailing wheel: I = I_z + m e^2 (text after Fig. 6.4) instead of I"),
     "parameters": ("table", "the quantities below, each a string with its unit or {value = .., unit = ..}"),
+    "tir": ("table", "a Magic Formula tyre file and its operating point (docs/tyre_files.md): the tyre's "
+                     "C_Falpha, t, sigma (and a) at that load, pressure and camber"),
 }
 
 _TABLE_BEGIN = "<!-- BEGIN parameter-file keys: generated from shimmy_sym.units (make docs); do not edit -->"
@@ -624,6 +642,13 @@ def load_parameters(path) -> tuple[dict, Parameters]:
     Every key is used or rejected; the TOML types are strict (``"false"`` in quotes is a string, not a
     boolean).  Errors name the file, the key and what is expected.
 
+    An optional table ``[tir]`` takes ``a``, ``sigma``, ``t`` and ``C_Falpha`` from a Magic Formula tyre
+    file: ``file`` (relative to the TOML file), ``load = "4.2 kN"``, optional ``pressure = "2.4 bar"``,
+    ``camber = "0 deg"`` and ``override = ["sigma"]`` (keep a ``[parameters]`` value the tyre also gives;
+    without it a quantity given twice is an error naming the key).  ``params.sources`` and
+    ``params.listing()`` say where each value came from; ``params.tyre`` keeps the tyre for sweeps over
+    ``load`` and ``pressure`` (docs/tyre_files.md).
+
     Parameters
     ----------
     path : str or Path
@@ -689,9 +714,35 @@ def load_parameters(path) -> tuple[dict, Parameters]:
             q = QUANTITIES[key]
             raise ValueError(f"{path}: key {key!r}: {value!r} has no unit; write it with its unit, e.g. "
                              f"{key} = \"{value} {q.unit}\" (accepted: {', '.join(UNITS[q.dimension])})")
+    setting, from_tyre = _tir_table(path, data)
     try:
-        params = Parameters(includes_caster, data.get("name", path.stem), **data["parameters"])
+        params = Parameters(includes_caster, data.get("name", path.stem), **data["parameters"], **from_tyre)
     except ValueError as exc:
         raise ValueError(f"{path}: {exc}") from None
+    _tir_sources(path, params, setting, from_tyre)
     return header, params
 
+
+# ---------------------------------------------------------------------- [tir]: a tyre file (issue 25)
+def _tir_table(path: Path, data: dict):
+    """The ``[tir]`` table: (TyreSetting or None, the quantities it gives in SI)."""
+    if "tir" not in data:
+        return None, {}
+    from shimmy_sym.tyres.setting import tyre_setting
+    setting = tyre_setting(data["tir"], path.parent, data["parameters"], str(path))
+    return setting, {k: float(v) for k, v in setting.quantities().items()}
+
+
+def _tir_sources(path: Path, params: Parameters, setting, from_tyre: dict) -> None:
+    """Where each value came from: the file's [parameters], the tyre, or [parameters] overriding the tyre."""
+    for k in params.values:
+        params.sources[k] = f"{path.name} [parameters]"
+    if setting is None:
+        return
+    where = setting.describe()
+    for k in from_tyre:
+        params.sources[k] = where
+    for k in setting.override:
+        name = "C_Malpha" if k == "t" and "C_Malpha" in params.values else k
+        params.sources[name] = f"{path.name} [parameters], overriding the {where}"
+    params.tyre = setting
