@@ -106,11 +106,12 @@ def bench_critical(m):
     print(f"2. critical speed at {N_CRIT:.0e} parameter points, V in [{lo}, {hi}], {nV} grid speeds (best of {REPEAT})")
     t_base, ref = best(lambda: bisection_baseline(m, P, lo, hi, nV))
     t_cs, cs = best(lambda: ss.critical_speed(m, V=(lo, hi, nV), **P))
-    both = np.isfinite(ref) & np.isfinite(cs.speed)
+    onset = cs.status == "onset"           # stable at lo and unstable further on (else speed is lo or inf)
+    both = np.isfinite(ref) & onset
     rel = np.max(np.abs(cs.speed[both] - ref[both]) / ref[both]) if both.any() else np.nan
     print(f"   bisection on is_stable (hand-written, vectorised): {t_base:7.2f} s")
     print(f"   ss.critical_speed (scan + Illinois on a_n/H_n-1) : {t_cs:7.2f} s   ratio {t_cs / t_base:5.2f}")
-    print(f"   points with a critical speed: {both.sum()} (same set: {np.array_equal(np.isfinite(ref), np.isfinite(cs.speed))}), "
+    print(f"   points with a critical speed: {both.sum()} (same set: {np.array_equal(np.isfinite(ref), onset)}), "
           f"largest relative difference {rel:.1e}")
     t_s, _ = best(lambda: ss.sensitivity(m, V=(lo, hi, nV), **P), repeat=1)
     print(f"   ss.sensitivity (critical speed + exact gradients): {t_s:7.2f} s")
