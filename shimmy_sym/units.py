@@ -25,7 +25,7 @@ from pathlib import Path
 
 import numpy as np
 
-__all__ = ["QUANTITIES", "UNITS", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
+__all__ = ["QUANTITIES", "UNITS", "UNIT_ALIASES", "normalise_unit", "FILE_KEYS", "key_table", "write_key_table", "Quantity", "Parameters", "parse_quantity", "load_parameters"]
 
 
 @dataclass(frozen=True)
@@ -55,7 +55,7 @@ class Quantity:
 #: accepted units per dimension: unit string -> factor to SI ("a": multiples of the half contact length)
 UNITS = {
     "length": {"m": 1.0, "mm": 1e-3, "cm": 1e-2, "a": None},
-    "speed": {"m/s": 1.0, "km/h": 1 / 3.6},
+    "speed": {"m/s": 1.0, "km/h": 1 / 3.6, "mph": 0.44704, "kn": 1852 / 3600},
     "force/angle": {"N/rad": 1.0, "kN/rad": 1e3, "N/deg": 180 / math.pi, "kN/deg": 180e3 / math.pi},
     "moment/angle": {"N m/rad": 1.0, "kN m/rad": 1e3, "N m/deg": 180 / math.pi},
     "inertia": {"kg m^2": 1.0},
@@ -96,13 +96,36 @@ QUANTITIES = {q.name: q for q in _Q}
 
 _NUMBER = r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?"
 
+#: common spellings of units, each read as the written-out unit (``Nm`` -> ``N m``; ``kph`` -> ``km/h``)
+UNIT_ALIASES = {"Nm": "N m", "kNm": "kN m", "Nms": "N m s", "kNms": "kN m s", "Ns": "N s", "kgm^2": "kg m^2",
+                "Nm^2": "N m^2", "kph": "km/h", "kmh": "km/h", "kmph": "km/h", "knots": "kn", "knot": "kn",
+                "kt": "kn", "kts": "kn", "mi/h": "mph", "m/sec": "m/s", "sec^2": "s^2", "radian": "rad",
+                "radians": "rad", "degree": "deg", "degrees": "deg", "°": "deg"}
+
 
 def _normalise_unit(unit: str) -> str:
     u = unit.strip().replace("·", " ").replace("*", " ").replace("²", "^2").replace("  ", " ")
     u = re.sub(r"\s+", " ", u)
     u = re.sub(r"\^\s*", "^", u)
     u = re.sub(r"(?<=[a-zA-Z])2\b", "^2", u)   # kg m2 -> kg m^2
-    return u
+    if u in UNIT_ALIASES:
+        return UNIT_ALIASES[u]
+    parts = [" ".join(UNIT_ALIASES.get(t, t) for t in side.split(" ")) for side in u.split("/")]
+    return "/".join(parts)
+
+
+_ALIAS_HINT = "Nm, Nms/rad, kgm^2, kph, knots"
+
+
+def normalise_unit(unit: str) -> str:
+    """A unit as the tables spell it: spaces between factors, ``^2`` for squares, common spellings read
+    (:data:`UNIT_ALIASES`: ``"Nms/rad"`` -> ``"N m s/rad"``).
+
+    Parameters
+    ----------
+    unit : str
+    """
+    return _normalise_unit(unit)
 
 
 def parse_quantity(name: str, value, a: float | None = None) -> float:
@@ -156,7 +179,7 @@ def parse_quantity(name: str, value, a: float | None = None) -> float:
         raise ValueError(f"key {name!r}: missing unit; expected {q.unit} (accepted: {expected})")
     if unit not in allowed:
         raise ValueError(f"key {name!r}: unit {unit!r} is not a unit of {q.description}; expected {q.unit} "
-                         f"(accepted: {expected})")
+                         f"(accepted: {expected}; also spelled {_ALIAS_HINT})")
     factor = allowed[unit]
     if factor is None:  # multiples of the half contact length
         if a is None:
@@ -166,6 +189,18 @@ def parse_quantity(name: str, value, a: float | None = None) -> float:
     if q.positive and si <= 0:
         raise ValueError(f"key {name!r}: {q.description} must be > 0, got {value!r}")
     return si
+
+
+def _given_unit(value) -> str:
+    """The unit a quantity was written with ("" for a plain number)."""
+    if isinstance(value, dict):
+        return _normalise_unit(str(value.get("unit", "")))
+    if isinstance(value, (tuple, list)) and len(value) == 2:
+        return _normalise_unit(str(value[1]))
+    if isinstance(value, str):
+        m = re.fullmatch(rf"\s*({_NUMBER})\s*(.*?)\s*", value)
+        return _normalise_unit(m.group(2)) if m else ""
+    return ""
 
 
 def _plain(values: dict) -> dict:
@@ -217,6 +252,15 @@ class Parameters:
         self.sources = {k: "given" for k in si}
         #: the tyre file and operating point of a [tir] table (a :class:`shimmy_sym.tyres.setting.TyreSetting`)
         self.tyre = None
+        #: the unit each quantity was written in (strings, pairs, tables; SI floats: none)
+        self.given_units = {k: u for k, u in ((k, _given_unit(v)) for k, v in quantities.items()) if u}
+
+    @property
+    def speed_unit(self) -> str:
+        """The unit the set's speed ``V`` was written in (``"km/h"``, ``"mph"``, ``"kn"``; else ``"m/s"``):
+        the unit speeds are reported in by the analyses (:mod:`shimmy_sym.si`)."""
+        u = self.given_units.get("V", "m/s")
+        return u if u in UNITS["speed"] else "m/s"
 
     @staticmethod
     def _si(key, value, a=None):
@@ -247,6 +291,7 @@ class Parameters:
         merged = dict(self.values)
         merged.update(quantities)
         out = Parameters(self.inertia_includes_caster, self.name, **merged)
+        out.given_units = {**{k: u for k, u in self.given_units.items() if k not in quantities}, **out.given_units}
         out.sources.update({k: v for k, v in self.sources.items() if k not in quantities})
         out.tyre = self.tyre
         return out
@@ -515,6 +560,58 @@ class Parameters:
         return cls(**out)
 
 
+#: the top-level keys of a parameter file: key -> (TOML type, meaning) (:func:`load_parameters`)
+FILE_KEYS = {
+    "name": ("string", "label of the configuration (default: the file name)"),
+    "description": ("string", "free text"),
+    "model": ("string", "the model the file is for: trailing_wheel or yaw_lateral (checked against MODEL)"),
+    "tyre": ("string", "tyre variant of that model, e.g. single_point (the CLI uses it unless --tyre is given)"),
+    "inertia_includes_caster": ("boolean", "trailing wheel: I = I_z + m e^2 (text after Fig. 6.4) instead of I"),
+    "parameters": ("table", "the quantities below, each a string with its unit or {value = .., unit = ..}"),
+    "tir": ("table", "a Magic Formula tyre file and its operating point (docs/tyre_files.md): the tyre's "
+                     "C_Falpha, t, sigma (and a) at that load, pressure and camber"),
+}
+
+_TABLE_BEGIN = "<!-- BEGIN parameter-file keys: generated from shimmy_sym.units (make docs); do not edit -->"
+_TABLE_END = "<!-- END parameter-file keys -->"
+
+
+def key_table() -> str:
+    """The keys of a parameter file as Markdown: the top-level keys and every quantity of ``[parameters]``
+    with its SI unit, the units accepted and its meaning - generated from :data:`FILE_KEYS`,
+    :data:`QUANTITIES` and :data:`UNITS` (the tables the code checks against)."""
+    lines = ["| top-level key | TOML type | meaning |", "|---|---|---|"]
+    lines += [f"| `{k}` | {t} | {m} |" for k, (t, m) in FILE_KEYS.items()]
+    lines += ["", "| `[parameters]` key | SI unit | units accepted | meaning |", "|---|---|---|---|"]
+    for q in QUANTITIES.values():
+        accepted = ", ".join(f"`{u}`" if u != "a" else "`a` (multiples of the half contact length)"
+                             for u in UNITS[q.dimension])
+        lines.append(f"| `{q.name}` | {q.unit} | {accepted} | {q.description}{'; > 0' if q.positive else ''} |")
+    aliases = ", ".join(f"`{k}` = `{v}`" for k, v in UNIT_ALIASES.items())
+    lines += ["", f"Common spellings are read as the units above: {aliases}."]
+    return "\n".join(lines)
+
+
+def write_key_table(path) -> bool:
+    """Replace the generated key table between its markers in a Markdown file; True if it changed.
+
+    Parameters
+    ----------
+    path : str or Path
+        The page (docs/user_guide.md) holding the markers.
+    """
+    path = Path(path)
+    text = path.read_text()
+    if _TABLE_BEGIN not in text or _TABLE_END not in text:
+        raise ValueError(f"{path}: no generated key table (markers {_TABLE_BEGIN!r} ... {_TABLE_END!r})")
+    head, rest = text.split(_TABLE_BEGIN, 1)
+    _, tail = rest.split(_TABLE_END, 1)
+    new = f"{head}{_TABLE_BEGIN}\n{key_table()}\n{_TABLE_END}{tail}"
+    if new != text:
+        path.write_text(new)
+    return new != text
+
+
 #: the models a dimensional set converts to (:meth:`Parameters.nondimensional`)
 _DIMENSIONAL_MODELS = ("trailing_wheel", "yaw_lateral")
 
@@ -589,7 +686,7 @@ def load_parameters(path) -> tuple[dict, Parameters]:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:
         raise ValueError(f"{path}: not valid TOML: {exc}") from None
-    known = {"name", "model", "tyre", "inertia_includes_caster", "parameters", "description", "tir"}
+    known = set(FILE_KEYS)
     unknown = sorted(set(data) - known)
     if unknown:
         raise ValueError(f"{path}: unknown top-level key(s) {unknown}; allowed: {sorted(known)}")
