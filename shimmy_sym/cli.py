@@ -475,7 +475,42 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--json", action="store_true", help="print the branch as JSON")
     cyc.add_argument("--quiet", action="store_true", help="no messages")
     add_sweep_parser(sub)               # shimmy sweep: design-space sweeps (shimmy_sym.sweep_cli)
+    _add_app_parser(sub)                # shimmy app: the interactive explorer (shimmy_sym.app)
     return parser
+
+
+# ---------------------------------------------------------------------- shimmy app (the explorer, shimmy_sym.app)
+def _add_app_parser(sub) -> None:
+    """``shimmy app [MODEL ...] [--params FILE] [--port N] [--host H]``: serve the explorer."""
+    app = sub.add_parser("app", help="serve the interactive explorer in the browser (127.0.0.1; prints the URL)")
+    app.add_argument("models", nargs="*", metavar="MODEL",
+                     help="user models path/to/file.py:factory offered beside the book's (executed as Python "
+                          "code: give only files you trust; the browser can never name a file)")
+    app.add_argument("--params", metavar="FILE", default=None,
+                     help="TOML parameter file (examples/*.toml): its SI quantities become the controls")
+    app.add_argument("--port", type=int, default=5006, help="TCP port (default 5006; 0: a free port)")
+    app.add_argument("--host", default="127.0.0.1",
+                     help="address to bind (default 127.0.0.1, this machine only; any other warns)")
+    app.set_defaults(command_function=_app)
+
+
+def _app(args) -> int:
+    from shimmy_sym import app
+    header, params = {}, None
+    if args.params:
+        from shimmy_sym.units import load_parameters
+        header, params = load_parameters(args.params)
+    user = {}
+    for spec in args.models:
+        if not _is_user_model(spec):
+            raise ValueError(f"MODEL {spec!r}: the book's models are offered already; give user models as "
+                             "path/to/file.py:factory")
+        m = _model_of(spec, None)
+        user[f"{m.title} ({spec})"] = m
+    with contextlib.suppress(KeyboardInterrupt):
+        app.serve(user, params, header, host=args.host, port=args.port,
+                  show_url=lambda url: print(f"shimmy_sym explorer: {url}", flush=True))
+    return 0
 
 
 # ----------------------------------------------------------------------------- LaTeX export
@@ -1082,7 +1117,7 @@ def _cycles(args, output) -> int:
 
 
 def _run(args) -> int:
-    if args.command == "sweep":            # checks its own output path before computing
+    if args.command in ("sweep", "app"):   # sweep checks its own output path before computing; app writes none
         return args.command_function(args)
     output = _check_output(args)           # before anything is computed
     if args.command == "cycles":

@@ -1,0 +1,410 @@
+"""The explorer's page (Panel): controls, the live stability chart, readouts, downloads, one function per pane.
+
+One :class:`Explorer` per browser session (``shimmy app`` builds a new one for every page load; two tabs never
+share state).  An input change schedules an update: after :data:`THROTTLE` seconds without a newer input the
+latest configuration is read, checked and computed in a bounded worker pool (:data:`WORKERS` threads shared by
+all sessions, one computation in flight per session); an update that a newer input made obsolete before it
+started never starts, and a finished computation is shown only if nothing newer has been shown.  Bad input
+shows one line in the page (the ``ValueError`` of the check) and leaves the last chart in place.
+
+The browser can only set numbers and choose from lists the server made: no input names a file, and nothing
+typed is evaluated (numbers are parsed by :func:`~shimmy_sym.app.session.parse_number`, at most 64
+characters).
+"""
+from __future__ import annotations
+
+import asyncio
+import html
+import io
+import math
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import panel as pn
+
+from shimmy_sym.app import session as S
+
+__all__ = ["Explorer", "book_models", "chart_pane", "readouts_pane", "status_pane", "error_pane", "downloads_pane",
+           "modes_pane", "sketch_pane", "THROTTLE", "WORKERS", "MAX_SECONDS"]
+
+#: seconds an input must stay unchanged before its update starts (a dragged slider sends many values)
+THROTTLE = 0.03
+#: worker threads shared by every session of a server (the machine's cores)
+WORKERS = 2
+#: an update that takes longer is abandoned with a message (its result is never shown)
+MAX_SECONDS = 20.0
+
+_POOL = ThreadPoolExecutor(max_workers=WORKERS, thread_name_prefix="shimmy-app")
+
+
+def book_models() -> dict:
+    """The book's polynomial models by label: ``{"trailing_wheel (straight tangent)": model, ...}``.
+
+    Returns
+    -------
+    dict of str -> LinearModel
+    """
+    from shimmy_sym.numeric import model
+    out = {}
+    for name, tyre, label in (("trailing_wheel", "straight_tangent", "trailing_wheel, straight tangent (6.2)"),
+                              ("trailing_wheel", "single_point", "trailing_wheel, single point (6.2)"),
+                              ("yaw_lateral", None, "yaw_lateral, fifth order (6.3)"),
+                              ("rigid_wheel", None, "rigid_wheel (6.3, SI values)")):
+        out[label] = model(name, tyre)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------- panes
+def chart_pane(png: bytes | None):
+    """The stability chart as an image (PNG bytes of :func:`~shimmy_sym.app.session.render_chart`)."""
+    return pn.pane.PNG(png, width=760, css_classes=["shimmy-chart"], name="chart")
+
+
+def _fmt(v, unit=""):
+    if v is None or (isinstance(v, float) and math.isnan(v)):
+        return "&ndash;"
+    return f"{v:.5g}{(' ' + unit) if unit else ''}"
+
+
+def readouts_pane(config, result) -> str:
+    """HTML of the readouts: critical speeds and unstable speed ranges per level, the damping margin at the
+    operating speed.  Every number carries its full value in a ``data-value`` attribute (read by the tests)."""
+    if result is None:
+        return "<p>computing&hellip;</p>"
+    unit = "m/s" if config.dimensional else config.model.parameter_specs["V"].unit if "V" in \
+        config.model.parameter_specs else ""
+    lvl = config.levels[0] if config.levels else None
+    rows = []
+    for cs, mg in zip(result.critical, result.margin):
+        level = "" if cs["level"] is None else f"{lvl} = {cs['level']:g}"
+        ranges = ", ".join(f"{a:.4g}&ndash;{b:.4g}" for a, b in cs["ranges"]) or "none"
+        zeta = mg["zeta"]
+        verdict = "unstable" if mg["unstable"] else "stable"
+        rows.append(
+            f"<tr><td>{html.escape(level)}</td>"
+            f"<td class='shimmy-crit' data-value='{cs['speed']!r}'>{_fmt(cs['speed'], unit)}</td>"
+            f"<td>{ranges}</td>"
+            f"<td class='shimmy-zeta' data-value='{zeta!r}'>{_fmt(zeta)}</td>"
+            f"<td>{verdict} ({mg['unstable']} roots Re &gt; 0)</td>"
+            f"<td class='shimmy-nearest' data-value='{mg['nearest']!r}'>{_fmt(mg['nearest'], unit)}</td></tr>")
+    lo, hi = config.V_range
+    V = config.values.get("V")
+    return (f"<table class='shimmy-readouts'><tr><th>level</th><th>critical speed</th>"
+            f"<th>unstable speeds in {lo:.4g}&ndash;{hi:.4g}</th><th>&zeta;<sub>min</sub> at V = {_fmt(V, unit)}</th>"
+            f"<th>at the operating point</th><th>to the nearest critical speed</th></tr>{''.join(rows)}</table>"
+            "<p style='font-size:smaller'>critical speed: the lowest speed where a configuration stable at the "
+            "lowest searched speed loses stability (<code>ss.critical_speed</code>); &zeta;<sub>min</sub>: "
+            "smallest damping ratio &minus;Re&lambda;/|&lambda;| of the oscillatory roots "
+            "(<code>model.eigenvalues</code>), negative when a mode grows.</p>")
+
+
+def status_pane(gen: int, result, render_seconds: float, total_seconds: float) -> str:
+    """HTML of the status line: the update counter and the time spent (``data-gen`` read by the tests)."""
+    if result is None:
+        return f"<span class='shimmy-status' data-gen='{gen}'>no chart yet</span>"
+    return (f"<span class='shimmy-status' data-gen='{gen}' data-compute='{result.seconds!r}' "
+            f"data-render='{render_seconds!r}'>update {gen}: computed in {1e3 * result.seconds:.0f} ms, drawn in "
+            f"{1e3 * render_seconds:.0f} ms (server, {1e3 * total_seconds:.0f} ms in all)</span>")
+
+
+def error_pane(message: str) -> str:
+    """HTML of the one-line error (empty when the input is good)."""
+    if not message:
+        return "<span class='shimmy-error' data-error=''></span>"
+    one = " ".join(str(message).split())[:300]
+    return (f"<span class='shimmy-error' data-error='{html.escape(one, quote=True)}' style='color:#b00020'>"
+            f"&#9888; {html.escape(one)}</span>")
+
+
+def downloads_pane(explorer) -> pn.Row:
+    """Download buttons: the configuration as TOML, the chart as PNG and SVG, the boundaries as CSV (of the chart
+    shown)."""
+    return pn.Row(
+        pn.widgets.FileDownload(callback=explorer.download_toml, filename="shimmy_configuration.toml",
+                                label="configuration (TOML)", button_type="primary", name="toml",
+                                css_classes=["shimmy-dl-toml"]),
+        pn.widgets.FileDownload(callback=lambda: explorer.download_chart("png"), filename="shimmy_chart.png",
+                                label="chart (PNG)", css_classes=["shimmy-dl-png"]),
+        pn.widgets.FileDownload(callback=lambda: explorer.download_chart("svg"), filename="shimmy_chart.svg",
+                                label="chart (SVG)", css_classes=["shimmy-dl-svg"]),
+        pn.widgets.FileDownload(callback=explorer.download_csv, filename="shimmy_boundaries.csv",
+                                label="boundaries (CSV)", css_classes=["shimmy-dl-csv"]))
+
+
+def modes_pane(config):
+    """Modes against speed with the critical speeds marked: not in this build (``ss.modes``, issue 26)."""
+    return pn.pane.HTML("<p><i>Modes against speed: needs <code>ss.modes</code> (modal sweep, issue 26), not in "
+                        "this build.</i></p>", name="modes")
+
+
+def sketch_pane(config):
+    """The sketch of the configuration: not in this build (``ss.sketch``, issue 26)."""
+    return pn.pane.HTML("<p><i>Sketch of the configuration: needs <code>ss.sketch</code> (issue 26), not in this "
+                        "build.</i></p>", name="sketch")
+
+
+# ---------------------------------------------------------------------------------------------- the page
+class Explorer:
+    """One session's explorer: the widgets, the state, the update loop.
+
+    Parameters
+    ----------
+    models : dict of str -> LinearModel
+        The models the picker offers (label -> model); the book's by default (:func:`book_models`).
+    params : Parameters, optional
+        A dimensional set (``--params``): offered first, as ``"<name> (SI, --params)"``, with its SI quantities as
+        controls.
+    header : dict, optional
+        The parameter file's header (its ``model`` and ``tyre`` choose the model of the SI entry).
+    initial : str, optional
+        Label of the model shown first.
+    **values
+        Values of the first view (parameters of the first model, SI quantities with ``params``).
+    """
+
+    def __init__(self, models=None, params=None, header=None, initial=None, **values):
+        self._configs = {}
+        self._models = dict(models) if models is not None else book_models()
+        if params is not None:
+            from shimmy_sym.numeric import model
+            header = dict(header or {})
+            name = header.get("model") or "trailing_wheel"
+            label = f"{header.get('name') or 'parameter file'} (SI, --params)"
+            m = model(name, header.get("tyre")) if name != "trailing_wheel" or header.get("tyre") else model(name)
+            self._configs[label] = S.default_configuration(m, params, header, **values)
+            self._models = {label: m, **self._models}
+            values = {}
+        if not self._models:
+            raise ValueError("the explorer needs at least one model")
+        first = initial or next(iter(self._models))
+        if first not in self._models:
+            raise ValueError(f"unknown model {first!r}; choose one of {list(self._models)}")
+        if first not in self._configs:
+            self._configs[first] = S.default_configuration(self._models[first], **values)
+        self._gen = 0
+        self._shown = 0
+        self._lock = asyncio.Lock()
+        self._result = None
+        self._shown_config = None
+        self._png = None
+        self._syncing = False
+        self.model_select = pn.widgets.Select(name="model", options=list(self._models), value=first, width=300)
+        self.model_select.param.watch(self._on_model, "value")
+        self.controls = pn.Column(width=320)
+        self.axes = pn.Column(width=320)
+        self.chart = chart_pane(None)
+        self.readouts = pn.pane.HTML(readouts_pane(None, None), width=760)
+        self.status = pn.pane.HTML(status_pane(0, None, 0.0, 0.0), width=760)
+        self.error = pn.pane.HTML(error_pane(""), width=760, min_height=24)
+        self.downloads = downloads_pane(self)
+        self.modes = modes_pane(None)
+        self.sketch = sketch_pane(None)
+        self._build_controls()
+        self.view = pn.Row(
+            pn.Column("## shimmy_sym explorer", self.model_select, "### parameters", self.controls, "### chart",
+                      self.axes, width=340),
+            pn.Column(self.error, self.chart, self.status, self.readouts, self.downloads,
+                      pn.Tabs(("modes against speed", self.modes), ("sketch", self.sketch), width=760)))
+
+    # ------------------------------------------------------------------ widgets
+    @property
+    def config(self) -> S.Configuration:
+        """The configuration of the model shown (as last read from the widgets)."""
+        return self._configs[self.model_select.value]
+
+    def _build_controls(self):
+        cfg = self.config
+        self._inputs = {}
+        rows = []
+        for c in S.controls(cfg):
+            value = cfg.values.get(c.name)
+            lo, hi = c.lo, c.hi
+            if value is not None:
+                lo, hi = min(lo, value), max(hi, value)
+            step = (hi - lo) / 400 if hi > lo else 0.01
+            slider = pn.widgets.FloatSlider(name=c.label, start=lo, end=hi, step=step,
+                                            value=lo if value is None else value, width=200,
+                                            css_classes=[f"shimmy-slider-{c.name}"], show_value=False)
+            text = pn.widgets.TextInput(value="" if value is None else f"{value:.6g}", width=90,
+                                        css_classes=[f"shimmy-input-{c.name}"], max_length=64,
+                                        placeholder="required" if value is None else "")
+            slider.param.watch(lambda ev, n=c.name: self._on_slider(n, ev.new), "value")
+            text.param.watch(lambda ev, n=c.name: self._on_text(n, ev.new), "value")
+            self._inputs[c.name] = (slider, text)
+            rows.append(pn.Row(slider, text, margin=(0, 0)))
+            rows.append(pn.pane.HTML(f"<span style='font-size:smaller;color:#555'>{html.escape(c.description)} "
+                                     f"({html.escape(c.domain)})</span>", margin=(-10, 5, 2, 5), width=300))
+        self.controls.objects = rows
+        names = list(cfg.values)
+        self.x_select = pn.widgets.Select(name="x axis", options=names, value=cfg.x[0], width=100)
+        self.y_select = pn.widgets.Select(name="y axis", options=names, value=cfg.y[0], width=100)
+        self.x_range = pn.widgets.TextInput(name="x from, to", value=f"{cfg.x[1]:.6g}, {cfg.x[2]:.6g}", width=180,
+                                            css_classes=["shimmy-xrange"], max_length=64)
+        self.y_range = pn.widgets.TextInput(name="y from, to", value=f"{cfg.y[1]:.6g}, {cfg.y[2]:.6g}", width=180,
+                                            css_classes=["shimmy-yrange"], max_length=64)
+        self.level_select = pn.widgets.Select(name="levels of", options=["(none)"] + names,
+                                              value=cfg.levels[0] if cfg.levels else "(none)", width=100)
+        self.level_text = pn.widgets.TextInput(name="level values", max_length=400, width=180,
+                                               value=", ".join(f"{v:g}" for v in cfg.levels[1]) if cfg.levels else "",
+                                               css_classes=["shimmy-levels"])
+        self.V_text = pn.widgets.TextInput(name=f"critical speeds searched in V from, to"
+                                           f"{' [m/s]' if cfg.dimensional else ''}", max_length=64, width=280,
+                                           value=f"{cfg.V_range[0]:.6g}, {cfg.V_range[1]:.6g}",
+                                           css_classes=["shimmy-vrange"])
+        for w in (self.x_select, self.y_select, self.x_range, self.y_range, self.level_select, self.level_text,
+                  self.V_text):
+            w.param.watch(self._on_chart_input, "value")
+        self.axes.objects = [pn.Row(self.x_select, self.x_range), pn.Row(self.y_select, self.y_range),
+                             pn.Row(self.level_select, self.level_text), self.V_text]
+
+    def _on_model(self, event):
+        label = event.new
+        if label not in self._configs:
+            try:
+                self._configs[label] = S.default_configuration(self._models[label])
+            except ValueError as exc:
+                self._show_error(exc)
+                return
+        self._syncing = True
+        try:
+            self._build_controls()
+        finally:
+            self._syncing = False
+        self.request()
+
+    def _on_slider(self, name, value):
+        if self._syncing:
+            return
+        self._syncing = True
+        try:
+            self._inputs[name][1].value = f"{value:.6g}"
+        finally:
+            self._syncing = False
+        self.config.values[name] = float(value)
+        self.request()
+
+    def _on_text(self, name, text):
+        if self._syncing:
+            return
+        try:
+            value = S.parse_number(name, text)
+        except ValueError as exc:
+            self._gen += 1                       # the bad value obsoletes a pending update
+            self._show_error(exc)
+            return
+        slider = self._inputs[name][0]
+        self._syncing = True
+        try:
+            slider.start, slider.end = min(slider.start, value), max(slider.end, value)
+            slider.value = value
+        finally:
+            self._syncing = False
+        self.config.values[name] = value
+        self.request()
+
+    def _on_chart_input(self, event):
+        if not self._syncing:
+            self.request()
+
+    def _read_axes(self, cfg):
+        """The chart inputs into a new configuration (ValueError naming the field)."""
+        def pair(label, text):
+            parts = [p for p in str(text).replace(";", ",").split(",") if p.strip()]
+            if len(parts) != 2:
+                raise ValueError(f"{label}: give two numbers 'from, to', got {str(text)[:64]!r}")
+            return S.parse_number(label, parts[0]), S.parse_number(label, parts[1])
+        x = (self.x_select.value, *pair("x axis range", self.x_range.value))
+        y = (self.y_select.value, *pair("y axis range", self.y_range.value))
+        V_range = pair("critical-speed range", self.V_text.value)
+        levels = None
+        if self.level_select.value != "(none)":
+            levels = (self.level_select.value, S.parse_levels(self.level_select.value, self.level_text.value))
+        from dataclasses import replace
+        return replace(cfg, x=x, y=y, V_range=V_range, levels=levels, values=dict(cfg.values))
+
+    # ------------------------------------------------------------------ updates
+    def _show_error(self, exc):
+        self.error.object = error_pane(str(exc))
+
+    def request(self):
+        """Schedule an update of the chart and readouts from the current inputs (the newest input wins)."""
+        self._gen += 1
+        gen = self._gen
+        coro = self._update(gen)
+        try:
+            asyncio.get_running_loop()
+        except RuntimeError:                 # no loop yet (constructing in a script): the server's first update
+            pn.state.onload(lambda: asyncio.ensure_future(self._update(gen)))
+            coro.close()
+            return
+        asyncio.ensure_future(coro)
+
+    def _work(self, cfg):
+        result = S.compute(cfg)
+        t = time.perf_counter()
+        png = S.render_chart(cfg, result)
+        return result, png, time.perf_counter() - t
+
+    async def _update(self, gen):
+        t0 = time.perf_counter()
+        await asyncio.sleep(THROTTLE)
+        if gen != self._gen:
+            return                                   # a newer input came: this update never starts
+        async with self._lock:                        # one computation in flight per session
+            if gen != self._gen:
+                return
+            try:
+                cfg = self._read_axes(self.config)
+                S.check_configuration(cfg)
+            except ValueError as exc:
+                self._show_error(exc)
+                return
+            loop = asyncio.get_running_loop()
+            try:
+                result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg),
+                                                             MAX_SECONDS)
+            except asyncio.TimeoutError:
+                self._show_error(f"the update took longer than {MAX_SECONDS:g} s and was abandoned; choose a "
+                                 "smaller range or fewer levels")
+                return
+            except (ValueError, ArithmeticError, RuntimeError) as exc:
+                self._show_error(exc)
+                return
+        if gen < self._shown:
+            return                                   # something newer is on the page already
+        self._shown = gen
+        self._result, self._shown_config, self._png = result, cfg, png
+        self.chart.object = png
+        self.readouts.object = readouts_pane(cfg, result)
+        self.status.object = status_pane(gen, result, render, time.perf_counter() - t0)
+        if gen == self._gen:
+            self.error.object = error_pane("")
+
+    # ------------------------------------------------------------------ downloads (of the chart shown)
+    def _need_shown(self):
+        if self._shown_config is None:
+            raise ValueError("no chart yet")
+        return self._shown_config
+
+    def download_toml(self):
+        """The configuration of the chart shown as a TOML parameter file (file-like, for FileDownload)."""
+        try:
+            text = S.configuration_toml(self._need_shown())
+        except ValueError as exc:
+            self._show_error(exc)
+            text = f"# not available: {' '.join(str(exc).split())}\n"
+        return io.StringIO(text)
+
+    def download_chart(self, fmt):
+        """The chart shown as PNG or SVG (file-like)."""
+        cfg = self._need_shown()
+        return io.BytesIO(S.render_chart(cfg, self._result, fmt=fmt, dpi=150))
+
+    def download_csv(self):
+        """The boundaries of the chart shown as CSV (file-like)."""
+        return io.StringIO(S.boundaries_csv(self._need_shown(), self._result))
+
+    def servable(self):
+        """The page (Panel layout) with its first update scheduled."""
+        self.request()
+        return self.view
