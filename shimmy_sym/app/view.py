@@ -16,6 +16,7 @@ from __future__ import annotations
 import asyncio
 import html
 import io
+import json
 import math
 import time
 from concurrent.futures import ThreadPoolExecutor
@@ -24,7 +25,7 @@ import panel as pn
 
 from shimmy_sym.app import session as S
 
-__all__ = ["Explorer", "book_models", "chart_pane", "readouts_pane", "status_pane", "error_pane", "downloads_pane",
+__all__ = ["Explorer", "book_models", "chart_pane", "readouts_pane", "status_pane", "busy_pane", "error_pane", "downloads_pane",
            "modes_pane", "sketch_pane", "THROTTLE", "WORKERS", "MAX_SECONDS"]
 
 #: seconds an input must stay unchanged before its update starts (a dragged slider sends many values)
@@ -98,13 +99,26 @@ def readouts_pane(config, result) -> str:
             "(<code>model.eigenvalues</code>), negative when a mode grows.</p>")
 
 
-def status_pane(gen: int, result, render_seconds: float, total_seconds: float) -> str:
-    """HTML of the status line: the update counter and the time spent (``data-gen`` read by the tests)."""
+def status_pane(gen: int, result, render_seconds: float, total_seconds: float, config=None) -> str:
+    """HTML of the status line: the update counter and the time spent; ``data-gen`` and ``data-config`` (the
+    exact values of the chart shown, JSON) are read by the tests."""
     if result is None:
         return f"<span class='shimmy-status' data-gen='{gen}'>no chart yet</span>"
-    return (f"<span class='shimmy-status' data-gen='{gen}' data-compute='{result.seconds!r}' "
+    shown = ""
+    if config is not None:
+        shown = html.escape(json.dumps({"model": config.model.key, "values": config.values,
+                                        "x": list(config.x), "y": list(config.y), "V_range": list(config.V_range),
+                                        "levels": None if config.levels is None else
+                                        [config.levels[0], list(config.levels[1])]}), quote=True)
+    return (f"<span class='shimmy-status' data-gen='{gen}' data-config='{shown}' data-compute='{result.seconds!r}' "
             f"data-render='{render_seconds!r}'>update {gen}: computed in {1e3 * result.seconds:.0f} ms, drawn in "
             f"{1e3 * render_seconds:.0f} ms (server, {1e3 * total_seconds:.0f} ms in all)</span>")
+
+
+def busy_pane(busy: bool) -> str:
+    """HTML of the activity indicator (``data-busy`` is 1 while an update is pending or computing)."""
+    return (f"<span class='shimmy-busy' data-busy='{int(busy)}' style='color:#555'>"
+            f"{'computing&hellip;' if busy else ''}</span>")
 
 
 def error_pane(message: str) -> str:
@@ -188,14 +202,17 @@ class Explorer:
         self._shown_config = None
         self._png = None
         self._syncing = False
-        self.model_select = pn.widgets.Select(name="model", options=list(self._models), value=first, width=300)
+        self._busy = False
+        self.busy = pn.pane.HTML(busy_pane(False), width=120)
+        self.model_select = pn.widgets.Select(name="model", options=list(self._models), value=first, width=300,
+                                              css_classes=["shimmy-model"])
         self.model_select.param.watch(self._on_model, "value")
         self.controls = pn.Column(width=320)
         self.axes = pn.Column(width=320)
         self.chart = chart_pane(None)
         self.readouts = pn.pane.HTML(readouts_pane(None, None), width=760)
         self.status = pn.pane.HTML(status_pane(0, None, 0.0, 0.0), width=760)
-        self.error = pn.pane.HTML(error_pane(""), width=760, min_height=24)
+        self.error = pn.pane.HTML(error_pane(""), width=640, min_height=24)
         self.downloads = downloads_pane(self)
         self.modes = modes_pane(None)
         self.sketch = sketch_pane(None)
@@ -203,7 +220,7 @@ class Explorer:
         self.view = pn.Row(
             pn.Column("## shimmy_sym explorer", self.model_select, "### parameters", self.controls, "### chart",
                       self.axes, width=340),
-            pn.Column(self.error, self.chart, self.status, self.readouts, self.downloads,
+            pn.Column(pn.Row(self.error, self.busy), self.chart, self.status, self.readouts, self.downloads,
                       pn.Tabs(("modes against speed", self.modes), ("sketch", self.sketch), width=760)))
 
     # ------------------------------------------------------------------ widgets
@@ -291,6 +308,7 @@ class Explorer:
         except ValueError as exc:
             self._gen += 1                       # the bad value obsoletes a pending update
             self._show_error(exc)
+            self._set_busy(False)
             return
         slider = self._inputs[name][0]
         self._syncing = True
@@ -326,10 +344,20 @@ class Explorer:
     def _show_error(self, exc):
         self.error.object = error_pane(str(exc))
 
+    def _set_busy(self, busy: bool):
+        if busy != self._busy:
+            self._busy = busy
+            self.busy.object = busy_pane(busy)
+
+    def _done(self, gen):
+        if gen == self._gen:                          # nothing newer is pending
+            self._set_busy(False)
+
     def request(self):
         """Schedule an update of the chart and readouts from the current inputs (the newest input wins)."""
         self._gen += 1
         gen = self._gen
+        self._set_busy(True)
         coro = self._update(gen)
         try:
             asyncio.get_running_loop()
@@ -358,6 +386,7 @@ class Explorer:
                 S.check_configuration(cfg)
             except ValueError as exc:
                 self._show_error(exc)
+                self._done(gen)
                 return
             loop = asyncio.get_running_loop()
             try:
@@ -366,9 +395,11 @@ class Explorer:
             except asyncio.TimeoutError:
                 self._show_error(f"the update took longer than {MAX_SECONDS:g} s and was abandoned; choose a "
                                  "smaller range or fewer levels")
+                self._done(gen)
                 return
             except (ValueError, ArithmeticError, RuntimeError) as exc:
                 self._show_error(exc)
+                self._done(gen)
                 return
         if gen < self._shown:
             return                                   # something newer is on the page already
@@ -376,9 +407,10 @@ class Explorer:
         self._result, self._shown_config, self._png = result, cfg, png
         self.chart.object = png
         self.readouts.object = readouts_pane(cfg, result)
-        self.status.object = status_pane(gen, result, render, time.perf_counter() - t0)
+        self.status.object = status_pane(gen, result, render, time.perf_counter() - t0, cfg)
         if gen == self._gen:
             self.error.object = error_pane("")
+        self._done(gen)
 
     # ------------------------------------------------------------------ downloads (of the chart shown)
     def _need_shown(self):
