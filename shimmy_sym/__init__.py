@@ -24,7 +24,7 @@ __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_tim
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
            "Parameters", "load_parameters", "limit_cycles", "simulate", "criticality", "Criticality",
            "continue_cycles", "CycleBranch", "cycle_folds",
-           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability", "explore"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
@@ -38,6 +38,9 @@ def __getattr__(name):
     if name in ("stability_map", "StabilityMap"):
         from shimmy_sym.plotting import maps
         return getattr(maps, name)
+    if name == "explore":             # the explorer's view (Panel: the optional shimmy_sym[app])
+        from shimmy_sym.app import explore
+        return explore
     if name in _SWEEP:
         from shimmy_sym import sweeps
         return getattr(sweeps, name)

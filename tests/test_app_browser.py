@@ -300,7 +300,7 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
     # the TOML download reloads to the values shown
     for f in d.downloads.iterdir():
         f.unlink()
-    js(d, "inner('.shimmy-dl-toml', 'button').click(); return true;")
+    js(d, "return inner('.shimmy-dl-toml', 'button');").click()        # a real click (a script's is ignored)
     path = wait(lambda: next((f for f in d.downloads.glob("*.toml")), None), 30, "the TOML download")
     wait(lambda: path.stat().st_size > 0, 10, "the download to finish")
     header, params = ss.load_parameters(path)

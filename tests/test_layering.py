@@ -7,7 +7,7 @@ Layers, lowest first (a module may import from its own layer's package and from 
     sweep                               parameter sweeps, critical speeds, probability of shimmy (numeric only)
     dimensional                         SI tracing (stability + units)
     plotting                            charts (matplotlib)
-    cli, shimmy_sym (the package)       the top
+    app, cli, shimmy_sym (the package)  the top (app: the browser explorer)
     book (outside the package)          the chapter's figures
 
 ``shimmy_sym.symbolic`` (sympy) sits beside them: it may import the numeric layer (parameter specs,
@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 LAYER = {"numeric": 0, "progress": 0, "version": 0,
          "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4,
-         "dimensional": 2, "plotting": 3, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
+         "dimensional": 2, "plotting": 3, "app": 4, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 
 

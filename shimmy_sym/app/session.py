@@ -24,7 +24,7 @@ import numpy as np
 
 __all__ = ["Configuration", "ViewResult", "Control", "controls", "default_configuration", "compute", "render_chart",
            "configuration_toml", "boundaries_csv", "parse_number", "parse_levels", "check_configuration",
-           "damping_margin", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
+           "damping_margin", "with_values", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
 
 #: nodes per axis of the shading grid of a live update, by characteristic-polynomial order (boundaries are traced,
 #: not gridded: the grid only tints the unstable areas)
@@ -202,7 +202,6 @@ def default_configuration(model, params=None, header=None, **values) -> Configur
         speed = vals.get("V")
         if speed is None:
             raise ValueError("the parameter file needs a speed V (the operating point) for the explorer")
-        x_name = "V"
         y_name = "e" if "e" in vals else next(k for k in vals if k != "V")
         y_val = vals[y_name]
         span = abs(y_val) if y_val else 0.1
@@ -476,7 +475,9 @@ def render_chart(config: Configuration, result: ViewResult, fmt: str = "png", dp
         raise ValueError(f"chart format must be 'png' or 'svg', got {fmt!r}")
     from matplotlib.figure import Figure           # no pyplot: figures of a server are never global state
 
-    fig = Figure(figsize=size, layout="constrained")
+    fig = Figure(figsize=size)
+    # a fixed layout, room for the legend on the right: a third cheaper to draw than the constrained layout
+    fig.subplots_adjust(left=0.08, right=0.66, bottom=0.11, top=0.93)
     ax = fig.add_subplot()
     result.map.plot(ax)
     px, py = config.values[config.x[0]], config.values[config.y[0]]

@@ -392,7 +392,7 @@ class Explorer:
             try:
                 result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg),
                                                              MAX_SECONDS)
-            except asyncio.TimeoutError:
+            except TimeoutError:
                 self._show_error(f"the update took longer than {MAX_SECONDS:g} s and was abandoned; choose a "
                                  "smaller range or fewer levels")
                 self._done(gen)
