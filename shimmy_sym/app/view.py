@@ -57,7 +57,13 @@ def book_models() -> dict:
 
 # ---------------------------------------------------------------------------------------------- panes
 def chart_pane(png: bytes | None):
-    """The stability chart as an image (PNG bytes of :func:`~shimmy_sym.app.session.render_chart`)."""
+    """The stability chart as an image.
+
+    Parameters
+    ----------
+    png : bytes or None
+        PNG of :func:`~shimmy_sym.app.session.render_chart` (None: empty until the first update).
+    """
     return pn.pane.PNG(png, width=760, css_classes=["shimmy-chart"], name="chart")
 
 
@@ -69,7 +75,15 @@ def _fmt(v, unit=""):
 
 def readouts_pane(config, result) -> str:
     """HTML of the readouts: critical speeds and unstable speed ranges per level, the damping margin at the
-    operating speed.  Every number carries its full value in a ``data-value`` attribute (read by the tests)."""
+    operating speed.  Every number carries its full value in a ``data-value`` attribute (read by the tests).
+
+    Parameters
+    ----------
+    config : Configuration or None
+        The configuration computed.
+    result : ViewResult or None
+        Its update (None: "computing").
+    """
     if result is None:
         return "<p>computing&hellip;</p>"
     unit = "m/s" if config.dimensional else config.model.parameter_specs["V"].unit if "V" in \
@@ -101,7 +115,18 @@ def readouts_pane(config, result) -> str:
 
 def status_pane(gen: int, result, render_seconds: float, total_seconds: float, config=None) -> str:
     """HTML of the status line: the update counter and the time spent; ``data-gen`` and ``data-config`` (the
-    exact values of the chart shown, JSON) are read by the tests."""
+    exact values of the chart shown, JSON) are read by the tests.
+
+    Parameters
+    ----------
+    gen : int
+        Number of the update shown.
+    result : ViewResult or None
+    render_seconds, total_seconds : float
+        Time to draw the chart, and from the input to the chart sent (server side).
+    config : Configuration, optional
+        The configuration shown.
+    """
     if result is None:
         return f"<span class='shimmy-status' data-gen='{gen}'>no chart yet</span>"
     shown = ""
@@ -116,13 +141,24 @@ def status_pane(gen: int, result, render_seconds: float, total_seconds: float, c
 
 
 def busy_pane(busy: bool) -> str:
-    """HTML of the activity indicator (``data-busy`` is 1 while an update is pending or computing)."""
+    """HTML of the activity indicator (``data-busy`` is 1 while an update is pending or computing).
+
+    Parameters
+    ----------
+    busy : bool
+    """
     return (f"<span class='shimmy-busy' data-busy='{int(busy)}' style='color:#555'>"
             f"{'computing&hellip;' if busy else ''}</span>")
 
 
 def error_pane(message: str) -> str:
-    """HTML of the one-line error (empty when the input is good)."""
+    """HTML of the one-line error (empty when the input is good).
+
+    Parameters
+    ----------
+    message : str
+        The ``ValueError``'s text (whitespace folded to one line, at most 300 characters).
+    """
     if not message:
         return "<span class='shimmy-error' data-error=''></span>"
     one = " ".join(str(message).split())[:300]
@@ -132,7 +168,13 @@ def error_pane(message: str) -> str:
 
 def downloads_pane(explorer) -> pn.Row:
     """Download buttons: the configuration as TOML, the chart as PNG and SVG, the boundaries as CSV (of the chart
-    shown)."""
+    shown).
+
+    Parameters
+    ----------
+    explorer : Explorer
+        The session whose chart is downloaded.
+    """
     return pn.Row(
         pn.widgets.FileDownload(callback=explorer.download_toml, filename="shimmy_configuration.toml",
                                 label="configuration (TOML)", button_type="primary", name="toml",
@@ -146,13 +188,23 @@ def downloads_pane(explorer) -> pn.Row:
 
 
 def modes_pane(config):
-    """Modes against speed with the critical speeds marked: not in this build (``ss.modes``, issue 26)."""
+    """Modes against speed with the critical speeds marked: not in this build (``ss.modes``, issue 26).
+
+    Parameters
+    ----------
+    config : Configuration or None
+    """
     return pn.pane.HTML("<p><i>Modes against speed: needs <code>ss.modes</code> (modal sweep, issue 26), not in "
                         "this build.</i></p>", name="modes")
 
 
 def sketch_pane(config):
-    """The sketch of the configuration: not in this build (``ss.sketch``, issue 26)."""
+    """The sketch of the configuration: not in this build (``ss.sketch``, issue 26).
+
+    Parameters
+    ----------
+    config : Configuration or None
+    """
     return pn.pane.HTML("<p><i>Sketch of the configuration: needs <code>ss.sketch</code> (issue 26), not in this "
                         "build.</i></p>", name="sketch")
 
@@ -428,7 +480,12 @@ class Explorer:
         return io.StringIO(text)
 
     def download_chart(self, fmt):
-        """The chart shown as PNG or SVG (file-like)."""
+        """The chart shown as PNG or SVG (file-like).
+
+        Parameters
+        ----------
+        fmt : {"png", "svg"}
+        """
         cfg = self._need_shown()
         return io.BytesIO(S.render_chart(cfg, self._result, fmt=fmt, dpi=150))
 
