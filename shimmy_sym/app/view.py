@@ -177,7 +177,7 @@ def downloads_pane(explorer) -> pn.Row:
     """
     return pn.Row(
         pn.widgets.FileDownload(callback=explorer.download_toml, filename="shimmy_configuration.toml",
-                                label="configuration (TOML)", button_type="primary", name="toml",
+                                label="configuration (TOML)",
                                 css_classes=["shimmy-dl-toml"]),
         pn.widgets.FileDownload(callback=lambda: explorer.download_chart("png"), filename="shimmy_chart.png",
                                 label="chart (PNG)", css_classes=["shimmy-dl-png"]),
@@ -256,7 +256,7 @@ class Explorer:
         self._syncing = False
         self._busy = False
         self.busy = pn.pane.HTML(busy_pane(False), width=120)
-        self.model_select = pn.widgets.Select(name="model", options=list(self._models), value=first, width=300,
+        self.model_select = pn.widgets.Select(label="model", options=list(self._models), value=first, width=300,
                                               css_classes=["shimmy-model"])
         self.model_select.param.watch(self._on_model, "value")
         self.controls = pn.Column(width=320)
@@ -291,7 +291,7 @@ class Explorer:
             if value is not None:
                 lo, hi = min(lo, value), max(hi, value)
             step = (hi - lo) / 400 if hi > lo else 0.01
-            slider = pn.widgets.FloatSlider(name=c.label, start=lo, end=hi, step=step,
+            slider = pn.widgets.FloatSlider(label=c.label, start=lo, end=hi, step=step,
                                             value=lo if value is None else value, width=200,
                                             css_classes=[f"shimmy-slider-{c.name}"], show_value=False)
             text = pn.widgets.TextInput(value="" if value is None else f"{value:.6g}", width=90,
@@ -305,18 +305,18 @@ class Explorer:
                                      f"({html.escape(c.domain)})</span>", margin=(-10, 5, 2, 5), width=300))
         self.controls.objects = rows
         names = list(cfg.values)
-        self.x_select = pn.widgets.Select(name="x axis", options=names, value=cfg.x[0], width=100)
-        self.y_select = pn.widgets.Select(name="y axis", options=names, value=cfg.y[0], width=100)
-        self.x_range = pn.widgets.TextInput(name="x from, to", value=f"{cfg.x[1]:.6g}, {cfg.x[2]:.6g}", width=180,
+        self.x_select = pn.widgets.Select(label="x axis", options=names, value=cfg.x[0], width=100)
+        self.y_select = pn.widgets.Select(label="y axis", options=names, value=cfg.y[0], width=100)
+        self.x_range = pn.widgets.TextInput(label="x from, to", value=f"{cfg.x[1]:.6g}, {cfg.x[2]:.6g}", width=180,
                                             css_classes=["shimmy-xrange"], max_length=64)
-        self.y_range = pn.widgets.TextInput(name="y from, to", value=f"{cfg.y[1]:.6g}, {cfg.y[2]:.6g}", width=180,
+        self.y_range = pn.widgets.TextInput(label="y from, to", value=f"{cfg.y[1]:.6g}, {cfg.y[2]:.6g}", width=180,
                                             css_classes=["shimmy-yrange"], max_length=64)
-        self.level_select = pn.widgets.Select(name="levels of", options=["(none)"] + names,
+        self.level_select = pn.widgets.Select(label="levels of", options=["(none)"] + names,
                                               value=cfg.levels[0] if cfg.levels else "(none)", width=100)
-        self.level_text = pn.widgets.TextInput(name="level values", max_length=400, width=180,
+        self.level_text = pn.widgets.TextInput(label="level values", max_length=400, width=180,
                                                value=", ".join(f"{v:g}" for v in cfg.levels[1]) if cfg.levels else "",
                                                css_classes=["shimmy-levels"])
-        self.V_text = pn.widgets.TextInput(name=f"critical speeds searched in V from, to"
+        self.V_text = pn.widgets.TextInput(label=f"critical speeds searched in V from, to"
                                            f"{' [m/s]' if cfg.dimensional else ''}", max_length=64, width=280,
                                            value=f"{cfg.V_range[0]:.6g}, {cfg.V_range[1]:.6g}",
                                            css_classes=["shimmy-vrange"])
@@ -413,9 +413,10 @@ class Explorer:
         coro = self._update(gen)
         try:
             asyncio.get_running_loop()
-        except RuntimeError:                 # no loop yet (constructing in a script): the server's first update
-            pn.state.onload(lambda: asyncio.ensure_future(self._update(gen)))
+        except RuntimeError:                 # no running loop: a server session's first update runs on load
             coro.close()
+            if pn.state.curdoc is not None:
+                pn.state.onload(lambda: asyncio.ensure_future(self._update(gen)))
             return
         asyncio.ensure_future(coro)
 
