@@ -163,7 +163,8 @@ def error_pane(message: str) -> str:
         return "<span class='shimmy-error' data-error=''></span>"
     one = " ".join(str(message).split())[:300]
     return (f"<span class='shimmy-error' data-error='{html.escape(one, quote=True)}' style='color:#b00020'>"
-            f"&#9888; {html.escape(one)}</span>")
+            f"&#9888; {html.escape(one)} <span style='color:#555'>(the chart shows the last valid input)</span>"
+            "</span>")
 
 
 def downloads_pane(explorer) -> pn.Row:
