@@ -6,7 +6,7 @@ speeds (``ss.critical_speed``, 256 speeds) and the damping margin at the operati
 A drag is imitated by ten updates at ten values of the steer damping k.  Measured in one run:
 
 * the update, warm (evaluators compiled and loaded), best and median of the ten;
-* drawing it (:func:`~shimmy_sym.app.session.render_chart`, matplotlib PNG at 80 dpi), reported beside it;
+* drawing it (:func:`~shimmy_sym.app.session.render_chart`, matplotlib PNG at 100 dpi), reported beside it;
 * the baseline a user would write by hand for the same picture: eigenvalues of every companion matrix on a
   200 x 200 grid per level (vectorised numpy), the contour of the largest real part, and the critical speed
   by the eigenvalues on the same 256 speeds.
@@ -32,12 +32,14 @@ TARGETS = {"trailing_wheel": 0.050, "yaw_lateral": 0.200}
 
 
 def timed(fn, args):
-    times, out = [], None
+    """Best and median wall time, median CPU time of this process (unaffected by other jobs' load), last output."""
+    times, cpu, out = [], [], None
     for a in args:
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         out = fn(a)
         times.append(time.perf_counter() - t)
-    return min(times), float(np.median(times)), out
+        cpu.append(time.process_time() - c)
+    return min(times), float(np.median(times)), float(np.median(cpu)), out
 
 
 def baseline(m, cfg, n=200):
@@ -72,21 +74,23 @@ def baseline(m, cfg, n=200):
 def main():
     print(f"Explorer updates (shimmy app), server side; {os.cpu_count()} cores, load average "
           f"{os.getloadavg()[0]:.1f} at the start")
-    print(f"  {'model':<42}{'update best':>12}{'median':>9}{'draw median':>13}{'by hand':>10}{'ratio':>8}  target")
+    print(f"  {'model':<42}{'update best':>12}{'median':>9}{'CPU':>9}{'draw':>9}{'by hand':>10}{'ratio':>8}  target")
     for name in ("trailing_wheel", "yaw_lateral"):
         m = ss.model(name)
         base = session.default_configuration(m)
         configs = [session.with_values(base, k=float(k)) for k in DRAG]
         session.render_chart(base, session.compute(base))            # warm-up: evaluators, matplotlib
         baseline(m, base, 20)
-        best, med, result = timed(session.compute, configs)
-        _, draw, _ = timed(lambda c: session.render_chart(c, result), configs[:3])
-        hand, _, _ = timed(lambda c: baseline(m, c), configs[:3])
+        best, med, cpu, result = timed(session.compute, configs)
+        _, draw, _, _ = timed(lambda c, r=result: session.render_chart(c, r), configs[:3])
+        _, hand, _, _ = timed(lambda c, m=m: baseline(m, c), configs[:3])
         levels = "" if base.levels is None else f", {len(base.levels[1])} levels of {base.levels[0]}"
         label = f"{name} (order {m.order}{levels})"
-        met = "met" if med <= TARGETS[name] else "MISSED"
-        print(f"  {label:<42}{best * 1e3:10.1f}ms{med * 1e3:7.1f}ms{draw * 1e3:11.1f}ms{hand * 1e3:8.0f}ms"
-              f"{hand / med:7.1f}x  <= {TARGETS[name] * 1e3:.0f} ms: {met}")
+        goal = TARGETS[name]
+        print(f"  {label:<42}{best * 1e3:10.1f}ms{med * 1e3:7.1f}ms{cpu * 1e3:7.1f}ms{draw * 1e3:7.0f}ms"
+              f"{hand * 1e3:8.0f}ms{hand / med:7.1f}x  <= {goal * 1e3:.0f} ms: wall median "
+              f"{'met' if med <= goal else 'MISSED'}, CPU {'met' if cpu <= goal else 'MISSED'}")
+    print(f"  load average {os.getloadavg()[0]:.1f} at the end (2 cores: above 2, other jobs share the wall time)")
     print("  update = stability map (traced boundaries, shading "
           f"{session.LIVE_RESOLUTION}) + critical speeds + damping margin; by hand = 200x200 eigenvalue grid per "
           "level + contour + 256-speed eigenvalue scan (coarser boundaries, grid-step critical speed)")

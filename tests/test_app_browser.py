@@ -254,7 +254,7 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
     d.save_screenshot(str(artefacts / "app_after_drag.png"))
 
     # a typed value: end-to-end time from Enter to the redrawn chart, three times
-    e2e, server = [], []
+    e2e, server_ms = [], []
     for k in ("0.1", "0.2", "0.15"):
         watch_chart(d)
         before = status(d)[0]
@@ -262,13 +262,13 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
         wait(lambda: chart_changes(d) and status(d)[0] > before, 60, f"the chart for k = {k}",
              lambda: f"error {error_text(d)!r}, k box {input_value(d, 'shimmy-input-k')!r}")
         e2e.append(chart_changes(d)[-1] - t_enter)
-        server.append([1e3 * float(x) for x in js(d, "const e = deep('.shimmy-status'); "
+        server_ms.append([1e3 * float(x) for x in js(d, "const e = deep('.shimmy-status'); "
                                                      "return [e.dataset.compute, e.dataset.render];")])
         _, shown3 = settled(d)
         assert shown3["values"]["k"] == float(k)
         assert math.isclose(readout(d, "shimmy-crit")[0], critical_oracle(shown3), rel_tol=1e-12)
     timings["typed_value_to_chart_ms"] = e2e
-    timings["server_compute_and_draw_ms"] = server
+    timings["server_compute_and_draw_ms"] = server_ms
     timings["load_average"] = os.getloadavg()[0]
 
     # bad values: one line naming the parameter, the chart stays, the app keeps working

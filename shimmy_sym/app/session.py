@@ -454,7 +454,7 @@ def compute(config: Configuration, *, resolution=None, seed_grid=SEED_GRID) -> V
     return ViewResult(sm, critical, margin, time.perf_counter() - t0)
 
 
-def render_chart(config: Configuration, result: ViewResult, fmt: str = "png", dpi: int = 80,
+def render_chart(config: Configuration, result: ViewResult, fmt: str = "png", dpi: int = 100,
                  size=(7.5, 4.6)) -> bytes:
     """The chart of an update as PNG or SVG bytes: the project's stability chart (shading, traced boundaries,
     frequency labels, legend) with the operating point marked.

@@ -64,7 +64,7 @@ def chart_pane(png: bytes | None):
     png : bytes or None
         PNG of :func:`~shimmy_sym.app.session.render_chart` (None: empty until the first update).
     """
-    return pn.pane.PNG(png, width=760, css_classes=["shimmy-chart"], name="chart")
+    return pn.pane.PNG(png, width=750, css_classes=["shimmy-chart"], name="chart")   # 7.5 in at 100 dpi: no scaling
 
 
 def _fmt(v, unit=""):
