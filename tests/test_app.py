@@ -141,6 +141,22 @@ def test_boundaries_csv_has_every_level():
     assert len(rows) - 1 == sum(len(b) for curves in res.map.curves for b in curves)
 
 
+def test_modes_against_speed_change_sign_at_the_critical_speeds():
+    """The eigenvalue scan's smallest damping ratio changes sign where the Hurwitz-based critical_speed says."""
+    cfg = S.default_configuration(ss.model("yaw_lateral"))
+    modes = S.modes_against_speed(cfg, n=400)
+    res = S.compute(cfg)
+    zmin = np.nanmin(modes["zeta"], axis=1)
+    changes = modes["V"][1:][np.diff(np.sign(zmin)) != 0]
+    lo, hi = cfg.V_range
+    crossings = [c for r in res.critical[0]["ranges"] for c in r if not (math.isclose(c, lo) or math.isclose(c, hi))]
+    step = modes["V"][1] - modes["V"][0]
+    assert len(changes) == len(crossings) and np.all(np.abs(np.sort(changes) - np.sort(crossings)) <= step)
+    assert S.render_modes(cfg, modes, res.critical[0]).startswith(b"\x89PNG")
+    with pytest.raises(ValueError, match="2, 2000"):
+        S.modes_against_speed(cfg, n=10**6)
+
+
 def test_chart_renders_png_and_svg():
     cfg = S.default_configuration(ss.model("trailing_wheel"))
     res = S.compute(cfg)
@@ -167,7 +183,7 @@ def test_the_newest_input_wins_and_obsolete_updates_never_start(monkeypatch):
     from shimmy_sym.app import view
     computed = []
 
-    def slow(self, cfg):
+    def slow(self, cfg, modes=False):
         computed.append(cfg.values["k"])
         time.sleep(0.3)
         return S.ViewResult(None, [], [], 0.3), b"png", 0.0

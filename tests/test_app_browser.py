@@ -312,6 +312,14 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
     back = params.nondimensional("trailing_wheel")
     assert back == pytest.approx(shown4["values"], rel=1e-15, abs=0), (back, shown4["values"])
 
+    # the modes tab: drawn when opened, for the values shown
+    assert js(d, "const i = inner('.shimmy-modes', 'img'); return i ? i.getAttribute('src') : null;") in (None, "")
+    tab = js(d, "return all('.bk-tab').find(t => t.textContent.includes('modes against speed'));")
+    tab.click()
+    wait(lambda: js(d, "const i = inner('.shimmy-modes', 'img'); return i && i.getAttribute('src');"), 60,
+         "the modes chart")
+    d.save_screenshot(str(artefacts / "app_modes.png"))
+
     # the yaw_lateral model with its four levels of c_y
     watch_chart(d)
     before = status(d)[0]

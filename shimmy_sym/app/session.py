@@ -25,7 +25,7 @@ import numpy as np
 
 __all__ = ["Configuration", "ViewResult", "Control", "controls", "default_configuration", "compute", "render_chart",
            "configuration_toml", "boundaries_csv", "parse_number", "parse_levels", "check_configuration",
-           "damping_margin", "with_values", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
+           "damping_margin", "with_values", "modes_against_speed", "render_modes", "MODE_SPEEDS", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
 
 #: nodes per axis of the shading grid of a live update, by characteristic-polynomial order (boundaries are traced,
 #: not gridded: the grid only tints the unstable areas)
@@ -127,12 +127,15 @@ class ViewResult:
         operating speed to the nearest critical speed (NaN: none)}``.
     seconds : float
         Wall time of the computation.
+    modes_png : bytes or None
+        The modes pane's chart (:func:`render_modes`) when the page asked for it.
     """
 
     map: object
     critical: list
     margin: list
     seconds: float
+    modes_png: bytes | None = None
 
 
 def _model_name(model) -> str:
@@ -513,6 +516,93 @@ def _figure(size, dpi):
         FigureCanvasAgg(fig)
     fig.clear()
     return fig
+
+
+#: speeds of the modes pane
+MODE_SPEEDS = 160
+
+
+def modes_against_speed(config: Configuration, n: int = MODE_SPEEDS) -> dict:
+    """The roots at ``n`` speeds over the critical-speed range, at the operating point of the first level.
+
+    A plain eigenvalue scan (``model.eigenvalues``), not tracked: at each speed every oscillatory root (one of
+    each conjugate pair) gives a damping ratio ``zeta = -Re/|root|``.  Modes tracked across speed with their names
+    are ``ss.modes`` (issue 26), not in this build.
+
+    Parameters
+    ----------
+    config : Configuration
+    n : int
+        Number of speeds (2 to 2000).
+
+    Returns
+    -------
+    dict
+        ``V`` (n,), ``zeta`` (n, order) with NaN for real roots and the lower root of each pair, ``level``.
+    """
+    if not isinstance(n, int) or not 2 <= n <= 2000:
+        raise ValueError(f"the number of speeds must be an integer in [2, 2000], got {n!r}")
+    check_configuration(config)
+    m = config.model
+    if "V" not in m.parameter_specs:
+        raise ValueError(f"{m.key} has no speed parameter V")
+    level, point = _point_configs(config)[0]
+    V = np.linspace(*config.V_range, n)
+    if config.dimensional:
+        p = config.params.replace(**point)
+        nd = {k: np.asarray(v, dtype=float) for k, v in p.nondimensional(_model_name(m), {"V": V}).items()}
+    else:
+        nd = {**point, "V": V}
+    roots = np.asarray(m.eigenvalues(**nd)).reshape(n, -1)
+    upper = roots.imag > 1e-9 * np.maximum(1.0, np.abs(roots))
+    with np.errstate(all="ignore"):
+        zeta = np.where(upper, -roots.real / np.abs(roots), np.nan)
+    return {"V": V, "zeta": zeta, "level": level}
+
+
+def render_modes(config: Configuration, modes: dict, critical: dict, dpi: int = 100, size=(7.5, 3.0)) -> bytes:
+    """PNG of the damping ratios against speed, the critical speeds marked and labelled, the operating speed.
+
+    Parameters
+    ----------
+    config : Configuration
+    modes : dict
+        Of :func:`modes_against_speed`.
+    critical : dict
+        The critical speeds of the same level (an entry of :attr:`ViewResult.critical`).
+    dpi : int
+    size : (float, float)
+
+    Returns
+    -------
+    bytes
+    """
+    fig = _figure(tuple(size), dpi)
+    fig.subplots_adjust(left=0.11, right=0.66, bottom=0.17, top=0.9)
+    ax = fig.add_subplot()
+    V = modes["V"]
+    for j in range(modes["zeta"].shape[1]):
+        ax.plot(V, modes["zeta"][:, j], linestyle="none", marker=".", markersize=2.5, color="k",
+                label="oscillatory roots (one per pair, not tracked)" if j == 0 else None)
+    ax.axhline(0.0, color="0.5", linewidth=0.8)
+    lo, hi = config.V_range
+    for i, c in enumerate(_crossings(critical["ranges"], lo, hi)):
+        ax.axvline(c, color="k", linestyle=":", linewidth=1.0, label="stability changes" if i == 0 else None)
+        ax.annotate(f"{c:.4g}", (c, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10),
+                    textcoords="offset points", fontsize=7)
+    Vop = config.values.get("V")
+    if Vop is not None and lo <= Vop <= hi:
+        ax.axvline(Vop, color="k", linewidth=1.2, alpha=0.5, label=f"operating speed V = {Vop:.4g}")
+    unit = "[m/s]" if config.dimensional else config.model.parameter_specs["V"].unit
+    ax.set_xlabel(f"V {unit}")
+    ax.set_ylabel(r"damping ratio $\zeta$ [-]")
+    ax.set_xlim(lo, hi)
+    level = "" if modes["level"] is None else f" ({config.levels[0]} = {modes['level']:g})"
+    ax.set_title(f"damping ratio of the roots against speed{level}", fontsize=9)
+    ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False, borderaxespad=0.0)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi)
+    return buf.getvalue()
 
 
 def configuration_toml(config: Configuration) -> str:

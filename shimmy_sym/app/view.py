@@ -35,6 +35,13 @@ WORKERS = 2
 #: an update that takes longer is abandoned with a message (its result is never shown)
 MAX_SECONDS = 20.0
 
+#: index of the modes tab (its chart is computed and drawn only while it is open)
+MODES_TAB = 1
+ABOUT = ("<p style='font-size:smaller'>Drag a slider or type a value: the chart, the critical speeds and the damping "
+         "margin follow.  The white dot is the operating point (the values of the two axis parameters).  Grey: "
+         "unstable, oscillatory (shimmy); red: a real root diverges.  The downloads are of the chart shown.  "
+         "Open <i>modes against speed</i> for the damping ratio of every root over the critical-speed range.</p>")
+
 _POOL = ThreadPoolExecutor(max_workers=WORKERS, thread_name_prefix="shimmy-app")
 
 
@@ -188,15 +195,15 @@ def downloads_pane(explorer) -> pn.Row:
                                 label="boundaries (CSV)", css_classes=["shimmy-dl-csv"]))
 
 
-def modes_pane(config):
-    """Modes against speed with the critical speeds marked: not in this build (``ss.modes``, issue 26).
+def modes_pane(png: bytes | None):
+    """Damping ratio of the roots against speed (:func:`~shimmy_sym.app.session.render_modes`), drawn while its tab
+    is open.  A plain eigenvalue scan: modes tracked and named across speed are ``ss.modes`` (issue 26).
 
     Parameters
     ----------
-    config : Configuration or None
+    png : bytes or None
     """
-    return pn.pane.HTML("<p><i>Modes against speed: needs <code>ss.modes</code> (modal sweep, issue 26), not in "
-                        "this build.</i></p>", name="modes")
+    return pn.pane.PNG(png, width=750, css_classes=["shimmy-modes"], name="modes against speed")
 
 
 def sketch_pane(config):
@@ -269,12 +276,15 @@ class Explorer:
         self.downloads = downloads_pane(self)
         self.modes = modes_pane(None)
         self.sketch = sketch_pane(None)
+        self.tabs = pn.Tabs(("about", pn.pane.HTML(ABOUT, width=750)), ("modes against speed", self.modes),
+                            ("sketch", self.sketch), width=760)
+        self.tabs.param.watch(lambda ev: ev.new == MODES_TAB and self.request(), "active")
         self._build_controls()
         self.view = pn.Row(
             pn.Column("## shimmy_sym explorer", self.model_select, "### parameters", self.controls, "### chart",
                       self.axes, width=340),
             pn.Column(pn.Row(self.error, self.busy), self.chart, self.status, self.readouts, self.downloads,
-                      pn.Tabs(("modes against speed", self.modes), ("sketch", self.sketch), width=760)))
+                      self.tabs))
 
     # ------------------------------------------------------------------ widgets
     @property
@@ -421,10 +431,12 @@ class Explorer:
             return
         asyncio.ensure_future(coro)
 
-    def _work(self, cfg):
+    def _work(self, cfg, modes=False):
         result = S.compute(cfg)
         t = time.perf_counter()
         png = S.render_chart(cfg, result)
+        if modes and "V" in cfg.model.parameter_specs:
+            result.modes_png = S.render_modes(cfg, S.modes_against_speed(cfg), result.critical[0])
         return result, png, time.perf_counter() - t
 
     async def _update(self, gen):
@@ -444,7 +456,8 @@ class Explorer:
                 return
             loop = asyncio.get_running_loop()
             try:
-                result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg),
+                modes = self.tabs.active == MODES_TAB          # the modes are drawn only while they are seen
+                result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg, modes),
                                                              MAX_SECONDS)
             except TimeoutError:
                 self._show_error(f"the update took longer than {MAX_SECONDS:g} s and was abandoned; choose a "
@@ -460,6 +473,8 @@ class Explorer:
         self._shown = gen
         self._result, self._shown_config, self._png = result, cfg, png
         self.chart.object = png
+        if result.modes_png is not None:
+            self.modes.object = result.modes_png
         self.readouts.object = readouts_pane(cfg, result)
         self.status.object = status_pane(gen, result, render, time.perf_counter() - t0, cfg)
         if gen == self._gen:
