@@ -257,3 +257,28 @@ def test_cli_binds_loopback_by_default_and_warns_for_another_host():
     assert "every computer that reaches this address can use it" in err
     from shimmy_sym.cli import build_parser
     assert build_parser().parse_args(["app"]).host == "127.0.0.1"
+
+
+def test_explore_returns_the_view_with_the_values_given():
+    view = ss.explore(ss.model("yaw_lateral"), c_y=2.0, beta=0.2)
+    boxes = {w.css_classes[0]: w.value for w in view.select(pn.widgets.TextInput) if w.css_classes}
+    assert boxes["shimmy-input-c_y"] == "2" and boxes["shimmy-input-beta"] == "0.2"
+    with pytest.raises(TypeError, match="model object"):
+        ss.explore("yaw_lateral")
+
+
+def test_a_dimensional_session_has_si_controls_and_updates():
+    from shimmy_sym.app.view import Explorer
+    header, params = ss.load_parameters(ROOT / "examples" / "nose_gear.toml")
+    ex = Explorer(params=params, header=header)
+    assert ex.model_select.value == "nose gear (illustrative) (SI, --params)"
+    assert ex._inputs["k"][0].label == "k [N m s/rad]" and ex.config.values["k"] == 20.0
+
+    async def drive():
+        ex._on_text("k", "35")
+        while ex._busy:
+            await asyncio.sleep(0.02)
+
+    asyncio.run(drive())
+    assert ex._shown_config.values["k"] == 35.0 and ex.error.object.count("data-error=''") == 1
+    assert "m/s" in ex.readouts.object
