@@ -117,7 +117,7 @@ def test_bad_fields_are_refused_before_any_work():
     cfg = S.default_configuration(ss.model("trailing_wheel"))
     cases = [(replace(cfg, x=("V", 5.0, 1.0)), "lo < hi"), (replace(cfg, y=("V", 0.1, 2.0)), "axes must differ"),
              (replace(cfg, levels=("e", (1.0,))), "is an axis"), (replace(cfg, V_range=(0.0, 5.0)), "0 < lo < hi"),
-             (S.default_configuration(ss.model("rigid_wheel")), "give a value for I_star")]
+             (S.with_values(cfg, k=None), "give a value for k")]
     for bad, match in cases:
         with pytest.raises(ValueError, match=match):
             S.check_configuration(bad)
@@ -282,3 +282,17 @@ def test_a_dimensional_session_has_si_controls_and_updates():
     asyncio.run(drive())
     assert ex._shown_config.values["k"] == 35.0 and ex.error.object.count("data-error=''") == 1
     assert "m/s" in ex.readouts.object
+
+
+def test_an_unset_axis_value_gives_a_chart_without_operating_point():
+    """A required parameter on an axis (V has no book default) needs no value: the chart and the critical speeds
+    are drawn, the margin waits for it."""
+    cfg = S.default_configuration(ss.model("trailing_wheel"))
+    cfg = S.with_values(cfg, V=None)
+    res = S.compute(cfg)
+    assert res.margin[0]["unstable"] == -1 and math.isnan(res.margin[0]["zeta"])
+    assert res.critical[0]["speed"] == pytest.approx(S.compute(S.default_configuration(
+        ss.model("trailing_wheel"))).critical[0]["speed"], rel=1e-14)
+    assert S.render_chart(cfg, res).startswith(b"\x89PNG")
+    with pytest.raises(ValueError, match="give a value for I_star, m_B, c_y"):
+        S.check_configuration(S.default_configuration(ss.model("rigid_wheel")))

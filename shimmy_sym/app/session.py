@@ -224,8 +224,11 @@ def default_configuration(model, params=None, header=None, **values) -> Configur
     else:
         names = list(model.parameter_specs)
         xn = "V" if "V" in names else names[0]
-        yn = next(n for n in names if n != xn)
-        x, y = (xn, 0.1, 10.0), (yn, 0.0, 1.0)
+        yn = "e" if "e" in names and xn != "e" else next(n for n in names if n != xn)
+        x = (xn, 0.1, 10.0)
+        yv = vals.get(yn)
+        span = abs(yv) if yv else 1.0
+        y = (yn, (yv or 0.0) - 2.0 * span, (yv or 0.0) + 4.0 * span)
         V_range = (0.1, 10.0)
     unknown = sorted(set(values) - set(model.parameter_specs))
     if unknown:
@@ -317,7 +320,8 @@ def check_configuration(config: Configuration) -> None:
     ------
     ValueError
     """
-    missing = [k for k, v in config.values.items() if v is None]
+    # an axis parameter may be unset: the chart needs no value of it (only the operating point and the margin do)
+    missing = [k for k, v in config.values.items() if v is None and k not in (config.x[0], config.y[0])]
     if missing:
         raise ValueError(f"give a value for {', '.join(missing)} (the model has no book default)")
     names = set(config.values)
@@ -336,8 +340,14 @@ def check_configuration(config: Configuration) -> None:
     lo, hi = config.V_range
     if not (0 < lo < hi):
         raise ValueError(f"critical speeds: the speed range must satisfy 0 < lo < hi, got {lo:g} to {hi:g}")
+    inside = {a[0]: 0.5 * (a[1] + a[2]) for a in (config.x, config.y)}   # a point of the chart, to validate with
     for _, point in _point_configs(config):
-        _nondimensional(config, point)          # validates every value (domains, the file's quantities)
+        _nondimensional(config, {**inside, **_given(point)})   # every value (domains, the file's quantities)
+
+
+def _given(point: dict) -> dict:
+    """The values of a point that are set (an unset axis parameter takes its place on the chart's grid)."""
+    return {k: v for k, v in point.items() if v is not None}
 
 
 def _nondimensional(config: Configuration, point: dict) -> dict:
@@ -442,13 +452,16 @@ def compute(config: Configuration, *, resolution=None, seed_grid=SEED_GRID) -> V
                            **fixed)
     critical, margin = [], []
     for level, point in _point_configs(config):
-        nd = _nondimensional(config, point)
+        unset = {k for k, v in point.items() if v is None}
         has_speed = "V" in config.model.parameter_specs and callable(getattr(config.model, "hurwitz", None))
-        cs = _critical(config, point) if has_speed else {"speed": math.nan, "ranges": [], "condition": "",
-                                                            "stable_at_low": False}
+        cs = _critical(config, _given(point)) if has_speed and unset <= {"V"} else {
+            "speed": math.nan, "ranges": [], "condition": "", "stable_at_low": False}
         cs["level"] = level
         critical.append(cs)
-        mg = damping_margin(config.model, **nd)
+        if unset:                                      # no operating point: no margin
+            mg = {"zeta": math.nan, "rightmost": math.nan, "unstable": -1}
+        else:
+            mg = damping_margin(config.model, **_nondimensional(config, point))
         V = point.get("V")
         crossings = _crossings(cs["ranges"], *config.V_range)
         mg["nearest"] = min((abs(c - V) for c in crossings), default=math.nan) if V is not None else math.nan
@@ -479,18 +492,20 @@ def render_chart(config: Configuration, result: ViewResult, fmt: str = "png", dp
         raise ValueError(f"chart format must be 'png' or 'svg', got {fmt!r}")
     fig = _figure(tuple(size), dpi)
     # a fixed layout, room for the legend on the right: a third cheaper to draw than the constrained layout
-    fig.subplots_adjust(left=0.08, right=0.66, bottom=0.11, top=0.93)
+    fig.subplots_adjust(left=0.1, right=0.66, bottom=0.11, top=0.93)
     ax = fig.add_subplot()
     result.map.plot(ax)
     px, py = config.values[config.x[0]], config.values[config.y[0]]
-    if config.dimensional and config.x[0] == "V" and result.map.speed_unit == "km/h":
-        px = px * 3.6
-    ax.plot([px], [py], marker="o", markersize=8, markerfacecolor="white", markeredgecolor="k", linestyle="none",
-            zorder=6, label=f"operating point ({config.x[0]} = {px:.4g}, {config.y[0]} = {py:.4g})")
+    if px is not None and py is not None:               # an unset axis value: no operating point to mark
+        if config.dimensional and config.x[0] == "V" and result.map.speed_unit == "km/h":
+            px = px * 3.6
+        ax.plot([px], [py], marker="o", markersize=8, markerfacecolor="white", markeredgecolor="k",
+                linestyle="none", zorder=6,
+                label=f"operating point ({config.x[0]} = {px:.4g}, {config.y[0]} = {py:.4g})")
     from shimmy_sym.plotting.draw import chart_legend
     chart_legend(ax)
     title = config.header.get("name") or config.model.title
-    ax.set_title(title, fontsize=9)
+    ax.set_title(title, fontsize=9, loc="left")        # a long title runs to the right, above the legend
     buf = io.BytesIO()
     fig.savefig(buf, format=fmt, dpi=dpi)
     return buf.getvalue()

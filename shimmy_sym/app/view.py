@@ -101,13 +101,14 @@ def readouts_pane(config, result) -> str:
         level = "" if cs["level"] is None else f"{lvl} = {cs['level']:g}"
         ranges = ", ".join(f"{a:.4g}&ndash;{b:.4g}" for a, b in cs["ranges"]) or "none"
         zeta = mg["zeta"]
-        verdict = "unstable" if mg["unstable"] else "stable"
+        verdict = ("no operating point (give the axis values)" if mg["unstable"] < 0 else
+                   f"{'unstable' if mg['unstable'] else 'stable'} ({mg['unstable']} roots Re &gt; 0)")
         rows.append(
             f"<tr><td>{html.escape(level)}</td>"
             f"<td class='shimmy-crit' data-value='{cs['speed']!r}'>{_fmt(cs['speed'], unit)}</td>"
             f"<td>{ranges}</td>"
             f"<td class='shimmy-zeta' data-value='{zeta!r}'>{_fmt(zeta)}</td>"
-            f"<td>{verdict} ({mg['unstable']} roots Re &gt; 0)</td>"
+            f"<td>{verdict}</td>"
             f"<td class='shimmy-nearest' data-value='{mg['nearest']!r}'>{_fmt(mg['nearest'], unit)}</td></tr>")
     lo, hi = config.V_range
     V = config.values.get("V")
