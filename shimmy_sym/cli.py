@@ -310,7 +310,7 @@ def _unit_arguments(parser, frequency_what):
 
 def build_parser() -> argparse.ArgumentParser:
     """The argparse parser of ``shimmy`` (subcommands chart, boundary, energy, latex, limit-cycles, simulate, cycles,
-    sweep)."""
+    sweep, app)."""
     fmt = argparse.RawDescriptionHelpFormatter
     parser = argparse.ArgumentParser(
         prog="shimmy", formatter_class=fmt,
