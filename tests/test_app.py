@@ -296,3 +296,10 @@ def test_an_unset_axis_value_gives_a_chart_without_operating_point():
     assert S.render_chart(cfg, res).startswith(b"\x89PNG")
     with pytest.raises(ValueError, match="give a value for I_star, m_B, c_y"):
         S.check_configuration(S.default_configuration(ss.model("rigid_wheel")))
+
+
+def test_downloads_before_the_first_chart_say_so():
+    from shimmy_sym.app.view import Explorer
+    ex = Explorer()
+    assert ex.download_chart("png").getvalue() == b"" and "no chart yet" in ex.error.object
+    assert ex.download_csv().getvalue() == "" and ex.download_toml().getvalue().startswith("# not available")

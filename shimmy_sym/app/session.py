@@ -507,7 +507,8 @@ def render_chart(config: Configuration, result: ViewResult, fmt: str = "png", dp
     title = config.header.get("name") or config.model.title
     ax.set_title(title, fontsize=9, loc="left")        # a long title runs to the right, above the legend
     buf = io.BytesIO()
-    fig.savefig(buf, format=fmt, dpi=dpi)
+    # the live chart travels over loopback: fast PNG compression (a tenth of the drawing time) beats a small file
+    fig.savefig(buf, format=fmt, dpi=dpi, **({"pil_kwargs": {"compress_level": 1}} if fmt == "png" else {}))
     return buf.getvalue()
 
 

@@ -485,7 +485,7 @@ class Explorer:
     # ------------------------------------------------------------------ downloads (of the chart shown)
     def _need_shown(self):
         if self._shown_config is None:
-            raise ValueError("no chart yet")
+            raise ValueError("no chart yet: wait for the first chart, then download")
         return self._shown_config
 
     def download_toml(self):
@@ -498,18 +498,25 @@ class Explorer:
         return io.StringIO(text)
 
     def download_chart(self, fmt):
-        """The chart shown as PNG or SVG (file-like).
+        """The chart shown as PNG or SVG (file-like; empty, with the message in the page, before the first chart).
 
         Parameters
         ----------
         fmt : {"png", "svg"}
         """
-        cfg = self._need_shown()
-        return io.BytesIO(S.render_chart(cfg, self._result, fmt=fmt, dpi=150))
+        try:
+            return io.BytesIO(S.render_chart(self._need_shown(), self._result, fmt=fmt, dpi=150))
+        except ValueError as exc:
+            self._show_error(exc)
+            return io.BytesIO(b"")
 
     def download_csv(self):
-        """The boundaries of the chart shown as CSV (file-like)."""
-        return io.StringIO(S.boundaries_csv(self._need_shown(), self._result))
+        """The boundaries of the chart shown as CSV (file-like; empty before the first chart)."""
+        try:
+            return io.StringIO(S.boundaries_csv(self._need_shown(), self._result))
+        except ValueError as exc:
+            self._show_error(exc)
+            return io.StringIO("")
 
     def servable(self):
         """The page (Panel layout) with its first update scheduled."""
