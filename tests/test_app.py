@@ -303,3 +303,36 @@ def test_downloads_before_the_first_chart_say_so():
     ex = Explorer()
     assert ex.download_chart("png").getvalue() == b"" and "no chart yet" in ex.error.object
     assert ex.download_csv().getvalue() == "" and ex.download_toml().getvalue().startswith("# not available")
+
+
+def test_an_uploaded_tir_file_gives_the_same_quantities_as_the_file():
+    tir = ROOT / "examples" / "tyres" / "passenger_205_55R16.tir"
+    q, source = S.tyre_quantities(tir.read_bytes(), "front.tir", "4.2 kN", "2.4 bar")
+    want = ss.read_tir(tir).linear(4200.0, 2.4e5).quantities()
+    assert q == {k: float(v) for k, v in want.items()} and source.startswith("tyre front.tir at Fz = 4200 N")
+    with pytest.raises(ValueError, match="front.tir"):
+        S.tyre_quantities(b"[MODEL]\nFITTYP = 99\n", "front.tir", "4.2 kN")
+    with pytest.raises(ValueError, match="more than"):
+        S.tyre_quantities(b"$" * (2 ** 23), "big.tir", "4.2 kN")
+
+
+def test_a_tir_upload_replaces_the_tyre_quantities_of_an_si_session():
+    from shimmy_sym.app.view import Explorer
+    header, params = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")
+    ex = Explorer(params=params, header=header)
+    assert ex.tyre.visible
+    tir = ROOT / "examples" / "tyres" / "passenger_205_55R16.tir"
+    want = ss.read_tir(tir).linear(4000.0).quantities()
+
+    async def drive():
+        ex.tyre_load.value = "4 kN"
+        ex.tyre_file.filename = "passenger.tir"
+        ex.tyre_file.value = tir.read_bytes()
+        while ex._busy:
+            await asyncio.sleep(0.02)
+
+    asyncio.run(drive())
+    for k, v in want.items():
+        assert ex._shown_config.values[k] == float(v) and ex._inputs[k][0].value == pytest.approx(float(v))
+    ex.model_select.value = "yaw_lateral, fifth order (6.3)"
+    assert not ex.tyre.visible

@@ -25,7 +25,7 @@ import numpy as np
 
 __all__ = ["Configuration", "ViewResult", "Control", "controls", "default_configuration", "compute", "render_chart",
            "configuration_toml", "boundaries_csv", "parse_number", "parse_levels", "check_configuration",
-           "damping_margin", "with_values", "modes_against_speed", "render_modes", "MODE_SPEEDS", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
+           "damping_margin", "with_values", "tyre_quantities", "modes_against_speed", "render_modes", "MODE_SPEEDS", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
 
 #: nodes per axis of the shading grid of a live update, by characteristic-polynomial order (boundaries are traced,
 #: not gridded: the grid only tints the unstable areas)
@@ -619,6 +619,53 @@ def render_modes(config: Configuration, modes: dict, critical: dict, dpi: int = 
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     return buf.getvalue()
+
+
+def tyre_quantities(data: bytes, name: str, load: str, pressure: str = "") -> tuple:
+    """The chapter's tyre quantities (a, sigma, t, C_Falpha; SI) of an uploaded Magic Formula ``.tir`` file.
+
+    The bytes are parsed as data by :func:`~shimmy_sym.tyres.tir.read_tir` (bounded, never executed) from a
+    temporary file the server names itself; ``name`` (the browser's file name) only labels the messages.
+
+    Parameters
+    ----------
+    data : bytes
+        The file's content, at most :data:`~shimmy_sym.tyres.tir.MAX_BYTES`.
+    name : str
+        The uploaded file's name, for messages.
+    load : str
+        Wheel load with unit (``"4.2 kN"``).
+    pressure : str
+        Inflation pressure with unit (``"2.4 bar"``); empty: the file's INFLPRES, else NOMPRES.
+
+    Returns
+    -------
+    quantities : dict
+        ``{"a": .., "sigma": .., "t": .., "C_Falpha": ..}`` (those the file gives).
+    source : str
+        ``"tyre <name> at Fz = ... N, p = ... Pa"``.
+    """
+    from shimmy_sym.tyres.setting import parse_load, parse_pressure
+    from shimmy_sym.tyres.tir import MAX_BYTES, read_tir
+    label = Path(str(name)).name[:100] or "upload.tir"
+    if not isinstance(data, (bytes, bytearray)) or not data:
+        raise ValueError("tyre file: choose a .tir file")
+    if len(data) > MAX_BYTES:
+        raise ValueError(f"tyre file {label!r}: {len(data)} bytes, more than {MAX_BYTES}")
+    Fz = parse_load(load)
+    p = parse_pressure(pressure) if str(pressure).strip() else None
+    with tempfile.TemporaryDirectory(prefix="shimmy-tir-") as tmp:
+        path = Path(tmp) / "upload.tir"
+        path.write_bytes(bytes(data))
+        try:
+            lin = read_tir(path).linear(Fz, p)
+        except ValueError as exc:
+            raise ValueError(str(exc).replace(str(path), label)) from None
+    q = {k: float(v) for k, v in lin.quantities().items()}
+    if not q:
+        raise ValueError(f"tyre file {label!r} gives none of a, sigma, t, C_Falpha")
+    where = "" if lin.pressure is None else f", p = {float(lin.pressure):g} Pa"
+    return q, f"tyre {label} at Fz = {Fz:g} N{where}"
 
 
 def configuration_toml(config: Configuration) -> str:

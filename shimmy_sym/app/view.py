@@ -280,10 +280,20 @@ class Explorer:
         self.tabs = pn.Tabs(("about", pn.pane.HTML(ABOUT, width=750)), ("modes against speed", self.modes),
                             ("sketch", self.sketch), width=760)
         self.tabs.param.watch(lambda ev: ev.new == MODES_TAB and self.request(), "active")
+        self.tyre_file = pn.widgets.FileInput(accept=".tir", width=300, css_classes=["shimmy-tir"])
+        self.tyre_load = pn.widgets.TextInput(label="wheel load", placeholder="e.g. 4.2 kN", max_length=64,
+                                              width=140, css_classes=["shimmy-tir-load"])
+        self.tyre_pressure = pn.widgets.TextInput(label="pressure", placeholder="file's INFLPRES", max_length=64,
+                                                  width=140, css_classes=["shimmy-tir-pressure"])
+        self.tyre_info = pn.pane.HTML("", width=300)
+        for w in (self.tyre_file, self.tyre_load, self.tyre_pressure):
+            w.param.watch(self._on_tyre, "value")
+        self.tyre = pn.Column("### tyre file (.tir)", self.tyre_file, pn.Row(self.tyre_load, self.tyre_pressure),
+                              self.tyre_info, width=320)
         self._build_controls()
         self.view = pn.Row(
-            pn.Column("## shimmy_sym explorer", self.model_select, "### parameters", self.controls, "### chart",
-                      self.axes, width=340),
+            pn.Column("## shimmy_sym explorer", self.model_select, self.tyre, "### parameters", self.controls,
+                      "### chart", self.axes, width=340),
             pn.Column(pn.Row(self.error, self.busy), self.chart, self.status, self.readouts, self.downloads,
                       self.tabs))
 
@@ -295,6 +305,7 @@ class Explorer:
 
     def _build_controls(self):
         cfg = self.config
+        self.tyre.visible = cfg.dimensional            # a tyre file gives SI quantities: SI sessions only
         self._inputs = {}
         rows = []
         for c in S.controls(cfg):
@@ -337,6 +348,36 @@ class Explorer:
             w.param.watch(self._on_chart_input, "value")
         self.axes.objects = [pn.Row(self.x_select, self.x_range), pn.Row(self.y_select, self.y_range),
                              pn.Row(self.level_select, self.level_text), self.V_text]
+
+    def _on_tyre(self, event):
+        """A .tir file with a load (SI sessions): its a, sigma, t, C_Falpha replace the controls' values."""
+        if self._syncing or not self.config.dimensional:
+            return
+        if not self.tyre_file.value or not str(self.tyre_load.value).strip():
+            self.tyre_info.object = "<i>choose a .tir file and give the wheel load</i>"
+            return
+        try:
+            q, source = S.tyre_quantities(self.tyre_file.value, self.tyre_file.filename or "", self.tyre_load.value,
+                                          self.tyre_pressure.value)
+            values = dict(self.config.values)
+            if "t" in q and "C_Malpha" in values:
+                raise ValueError("the parameter file gives C_Malpha and the tyre file t: remove C_Malpha from it")
+            values.update(q)
+            S.check_configuration(S.with_values(self.config, **values))
+        except ValueError as exc:
+            self._gen += 1
+            self._show_error(exc)
+            self._set_busy(False)
+            return
+        self.config.values.update(q)
+        self.tyre_info.object = (f"<span class='shimmy-tir-source' style='font-size:smaller'>{html.escape(source)}: "
+                                 + ", ".join(f"{k} = {v:.5g}" for k, v in q.items()) + "</span>")
+        self._syncing = True
+        try:
+            self._build_controls()
+        finally:
+            self._syncing = False
+        self.request()
 
     def _on_model(self, event):
         label = event.new
