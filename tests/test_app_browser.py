@@ -69,14 +69,13 @@ def _free_port() -> int:
         return s.getsockname()[1]
 
 
-@pytest.fixture(scope="module")
-def server():
-    """``shimmy app --port P`` in a subprocess; yields its URL."""
+def _serve(*args):
+    """``shimmy app --port P [args]`` in a subprocess; yields its URL."""
     _browser()
     port = _free_port()
     env = dict(os.environ, PYTHONPATH=str(ROOT) + os.pathsep + os.environ.get("PYTHONPATH", ""), MPLBACKEND="Agg")
-    proc = subprocess.Popen([sys.executable, "-m", "shimmy_sym.cli", "app", "--port", str(port)], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    proc = subprocess.Popen([sys.executable, "-m", "shimmy_sym.cli", "app", "--port", str(port), *args], cwd=ROOT,
+                            env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     line = []
     reader = threading.Thread(target=lambda: line.append(proc.stdout.readline()), daemon=True)
     reader.start()
@@ -94,6 +93,16 @@ def server():
             proc.wait(10)
         except subprocess.TimeoutExpired:
             proc.kill()
+
+
+@pytest.fixture(scope="module")
+def server():
+    yield from _serve()
+
+
+@pytest.fixture(scope="module")
+def si_server():
+    yield from _serve("--params", "examples/caster_wheel.toml")
 
 
 @pytest.fixture(scope="module")
@@ -337,3 +346,39 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
     d.save_screenshot(str(artefacts / "app_yaw_lateral.png"))
     (artefacts / "app_timings.json").write_text(json.dumps(timings, indent=1))
     print("end-to-end timings:", json.dumps(timings))
+
+
+def test_an_si_session_takes_a_tir_file(si_server, browser, artefacts):
+    """``--params``: SI controls; an uploaded .tir file with a load sets a, sigma, t, C_Falpha; the readout is the
+    critical speed in m/s of those values (the SI scale of (6.10) applied by hand)."""
+    d = browser
+    d.get(si_server)
+    wait(lambda: status(d)[0] >= 1, 120, "the first SI chart")
+    _, shown = settled(d)
+    assert shown["values"]["k"] == 57.51 and shown["x"][0] == "V"
+    type_value(d, "shimmy-tir-load", "4 kN")
+    tir = ROOT / "examples" / "tyres" / "passenger_205_55R16.tir"
+    js(d, "return inner('.shimmy-tir', 'input[type=file]');").send_keys(str(tir))
+    want = ss.read_tir(tir).linear(4000.0).quantities()
+    wait(lambda: status(d)[1]["values"]["a"] == float(want["a"]), 60, "the tyre's quantities on the chart")
+    _, shown = settled(d)
+    for k, v in want.items():
+        assert shown["values"][k] == float(v), k
+    before = status(d)[0]
+    type_value(d, "shimmy-input-k", "5")                 # a weak damper: shimmy between two critical speeds
+    wait(lambda: status(d)[0] > before and status(d)[1]["values"]["k"] == 5.0, 60, "the chart for k = 5 N m s/rad")
+    _, shown = settled(d)
+    _, params = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")
+    p = params.replace(**shown["values"])
+    v = p.values
+    scale = math.sqrt(v["C_Falpha"] * v["a"] ** 3 / v["I"])            # (6.10): V = V_ sqrt(C a^3 / I)
+    nd = {k: x for k, x in p.nondimensional("trailing_wheel").items() if k != "V"}
+    lo, hi = (x / scale for x in shown["V_range"])
+    cs = ss.critical_speed(ss.model("trailing_wheel"), V=(lo, hi), n_speeds=256, **nd)
+    got = readout(d, "shimmy-crit")[0]
+    assert (math.isnan(got) and math.isnan(float(cs.speed))) or math.isclose(got, float(cs.speed) * scale,
+                                                                                rel_tol=1e-12)
+    ranges = json.loads(js(d, "return all('.shimmy-ranges')[0].dataset.value;"))
+    assert len(ranges) == 1 and math.isfinite(got)
+    np.testing.assert_allclose(ranges, np.asarray(cs.ranges.item()) * scale, rtol=1e-12)
+    d.save_screenshot(str(artefacts / "app_si_tyre.png"))

@@ -106,7 +106,7 @@ def readouts_pane(config, result) -> str:
         rows.append(
             f"<tr><td>{html.escape(level)}</td>"
             f"<td class='shimmy-crit' data-value='{cs['speed']!r}'>{_fmt(cs['speed'], unit)}</td>"
-            f"<td>{ranges}</td>"
+            f"<td class='shimmy-ranges' data-value='{html.escape(json.dumps(cs['ranges']), quote=True)}'>{ranges}</td>"
             f"<td class='shimmy-zeta' data-value='{zeta!r}'>{_fmt(zeta)}</td>"
             f"<td>{verdict}</td>"
             f"<td class='shimmy-nearest' data-value='{mg['nearest']!r}'>{_fmt(mg['nearest'], unit)}</td></tr>")
