@@ -96,7 +96,7 @@ def test_a_dimensional_update_gives_critical_speeds_in_m_per_s():
     lo, hi = (x / scale for x in cfg.V_range)
     want = ss.critical_speed(ss.model("trailing_wheel"), V=(lo, hi), n_speeds=S.CRITICAL_SPEEDS,
                              **{k: x for k, x in nd.items() if k != "V"})
-    ranges = want.ranges.item() * scale
+    ranges = np.asarray(want.ranges) * scale                          # a list of (start, end) for one point
     np.testing.assert_allclose(np.asarray(res.critical[0]["ranges"]), ranges, rtol=1e-12)
     assert res.map.units == "SI"
 

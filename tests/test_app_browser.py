@@ -45,6 +45,12 @@ function all(sel, root, out) { root = root || document; out = out || [];
 """
 
 
+def _onset(cs) -> float:
+    """The readout's critical speed: the crossing of a configuration stable at the lowest speed, else NaN
+    (the page names the other two statuses in words)."""
+    return float(cs.speed) if str(cs.status) == "onset" else math.nan
+
+
 def _browser():
     """(chromium, chromedriver) paths, or skip naming what is missing."""
     try:
@@ -222,7 +228,7 @@ def critical_oracle(shown):
     m = ss.model("trailing_wheel")
     assert shown["model"] == m.key
     values = {k: v for k, v in shown["values"].items() if k != "V"}
-    return float(ss.critical_speed(m, V=tuple(shown["V_range"]), n_speeds=256, **values).speed)
+    return _onset(ss.critical_speed(m, V=tuple(shown["V_range"]), n_speeds=256, **values))
 
 
 def test_explorer_in_a_real_browser(server, browser, artefacts):
@@ -339,8 +345,8 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
     assert shown5["levels"] == ["c_y", [1.0, 2.0, 4.0, 8.0]]
     crits = readout(d, "shimmy-crit")
     m = ss.model("yaw_lateral")
-    want = [float(ss.critical_speed(m, V=tuple(shown5["V_range"]), n_speeds=256,
-                                    **{**{k: v for k, v in shown5["values"].items() if k != "V"}, "c_y": c}).speed)
+    want = [_onset(ss.critical_speed(m, V=tuple(shown5["V_range"]), n_speeds=256,
+                                     **{**{k: v for k, v in shown5["values"].items() if k != "V"}, "c_y": c}))
             for c in (1.0, 2.0, 4.0, 8.0)]
     np.testing.assert_allclose(crits, want, rtol=1e-12)
     d.save_screenshot(str(artefacts / "app_yaw_lateral.png"))
@@ -376,9 +382,8 @@ def test_an_si_session_takes_a_tir_file(si_server, browser, artefacts):
     lo, hi = (x / scale for x in shown["V_range"])
     cs = ss.critical_speed(ss.model("trailing_wheel"), V=(lo, hi), n_speeds=256, **nd)
     got = readout(d, "shimmy-crit")[0]
-    assert (math.isnan(got) and math.isnan(float(cs.speed))) or math.isclose(got, float(cs.speed) * scale,
-                                                                                rel_tol=1e-12)
+    assert (math.isnan(got) and math.isnan(_onset(cs))) or math.isclose(got, _onset(cs) * scale, rel_tol=1e-12)
     ranges = json.loads(js(d, "return all('.shimmy-ranges')[0].dataset.value;"))
     assert len(ranges) == 1 and math.isfinite(got)
-    np.testing.assert_allclose(ranges, np.asarray(cs.ranges.item()) * scale, rtol=1e-12)
+    np.testing.assert_allclose(ranges, np.asarray(cs.ranges) * scale, rtol=1e-12)
     d.save_screenshot(str(artefacts / "app_si_tyre.png"))

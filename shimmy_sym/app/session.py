@@ -119,7 +119,9 @@ class ViewResult:
     map : StabilityMap
         Traced boundaries and shading of every level.
     critical : list of dict
-        Per level: ``{"level": value or None, "speed": first critical speed or NaN, "ranges": [(lo, hi), ...],
+        Per level: ``{"level": value or None, "speed": the critical speed (NaN unless ``status`` is
+        ``"onset"``), "status": as :class:`shimmy_sym.sweeps.CriticalSpeed` ("onset", "unstable_at_low",
+        "stable"; "" without a speed axis), "ranges": [(lo, hi), ...],
         "condition": str}`` in the units of V of the configuration (m/s when dimensional).
     margin : list of dict
         Per level: ``{"level", "zeta": smallest damping ratio at the operating point (NaN: no oscillatory
@@ -403,9 +405,11 @@ def _critical(config: Configuration, point: dict) -> dict:
         args = {k: v for k, v in point.items() if k != "V"}
         cs = critical_speed(m, V=(lo, hi), n_speeds=CRITICAL_SPEEDS, **args)
         to_si = float
-    ranges = [(to_si(a), to_si(b)) for a, b in np.asarray(cs.ranges.item()).reshape(-1, 2)]
-    speed = float(cs.speed)
-    return {"speed": to_si(speed) if math.isfinite(speed) else math.nan, "ranges": ranges,
+    ranges = [(to_si(a), to_si(b)) for a, b in cs.ranges]      # a list of pairs for one point
+    status = str(cs.status)
+    # "speed" is a crossing only where the configuration is stable at the lowest speed ("onset"); the status
+    # tells the other two cases apart (unstable already at the lowest speed, stable throughout)
+    return {"speed": to_si(float(cs.speed)) if status == "onset" else math.nan, "status": status, "ranges": ranges,
             "condition": str(cs.condition), "stable_at_low": bool(cs.stable_at_low)}
 
 
@@ -455,7 +459,7 @@ def compute(config: Configuration, *, resolution=None, seed_grid=SEED_GRID) -> V
         unset = {k for k, v in point.items() if v is None}
         has_speed = "V" in config.model.parameter_specs and callable(getattr(config.model, "hurwitz", None))
         cs = _critical(config, _given(point)) if has_speed and unset <= {"V"} else {
-            "speed": math.nan, "ranges": [], "condition": "", "stable_at_low": False}
+            "speed": math.nan, "status": "", "ranges": [], "condition": "", "stable_at_low": False}
         cs["level"] = level
         critical.append(cs)
         if unset:                                      # no operating point: no margin

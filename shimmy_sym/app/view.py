@@ -74,6 +74,10 @@ def chart_pane(png: bytes | None):
     return pn.pane.PNG(png, width=750, css_classes=["shimmy-chart"], name="chart")   # 7.5 in at 100 dpi: no scaling
 
 
+#: the readout of a critical speed that is not a crossing (shimmy_sym.sweeps.CriticalSpeed.status)
+_STATUS_TEXT = {"unstable_at_low": "unstable already at the lowest speed", "stable": "stable throughout"}
+
+
 def _fmt(v, unit=""):
     if v is None or (isinstance(v, float) and math.isnan(v)):
         return "&ndash;"
@@ -105,7 +109,8 @@ def readouts_pane(config, result) -> str:
                    f"{'unstable' if mg['unstable'] else 'stable'} ({mg['unstable']} roots Re &gt; 0)")
         rows.append(
             f"<tr><td>{html.escape(level)}</td>"
-            f"<td class='shimmy-crit' data-value='{cs['speed']!r}'>{_fmt(cs['speed'], unit)}</td>"
+            f"<td class='shimmy-crit' data-value='{cs['speed']!r}' data-status='{cs['status']}'>"
+            f"{_STATUS_TEXT.get(cs['status']) or _fmt(cs['speed'], unit)}</td>"
             f"<td class='shimmy-ranges' data-value='{html.escape(json.dumps(cs['ranges']), quote=True)}'>{ranges}</td>"
             f"<td class='shimmy-zeta' data-value='{zeta!r}'>{_fmt(zeta)}</td>"
             f"<td>{verdict}</td>"
