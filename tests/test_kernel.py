@@ -519,14 +519,15 @@ def test_user_models_get_a_kernel_equal_to_their_vm(tmp_path, monkeypatch):
 def test_model_methods_run_on_the_kernel(monkeypatch):
     """With a compiler, is_stable and hurwitz go through the kernel (not silently through the casadi path)."""
     calls = []
-    for name in ("stable", "hurwitz"):
+    for name in ("walk", "hurwitz"):
         real = getattr(K.Kernel, name)
         monkeypatch.setattr(K.Kernel, name, lambda self, *a, _real=real, _name=name, **kw:
                             calls.append(_name) or _real(self, *a, **kw))
     m = ss.model("yaw_lateral")
     m.is_stable(V=np.linspace(0.1, 20, 50), c_y=2.0)
     m.hurwitz(V=np.linspace(0.1, 20, 50), c_y=2.0)
-    assert calls == ["stable", "hurwitz"]
+    m.unstable_count(V=np.linspace(0.1, 20, 50), c_y=2.0)
+    assert calls[:3] == ["walk", "hurwitz", "walk"]      # (then hurwitz again for any point the roots count)
 
 
 def test_a_strided_layout_outside_the_parameter_memory_is_refused_before_the_kernel():

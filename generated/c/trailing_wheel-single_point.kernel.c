@@ -8,6 +8,8 @@
 
 #define SHIMMY_KB 256
 #define SHIMMY_MAXDIM 64
+#define SHIMMY_P 9
+#define SHIMMY_K 4
 
 /* expression block 1: the coefficients a_0..a_3 from the parameters */
 static void coefficients_block(long m, const double *restrict x0, const double *restrict x1, const double *restrict x2, const double *restrict x3, const double *restrict x4, const double *restrict x5, const double *restrict x6, const double *restrict x7, const double *restrict x8, double *restrict a0, double *restrict a1, double *restrict a2, double *restrict a3)
@@ -51,6 +53,91 @@ static void coefficients_block(long m, const double *restrict x0, const double *
   }
 }
 
+/* the block-1 values one by one (coefficients a_0..a_3):
+   value k from its own parameters only */
+static void value0_block(long m, const double *const *xp, double *restrict out)
+{
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x4 = xp[4];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x0[i] * v2;
+      const double v5 = x1[i] * v2;
+      const double v6 = v3 + v5;
+      out[i] = v6;
+  }
+}
+
+static void value1_block(long m, const double *const *xp, double *restrict out)
+{
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v8 = x0[i] * x6[i];
+      const double v9 = v2 + v8;
+      const double v10 = x6[i] * x1[i];
+      const double v11 = v9 + v10;
+      const double v14 = x8[i] * x3[i];
+      const double v15 = v14 * v2;
+      const double v16 = v11 + v15;
+      const double v18 = x0[i] * x5[i];
+      const double v19 = v18 * x4[i];
+      const double v20 = v16 + v19;
+      const double v21 = x5[i] * x4[i];
+      const double v22 = v21 * x1[i];
+      const double v23 = v20 + v22;
+      out[i] = v23;
+  }
+}
+
+static void value2_block(long m, const double *const *xp, double *restrict out)
+{
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x7 = xp[7];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v24 = x3[i] * x3[i];
+      const double v25 = x6[i] + v24;
+      const double v26 = x8[i] * v2;
+      const double v27 = v25 + v26;
+      const double v29 = x7[i] * x0[i];
+      const double v30 = v27 + v29;
+      const double v31 = x7[i] * x1[i];
+      const double v32 = v30 + v31;
+      const double v34 = x3[i] * x2[i];
+      const double v35 = v32 + v34;
+      const double v36 = x5[i] * x4[i];
+      const double v37 = v35 + v36;
+      out[i] = v37;
+  }
+}
+
+static void value3_block(long m, const double *const *xp, double *restrict out)
+{
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x7 = xp[7];
+  for (long i = 0; i < m; ++i) {
+      const double v38 = x7[i] + x3[i];
+      const double v39 = v38 + x2[i];
+      out[i] = v39;
+  }
+}
+
 /* expression block 2: the Hurwitz minors H_1..H_3, nested in the a_i */
 static void minors_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, double *restrict h0, double *restrict h1, double *restrict h2)
 {
@@ -79,6 +166,15 @@ void trailing_wheel_single_point_kernel_hurwitz(long n, const double *const *in,
   }
 }
 
+/* the plan: deps[k * 9 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
+   the minors read directly.  Returns the number of block-1 values, 4. */
+long trailing_wheel_single_point_kernel_plan(long *deps)
+{
+  static const long table[45] = {1, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
+  for (long i = 0; i < 45; ++i) deps[i] = table[i];
+  return 4;
+}
+
 static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
 {
   long flagged = 0;
@@ -100,33 +196,111 @@ static long verdict_block(long m, const double *restrict a0, const double *restr
   return flagged;
 }
 
-/* strict Hurwitz verdict of the flat C-order points start..start+n of a broadcast grid (out[i] = 1 stable,
-   0 not stable, 2 slow path; returns the number of 2s, or -1 for a bad argument):
-   ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
-   (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
-   are gathered into local columns run by run along the last axis (read in place where a block is one
-   contiguous run), so nothing of grid size is ever allocated, and one call covers a whole task (no per-block
-   call from Python). */
-long trailing_wheel_single_point_kernel_stable_strided(long start, long n, long ndim, const long *shape, const double *const *base,
-                          const long *strides, unsigned char *out)
+/* Routh's array of the a_i, generated alongside the minors: out[i] = the number of sign changes of its first
+   column (the right-half-plane roots), or 255 where a first-column entry is zero, non-finite, under/overflows,
+   or is not certain to its sign (a running error bound of the array's arithmetic above 1e-3 of the entry, or a
+   cancellation to 1e-8 of the terms it is the difference of: a point at or near the Hurwitz boundary, decided
+   by the eigenvalues instead).  Returns the number of 255s. */
+static long routh_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, unsigned char *restrict out)
 {
-  double x[9][SHIMMY_KB], a[4][SHIMMY_KB], h[3][SHIMMY_KB];
-  const double *xp[9];                        /* where block j's parameter column is read from */
-  long idx[SHIMMY_MAXDIM], off[9], fixed[9];
-  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0) return -1;
-  for (int j = 0; j < 9; ++j) {
-    fixed[j] = 1;
-    for (long d = 0; d < ndim; ++d) fixed[j] &= strides[j * ndim + d] == 0;
+  const double u = DBL_EPSILON;
+  long flagged = 0;
+  for (long i = 0; i < m; ++i) {
+      int flag = 0, changes = 0;
+      flag |= !((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
+      flag |= !((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
+      flag |= !((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
+      const double p2_0 = a1[i] * a2[i];
+      const double q2_0 = a0[i] * a3[i];
+      const double n2_0 = p2_0 - q2_0;
+      const double r2_0 = n2_0 / a1[i];
+      const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(a1[i]) + u * fabs(r2_0);
+      flag |= !(e2_0 <= 1e-3 * fabs(r2_0)) | !(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | !((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      const double p3_0 = r2_0 * a3[i];
+      const double n3_0 = p3_0;
+      const double r3_0 = n3_0 / r2_0;
+      const double e3_0 = (fabs(a3[i]) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
+      flag |= !(e3_0 <= 1e-3 * fabs(r3_0)) | !(fabs(n3_0) > 1e-8 * fabs(p3_0)) | !((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (a0[i] < 0.) != (a1[i] < 0.);
+      changes += (a1[i] < 0.) != (r2_0 < 0.);
+      changes += (r2_0 < 0.) != (r3_0 < 0.);
+      out[i] = (unsigned char)(flag ? 255 : changes);
+      flagged += flag;
+  }
+  return flagged;
+}
+
+static long first_bad(const double *q, long run, long st, long dom)
+{
+  for (long i = 0; i < run; ++i) {
+    const double x = q[i * st];
+    if (!(x <= DBL_MAX) || (dom == 1 && !(x >= -DBL_MAX)) || (dom == 2 && !(x > 0.)) || (dom == 3 && !(x >= 0.)))
+      return i;
+  }
+  return -1;
+}
+
+/* whether a gathered run breaks its parameter's domain (dom 1: finite; 2: finite and > 0; 3: finite and >= 0) */
+static int run_bad(const double *restrict q, long run, long dom)
+{
+  int b = 0;
+  if (dom == 1) for (long i = 0; i < run; ++i) b |= !((q[i] >= -DBL_MAX) & (q[i] <= DBL_MAX));
+  else if (dom == 2) for (long i = 0; i < run; ++i) b |= !((q[i] > 0.) & (q[i] <= DBL_MAX));
+  else if (dom == 3) for (long i = 0; i < run; ++i) b |= !((q[i] >= 0.) & (q[i] <= DBL_MAX));
+  return b;
+}
+
+/* The walker of a broadcast grid: the flat C-order points start..start+n of ndim axes of lengths
+   shape[0..ndim).  Sources c < 9 are the parameters, c = 9 + k the block-1 value k; source c at the
+   multi-index idx is base[c][sum_d idx[d] stride[c][d]] (strides in elements, 0 along a broadcast axis;
+   stride[c] = strides + c * ndim).  The sources a block needs are gathered into local columns run by run
+   along the last axis (read in place where a block is one contiguous run), so nothing of grid size is ever
+   allocated and one call covers a whole task (no per-block call from Python).
+
+   mode 0: the strict Hurwitz verdict of Model.is_stable into out (1 stable, 0 not stable, 2 slow path);
+   mode 1: Routh's count of right-half-plane roots into out (255: decide by the eigenvalues);
+   in both, value k is read from source 9 + k where pre[k] (the plan precomputed it on its own shape), else
+   computed from the parameters; returns the number of 2s (255s).
+   mode 2: the values k with pre[k] into vals[k][start..start+n) (contiguous, of the grid's size); returns 0.
+   dom[j] (0 unchecked, 1 finite, 2 finite and > 0, 3 finite and >= 0) is checked on every parameter read
+   (fused validation): the first flat index that breaks it goes to *bad and the call returns -2.  Returns -1
+   for a bad argument. */
+long trailing_wheel_single_point_kernel_strided(long mode, long start, long n, long ndim, const long *shape, const double *const *base,
+                   const long *strides, const long *pre, const long *dom, unsigned char *out,
+                   double *const *vals, long *bad)
+{
+  double x[SHIMMY_P + SHIMMY_K][SHIMMY_KB], v[SHIMMY_K][SHIMMY_KB], h[3][SHIMMY_KB];
+  const double *xp[SHIMMY_P + SHIMMY_K];           /* where block j's source column is read from */
+  const double *vp[SHIMMY_K];
+  long idx[SHIMMY_MAXDIM], off[SHIMMY_P + SHIMMY_K], fixed[SHIMMY_P + SHIMMY_K], need[SHIMMY_P + SHIMMY_K];
+  long deps[(SHIMMY_K + 1) * SHIMMY_P];
+  const int C = SHIMMY_P + SHIMMY_K;
+  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0 || mode < 0 || mode > 2) return -1;
+  trailing_wheel_single_point_kernel_plan(deps);
+  for (int c = 0; c < C; ++c) need[c] = 0;
+  for (int k = 0; k <= SHIMMY_K; ++k) {
+    const int computed = k == SHIMMY_K || (mode == 2 ? pre[k] != 0 : pre[k] == 0);
+    if (k < SHIMMY_K && mode != 2 && pre[k]) need[SHIMMY_P + k] = 1;
+    if (computed) for (int j = 0; j < SHIMMY_P; ++j) need[j] |= deps[k * SHIMMY_P + j];
+  }
+  for (int c = 0; c < C; ++c) {
+    fixed[c] = 1;
+    for (long d = 0; d < ndim; ++d) fixed[c] &= strides[c * ndim + d] == 0;
   }
   /* unravel start into idx and the offsets */
   long rest = start;
   for (long d = ndim - 1; d >= 0; --d) { idx[d] = rest % shape[d]; rest /= shape[d]; }
-  for (int j = 0; j < 9; ++j) {
-    off[j] = 0;
-    for (long d = 0; d < ndim; ++d) off[j] += idx[d] * strides[j * ndim + d];
-    xp[j] = x[j];
-    if (fixed[j]) for (long i = 0; i < SHIMMY_KB; ++i) x[j][i] = base[j][0];   /* a constant: filled once */
+  for (int c = 0; c < C; ++c) {
+    off[c] = 0;
+    xp[c] = x[c];
+    if (!need[c]) continue;
+    for (long d = 0; d < ndim; ++d) off[c] += idx[d] * strides[c * ndim + d];
+    if (fixed[c]) {                                  /* a constant: checked and filled once */
+      if (c < SHIMMY_P && dom[c] && n > 0 && run_bad(base[c], 1, dom[c])) { *bad = start; return -2; }
+      for (long i = 0; i < SHIMMY_KB; ++i) x[c][i] = base[c][0];
+    }
   }
+  for (int k = 0; k < SHIMMY_K; ++k) vp[k] = (mode != 2 && pre[k]) ? x[SHIMMY_P + k] : v[k];
   const long last = ndim - 1, inner = shape[last];
   long flagged = 0;
   for (long s = 0; s < n; s += SHIMMY_KB) {
@@ -134,31 +308,67 @@ long trailing_wheel_single_point_kernel_stable_strided(long start, long n, long 
     for (long filled = 0; filled < m;) {
       long run = inner - idx[last];
       if (run > m - filled) run = m - filled;
-      for (int j = 0; j < 9; ++j) {
-        if (fixed[j]) continue;
-        const double *restrict p = base[j] + off[j];
-        double *restrict dst = x[j] + filled;
-        const long st = strides[j * ndim + last];
-        if (st == 1 && run == m) xp[j] = p;       /* one contiguous run: read in place, no copy */
+      for (int c = 0; c < C; ++c) {
+        if (!need[c] || fixed[c]) continue;
+        const double *restrict p = base[c] + off[c];
+        double *restrict dst = x[c] + filled;
+        const long st = strides[c * ndim + last];
+        if (st == 1 && run == m) xp[c] = p;       /* one contiguous run: read in place, no copy */
         else {
-          xp[j] = x[j];
-          if (st == 0) { const double v = *p; for (long i = 0; i < run; ++i) dst[i] = v; }
+          xp[c] = x[c];
+          if (st == 0) { const double q = *p; for (long i = 0; i < run; ++i) dst[i] = q; }
           else if (st == 1) { for (long i = 0; i < run; ++i) dst[i] = p[i]; }
           else { for (long i = 0; i < run; ++i) dst[i] = p[i * st]; }
         }
-        off[j] += run * st;
       }
+      int broken = 0;                                 /* fused validation of what this run read */
+      for (int j = 0; j < SHIMMY_P; ++j) {
+        if (!need[j] || fixed[j] || !dom[j]) continue;
+        const long st = strides[j * ndim + last];
+        const double *q = st == 0 ? base[j] + off[j] : (xp[j] == x[j] ? x[j] + filled : xp[j]);
+        broken |= run_bad(q, st == 0 ? 1 : run, dom[j]);
+      }
+      if (broken) {
+        long first = run;                           /* the first offending point of this run */
+        for (int j = 0; j < SHIMMY_P; ++j) {
+          if (!need[j] || fixed[j] || !dom[j]) continue;
+          const long st = strides[j * ndim + last];
+          const long b = first_bad(base[j] + off[j], st == 0 ? 1 : run, st, dom[j]);
+          if (b >= 0 && b < first) first = b;
+        }
+        *bad = start + s + filled + (first < run ? first : 0);
+        return -2;
+      }
+      for (int c = 0; c < C; ++c) if (need[c] && !fixed[c]) off[c] += run * strides[c * ndim + last];
       filled += run;
       idx[last] += run;
       for (long d = last; d > 0 && idx[d] == shape[d]; --d) {   /* carry into the axes before */
         idx[d] = 0;
         ++idx[d - 1];
-        for (int j = 0; j < 9; ++j) off[j] += strides[j * ndim + d - 1] - shape[d] * strides[j * ndim + d];
+        for (int c = 0; c < C; ++c) if (need[c]) off[c] += strides[c * ndim + d - 1] - shape[d] * strides[c * ndim + d];
       }
     }
-    coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], xp[7], xp[8], a[0], a[1], a[2], a[3]);
-    minors_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2]);
-    flagged += verdict_block(m, a[0], a[1], a[2], a[3], h[0], h[1], h[2], out + s);
+    for (int k = 0; k < SHIMMY_K; ++k) if (mode != 2 && pre[k]) vp[k] = xp[SHIMMY_P + k];
+    if (mode == 2) {
+      if (pre[0]) value0_block(m, xp, vals[0] + start + s);
+      if (pre[1]) value1_block(m, xp, vals[1] + start + s);
+      if (pre[2]) value2_block(m, xp, vals[2] + start + s);
+      if (pre[3]) value3_block(m, xp, vals[3] + start + s);
+      continue;
+    }
+    int all = 1;
+    for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
+    if (all) coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], xp[7], xp[8], v[0], v[1], v[2], v[3]);
+    else {
+      if (!pre[0]) value0_block(m, xp, v[0]);
+      if (!pre[1]) value1_block(m, xp, v[1]);
+      if (!pre[2]) value2_block(m, xp, v[2]);
+      if (!pre[3]) value3_block(m, xp, v[3]);
+    }
+    if (mode == 0) {
+      minors_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2]);
+      flagged += verdict_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2], out + s);
+    } else flagged += routh_block(m, vp[0], vp[1], vp[2], vp[3], out + s);
   }
   return flagged;
 }
@@ -166,16 +376,22 @@ long trailing_wheel_single_point_kernel_stable_strided(long start, long n, long 
 /* runs every kernel on a few points (executes the instruction set the library was compiled for) */
 int trailing_wheel_single_point_kernel_selftest(void)
 {
-  double x[9][4], a[4][4], h[3][4];
-  const double *pin[9];
-  double *pa[4], *ph[3];
+  double x[9][4], a[4][4], h[3][4], pv[SHIMMY_K][4];
+  const double *pin[SHIMMY_P + SHIMMY_K];
+  double *pa[4], *ph[3], *vals[SHIMMY_K];
   unsigned char out[4];
-  for (int j = 0; j < 9; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }
+  long pre[SHIMMY_K], dom[SHIMMY_P], bad = -1, got = 0;
+  for (int j = 0; j < 9; ++j) { for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; dom[j] = 2; }
+  for (int k = 0; k < SHIMMY_K; ++k) { pin[SHIMMY_P + k] = pv[k]; vals[k] = pv[k]; pre[k] = k % 2; }
   for (int j = 0; j < 4; ++j) pa[j] = a[j];
   for (int j = 0; j < 3; ++j) ph[j] = h[j];
   const long shape[2] = {2, 2};
-  long strides[9 * 2];
-  for (int j = 0; j < 9; ++j) { strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }
+  long strides[(SHIMMY_P + SHIMMY_K) * 2];
+  for (int j = 0; j < SHIMMY_P + SHIMMY_K; ++j) { strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }
+  for (int k = 0; k < SHIMMY_K; ++k) { strides[2 * (SHIMMY_P + k)] = 2; strides[2 * (SHIMMY_P + k) + 1] = 1; }
   trailing_wheel_single_point_kernel_hurwitz(4, pin, pa, ph);
-  return trailing_wheel_single_point_kernel_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
+  got |= trailing_wheel_single_point_kernel_strided(2, 0, 4, 2, shape, pin, strides, pre, dom, out, vals, &bad);
+  got |= trailing_wheel_single_point_kernel_strided(0, 1, 3, 2, shape, pin, strides, pre, dom, out, vals, &bad) < 0;
+  got |= trailing_wheel_single_point_kernel_strided(1, 0, 4, 2, shape, pin, strides, pre, dom, out, vals, &bad) < 0;
+  return got ? 1 : 0;
 }

@@ -118,6 +118,11 @@ class LinearModel(abc.ABC):
         shape : tuple
             The broadcast shape.
         """
+        return self._validated(params)
+
+    def _validated(self, params, fused=frozenset()):
+        """:meth:`validated_values`; the parameters named in ``fused`` (arrays of more than one value) skip
+        the domain reductions here: the SIMD kernel's walk checks every value it reads (fused validation)."""
         unknown = sorted(set(params) - set(self.parameter_specs))
         if unknown:
             raise ValueError(f"unknown parameter(s) {unknown} for model {self.key!r}; "
@@ -145,6 +150,9 @@ class LinearModel(abc.ABC):
                 arr = np.asarray(value, dtype=float)
             except (TypeError, ValueError):
                 raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
+            if name in fused and arr.size > 1:
+                values.append(arr)
+                continue
             # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)
             lo, hi = (float(arr.min()), float(arr.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
             if not (np.isfinite(lo) and np.isfinite(hi)):

@@ -35,8 +35,8 @@ import numpy as np
 from shimmy_sym.numeric.loader import kernel_library, load_function
 from shimmy_sym.numeric.registry import load_metadata
 
-__all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "kernel_for", "kernel_enabled", "check_threads", "default_threads",
-           "MAX_THREADS", "CHUNK"]
+__all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "OutOfDomain", "kernel_for", "kernel_enabled",
+           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "PLAN_SHARE", "DOMAIN_CODES"]
 
 #: largest accepted ``threads=``
 MAX_THREADS = 64
@@ -183,28 +183,8 @@ class StreamedColumns:
                 v = v[:1].reshape((1,) * len(self.shape))
             elif kind == "full":
                 v = v.reshape(self.shape)
-            if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
-                v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
-            views.append(np.broadcast_to(v, self.shape))
-        axes = [d for d, length in enumerate(self.shape) if length != 1]
-        shape = [self.shape[d] for d in axes]
-        strides = [[view.strides[d] // 8 for d in axes] for view in views]
-        k = len(shape) - 1
-        while k > 0:            # merge axis k into k-1 where every parameter walks the pair as one axis
-            if all(st[k - 1] == st[k] * shape[k] for st in strides):
-                shape[k - 1] *= shape[k]
-                del shape[k]
-                for st in strides:
-                    st[k - 1] = st[k]
-                    del st[k]
-            k -= 1
-        if not shape:
-            shape, strides = [1], [[0] for _ in views]
-        for view, st in zip(views, strides):
-            _check_reach(view, shape, st)
-        bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
-        return (np.array(shape, dtype=np.int64), bases,
-                np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), views)
+            views.append(v)
+        return _layout(views, self.shape)
 
     def take(self, flat_index: np.ndarray) -> list:
         """Columns of the points at the given flat indices (for the few points of a slow path).
@@ -254,6 +234,62 @@ def _check_reach(view: np.ndarray, shape, strides) -> None:
                            f"{list(strides)}): an internal error of shimmy_sym")
 
 
+def _layout(arrays, shape, check: bool = True):
+    """The grid as the strided C walker reads it: ``(shape, bases, strides, views)`` (see
+    :meth:`StreamedColumns.strided`); ``arrays`` broadcast to ``shape``.  ``check=False`` skips
+    :func:`_check_reach` (only for views this module built itself over exactly ``shape``)."""
+    shape = tuple(shape)
+    views = []
+    for v in arrays:
+        if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
+            v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
+        views.append(np.broadcast_to(v, shape))
+    axes = [d for d, length in enumerate(shape) if length != 1]
+    dims = [shape[d] for d in axes]
+    strides = [[view.strides[d] // 8 for d in axes] for view in views]
+    k = len(dims) - 1
+    while k > 0:            # merge axis k into k-1 where every source walks the pair as one axis
+        if all(st[k - 1] == st[k] * dims[k] for st in strides):
+            dims[k - 1] *= dims[k]
+            del dims[k]
+            for st in strides:
+                st[k - 1] = st[k]
+                del st[k]
+        k -= 1
+    if not dims:
+        dims, strides = [1], [[0] for _ in views]
+    if check:
+        for view, st in zip(views, strides):
+            _check_reach(view, dims, st)
+    bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
+    return (np.array(dims, dtype=np.int64), bases,
+            np.array(strides, dtype=np.int64).reshape(len(views), len(dims)), views)
+
+
+class OutOfDomain(Exception):
+    """A parameter value the fused validation of the walker refused: ``index`` is its flat point in ``shape``.
+
+    Parameters
+    ----------
+    index : int
+        Flat (C-order) index of the first offending point.
+    shape : tuple
+        The grid the walker was walking (the broadcast shape, or the own shape of a precomputed value).
+    """
+
+    def __init__(self, index: int, shape):
+        super().__init__(f"a parameter is outside its domain at flat point {index} of {tuple(shape)}")
+        self.index, self.shape = int(index), tuple(shape)
+
+
+#: codes of the fused validation (the walker's ``dom``): a parameter's ``domain`` -> what it checks
+DOMAIN_CODES = {"real": 1, "positive": 2, "nonnegative": 3}
+#: at most this many points take the single-threaded small path (no thread pool, no plan, no layout checks)
+SMALL = 4096
+#: a block-1 value is precomputed on its own broadcast shape when that has at most this share of the points
+PLAN_SHARE = 0.5
+
+
 def _tasks(N: int, threads: int) -> list:
     """Contiguous ``(start, stop)`` ranges of ``N`` points: one C call each, nothing per block from Python.
 
@@ -301,10 +337,17 @@ class Kernel:
         self._hurwitz = getattr(lib, name + "_hurwitz")
         self._hurwitz.restype = None
         self._hurwitz.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
-        self._strided = getattr(lib, name + "_stable_strided")
-        self._strided.restype = ctypes.c_long
-        self._strided.argtypes = [ctypes.c_long, ctypes.c_long, ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p,
-                                  ctypes.c_void_p, ctypes.c_void_p]
+        self._walk = getattr(lib, name + "_strided")
+        self._walk.restype = ctypes.c_long
+        self._walk.argtypes = [ctypes.c_long] * 4 + [ctypes.c_void_p] * 8
+        plan = getattr(lib, name + "_plan")
+        plan.restype = ctypes.c_long
+        plan.argtypes = [ctypes.c_void_p]
+        table = np.zeros(64 * (self.n_inputs + 1) * 4, dtype=np.int64)
+        self.n_values = int(plan(table.ctypes.data))
+        #: deps[k, j]: block-1 value k (coefficients a_0..a_n, then temporaries) reads parameter j; the last
+        #: row: the parameters the minors read directly
+        self.deps = table[:(self.n_values + 1) * self.n_inputs].reshape(self.n_values + 1, self.n_inputs) != 0
 
     def _run(self, tasks, work, threads):
         threads = check_threads(threads)
@@ -348,8 +391,9 @@ class Kernel:
     def stable(self, source: StreamedColumns, threads=None):
         """Strict Hurwitz verdict of every point of ``source``, streamed block by block in the kernel.
 
-        The strided entry point walks the broadcast grid (:meth:`StreamedColumns.strided`): memory O(block)
-        besides the one-byte-per-point answer, one C call per task of :func:`_tasks`.
+        The strided walker reads the broadcast grid (:meth:`StreamedColumns.strided`): memory O(block)
+        besides the one-byte-per-point answer, one C call per task of :func:`_tasks`.  (The model's
+        :meth:`walk` adds the plan and the fused validation.)
 
         Parameters
         ----------
@@ -369,18 +413,131 @@ class Kernel:
         out = np.empty(source.size, dtype=np.uint8)
         if source.size == 0:
             return out, 0
-        shape, bases, strides, views = source.strided()
-        ndim, base = len(shape), out.ctypes.data
+        layout = source.strided()
+        zeros = np.zeros(max(self.n_values, self.n_inputs), dtype=np.int64)
+        flagged = self._call(0, layout, zeros, zeros, out, None, source.size, threads)
+        return out, int(flagged)
+
+    def _call(self, mode, layout, pre, dom, out, vals, size, threads):
+        """One walk of a laid-out grid on the thread pool; the summed flags, or :class:`OutOfDomain`."""
+        shape, bases, strides, views = layout
+        if len(views) < self.n_inputs + self.n_values:      # the value sources the plan did not precompute
+            bases = _pointers(list(views) + [views[0]] * (self.n_inputs + self.n_values - len(views)))
+            strides = np.vstack([strides, np.zeros((self.n_inputs + self.n_values - len(views), len(shape)),
+                                                   dtype=np.int64)])
+        ndim = len(shape)
+        out_ptr = out.ctypes.data if out is not None else None
+        vals_ptr = _pointers(vals) if vals is not None else None
+        results = []
 
         def work(se):
             s, e = se
-            got = self._strided(s, e - s, ndim, shape.ctypes.data, bases, strides.ctypes.data, base + s)
-            if got < 0:
+            bad = ctypes.c_long(-1)
+            got = self._walk(mode, s, e - s, ndim, shape.ctypes.data, bases, strides.ctypes.data, pre.ctypes.data,
+                             dom.ctypes.data, None if out_ptr is None else out_ptr + s, vals_ptr, ctypes.byref(bad))
+            if got == -1:
                 raise RuntimeError(f"the strided kernel of {self.key!r} refused its arguments (ndim {ndim})")
-            return got
+            return got, bad.value
 
-        flagged = sum(self._run(_tasks(source.size, threads), work, threads))
+        tasks = _tasks(size, threads) if size > SMALL else [(0, size)]
+        results = self._run(tasks, work, threads) if len(tasks) > 1 else [work(tasks[0])]
         del views                      # alive until every call has returned
+        refused = [bad for got, bad in results if got == -2]
+        if refused:
+            raise OutOfDomain(min(refused), ())
+        return sum(got for got, _ in results)
+
+    def walk(self, mode: str, values, shape, domains=None, threads=None):
+        """Verdicts or root counts of a broadcast grid, each block-1 value on its own broadcast shape.
+
+        The plan: a coefficient (or a temporary of the minors) that depends only on parameters of a smaller
+        broadcast shape (``a_0 = sigma V^2`` on an e x V grid: the V row) is evaluated once on that shape by
+        the walker's mode 2 (a grid of its own, at most :data:`PLAN_SHARE` of the points); the full-shape
+        walk reads it through strides (0 along the axes it does not depend on) and computes only the rest.
+        No full-shape copy of a parameter is made.  Up to :data:`SMALL` points take a single call on the
+        calling thread, on flat columns of their own size.
+
+        Parameters
+        ----------
+        mode : {"stable", "count"}
+            The strict Hurwitz verdict, or Routh's count of right-half-plane roots.
+        values : list of ndarray
+            One float64 array per parameter, each of its own shape (``LinearModel.validated_values``).
+        shape : tuple
+            Their broadcast shape.
+        domains : sequence of str or None, optional
+            Per parameter ``"real"``, ``"positive"``, ``"nonnegative"``: checked in the walk (finite, and
+            ``> 0`` / ``>= 0``; the fused validation), or ``None`` (not checked).
+        threads : int, optional
+            Threads over blocks (1..MAX_THREADS; default :func:`default_threads`).
+
+        Returns
+        -------
+        out : ndarray of uint8, shape (N,)
+            ``"stable"``: 1 stable, 0 not stable, 2 slow path; ``"count"``: the count, 255 where the
+            eigenvalues decide (a first-column entry zero or not certain to its sign).
+        flagged : int
+            Number of 2s (255s).
+
+        Raises
+        ------
+        OutOfDomain
+            A checked parameter breaks its domain (the first such point, in C order of the grid walked).
+        """
+        threads = check_threads(threads)
+        code = {"stable": 0, "count": 1}[mode]
+        shape = tuple(shape)
+        size = int(np.prod(shape, dtype=np.int64))
+        P, Kv = self.n_inputs, self.n_values
+        dom = np.zeros(max(P, 1), dtype=np.int64)
+        if domains is not None:
+            dom[:P] = [DOMAIN_CODES.get(d, 1) for d in domains]
+        out = np.empty(size, dtype=np.uint8)
+        if size == 0:
+            return out, 0
+        pre = np.zeros(max(Kv, 1), dtype=np.int64)
+        if size <= SMALL:                      # small: flat columns of their own size, one call, this thread
+            cols = [v.reshape(1) if v.size == 1 else np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).reshape(-1)
+                    for v in values]
+            strides = np.array([[0 if c.size == 1 else 1] for c in cols], dtype=np.int64).reshape(len(cols), 1)
+            layout = (np.array([size], dtype=np.int64), _pointers(cols), strides, cols)
+            try:
+                return out, int(self._call(code, layout, pre, dom, out, None, size, 1))
+            except OutOfDomain as exc:
+                raise OutOfDomain(exc.index, shape) from None
+        nd = len(shape)
+        own = [(1,) * (nd - v.ndim) + v.shape for v in values]
+        groups = {}
+        for k in range(Kv):
+            used = [own[j] for j in range(P) if self.deps[k, j]]
+            sub = np.broadcast_shapes(*used) if used else ()
+            sub = (1,) * (nd - len(sub)) + tuple(sub)
+            if np.prod(sub, dtype=np.int64) <= PLAN_SHARE * size:
+                groups.setdefault(sub, []).append(k)
+        sources = [v.reshape(o) for v, o in zip(values, own)]
+        extra = [None] * Kv
+        for sub, ks in groups.items():        # mode 2: the values of one own shape, on that grid
+            n_sub = int(np.prod(sub, dtype=np.int64))
+            arrays = [np.empty(n_sub) if k in ks else None for k in range(Kv)]
+            want = np.zeros(max(Kv, 1), dtype=np.int64)
+            want[ks] = 1
+            layout = _layout([np.broadcast_to(x, sub) if all(a in (1, b) for a, b in zip(x.shape, sub))
+                              else x.reshape(-1)[:1].reshape((1,) * nd) for x in sources], sub)
+            try:
+                self._call(2, layout, want, dom, None, [a if a is not None else arrays[ks[0]] for a in arrays],
+                           n_sub, threads)
+            except OutOfDomain as exc:
+                raise OutOfDomain(exc.index, sub) from None
+            for k in ks:
+                extra[k] = arrays[k].reshape(sub)
+            pre[ks] = 1
+        placeholder = sources[0] if sources else np.zeros(1)
+        layout = _layout(sources + [x if x is not None else placeholder.reshape(-1)[:1].reshape((1,) * nd)
+                                    for x in extra], shape)
+        try:
+            flagged = self._call(code, layout, pre, dom, out, None, size, threads)
+        except OutOfDomain as exc:
+            raise OutOfDomain(exc.index, shape) from None
         return out, int(flagged)
 
 
@@ -397,6 +554,20 @@ def kernel_for(key: str) -> Kernel | None:
     """
     if not kernel_enabled():
         return None
+    # the fixed cost of a small call: what decides the library (kernel_library's token) read from the
+    # environment only, the compiler lookup on PATH skipped when nothing changed
+    env = os.environ
+    token = ("fast", key, env.get("SHIMMY_SYM_NO_COMPILE", ""), env.get("CC", ""), env.get("PATH", ""),
+             env.get("SHIMMY_SYM_CACHE", ""), env.get("XDG_CACHE_HOME", ""), env.get("HOME", ""))
+    if token in _CACHE:
+        return _CACHE[token]
+    kern = _kernel_for(key)
+    if kern is not None:
+        _CACHE[token] = kern
+    return kern
+
+
+def _kernel_for(key: str) -> Kernel | None:
     loaded = kernel_library(key)
     if loaded is None:
         return None

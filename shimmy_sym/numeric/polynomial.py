@@ -14,7 +14,7 @@ import re
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
-from shimmy_sym.numeric.kernel import StreamedColumns, check_threads, kernel_enabled, kernel_for, numpy_kernel
+from shimmy_sym.numeric.kernel import OutOfDomain, StreamedColumns, check_threads, kernel_enabled, kernel_for, numpy_kernel
 from shimmy_sym.numeric.loader import evaluator, load_function
 from shimmy_sym.numeric.registry import load_metadata, user_definition
 
@@ -78,6 +78,11 @@ def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
             new = (below[:, :1] * top[:, 1:] - top[:, :1] * below[:, 1:]) / below[:, :1]
         rows.append(np.pad(np.where(np.isfinite(new), new, 0.0), ((0, 0), (0, 1))))
     return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0), defined
+
+
+def _take(values, shape, flat_index):
+    """Flat columns of the points at ``flat_index`` of the broadcast grid (for the few points of a slow path)."""
+    return [np.ascontiguousarray(np.broadcast_to(v, shape).flat[flat_index]) for v in values]
 
 
 def _state_name(unknown: str, order: int, wrt: str) -> str:
@@ -306,19 +311,55 @@ class Model(LinearModel):
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
         threads = check_threads(threads)
-        values, shape = self.validated_values(**params)
-        source = StreamedColumns(values, shape)
         kern = kernel_for(self.key)
         if kern is None:
+            values, shape = self.validated_values(**params)
+            source = StreamedColumns(values, shape)
             out = np.empty(source.size, dtype=bool)
             for s, e, index in source.blocks():
                 out[s:e] = self._stable_columns(source.columns(s, e, index))
             return out.reshape(shape)
-        verdict, flagged = kern.stable(source, threads)
+        values, shape, verdict, flagged = self._walk(kern, "stable", params, threads)
         if flagged:            # non-finite coefficients or under/overflowing minors: the reference path decides
             where = np.flatnonzero(verdict == 2)
-            verdict[where] = self._stable_columns(source.take(where))
+            verdict[where] = self._stable_columns(_take(values, shape, where))
         return verdict.view(bool).reshape(shape)
+
+    def _walk(self, kern, mode, params, threads):
+        """Validated values and the kernel's walk of their grid (:meth:`Kernel.walk`), validation fused.
+
+        The parameters the kernel reads are checked in its walk (finite, and the domain), the others here;
+        an offending value is the one-line ``ValueError`` of :meth:`validated_values`, naming the parameter,
+        its value and the broadcast index of the point.
+        """
+        read = kern.deps.any(axis=0)
+        names = list(self.parameter_specs)
+        values, shape = self._validated(params, fused=frozenset(n for n, r in zip(names, read) if r))
+        domains = [spec.domain for spec in self.parameter_specs.values()]
+        try:
+            out, flagged = kern.walk(mode, values, shape, domains, threads)
+        except OutOfDomain as exc:
+            raise self._domain_error(values, exc) from None
+        return values, shape, out, flagged
+
+    def _domain_error(self, values, exc) -> ValueError:
+        """The one-line error of the first parameter (in :attr:`parameter_specs` order) that breaks its domain
+        at the point the kernel's fused validation reported."""
+        nd = len(exc.shape)
+        index = np.unravel_index(exc.index, exc.shape) if exc.shape else ()
+        for (name, spec), v in zip(self.parameter_specs.items(), values):
+            own = (1,) * (nd - v.ndim) + v.shape
+            if not all(a in (1, b) for a, b in zip(own, exc.shape)):
+                continue
+            x = float(v.reshape(own)[tuple(i if a != 1 else 0 for i, a in zip(index, own))])
+            where = f" at broadcast index {tuple(int(i) for i in index)}" if nd else ""
+            if not np.isfinite(x):
+                return ValueError(f"parameter {name!r} must be finite (got {x}{where}); allowed range: {spec.allowed}")
+            if spec.domain == "positive" and x <= 0:
+                return ValueError(f"parameter {name!r} must be > 0 ({spec.description}); got {x!r}{where}")
+            if spec.domain == "nonnegative" and x < 0:
+                return ValueError(f"parameter {name!r} must be >= 0 ({spec.description}); got {x!r}{where}")
+        return ValueError(f"a parameter of {self.key!r} is outside its domain at {exc}")   # not reached
 
     def _stable_columns(self, cols) -> np.ndarray:
         """The reference verdict (casadi evaluator, Routh on balanced coefficients) of flat columns, bool (N,)."""
@@ -348,24 +389,41 @@ class Model(LinearModel):
             stable[suspect] = verdict
         return stable
 
-    def unstable_count(self, **params) -> np.ndarray:
-        """Number of characteristic roots with positive real part, int [...] (from the roots, see :meth:`unstable_modes`).
+    def unstable_count(self, *, threads=None, **params) -> np.ndarray:
+        """Number of characteristic roots with positive real part, int [...].
 
-        Streamed in blocks (memory O(block)); each block takes the eigenvalue path of :meth:`unstable_modes`
-        (the SIMD kernel gives its coefficients).
+        From Routh's array of the coefficients, in the SIMD kernel's walk alongside the Hurwitz minors (the
+        sign changes of its first column, streamed: no roots, memory O(block)).  Where a first-column entry
+        vanishes or is not certain to its sign (a point on or near the Hurwitz boundary, or coefficients out
+        of range) the point is counted by its roots instead (:meth:`unstable_modes`), which also decides
+        every point without a compiler; so the count equals the eigenvalue count.
 
         Parameters
         ----------
+        threads : int, optional
+            Threads over blocks of the SIMD kernel (1..64; default ``$SHIMMY_SYM_THREADS`` or 1).
         **params
             Parameter values by name; arrays broadcast.
         """
-        values, shape = self.validated_values(**params)
-        source = StreamedColumns(values, shape)
+        threads = check_threads(threads)
         names = list(self.parameter_specs)
-        out = np.empty(source.size, dtype=int)
-        for s, e, index in source.blocks():
-            pairs, real = self.unstable_modes(**dict(zip(names, source.columns(s, e, index))))
-            out[s:e] = 2 * pairs + real
+        kern = kernel_for(self.key)
+        if kern is None:
+            values, shape = self.validated_values(**params)
+            source = StreamedColumns(values, shape)
+            out = np.empty(source.size, dtype=int)
+            for s, e, index in source.blocks():
+                pairs, real = self.unstable_modes(**dict(zip(names, source.columns(s, e, index))))
+                out[s:e] = 2 * pairs + real
+            return out.reshape(shape)
+        values, shape, count, flagged = self._walk(kern, "count", params, threads)
+        out = count.astype(int)
+        if flagged:            # on or near the boundary (or out of range): the roots decide these points
+            where = np.flatnonzero(count == 255)
+            for s in range(0, where.size, 1 << 15):
+                part = where[s:s + (1 << 15)]
+                pairs, real = self.unstable_modes(**dict(zip(names, _take(values, shape, part))))
+                out[part] = 2 * pairs + real
         return out.reshape(shape)
 
     def unstable_modes(self, **params):

@@ -204,17 +204,45 @@ def kernel_source(f: ca.Function, name: str) -> str:
     params_b = ", ".join([f"const double *restrict x{i}" for i in used_b] + [f"const double *restrict a{j}" for j in used_a]
                          + [f"const double *restrict t{j}" for j in range(len(temps))] + [f"double *restrict h{k}" for k in range(n)])
     params_v = ", ".join([f"const double *restrict a{j}" for j in range(n1)] + [f"const double *restrict h{k}" for k in range(n)])
+    params_r = ", ".join(f"const double *restrict a{j}" for j in range(n1))
 
     def args(a_arr, h_arr, t_arr, inputs, coefs, with_h, x_arr="in[{}] + s"):
         out = [x_arr.format(i) for i in inputs] + [a_arr.format(j) for j in coefs] + [t_arr.format(j) for j in range(len(temps))]
         return ", ".join(out + ([h_arr.format(k) for k in range(n)] if with_h else []))
     args_a_out = args("a[{}] + s", "", "t[{}]", range(P), range(n1), False)
     args_b_out = args("a[{}] + s", "h[{}] + s", "t[{}]", used_b, used_a, True)
-    # the strided verdict reads its parameters through xp[j] (gathered columns, or the input in place)
-    args_a_gathered = args("a[{}]", "", "t[{}]", range(P), range(n1), False, x_arr="xp[{}]")
-    args_b_gathered = args("a[{}]", "h[{}]", "t[{}]", used_b, used_a, True, x_arr="xp[{}]")
-    args_v_local = ", ".join([f"a[{j}]" for j in range(n1)] + [f"h[{k}]" for k in range(n)])
+    # the walker reads its parameters through xp[j] and the block-1 values (coefficients, temporaries) through
+    # vp[k]: computed into v[k], or gathered where the plan precomputed them on their own broadcast shape
+    K = n1 + len(temps)
+    args_a_local = ", ".join([f"xp[{i}]" for i in range(P)] + [f"v[{k}]" for k in range(K)])
+    args_b_walk = ", ".join([f"xp[{i}]" for i in used_b] + [f"vp[{j}]" for j in used_a]
+                            + [f"vp[{n1 + j}]" for j in range(len(temps))] + [f"h[{k}]" for k in range(n)])
+    args_v_walk = ", ".join([f"vp[{j}]" for j in range(n1)] + [f"h[{k}]" for k in range(n)])
+    args_r_walk = ", ".join(f"vp[{j}]" for j in range(n1))
     t_decl = f"  double t[{len(temps)}][SHIMMY_KB];\n" if temps else ""
+
+    # one loop per block-1 value (the plan evaluates each on the broadcast shape of what it depends on)
+    values = coef + temps
+    deps = []
+    value_blocks = []
+    for k, sv in enumerate(values):
+        members = _ancestors(steps, [sv])
+        inputs = sorted({steps[s][2][0] for s in members if steps[s][1] == "input"})
+        deps.append(inputs)
+        decl = "".join(f"  const double *restrict x{i} = xp[{i}];\n" for i in inputs)
+        value_blocks.append(f"""static void value{k}_block(long m, const double *const *xp, double *restrict out)
+{{
+{decl}  for (long i = 0; i < m; ++i) {{
+{body(members, [("out[i]", sv)])}
+  }}
+}}
+""")
+    value_blocks = "\n".join(value_blocks)
+    plan_rows = [[int(i in d) for i in range(P)] for d in deps] + [[int(i in used_b) for i in range(P)]]
+    plan_init = ", ".join(str(v) for row in plan_rows for v in row)
+    compute_each = "\n".join(f"      if (!pre[{k}]) value{k}_block(m, xp, v[{k}]);" for k in range(K))
+    write_each = "\n".join(f"      if (pre[{k}]) value{k}_block(m, xp, vals[{k}] + start + s);" for k in range(K))
+
     # the stability verdict, as Model.is_stable: sign(a_0) != 0 and sign(a_0)^(k+1) H_(k+1) > 0 for all k;
     # points with a non-finite coefficient or a minor outside [1e-250, inf) go to the slow path (flag 2)
     verdict_terms = []
@@ -223,6 +251,7 @@ def kernel_source(f: ca.Function, name: str) -> str:
         verdict_terms.append(f"      z = fabs(h{k}[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);")
     verdict = "\n".join(verdict_terms)
     finite = " & ".join(f"(fabs(a{j}[i]) <= DBL_MAX)" for j in range(n1))
+    routh = _routh_body(n)
     return f"""\
 #include <float.h>
 #include <math.h>
@@ -232,6 +261,8 @@ def kernel_source(f: ca.Function, name: str) -> str:
 
 #define SHIMMY_KB {KERNEL_BLOCK}
 #define SHIMMY_MAXDIM {KERNEL_MAXDIM}
+#define SHIMMY_P {P}
+#define SHIMMY_K {K}
 
 /* expression block 1: the coefficients a_0..a_{n} from the parameters */
 static void coefficients_block(long m, {params_a})
@@ -241,6 +272,9 @@ static void coefficients_block(long m, {params_a})
   }}
 }}
 
+/* the block-1 values one by one (coefficients a_0..a_{n}{', then the temporaries the minors read' if temps else ''}):
+   value k from its own parameters only */
+{value_blocks}
 /* expression block 2: the Hurwitz minors H_1..H_{n}, nested in the a_i */
 static void minors_block(long m, {params_b})
 {{
@@ -259,6 +293,15 @@ void {name}_hurwitz(long n, const double *const *in, double *const *a, double *c
   }}
 }}
 
+/* the plan: deps[k * {P} + j] = 1 where block-1 value k (k < {K}) reads parameter j; row {K}: the parameters
+   the minors read directly.  Returns the number of block-1 values, {K}. */
+long {name}_plan(long *deps)
+{{
+  static const long table[{(K + 1) * P}] = {{{plan_init}}};
+  for (long i = 0; i < {(K + 1) * P}; ++i) deps[i] = table[i];
+  return {K};
+}}
+
 static long verdict_block(long m, {params_v}, unsigned char *restrict out)
 {{
   long flagged = 0;
@@ -275,33 +318,94 @@ static long verdict_block(long m, {params_v}, unsigned char *restrict out)
   return flagged;
 }}
 
-/* strict Hurwitz verdict of the flat C-order points start..start+n of a broadcast grid (out[i] = 1 stable,
-   0 not stable, 2 slow path; returns the number of 2s, or -1 for a bad argument):
-   ndim axes of lengths shape[0..ndim), parameter j at the multi-index idx is base[j][sum_d idx[d] stride[j][d]]
-   (strides in elements, 0 along a broadcast axis; stride[j] = strides + j * ndim).  The parameters of a block
-   are gathered into local columns run by run along the last axis (read in place where a block is one
-   contiguous run), so nothing of grid size is ever allocated, and one call covers a whole task (no per-block
-   call from Python). */
-long {name}_stable_strided(long start, long n, long ndim, const long *shape, const double *const *base,
-                          const long *strides, unsigned char *out)
+/* Routh's array of the a_i, generated alongside the minors: out[i] = the number of sign changes of its first
+   column (the right-half-plane roots), or 255 where a first-column entry is zero, non-finite, under/overflows,
+   or is not certain to its sign (a running error bound of the array's arithmetic above 1e-3 of the entry, or a
+   cancellation to 1e-8 of the terms it is the difference of: a point at or near the Hurwitz boundary, decided
+   by the eigenvalues instead).  Returns the number of 255s. */
+static long routh_block(long m, {params_r}, unsigned char *restrict out)
 {{
-  double x[{P}][SHIMMY_KB], a[{n1}][SHIMMY_KB], h[{n}][SHIMMY_KB];
-{t_decl}  const double *xp[{P}];                        /* where block j's parameter column is read from */
-  long idx[SHIMMY_MAXDIM], off[{P}], fixed[{P}];
-  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0) return -1;
-  for (int j = 0; j < {P}; ++j) {{
-    fixed[j] = 1;
-    for (long d = 0; d < ndim; ++d) fixed[j] &= strides[j * ndim + d] == 0;
+  const double u = DBL_EPSILON;
+  long flagged = 0;
+  for (long i = 0; i < m; ++i) {{
+{routh}
+      out[i] = (unsigned char)(flag ? 255 : changes);
+      flagged += flag;
+  }}
+  return flagged;
+}}
+
+static long first_bad(const double *q, long run, long st, long dom)
+{{
+  for (long i = 0; i < run; ++i) {{
+    const double x = q[i * st];
+    if (!(x <= DBL_MAX) || (dom == 1 && !(x >= -DBL_MAX)) || (dom == 2 && !(x > 0.)) || (dom == 3 && !(x >= 0.)))
+      return i;
+  }}
+  return -1;
+}}
+
+/* whether a gathered run breaks its parameter's domain (dom 1: finite; 2: finite and > 0; 3: finite and >= 0) */
+static int run_bad(const double *restrict q, long run, long dom)
+{{
+  int b = 0;
+  if (dom == 1) for (long i = 0; i < run; ++i) b |= !((q[i] >= -DBL_MAX) & (q[i] <= DBL_MAX));
+  else if (dom == 2) for (long i = 0; i < run; ++i) b |= !((q[i] > 0.) & (q[i] <= DBL_MAX));
+  else if (dom == 3) for (long i = 0; i < run; ++i) b |= !((q[i] >= 0.) & (q[i] <= DBL_MAX));
+  return b;
+}}
+
+/* The walker of a broadcast grid: the flat C-order points start..start+n of ndim axes of lengths
+   shape[0..ndim).  Sources c < {P} are the parameters, c = {P} + k the block-1 value k; source c at the
+   multi-index idx is base[c][sum_d idx[d] stride[c][d]] (strides in elements, 0 along a broadcast axis;
+   stride[c] = strides + c * ndim).  The sources a block needs are gathered into local columns run by run
+   along the last axis (read in place where a block is one contiguous run), so nothing of grid size is ever
+   allocated and one call covers a whole task (no per-block call from Python).
+
+   mode 0: the strict Hurwitz verdict of Model.is_stable into out (1 stable, 0 not stable, 2 slow path);
+   mode 1: Routh's count of right-half-plane roots into out (255: decide by the eigenvalues);
+   in both, value k is read from source {P} + k where pre[k] (the plan precomputed it on its own shape), else
+   computed from the parameters; returns the number of 2s (255s).
+   mode 2: the values k with pre[k] into vals[k][start..start+n) (contiguous, of the grid's size); returns 0.
+   dom[j] (0 unchecked, 1 finite, 2 finite and > 0, 3 finite and >= 0) is checked on every parameter read
+   (fused validation): the first flat index that breaks it goes to *bad and the call returns -2.  Returns -1
+   for a bad argument. */
+long {name}_strided(long mode, long start, long n, long ndim, const long *shape, const double *const *base,
+                   const long *strides, const long *pre, const long *dom, unsigned char *out,
+                   double *const *vals, long *bad)
+{{
+  double x[SHIMMY_P + SHIMMY_K][SHIMMY_KB], v[SHIMMY_K][SHIMMY_KB], h[{n}][SHIMMY_KB];
+  const double *xp[SHIMMY_P + SHIMMY_K];           /* where block j's source column is read from */
+  const double *vp[SHIMMY_K];
+  long idx[SHIMMY_MAXDIM], off[SHIMMY_P + SHIMMY_K], fixed[SHIMMY_P + SHIMMY_K], need[SHIMMY_P + SHIMMY_K];
+  long deps[(SHIMMY_K + 1) * SHIMMY_P];
+  const int C = SHIMMY_P + SHIMMY_K;
+  if (ndim < 1 || ndim > SHIMMY_MAXDIM || start < 0 || n < 0 || mode < 0 || mode > 2) return -1;
+  {name}_plan(deps);
+  for (int c = 0; c < C; ++c) need[c] = 0;
+  for (int k = 0; k <= SHIMMY_K; ++k) {{
+    const int computed = k == SHIMMY_K || (mode == 2 ? pre[k] != 0 : pre[k] == 0);
+    if (k < SHIMMY_K && mode != 2 && pre[k]) need[SHIMMY_P + k] = 1;
+    if (computed) for (int j = 0; j < SHIMMY_P; ++j) need[j] |= deps[k * SHIMMY_P + j];
+  }}
+  for (int c = 0; c < C; ++c) {{
+    fixed[c] = 1;
+    for (long d = 0; d < ndim; ++d) fixed[c] &= strides[c * ndim + d] == 0;
   }}
   /* unravel start into idx and the offsets */
   long rest = start;
   for (long d = ndim - 1; d >= 0; --d) {{ idx[d] = rest % shape[d]; rest /= shape[d]; }}
-  for (int j = 0; j < {P}; ++j) {{
-    off[j] = 0;
-    for (long d = 0; d < ndim; ++d) off[j] += idx[d] * strides[j * ndim + d];
-    xp[j] = x[j];
-    if (fixed[j]) for (long i = 0; i < SHIMMY_KB; ++i) x[j][i] = base[j][0];   /* a constant: filled once */
+  for (int c = 0; c < C; ++c) {{
+    off[c] = 0;
+    xp[c] = x[c];
+    if (!need[c]) continue;
+    for (long d = 0; d < ndim; ++d) off[c] += idx[d] * strides[c * ndim + d];
+    if (fixed[c]) {{                                  /* a constant: checked and filled once */
+      if (c < SHIMMY_P && dom[c] && n > 0 && run_bad(base[c], 1, dom[c])) {{ *bad = start; return -2; }}
+      for (long i = 0; i < SHIMMY_KB; ++i) x[c][i] = base[c][0];
+    }}
   }}
+  for (int k = 0; k < SHIMMY_K; ++k) vp[k] = (mode != 2 && pre[k]) ? x[SHIMMY_P + k] : v[k];
   const long last = ndim - 1, inner = shape[last];
   long flagged = 0;
   for (long s = 0; s < n; s += SHIMMY_KB) {{
@@ -309,31 +413,61 @@ long {name}_stable_strided(long start, long n, long ndim, const long *shape, con
     for (long filled = 0; filled < m;) {{
       long run = inner - idx[last];
       if (run > m - filled) run = m - filled;
-      for (int j = 0; j < {P}; ++j) {{
-        if (fixed[j]) continue;
-        const double *restrict p = base[j] + off[j];
-        double *restrict dst = x[j] + filled;
-        const long st = strides[j * ndim + last];
-        if (st == 1 && run == m) xp[j] = p;       /* one contiguous run: read in place, no copy */
+      for (int c = 0; c < C; ++c) {{
+        if (!need[c] || fixed[c]) continue;
+        const double *restrict p = base[c] + off[c];
+        double *restrict dst = x[c] + filled;
+        const long st = strides[c * ndim + last];
+        if (st == 1 && run == m) xp[c] = p;       /* one contiguous run: read in place, no copy */
         else {{
-          xp[j] = x[j];
-          if (st == 0) {{ const double v = *p; for (long i = 0; i < run; ++i) dst[i] = v; }}
+          xp[c] = x[c];
+          if (st == 0) {{ const double q = *p; for (long i = 0; i < run; ++i) dst[i] = q; }}
           else if (st == 1) {{ for (long i = 0; i < run; ++i) dst[i] = p[i]; }}
           else {{ for (long i = 0; i < run; ++i) dst[i] = p[i * st]; }}
         }}
-        off[j] += run * st;
       }}
+      int broken = 0;                                 /* fused validation of what this run read */
+      for (int j = 0; j < SHIMMY_P; ++j) {{
+        if (!need[j] || fixed[j] || !dom[j]) continue;
+        const long st = strides[j * ndim + last];
+        const double *q = st == 0 ? base[j] + off[j] : (xp[j] == x[j] ? x[j] + filled : xp[j]);
+        broken |= run_bad(q, st == 0 ? 1 : run, dom[j]);
+      }}
+      if (broken) {{
+        long first = run;                           /* the first offending point of this run */
+        for (int j = 0; j < SHIMMY_P; ++j) {{
+          if (!need[j] || fixed[j] || !dom[j]) continue;
+          const long st = strides[j * ndim + last];
+          const long b = first_bad(base[j] + off[j], st == 0 ? 1 : run, st, dom[j]);
+          if (b >= 0 && b < first) first = b;
+        }}
+        *bad = start + s + filled + (first < run ? first : 0);
+        return -2;
+      }}
+      for (int c = 0; c < C; ++c) if (need[c] && !fixed[c]) off[c] += run * strides[c * ndim + last];
       filled += run;
       idx[last] += run;
       for (long d = last; d > 0 && idx[d] == shape[d]; --d) {{   /* carry into the axes before */
         idx[d] = 0;
         ++idx[d - 1];
-        for (int j = 0; j < {P}; ++j) off[j] += strides[j * ndim + d - 1] - shape[d] * strides[j * ndim + d];
+        for (int c = 0; c < C; ++c) if (need[c]) off[c] += strides[c * ndim + d - 1] - shape[d] * strides[c * ndim + d];
       }}
     }}
-    coefficients_block(m, {args_a_gathered});
-    minors_block(m, {args_b_gathered});
-    flagged += verdict_block(m, {args_v_local}, out + s);
+    for (int k = 0; k < SHIMMY_K; ++k) if (mode != 2 && pre[k]) vp[k] = xp[SHIMMY_P + k];
+    if (mode == 2) {{
+{write_each}
+      continue;
+    }}
+    int all = 1;
+    for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
+    if (all) coefficients_block(m, {args_a_local});
+    else {{
+{compute_each}
+    }}
+    if (mode == 0) {{
+      minors_block(m, {args_b_walk});
+      flagged += verdict_block(m, {args_v_walk}, out + s);
+    }} else flagged += routh_block(m, {args_r_walk}, out + s);
   }}
   return flagged;
 }}
@@ -341,17 +475,82 @@ long {name}_stable_strided(long start, long n, long ndim, const long *shape, con
 /* runs every kernel on a few points (executes the instruction set the library was compiled for) */
 int {name}_selftest(void)
 {{
-  double x[{P}][4], a[{n1}][4], h[{n}][4];
-  const double *pin[{P}];
-  double *pa[{n1}], *ph[{n}];
+  double x[{P}][4], a[{n1}][4], h[{n}][4], pv[SHIMMY_K][4];
+  const double *pin[SHIMMY_P + SHIMMY_K];
+  double *pa[{n1}], *ph[{n}], *vals[SHIMMY_K];
   unsigned char out[4];
-  for (int j = 0; j < {P}; ++j) {{ for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; }}
+  long pre[SHIMMY_K], dom[SHIMMY_P], bad = -1, got = 0;
+  for (int j = 0; j < {P}; ++j) {{ for (int i = 0; i < 4; ++i) x[j][i] = 0.5 + 0.25 * i + 0.125 * j; pin[j] = x[j]; dom[j] = 2; }}
+  for (int k = 0; k < SHIMMY_K; ++k) {{ pin[SHIMMY_P + k] = pv[k]; vals[k] = pv[k]; pre[k] = k % 2; }}
   for (int j = 0; j < {n1}; ++j) pa[j] = a[j];
   for (int j = 0; j < {n}; ++j) ph[j] = h[j];
   const long shape[2] = {{2, 2}};
-  long strides[{P} * 2];
-  for (int j = 0; j < {P}; ++j) {{ strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }}
+  long strides[(SHIMMY_P + SHIMMY_K) * 2];
+  for (int j = 0; j < SHIMMY_P + SHIMMY_K; ++j) {{ strides[2 * j] = j % 2 ? 2 : 0; strides[2 * j + 1] = j % 3 ? 1 : 0; }}
+  for (int k = 0; k < SHIMMY_K; ++k) {{ strides[2 * (SHIMMY_P + k)] = 2; strides[2 * (SHIMMY_P + k) + 1] = 1; }}
   {name}_hurwitz(4, pin, pa, ph);
-  return {name}_stable_strided(1, 3, 2, shape, pin, strides, out) >= 0 ? 0 : 1;
+  got |= {name}_strided(2, 0, 4, 2, shape, pin, strides, pre, dom, out, vals, &bad);
+  got |= {name}_strided(0, 1, 3, 2, shape, pin, strides, pre, dom, out, vals, &bad) < 0;
+  got |= {name}_strided(1, 0, 4, 2, shape, pin, strides, pre, dom, out, vals, &bad) < 0;
+  return got ? 1 : 0;
 }}
 """
+
+
+def _routh_body(n: int) -> str:
+    """Straight-line C of Routh's array of a polynomial of order ``n`` (the inner loop body of routh_block).
+
+    Rows 0 and 1 are the coefficients ``a_0, a_2, ...`` and ``a_1, a_3, ...`` (exact: the reference count is
+    the eigenvalues of these same coefficients); row i (2..n) is
+    ``r_i[j] = (r_(i-1)[0] r_(i-2)[j+1] - r_(i-2)[0] r_(i-1)[j+1]) / r_(i-1)[0]`` with a first-order running
+    bound of its rounding error (absolute, ``e``).  The count is the sign changes of the first column
+    ``r_0[0..n]``; ``flag`` marks the points whose first column is not certain to its sign.
+    """
+    L = [(n + 2 - i) // 2 for i in range(n + 1)]           # entries of row i
+    val, err = {}, {}
+    lines = ["      int flag = 0, changes = 0;"]
+    for i in (0, 1):
+        for j in range(L[i]):
+            val[(i, j)] = f"a{2 * j + i}[i]"
+            err[(i, j)] = None
+    lines.append("      flag |= !(" + " & ".join(f"(fabs(a{j}[i]) <= DBL_MAX)" for j in range(n + 1)) + ");")
+    for i in (0, 1):
+        lines.append(f"      flag |= !((fabs({val[(i, 0)]}) >= 1e-280) & (fabs({val[(i, 0)]}) <= 1e280));")
+
+    def term(x, ex, y, ey):
+        """error contribution of the product x * y: |y| e_x + |x| e_y"""
+        parts = []
+        if ex is not None:
+            parts.append(f"fabs({y}) * {ex}")
+        if ey is not None:
+            parts.append(f"fabs({x}) * {ey}")
+        return parts
+
+    for i in range(2, n + 1):
+        for j in range(L[i]):
+            mid0, top0 = val[(i - 1, 0)], val[(i - 2, 0)]
+            topj, midj = val[(i - 2, j + 1)], val.get((i - 1, j + 1))
+            r, e = f"r{i}_{j}", f"e{i}_{j}"
+            lines.append(f"      const double p{i}_{j} = {mid0} * {topj};")
+            errs = term(mid0, err[(i - 1, 0)], topj, err[(i - 2, j + 1)])
+            if midj is not None:
+                lines.append(f"      const double q{i}_{j} = {top0} * {midj};")
+                lines.append(f"      const double n{i}_{j} = p{i}_{j} - q{i}_{j};")
+                errs += term(top0, err[(i - 2, 0)], midj, err[(i - 1, j + 1)])
+                size = f"(fabs(p{i}_{j}) + fabs(q{i}_{j}))"
+                errs.append(f"u * ({size} + fabs(n{i}_{j}))")
+            else:
+                lines.append(f"      const double n{i}_{j} = p{i}_{j};")
+                size = f"fabs(p{i}_{j})"
+                errs.append(f"u * fabs(n{i}_{j})")
+            lines.append(f"      const double {r} = n{i}_{j} / {mid0};")
+            den = f"fabs({mid0})"
+            extra = f" + fabs({r}) * {err[(i - 1, 0)]}" if err[(i - 1, 0)] is not None else ""
+            lines.append(f"      const double {e} = ({' + '.join(errs)}{extra}) / {den} + u * fabs({r});")
+            val[(i, j)], err[(i, j)] = r, e
+            if j == 0:
+                lines.append(f"      flag |= !({e} <= 1e-3 * fabs({r})) | !(fabs(n{i}_{j}) > 1e-8 * {size})"
+                             f" | !((fabs({r}) >= 1e-280) & (fabs({r}) <= 1e280));")
+    for i in range(n):
+        lines.append(f"      changes += ({val[(i, 0)]} < 0.) != ({val[(i + 1, 0)]} < 0.);")
+    return "\n".join(lines)
