@@ -184,7 +184,11 @@ def _evaluate(model, params, variables, N):
     if "stable" in variables:
         out["stable"] = np.asarray(model.is_stable(**params)).reshape(N)
     wanted = [v for v in variables if v in _ROOT_VARIABLES]
-    if wanted:
+    if wanted == ["unstable_count"] and callable(getattr(model, "hurwitz", None)):
+        # a polynomial model counts from Routh's array in the SIMD kernel (no roots; the roots only at the
+        # points on or near the boundary): the same counts as from the eigenvalues
+        out["unstable_count"] = np.asarray(model.unstable_count(**params)).reshape(N)
+    elif wanted:
         if callable(getattr(model, "eigenvalues", None)):
             roots = np.asarray(model.eigenvalues(**params)).reshape(N, -1)
             out.update(_root_variables(roots, wanted))

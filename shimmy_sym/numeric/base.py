@@ -121,7 +121,7 @@ class LinearModel(abc.ABC):
         return self._validated(params)
 
     def _validated(self, params, fused=frozenset()):
-        """:meth:`validated_values`; the parameters named in ``fused`` (arrays of more than one value) skip
+        """:meth:`validated_values`; the parameters named in ``fused`` skip
         the domain reductions here: the SIMD kernel's walk checks every value it reads (fused validation)."""
         unknown = sorted(set(params) - set(self.parameter_specs))
         if unknown:
@@ -150,7 +150,7 @@ class LinearModel(abc.ABC):
                 arr = np.asarray(value, dtype=float)
             except (TypeError, ValueError):
                 raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
-            if name in fused and arr.size > 1:
+            if name in fused:
                 values.append(arr)
                 continue
             # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)

@@ -419,33 +419,41 @@ class Kernel:
         return out, int(flagged)
 
     def _call(self, mode, layout, pre, dom, out, vals, size, threads):
-        """One walk of a laid-out grid on the thread pool; the summed flags, or :class:`OutOfDomain`."""
+        """One walk of a laid-out grid on the thread pool; the summed flags, or :class:`OutOfDomain`.
+
+        ``layout`` is ``(shape, bases, strides, views)`` (:func:`_layout`), ``bases`` a ctypes pointer array
+        or the address of an int64 array of addresses.  The integer arguments travel in one int64 array (one
+        address taken: the fixed cost of a small call).
+        """
         shape, bases, strides, views = layout
-        if len(views) < self.n_inputs + self.n_values:      # the value sources the plan did not precompute
-            bases = _pointers(list(views) + [views[0]] * (self.n_inputs + self.n_values - len(views)))
-            strides = np.vstack([strides, np.zeros((self.n_inputs + self.n_values - len(views), len(shape)),
-                                                   dtype=np.int64)])
-        ndim = len(shape)
+        C, ndim = self.n_inputs + self.n_values, len(shape)
+        if strides.shape[0] < C:                      # the value sources the plan did not precompute
+            bases = _pointers(list(views) + [views[0]] * (C - len(views)))
+            strides = np.vstack([strides, np.zeros((C - strides.shape[0], ndim), dtype=np.int64)])
+        tasks = _tasks(size, threads) if size > SMALL else [(0, size)]
+        ints = np.concatenate([shape, strides.reshape(-1), pre, dom, np.full(len(tasks), -1)]).astype(np.int64)
+        at = ints.ctypes.data
+        o_strides = at + 8 * ndim
+        o_pre = o_strides + 8 * strides.size
+        o_dom = o_pre + 8 * pre.size
+        o_bad = o_dom + 8 * dom.size
         out_ptr = out.ctypes.data if out is not None else None
         vals_ptr = _pointers(vals) if vals is not None else None
-        results = []
 
-        def work(se):
-            s, e = se
-            bad = ctypes.c_long(-1)
-            got = self._walk(mode, s, e - s, ndim, shape.ctypes.data, bases, strides.ctypes.data, pre.ctypes.data,
-                             dom.ctypes.data, None if out_ptr is None else out_ptr + s, vals_ptr, ctypes.byref(bad))
+        def work(t):
+            s, e = tasks[t]
+            got = self._walk(mode, s, e - s, ndim, at, bases, o_strides, o_pre, o_dom,
+                             None if out_ptr is None else out_ptr + s, vals_ptr, o_bad + 8 * t)
             if got == -1:
                 raise RuntimeError(f"the strided kernel of {self.key!r} refused its arguments (ndim {ndim})")
-            return got, bad.value
+            return got
 
-        tasks = _tasks(size, threads) if size > SMALL else [(0, size)]
-        results = self._run(tasks, work, threads) if len(tasks) > 1 else [work(tasks[0])]
+        results = self._run(range(len(tasks)), work, threads) if len(tasks) > 1 else [work(0)]
         del views                      # alive until every call has returned
-        refused = [bad for got, bad in results if got == -2]
+        refused = [int(ints[-len(tasks) + t]) for t, got in enumerate(results) if got == -2]
         if refused:
             raise OutOfDomain(min(refused), ())
-        return sum(got for got, _ in results)
+        return sum(results)
 
     def walk(self, mode: str, values, shape, domains=None, threads=None):
         """Verdicts or root counts of a broadcast grid, each block-1 value on its own broadcast shape.
@@ -497,10 +505,13 @@ class Kernel:
             return out, 0
         pre = np.zeros(max(Kv, 1), dtype=np.int64)
         if size <= SMALL:                      # small: flat columns of their own size, one call, this thread
-            cols = [v.reshape(1) if v.size == 1 else np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).reshape(-1)
-                    for v in values]
-            strides = np.array([[0 if c.size == 1 else 1] for c in cols], dtype=np.int64).reshape(len(cols), 1)
-            layout = (np.array([size], dtype=np.int64), _pointers(cols), strides, cols)
+            buf = np.empty((max(P, 1), size))
+            for j, v in enumerate(values):
+                np.copyto(buf[j].reshape(shape), v)
+            C = P + Kv
+            addresses = buf.ctypes.data + 8 * size * np.minimum(np.arange(C, dtype=np.int64), max(P - 1, 0))
+            layout = (np.array([size], dtype=np.int64), addresses.ctypes.data, np.ones((C, 1), dtype=np.int64),
+                      [buf, addresses])
             try:
                 return out, int(self._call(code, layout, pre, dom, out, None, size, 1))
             except OutOfDomain as exc:

@@ -332,9 +332,12 @@ class Model(LinearModel):
         an offending value is the one-line ``ValueError`` of :meth:`validated_values`, naming the parameter,
         its value and the broadcast index of the point.
         """
-        read = kern.deps.any(axis=0)
-        names = list(self.parameter_specs)
-        values, shape = self._validated(params, fused=frozenset(n for n, r in zip(names, read) if r))
+        fused = kern.__dict__.get("_fused")
+        if fused is None:                   # the parameters the walk reads (and so checks)
+            fused = kern._fused = frozenset(n for n, r in zip(self.parameter_specs, kern.deps.any(axis=0)) if r)
+        values, shape = self._validated(params, fused=fused)
+        if 0 in shape:                      # no point is walked: every value is checked here
+            values, shape = self.validated_values(**params)
         domains = [spec.domain for spec in self.parameter_specs.values()]
         try:
             out, flagged = kern.walk(mode, values, shape, domains, threads)
