@@ -559,3 +559,85 @@ def test_a_kernel_library_without_an_entry_point_falls_back_with_a_warning(monke
         got = m.is_stable(e=e, V=4.0)
     monkeypatch.setenv("SHIMMY_SYM_NO_KERNEL", "1")
     assert np.array_equal(got, m.is_stable(e=e, V=4.0))
+
+
+# ----------------------------------------------------------------------------- issue 28: plan, fused checks
+@needs_cc
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), threads=st.sampled_from([1, 2]))
+def test_planned_walk_equals_the_unplanned_one_and_counts_equal_the_roots(seed, threads):
+    """The plan (coefficients on their own broadcast shapes, read through strides) changes no verdict and no
+    count: against the walk with every value computed per point, and unstable_count against the roots of the
+    materialised columns."""
+    rng = np.random.default_rng(seed)
+    m = ss.model(str(rng.choice(["yaw_lateral", "trailing_wheel"])))
+    shape = tuple(int(n) for n in rng.choice([1, 3, 40, 130], size=int(rng.integers(1, 4))))
+    params = {}
+    for name, spec in m.parameter_specs.items():
+        if name == "V" or rng.random() < 0.4:
+            lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
+            params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
+    planned = m.is_stable(threads=threads, **params)
+    count = m.unstable_count(threads=threads, **params)
+    share, K.PLAN_SHARE = K.PLAN_SHARE, -1.0          # no value is planned
+    try:
+        assert np.array_equal(planned, m.is_stable(threads=threads, **params))
+        assert np.array_equal(count, m.unstable_count(threads=threads, **params))
+    finally:
+        K.PLAN_SHARE = share
+    values, full = m.validated_values(**params)
+    cols = dict(zip(m.parameter_specs, [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]))
+    pairs, real = m.unstable_modes(**cols)
+    assert np.array_equal(count.reshape(-1), 2 * pairs + real)
+
+
+@needs_cc
+def test_the_plan_evaluates_a_coefficient_on_its_own_shape():
+    """On an e column x V row, a_0 = sigma V^2 of the trailing wheel depends on V only, a_3 = c_psi + e + t on
+    e only: both are planned on their own shapes (400 values each), a_1 and a_2 per point."""
+    m = ss.model("trailing_wheel")
+    kern = K.kernel_for(m.key)
+    names = list(m.parameter_specs)
+    reads = [{names[j] for j in np.flatnonzero(row)} for row in kern.deps[:m.order + 1]]
+    assert reads[0] == {"sigma", "V"} and reads[3] == {"c_psi", "e", "t"}
+    calls = []
+    real = kern._call
+    kern._call = lambda mode, layout, *a, **kw: calls.append((mode, layout[0].tolist())) or real(mode, layout, *a, **kw)
+    try:
+        m.is_stable(e=np.linspace(-1, 5, 400)[:, None], V=np.linspace(0.1, 20, 400)[None, :], k=0.1)
+    finally:
+        del kern._call
+    assert sorted(calls) == [(0, [400, 400]), (2, [400]), (2, [400])]
+
+
+@needs_cc
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("rows", [3, 700])          # the small path (<= K.SMALL points) and the walk
+def test_fused_validation_names_the_parameter_and_the_point(rows, threads):
+    """The walk checks every value it reads (finite, domain): the first offending point of the grid, as the
+    one-line ValueError of the Python checks, naming the parameter, its value and the broadcast index."""
+    m = ss.model("trailing_wheel")
+    e = np.linspace(-1, 5, rows)[:, None]
+    V = np.linspace(0.1, 20, 400)[None, :].copy()
+    V[0, 123] = -2.0
+    with pytest.raises(ValueError, match=r"^parameter 'V' must be > 0 .*got -2.0 at broadcast index \(0, 123\)$"):
+        m.is_stable(e=e, V=V, threads=threads)
+    k = np.full((rows, 400), 0.1)
+    k[rows - 1, 17] = np.nan
+    with pytest.raises(ValueError, match=rf"^parameter 'k' must be finite \(got nan at broadcast index \({rows - 1}, 17\)\)"):
+        m.unstable_count(e=e, V=np.linspace(0.1, 20, 400), k=k, threads=threads)
+    t = np.full((rows, 1), 0.5)                # read only by a_3 (planned on the e column when the grid is big)
+    t[1, 0] = np.inf
+    with pytest.raises(ValueError, match=r"^parameter 't' must be finite \(got inf at broadcast index \(1, 0\)\)"):
+        m.is_stable(e=e, V=np.linspace(0.1, 20, 400), t=t, threads=threads)
+    with pytest.raises(ValueError, match=r"^parameter 'k' must be >= 0 .*got -1.0$"):
+        m.is_stable(e=e, V=np.linspace(0.1, 20, 400), k=-1.0, threads=threads)
+    assert m.is_stable(e=e, V=np.linspace(0.1, 20, 400), threads=threads).shape == (rows, 400)
+
+
+@needs_cc
+def test_an_empty_grid_still_checks_its_scalars():
+    m = ss.model("trailing_wheel")
+    with pytest.raises(ValueError, match="'k' must be >= 0"):
+        m.is_stable(V=np.zeros(0), k=-1.0)
+    assert m.is_stable(V=np.zeros((0, 3))).shape == (0, 3)

@@ -115,11 +115,11 @@ void rigid_wheel_kernel_hurwitz(long n, const double *const *in, double *const *
 }
 
 /* the plan: deps[k * 7 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
-   the minors read directly.  Returns the number of block-1 values, 4. */
+   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 4. */
 long rigid_wheel_kernel_plan(long *deps)
 {
   static const long table[35] = {1, 1, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
-  for (long i = 0; i < 35; ++i) deps[i] = table[i];
+  if (deps) for (long i = 0; i < 35; ++i) deps[i] = table[i];
   return 4;
 }
 

@@ -167,11 +167,11 @@ void trailing_wheel_single_point_kernel_hurwitz(long n, const double *const *in,
 }
 
 /* the plan: deps[k * 9 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
-   the minors read directly.  Returns the number of block-1 values, 4. */
+   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 4. */
 long trailing_wheel_single_point_kernel_plan(long *deps)
 {
   static const long table[45] = {1, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  for (long i = 0; i < 45; ++i) deps[i] = table[i];
+  if (deps) for (long i = 0; i < 45; ++i) deps[i] = table[i];
   return 4;
 }
 

@@ -760,11 +760,11 @@ void yaw_lateral_kernel_hurwitz(long n, const double *const *in, double *const *
 }
 
 /* the plan: deps[k * 14 + j] = 1 where block-1 value k (k < 6) reads parameter j; row 6: the parameters
-   the minors read directly.  Returns the number of block-1 values, 6. */
+   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 6. */
 long yaw_lateral_kernel_plan(long *deps)
 {
   static const long table[98] = {0, 1, 0, 0, 0, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 1, 0, 0, 1, 1, 1, 0, 0, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  for (long i = 0; i < 98; ++i) deps[i] = table[i];
+  if (deps) for (long i = 0; i < 98; ++i) deps[i] = table[i];
   return 6;
 }
 

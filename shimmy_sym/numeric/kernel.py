@@ -330,10 +330,32 @@ class Kernel:
         if loaded is None:
             raise RuntimeError(f"no compiled kernel for {key!r}")
         lib, self.flags = loaded
-        name = meta["kernel_name"]
+        self._bind(lib, meta["kernel_name"], key, len(meta["parameters"]), int(meta["order"]))
+
+    @classmethod
+    def from_library(cls, lib, name: str, n_inputs: int, order: int, key: str = "") -> "Kernel":
+        """A :class:`Kernel` over a library compiled from :func:`~shimmy_sym.symbolic.kernel.kernel_source`.
+
+        Parameters
+        ----------
+        lib : ctypes.CDLL
+            The loaded library.
+        name : str
+            Its entry points' prefix.
+        n_inputs, order : int
+            Parameters and polynomial order of the evaluator it was written from.
+        key : str
+            A name for messages.
+        """
+        kern = cls.__new__(cls)
+        kern.flags = ()
+        kern._bind(lib, name, key, n_inputs, order)
+        return kern
+
+    def _bind(self, lib, name, key, n_inputs, order):
         self.key = key
-        self.n_inputs = len(meta["parameters"])
-        self.order = int(meta["order"])
+        self.n_inputs = int(n_inputs)
+        self.order = int(order)
         self._hurwitz = getattr(lib, name + "_hurwitz")
         self._hurwitz.restype = None
         self._hurwitz.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
@@ -343,8 +365,9 @@ class Kernel:
         plan = getattr(lib, name + "_plan")
         plan.restype = ctypes.c_long
         plan.argtypes = [ctypes.c_void_p]
-        table = np.zeros(64 * (self.n_inputs + 1) * 4, dtype=np.int64)
-        self.n_values = int(plan(table.ctypes.data))
+        self.n_values = int(plan(None))
+        table = np.zeros((self.n_values + 1) * self.n_inputs, dtype=np.int64)
+        plan(table.ctypes.data)
         #: deps[k, j]: block-1 value k (coefficients a_0..a_n, then temporaries) reads parameter j; the last
         #: row: the parameters the minors read directly
         self.deps = table[:(self.n_values + 1) * self.n_inputs].reshape(self.n_values + 1, self.n_inputs) != 0

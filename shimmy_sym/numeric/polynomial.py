@@ -355,7 +355,7 @@ class Model(LinearModel):
             if not all(a in (1, b) for a, b in zip(own, exc.shape)):
                 continue
             x = float(v.reshape(own)[tuple(i if a != 1 else 0 for i, a in zip(index, own))])
-            where = f" at broadcast index {tuple(int(i) for i in index)}" if nd else ""
+            where = f" at broadcast index {tuple(int(i) for i in index)}" if nd and v.size > 1 else ""
             if not np.isfinite(x):
                 return ValueError(f"parameter {name!r} must be finite (got {x}{where}); allowed range: {spec.allowed}")
             if spec.domain == "positive" and x <= 0:

@@ -294,11 +294,11 @@ void {name}_hurwitz(long n, const double *const *in, double *const *a, double *c
 }}
 
 /* the plan: deps[k * {P} + j] = 1 where block-1 value k (k < {K}) reads parameter j; row {K}: the parameters
-   the minors read directly.  Returns the number of block-1 values, {K}. */
+   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, {K}. */
 long {name}_plan(long *deps)
 {{
   static const long table[{(K + 1) * P}] = {{{plan_init}}};
-  for (long i = 0; i < {(K + 1) * P}; ++i) deps[i] = table[i];
+  if (deps) for (long i = 0; i < {(K + 1) * P}; ++i) deps[i] = table[i];
   return {K};
 }}
 
