@@ -792,6 +792,12 @@ def _unstable_on(model, speeds, samples, fixed, transform, block):
     """Unstable indicator (N, nV) of the samples (dict of (N,)) at the speeds, in blocks of points."""
     N, nV = len(next(iter(samples.values()))), speeds.size
     out = np.empty((N, nV), dtype=bool)
+    if transform is None and kernel_for(model.key) is not None:
+        # the SIMD kernel walks the (N, 1) x (1, nV) grid itself (memory O(its block) besides the answer): one
+        # call, each sample drawn once, the speeds broadcast, coefficients of the samples alone planned on (N, 1)
+        values = {**fixed, **{k: v[:, None] for k, v in samples.items()}, "V": speeds[None, :]}
+        np.logical_not(np.broadcast_to(np.asarray(model.is_stable(**values)), (N, nV)), out=out)
+        return out
     step = max(1, block // nV)
     for s in range(0, N, step):
         e = min(s + step, N)
@@ -832,7 +838,8 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ``"V"`` as the speeds (1, nV) and the ``fixed`` ones; e.g. SI quantities to the non-dimensional groups
         with :meth:`shimmy_sym.units.Parameters.nondimensional`.
     block : int
-        Points evaluated at once.
+        Points evaluated at once by ``transform`` and by a model without a SIMD kernel (a polynomial model's
+        kernel streams every point of the draws x speeds grid in one call, in memory of its own block).
     **fixed
         Fixed values of other parameters (passed through ``transform`` when given).
 
