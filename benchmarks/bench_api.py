@@ -91,6 +91,38 @@ print(json.dumps({"before": before, "peak": hwm(), "seconds": time.perf_counter(
 """
 
 
+TUNED_CHILD = """
+import json, sys, time
+sys.path.insert(0, sys.argv[1])
+import numpy as np
+from bench_api import SAMPLE, tw_closed_form
+def median(fn, repeat):
+    ts = []
+    for _ in range(repeat):
+        t0 = time.perf_counter(); fn(); ts.append(time.perf_counter() - t0)
+    return float(np.median(ts))
+e, V = np.linspace(-1, 5, 400)[:, None], np.linspace(0.05, 20, 400)[None, :]
+speeds = np.linspace(0.5, 10, 20)
+def mc():
+    u = np.random.default_rng(1).random((100_000, len(SAMPLE)))
+    s = {k: d.ppf(np.ascontiguousarray(u[:, j]))[:, None] for j, (k, d) in enumerate(SAMPLE.items())}
+    return (~tw_closed_form(V=speeds[None, :], **s)).mean(axis=0)
+tw_closed_form(e=e, V=V, k=0.1); mc()
+print(json.dumps({"grid": median(lambda: tw_closed_form(e=e, V=V, k=0.1), 21), "mc": median(mc, 5)}))
+"""
+
+
+def tuned_baselines():
+    """The closed-form baselines in a child whose glibc malloc keeps freed memory (no page faults for the
+    temporaries: MALLOC_MMAP_THRESHOLD_ and MALLOC_TRIM_THRESHOLD_ raised), the fastest the hand-written
+    numpy gets on this machine."""
+    env = {**os.environ, "MALLOC_MMAP_THRESHOLD_": str(1 << 30), "MALLOC_TRIM_THRESHOLD_": str(1 << 31),
+           "MALLOC_TOP_PAD_": str(1 << 28)}
+    done = subprocess.run([sys.executable, "-c", TUNED_CHILD, str(Path(__file__).resolve().parent)], cwd=ROOT,
+                          env=env, capture_output=True, text=True, timeout=900, check=True)
+    return json.loads(done.stdout.strip().splitlines()[-1])
+
+
 def memory(key, method, rows=2500, cols=4000):
     done = subprocess.run([sys.executable, "-c", MEMORY_CHILD, key, method, str(rows), str(cols)], cwd=ROOT, capture_output=True,
                           text=True, timeout=900, check=True)
@@ -180,10 +212,15 @@ def main():
     t_scalar, _ = median_of(lambda: [tw.is_stable(V=2.0, e=0.3) for _ in range(200)], 5)
     t_scalar_np, _ = median_of(lambda: [tw_closed_form(V=2.0, e=0.3) for _ in range(200)], 5)
 
+    tuned = tuned_baselines()
     print(f"\n| case | shimmy_sym | baseline | baseline time | speed-up (baseline / shimmy_sym) | target |")
     print("|---|---|---|---|---|---|")
     for case, t_a, base, t_b, ratio, target in rows:
         print(f"| {case} | {t_a * 1e3:.2f} ms | {base} | {t_b * 1e3:.2f} ms | {ratio:.2f}x | {target} |")
+    print(f"| (same, baseline with glibc malloc tuned: no page faults) trailing wheel grid | {rows[0][1] * 1e3:.2f} ms "
+          f"| closed form, tuned malloc | {tuned['grid'] * 1e3:.2f} ms | {tuned['grid'] / rows[0][1]:.2f}x | >= 1x |")
+    print(f"| (same) shimmy_probability | {t_api5 * 1e3:.2f} ms | numpy Monte Carlo, tuned malloc | "
+          f"{tuned['mc'] * 1e3:.2f} ms | {tuned['mc'] / t_api5:.2f}x | >= 2x |")
     print(f"\nunstable_count / is_stable time ratio (yaw_lateral, 1e6 points): {t_count / t_stable:.2f} (target <= 3)")
     print(f"is_stable agreement with the hand-nested verdict: {agree:.6f}")
     print(f"unstable_count = eigenvalue count: yaw_lateral {count_agree} of {N}; trailing wheel {agree4} of "

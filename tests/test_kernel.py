@@ -591,23 +591,36 @@ def test_planned_walk_equals_the_unplanned_one_and_counts_equal_the_roots(seed, 
     assert np.array_equal(count.reshape(-1), 2 * pairs + real)
 
 
-@needs_cc
-def test_the_plan_evaluates_a_coefficient_on_its_own_shape():
-    """On an e column x V row, a_0 = sigma V^2 of the trailing wheel depends on V only, a_3 = c_psi + e + t on
-    e only: both are planned on their own shapes (400 values each), a_1 and a_2 per point."""
-    m = ss.model("trailing_wheel")
-    kern = K.kernel_for(m.key)
-    names = list(m.parameter_specs)
-    reads = [{names[j] for j in np.flatnonzero(row)} for row in kern.deps[:m.order + 1]]
-    assert reads[0] == {"sigma", "V"} and reads[3] == {"c_psi", "e", "t"}
+def _walks(kern, fn):
+    """The (mode, walked dims) of every C walk ``fn()`` makes."""
     calls = []
     real = kern._call
     kern._call = lambda mode, layout, *a, **kw: calls.append((mode, layout[0].tolist())) or real(mode, layout, *a, **kw)
     try:
-        m.is_stable(e=np.linspace(-1, 5, 400)[:, None], V=np.linspace(0.1, 20, 400)[None, :], k=0.1)
+        fn()
     finally:
         del kern._call
-    assert sorted(calls) == [(0, [400, 400]), (2, [400]), (2, [400])]
+    return sorted(calls)
+
+
+@needs_cc
+def test_the_plan_evaluates_a_coefficient_on_its_own_shape():
+    """On an e column x V row of yaw_lateral, a_0 = m sigma is one value and a_1 (6.42) depends on V, not
+    on e: both are evaluated once on their own shapes (mode 2) and read through strides by the walk, which
+    computes the rest per point.  The trailing wheel's a_0 = sigma V^2 and a_3 = c_psi + e + t are planned
+    shapes too, but cost two operations each: the cost model keeps its fused loop (no plan)."""
+    m = ss.model("yaw_lateral")
+    kern = K.kernel_for(m.key)
+    names = list(m.parameter_specs)
+    reads = [{names[j] for j in np.flatnonzero(row)} for row in kern.deps[:m.order + 1]]
+    assert reads[0] == {"sigma", "m"} and "V" in reads[1] and "e" not in reads[1]
+    e, V = np.linspace(-1, 5, 300)[:, None], np.linspace(0.1, 20, 400)[None, :]
+    assert _walks(kern, lambda: m.is_stable(e=e, V=V, c_y=2.0, beta=0.2, k=0.25)) == [(0, [300, 400]), (2, [1]),
+                                                                                  (2, [400])]
+    tw = ss.model("trailing_wheel")
+    reads = [{list(tw.parameter_specs)[j] for j in np.flatnonzero(row)} for row in K.kernel_for(tw.key).deps[:4]]
+    assert reads[0] == {"sigma", "V"} and reads[3] == {"c_psi", "e", "t"}
+    assert _walks(K.kernel_for(tw.key), lambda: tw.is_stable(e=e, V=V, k=0.1)) == [(0, [300, 400])]
 
 
 @needs_cc

@@ -115,32 +115,133 @@ void rigid_wheel_kernel_hurwitz(long n, const double *const *in, double *const *
 }
 
 /* the plan: deps[k * 7 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
-   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 4. */
+   the minors read directly; then the operations of each value's own loop and of the fused coefficients' loop
+   (5 numbers: the plan's cost model).  deps NULL: nothing written.  Returns the number of block-1
+   values, 4. */
 long rigid_wheel_kernel_plan(long *deps)
 {
-  static const long table[35] = {1, 1, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0};
-  if (deps) for (long i = 0; i < 35; ++i) deps[i] = table[i];
+  static const long table[42] = {1, 1, 1, 0, 0, 0, 0, 0, 1, 1, 1, 1, 0, 0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 1, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 3, 3, 3, 2, 10, 0, 0};
+  if (deps) for (long i = 0; i < 42; ++i) deps[i] = table[i];
   return 4;
 }
 
 static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
 {
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
-      int ok = sg != 0., slow = 0;
+      const long pos = a0[i] > 0., neg = a0[i] < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
       double z;
-      ok &= (h0[i] * sg > 0.);
-      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h1[i] > 0.);
-      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h2[i] * sg > 0.);
-      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX);
-      const int flag = (!finite) | (slow & (sg != 0.));
-      out[i] = (unsigned char)(flag ? 2 : ok);
+      ok &= (long)(h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(a0[i]) <= DBL_MAX) & (long)(fabs(a1[i]) <= DBL_MAX) & (long)(fabs(a2[i]) <= DBL_MAX) & (long)(fabs(a3[i]) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);              /* 2 where flagged, else the verdict */
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* the verdict of points whose values are all computed here: one loop, nothing stored but the answer */
+static long fused_verdict_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  for (long i = 0; i < m; ++i) {
+      const double v3 = x2[i] * x2[i];
+      const double v4 = x1[i] * v3;
+      const double v5 = x0[i] + v4;
+      const double v7 = x2[i] * x1[i];
+      const double v9 = v7 * x3[i];
+      const double v10 = x4[i] + v9;
+      const double v13 = x6[i] * v3;
+      const double v14 = x5[i] + v13;
+      const double v15 = x6[i] * x2[i];
+      const double v16 = v15 * x3[i];
+      const double v17 = v10 * v14;
+      const double v18 = v5 * v16;
+      const double v19 = v17 - v18;
+      const double v20 = v10 * v14;
+      const double v21 = v20 * v16;
+      const double v22 = v16 * v16;
+      const double v23 = v5 * v22;
+      const double v24 = v21 - v23;
+      const long pos = v5 > 0., neg = v5 < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
+      double z;
+      ok &= (long)(v10 * sg > 0.);
+      z = fabs(v10); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v19 > 0.);
+      z = fabs(v19); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v24 * sg > 0.);
+      z = fabs(v24); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(v5) <= DBL_MAX) & (long)(fabs(v10) <= DBL_MAX) & (long)(fabs(v14) <= DBL_MAX) & (long)(fabs(v16) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* Routh's count of points whose coefficients are all computed here (one loop) */
+static long fused_routh_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  const double u = DBL_EPSILON;
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  for (long i = 0; i < m; ++i) {
+      const double v3 = x2[i] * x2[i];
+      const double v4 = x1[i] * v3;
+      const double v5 = x0[i] + v4;
+      const double v7 = x2[i] * x1[i];
+      const double v9 = v7 * x3[i];
+      const double v10 = x4[i] + v9;
+      const double v13 = x6[i] * v3;
+      const double v14 = x5[i] + v13;
+      const double v15 = x6[i] * x2[i];
+      const double v16 = v15 * x3[i];
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(v5) <= DBL_MAX) & (fabs(v10) <= DBL_MAX) & (fabs(v14) <= DBL_MAX) & (fabs(v16) <= DBL_MAX));
+      flag |= (long)!((fabs(v5) >= 1e-280) & (fabs(v5) <= 1e280));
+      flag |= (long)!((fabs(v10) >= 1e-280) & (fabs(v10) <= 1e280));
+      const double p2_0 = v10 * v14;
+      const double q2_0 = v5 * v16;
+      const double n2_0 = p2_0 - q2_0;
+      const double r2_0 = n2_0 / v10;
+      const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(v10) + u * fabs(r2_0);
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      const double p3_0 = r2_0 * v16;
+      const double n3_0 = p3_0;
+      const double r3_0 = n3_0 / r2_0;
+      const double e3_0 = (fabs(v16) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(v5 < 0.) ^ (long)(v10 < 0.);
+      changes += (long)(v10 < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -152,29 +253,30 @@ static long verdict_block(long m, const double *restrict a0, const double *restr
 static long routh_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, unsigned char *restrict out)
 {
   const double u = DBL_EPSILON;
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      int flag = 0, changes = 0;
-      flag |= !((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
-      flag |= !((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
-      flag |= !((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
+      flag |= (long)!((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
+      flag |= (long)!((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
       const double p2_0 = a1[i] * a2[i];
       const double q2_0 = a0[i] * a3[i];
       const double n2_0 = p2_0 - q2_0;
       const double r2_0 = n2_0 / a1[i];
       const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(a1[i]) + u * fabs(r2_0);
-      flag |= !(e2_0 <= 1e-3 * fabs(r2_0)) | !(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | !((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
       const double p3_0 = r2_0 * a3[i];
       const double n3_0 = p3_0;
       const double r3_0 = n3_0 / r2_0;
       const double e3_0 = (fabs(a3[i]) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
-      flag |= !(e3_0 <= 1e-3 * fabs(r3_0)) | !(fabs(n3_0) > 1e-8 * fabs(p3_0)) | !((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
-      changes += (a0[i] < 0.) != (a1[i] < 0.);
-      changes += (a1[i] < 0.) != (r2_0 < 0.);
-      changes += (r2_0 < 0.) != (r3_0 < 0.);
-      out[i] = (unsigned char)(flag ? 255 : changes);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(a0[i] < 0.) ^ (long)(a1[i] < 0.);
+      changes += (long)(a1[i] < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -306,13 +408,14 @@ long rigid_wheel_kernel_strided(long mode, long start, long n, long ndim, const 
     }
     int all = 1;
     for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
-    if (all) coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], v[0], v[1], v[2], v[3]);
-    else {
+    if (all) {                                  /* nothing planned: the fused loops */
+      flagged += mode == 0 ? fused_verdict_block(m, xp, out + s) : fused_routh_block(m, xp, out + s);
+      continue;
+    }
       if (!pre[0]) value0_block(m, xp, v[0]);
       if (!pre[1]) value1_block(m, xp, v[1]);
       if (!pre[2]) value2_block(m, xp, v[2]);
       if (!pre[3]) value3_block(m, xp, v[3]);
-    }
     if (mode == 0) {
       minors_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2]);
       flagged += verdict_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2], out + s);

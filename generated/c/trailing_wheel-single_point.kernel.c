@@ -167,32 +167,179 @@ void trailing_wheel_single_point_kernel_hurwitz(long n, const double *const *in,
 }
 
 /* the plan: deps[k * 9 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
-   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 4. */
+   the minors read directly; then the operations of each value's own loop and of the fused coefficients' loop
+   (5 numbers: the plan's cost model).  deps NULL: nothing written.  Returns the number of block-1
+   values, 4. */
 long trailing_wheel_single_point_kernel_plan(long *deps)
 {
-  static const long table[45] = {1, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  if (deps) for (long i = 0; i < 45; ++i) deps[i] = table[i];
+  static const long table[54] = {1, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 4, 14, 13, 2, 31, 0, 0, 0, 0};
+  if (deps) for (long i = 0; i < 54; ++i) deps[i] = table[i];
   return 4;
 }
 
 static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
 {
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
-      int ok = sg != 0., slow = 0;
+      const long pos = a0[i] > 0., neg = a0[i] < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
       double z;
-      ok &= (h0[i] * sg > 0.);
-      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h1[i] > 0.);
-      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h2[i] * sg > 0.);
-      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX);
-      const int flag = (!finite) | (slow & (sg != 0.));
-      out[i] = (unsigned char)(flag ? 2 : ok);
+      ok &= (long)(h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(a0[i]) <= DBL_MAX) & (long)(fabs(a1[i]) <= DBL_MAX) & (long)(fabs(a2[i]) <= DBL_MAX) & (long)(fabs(a3[i]) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);              /* 2 where flagged, else the verdict */
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* the verdict of points whose values are all computed here: one loop, nothing stored but the answer */
+static long fused_verdict_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x7 = xp[7];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x0[i] * v2;
+      const double v5 = x1[i] * v2;
+      const double v6 = v3 + v5;
+      const double v8 = x0[i] * x6[i];
+      const double v9 = v2 + v8;
+      const double v10 = x6[i] * x1[i];
+      const double v11 = v9 + v10;
+      const double v14 = x8[i] * x3[i];
+      const double v15 = v14 * v2;
+      const double v16 = v11 + v15;
+      const double v18 = x0[i] * x5[i];
+      const double v19 = v18 * x4[i];
+      const double v20 = v16 + v19;
+      const double v21 = x5[i] * x4[i];
+      const double v22 = v21 * x1[i];
+      const double v23 = v20 + v22;
+      const double v24 = x3[i] * x3[i];
+      const double v25 = x6[i] + v24;
+      const double v26 = x8[i] * v2;
+      const double v27 = v25 + v26;
+      const double v29 = x7[i] * x0[i];
+      const double v30 = v27 + v29;
+      const double v31 = x7[i] * x1[i];
+      const double v32 = v30 + v31;
+      const double v34 = x3[i] * x2[i];
+      const double v35 = v32 + v34;
+      const double v36 = x5[i] * x4[i];
+      const double v37 = v35 + v36;
+      const double v38 = x7[i] + x3[i];
+      const double v39 = v38 + x2[i];
+      const double v40 = v23 * v37;
+      const double v41 = v6 * v39;
+      const double v42 = v40 - v41;
+      const double v43 = v23 * v37;
+      const double v44 = v43 * v39;
+      const double v45 = v39 * v39;
+      const double v46 = v6 * v45;
+      const double v47 = v44 - v46;
+      const long pos = v6 > 0., neg = v6 < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
+      double z;
+      ok &= (long)(v23 * sg > 0.);
+      z = fabs(v23); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v42 > 0.);
+      z = fabs(v42); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v47 * sg > 0.);
+      z = fabs(v47); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(v6) <= DBL_MAX) & (long)(fabs(v23) <= DBL_MAX) & (long)(fabs(v37) <= DBL_MAX) & (long)(fabs(v39) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* Routh's count of points whose coefficients are all computed here (one loop) */
+static long fused_routh_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  const double u = DBL_EPSILON;
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x7 = xp[7];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x0[i] * v2;
+      const double v5 = x1[i] * v2;
+      const double v6 = v3 + v5;
+      const double v8 = x0[i] * x6[i];
+      const double v9 = v2 + v8;
+      const double v10 = x6[i] * x1[i];
+      const double v11 = v9 + v10;
+      const double v14 = x8[i] * x3[i];
+      const double v15 = v14 * v2;
+      const double v16 = v11 + v15;
+      const double v18 = x0[i] * x5[i];
+      const double v19 = v18 * x4[i];
+      const double v20 = v16 + v19;
+      const double v21 = x5[i] * x4[i];
+      const double v22 = v21 * x1[i];
+      const double v23 = v20 + v22;
+      const double v24 = x3[i] * x3[i];
+      const double v25 = x6[i] + v24;
+      const double v26 = x8[i] * v2;
+      const double v27 = v25 + v26;
+      const double v29 = x7[i] * x0[i];
+      const double v30 = v27 + v29;
+      const double v31 = x7[i] * x1[i];
+      const double v32 = v30 + v31;
+      const double v34 = x3[i] * x2[i];
+      const double v35 = v32 + v34;
+      const double v36 = x5[i] * x4[i];
+      const double v37 = v35 + v36;
+      const double v38 = x7[i] + x3[i];
+      const double v39 = v38 + x2[i];
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(v6) <= DBL_MAX) & (fabs(v23) <= DBL_MAX) & (fabs(v37) <= DBL_MAX) & (fabs(v39) <= DBL_MAX));
+      flag |= (long)!((fabs(v6) >= 1e-280) & (fabs(v6) <= 1e280));
+      flag |= (long)!((fabs(v23) >= 1e-280) & (fabs(v23) <= 1e280));
+      const double p2_0 = v23 * v37;
+      const double q2_0 = v6 * v39;
+      const double n2_0 = p2_0 - q2_0;
+      const double r2_0 = n2_0 / v23;
+      const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(v23) + u * fabs(r2_0);
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      const double p3_0 = r2_0 * v39;
+      const double n3_0 = p3_0;
+      const double r3_0 = n3_0 / r2_0;
+      const double e3_0 = (fabs(v39) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(v6 < 0.) ^ (long)(v23 < 0.);
+      changes += (long)(v23 < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -204,29 +351,30 @@ static long verdict_block(long m, const double *restrict a0, const double *restr
 static long routh_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, unsigned char *restrict out)
 {
   const double u = DBL_EPSILON;
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      int flag = 0, changes = 0;
-      flag |= !((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
-      flag |= !((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
-      flag |= !((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
+      flag |= (long)!((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
+      flag |= (long)!((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
       const double p2_0 = a1[i] * a2[i];
       const double q2_0 = a0[i] * a3[i];
       const double n2_0 = p2_0 - q2_0;
       const double r2_0 = n2_0 / a1[i];
       const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(a1[i]) + u * fabs(r2_0);
-      flag |= !(e2_0 <= 1e-3 * fabs(r2_0)) | !(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | !((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
       const double p3_0 = r2_0 * a3[i];
       const double n3_0 = p3_0;
       const double r3_0 = n3_0 / r2_0;
       const double e3_0 = (fabs(a3[i]) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
-      flag |= !(e3_0 <= 1e-3 * fabs(r3_0)) | !(fabs(n3_0) > 1e-8 * fabs(p3_0)) | !((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
-      changes += (a0[i] < 0.) != (a1[i] < 0.);
-      changes += (a1[i] < 0.) != (r2_0 < 0.);
-      changes += (r2_0 < 0.) != (r3_0 < 0.);
-      out[i] = (unsigned char)(flag ? 255 : changes);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(a0[i] < 0.) ^ (long)(a1[i] < 0.);
+      changes += (long)(a1[i] < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -358,13 +506,14 @@ long trailing_wheel_single_point_kernel_strided(long mode, long start, long n, l
     }
     int all = 1;
     for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
-    if (all) coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], xp[7], xp[8], v[0], v[1], v[2], v[3]);
-    else {
+    if (all) {                                  /* nothing planned: the fused loops */
+      flagged += mode == 0 ? fused_verdict_block(m, xp, out + s) : fused_routh_block(m, xp, out + s);
+      continue;
+    }
       if (!pre[0]) value0_block(m, xp, v[0]);
       if (!pre[1]) value1_block(m, xp, v[1]);
       if (!pre[2]) value2_block(m, xp, v[2]);
       if (!pre[3]) value3_block(m, xp, v[3]);
-    }
     if (mode == 0) {
       minors_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2]);
       flagged += verdict_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2], out + s);

@@ -162,32 +162,175 @@ void trailing_wheel_straight_tangent_kernel_hurwitz(long n, const double *const 
 }
 
 /* the plan: deps[k * 9 + j] = 1 where block-1 value k (k < 4) reads parameter j; row 4: the parameters
-   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, 4. */
+   the minors read directly; then the operations of each value's own loop and of the fused coefficients' loop
+   (5 numbers: the plan's cost model).  deps NULL: nothing written.  Returns the number of block-1
+   values, 4. */
 long trailing_wheel_straight_tangent_kernel_plan(long *deps)
 {
-  static const long table[45] = {0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0};
-  if (deps) for (long i = 0; i < 45; ++i) deps[i] = table[i];
+  static const long table[54] = {0, 1, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 1, 1, 1, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 0, 0, 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 2, 12, 15, 2, 29, 0, 0, 0, 0};
+  if (deps) for (long i = 0; i < 54; ++i) deps[i] = table[i];
   return 4;
 }
 
 static long verdict_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, const double *restrict h0, const double *restrict h1, const double *restrict h2, unsigned char *restrict out)
 {
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
-      int ok = sg != 0., slow = 0;
+      const long pos = a0[i] > 0., neg = a0[i] < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
       double z;
-      ok &= (h0[i] * sg > 0.);
-      z = fabs(h0[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h1[i] > 0.);
-      z = fabs(h1[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      ok &= (h2[i] * sg > 0.);
-      z = fabs(h2[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);
-      const int finite = (fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX);
-      const int flag = (!finite) | (slow & (sg != 0.));
-      out[i] = (unsigned char)(flag ? 2 : ok);
+      ok &= (long)(h0[i] * sg > 0.);
+      z = fabs(h0[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h1[i] > 0.);
+      z = fabs(h1[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(h2[i] * sg > 0.);
+      z = fabs(h2[i]); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(a0[i]) <= DBL_MAX) & (long)(fabs(a1[i]) <= DBL_MAX) & (long)(fabs(a2[i]) <= DBL_MAX) & (long)(fabs(a3[i]) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);              /* 2 where flagged, else the verdict */
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* the verdict of points whose values are all computed here: one loop, nothing stored but the answer */
+static long fused_verdict_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x7 = xp[7];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x1[i] * v2;
+      const double v5 = x6[i] * x1[i];
+      const double v6 = v2 + v5;
+      const double v9 = x8[i] * x3[i];
+      const double v10 = v9 * v2;
+      const double v11 = v6 + v10;
+      const double v13 = x5[i] * x4[i];
+      const double v14 = v13 * x1[i];
+      const double v15 = v11 + v14;
+      const double v17 = x8[i] * x0[i];
+      const double v18 = v17 * v2;
+      const double v19 = v15 - v18;
+      const double v20 = x3[i] * x3[i];
+      const double v21 = x6[i] + v20;
+      const double v22 = x8[i] * v2;
+      const double v23 = v21 + v22;
+      const double v25 = x7[i] * x1[i];
+      const double v26 = v23 + v25;
+      const double v28 = x3[i] * x2[i];
+      const double v29 = v26 + v28;
+      const double v30 = x5[i] * x4[i];
+      const double v31 = v29 + v30;
+      const double v32 = x3[i] * x0[i];
+      const double v33 = v31 - v32;
+      const double v34 = x2[i] * x0[i];
+      const double v35 = v33 - v34;
+      const double v36 = x7[i] + x3[i];
+      const double v37 = v36 + x2[i];
+      const double v38 = v19 * v35;
+      const double v39 = v3 * v37;
+      const double v40 = v38 - v39;
+      const double v41 = v19 * v35;
+      const double v42 = v41 * v37;
+      const double v43 = v37 * v37;
+      const double v44 = v3 * v43;
+      const double v45 = v42 - v44;
+      const long pos = v3 > 0., neg = v3 < 0.;
+      const double sg = (double)(pos - neg);
+      long ok = pos | neg, slow = 0;
+      double z;
+      ok &= (long)(v19 * sg > 0.);
+      z = fabs(v19); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v40 > 0.);
+      z = fabs(v40); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      ok &= (long)(v45 * sg > 0.);
+      z = fabs(v45); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);
+      const long finite = (long)(fabs(v3) <= DBL_MAX) & (long)(fabs(v19) <= DBL_MAX) & (long)(fabs(v35) <= DBL_MAX) & (long)(fabs(v37) <= DBL_MAX);
+      const long flag = (finite ^ 1) | (slow & (pos | neg));
+      res[i] = ok + flag * (2 - ok);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}
+
+/* Routh's count of points whose coefficients are all computed here (one loop) */
+static long fused_routh_block(long m, const double *const *xp, unsigned char *restrict out)
+{
+  const double u = DBL_EPSILON;
+  long flagged = 0, res[SHIMMY_KB];
+  const double *restrict x0 = xp[0];
+  const double *restrict x1 = xp[1];
+  const double *restrict x2 = xp[2];
+  const double *restrict x3 = xp[3];
+  const double *restrict x4 = xp[4];
+  const double *restrict x5 = xp[5];
+  const double *restrict x6 = xp[6];
+  const double *restrict x7 = xp[7];
+  const double *restrict x8 = xp[8];
+  for (long i = 0; i < m; ++i) {
+      const double v2 = x4[i] * x4[i];
+      const double v3 = x1[i] * v2;
+      const double v5 = x6[i] * x1[i];
+      const double v6 = v2 + v5;
+      const double v9 = x8[i] * x3[i];
+      const double v10 = v9 * v2;
+      const double v11 = v6 + v10;
+      const double v13 = x5[i] * x4[i];
+      const double v14 = v13 * x1[i];
+      const double v15 = v11 + v14;
+      const double v17 = x8[i] * x0[i];
+      const double v18 = v17 * v2;
+      const double v19 = v15 - v18;
+      const double v20 = x3[i] * x3[i];
+      const double v21 = x6[i] + v20;
+      const double v22 = x8[i] * v2;
+      const double v23 = v21 + v22;
+      const double v25 = x7[i] * x1[i];
+      const double v26 = v23 + v25;
+      const double v28 = x3[i] * x2[i];
+      const double v29 = v26 + v28;
+      const double v30 = x5[i] * x4[i];
+      const double v31 = v29 + v30;
+      const double v32 = x3[i] * x0[i];
+      const double v33 = v31 - v32;
+      const double v34 = x2[i] * x0[i];
+      const double v35 = v33 - v34;
+      const double v36 = x7[i] + x3[i];
+      const double v37 = v36 + x2[i];
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(v3) <= DBL_MAX) & (fabs(v19) <= DBL_MAX) & (fabs(v35) <= DBL_MAX) & (fabs(v37) <= DBL_MAX));
+      flag |= (long)!((fabs(v3) >= 1e-280) & (fabs(v3) <= 1e280));
+      flag |= (long)!((fabs(v19) >= 1e-280) & (fabs(v19) <= 1e280));
+      const double p2_0 = v19 * v35;
+      const double q2_0 = v3 * v37;
+      const double n2_0 = p2_0 - q2_0;
+      const double r2_0 = n2_0 / v19;
+      const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(v19) + u * fabs(r2_0);
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      const double p3_0 = r2_0 * v37;
+      const double n3_0 = p3_0;
+      const double r3_0 = n3_0 / r2_0;
+      const double e3_0 = (fabs(v37) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(v3 < 0.) ^ (long)(v19 < 0.);
+      changes += (long)(v19 < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
+      flagged += flag;
+  }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -199,29 +342,30 @@ static long verdict_block(long m, const double *restrict a0, const double *restr
 static long routh_block(long m, const double *restrict a0, const double *restrict a1, const double *restrict a2, const double *restrict a3, unsigned char *restrict out)
 {
   const double u = DBL_EPSILON;
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {
-      int flag = 0, changes = 0;
-      flag |= !((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
-      flag |= !((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
-      flag |= !((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
+      long flag = 0, changes = 0;
+      flag |= (long)!((fabs(a0[i]) <= DBL_MAX) & (fabs(a1[i]) <= DBL_MAX) & (fabs(a2[i]) <= DBL_MAX) & (fabs(a3[i]) <= DBL_MAX));
+      flag |= (long)!((fabs(a0[i]) >= 1e-280) & (fabs(a0[i]) <= 1e280));
+      flag |= (long)!((fabs(a1[i]) >= 1e-280) & (fabs(a1[i]) <= 1e280));
       const double p2_0 = a1[i] * a2[i];
       const double q2_0 = a0[i] * a3[i];
       const double n2_0 = p2_0 - q2_0;
       const double r2_0 = n2_0 / a1[i];
       const double e2_0 = (u * ((fabs(p2_0) + fabs(q2_0)) + fabs(n2_0))) / fabs(a1[i]) + u * fabs(r2_0);
-      flag |= !(e2_0 <= 1e-3 * fabs(r2_0)) | !(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | !((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
+      flag |= (long)!(e2_0 <= 1e-3 * fabs(r2_0)) | (long)!(fabs(n2_0) > 1e-8 * (fabs(p2_0) + fabs(q2_0))) | (long)!((fabs(r2_0) >= 1e-280) & (fabs(r2_0) <= 1e280));
       const double p3_0 = r2_0 * a3[i];
       const double n3_0 = p3_0;
       const double r3_0 = n3_0 / r2_0;
       const double e3_0 = (fabs(a3[i]) * e2_0 + u * fabs(n3_0) + fabs(r3_0) * e2_0) / fabs(r2_0) + u * fabs(r3_0);
-      flag |= !(e3_0 <= 1e-3 * fabs(r3_0)) | !(fabs(n3_0) > 1e-8 * fabs(p3_0)) | !((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
-      changes += (a0[i] < 0.) != (a1[i] < 0.);
-      changes += (a1[i] < 0.) != (r2_0 < 0.);
-      changes += (r2_0 < 0.) != (r3_0 < 0.);
-      out[i] = (unsigned char)(flag ? 255 : changes);
+      flag |= (long)!(e3_0 <= 1e-3 * fabs(r3_0)) | (long)!(fabs(n3_0) > 1e-8 * fabs(p3_0)) | (long)!((fabs(r3_0) >= 1e-280) & (fabs(r3_0) <= 1e280));
+      changes += (long)(a0[i] < 0.) ^ (long)(a1[i] < 0.);
+      changes += (long)(a1[i] < 0.) ^ (long)(r2_0 < 0.);
+      changes += (long)(r2_0 < 0.) ^ (long)(r3_0 < 0.);
+      res[i] = changes + flag * (255 - changes);
       flagged += flag;
   }
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }
 
@@ -353,13 +497,14 @@ long trailing_wheel_straight_tangent_kernel_strided(long mode, long start, long 
     }
     int all = 1;
     for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
-    if (all) coefficients_block(m, xp[0], xp[1], xp[2], xp[3], xp[4], xp[5], xp[6], xp[7], xp[8], v[0], v[1], v[2], v[3]);
-    else {
+    if (all) {                                  /* nothing planned: the fused loops */
+      flagged += mode == 0 ? fused_verdict_block(m, xp, out + s) : fused_routh_block(m, xp, out + s);
+      continue;
+    }
       if (!pre[0]) value0_block(m, xp, v[0]);
       if (!pre[1]) value1_block(m, xp, v[1]);
       if (!pre[2]) value2_block(m, xp, v[2]);
       if (!pre[3]) value3_block(m, xp, v[3]);
-    }
     if (mode == 0) {
       minors_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2]);
       flagged += verdict_block(m, vp[0], vp[1], vp[2], vp[3], h[0], h[1], h[2], out + s);

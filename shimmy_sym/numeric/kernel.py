@@ -6,11 +6,16 @@
 
 * :class:`Kernel` ``.hurwitz`` gives the coefficients and Hurwitz minors ((6.13), (6.16), (6.45)), equal to
   the casadi evaluator's bit for bit;
-* :class:`Kernel` ``.stable`` gives the strict Hurwitz verdict of ``Model.is_stable`` streamed over the
-  points (:class:`StreamedColumns`: memory O(block), broadcast inputs are never broadcast to the full grid):
-  the kernel's strided entry point reads every parameter through its own strides and gathers each block of
-  256 points itself, so a whole task is one C call; the points the kernel flags (a non-finite coefficient,
-  minors under/overflowing) are decided by the model's slow path.
+* :class:`Kernel` ``.walk`` gives the strict Hurwitz verdict of ``Model.is_stable``, or the number of
+  right-half-plane roots of ``Model.unstable_count`` from Routh's array, streamed over the points of a
+  broadcast grid: the kernel's strided walker reads every parameter through its own strides and gathers each
+  block of 256 points itself, so a whole task is one C call and no full-shape copy of a parameter is made.
+  The plan evaluates each coefficient on the broadcast shape of the parameters it depends on (``a_0 = sigma
+  V^2`` of an e x V grid on the V row only) and the walk reads it through strides.  Every parameter value is
+  checked against its domain in the same pass (fused validation: :class:`OutOfDomain` names the first
+  offending point).  Up to :data:`SMALL` points are one call on the calling thread.  The points the kernel
+  flags (a non-finite coefficient, minors under/overflowing; for the count a first-column entry zero or not
+  certain to its sign) are decided by the model's slow path (Routh on balanced coefficients; the roots).
 
 Without a C compiler the kernel's fallback is :class:`NumpyKernel`: the same instruction list of the casadi
 evaluator replayed in numpy, one ufunc per operation over blocks of 8192 points (its work arrays stay in the
@@ -172,7 +177,7 @@ class StreamedColumns:
         Returns
         -------
         shape : ndarray of int64, shape (ndim,)
-        bases : ctypes array of void pointers, one per parameter
+        bases : ndarray of int64, the address of each parameter's base
         strides : ndarray of int64, shape (parameters, ndim)
         views : list of ndarray
             The broadcast views the pointers point into (keep them alive during the call).
@@ -236,17 +241,26 @@ def _check_reach(view: np.ndarray, shape, strides) -> None:
 
 def _layout(arrays, shape, check: bool = True):
     """The grid as the strided C walker reads it: ``(shape, bases, strides, views)`` (see
-    :meth:`StreamedColumns.strided`); ``arrays`` broadcast to ``shape``.  ``check=False`` skips
-    :func:`_check_reach` (only for views this module built itself over exactly ``shape``)."""
+    :meth:`StreamedColumns.strided`); ``arrays`` broadcast to ``shape``.  ``bases`` is an int64 array of
+    addresses.  A one-value array is a constant (strides 0, nothing to check); ``check=False`` skips
+    :func:`_check_reach` for the others too (only for views this module built itself over exactly ``shape``).
+    """
     shape = tuple(shape)
-    views = []
+    nd = len(shape)
+    views, own = [], []
     for v in arrays:
         if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
             v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
-        views.append(np.broadcast_to(v, shape))
+        if v.size == 1:
+            views.append(v)
+            own.append(None)
+        else:
+            view = np.broadcast_to(v, shape)
+            views.append(view)
+            own.append(view.strides)
     axes = [d for d, length in enumerate(shape) if length != 1]
     dims = [shape[d] for d in axes]
-    strides = [[view.strides[d] // 8 for d in axes] for view in views]
+    strides = [[0] * len(axes) if st is None else [st[d] // 8 for d in axes] for st in own]
     k = len(dims) - 1
     while k > 0:            # merge axis k into k-1 where every source walks the pair as one axis
         if all(st[k - 1] == st[k] * dims[k] for st in strides):
@@ -259,9 +273,10 @@ def _layout(arrays, shape, check: bool = True):
     if not dims:
         dims, strides = [1], [[0] for _ in views]
     if check:
-        for view, st in zip(views, strides):
-            _check_reach(view, dims, st)
-    bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
+        for view, st, o in zip(views, strides, own):
+            if o is not None:
+                _check_reach(view, dims, st)
+    bases = np.array([v.ctypes.data for v in views], dtype=np.int64)
     return (np.array(dims, dtype=np.int64), bases,
             np.array(strides, dtype=np.int64).reshape(len(views), len(dims)), views)
 
@@ -366,8 +381,11 @@ class Kernel:
         plan.restype = ctypes.c_long
         plan.argtypes = [ctypes.c_void_p]
         self.n_values = int(plan(None))
-        table = np.zeros((self.n_values + 1) * self.n_inputs, dtype=np.int64)
+        rows = (self.n_values + 1) * self.n_inputs
+        table = np.zeros(rows + max(self.n_values + 1, self.n_inputs), dtype=np.int64)
         plan(table.ctypes.data)
+        #: operations of each block-1 value's own loop, and of the fused loop of all coefficients
+        self.ops = table[rows:rows + self.n_values + 1].copy()
         #: deps[k, j]: block-1 value k (coefficients a_0..a_n, then temporaries) reads parameter j; the last
         #: row: the parameters the minors read directly
         self.deps = table[:(self.n_values + 1) * self.n_inputs].reshape(self.n_values + 1, self.n_inputs) != 0
@@ -451,8 +469,10 @@ class Kernel:
         shape, bases, strides, views = layout
         C, ndim = self.n_inputs + self.n_values, len(shape)
         if strides.shape[0] < C:                      # the value sources the plan did not precompute
-            bases = _pointers(list(views) + [views[0]] * (C - len(views)))
+            bases = np.concatenate([bases, np.full(C - len(bases), bases[0], dtype=np.int64)])
             strides = np.vstack([strides, np.zeros((C - strides.shape[0], ndim), dtype=np.int64)])
+        keep = bases
+        bases = bases.ctypes.data
         tasks = _tasks(size, threads) if size > SMALL else [(0, size)]
         ints = np.concatenate([shape, strides.reshape(-1), pre, dom, np.full(len(tasks), -1)]).astype(np.int64)
         at = ints.ctypes.data
@@ -472,7 +492,7 @@ class Kernel:
             return got
 
         results = self._run(range(len(tasks)), work, threads) if len(tasks) > 1 else [work(0)]
-        del views                      # alive until every call has returned
+        del views, keep                # alive until every call has returned
         refused = [int(ints[-len(tasks) + t]) for t, got in enumerate(results) if got == -2]
         if refused:
             raise OutOfDomain(min(refused), ())
@@ -533,8 +553,7 @@ class Kernel:
                 np.copyto(buf[j].reshape(shape), v)
             C = P + Kv
             addresses = buf.ctypes.data + 8 * size * np.minimum(np.arange(C, dtype=np.int64), max(P - 1, 0))
-            layout = (np.array([size], dtype=np.int64), addresses.ctypes.data, np.ones((C, 1), dtype=np.int64),
-                      [buf, addresses])
+            layout = (np.array([size], dtype=np.int64), addresses, np.ones((C, 1), dtype=np.int64), [buf])
             try:
                 return out, int(self._call(code, layout, pre, dom, out, None, size, 1))
             except OutOfDomain as exc:
@@ -548,6 +567,13 @@ class Kernel:
             sub = (1,) * (nd - len(sub)) + tuple(sub)
             if np.prod(sub, dtype=np.int64) <= PLAN_SHARE * size:
                 groups.setdefault(sub, []).append(k)
+        planned = [k for ks in groups.values() for k in ks]
+        # worth it only if the operations saved per point exceed what is lost: the values computed one by
+        # one instead of in the fused loop (its shared sub-expressions), and a gather per planned value
+        saved = sum(int(self.ops[k]) for k in planned)
+        lost = max(0, sum(int(self.ops[k]) for k in range(Kv) if k not in planned) - (int(self.ops[Kv]) - saved))
+        if saved <= lost + 2 * len(planned):
+            groups = {}
         sources = [v.reshape(o) for v, o in zip(values, own)]
         extra = [None] * Kv
         for sub, ks in groups.items():        # mode 2: the values of one own shape, on that grid
@@ -565,9 +591,11 @@ class Kernel:
             for k in ks:
                 extra[k] = arrays[k].reshape(sub)
             pre[ks] = 1
-        placeholder = sources[0] if sources else np.zeros(1)
-        layout = _layout(sources + [x if x is not None else placeholder.reshape(-1)[:1].reshape((1,) * nd)
-                                    for x in extra], shape)
+        if groups:
+            placeholder = sources[0].reshape(-1)[:1]          # (never read: its value is not precomputed)
+            layout = _layout(sources + [x if x is not None else placeholder for x in extra], shape)
+        else:
+            layout = _layout(sources, shape)
         try:
             flagged = self._call(code, layout, pre, dom, out, None, size, threads)
         except OutOfDomain as exc:

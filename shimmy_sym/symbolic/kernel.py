@@ -15,13 +15,21 @@ when the minors' loop reads them; every array is a ``restrict`` pointer and the 
 code, which the compiler vectorises (SIMD over the points).  Three entry points:
 
 * ``<name>_hurwitz(n, in, a, h)``: coefficients and minors into the caller's arrays (structure of arrays);
-* ``<name>_stable_strided(start, n, ndim, shape, base, strides, verdict)``: the strict Hurwitz verdict of
-  ``Model.is_stable`` of the flat points ``start..start+n`` of a broadcast grid, one byte per point: 1 stable,
-  0 not stable, 2 "decide on the slow path" (a non-finite coefficient, or a minor so small or large that
-  ``Model.is_stable`` decides it by Routh's table on balanced coefficients); returns the number of 2s.  Each
-  parameter is a base pointer and its strides (0 along a broadcast axis; a contiguous column is one axis of
-  stride 1): the parameters of a block are gathered in the kernel, so one call covers a whole task of the
-  thread pool with nothing of grid size allocated;
+* ``<name>_strided(mode, start, n, ndim, shape, base, strides, pre, dom, out, vals, bad)``: the walker of a
+  broadcast grid, for the flat points ``start..start+n``.  Mode 0: the strict Hurwitz verdict of
+  ``Model.is_stable``, one byte per point (1 stable, 0 not stable, 2 "decide on the slow path": a non-finite
+  coefficient, or a minor so small or large that ``Model.is_stable`` decides it by Routh's table on balanced
+  coefficients).  Mode 1: the number of right-half-plane roots from Routh's array of the coefficients (the sign
+  changes of its first column, with a running bound of its rounding error; 255 where a first-column entry is
+  zero or not certain to its sign: the eigenvalues decide there).  Mode 2: the plan's precomputation, the
+  block-1 values (coefficients, temporaries of the minors) of a grid of their own.  Each source is a base
+  pointer and its strides (0 along a broadcast axis; a contiguous column is one axis of stride 1), gathered
+  in the kernel, so one call covers a whole task of the thread pool with nothing of grid size allocated; a
+  value the plan precomputed on its own broadcast shape is read the same way instead of being computed per
+  point.  Every parameter value read is checked against its domain (``dom``: finite, ``> 0``, ``>= 0``) in
+  the same pass: the first offending flat index goes to ``bad`` (return -2).  Returns the number of flagged
+  points;
+* ``<name>_plan(deps)``: which parameters each block-1 value reads (the plan's dependency table);
 * ``<name>_selftest()``: evaluates a few points (the loader runs it in a child process before trusting a
   library: an instruction set the CPU lacks crashes the child, not the caller).
 """
@@ -238,20 +246,33 @@ def kernel_source(f: ca.Function, name: str) -> str:
 }}
 """)
     value_blocks = "\n".join(value_blocks)
+    # the plan's cost model: operations of each value's own loop, then of the fused coefficients' loop
+    n_ops = [sum(1 for s in _ancestors(steps, [sv]) if steps[s][1] not in ("input", "const")) for sv in values]
+    n_ops.append(sum(1 for s in block_a if steps[s][1] not in ("input", "const")))
     plan_rows = [[int(i in d) for i in range(P)] for d in deps] + [[int(i in used_b) for i in range(P)]]
+    plan_rows.append(n_ops + [0] * (P - len(n_ops)) if len(n_ops) <= P else n_ops)
     plan_init = ", ".join(str(v) for row in plan_rows for v in row)
     compute_each = "\n".join(f"      if (!pre[{k}]) value{k}_block(m, xp, v[{k}]);" for k in range(K))
     write_each = "\n".join(f"      if (pre[{k}]) value{k}_block(m, xp, vals[{k}] + start + s);" for k in range(K))
 
     # the stability verdict, as Model.is_stable: sign(a_0) != 0 and sign(a_0)^(k+1) H_(k+1) > 0 for all k;
     # points with a non-finite coefficient or a minor outside [1e-250, inf) go to the slow path (flag 2)
-    verdict_terms = []
-    for k in range(n):
-        verdict_terms.append(f"      ok &= ({'h%d[i] * sg' % k if k % 2 == 0 else 'h%d[i]' % k} > 0.);")
-        verdict_terms.append(f"      z = fabs(h{k}[i]); slow |= (!(z >= 1e-250)) | (z > DBL_MAX);")
-    verdict = "\n".join(verdict_terms)
-    finite = " & ".join(f"(fabs(a{j}[i]) <= DBL_MAX)" for j in range(n1))
-    routh = _routh_body(n)
+    # (branch-free, every lane 64 bits wide: the loop vectorises)
+    verdict = _verdict_body(n, [f"a{j}[i]" for j in range(n1)], [f"h{k}[i]" for k in range(n)])
+    routh = _routh_body(n, [f"a{j}[i]" for j in range(n1)])
+    # the fused loops of the walk when every value is computed per point: coefficients, minors and the
+    # verdict (or Routh's count) in one loop body, nothing stored but the answer
+    everything = block_a | block_b
+    a_loc = [operand(s, everything) for s in coef]
+    h_loc = [operand(s, everything) for s in minor]
+    fused_body = body(everything, [])
+    fused_inputs = sorted({steps[s][2][0] for s in everything if steps[s][1] == "input"})
+    fused_decl = "".join(f"  const double *restrict x{i} = xp[{i}];\n" for i in fused_inputs)
+    routh_inputs = sorted({steps[s][2][0] for s in block_a if steps[s][1] == "input"})
+    routh_decl = "".join(f"  const double *restrict x{i} = xp[{i}];\n" for i in routh_inputs)
+    fused_verdict = _verdict_body(n, a_loc, h_loc)
+    fused_routh = _routh_body(n, [operand(s, block_a) for s in coef])
+    routh_values = body(block_a, [])
     return f"""\
 #include <float.h>
 #include <math.h>
@@ -294,27 +315,54 @@ void {name}_hurwitz(long n, const double *const *in, double *const *a, double *c
 }}
 
 /* the plan: deps[k * {P} + j] = 1 where block-1 value k (k < {K}) reads parameter j; row {K}: the parameters
-   the minors read directly (deps NULL: nothing written).  Returns the number of block-1 values, {K}. */
+   the minors read directly; then the operations of each value's own loop and of the fused coefficients' loop
+   ({K + 1} numbers: the plan's cost model).  deps NULL: nothing written.  Returns the number of block-1
+   values, {K}. */
 long {name}_plan(long *deps)
 {{
-  static const long table[{(K + 1) * P}] = {{{plan_init}}};
-  if (deps) for (long i = 0; i < {(K + 1) * P}; ++i) deps[i] = table[i];
+  static const long table[{len(plan_init.split(","))}] = {{{plan_init}}};
+  if (deps) for (long i = 0; i < {len(plan_init.split(","))}; ++i) deps[i] = table[i];
   return {K};
 }}
 
 static long verdict_block(long m, {params_v}, unsigned char *restrict out)
 {{
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {{
-      const double sg = (a0[i] > 0.) ? 1. : ((a0[i] < 0.) ? -1. : 0.);
-      int ok = sg != 0., slow = 0;
-      double z;
 {verdict}
-      const int finite = {finite};
-      const int flag = (!finite) | (slow & (sg != 0.));
-      out[i] = (unsigned char)(flag ? 2 : ok);
+      res[i] = ok + flag * (2 - ok);              /* 2 where flagged, else the verdict */
       flagged += flag;
   }}
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}}
+
+/* the verdict of points whose values are all computed here: one loop, nothing stored but the answer */
+static long fused_verdict_block(long m, const double *const *xp, unsigned char *restrict out)
+{{
+  long flagged = 0, res[SHIMMY_KB];
+{fused_decl}  for (long i = 0; i < m; ++i) {{
+{fused_body}
+{fused_verdict}
+      res[i] = ok + flag * (2 - ok);
+      flagged += flag;
+  }}
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
+  return flagged;
+}}
+
+/* Routh's count of points whose coefficients are all computed here (one loop) */
+static long fused_routh_block(long m, const double *const *xp, unsigned char *restrict out)
+{{
+  const double u = DBL_EPSILON;
+  long flagged = 0, res[SHIMMY_KB];
+{routh_decl}  for (long i = 0; i < m; ++i) {{
+{routh_values}
+{fused_routh}
+      res[i] = changes + flag * (255 - changes);
+      flagged += flag;
+  }}
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }}
 
@@ -326,12 +374,13 @@ static long verdict_block(long m, {params_v}, unsigned char *restrict out)
 static long routh_block(long m, {params_r}, unsigned char *restrict out)
 {{
   const double u = DBL_EPSILON;
-  long flagged = 0;
+  long flagged = 0, res[SHIMMY_KB];
   for (long i = 0; i < m; ++i) {{
 {routh}
-      out[i] = (unsigned char)(flag ? 255 : changes);
+      res[i] = changes + flag * (255 - changes);
       flagged += flag;
   }}
+  for (long i = 0; i < m; ++i) out[i] = (unsigned char)res[i];
   return flagged;
 }}
 
@@ -460,10 +509,11 @@ long {name}_strided(long mode, long start, long n, long ndim, const long *shape,
     }}
     int all = 1;
     for (int k = 0; k < SHIMMY_K; ++k) all &= pre[k] == 0;
-    if (all) coefficients_block(m, {args_a_local});
-    else {{
-{compute_each}
+    if (all) {{                                  /* nothing planned: the fused loops */
+      flagged += mode == 0 ? fused_verdict_block(m, xp, out + s) : fused_routh_block(m, xp, out + s);
+      continue;
     }}
+{compute_each}
     if (mode == 0) {{
       minors_block(m, {args_b_walk});
       flagged += verdict_block(m, {args_v_walk}, out + s);
@@ -497,7 +547,24 @@ int {name}_selftest(void)
 """
 
 
-def _routh_body(n: int) -> str:
+def _verdict_body(n: int, a, h) -> str:
+    """C of the strict Hurwitz verdict of ``Model.is_stable`` from the coefficient and minor expressions ``a``,
+    ``h`` (``ok``, and ``flag`` for the slow path): sign(a_0) != 0 and sign(a_0)^(k+1) H_(k+1) > 0 for all k;
+    a non-finite coefficient, or a minor outside [1e-250, DBL_MAX] (while a_0 != 0), flags the point.
+    Branch-free, every lane 64 bits wide, so the loop vectorises."""
+    lines = [f"      const long pos = {a[0]} > 0., neg = {a[0]} < 0.;",
+             "      const double sg = (double)(pos - neg);",
+             "      long ok = pos | neg, slow = 0;",
+             "      double z;"]
+    for k in range(n):
+        lines.append(f"      ok &= (long)({h[k] + ' * sg' if k % 2 == 0 else h[k]} > 0.);")
+        lines.append(f"      z = fabs({h[k]}); slow |= (long)!(z >= 1e-250) | (long)(z > DBL_MAX);")
+    lines.append("      const long finite = " + " & ".join(f"(long)(fabs({x}) <= DBL_MAX)" for x in a) + ";")
+    lines.append("      const long flag = (finite ^ 1) | (slow & (pos | neg));")
+    return "\n".join(lines)
+
+
+def _routh_body(n: int, a) -> str:
     """Straight-line C of Routh's array of a polynomial of order ``n`` (the inner loop body of routh_block).
 
     Rows 0 and 1 are the coefficients ``a_0, a_2, ...`` and ``a_1, a_3, ...`` (exact: the reference count is
@@ -508,14 +575,14 @@ def _routh_body(n: int) -> str:
     """
     L = [(n + 2 - i) // 2 for i in range(n + 1)]           # entries of row i
     val, err = {}, {}
-    lines = ["      int flag = 0, changes = 0;"]
+    lines = ["      long flag = 0, changes = 0;"]
     for i in (0, 1):
         for j in range(L[i]):
-            val[(i, j)] = f"a{2 * j + i}[i]"
+            val[(i, j)] = a[2 * j + i]
             err[(i, j)] = None
-    lines.append("      flag |= !(" + " & ".join(f"(fabs(a{j}[i]) <= DBL_MAX)" for j in range(n + 1)) + ");")
+    lines.append("      flag |= (long)!(" + " & ".join(f"(fabs({x}) <= DBL_MAX)" for x in a) + ");")
     for i in (0, 1):
-        lines.append(f"      flag |= !((fabs({val[(i, 0)]}) >= 1e-280) & (fabs({val[(i, 0)]}) <= 1e280));")
+        lines.append(f"      flag |= (long)!((fabs({val[(i, 0)]}) >= 1e-280) & (fabs({val[(i, 0)]}) <= 1e280));")
 
     def term(x, ex, y, ey):
         """error contribution of the product x * y: |y| e_x + |x| e_y"""
@@ -549,8 +616,8 @@ def _routh_body(n: int) -> str:
             lines.append(f"      const double {e} = ({' + '.join(errs)}{extra}) / {den} + u * fabs({r});")
             val[(i, j)], err[(i, j)] = r, e
             if j == 0:
-                lines.append(f"      flag |= !({e} <= 1e-3 * fabs({r})) | !(fabs(n{i}_{j}) > 1e-8 * {size})"
-                             f" | !((fabs({r}) >= 1e-280) & (fabs({r}) <= 1e280));")
+                lines.append(f"      flag |= (long)!({e} <= 1e-3 * fabs({r})) | (long)!(fabs(n{i}_{j}) > 1e-8 * {size})"
+                             f" | (long)!((fabs({r}) >= 1e-280) & (fabs({r}) <= 1e280));")
     for i in range(n):
-        lines.append(f"      changes += ({val[(i, 0)]} < 0.) != ({val[(i + 1, 0)]} < 0.);")
+        lines.append(f"      changes += (long)({val[(i, 0)]} < 0.) ^ (long)({val[(i + 1, 0)]} < 0.);")
     return "\n".join(lines)
