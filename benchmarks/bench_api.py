@@ -16,6 +16,11 @@ average is printed):
    (the same draws, the closed-form (6.17)-(6.19) on (N, 1) x (1, 20));
 6. one scalar ``is_stable`` call (the fixed cost of the API);
 7. peak RSS (``VmHWM``) of ``is_stable`` on a 2500 x 4000 broadcast grid, in a fresh child process.
+
+Rows 1 and 5 are repeated against the same numpy baselines in a child whose glibc malloc keeps freed memory
+(``MALLOC_MMAP_THRESHOLD_``/``MALLOC_TRIM_THRESHOLD_`` raised): numpy's full-shape temporaries then cost no
+page faults, the fastest the hand-written code gets on this machine (on a loaded VM the default allocator's
+page faults make it several times slower).
 """
 from __future__ import annotations
 
@@ -34,7 +39,7 @@ from bench_kernel import hand_nested  # noqa: E402  (the hand-written yaw_latera
 
 import shimmy_sym as ss  # noqa: E402
 
-ROOT = Path(__file__).resolve().parent.parent
+ROOT = Path(ss.__file__).resolve().parent.parent       # children import the shimmy_sym measured here
 REPEAT = 7
 SAMPLE = dict(k=stats.uniform(0.0, 0.4), e=stats.uniform(-0.5, 3.0), kappa=stats.uniform(0.0, 0.3),
               sigma=stats.uniform(2.0, 2.0))
@@ -86,7 +91,8 @@ rows, cols = int(sys.argv[3]), int(sys.argv[4])
 e, V = np.linspace(-1, 5, rows)[:, None], np.linspace(0.1, 20, cols)[None, :]
 before = hwm()
 t0 = time.perf_counter()
-out = getattr(m, sys.argv[2])(e=e, V=V, k=0.1)
+fixed = dict(c_y=2.0, beta=0.2, k=0.25, kappa=1.0) if sys.argv[1] == "yaw_lateral" else dict(k=0.1)
+out = getattr(m, sys.argv[2])(e=e, V=V, **fixed)
 print(json.dumps({"before": before, "peak": hwm(), "seconds": time.perf_counter() - t0, "points": out.size}))
 """
 

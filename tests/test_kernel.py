@@ -645,6 +645,9 @@ def test_fused_validation_names_the_parameter_and_the_point(rows, threads):
         m.is_stable(e=e, V=np.linspace(0.1, 20, 400), t=t, threads=threads)
     with pytest.raises(ValueError, match=r"^parameter 'k' must be >= 0 .*got -1.0$"):
         m.is_stable(e=e, V=np.linspace(0.1, 20, 400), k=-1.0, threads=threads)
+    V[0, 123] = 0.0                            # the edge of a positive parameter's domain
+    with pytest.raises(ValueError, match=r"^parameter 'V' must be > 0 .*got 0.0 at broadcast index \(0, 123\)$"):
+        m.is_stable(e=e, V=V, threads=threads)
     assert m.is_stable(e=e, V=np.linspace(0.1, 20, 400), threads=threads).shape == (rows, 400)
 
 

@@ -80,6 +80,15 @@ def _routh_stable(coeffs: np.ndarray) -> np.ndarray:
     return ok & (rows[-1][:, 0] > 0) & (rows[0][:, 0] > 0), defined
 
 
+def _flagged(codes, flag, step: int = 1 << 15):
+    """Flat indices of ``codes == flag``, at most ``step`` at a time (the slow paths stay O(step) in memory
+    however many points the kernel flags: a whole grid of exact boundary points, say)."""
+    for s in range(0, codes.size, 1 << 20):
+        where = np.flatnonzero(codes[s:s + (1 << 20)] == flag) + s
+        for k in range(0, where.size, step):
+            yield where[k:k + step]
+
+
 def _take(values, shape, flat_index):
     """Flat columns of the points at ``flat_index`` of the broadcast grid (for the few points of a slow path)."""
     return [np.ascontiguousarray(np.broadcast_to(v, shape).flat[flat_index]) for v in values]
@@ -321,8 +330,8 @@ class Model(LinearModel):
             return out.reshape(shape)
         values, shape, verdict, flagged = self._walk(kern, "stable", params, threads)
         if flagged:            # non-finite coefficients or under/overflowing minors: the reference path decides
-            where = np.flatnonzero(verdict == 2)
-            verdict[where] = self._stable_columns(_take(values, shape, where))
+            for part in _flagged(verdict, 2):
+                verdict[part] = self._stable_columns(_take(values, shape, part))
         return verdict.view(bool).reshape(shape)
 
     def _walk(self, kern, mode, params, threads):
@@ -422,9 +431,7 @@ class Model(LinearModel):
         values, shape, count, flagged = self._walk(kern, "count", params, threads)
         out = count.astype(int)
         if flagged:            # on or near the boundary (or out of range): the roots decide these points
-            where = np.flatnonzero(count == 255)
-            for s in range(0, where.size, 1 << 15):
-                part = where[s:s + (1 << 15)]
+            for part in _flagged(count, 255):
                 pairs, real = self.unstable_modes(**dict(zip(names, _take(values, shape, part))))
                 out[part] = 2 * pairs + real
         return out.reshape(shape)
