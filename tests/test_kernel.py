@@ -275,7 +275,11 @@ def test_strided_verdict_walks_any_broadcast_layout(seed, threads):
         if name == "V" or rng.random() < 0.4:
             lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
             params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
-    got = m.is_stable(threads=threads, **params)
+    low, K.THREADS_MIN = K.THREADS_MIN, 1           # several tasks even on small grids
+    try:
+        got = m.is_stable(threads=threads, **params)
+    finally:
+        K.THREADS_MIN = low
     values, full = m.validated_values(**params)
     assert got.shape == full
     cols = [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]
@@ -577,14 +581,18 @@ def test_planned_walk_equals_the_unplanned_one_and_counts_equal_the_roots(seed, 
         if name == "V" or rng.random() < 0.4:
             lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
             params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
-    planned = m.is_stable(threads=threads, **params)
-    count = m.unstable_count(threads=threads, **params)
-    share, K.PLAN_SHARE = K.PLAN_SHARE, -1.0          # no value is planned
+    low, K.THREADS_MIN = K.THREADS_MIN, 1           # several tasks even on small grids
     try:
-        assert np.array_equal(planned, m.is_stable(threads=threads, **params))
-        assert np.array_equal(count, m.unstable_count(threads=threads, **params))
+        planned = m.is_stable(threads=threads, **params)
+        count = m.unstable_count(threads=threads, **params)
+        share, K.PLAN_SHARE = K.PLAN_SHARE, -1.0      # no value is planned
+        try:
+            assert np.array_equal(planned, m.is_stable(threads=threads, **params))
+            assert np.array_equal(count, m.unstable_count(threads=threads, **params))
+        finally:
+            K.PLAN_SHARE = share
     finally:
-        K.PLAN_SHARE = share
+        K.THREADS_MIN = low
     values, full = m.validated_values(**params)
     cols = dict(zip(m.parameter_specs, [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]))
     pairs, real = m.unstable_modes(**cols)

@@ -41,7 +41,8 @@ from shimmy_sym.numeric.loader import kernel_library, load_function
 from shimmy_sym.numeric.registry import load_metadata
 
 __all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "OutOfDomain", "kernel_for", "kernel_enabled",
-           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "PLAN_SHARE", "DOMAIN_CODES"]
+           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "THREADS_MIN", "PLAN_SHARE",
+           "DOMAIN_CODES"]
 
 #: largest accepted ``threads=``
 MAX_THREADS = 64
@@ -301,6 +302,9 @@ class OutOfDomain(Exception):
 DOMAIN_CODES = {"real": 1, "positive": 2, "nonnegative": 3}
 #: at most this many points take the single-threaded small path (no thread pool, no plan, no layout checks)
 SMALL = 4096
+#: below this many points a walk is one call on the calling thread whatever ``threads=`` says: starting the
+#: pool (about 0.1 ms) would cost more than a second core saves (at 3-30 ns per point)
+THREADS_MIN = 1 << 17
 #: a block-1 value is precomputed on its own broadcast shape when that has at most this share of the points
 PLAN_SHARE = 0.5
 
@@ -473,7 +477,7 @@ class Kernel:
             strides = np.vstack([strides, np.zeros((C - strides.shape[0], ndim), dtype=np.int64)])
         keep = bases
         bases = bases.ctypes.data
-        tasks = _tasks(size, threads) if size > SMALL else [(0, size)]
+        tasks = _tasks(size, threads) if size >= THREADS_MIN else [(0, size)]
         ints = np.concatenate([shape, strides.reshape(-1), pre, dom, np.full(len(tasks), -1)]).astype(np.int64)
         at = ints.ctypes.data
         o_strides = at + 8 * ndim
