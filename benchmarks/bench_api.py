@@ -217,6 +217,13 @@ def main():
     tw.is_stable(V=2.0, e=0.3)
     t_scalar, _ = median_of(lambda: [tw.is_stable(V=2.0, e=0.3) for _ in range(200)], 5)
     t_scalar_np, _ = median_of(lambda: [tw_closed_form(V=2.0, e=0.3) for _ in range(200)], 5)
+    cpu = []
+    for _ in range(5):                   # CPU time of the same calls (less sensitive to a shared machine)
+        c0 = time.process_time()
+        for _ in range(200):
+            tw.is_stable(V=2.0, e=0.3)
+        cpu.append(time.process_time() - c0)
+    t_scalar_cpu = float(np.median(cpu))
 
     tuned = tuned_baselines()
     print(f"\n| case | shimmy_sym | baseline | baseline time | speed-up (baseline / shimmy_sym) | target |")
@@ -231,8 +238,8 @@ def main():
     print(f"is_stable agreement with the hand-nested verdict: {agree:.6f}")
     print(f"unstable_count = eigenvalue count: yaw_lateral {count_agree} of {N}; trailing wheel {agree4} of "
           f"{c4.shape[0]}")
-    print(f"one scalar is_stable call: {t_scalar / 200 * 1e6:.1f} us (closed-form numpy on scalars: "
-          f"{t_scalar_np / 200 * 1e6:.1f} us)")
+    print(f"one scalar is_stable call: {t_scalar / 200 * 1e6:.1f} us wall, {t_scalar_cpu / 200 * 1e6:.1f} us CPU "
+          f"(closed-form numpy on scalars: {t_scalar_np / 200 * 1e6:.1f} us)")
     for key in ("trailing_wheel", "yaw_lateral"):
         got = memory(key, "is_stable")
         print(f"peak RSS of {key} is_stable on a 2500 x 4000 broadcast grid (1e7 points): {got['peak']:.0f} MB "
