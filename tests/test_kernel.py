@@ -665,3 +665,27 @@ def test_an_empty_grid_still_checks_its_scalars():
     with pytest.raises(ValueError, match="'k' must be >= 0"):
         m.is_stable(V=np.zeros(0), k=-1.0)
     assert m.is_stable(V=np.zeros((0, 3))).shape == (0, 3)
+
+
+@needs_cc
+def test_a_short_last_axis_is_walked_along_the_longest_one():
+    """A (draws, 1) x (1, speeds) grid walks along the draws (long runs) and transposes its answer back: the
+    same verdicts, counts and first offending point as the walk in C order."""
+    m = ss.model("trailing_wheel")
+    rng = np.random.default_rng(5)
+    draws = dict(e=rng.uniform(-0.5, 2.5, (30000, 1)), k=rng.uniform(0, 0.4, (30000, 1)),
+                 sigma=rng.uniform(2, 4, (30000, 1)), V=np.linspace(0.5, 10, 20)[None, :])
+    kern = K.kernel_for(m.key)
+    assert _walks(kern, lambda: m.is_stable(**draws)) == [(0, [20, 30000])]
+    got, count = m.is_stable(**draws), m.unstable_count(**draws)
+    bad = {**draws, "k": draws["k"].copy()}
+    bad["k"][777, 0] = -1.0
+    with pytest.raises(ValueError, match=r"'k' must be >= 0 .*at broadcast index \(777, 0\)$"):
+        m.is_stable(**bad)
+    run, K.RUN_MIN = K.RUN_MIN, 0
+    try:
+        assert _walks(kern, lambda: m.is_stable(**draws)) == [(0, [30000, 20])]
+        assert np.array_equal(got, m.is_stable(**draws)) and np.array_equal(count, m.unstable_count(**draws))
+    finally:
+        K.RUN_MIN = run
+    assert 0 < got.mean() < 1

@@ -41,8 +41,8 @@ from shimmy_sym.numeric.loader import kernel_library, load_function
 from shimmy_sym.numeric.registry import load_metadata
 
 __all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "OutOfDomain", "kernel_for", "kernel_enabled",
-           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "THREADS_MIN", "PLAN_SHARE",
-           "DOMAIN_CODES"]
+           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "THREADS_MIN", "RUN_MIN",
+           "PLAN_SHARE", "DOMAIN_CODES"]
 
 #: largest accepted ``threads=``
 MAX_THREADS = 64
@@ -305,6 +305,8 @@ SMALL = 4096
 #: below this many points a walk is one call on the calling thread whatever ``threads=`` says: starting the
 #: pool (about 0.1 ms) would cost more than a second core saves (at 3-30 ns per point)
 THREADS_MIN = 1 << 17
+#: a walk whose last axis is shorter than this goes along its longest axis instead (long runs)
+RUN_MIN = 256
 #: a block-1 value is precomputed on its own broadcast shape when that has at most this share of the points
 PLAN_SHARE = 0.5
 
@@ -595,15 +597,32 @@ class Kernel:
             for k in ks:
                 extra[k] = arrays[k].reshape(sub)
             pre[ks] = 1
-        if groups:
-            placeholder = sources[0].reshape(-1)[:1]          # (never read: its value is not precomputed)
-            layout = _layout(sources + [x if x is not None else placeholder for x in extra], shape)
+        walked = [x if x is not None else sources[0].reshape(-1)[:1] for x in extra] if groups else []
+        walked = sources + walked                # (a placeholder is never read: its value is not planned)
+        # a short last axis makes short runs (the (draws, 1) x (1, speeds) grid of a Monte Carlo): the walk
+        # then goes along the longest axis instead, and the one-byte answer is transposed back
+        order = None
+        if nd >= 2 and shape[-1] < RUN_MIN:
+            longest = int(np.argmax(shape))
+            if shape[longest] >= 4 * shape[-1]:
+                order = [d for d in range(nd) if d != longest] + [longest]
+        if order is not None:
+            walk_shape = tuple(shape[d] for d in order)
+            walked = [x if x.size == 1 else x.transpose(order) for x in walked]
+            target = np.empty(size, dtype=np.uint8)
         else:
-            layout = _layout(sources, shape)
+            walk_shape, target = shape, out
+        layout = _layout(walked, walk_shape)
         try:
-            flagged = self._call(code, layout, pre, dom, out, None, size, threads)
+            flagged = self._call(code, layout, pre, dom, target, None, size, threads)
         except OutOfDomain as exc:
-            raise OutOfDomain(exc.index, shape) from None
+            index = exc.index
+            if order is not None:
+                at = np.unravel_index(index, walk_shape)
+                index = int(np.ravel_multi_index(tuple(at[order.index(d)] for d in range(nd)), shape))
+            raise OutOfDomain(index, shape) from None
+        if order is not None:
+            np.copyto(out.reshape(shape), target.reshape(walk_shape).transpose(np.argsort(order)))
         return out, int(flagged)
 
 
