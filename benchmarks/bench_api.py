@@ -35,9 +35,9 @@ import numpy as np
 from scipy import stats
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from bench_kernel import hand_nested  # noqa: E402  (the hand-written yaw_lateral minors)
+from bench_kernel import hand_nested  # the hand-written yaw_lateral minors
 
-import shimmy_sym as ss  # noqa: E402
+import shimmy_sym as ss
 
 ROOT = Path(ss.__file__).resolve().parent.parent       # children import the shimmy_sym measured here
 REPEAT = 7
@@ -180,7 +180,7 @@ def main():
     # 3. unstable_count against is_stable, and against the eigenvalues
     t_count, count = median_of(lambda: yl.unstable_count(**cols), 3)
     coeffs = yl.coefficients(**cols)
-    t_eig, eig = median_of(lambda: companion_count(coeffs), 1)
+    eig = companion_count(coeffs)
     count_agree = int(np.sum(count == eig))
     rows.append(("yaw_lateral unstable_count, 1e6 random points", t_count, "is_stable of the same points",
                  t_stable, t_count / t_stable, "<= 3x (time ratio)"))
@@ -189,7 +189,7 @@ def main():
     e4, V4 = np.linspace(-1, 5, 400)[:, None], np.linspace(0.05, 20, 400)[None, :]
     t_api4, count4 = median_of(lambda: tw.unstable_count(e=e4, V=V4, k=0.1), 5)
     c4 = tw.coefficients(e=e4, V=V4, k=0.1).reshape(-1, 4)
-    t_eig4, eig4 = median_of(lambda: companion_count(tw.coefficients(e=e4, V=V4, k=0.1).reshape(-1, 4)), 5)
+    t_eig4, _ = median_of(lambda: companion_count(tw.coefficients(e=e4, V=V4, k=0.1).reshape(-1, 4)), 5)
     agree4 = int(np.sum(count4.ravel() == companion_count(c4)))
     rows.append(("trailing wheel unstable_count, 160 000 grid points", t_api4, "numpy eigvals of companions",
                  t_eig4, t_eig4 / t_api4, ""))
@@ -226,7 +226,7 @@ def main():
     t_scalar_cpu = float(np.median(cpu))
 
     tuned = tuned_baselines()
-    print(f"\n| case | shimmy_sym | baseline | baseline time | speed-up (baseline / shimmy_sym) | target |")
+    print("\n| case | shimmy_sym | baseline | baseline time | speed-up (baseline / shimmy_sym) | target |")
     print("|---|---|---|---|---|---|")
     for case, t_a, base, t_b, ratio, target in rows:
         print(f"| {case} | {t_a * 1e3:.2f} ms | {base} | {t_b * 1e3:.2f} ms | {ratio:.2f}x | {target} |")

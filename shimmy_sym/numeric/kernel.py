@@ -247,7 +247,6 @@ def _layout(arrays, shape, check: bool = True):
     :func:`_check_reach` for the others too (only for views this module built itself over exactly ``shape``).
     """
     shape = tuple(shape)
-    nd = len(shape)
     views, own = [], []
     for v in arrays:
         if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
@@ -354,7 +353,7 @@ class Kernel:
         self._bind(lib, meta["kernel_name"], key, len(meta["parameters"]), int(meta["order"]))
 
     @classmethod
-    def from_library(cls, lib, name: str, n_inputs: int, order: int, key: str = "") -> "Kernel":
+    def from_library(cls, lib, name: str, n_inputs: int, order: int, key: str = "") -> Kernel:
         """A :class:`Kernel` over a library compiled from :func:`~shimmy_sym.symbolic.kernel.kernel_source`.
 
         Parameters

@@ -14,7 +14,14 @@ import re
 import numpy as np
 
 from shimmy_sym.numeric.base import LinearModel
-from shimmy_sym.numeric.kernel import OutOfDomain, StreamedColumns, check_threads, kernel_enabled, kernel_for, numpy_kernel
+from shimmy_sym.numeric.kernel import (
+    OutOfDomain,
+    StreamedColumns,
+    check_threads,
+    kernel_enabled,
+    kernel_for,
+    numpy_kernel,
+)
 from shimmy_sym.numeric.loader import evaluator, load_function
 from shimmy_sym.numeric.registry import load_metadata, user_definition
 

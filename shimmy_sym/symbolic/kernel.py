@@ -222,7 +222,6 @@ def kernel_source(f: ca.Function, name: str) -> str:
     # the walker reads its parameters through xp[j] and the block-1 values (coefficients, temporaries) through
     # vp[k]: computed into v[k], or gathered where the plan precomputed them on their own broadcast shape
     K = n1 + len(temps)
-    args_a_local = ", ".join([f"xp[{i}]" for i in range(P)] + [f"v[{k}]" for k in range(K)])
     args_b_walk = ", ".join([f"xp[{i}]" for i in used_b] + [f"vp[{j}]" for j in used_a]
                             + [f"vp[{n1 + j}]" for j in range(len(temps))] + [f"h[{k}]" for k in range(n)])
     args_v_walk = ", ".join([f"vp[{j}]" for j in range(n1)] + [f"h[{k}]" for k in range(n)])
