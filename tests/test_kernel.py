@@ -275,7 +275,11 @@ def test_strided_verdict_walks_any_broadcast_layout(seed, threads):
         if name == "V" or rng.random() < 0.4:
             lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
             params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
-    got = m.is_stable(threads=threads, **params)
+    low, K.THREADS_MIN = K.THREADS_MIN, 1           # several tasks even on small grids
+    try:
+        got = m.is_stable(threads=threads, **params)
+    finally:
+        K.THREADS_MIN = low
     values, full = m.validated_values(**params)
     assert got.shape == full
     cols = [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]
@@ -519,14 +523,15 @@ def test_user_models_get_a_kernel_equal_to_their_vm(tmp_path, monkeypatch):
 def test_model_methods_run_on_the_kernel(monkeypatch):
     """With a compiler, is_stable and hurwitz go through the kernel (not silently through the casadi path)."""
     calls = []
-    for name in ("stable", "hurwitz"):
+    for name in ("walk", "hurwitz"):
         real = getattr(K.Kernel, name)
         monkeypatch.setattr(K.Kernel, name, lambda self, *a, _real=real, _name=name, **kw:
                             calls.append(_name) or _real(self, *a, **kw))
     m = ss.model("yaw_lateral")
     m.is_stable(V=np.linspace(0.1, 20, 50), c_y=2.0)
     m.hurwitz(V=np.linspace(0.1, 20, 50), c_y=2.0)
-    assert calls == ["stable", "hurwitz"]
+    m.unstable_count(V=np.linspace(0.1, 20, 50), c_y=2.0)
+    assert calls[:3] == ["walk", "hurwitz", "walk"]      # (then hurwitz again for any point the roots count)
 
 
 def test_a_strided_layout_outside_the_parameter_memory_is_refused_before_the_kernel():
@@ -558,3 +563,129 @@ def test_a_kernel_library_without_an_entry_point_falls_back_with_a_warning(monke
         got = m.is_stable(e=e, V=4.0)
     monkeypatch.setenv("SHIMMY_SYM_NO_KERNEL", "1")
     assert np.array_equal(got, m.is_stable(e=e, V=4.0))
+
+
+# ----------------------------------------------------------------------------- issue 28: plan, fused checks
+@needs_cc
+@settings(max_examples=15, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), threads=st.sampled_from([1, 2]))
+def test_planned_walk_equals_the_unplanned_one_and_counts_equal_the_roots(seed, threads):
+    """The plan (coefficients on their own broadcast shapes, read through strides) changes no verdict and no
+    count: against the walk with every value computed per point, and unstable_count against the roots of the
+    materialised columns."""
+    rng = np.random.default_rng(seed)
+    m = ss.model(str(rng.choice(["yaw_lateral", "trailing_wheel"])))
+    shape = tuple(int(n) for n in rng.choice([1, 3, 40, 130], size=int(rng.integers(1, 4))))
+    params = {}
+    for name, spec in m.parameter_specs.items():
+        if name == "V" or rng.random() < 0.4:
+            lo = 0.1 if spec.domain == "positive" else (0.0 if spec.domain == "nonnegative" else -3.0)
+            params[name] = _layout(lambda own: rng.uniform(lo, 3.0, own), rng, shape)
+    low, K.THREADS_MIN = K.THREADS_MIN, 1           # several tasks even on small grids
+    try:
+        planned = m.is_stable(threads=threads, **params)
+        count = m.unstable_count(threads=threads, **params)
+        share, K.PLAN_SHARE = K.PLAN_SHARE, -1.0      # no value is planned
+        try:
+            assert np.array_equal(planned, m.is_stable(threads=threads, **params))
+            assert np.array_equal(count, m.unstable_count(threads=threads, **params))
+        finally:
+            K.PLAN_SHARE = share
+    finally:
+        K.THREADS_MIN = low
+    values, full = m.validated_values(**params)
+    cols = dict(zip(m.parameter_specs, [np.ascontiguousarray(np.broadcast_to(v, full)).reshape(-1) for v in values]))
+    pairs, real = m.unstable_modes(**cols)
+    assert np.array_equal(count.reshape(-1), 2 * pairs + real)
+
+
+def _walks(kern, fn):
+    """The (mode, walked dims) of every C walk ``fn()`` makes."""
+    calls = []
+    real = kern._call
+    kern._call = lambda mode, layout, *a, **kw: calls.append((mode, layout[0].tolist())) or real(mode, layout, *a, **kw)
+    try:
+        fn()
+    finally:
+        del kern._call
+    return sorted(calls)
+
+
+@needs_cc
+def test_the_plan_evaluates_a_coefficient_on_its_own_shape():
+    """On an e column x V row of yaw_lateral, a_0 = m sigma is one value and a_1 (6.42) depends on V, not
+    on e: both are evaluated once on their own shapes (mode 2) and read through strides by the walk, which
+    computes the rest per point.  The trailing wheel's a_0 = sigma V^2 and a_3 = c_psi + e + t are planned
+    shapes too, but cost two operations each: the cost model keeps its fused loop (no plan)."""
+    m = ss.model("yaw_lateral")
+    kern = K.kernel_for(m.key)
+    names = list(m.parameter_specs)
+    reads = [{names[j] for j in np.flatnonzero(row)} for row in kern.deps[:m.order + 1]]
+    assert reads[0] == {"sigma", "m"} and "V" in reads[1] and "e" not in reads[1]
+    e, V = np.linspace(-1, 5, 300)[:, None], np.linspace(0.1, 20, 400)[None, :]
+    assert _walks(kern, lambda: m.is_stable(e=e, V=V, c_y=2.0, beta=0.2, k=0.25)) == [(0, [300, 400]), (2, [1]),
+                                                                                  (2, [400])]
+    tw = ss.model("trailing_wheel")
+    reads = [{list(tw.parameter_specs)[j] for j in np.flatnonzero(row)} for row in K.kernel_for(tw.key).deps[:4]]
+    assert reads[0] == {"sigma", "V"} and reads[3] == {"c_psi", "e", "t"}
+    assert _walks(K.kernel_for(tw.key), lambda: tw.is_stable(e=e, V=V, k=0.1)) == [(0, [300, 400])]
+
+
+@needs_cc
+@pytest.mark.parametrize("threads", [1, 2])
+@pytest.mark.parametrize("rows", [3, 700])          # the small path (<= K.SMALL points) and the walk
+def test_fused_validation_names_the_parameter_and_the_point(rows, threads):
+    """The walk checks every value it reads (finite, domain): the first offending point of the grid, as the
+    one-line ValueError of the Python checks, naming the parameter, its value and the broadcast index."""
+    m = ss.model("trailing_wheel")
+    e = np.linspace(-1, 5, rows)[:, None]
+    V = np.linspace(0.1, 20, 400)[None, :].copy()
+    V[0, 123] = -2.0
+    with pytest.raises(ValueError, match=r"^parameter 'V' must be > 0 .*got -2.0 at broadcast index \(0, 123\)$"):
+        m.is_stable(e=e, V=V, threads=threads)
+    k = np.full((rows, 400), 0.1)
+    k[rows - 1, 17] = np.nan
+    with pytest.raises(ValueError, match=rf"^parameter 'k' must be finite \(got nan at broadcast index \({rows - 1}, 17\)\)"):
+        m.unstable_count(e=e, V=np.linspace(0.1, 20, 400), k=k, threads=threads)
+    t = np.full((rows, 1), 0.5)                # read only by a_3 (planned on the e column when the grid is big)
+    t[1, 0] = np.inf
+    with pytest.raises(ValueError, match=r"^parameter 't' must be finite \(got inf at broadcast index \(1, 0\)\)"):
+        m.is_stable(e=e, V=np.linspace(0.1, 20, 400), t=t, threads=threads)
+    with pytest.raises(ValueError, match=r"^parameter 'k' must be >= 0 .*got -1.0$"):
+        m.is_stable(e=e, V=np.linspace(0.1, 20, 400), k=-1.0, threads=threads)
+    V[0, 123] = 0.0                            # the edge of a positive parameter's domain
+    with pytest.raises(ValueError, match=r"^parameter 'V' must be > 0 .*got 0.0 at broadcast index \(0, 123\)$"):
+        m.is_stable(e=e, V=V, threads=threads)
+    assert m.is_stable(e=e, V=np.linspace(0.1, 20, 400), threads=threads).shape == (rows, 400)
+
+
+@needs_cc
+def test_an_empty_grid_still_checks_its_scalars():
+    m = ss.model("trailing_wheel")
+    with pytest.raises(ValueError, match="'k' must be >= 0"):
+        m.is_stable(V=np.zeros(0), k=-1.0)
+    assert m.is_stable(V=np.zeros((0, 3))).shape == (0, 3)
+
+
+@needs_cc
+def test_a_short_last_axis_is_walked_along_the_longest_one():
+    """A (draws, 1) x (1, speeds) grid walks along the draws (long runs) and transposes its answer back: the
+    same verdicts, counts and first offending point as the walk in C order."""
+    m = ss.model("trailing_wheel")
+    rng = np.random.default_rng(5)
+    draws = dict(e=rng.uniform(-0.5, 2.5, (30000, 1)), k=rng.uniform(0, 0.4, (30000, 1)),
+                 sigma=rng.uniform(2, 4, (30000, 1)), V=np.linspace(0.5, 10, 20)[None, :])
+    kern = K.kernel_for(m.key)
+    assert _walks(kern, lambda: m.is_stable(**draws)) == [(0, [20, 30000])]
+    got, count = m.is_stable(**draws), m.unstable_count(**draws)
+    bad = {**draws, "k": draws["k"].copy()}
+    bad["k"][777, 0] = -1.0
+    with pytest.raises(ValueError, match=r"'k' must be >= 0 .*at broadcast index \(777, 0\)$"):
+        m.is_stable(**bad)
+    run, K.RUN_MIN = K.RUN_MIN, 0
+    try:
+        assert _walks(kern, lambda: m.is_stable(**draws)) == [(0, [30000, 20])]
+        assert np.array_equal(got, m.is_stable(**draws)) and np.array_equal(count, m.unstable_count(**draws))
+    finally:
+        K.RUN_MIN = run
+    assert 0 < got.mean() < 1

@@ -6,11 +6,16 @@
 
 * :class:`Kernel` ``.hurwitz`` gives the coefficients and Hurwitz minors ((6.13), (6.16), (6.45)), equal to
   the casadi evaluator's bit for bit;
-* :class:`Kernel` ``.stable`` gives the strict Hurwitz verdict of ``Model.is_stable`` streamed over the
-  points (:class:`StreamedColumns`: memory O(block), broadcast inputs are never broadcast to the full grid):
-  the kernel's strided entry point reads every parameter through its own strides and gathers each block of
-  256 points itself, so a whole task is one C call; the points the kernel flags (a non-finite coefficient,
-  minors under/overflowing) are decided by the model's slow path.
+* :class:`Kernel` ``.walk`` gives the strict Hurwitz verdict of ``Model.is_stable``, or the number of
+  right-half-plane roots of ``Model.unstable_count`` from Routh's array, streamed over the points of a
+  broadcast grid: the kernel's strided walker reads every parameter through its own strides and gathers each
+  block of 256 points itself, so a whole task is one C call and no full-shape copy of a parameter is made.
+  The plan evaluates each coefficient on the broadcast shape of the parameters it depends on (``a_0 = sigma
+  V^2`` of an e x V grid on the V row only) and the walk reads it through strides.  Every parameter value is
+  checked against its domain in the same pass (fused validation: :class:`OutOfDomain` names the first
+  offending point).  Up to :data:`SMALL` points are one call on the calling thread.  The points the kernel
+  flags (a non-finite coefficient, minors under/overflowing; for the count a first-column entry zero or not
+  certain to its sign) are decided by the model's slow path (Routh on balanced coefficients; the roots).
 
 Without a C compiler the kernel's fallback is :class:`NumpyKernel`: the same instruction list of the casadi
 evaluator replayed in numpy, one ufunc per operation over blocks of 8192 points (its work arrays stay in the
@@ -35,8 +40,9 @@ import numpy as np
 from shimmy_sym.numeric.loader import kernel_library, load_function
 from shimmy_sym.numeric.registry import load_metadata
 
-__all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "kernel_for", "kernel_enabled", "check_threads", "default_threads",
-           "MAX_THREADS", "CHUNK"]
+__all__ = ["Kernel", "NumpyKernel", "numpy_kernel", "StreamedColumns", "OutOfDomain", "kernel_for", "kernel_enabled",
+           "check_threads", "default_threads", "MAX_THREADS", "CHUNK", "SMALL", "THREADS_MIN", "RUN_MIN",
+           "PLAN_SHARE", "DOMAIN_CODES"]
 
 #: largest accepted ``threads=``
 MAX_THREADS = 64
@@ -172,7 +178,7 @@ class StreamedColumns:
         Returns
         -------
         shape : ndarray of int64, shape (ndim,)
-        bases : ctypes array of void pointers, one per parameter
+        bases : ndarray of int64, the address of each parameter's base
         strides : ndarray of int64, shape (parameters, ndim)
         views : list of ndarray
             The broadcast views the pointers point into (keep them alive during the call).
@@ -183,28 +189,8 @@ class StreamedColumns:
                 v = v[:1].reshape((1,) * len(self.shape))
             elif kind == "full":
                 v = v.reshape(self.shape)
-            if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
-                v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
-            views.append(np.broadcast_to(v, self.shape))
-        axes = [d for d, length in enumerate(self.shape) if length != 1]
-        shape = [self.shape[d] for d in axes]
-        strides = [[view.strides[d] // 8 for d in axes] for view in views]
-        k = len(shape) - 1
-        while k > 0:            # merge axis k into k-1 where every parameter walks the pair as one axis
-            if all(st[k - 1] == st[k] * shape[k] for st in strides):
-                shape[k - 1] *= shape[k]
-                del shape[k]
-                for st in strides:
-                    st[k - 1] = st[k]
-                    del st[k]
-            k -= 1
-        if not shape:
-            shape, strides = [1], [[0] for _ in views]
-        for view, st in zip(views, strides):
-            _check_reach(view, shape, st)
-        bases = _pointers(views) if views else (ctypes.c_void_p * 0)()
-        return (np.array(shape, dtype=np.int64), bases,
-                np.array(strides, dtype=np.int64).reshape(len(views), len(shape)), views)
+            views.append(v)
+        return _layout(views, self.shape)
 
     def take(self, flat_index: np.ndarray) -> list:
         """Columns of the points at the given flat indices (for the few points of a slow path).
@@ -254,6 +240,76 @@ def _check_reach(view: np.ndarray, shape, strides) -> None:
                            f"{list(strides)}): an internal error of shimmy_sym")
 
 
+def _layout(arrays, shape, check: bool = True):
+    """The grid as the strided C walker reads it: ``(shape, bases, strides, views)`` (see
+    :meth:`StreamedColumns.strided`); ``arrays`` broadcast to ``shape``.  ``bases`` is an int64 array of
+    addresses.  A one-value array is a constant (strides 0, nothing to check); ``check=False`` skips
+    :func:`_check_reach` for the others too (only for views this module built itself over exactly ``shape``).
+    """
+    shape = tuple(shape)
+    views, own = [], []
+    for v in arrays:
+        if v.dtype != np.float64 or any(st % 8 for st in v.strides):   # e.g. a field of a record array
+            v = np.ascontiguousarray(v, dtype=np.float64)               # (a copy of its own size only)
+        if v.size == 1:
+            views.append(v)
+            own.append(None)
+        else:
+            view = np.broadcast_to(v, shape)
+            views.append(view)
+            own.append(view.strides)
+    axes = [d for d, length in enumerate(shape) if length != 1]
+    dims = [shape[d] for d in axes]
+    strides = [[0] * len(axes) if st is None else [st[d] // 8 for d in axes] for st in own]
+    k = len(dims) - 1
+    while k > 0:            # merge axis k into k-1 where every source walks the pair as one axis
+        if all(st[k - 1] == st[k] * dims[k] for st in strides):
+            dims[k - 1] *= dims[k]
+            del dims[k]
+            for st in strides:
+                st[k - 1] = st[k]
+                del st[k]
+        k -= 1
+    if not dims:
+        dims, strides = [1], [[0] for _ in views]
+    if check:
+        for view, st, o in zip(views, strides, own):
+            if o is not None:
+                _check_reach(view, dims, st)
+    bases = np.array([v.ctypes.data for v in views], dtype=np.int64)
+    return (np.array(dims, dtype=np.int64), bases,
+            np.array(strides, dtype=np.int64).reshape(len(views), len(dims)), views)
+
+
+class OutOfDomain(Exception):
+    """A parameter value the fused validation of the walker refused: ``index`` is its flat point in ``shape``.
+
+    Parameters
+    ----------
+    index : int
+        Flat (C-order) index of the first offending point.
+    shape : tuple
+        The grid the walker was walking (the broadcast shape, or the own shape of a precomputed value).
+    """
+
+    def __init__(self, index: int, shape):
+        super().__init__(f"a parameter is outside its domain at flat point {index} of {tuple(shape)}")
+        self.index, self.shape = int(index), tuple(shape)
+
+
+#: codes of the fused validation (the walker's ``dom``): a parameter's ``domain`` -> what it checks
+DOMAIN_CODES = {"real": 1, "positive": 2, "nonnegative": 3}
+#: at most this many points take the single-threaded small path (no thread pool, no plan, no layout checks)
+SMALL = 4096
+#: below this many points a walk is one call on the calling thread whatever ``threads=`` says: starting the
+#: pool (about 0.1 ms) would cost more than a second core saves (at 3-30 ns per point)
+THREADS_MIN = 1 << 17
+#: a walk whose last axis is shorter than this goes along its longest axis instead (long runs)
+RUN_MIN = 256
+#: a block-1 value is precomputed on its own broadcast shape when that has at most this share of the points
+PLAN_SHARE = 0.5
+
+
 def _tasks(N: int, threads: int) -> list:
     """Contiguous ``(start, stop)`` ranges of ``N`` points: one C call each, nothing per block from Python.
 
@@ -294,17 +350,50 @@ class Kernel:
         if loaded is None:
             raise RuntimeError(f"no compiled kernel for {key!r}")
         lib, self.flags = loaded
-        name = meta["kernel_name"]
+        self._bind(lib, meta["kernel_name"], key, len(meta["parameters"]), int(meta["order"]))
+
+    @classmethod
+    def from_library(cls, lib, name: str, n_inputs: int, order: int, key: str = "") -> Kernel:
+        """A :class:`Kernel` over a library compiled from :func:`~shimmy_sym.symbolic.kernel.kernel_source`.
+
+        Parameters
+        ----------
+        lib : ctypes.CDLL
+            The loaded library.
+        name : str
+            Its entry points' prefix.
+        n_inputs, order : int
+            Parameters and polynomial order of the evaluator it was written from.
+        key : str
+            A name for messages.
+        """
+        kern = cls.__new__(cls)
+        kern.flags = ()
+        kern._bind(lib, name, key, n_inputs, order)
+        return kern
+
+    def _bind(self, lib, name, key, n_inputs, order):
         self.key = key
-        self.n_inputs = len(meta["parameters"])
-        self.order = int(meta["order"])
+        self.n_inputs = int(n_inputs)
+        self.order = int(order)
         self._hurwitz = getattr(lib, name + "_hurwitz")
         self._hurwitz.restype = None
         self._hurwitz.argtypes = [ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p, ctypes.c_void_p]
-        self._strided = getattr(lib, name + "_stable_strided")
-        self._strided.restype = ctypes.c_long
-        self._strided.argtypes = [ctypes.c_long, ctypes.c_long, ctypes.c_long, ctypes.c_void_p, ctypes.c_void_p,
-                                  ctypes.c_void_p, ctypes.c_void_p]
+        self._walk = getattr(lib, name + "_strided")
+        self._walk.restype = ctypes.c_long
+        self._walk.argtypes = [ctypes.c_long] * 4 + [ctypes.c_void_p] * 8
+        plan = getattr(lib, name + "_plan")
+        plan.restype = ctypes.c_long
+        plan.argtypes = [ctypes.c_void_p]
+        self.n_values = int(plan(None))
+        rows = (self.n_values + 1) * self.n_inputs
+        table = np.zeros(rows + max(self.n_values + 1, self.n_inputs), dtype=np.int64)
+        plan(table.ctypes.data)
+        #: operations of each block-1 value's own loop, and of the fused loop of all coefficients
+        self.ops = table[rows:rows + self.n_values + 1].copy()
+        #: deps[k, j]: block-1 value k (coefficients a_0..a_n, then temporaries) reads parameter j; the last
+        #: row: the parameters the minors read directly
+        self.deps = table[:(self.n_values + 1) * self.n_inputs].reshape(self.n_values + 1, self.n_inputs) != 0
 
     def _run(self, tasks, work, threads):
         threads = check_threads(threads)
@@ -348,8 +437,9 @@ class Kernel:
     def stable(self, source: StreamedColumns, threads=None):
         """Strict Hurwitz verdict of every point of ``source``, streamed block by block in the kernel.
 
-        The strided entry point walks the broadcast grid (:meth:`StreamedColumns.strided`): memory O(block)
-        besides the one-byte-per-point answer, one C call per task of :func:`_tasks`.
+        The strided walker reads the broadcast grid (:meth:`StreamedColumns.strided`): memory O(block)
+        besides the one-byte-per-point answer, one C call per task of :func:`_tasks`.  (The model's
+        :meth:`walk` adds the plan and the fused validation.)
 
         Parameters
         ----------
@@ -369,18 +459,169 @@ class Kernel:
         out = np.empty(source.size, dtype=np.uint8)
         if source.size == 0:
             return out, 0
-        shape, bases, strides, views = source.strided()
-        ndim, base = len(shape), out.ctypes.data
+        layout = source.strided()
+        zeros = np.zeros(max(self.n_values, self.n_inputs), dtype=np.int64)
+        flagged = self._call(0, layout, zeros, zeros, out, None, source.size, threads)
+        return out, int(flagged)
 
-        def work(se):
-            s, e = se
-            got = self._strided(s, e - s, ndim, shape.ctypes.data, bases, strides.ctypes.data, base + s)
-            if got < 0:
+    def _call(self, mode, layout, pre, dom, out, vals, size, threads):
+        """One walk of a laid-out grid on the thread pool; the summed flags, or :class:`OutOfDomain`.
+
+        ``layout`` is ``(shape, bases, strides, views)`` (:func:`_layout`), ``bases`` a ctypes pointer array
+        or the address of an int64 array of addresses.  The integer arguments travel in one int64 array (one
+        address taken: the fixed cost of a small call).
+        """
+        shape, bases, strides, views = layout
+        C, ndim = self.n_inputs + self.n_values, len(shape)
+        if strides.shape[0] < C:                      # the value sources the plan did not precompute
+            bases = np.concatenate([bases, np.full(C - len(bases), bases[0], dtype=np.int64)])
+            strides = np.vstack([strides, np.zeros((C - strides.shape[0], ndim), dtype=np.int64)])
+        keep = bases
+        bases = bases.ctypes.data
+        tasks = _tasks(size, threads) if size >= THREADS_MIN else [(0, size)]
+        ints = np.concatenate([shape, strides.reshape(-1), pre, dom, np.full(len(tasks), -1)]).astype(np.int64)
+        at = ints.ctypes.data
+        o_strides = at + 8 * ndim
+        o_pre = o_strides + 8 * strides.size
+        o_dom = o_pre + 8 * pre.size
+        o_bad = o_dom + 8 * dom.size
+        out_ptr = out.ctypes.data if out is not None else None
+        vals_ptr = _pointers(vals) if vals is not None else None
+
+        def work(t):
+            s, e = tasks[t]
+            got = self._walk(mode, s, e - s, ndim, at, bases, o_strides, o_pre, o_dom,
+                             None if out_ptr is None else out_ptr + s, vals_ptr, o_bad + 8 * t)
+            if got == -1:
                 raise RuntimeError(f"the strided kernel of {self.key!r} refused its arguments (ndim {ndim})")
             return got
 
-        flagged = sum(self._run(_tasks(source.size, threads), work, threads))
-        del views                      # alive until every call has returned
+        results = self._run(range(len(tasks)), work, threads) if len(tasks) > 1 else [work(0)]
+        del views, keep                # alive until every call has returned
+        refused = [int(ints[-len(tasks) + t]) for t, got in enumerate(results) if got == -2]
+        if refused:
+            raise OutOfDomain(min(refused), ())
+        return sum(results)
+
+    def walk(self, mode: str, values, shape, domains=None, threads=None):
+        """Verdicts or root counts of a broadcast grid, each block-1 value on its own broadcast shape.
+
+        The plan: a coefficient (or a temporary of the minors) that depends only on parameters of a smaller
+        broadcast shape (``a_0 = sigma V^2`` on an e x V grid: the V row) is evaluated once on that shape by
+        the walker's mode 2 (a grid of its own, at most :data:`PLAN_SHARE` of the points); the full-shape
+        walk reads it through strides (0 along the axes it does not depend on) and computes only the rest.
+        No full-shape copy of a parameter is made.  Up to :data:`SMALL` points take a single call on the
+        calling thread, on flat columns of their own size.
+
+        Parameters
+        ----------
+        mode : {"stable", "count"}
+            The strict Hurwitz verdict, or Routh's count of right-half-plane roots.
+        values : list of ndarray
+            One float64 array per parameter, each of its own shape (``LinearModel.validated_values``).
+        shape : tuple
+            Their broadcast shape.
+        domains : sequence of str or None, optional
+            Per parameter ``"real"``, ``"positive"``, ``"nonnegative"``: checked in the walk (finite, and
+            ``> 0`` / ``>= 0``; the fused validation), or ``None`` (not checked).
+        threads : int, optional
+            Threads over blocks (1..MAX_THREADS; default :func:`default_threads`).
+
+        Returns
+        -------
+        out : ndarray of uint8, shape (N,)
+            ``"stable"``: 1 stable, 0 not stable, 2 slow path; ``"count"``: the count, 255 where the
+            eigenvalues decide (a first-column entry zero or not certain to its sign).
+        flagged : int
+            Number of 2s (255s).
+
+        Raises
+        ------
+        OutOfDomain
+            A checked parameter breaks its domain (the first such point, in C order of the grid walked).
+        """
+        threads = check_threads(threads)
+        code = {"stable": 0, "count": 1}[mode]
+        shape = tuple(shape)
+        size = int(np.prod(shape, dtype=np.int64))
+        P, Kv = self.n_inputs, self.n_values
+        dom = np.zeros(max(P, 1), dtype=np.int64)
+        if domains is not None:
+            dom[:P] = [DOMAIN_CODES.get(d, 1) for d in domains]
+        out = np.empty(size, dtype=np.uint8)
+        if size == 0:
+            return out, 0
+        pre = np.zeros(max(Kv, 1), dtype=np.int64)
+        if size <= SMALL:                      # small: flat columns of their own size, one call, this thread
+            buf = np.empty((max(P, 1), size))
+            for j, v in enumerate(values):
+                np.copyto(buf[j].reshape(shape), v)
+            C = P + Kv
+            addresses = buf.ctypes.data + 8 * size * np.minimum(np.arange(C, dtype=np.int64), max(P - 1, 0))
+            layout = (np.array([size], dtype=np.int64), addresses, np.ones((C, 1), dtype=np.int64), [buf])
+            try:
+                return out, int(self._call(code, layout, pre, dom, out, None, size, 1))
+            except OutOfDomain as exc:
+                raise OutOfDomain(exc.index, shape) from None
+        nd = len(shape)
+        own = [(1,) * (nd - v.ndim) + v.shape for v in values]
+        groups = {}
+        for k in range(Kv):
+            used = [own[j] for j in range(P) if self.deps[k, j]]
+            sub = np.broadcast_shapes(*used) if used else ()
+            sub = (1,) * (nd - len(sub)) + tuple(sub)
+            if np.prod(sub, dtype=np.int64) <= PLAN_SHARE * size:
+                groups.setdefault(sub, []).append(k)
+        planned = [k for ks in groups.values() for k in ks]
+        # worth it only if the operations saved per point exceed what is lost: the values computed one by
+        # one instead of in the fused loop (its shared sub-expressions), and a gather per planned value
+        saved = sum(int(self.ops[k]) for k in planned)
+        lost = max(0, sum(int(self.ops[k]) for k in range(Kv) if k not in planned) - (int(self.ops[Kv]) - saved))
+        if saved <= lost + 2 * len(planned):
+            groups = {}
+        sources = [v.reshape(o) for v, o in zip(values, own)]
+        extra = [None] * Kv
+        for sub, ks in groups.items():        # mode 2: the values of one own shape, on that grid
+            n_sub = int(np.prod(sub, dtype=np.int64))
+            arrays = [np.empty(n_sub) if k in ks else None for k in range(Kv)]
+            want = np.zeros(max(Kv, 1), dtype=np.int64)
+            want[ks] = 1
+            layout = _layout([np.broadcast_to(x, sub) if all(a in (1, b) for a, b in zip(x.shape, sub))
+                              else x.reshape(-1)[:1].reshape((1,) * nd) for x in sources], sub)
+            try:
+                self._call(2, layout, want, dom, None, [a if a is not None else arrays[ks[0]] for a in arrays],
+                           n_sub, threads)
+            except OutOfDomain as exc:
+                raise OutOfDomain(exc.index, sub) from None
+            for k in ks:
+                extra[k] = arrays[k].reshape(sub)
+            pre[ks] = 1
+        walked = [x if x is not None else sources[0].reshape(-1)[:1] for x in extra] if groups else []
+        walked = sources + walked                # (a placeholder is never read: its value is not planned)
+        # a short last axis makes short runs (the (draws, 1) x (1, speeds) grid of a Monte Carlo): the walk
+        # then goes along the longest axis instead, and the one-byte answer is transposed back
+        order = None
+        if nd >= 2 and shape[-1] < RUN_MIN:
+            longest = int(np.argmax(shape))
+            if shape[longest] >= 4 * shape[-1]:
+                order = [d for d in range(nd) if d != longest] + [longest]
+        if order is not None:
+            walk_shape = tuple(shape[d] for d in order)
+            walked = [x if x.size == 1 else x.transpose(order) for x in walked]
+            target = np.empty(size, dtype=np.uint8)
+        else:
+            walk_shape, target = shape, out
+        layout = _layout(walked, walk_shape)
+        try:
+            flagged = self._call(code, layout, pre, dom, target, None, size, threads)
+        except OutOfDomain as exc:
+            index = exc.index
+            if order is not None:
+                at = np.unravel_index(index, walk_shape)
+                index = int(np.ravel_multi_index(tuple(at[order.index(d)] for d in range(nd)), shape))
+            raise OutOfDomain(index, shape) from None
+        if order is not None:
+            np.copyto(out.reshape(shape), target.reshape(walk_shape).transpose(np.argsort(order)))
         return out, int(flagged)
 
 
@@ -397,6 +638,20 @@ def kernel_for(key: str) -> Kernel | None:
     """
     if not kernel_enabled():
         return None
+    # the fixed cost of a small call: what decides the library (kernel_library's token) read from the
+    # environment only, the compiler lookup on PATH skipped when nothing changed
+    env = os.environ
+    token = ("fast", key, env.get("SHIMMY_SYM_NO_COMPILE", ""), env.get("CC", ""), env.get("PATH", ""),
+             env.get("SHIMMY_SYM_CACHE", ""), env.get("XDG_CACHE_HOME", ""), env.get("HOME", ""))
+    if token in _CACHE:
+        return _CACHE[token]
+    kern = _kernel_for(key)
+    if kern is not None:
+        _CACHE[token] = kern
+    return kern
+
+
+def _kernel_for(key: str) -> Kernel | None:
     loaded = kernel_library(key)
     if loaded is None:
         return None
