@@ -51,6 +51,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_cycles.py
 	$(PY) benchmarks/bench_sweep.py
 	$(PY) benchmarks/bench_kernel.py
+	$(PY) benchmarks/bench_modes.py
 
 ## make clean-cache: delete the compilation cache ($$SHIMMY_SYM_CACHE, else $$XDG_CACHE_HOME/shimmy_sym, else ~/.cache/shimmy_sym)
 clean-cache:

@@ -24,10 +24,14 @@ __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_tim
            "stability_chart", "dimensional_chart", "stability_map", "StabilityMap", "zero_energy_circle", "mode_phasors",
            "Parameters", "load_parameters", "limit_cycles", "simulate", "criticality", "Criticality",
            "continue_cycles", "CycleBranch", "cycle_folds",
-           "sweep", "critical_speed", "sensitivity", "shimmy_probability"]
+           "sweep", "critical_speed", "sensitivity", "shimmy_probability",
+           "modes", "ModalSweep"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
+
+#: names served lazily by shimmy_sym.views (modes against speed, sketch, animation, report: issue 26)
+_VIEWS = {"modes": "modes", "ModalSweep": "modes"}
 
 
 def __getattr__(name):
@@ -38,6 +42,9 @@ def __getattr__(name):
     if name in ("stability_map", "StabilityMap"):
         from shimmy_sym.plotting import maps
         return getattr(maps, name)
+    if name in _VIEWS:
+        import importlib
+        return getattr(importlib.import_module("shimmy_sym.views." + _VIEWS[name]), name)
     if name in _SWEEP:
         from shimmy_sym import sweeps
         return getattr(sweeps, name)

@@ -6,7 +6,7 @@ Layers, lowest first (a module may import from its own layer's package and from 
     stability, nonlinear, energy, units root counts and boundaries, Sec. 6.5, Sec. 6.4, SI quantities
     sweep                               parameter sweeps, critical speeds, probability of shimmy (numeric only)
     dimensional                         SI tracing (stability + units)
-    plotting                            charts (matplotlib)
+    plotting, views                     charts (matplotlib); modes, sketch, animation, report
     cli, shimmy_sym (the package)       the top
     book (outside the package)          the chapter's figures
 
@@ -24,7 +24,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 LAYER = {"numeric": 0, "progress": 0, "version": 0,
          "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4,
-         "dimensional": 2, "plotting": 3, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
+         "dimensional": 2, "plotting": 3, "views": 3, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4, "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 
 

@@ -265,6 +265,29 @@ class LinearModel(abc.ABC):
         """
         self._unavailable("mode_shapes", "the model has no Laplace matrix of finite order")
 
+    def modal_roots(self, re_min: float = -1.0, n_roots: int = 16, **params) -> dict:
+        """Roots at many parameter points with the amplitudes of the unknowns and the named states (modes).
+
+        What :func:`shimmy_sym.views.modes.modes` tracks across speed.
+
+        Parameters
+        ----------
+        re_min : float
+            Delay models: roots with ``Re p > re_min`` (polynomial models return every root).
+        n_roots : int
+            Delay models: most roots per point (polynomial models: all n).
+        **params
+            Parameter values by name; arrays broadcast (flattened to N points).
+
+        Returns
+        -------
+        dict
+            ``roots`` (N, K) complex in :attr:`variable` (NaN: no root in a slot); ``amplitudes`` (N, K, U)
+            complex null vectors of the Laplace matrix over ``unknowns`` (``None`` without one); ``states``: the
+            named states ``[(unknown, derivative order), ...]`` of the mode shapes; ``state_names``.
+        """
+        self._unavailable("modal_roots", "the model has no roots to track")
+
     def latex(self, name: str = "char_poly") -> str:
         """LaTeX of a derived result without importing sympy.
 

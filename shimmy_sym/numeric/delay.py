@@ -810,6 +810,48 @@ class DelayModel(LinearModel):
             out.append({"root": complex(x), "shape": {info["unknowns"][j]: complex(v[j]) for j in range(len(v))}})
         return out
 
+    def modal_roots(self, re_min: float = -1.0, n_roots: int = 16, **params) -> dict:
+        """Rightmost roots at many parameter points with the null vectors of the Laplace matrix.
+
+        Roots of :meth:`rightmost_batch` (spectral discretisation refined by Newton, conjugates included);
+        for each the null vector of :meth:`laplace_matrix` gives the amplitudes of the unknowns.  The named
+        states are the motion variables (columns of degree ``d >= 1`` in p) and their time derivatives up to
+        order ``d - 1``.
+
+        Parameters
+        ----------
+        re_min : float
+            Roots with ``Re p > re_min`` (``<= 0``).
+        n_roots : int
+            Most roots per point (1 to 64).
+        **params
+            Parameter values by name; arrays broadcast (flattened to N points).
+
+        Returns
+        -------
+        dict
+            ``roots`` (N, n_roots) path roots p (NaN: empty slot); ``amplitudes`` (N, n_roots, U) over
+            ``unknowns``; ``states`` ``[(unknown, order), ...]``; ``state_names``; ``strip``: ``re_min`` (the
+            roots are those of a strip, not all).
+        """
+        P, _ = self._params_matrix(params)
+        roots = self.rightmost_batch(re_min=re_min, n_roots=n_roots, **dict(zip(self.parameter_specs, P.T)))
+        roots = np.where(np.isfinite(roots), roots, np.nan + 0j).reshape(len(P), -1)
+        info = self._laplace_info()
+        ia = list(self.parameter_specs).index("a")
+        amps = np.full(roots.shape + (len(info["unknowns"]),), np.nan + 0j)
+        for k in range(len(P)):
+            present = np.flatnonzero(np.isfinite(roots[k]))
+            if not len(present):
+                continue
+            C = self._matrix_coefficients(P[k])
+            M = np.stack([self._matrix_at(C, float(P[k, ia]), complex(x)) for x in roots[k, present]])
+            amps[k, present] = np.linalg.svd(M)[2][:, -1, :].conj()
+        states = [(u, i) for u, d in zip(info["unknowns"], info["degrees"]) if d >= 1 for i in range(d)]
+        names = [u if i == 0 else (f"d{u}/dt" if i == 1 else f"d{i}{u}/dt{i}") for u, i in states]
+        return {"roots": roots, "amplitudes": amps, "unknowns": list(info["unknowns"]), "states": states,
+                "state_names": names, "strip": float(re_min)}
+
     def rightmost(self, **params) -> np.ndarray:
         """Characteristic roots right of ``Re p = -1``, decreasing real part, ``Im >= 0`` (see :meth:`spectral`).
 

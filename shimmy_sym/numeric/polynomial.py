@@ -87,6 +87,12 @@ def _state_name(unknown: str, order: int, wrt: str) -> str:
     return f"d{unknown}/d{wrt}" if order == 1 else f"d{order}{unknown}/d{wrt}{order}"
 
 
+def _parse_state_name(name: str):
+    """Inverse of :func:`_state_name`: ``"d2psi/dt2"`` -> ``("psi", 2)``, ``"v_1"`` -> ``("v_1", 0)``."""
+    m = re.match(r"^d(\d*)(.+)/d[ts]\d*$", name)
+    return (m.group(2), int(m.group(1) or 1)) if m else (name, 0)
+
+
 def _minimal_realisation(mats, degrees, unknowns, input_rows):
     """A realisation with physical states of ``sum_k M_k x^k X = E_inputs U`` (``X``: the unknowns).
 
@@ -590,6 +596,50 @@ class Model(LinearModel):
             big = v[motion][np.argmax(np.abs(v[motion]))]
             v = v / big
             out.append({"root": complex(x), "shape": {info["unknowns"][j]: complex(v[j]) for j in range(len(v))}})
+        return out
+
+    def modal_roots(self, re_min: float = -1.0, n_roots: int = 16, **params) -> dict:
+        """Every root at many parameter points, with the null vectors of the Laplace matrix (batched).
+
+        The roots are those of :meth:`eigenvalues` (the characteristic polynomial); for each root ``x`` the null
+        vector of ``M(x) = sum_k M_k x^k`` (the equations of motion before the determinant, as in
+        :meth:`mode_shapes`) gives the amplitudes of the unknowns.  The Laplace matrices of all points come
+        from one mapped call of the generated function, the null vectors from one stacked SVD.
+
+        Parameters
+        ----------
+        re_min : float
+            Not used (every root is returned); accepted for the common interface of delay models.
+        n_roots : int
+            Not used (all n roots).
+        **params
+            Parameter values by name; arrays broadcast (flattened to N points).
+
+        Returns
+        -------
+        dict
+            ``roots`` (N, n) in :attr:`variable`; ``amplitudes`` (N, n, U) over ``unknowns`` or ``None``
+            (rigid_wheel: no Laplace matrix); ``states`` ``[(unknown, order), ...]`` and ``state_names`` of
+            :meth:`state_space_names` (time derivatives); ``strip`` ``None`` (every root).
+        """
+        cols, _ = self.validate(**params)
+        roots = np.asarray(self.eigenvalues(**dict(zip(self.parameter_specs, cols))))
+        info = self._meta.get("laplace")
+        out = {"roots": roots, "amplitudes": None, "unknowns": [], "states": [], "state_names": [], "strip": None}
+        if not info:
+            return out
+        fn = load_function(self.key, "laplace")
+        N = len(cols[0])
+        mats = []
+        for M in fn.map(N)(np.stack(cols, axis=0)):
+            arr = np.array(M.full(), dtype=float)
+            mats.append(arr.reshape(arr.shape[0], N, -1).transpose(1, 0, 2))
+        x = roots[..., None, None]
+        Mx = sum(Mk[:, None, :, :] * x ** k for k, Mk in enumerate(mats))       # (N, n, U, U)
+        vh = np.linalg.svd(Mx)[2]
+        names = self.state_space_names(time=True)["states"]
+        out.update(amplitudes=vh[..., -1, :].conj(), unknowns=list(info["unknowns"]), state_names=names,
+                   states=[_parse_state_name(n) for n in names])
         return out
 
     def state_space_names(self, time: bool = True) -> dict:
