@@ -474,29 +474,55 @@ class ModalSweep:
         present = np.isfinite(zeta).mean(axis=0)
         brief = [j for j in shown if present[j] < 0.1]          # roots crossing the strip of a delay model
         shown = [j for j in shown if present[j] >= 0.1]
+        osc = np.abs(self.data["eigenvalue"].values.imag) > 0
+        real_mode = [j for j in shown if not np.any(osc[:, j])]
+        # the scale of the damping-ratio panel is that of the oscillatory modes (real roots sit at +-1)
+        zs = zeta[:, [j for j in shown if j not in real_mode]]
+        zs = zs[np.isfinite(zs)]
+        lo, hi = (float(zs.min()), float(zs.max())) if zs.size else (-1.0, 1.0)
+        pad = 0.08 * max(hi - lo, 0.05)
+        lo, hi = min(lo, 0.0) - pad, max(hi, 0.0) + 3 * pad     # headroom: the critical-speed labels
         for n, j in enumerate(shown):
             color = MODE_COLORS[n % len(MODE_COLORS)]
-            axes[0].plot(V, zeta[:, j], color=color, linewidth=1.5, label=self.names[j])
+            z = zeta[:, j]
+            inside = bool(np.all((z[np.isfinite(z)] >= lo) & (z[np.isfinite(z)] <= hi)))
+            label = self.names[j]
+            if j in real_mode and not inside:
+                label += f" (real root, ζ = {np.nanmedian(z):+.0f}: off this scale)"
+            else:
+                axes[0].plot(V, z, color=color, linewidth=1.5, label=label)
             if len(axes) > 1:
-                axes[1].plot(V, freq[:, j], color=color, linewidth=1.5, label=self.names[j])
+                axes[1].plot(V, freq[:, j], color=color, linewidth=1.5, label=label)
+            elif j in real_mode and not inside:
+                axes[0].plot([], [], color=color, linewidth=1.5, label=label)
         for n, j in enumerate(brief):
             label = f"{len(brief)} roots present at < 10% of the speeds" if n == 0 else None
             axes[0].plot(V, zeta[:, j], color="#bbbbbb", linewidth=0.8, label=label)
             if len(axes) > 1:
                 axes[1].plot(V, freq[:, j], color="#bbbbbb", linewidth=0.8)
+        axes[0].set_ylim(lo, hi)
         axes[0].axhline(0.0, color="k", linewidth=0.8)
         crit = self.critical_speeds()
-        for i, c in enumerate(crit):
+        for c in crit:
             color = MODE_COLORS[shown.index(c["mode"]) % len(MODE_COLORS)] if c["mode"] in shown else "k"
             axes[0].plot([c["V"]], [0.0], marker="o", color=color, markersize=5, zorder=5)
-            axes[0].annotate(f"{c['V']:.3g}", (c["V"], 0.0), xytext=(0, 10 if i % 2 == 0 else -14),
-                             textcoords="offset points", ha="center", fontsize=8, color=color)
+            for a_ in axes:
+                a_.axvline(c["V"], color=color, linewidth=0.8, linestyle=":")
+            # the value at the top of its dotted line, clear of the curves
+            axes[0].annotate(f"{c['V']:.3g}", (c["V"], 1.0), xycoords=("data", "axes fraction"), xytext=(2, -3),
+                             textcoords="offset points", ha="left", va="top", rotation=90, fontsize=8, color=color)
         if crit:
             vname = "V_" if self.speed_unit == "-" else f"V [{self.speed_unit}]"
-            axes[0].plot([], [], "o", color="k", markersize=5, label=f"critical speed (labelled with its {vname})")
-        vunit = "V_ [-] ((6.10), (6.40))" if self.speed_unit == "-" else f"V [{self.speed_unit}]"
+            axes[0].plot([], [], "o:", color="k", markersize=5, linewidth=0.8,
+                         label=f"critical speed (labelled with its {vname})")
         axes[0].set_ylabel("damping ratio ζ = −Re λ/|λ| [-]")
-        axes[0].legend(fontsize=8, loc="best")
+        if len(axes) > 1:
+            axes[1].legend(fontsize=8, loc="best")
+        else:
+            axes[0].legend(fontsize=8, loc="best")
+        if len(axes) > 1 and crit:
+            axes[0].legend(handles=axes[0].get_legend_handles_labels()[0][-1:], fontsize=8, loc="best")
+        vunit = "V_ [-] ((6.10), (6.40))" if self.speed_unit == "-" else f"V [{self.speed_unit}]"
         axes[-1].set_xlabel("speed " + vunit)
         if len(axes) > 1:
             funit = self.data["frequency"].attrs["units"]
