@@ -333,6 +333,66 @@ class ModalSweep:
             b, f1 = c, fc
         return float(c), complex(r)
 
+    # ------------------------------------------------------------------ one mode at one speed
+    def resolve_mode(self, mode) -> int:
+        """The index of a mode given by index or name.
+
+        Parameters
+        ----------
+        mode : int or str
+        """
+        n = self.data.sizes["mode"]
+        if isinstance(mode, str):
+            if mode not in self.names:
+                raise ValueError(f"unknown mode {mode!r}; modes are {self.names}")
+            return self.names.index(mode)
+        if isinstance(mode, bool) or not isinstance(mode, (int, np.integer)) or not 0 <= mode < n:
+            raise ValueError(f"mode must be a name in {self.names} or an index 0..{n - 1}, got {mode!r}")
+        return int(mode)
+
+    def mode_at(self, V, mode):
+        """Eigenvalue (time root; 1/s for a dimensional set) and normalised shape of one mode at a speed.
+
+        Evaluated on the model at exactly ``V`` (not interpolated): the root nearest the tracked path there.
+
+        Parameters
+        ----------
+        V : float
+            Speed in the sweep's unit, inside the swept range.
+        mode : int or str
+            Index or name of the mode.
+
+        Returns
+        -------
+        (complex, ndarray, LinearModel)
+            The time root, the shape over :attr:`data` ``["state"]``, the model.
+        """
+        j = self.resolve_mode(mode)
+        grid = self.data["V"].values
+        try:
+            V = float(V)
+        except (TypeError, ValueError):
+            raise ValueError(f"V must be a number in {self.speed_unit}, got {V!r}") from None
+        if not (grid[0] <= V <= grid[-1]):
+            raise ValueError(f"V = {V:g} {self.speed_unit} lies outside the swept range [{grid[0]:g}, {grid[-1]:g}]")
+        lam = self.data["eigenvalue"].values[:, j]
+        ok = np.isfinite(lam)
+        if not ok.any():
+            raise ValueError(f"mode {self.names[j]!r} is absent from the sweep")
+        guess = np.interp(V, grid[ok], lam[ok].real) + 1j * np.interp(V, grid[ok], lam[ok].imag)
+        Vnd = float(self._nd_speed(V))
+        cols, _ = self.model.validate(**{**self.fixed, "V": Vnd})
+        strip = self._re_min - 0.5
+        roots, time_roots, names, shapes, _, _ = _modal_data(self.model, cols, np.array([Vnd]), strip,
+                                                             self.data.attrs["n_roots"])
+        r = roots[0]
+        i = int(np.nanargmin(np.abs(r - guess)))
+        lam_t = complex(time_roots[0, i])
+        if self.parameters is not None:
+            lam_t = lam_t / self._time_unit()
+        shape = shapes[0, i] if shapes is not None else np.zeros(0, dtype=complex)
+        return lam_t, shape, self.model
+
     # ------------------------------------------------------------------ margin
     def margin(self, V) -> Margin:
         """Smallest damping ratio at an operating speed and the distance to the nearest critical speed.
