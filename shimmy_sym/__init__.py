@@ -25,13 +25,13 @@ __all__ = ["LinearModel", "Model", "DelayModel", "model", "models", "path_to_tim
            "Parameters", "load_parameters", "limit_cycles", "simulate", "criticality", "Criticality",
            "continue_cycles", "CycleBranch", "cycle_folds",
            "sweep", "critical_speed", "sensitivity", "shimmy_probability",
-           "modes", "ModalSweep", "sketch", "animate"]
+           "modes", "ModalSweep", "sketch", "animate", "report"]
 
 #: names served lazily by shimmy_sym.sweeps (its Dataset results need the optional xarray: shimmy_sym[sweep])
 _SWEEP = ("sweep", "critical_speed", "sensitivity", "shimmy_probability")
 
 #: names served lazily by shimmy_sym.views (modes against speed, sketch, animation, report: issue 26)
-_VIEWS = {"modes": "modes", "ModalSweep": "modes", "sketch": "sketch", "animate": "animation"}
+_VIEWS = {"modes": "modes", "ModalSweep": "modes", "sketch": "sketch", "animate": "animation", "report": "report"}
 
 
 def __getattr__(name):

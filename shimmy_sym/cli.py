@@ -182,6 +182,8 @@ _TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": ("
 
 
 def _output_suffixes(command: str) -> tuple:
+    if command in _VIEW_OUTPUTS:
+        return _view_suffixes(command)
     if command in _TEXT_OUTPUTS:
         return _TEXT_OUTPUTS[command]
     from matplotlib.backend_bases import FigureCanvasBase
@@ -475,6 +477,7 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--json", action="store_true", help="print the branch as JSON")
     cyc.add_argument("--quiet", action="store_true", help="no messages")
     add_sweep_parser(sub)               # shimmy sweep: design-space sweeps (shimmy_sym.sweep_cli)
+    _add_view_parsers(sub)              # shimmy modes, sketch, animate, report (shimmy_sym.views)
     return parser
 
 
@@ -1080,11 +1083,168 @@ def _cycles(args, output) -> int:
         _emit("\n".join(lines))
     return 0
 
+# ----------------------------------------------------------------------------- modes, sketch, animate, report
+# (issue 26: thin subcommands over shimmy_sym.views; the output paths go through _check_output like the others)
+#: suffixes of the ``-o`` files of these subcommands (None: every image format matplotlib writes)
+_VIEW_OUTPUTS = {"modes": (".csv", ".nc"), "sketch": (), "animate": (".gif", ".mp4"), "report": (".html", ".pdf")}
+
+
+def _view_suffixes(command: str) -> tuple:
+    extra = _VIEW_OUTPUTS[command]
+    if command in ("animate", "report"):
+        return extra
+    from matplotlib.backend_bases import FigureCanvasBase
+    return tuple(sorted("." + k for k in FigureCanvasBase.get_supported_filetypes())) + extra
+
+
+def _speed_range(text: str):
+    """``LO:HI`` or ``LO:HI:N`` -> (lo, hi, n) of the --V option."""
+    parts = text.split(":")
+    try:
+        if len(parts) not in (2, 3):
+            raise ValueError
+        lo, hi = float(parts[0]), float(parts[1])
+        n = int(parts[2]) if len(parts) == 3 else 400
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected LO:HI or LO:HI:N (e.g. 0.2:30:400), got {text!r}") from None
+    if not (math.isfinite(lo) and math.isfinite(hi) and 0 < lo < hi and 2 <= n <= 100_000):
+        raise argparse.ArgumentTypeError(f"--V {text!r}: needs 0 < LO < HI and 2 <= N <= 100000")
+    return lo, hi, n
+
+
+def _add_view_parsers(sub) -> None:
+    """The subcommands modes, sketch, animate, report (:mod:`shimmy_sym.views`)."""
+    fmt = argparse.RawDescriptionHelpFormatter
+
+    def model_options(p, speeds=True):
+        p.add_argument("model", metavar="MODEL", help="model name or a user model path/to/file.py:factory (executed "
+                                                      "as Python: give only files you trust)")
+        p.add_argument("--tyre", default=None, help="tyre model (straight_tangent, single_point, von_schlippe, "
+                                                    "exact_string)")
+        p.add_argument("--tyre-forces", default=None, choices=["normalised", "string"],
+                       help="force law of von_schlippe/exact_string")
+        p.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+                       help="parameter values (non-dimensional; with --params SI quantities, value+unit allowed)")
+        p.add_argument("--params", metavar="FILE", default=None,
+                       help="TOML parameter file with units: SI speeds (--speed-unit), eigenvalues in 1/s, Hz")
+        if speeds:
+            p.add_argument("--V", type=_speed_range, required=True, metavar="LO:HI[:N]",
+                           help="speeds (non-dimensional V_ of (6.10)/(6.40); with --params in --speed-unit); N "
+                                "speeds, default 400")
+            p.add_argument("--speed-unit", choices=["m/s", "km/h"], default="km/h",
+                           help="with --params: unit of --V (default km/h)")
+        p.add_argument("--quiet", action="store_true", help="no messages")
+
+    p = sub.add_parser("modes", help="eigenvalues, frequency, damping ratio and mode shapes against speed, tracked "
+                                     "(table, or -o modes.png|.csv|.nc)", formatter_class=fmt)
+    model_options(p)
+    p.add_argument("-o", "--output", default=None, metavar="FILE",
+                   help="an image (damping ratio and frequency against speed), .csv (one row per speed and mode) "
+                        "or .nc (the xarray Dataset); without it a table is printed")
+    p.add_argument("--root-locus", action="store_true", help="with an image -o: the root locus instead")
+    p.add_argument("--at", type=_finite, default=None, metavar="V",
+                   help="also print the margin at this operating speed")
+    p = sub.add_parser("sketch", help="top view of the system to scale (Figs 6.1, 6.5), labelled", formatter_class=fmt)
+    model_options(p, speeds=False)
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help="image file (.png, .svg, .pdf, ...)")
+    p = sub.add_parser("animate", help="animation of a mode at one speed (GIF, or MP4 with ffmpeg)", formatter_class=fmt)
+    model_options(p)
+    p.add_argument("--at", type=_finite, required=True, metavar="V", help="the speed of the mode (unit of --V)")
+    p.add_argument("--mode", required=True, help="the mode: its name (see shimmy modes) or index")
+    p.add_argument("--frames", type=int, default=72, help="number of frames (default 72)")
+    p.add_argument("--fps", type=_finite, default=18.0, help="frames per second (default 18)")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help=".gif or .mp4")
+    p = sub.add_parser("report", help="one self-contained HTML (or PDF) report of a configuration file",
+                       formatter_class=fmt)
+    p.add_argument("params", metavar="PARAMS.toml", help="TOML parameter file with units (with V, the operating "
+                                                         "speed)")
+    p.add_argument("--model", default=None, choices=["trailing_wheel", "yaw_lateral"],
+                   help="default: the file's model key")
+    p.add_argument("--tyre", default=None, help="default: the file's tyre key")
+    p.add_argument("--nonlinear", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+                   help="non-linear elements for the soft/hard onset: alpha_sl=0.1 (rad), K=0.01, delta=...")
+    p.add_argument("-o", "--output", required=True, metavar="FILE", help=".html (images embedded) or .pdf (pdflatex)")
+    p.add_argument("--quiet", action="store_true", help="no progress line")
+
+
+def _view_model(args):
+    """Model and keyword arguments (values, and the parameter set) of modes/sketch/animate."""
+    m = _model_of(args.model, args.tyre, args.tyre_forces, quiet=args.quiet)
+    values = _fixed(args.set)
+    kwargs = {}
+    if args.params:
+        from shimmy_sym.units import load_parameters
+        header, P = load_parameters(args.params)
+        if header.get("model") and header["model"] != m.name:
+            raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
+        kwargs["parameters"] = P
+    else:
+        _numeric(values, "--set")
+    return m, values, kwargs
+
+
+def _views(args, output) -> int:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from shimmy_sym.views.animation import animate
+    from shimmy_sym.views.modes import modes
+    from shimmy_sym.views.report import report
+    from shimmy_sym.views.sketch import sketch
+    if args.command == "report":
+        nl = _fixed(args.nonlinear)
+        report(args.params, output, model=args.model, tyre=args.tyre, nonlinear=nl or None, progress=not args.quiet)
+        _wrote(args, output)
+        return 0
+    m, values, kwargs = _view_model(args)
+    if args.command == "sketch":
+        ax = sketch(m, **kwargs, **values)
+        try:
+            _save_figure(ax.figure, output, dpi=120, bbox_inches="tight")
+        finally:
+            plt.close("all")
+        _wrote(args, output)
+        return 0
+    lo, hi, n = args.V
+    if "parameters" in kwargs:
+        kwargs["speed_unit"] = args.speed_unit
+    sw = modes(m, V=np.linspace(lo, hi, n), **kwargs, **values)
+    if args.command == "animate":
+        mode = int(args.mode) if args.mode.isdigit() else args.mode
+        animate(sw, output, V=args.at, mode=mode, frames=args.frames, fps=args.fps)
+        _wrote(args, output)
+        return 0
+    suffix = output.suffix.lower() if output is not None else None
+    if suffix == ".csv":
+        with _atomic(output) as tmp:
+            sw.to_frame().to_csv(tmp, index=False)
+        _wrote(args, output)
+    elif suffix == ".nc":
+        with _atomic(output) as tmp:
+            sw.to_netcdf(tmp)
+        _wrote(args, output)
+    elif output is not None:
+        ax = sw.root_locus() if args.root_locus else sw.plot()[0]
+        try:
+            _save_figure(ax.figure, output, dpi=120, bbox_inches="tight")
+        finally:
+            plt.close("all")
+        _wrote(args, output)
+    else:
+        _emit(sw.table())
+    if args.at is not None:
+        _emit(str(sw.margin(args.at)))
+    return 0
+
+
 
 def _run(args) -> int:
     if args.command == "sweep":            # checks its own output path before computing
         return args.command_function(args)
     output = _check_output(args)           # before anything is computed
+    if args.command in _VIEW_OUTPUTS:
+        return _views(args, output)
     if args.command == "cycles":
         return _cycles(args, output)
     if args.command == "energy":

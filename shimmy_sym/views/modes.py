@@ -473,7 +473,7 @@ class ModalSweep:
         -------
         pandas.DataFrame
         """
-        ds = self.data.drop_vars("mode_shape")
+        ds = self.data.drop_vars(["mode_shape", "state"])
         out = {}
         for name, var in ds.data_vars.items():
             if np.iscomplexobj(var.values):

@@ -1,0 +1,114 @@
+"""ss.report and the CLI subcommands modes, sketch, animate, report (issue 26)."""
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import shimmy_sym as ss
+from shimmy_sym.cli import main
+
+CASTER = Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml"
+
+
+@pytest.fixture(scope="module")
+def caster_report(tmp_path_factory):
+    out = tmp_path_factory.mktemp("report") / "report.html"
+    facts = ss.report(CASTER, out, nonlinear={"alpha_sl": 0.1}, progress=False)
+    return out, out.read_text(encoding="utf-8"), facts
+
+
+def test_report_is_self_contained(caster_report):
+    out, text, _ = caster_report
+    assert text.startswith("<!DOCTYPE html>")
+    assert not re.search(r"(src|href)=\"(https?:)?//", text)          # nothing fetched from a network
+    assert len(re.findall(r'src="data:image/png;base64,', text)) == 3  # sketch, chart, modes embedded
+    for section in ("Parameters", "The system", "Stability chart", "Modes against speed", "Soft or hard onset",
+                    "Derived stability conditions", "Versions"):
+        assert f"<h2>{section}" in text
+
+
+def test_parameter_table_names_the_file_lines(caster_report):
+    _, text, _ = caster_report
+    lines = CASTER.read_text().splitlines()
+    for key in ("a", "sigma", "t", "I", "C_Falpha", "e", "kappa", "k", "V"):
+        n = next(i for i, line in enumerate(lines, 1) if re.match(rf"{key}\s*=", line))
+        assert f"<td>{key}</td>" in text and f"caster_wheel.toml, line {n}</td>" in text
+    assert "book default of the model (not in the file)" in text        # c_psi, C_gyr
+
+
+def test_report_numbers_against_independent_ones(caster_report):
+    _, text, facts = caster_report
+    _, P = ss.load_parameters(CASTER)
+    m = ss.model("trailing_wheel")
+    nd = P.nondimensional("trailing_wheel")
+    # the critical speed by the Hurwitz scan of ss.critical_speed, converted to km/h by (6.10)
+    V0 = nd.pop("V")
+    cs = ss.critical_speed(m, V=(0.05 * V0, 2.0 * V0), **nd)
+    edges = sorted(float(x) for r in cs.ranges.item() for x in r if 0.05 * V0 < float(x) < 2.0 * V0)
+    assert np.allclose(facts["critical_speeds"], [3.6 * float(P.speed(v)) for v in edges], rtol=1e-6)
+    assert f"<td>{facts['critical_speeds'][0]:.4g}</td>" in text
+    # the margin at 120 km/h against the operating point of the dimensional layer
+    from shimmy_sym.dimensional import operating_point
+    op = operating_point(P, "trailing_wheel")
+    zeta = -op["growth"] / np.hypot(op["growth"], op["omega"])
+    assert facts["margin"].damping_ratio == pytest.approx(zeta, rel=1e-9)
+    assert facts["margin"].stable is op["stable"] is False
+    assert "a_{1} &gt; 0,\\quad a_{3} &gt; 0,\\quad H_{2} &gt; 0" in text
+    assert f"<td>H2</td><td>{m.hurwitz(V=V0, **nd)[1]:.6g}</td>" in text
+    assert facts["onset"][0][2] in ("supercritical", "subcritical", "degenerate")
+
+
+def test_report_without_nonlinear_element_says_so(tmp_path):
+    facts = ss.report(CASTER, tmp_path / "r.html", progress=False)
+    assert facts["onset"] == []
+    assert "onset not assessed" in (tmp_path / "r.html").read_text()
+
+
+def test_report_refuses(tmp_path):
+    with pytest.raises(ValueError, match="refusing to overwrite"):
+        ss.report(CASTER, CASTER, progress=False)
+    with pytest.raises(ValueError, match="writes .html, .pdf"):
+        ss.report(CASTER, tmp_path / "r.txt", progress=False)
+    with pytest.raises(ValueError, match="operating speed V"):
+        _, P = ss.load_parameters(CASTER)
+        ss.report(ss.Parameters(**{k: v for k, v in P.values.items() if k != "V"}), tmp_path / "r.html",
+                  progress=False)
+
+
+def test_cli_modes_table_csv_nc_png(tmp_path, capsys):
+    args = ["modes", "yaw_lateral", "--V", "0.2:30:200", "--set", "e=0.5", "beta=0.2", "c_y=2", "k=0.25", "kappa=1"]
+    assert main(args + ["--at", "6"]) == 0
+    out = capsys.readouterr().out
+    assert "critical speeds: 1.221" in out and "28.46" in out and "smallest damping ratio" in out
+    assert main(args + ["-o", str(tmp_path / "m.csv"), "--quiet"]) == 0
+    import pandas as pd
+    df = pd.read_csv(tmp_path / "m.csv")
+    assert len(df) == 200 * 5 and {"V", "name", "damping_ratio", "eigenvalue_re"} <= set(df.columns)
+    assert main(args + ["-o", str(tmp_path / "m.nc"), "--quiet"]) == 0
+    import xarray as xr
+    with xr.open_dataset(tmp_path / "m.nc") as ds:
+        assert ds.sizes["V"] == 200 and "mode_shape_re" in ds
+    assert main(args + ["-o", str(tmp_path / "m.png"), "--quiet"]) == 0
+    assert (tmp_path / "m.png").stat().st_size > 0
+
+
+def test_cli_sketch_animate_report(tmp_path):
+    assert main(["sketch", "trailing_wheel", "--params", str(CASTER), "-o", str(tmp_path / "s.png"), "--quiet"]) == 0
+    assert main(["animate", "yaw_lateral", "--V", "0.5:10:50", "--set", "e=0.5", "beta=0.2", "c_y=2", "k=0.25",
+                 "kappa=1", "--at", "3", "--mode", "yaw (shimmy)", "--frames", "8", "-o", str(tmp_path / "a.gif"),
+                 "--quiet"]) == 0
+    assert main(["report", str(CASTER), "-o", str(tmp_path / "r.html"), "--quiet"]) == 0
+    assert (tmp_path / "r.html").read_text().count("data:image/png") == 3
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["modes", "yaw_lateral", "--V", "0.2:30", "-o", "x.txt"], "modes writes"),
+    (["animate", "yaw_lateral", "--V", "0.2:30", "--at", "3", "--mode", "0", "-o", "x.png"], "animate writes .gif"),
+    (["report", str(CASTER), "-o", str(CASTER)], "refusing to overwrite"),
+    (["modes", "yaw_lateral", "--V", "0.2:30", "--set", "bogus=1"], "unknown parameter"),
+])
+def test_cli_errors(argv, message, capsys):
+    with pytest.raises(SystemExit) as exc:
+        main(argv)
+    assert exc.value.code == 2 and message in capsys.readouterr().err
