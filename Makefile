@@ -36,6 +36,7 @@ mutants: $(STAMP)
 figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m book.figures --out docs/figures --gallery docs/figures.md
 	MPLBACKEND=Agg $(PY) examples/landing_gear_study.py --out docs
+	MPLBACKEND=Agg $(PY) examples/modes_gallery.py --out docs
 
 ## make docs: the API reference docs/api.md from the docstrings
 docs: $(STAMP)

@@ -191,10 +191,11 @@ class Margin:
 
     def __str__(self):
         state = "stable" if self.stable else "UNSTABLE"
-        text = f"V = {self.V:.4g} {self.unit}: {state}, smallest damping ratio {self.damping_ratio:.4g} ({self.mode})"
+        name, u = ("V_", "") if self.unit == "-" else ("V", " " + self.unit)
+        text = f"{name} = {self.V:.4g}{u}: {state}, smallest damping ratio {self.damping_ratio:.4g} ({self.mode})"
         if math.isfinite(self.critical_speed):
-            text += (f"; nearest critical speed {self.critical_speed:.4g} {self.unit} ({self.critical_mode}), "
-                     f"{abs(self.distance):.4g} {self.unit} {'above' if self.distance > 0 else 'below'}")
+            text += (f"; nearest critical speed {self.critical_speed:.4g}{u} ({self.critical_mode}), "
+                     f"{abs(self.distance):.4g}{u} {'above' if self.distance > 0 else 'below'}")
         else:
             text += "; no critical speed in the swept range"
         return text
