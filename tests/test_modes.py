@@ -217,3 +217,36 @@ def test_plots_accept_an_axes(yl_sweep, tmp_path):
     yl_sweep.to_netcdf(tmp_path / "m.nc")
     df = yl_sweep.to_frame()
     assert {"eigenvalue_re", "eigenvalue_im", "damping_ratio", "name"} <= set(df.columns)
+
+
+def test_delay_yaw_lateral_tracks_five_modes_and_its_crossings_change_the_count():
+    """Von Schlippe tyre on the system of Table 6.1: the tracked modes stay whole from V_ = 0.5 (where the
+    path roots p = s_/V_ are large) to 30, and each crossing is a change of the argument-principle count."""
+    m = ss.model("yaw_lateral", tyre="von_schlippe")
+    sw = ss.modes(m, V=np.linspace(0.5, 30, 150), **TABLE_6_1)
+    assert sw.data.sizes["mode"] == 5
+    assert all(np.all(np.isfinite(sw.data["eigenvalue"].values[:, j])) for j in sw.primary if "tyre" not in
+               sw.names[j])
+    crit = sw.critical_speeds()
+    assert [c["name"] for c in crit] == ["yaw (shimmy)"] * 2 + ["lateral"] * 2
+    for c in crit:
+        below = int(m.unstable_count(V=c["V"] * (1 - 1e-4), **TABLE_6_1))
+        above = int(m.unstable_count(V=c["V"] * (1 + 1e-4), **TABLE_6_1))
+        assert above - below == (2 if c["direction"] == "unstable" else -2)
+
+
+@pytest.mark.slow
+def test_user_model_modes():
+    """The seventh-order landing gear of examples/landing_gear.py (SI: V in m/s, roots in 1/s)."""
+    from shimmy_sym.symbolic.define import load_factory
+    m = load_factory("examples/landing_gear.py:landing_gear")
+    V = np.linspace(5, 100, 40)
+    sw = ss.modes(m, V=V)
+    assert sw.speed_unit == "m/s" and sw.data.sizes["mode"] == m.order
+    for k in range(0, 40, 7):
+        assert _match(sw.data["eigenvalue"].values[k], np.roots(m.coefficients(V=V[k]))) < 1e-9
+        A = m.state_space(V=V[k], time=True)[0]
+        for j in range(m.order):
+            lam = complex(sw.data["eigenvalue_time"][k, j])
+            phi = sw.data["mode_shape"].values[k, j]
+            assert np.linalg.norm(A @ phi - lam * phi) <= 1e-7 * np.linalg.norm(A) * np.linalg.norm(phi)

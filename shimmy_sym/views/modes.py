@@ -83,8 +83,9 @@ def track(speeds, eigenvalues, shapes=None, mac_weight: float = 1.0, max_modes: 
     At each speed the modes present at the previous one are assigned to the roots found here by one optimal
     assignment (Hungarian method) of the cost ``|lambda_pred - lambda| / scale + mac_weight (1 - MAC)``, where
     ``lambda_pred`` is the eigenvalue extrapolated linearly from the two previous speeds and ``scale`` the size
-    of the mode's last step (at least 1e-3 of its modulus); a root no mode claims (or claims at a cost above 50,
-    a jump of fifty steps) starts a new mode.
+    of the mode's last step (at least 1e-3 of its modulus; a mode seen at one speed only is allowed a change
+    proportional to the relative speed step); a root no mode claims (or claims at a cost above 50, a jump of
+    fifty steps) starts a new mode.  :func:`modes` tracks the time roots (smooth in V), not the path roots.
 
     Parameters
     ----------
@@ -129,7 +130,9 @@ def track(speeds, eigenvalues, shapes=None, mac_weight: float = 1.0, max_modes: 
                 ratio = (speeds[k] - speeds[k - 1]) / (speeds[k - 1] - speeds[k - 2])
                 pred = np.where(ok, prev + (prev - before) * ratio, prev)
                 step = np.where(ok, np.abs(prev - before) * ratio, np.nan)
-            scale = np.maximum(np.nan_to_num(step, nan=0.0), 1e-3 * np.abs(prev))
+            # a mode seen at one speed only has no step yet: allow it the change of a root proportional to speed
+            first = np.abs(prev) * abs(speeds[k] - speeds[k - 1]) / max(abs(speeds[k - 1]), 1e-300)
+            scale = np.maximum(np.where(np.isfinite(step), step, first), 1e-3 * np.abs(prev))
             scale = np.where(scale > 0, scale, 1e-3)
             cost = np.abs(pred[:, None] - lam[k, roots][None, :]) / scale[:, None]
             if shape_of is not None and mac_weight:
@@ -762,7 +765,8 @@ def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: fl
     speeds = _speeds(V)
     if "V" in params:
         raise ValueError("give the speeds as V=, once")
-    unit = "-" if m.name != "rigid_wheel" else "m/s"
+    v_unit = m.parameter_specs["V"].unit.strip("[] ") if "V" in m.parameter_specs else "-"
+    unit = v_unit or "-"                                 # the model's own unit of V: "-" or m/s (rigid_wheel, SI users)
     nd_per_si = None
     if parameters is not None:
         from shimmy_sym.dimensional import si_value
@@ -797,7 +801,8 @@ def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: fl
     # strip between speeds stays one tracked mode (hidden, not restarted, where Re p <= re_min)
     roots, time_roots, state_names, shapes, spec, strip = _modal_data(m, cols, Vnd, max(-50.0, re_min - 0.5),
                                                                       n_roots)
-    index = track(speeds, roots, shapes if state_names else None, mac_weight=mac_weight)
+    # tracked on the time roots: smooth in V (a path root p = s_/V_ of (6.40) runs off at low speed)
+    index = track(speeds, time_roots, shapes if state_names else None, mac_weight=mac_weight)
     take = np.where(index >= 0, index, 0)
 
     def pick(a):
