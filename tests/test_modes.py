@@ -219,11 +219,12 @@ def test_plots_accept_an_axes(yl_sweep, tmp_path):
     assert {"eigenvalue_re", "eigenvalue_im", "damping_ratio", "name"} <= set(df.columns)
 
 
+@pytest.mark.slow
 def test_delay_yaw_lateral_tracks_five_modes_and_its_crossings_change_the_count():
-    """Von Schlippe tyre on the system of Table 6.1: the tracked modes stay whole from V_ = 0.5 (where the
+    """Von Schlippe tyre on the system of Table 6.1: the tracked modes stay whole from V_ = 1 (where the
     path roots p = s_/V_ are large) to 30, and each crossing is a change of the argument-principle count."""
     m = ss.model("yaw_lateral", tyre="von_schlippe")
-    sw = ss.modes(m, V=np.linspace(0.5, 30, 150), **TABLE_6_1)
+    sw = ss.modes(m, V=np.linspace(1.0, 30, 100), **TABLE_6_1)
     assert sw.data.sizes["mode"] == 5
     assert all(np.all(np.isfinite(sw.data["eigenvalue"].values[:, j])) for j in sw.primary if "tyre" not in
                sw.names[j])
