@@ -46,15 +46,18 @@ def test_eigenvalues_are_the_characteristic_roots_at_every_speed(name, params, V
         assert _match(lam_t, np.linalg.eigvals(A)) < 1e-9
 
 
-def test_mode_shapes_are_eigenvectors_of_the_state_matrix(yl_sweep):
-    m = yl_sweep.model
-    assert list(yl_sweep.data["state"].values) == m.state_space_names()["states"]
+@pytest.mark.parametrize("name, params", [("yaw_lateral", TABLE_6_1), ("trailing_wheel", dict(e=0.3, k=0.1))])
+def test_mode_shapes_are_eigenvectors_of_the_state_matrix(name, params):
+    """Time derivatives as states: for the trailing wheel (path roots p) the time root is V_ p (6.40)."""
+    m = ss.model(name)
+    sweep = ss.modes(m, V=np.linspace(0.2, 30, 400), **params)
+    assert list(sweep.data["state"].values) == m.state_space_names()["states"]
     for k in (10, 150, 390):
-        v = float(yl_sweep.data["V"][k])
-        A = m.state_space(V=v, time=True, **TABLE_6_1)[0]
-        for j in range(yl_sweep.data.sizes["mode"]):
-            lam = complex(yl_sweep.data["eigenvalue_time"][k, j])
-            phi = yl_sweep.data["mode_shape"].values[k, j]
+        v = float(sweep.data["V"][k])
+        A = m.state_space(V=v, time=True, **params)[0]
+        for j in range(sweep.data.sizes["mode"]):
+            lam = complex(sweep.data["eigenvalue_time"][k, j])
+            phi = sweep.data["mode_shape"].values[k, j]
             assert np.isclose(np.max(np.abs(phi)), 1.0)
             assert np.linalg.norm(A @ phi - lam * phi) <= 1e-8 * np.linalg.norm(A) * np.linalg.norm(phi)
 
