@@ -226,8 +226,10 @@ class ModalSweep:
         (``V, mode, state``, largest state 1 at phase 0); coordinate ``name`` on ``mode``; NaN where a mode is
         absent.
     names : list of str
-        One name per tracked mode (dominant state, :data:`MODE_NAMES`); the mirror of an oscillatory mode (the
-        conjugate root) is named ``"... (conjugate)"``.
+        One name per tracked mode (dominant displacement state, :data:`MODE_NAMES`; the yaw angle counted as
+        ``a psi``, as in Table 6.1's ratio ``ybar / (a psi)``; an oscillatory mode by psi and y only, the tyre
+        deflection riding along); the mirror of an oscillatory mode (the conjugate root) is named
+        ``"... (conjugate)"``.
     model : LinearModel
     fixed : dict
         The model's other parameter values.
@@ -682,8 +684,12 @@ def _normalise(shapes):
     return out
 
 
-def _name_modes(lam, shapes, spec):
-    """A name per tracked mode from its dominant displacement state; mirrors of oscillatory modes marked."""
+def _name_modes(lam, shapes, spec, a=1.0):
+    """A name per tracked mode from its dominant displacement state; mirrors of oscillatory modes marked.
+
+    The yaw angle counts as the lateral motion ``a psi`` it gives at the edge of the contact patch (the ratio
+    ``ybar / (a psi)`` of Table 6.1), so yaw and lateral amplitudes compare in one length unit.
+    """
     NV, M = lam.shape
     osc = np.abs(lam.imag) > 1e-9 * np.maximum(np.abs(lam), 1e-300)
     names, conjugate = [], []
@@ -696,7 +702,8 @@ def _name_modes(lam, shapes, spec):
             disp = [i for i, (u, order) in enumerate(spec) if order == 0]
             mech = [i for i in disp if spec[i][0] in _MECHANICAL] if oscillatory else []
             pool = mech or disp
-            amp = np.nanmean(np.abs(shapes[ok][:, j][:, pool]), axis=0) if ok.any() else np.zeros(len(pool))
+            weight = np.array([a if spec[i][0] == "psi" else 1.0 for i in pool])
+            amp = (np.nanmean(np.abs(shapes[ok][:, j][:, pool]), axis=0) if ok.any() else np.zeros(len(pool))) * weight
             dom = spec[pool[int(np.argmax(amp))]][0]
             base = MODE_NAMES.get(dom, f"{dom} mode")
         elif not oscillatory:
@@ -822,7 +829,8 @@ def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: fl
     first = np.argmax(np.isfinite(lam), axis=0)
     order = np.lexsort((np.arange(lam.shape[1]), first, -count))
     lam, lam_t, shp = lam[:, order], lam_t[:, order], shp[:, order]
-    names, conjugate = _name_modes(lam, shp if state_names else None, spec)
+    a_len = float(fixed.get("a", m.parameter_specs["a"].default or 1.0)) if "a" in m.parameter_specs else 1.0
+    names, conjugate = _name_modes(lam, shp if state_names else None, spec, a=a_len)
     with np.errstate(all="ignore"):
         zeta = -lam.real / np.abs(lam)
     xr = _xarray()
