@@ -134,8 +134,8 @@ amplitude dominates (the "gyroscopic" shimmy of the text before Table 6.1), lose
 and regains it at V = {lat[1]['V']:.2f} (frequency {lat[0]['frequency']:.2f} and {lat[1]['frequency']:.2f}).
 Table 6.1 prints V = 1.24, 4.45, 9.60, 28.50 with ω = 0.50, 0.84, 2.40, 4.50; the derived crossings of the
 Hurwitz trace are 1.22, 4.43, 9.61, 28.46 (README, `generated/ERRATA.md`).  `tests/test_modes.py` checks the
-tracked crossings against these to 0.005 and the frequencies against the print to 0.01.  At V = 6:
-{margin}.
+tracked crossings against these to 0.005 and the frequencies against the print to 0.01.  The margin at
+V_ = 6 (`sw.margin(V=6.0)`): {margin}.
 
 ![root locus](figures/modes_root_locus.png)
 
@@ -202,8 +202,9 @@ where it exists): the parameter table with units and the file line each value ca
 default for what the file leaves out), the sketch, the stability chart around the operating point, the modes
 with the critical speeds and the margin at the operating speed, soft or hard onset at each critical speed
 where a non-linear element is given, the derived stability conditions with their values there, and the
-versions.  [The report of examples/caster_wheel.toml](caster_wheel_report.html): the shimmy mode
-{"restabilises" if rc else "has no crossing"} at {", ".join(f"{v:.4g}" for v in rc)} km/h; at 120 km/h {m}.
+versions.  [The report of examples/caster_wheel.toml](caster_wheel_report.html): the shimmy mode's damping
+ratio crosses zero at {", ".join(f"{v:.4g}" for v in rc) or "no speed of the range"} km/h; at the operating
+point {m}.
 With the tyre characteristic alpha_sl = 0.1 the onset there is {onset[0][2] if onset else "not assessed"}.
 
 ## Command line
