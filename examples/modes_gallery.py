@@ -125,6 +125,11 @@ conjugate root of an oscillatory mode is its "(conjugate)" mirror, left out of t
 Schlippe, exact string) track the spectral rightmost roots (`Re p > re_min`, default −1): roots that enter and
 leave that strip are modes present at some speeds only (NaN elsewhere).
 
+Colours: each tracked mode keeps one colour in every figure of this page (`MODE_COLORS`, in mode order; the
+grey and red of the stability charts' oscillatory and divergent areas are not among them); a critical speed
+is a dot on ζ = 0 and a dotted line in its mode's colour, labelled at the top with its value.  Sketches draw
+the mechanism in black and the dimensions in dark grey.
+
 ![modes of Table 6.1's case](figures/modes_table_6_1.png)
 
 The case of Fig. 6.7 and Table 6.1 (e = 0.5, β = 0.2, c_y = 2, k = 0.25, κ = 1): the tracked

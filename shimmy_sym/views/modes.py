@@ -38,9 +38,9 @@ __all__ = ["MODE_NAMES", "MAX_SPEEDS", "MODE_COLORS", "ModalSweep", "Margin", "m
 MODE_NAMES = {"psi": "yaw (shimmy)", "y": "lateral", "ybar": "lateral", "v_1": "tyre lag", "y_1": "tyre lag"}
 #: largest speed grid of :func:`modes`
 MAX_SPEEDS = 100_000
-#: one colour per tracked mode, the same in every figure of this package (matplotlib's tab10, in order)
-MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22", "#7f7f7f",
-               "#d62728")
+#: one colour per tracked mode, in mode order (matplotlib's tab10 without its grey and red, which the stability
+#: charts use for the oscillatory and divergent areas, :mod:`shimmy_sym.plotting.draw`)
+MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
 #: mechanical displacement states that name an oscillatory mode (the tyre deflection v_1 rides along)
 _MECHANICAL = ("psi", "y", "ybar")
 

@@ -42,8 +42,10 @@ _SI_UNIT = {"e": "m", "a": "m", "t": "m", "sigma": "m", "f": "m", "c_psi": "N m/
             "c_y": "N/m", "k_y": "N s/m", "beta": "-", "C_gyr": "s^2", "kappa": "N m^2/rad", "m": "kg", "m_B": "kg",
             "I_star": "kg m^2"}
 _STYLE = dict(color="k", linewidth=1.0)
-_DIM_COLOR = "#1f77b4"         # dimension lines (the modes' first colour: one language)
-_ELEMENT_COLOR = "#d62728"     # springs and dampers
+# the mechanism in black as in the book's figures, dimension lines and their values in dark grey (no colour of
+# the charts' language - grey/red areas, level and mode colours - is reused here with another meaning)
+_DIM_COLOR = "#444444"
+_ELEMENT_COLOR = "k"
 
 
 def _roles(m, geometry, params, parameters):
@@ -110,7 +112,8 @@ def _dimension(ax, name, x0, x1, y, label, above=True):
     for x in (x0, x1):
         ax.plot([x, x], [y - 0.15 * abs(y) if y else 0, 0.0], color=_DIM_COLOR, linewidth=0.4, linestyle=":")
     ax.annotate(label, ((x0 + x1) / 2, y), xytext=(0, 3 if above else -3), textcoords="offset points",
-                ha="center", va="bottom" if above else "top", fontsize=8, color=_DIM_COLOR)
+                ha="center", va="bottom" if above else "top", fontsize=8, color=_DIM_COLOR, zorder=8,
+                bbox=dict(facecolor="white", edgecolor="none", pad=0.6))     # extension lines pass behind it
 
 
 def _zigzag(x0, y0, x1, y1, n=6, width=0.08):
@@ -208,6 +211,8 @@ def sketch(model, ax=None, *, parameters=None, geometry=None, **params):
         _dimension(ax, "f", -f, 0.0, -5.0 * h, f"f = {_fmt(f, unit_len)} (c.g.)", above=False)
     # springs and dampers at A
     notes = []
+    if e == 0:      # no length to draw: say it
+        notes.append(f"e = {_fmt(0.0, unit_len)}: contact centre C under the steering axis")
     if val("c_psi") != 0:
         th = np.linspace(0.3, 2 * np.pi * 1.6, 80)
         r = 0.25 * h + 0.1 * h * th / (2 * np.pi)
