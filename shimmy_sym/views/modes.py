@@ -114,6 +114,11 @@ def track(speeds, eigenvalues, shapes=None, mac_weight: float = 1.0, max_modes: 
     index = np.full((NV, max_modes), -1, dtype=int)
     values = np.full((NV, max_modes), np.nan + 0j)
     shape_of = None if shapes is None else np.asarray(shapes, dtype=complex)
+    if shape_of is not None:        # unit shapes once: the MAC of two is then |phi^H psi|^2 (as mac())
+        with np.errstate(all="ignore"):
+            norm = np.linalg.norm(shape_of, axis=-1, keepdims=True)
+            shape_of = np.where(norm > 0, shape_of / np.where(norm > 0, norm, 1.0), 0.0)
+        shape_of = np.where(np.isfinite(shape_of), shape_of, 0.0)
     last_shape = None if shapes is None else np.zeros((max_modes, shape_of.shape[-1]), dtype=complex)
     n_modes = 0
     for k in range(NV):
@@ -136,7 +141,7 @@ def track(speeds, eigenvalues, shapes=None, mac_weight: float = 1.0, max_modes: 
             scale = np.where(scale > 0, scale, 1e-3)
             cost = np.abs(pred[:, None] - lam[k, roots][None, :]) / scale[:, None]
             if shape_of is not None and mac_weight:
-                cost = cost + mac_weight * (1.0 - mac(last_shape[active], shape_of[k, roots]))
+                cost = cost + mac_weight * (1.0 - np.abs(last_shape[active].conj() @ shape_of[k, roots].T) ** 2)
             rows, cols = linear_sum_assignment(cost)
             for r, c in zip(rows, cols):
                 if cost[r, c] <= 50.0 or len(active) == len(roots) == K:
