@@ -93,6 +93,33 @@ def _parse_state_name(name: str):
     return (m.group(2), int(m.group(1) or 1)) if m else (name, 0)
 
 
+def _null_vectors(M):
+    """Unit null vectors (..., U) of matrices M (..., U, U) singular to rounding (at characteristic roots).
+
+    One step of inverse iteration (a batched LU solve, ten times faster than SVDs), accepted where the
+    residual ``|M v| <= 1e-10 |M| |v|`` shows it is the null vector; elsewhere (an exactly zero pivot, a double
+    root) the last right singular vector.
+    """
+    U = M.shape[-1]
+    b = np.exp(1j * np.arange(1, U + 1))[:, None] * np.ones(M.shape[:-2] + (U, 1))   # not orthogonal to it
+    scale = np.linalg.norm(M, axis=(-2, -1))
+    # a shift of 1e-13 |M| keeps an exactly singular LU pivot (which would stop the whole batch) finite; it moves
+    # the null vector by about 1e-13 / (second smallest singular value), which the residual test below bounds
+    shifted = M + (1e-13 * scale)[..., None, None] * np.eye(U)
+    try:
+        with np.errstate(all="ignore"):
+            v = np.linalg.solve(shifted, b)[..., 0]
+    except np.linalg.LinAlgError:
+        v = np.full(M.shape[:-1], np.nan + 0j)
+    with np.errstate(all="ignore"):
+        v = v / np.linalg.norm(v, axis=-1, keepdims=True)
+        res = np.linalg.norm(np.einsum("...ij,...j->...i", M, v), axis=-1)
+    bad = ~(np.all(np.isfinite(v), axis=-1) & (res <= 1e-10 * scale))
+    if np.any(bad):
+        v[bad] = np.linalg.svd(M[bad])[2][..., -1, :].conj()
+    return v
+
+
 def _minimal_realisation(mats, degrees, unknowns, input_rows):
     """A realisation with physical states of ``sum_k M_k x^k X = E_inputs U`` (``X``: the unknowns).
 
@@ -636,9 +663,8 @@ class Model(LinearModel):
             mats.append(arr.reshape(arr.shape[0], N, -1).transpose(1, 0, 2))
         x = roots[..., None, None]
         Mx = sum(Mk[:, None, :, :] * x ** k for k, Mk in enumerate(mats))       # (N, n, U, U)
-        vh = np.linalg.svd(Mx)[2]
         names = self.state_space_names(time=True)["states"]
-        out.update(amplitudes=vh[..., -1, :].conj(), unknowns=list(info["unknowns"]), state_names=names,
+        out.update(amplitudes=_null_vectors(Mx), unknowns=list(info["unknowns"]), state_names=names,
                    states=[_parse_state_name(n) for n in names])
         return out
 
