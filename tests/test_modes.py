@@ -254,3 +254,14 @@ def test_user_model_modes():
             lam = complex(sw.data["eigenvalue_time"][k, j])
             phi = sw.data["mode_shape"].values[k, j]
             assert np.linalg.norm(A @ phi - lam * phi) <= 1e-7 * np.linalg.norm(A) * np.linalg.norm(phi)
+
+
+def test_blocks_do_not_change_the_result(monkeypatch):
+    import shimmy_sym.views.modes as views_modes
+    V = np.linspace(0.2, 30, 301)
+    whole = ss.modes(ss.model("yaw_lateral"), V=V, **TABLE_6_1)
+    monkeypatch.setattr(views_modes, "BLOCK", 64)
+    blocked = ss.modes(ss.model("yaw_lateral"), V=V, **TABLE_6_1)
+    assert blocked.names == whole.names
+    assert np.array_equal(blocked.data["eigenvalue"].values, whole.data["eigenvalue"].values)
+    assert np.allclose(blocked.data["mode_shape"].values, whole.data["mode_shape"].values, rtol=1e-9, atol=1e-12)

@@ -32,12 +32,14 @@ import numpy as np
 
 from shimmy_sym.numeric.base import require_model
 
-__all__ = ["MODE_NAMES", "MAX_SPEEDS", "MODE_COLORS", "ModalSweep", "Margin", "modes", "track", "mac"]
+__all__ = ["MODE_NAMES", "MAX_SPEEDS", "BLOCK", "MODE_COLORS", "ModalSweep", "Margin", "modes", "track", "mac"]
 
 #: the name of a mode after its dominant displacement state (book notation: (6.1), (6.7), (6.37)-(6.39))
 MODE_NAMES = {"psi": "yaw (shimmy)", "y": "lateral", "ybar": "lateral", "v_1": "tyre lag", "y_1": "tyre lag"}
 #: largest speed grid of :func:`modes`
 MAX_SPEEDS = 100_000
+#: speeds evaluated at once (the memory of a block is O(BLOCK n U^2))
+BLOCK = 2048
 #: one colour per tracked mode, in mode order (matplotlib's tab10 without its grey and red, which the stability
 #: charts use for the oscillatory and divergent areas, :mod:`shimmy_sym.plotting.draw`)
 MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
@@ -667,13 +669,20 @@ def _speeds(V):
 
 
 def _modal_data(model, cols, Vnd, re_min, n_roots):
-    """Roots (model variable and time), the state list and the normalised shapes at every speed."""
-    out = model.modal_roots(re_min=re_min, n_roots=n_roots, **dict(zip(model.parameter_specs, cols)))
-    roots = out["roots"]
+    """Roots (model variable and time), the state list and the normalised shapes at every speed.
+
+    Evaluated in blocks of :data:`BLOCK` speeds: the Laplace matrices of a block are O(block n U^2) complex.
+    """
+    parts = []
+    for s in range(0, len(Vnd), BLOCK):
+        block = [c[s:s + BLOCK] for c in cols]
+        parts.append(model.modal_roots(re_min=re_min, n_roots=n_roots, **dict(zip(model.parameter_specs, block))))
+    out = parts[0]
+    roots = np.concatenate([p["roots"] for p in parts])
     time_roots = roots * Vnd[:, None] if model.variable == "p" else roots
     if out["amplitudes"] is None:
         return roots, time_roots, [], None, [], out.get("strip")
-    U = out["amplitudes"]
+    U = np.concatenate([p["amplitudes"] for p in parts])
     unknowns = out["unknowns"]
     spec = out["states"]
     shapes = np.stack([U[..., unknowns.index(u)] * time_roots ** order for u, order in spec], axis=-1)
