@@ -192,7 +192,8 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
     for key, value in P.values.items():
         q = QUANTITIES[key]
         given = raw.get(key, f"{value:g} {q.unit}")
-        where = f"{file.name}, line {lines[key]}" if key in lines else ("given in Python" if file is None else "")
+        where = (f"{file.name}, line {lines[key]}" if key in lines else
+                 "given in Python" if file is None else f"{file.name}, not a [parameters] line (from load_parameters)")
         rows.append((key, str(given), f"{value:.6g} {q.unit}", q.description, where))
     nd = P.nondimensional(m.name)
     nd_rows = []
