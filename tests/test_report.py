@@ -112,3 +112,13 @@ def test_cli_errors(argv, message, capsys):
     with pytest.raises(SystemExit) as exc:
         main(argv)
     assert exc.value.code == 2 and message in capsys.readouterr().err
+
+
+def test_report_names_the_tyre_file_as_source(tmp_path):
+    """Quantities from a [tir] Magic Formula file (issue 25) are attributed to it, not to a line."""
+    toml = CASTER.parent / "nose_gear_tyre.toml"
+    ss.report(toml, tmp_path / "r.html", progress=False)
+    text = (tmp_path / "r.html").read_text()
+    for key in ("sigma", "t", "C_Falpha"):
+        row = re.search(rf"<tr><td>{key}</td>.*?</tr>", text).group(0)
+        assert "tyres/nose_gear_5.00-5.tir" in row

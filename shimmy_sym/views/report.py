@@ -78,6 +78,16 @@ def _raw_values(path):
         return {}
 
 
+def _tir_of(path):
+    """The ``[tir] file`` of a parameter file (its tyre's quantities come from there), or None."""
+    import tomllib
+    try:
+        tir = tomllib.loads(Path(path).read_text(encoding="utf-8")).get("tir")
+    except (OSError, ValueError):
+        return None
+    return tir.get("file") if isinstance(tir, dict) else None
+
+
 class _Progress:
     def __init__(self, enabled):
         self.enabled = enabled
@@ -188,12 +198,15 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
     prog.step("parameters")
     lines = _lines_of(file) if file else {}
     raw = _raw_values(file) if file else {}
+    tir = _tir_of(file) if file else None
     rows = []
     for key, value in P.values.items():
         q = QUANTITIES[key]
         given = raw.get(key, f"{value:g} {q.unit}")
         where = (f"{file.name}, line {lines[key]}" if key in lines else
-                 "given in Python" if file is None else f"{file.name}, not a [parameters] line (from load_parameters)")
+                 "given in Python" if file is None else
+                 f"the tyre file {tir} ([tir] of {file.name})" if tir else
+                 f"{file.name}, not a [parameters] line (from load_parameters)")
         rows.append((key, str(given), f"{value:.6g} {q.unit}", q.description, where))
     nd = P.nondimensional(m.name)
     nd_rows = []
