@@ -162,7 +162,9 @@ pass close on a coarse grid shows the shapes deciding where the eigenvalues alon
 ## The system: `ss.sketch`
 
 ```python
-ax = ss.sketch(yl, e=0.5, beta=0.2, c_y=2, k=0.25, kappa=1)    # non-dimensional: one unit = a_o
+import shimmy_sym as ss
+
+ax = ss.sketch(ss.model("yaw_lateral"), e=0.5, beta=0.2, c_y=2, k=0.25, kappa=1)   # one unit = a_o
 ```
 
 The top view of Figs 6.1 and 6.5 to scale: steering axis A, wheel, contact patch 2a centred at the contact
@@ -182,6 +184,10 @@ From a parameter file, in metres (`examples/caster_wheel.toml`):
 ## The motion: `ss.animate`
 
 ```python
+import numpy as np
+import shimmy_sym as ss
+
+sw = ss.modes(ss.model("yaw_lateral"), V=np.linspace(0.2, 30, 600), e=0.5, beta=0.2, c_y=2, k=0.25, kappa=1)
 res = ss.animate(sw, "yaw_mode.gif", V=3.0, mode="yaw (shimmy)", frames=61, cycles=3)
 res.motion.growth                                # Re of the time root: the amplitude grows as e^(Re λ t)
 ```
@@ -199,6 +205,8 @@ per period T = {period:.3f} (Re λ = {growth:.4f}); frames {", ".join(str(p) for
 ## The report: `ss.report`, `shimmy report`
 
 ```python
+import shimmy_sym as ss
+
 facts = ss.report("examples/caster_wheel.toml", "report.html", nonlinear={{"alpha_sl": 0.1}}, progress=False)
 ```
 

@@ -201,12 +201,16 @@ def _evaluate(model, params, variables, N):
     return out
 
 
-def _evaluate_dims(model, dims, fixed, variables, block):
+def _evaluate_dims(model, dims, fixed, variables, block, progress=False):
     """The variables on the outer product of ``dims`` (list of {param: 1-D values}), streamed in blocks."""
     sizes = tuple(len(next(iter(d.values()))) for d in dims)
     total = int(np.prod(sizes, dtype=np.int64))
     out = {v: np.empty(total, dtype=_DTYPES[v]) for v in variables}
-    for start in range(0, total, block):
+    starts = range(0, total, block)
+    if progress:
+        from shimmy_sym.progress import progress as _bar
+        starts = _bar(starts, desc=f"sweep {model.key}: {total} points")
+    for start in starts:
         stop = min(start + block, total)
         idx = np.unravel_index(np.arange(start, stop), sizes)
         params = dict(fixed)
@@ -292,7 +296,7 @@ def _seed_int(seed):
 
 # ---------------------------------------------------------------------- sweep
 def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunks=None, block: int = DEFAULT_BLOCK,
-          variables=None, si=None, **axes_and_fixed):
+          variables=None, si=None, progress: bool = False, **axes_and_fixed):
     """Stability and modal quantities over a parameter grid or sample, as an ``xarray.Dataset``.
 
     ``ss.sweep(m, e=np.linspace(-1, 5, 61), V=np.linspace(0.1, 20, 50), k=0.1)`` has the dimensions ``e`` and
@@ -326,6 +330,9 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         in m/s, ``e`` in m, ...) and, for a set with a ``[tir]`` table, the tyre's ``load`` [N] and
         ``pressure`` [Pa] (:data:`TYRE_AXES`): a, sigma, t and C_Falpha then come from the tyre file at every
         grid point and are data variables of the result.  Grid only.
+    progress : bool
+        A progress bar over the blocks on stderr (serial sweeps, ``chunks=None``; the blocks are then at most
+        a twentieth of the points, so the bar moves).
     **axes_and_fixed
         Per parameter: a 1-D array of values or a ``(lo, hi, n)`` range (a grid dimension), a distribution
         (anything with ``ppf`` and ``rvs``, e.g. ``scipy.stats.norm(1, 0.1)``) or a ``(lo, hi)`` range
@@ -435,7 +442,9 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         if name not in grid and name not in sampled:
             coords[name] = xr.Variable((), value, attrs=_spec_attrs(model, name))
     if chunks is None:
-        res = _evaluate_dims(model, dims, _without(fixed_all, grid, sampled), variables, int(block))
+        if progress:
+            block = max(1, min(int(block), -(-total // 20)))
+        res = _evaluate_dims(model, dims, _without(fixed_all, grid, sampled), variables, int(block), bool(progress))
         data = {v: (dim_names, res[v]) for v in variables}
     else:
         da = _dask_array()
@@ -510,20 +519,29 @@ def _variable_attrs(model, v):
 class CriticalSpeed:
     """The result of :func:`critical_speed` (arrays of the broadcast shape of the parameters).
 
+    Three cases, told apart by ``status`` (never by NaN): ``"onset"`` - stable at the lowest speed of the
+    range, unstable from ``speed`` on; ``"unstable_at_low"`` - already unstable at the lowest speed:
+    ``speed`` is the range's lower end and ``stable_at_low`` is False (this is *not* stable: see
+    ``ranges``); ``"stable"`` - stable throughout the range: ``speed`` is ``inf``.
+
     Attributes
     ----------
     speed : ndarray of float
-        Lowest speed in the range at which a configuration stable at the lowest speed of the range loses
-        stability; NaN where it is not stable there or stays stable.
+        Lowest speed in the range at which the configuration is unstable: the crossing where a configuration
+        stable at the lowest speed loses stability (``status == "onset"``); the range's lower end where it
+        is unstable there (``"unstable_at_low"``); ``inf`` where it stays stable (``"stable"``).
+    status : ndarray of str
+        ``"onset"``, ``"unstable_at_low"`` or ``"stable"`` per point.
     condition : ndarray of str
         The crossing condition at ``speed``: ``"a_n"`` (a real root through zero), ``"H_{n-1}"`` (a pair of
         roots through the imaginary axis), ``"bisection"`` (neither changed sign alone between two grid
-        speeds: located by bisection on the stability verdict), ``""`` where ``speed`` is NaN.
+        speeds: located by bisection on the stability verdict), ``""`` where there is no crossing at ``speed``.
     stable_at_low : ndarray of bool
         Stable at the lowest speed of the range.
-    ranges : ndarray of object
+    ranges : ndarray of object, or list
         Per point an array (k, 2) of the speed intervals of instability within the range (a start at the
-        range's lower end or an end at its upper end is that end, not a crossing).
+        range's lower end or an end at its upper end is that end, not a crossing); for scalar parameters
+        (one point) a list of ``(start, end)`` pairs.
     V : tuple
         The speed range ``(lo, hi)`` and the number of grid speeds.
     """
@@ -533,6 +551,18 @@ class CriticalSpeed:
     stable_at_low: np.ndarray
     ranges: np.ndarray
     V: tuple
+    status: np.ndarray = None
+
+    def __repr__(self):
+        if np.ndim(self.speed) == 0:
+            return (f"CriticalSpeed({self.status}: speed = {float(self.speed):.6g}, condition {str(self.condition)!r}, "
+                    f"unstable in {[(round(a, 6), round(b, 6)) for a, b in self.ranges]}, V range {self.V})")
+        counts = {k: int(np.sum(self.status == k)) for k in _STATUSES}
+        return f"CriticalSpeed({np.shape(self.speed)} points: {counts}, V range {self.V})"
+
+
+#: the statuses of :class:`CriticalSpeed`
+_STATUSES = ("onset", "unstable_at_low", "stable")
 
 
 _CONDITIONS = ("a_n", "H_{n-1}", "bisection")
@@ -626,6 +656,10 @@ def _refine(model, names, Pe, x0, x1, g, low_stable):
 def critical_speed(model, V=None, n_speeds: int = 256, *, si=None, **params) -> CriticalSpeed:
     """Lowest speed of instability and every speed interval of instability, per parameter point.
 
+    ``status`` tells the three cases apart: ``"onset"`` (stable at the range's lowest speed, unstable from
+    ``speed`` on), ``"unstable_at_low"`` (``speed`` is the lowest speed ``lo`` and ``stable_at_low`` is False:
+    unstable already there - not stable) and ``"stable"`` (never unstable in the range: ``speed = inf``).
+
     The stability verdict (:meth:`is_stable`) is scanned on ``n_speeds`` speeds between ``V = (lo, hi)``
     for every point; each change between two grid speeds is refined on the crossing condition that
     changed sign there, ``a_n`` (a real root through zero) or ``H_{n-1}`` (a pair of roots through the
@@ -653,7 +687,8 @@ def critical_speed(model, V=None, n_speeds: int = 256, *, si=None, **params) -> 
     Returns
     -------
     CriticalSpeed
-        ``speed``, ``condition``, ``stable_at_low``, ``ranges``.
+        ``speed``, ``status``, ``condition``, ``stable_at_low``, ``ranges`` (a list of intervals for scalar
+        parameters).
 
     Raises
     ------
@@ -707,8 +742,14 @@ def critical_speed(model, V=None, n_speeds: int = 256, *, si=None, **params) -> 
     ends[offset[pt] + lead[pt] + k] = where
     for i in range(N):                                            # bounded: one pass over the points
         ranges[i] = ends[offset[i]:offset[i + 1]].reshape(-1, 2)
+    status = np.where(onsets, "onset", np.where(first, "stable", "unstable_at_low"))
+    speed[~first] = lo                                            # unstable at the lowest speed: from lo on
+    speed[first & ~onsets] = np.inf                               # never unstable in the range
+    ranges = ranges.reshape(shape)
+    if shape == ():
+        ranges = [(float(a), float(b)) for a, b in ranges[()]]
     return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
-                         ranges.reshape(shape), (lo, hi, nV))
+                         ranges, (lo, hi, nV), status.reshape(shape))
 
 
 def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
@@ -734,7 +775,8 @@ def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
     -------
     dict
         ``"V_crit"``: the critical speed; then per parameter other than ``V`` the derivative ``dV_crit/dp``
-        (arrays of the broadcast shape; NaN where there is no critical speed or it was located by
+        (arrays of the broadcast shape; NaN where there is no onset in the range - ``status`` of
+        :func:`critical_speed` not ``"onset"``, ``V_crit`` then ``lo`` or ``inf`` - or it was located by
         bisection).
     """
     crit = critical_speed(model, V=V, n_speeds=n_speeds, **params)
@@ -742,7 +784,7 @@ def sensitivity(model, V=None, n_speeds: int = 256, **params) -> dict:
     iv = names.index("V")
     cols, shape = model.validate(**{**params, "V": V[0]})
     P = np.stack(cols, axis=-1)
-    speed, cond = crit.speed.ravel(), crit.condition.ravel()
+    speed, cond = np.asarray(crit.speed).ravel(), np.asarray(crit.condition).ravel()
     out = np.full((P.shape[0], len(names)), np.nan)
     be = boundary_evaluator(model.key)
     for i in np.nonzero(np.isin(cond, _CONDITIONS[:2]))[0]:         # bounded: one call per point
@@ -865,7 +907,9 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     -------
     xarray.Dataset
         ``probability``, ``lower``, ``upper`` over ``V``; ``first_order`` (parameter, V) and
-        ``first_order_total`` (parameter) - the aggregated index - with the attribute ``ranking`` (names by
+        ``first_order_total`` (parameter) - the first-order index aggregated over the speeds, not a total-order
+        index; estimates scatter by about 1/sqrt(n_sobol), so a small negative value means no measurable
+        effect - with the attribute ``ranking`` (names by
         decreasing aggregated index).
     """
     xr = _xarray()
@@ -915,8 +959,10 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ds["first_order"] = (("parameter", "V"), S)
         ds["first_order_total"] = ("parameter", total)
         ds["first_order"].attrs["description"] = "first-order Sobol index of the instability indicator per speed"
-        ds["first_order_total"].attrs["description"] = ("first-order Sobol index aggregated over the speeds, "
-                                                       "weighted by the indicator's variance")
+        ds["first_order_total"].attrs["description"] = (
+            "first-order Sobol index aggregated over the speeds, weighted by the indicator's variance (not the "
+            "total-order index S_T); an estimate: about +-1/sqrt(n_sobol) around 0 for a parameter without "
+            "effect, so small negative values mean no measurable effect")
         ds.attrs["ranking"] = ", ".join(names[i] for i in np.argsort(-np.nan_to_num(total, nan=-np.inf)))
     ds.attrs.update({"model": model.key, "n": int(n), "level": level,
                      "distributions": "; ".join(f"{k}: {_describe(v)}" for k, v in distributions.items())})
@@ -1054,12 +1100,17 @@ def _critical_speed_si(model, params, V, n_speeds, axes) -> CriticalSpeed:
     nd = {k: np.broadcast_to(v, shape).ravel() for k, v in nd.items()}
     speed, cond = np.full(N, np.nan), np.full(N, "", dtype=object)
     low, ranges = np.zeros(N, dtype=bool), np.empty(N, dtype=object)
+    status = np.full(N, "", dtype=object)
     for i in range(N):                                             # bounded by MAX_SI_POINTS
         one = critical_speed(model, V=(lo * per_ms[i], hi * per_ms[i], nV), **{k: v[i] for k, v in nd.items()})
         speed[i] = float(one.speed) / per_ms[i]
         cond[i] = str(one.condition)
         low[i] = bool(one.stable_at_low)
+        status[i] = str(one.status)
         r = one.ranges.item() if isinstance(one.ranges, np.ndarray) else one.ranges
         ranges[i] = np.asarray(r, dtype=float).reshape(-1, 2) / per_ms[i]
+    ranges = ranges.reshape(shape)
+    if shape == ():
+        ranges = [(float(a), float(b)) for a, b in ranges[()]]
     return CriticalSpeed(speed.reshape(shape), cond.astype(str).reshape(shape), low.reshape(shape),
-                         ranges.reshape(shape), (lo, hi, nV))
+                         ranges, (lo, hi, nV), status.astype(str).reshape(shape))

@@ -155,12 +155,13 @@ def test_delay_roots_are_newton_roots_of_the_quasi_polynomial():
 
 def test_critical_speed_matches_the_hurwitz_scan():
     m = ss.model("trailing_wheel")
-    params = dict(e=0.2, k=0.05, kappa=0.3)
+    params = dict(e=0.0, k=0.1, kappa=0.1)
     sw = ss.modes(m, V=np.linspace(0.3, 30, 300), **params)
     crit = [c["V"] for c in sw.critical_speeds()]
     cs = ss.critical_speed(m, V=(0.3, 30), **params)
-    edges = sorted(float(x) for r in cs.ranges.item() for x in r if 0.3 < float(x) < 30)
-    assert np.allclose(crit, edges, rtol=1e-6)
+    ranges = cs.ranges.item() if hasattr(cs.ranges, "item") else cs.ranges
+    edges = sorted(float(x) for r in ranges for x in r if 0.3 < float(x) < 30)
+    assert len(edges) >= 1 and np.allclose(crit, edges, rtol=1e-6)
 
 
 def test_dimensional_set_gives_si_results():

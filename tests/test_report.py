@@ -45,8 +45,9 @@ def test_report_numbers_against_independent_ones(caster_report):
     # the critical speed by the Hurwitz scan of ss.critical_speed, converted to km/h by (6.10)
     V0 = nd.pop("V")
     cs = ss.critical_speed(m, V=(0.05 * V0, 2.0 * V0), **nd)
-    edges = sorted(float(x) for r in cs.ranges.item() for x in r if 0.05 * V0 < float(x) < 2.0 * V0)
-    assert np.allclose(facts["critical_speeds"], [3.6 * float(P.speed(v)) for v in edges], rtol=1e-6)
+    ranges = cs.ranges.item() if hasattr(cs.ranges, "item") else cs.ranges
+    edges = sorted(float(x) for r in ranges for x in r if 0.05 * V0 < float(x) < 2.0 * V0)
+    assert len(edges) == 1 and np.allclose(facts["critical_speeds"], [3.6 * float(P.speed(v)) for v in edges], rtol=1e-6)
     assert f"<td>{facts['critical_speeds'][0]:.4g}</td>" in text
     # the margin at 120 km/h against the operating point of the dimensional layer
     from shimmy_sym.dimensional import operating_point
