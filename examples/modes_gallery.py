@@ -53,7 +53,7 @@ def main(out: Path):
     ax = ss.sketch(yl, **TABLE_6_1)
     ax.figure.savefig(fig_dir / "sketch_yaw_lateral.png", dpi=110, bbox_inches="tight")
     _, P = ss.load_parameters(HERE / "caster_wheel.toml")
-    ax = ss.sketch(ss.model("trailing_wheel"), parameters=P)
+    ax = ss.sketch(ss.model("trailing_wheel"), P)
     ax.figure.savefig(fig_dir / "sketch_caster_wheel.png", dpi=110, bbox_inches="tight")
     plt.close("all")
 
@@ -113,9 +113,10 @@ ax = sw.root_locus()                             # the complex plane, coloured b
 (6.12) for the trailing wheel, s_ in non-dimensional time (6.40) for yaw_lateral, s [1/s] for rigid_wheel),
 `eigenvalue_time` (the time root), `frequency` (|Im| of the time root), `damping_ratio` (ζ = −Re λ/|λ|) and
 `mode_shape` over the named states of the minimal state space (`psi, dpsi/dt, y, dy/dt, v_1` here; largest
-component 1 at phase 0).  With a dimensional set (`parameters=ss.load_parameters(...)[1]`,
-`speed_unit="km/h"`) the speeds are in m/s or km/h, and `eigenvalue_si` [1/s], `frequency` [rad/s] and
-`frequency_hz` [Hz] are added.
+component 1 at phase 0).  With a dimensional set (`ss.modes(model, P, V=..., speed_unit="km/h")` or
+`params=P`, P from `ss.load_parameters`: the package's SI convention) the speeds are in m/s or km/h, the
+other keywords are SI quantities (numbers in SI or strings with a unit), and `eigenvalue_si` [1/s],
+`frequency` [rad/s] and `frequency_hz` [Hz] are added.
 
 **Tracked, not sorted.** From one speed to the next every mode is assigned to the root that minimises, over all
 assignments at once, the distance to its linearly predicted eigenvalue plus the loss of modal assurance

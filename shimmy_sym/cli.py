@@ -1302,7 +1302,7 @@ def _view_model(args):
         header, P = load_parameters(args.params)
         if header.get("model") and header["model"] != m.name:
             raise ValueError(f"{args.params}: model {header['model']!r} does not match {m.name!r}")
-        kwargs["parameters"] = P
+        kwargs["params"] = P
     else:
         _numeric(values, "--set")
     return m, values, kwargs
@@ -1332,7 +1332,7 @@ def _views(args, output) -> int:
         _wrote(args, output)
         return 0
     lo, hi, n = args.V
-    if "parameters" in kwargs:
+    if "params" in kwargs:
         kwargs["speed_unit"] = args.speed_unit
     sw = modes(m, V=np.linspace(lo, hi, n), **kwargs, **values)
     if args.command == "animate":

@@ -167,7 +167,7 @@ def test_critical_speed_matches_the_hurwitz_scan():
 def test_dimensional_set_gives_si_results():
     _, P = ss.load_parameters("examples/caster_wheel.toml")
     m = ss.model("trailing_wheel")
-    sw = ss.modes(m, V=np.linspace(5, 150, 146), parameters=P, speed_unit="km/h")
+    sw = ss.modes(m, P, V=np.linspace(5, 150, 146), speed_unit="km/h")
     assert sw.speed_unit == "km/h" and sw.data["frequency_hz"].attrs["units"] == "Hz"
     from shimmy_sym.dimensional import operating_point
     op = operating_point(P, "trailing_wheel")                     # at the file's 120 km/h
@@ -177,7 +177,7 @@ def test_dimensional_set_gives_si_results():
     assert sw.data["frequency_hz"].values[k, j] == pytest.approx(op["frequency"], rel=1e-9)
     assert sw.data["eigenvalue_si"].values[k, j].real == pytest.approx(op["growth"], rel=1e-9)
     # m/s and km/h describe the same sweep
-    sw2 = ss.modes(m, V=np.linspace(5, 150, 146) / 3.6, parameters=P)
+    sw2 = ss.modes(m, params=P, V=np.linspace(5, 150, 146) / 3.6)
     assert np.allclose(sw2.data["eigenvalue_si"].values, sw.data["eigenvalue_si"].values)
 
 
@@ -189,8 +189,8 @@ def test_user_facing_errors():
         ss.modes(m, V=[1.0, 2.0], e=0.5, bogus=1)
     with pytest.raises(ValueError, match="required"):
         ss.modes(m, **TABLE_6_1)
-    with pytest.raises(ValueError, match="parameters must be an ss.Parameters"):
-        ss.modes(m, V=[1.0, 2.0], parameters={"a": 1})
+    with pytest.raises(ValueError, match="params must be an ss.Parameters"):
+        ss.modes(m, {"a": 1}, V=[1.0, 2.0])
     with pytest.raises(ValueError, match="MAX_SPEEDS"):
         ss.modes(m, V=np.linspace(1, 2, 100_001), **TABLE_6_1)
     with pytest.raises(TypeError, match="model object"):

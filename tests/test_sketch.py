@@ -33,7 +33,7 @@ def test_nondimensional_lengths_to_scale():
 
 def test_dimensional_lengths_in_metres():
     _, P = ss.load_parameters("examples/caster_wheel.toml")
-    ax = ss.sketch(ss.model("trailing_wheel"), parameters=P, e="0.05 m")
+    ax = ss.sketch(ss.model("trailing_wheel"), P, e="0.05 m")
     d = drawn(ax)
     # the file: a = 0.14 m, sigma = 3 a, t = 0.5 a (examples/caster_wheel.toml)
     assert d == pytest.approx({"e": 0.05, "sigma": 0.42, "t": 0.07, "2a": 0.28}, rel=1e-12)

@@ -737,31 +737,33 @@ def _name_modes(lam, shapes, spec, a=1.0):
     return out, conjugate
 
 
-def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: float = -1.0, n_roots: int = 16,
-          mac_weight: float = 1.0, **params) -> ModalSweep:
+def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float = -1.0, n_roots: int = 16,
+          mac_weight: float = 1.0, **values) -> ModalSweep:
     """Eigenvalues, frequencies, damping ratios and mode shapes of every mode against speed, tracked.
 
     Parameters
     ----------
     model : LinearModel
         Any model (``ss.model(...)``, a user model, a delay model).
+    params : Parameters, optional
+        A dimensional set (``ss.Parameters``, ``ss.load_parameters``; the package's SI convention, issue 29:
+        ``params=P`` or the argument after the model) for ``trailing_wheel`` or ``yaw_lateral``: the model's
+        parameters follow from it by (6.10)/(6.40), and the results carry SI units (eigenvalues in 1/s,
+        frequencies in rad/s and Hz).
     V : array_like
         Strictly increasing speeds (at least 2, at most :data:`MAX_SPEEDS`): the model's non-dimensional V
-        ((6.10), (6.40); m/s for ``rigid_wheel``), or in ``speed_unit`` with ``parameters``.
-    parameters : Parameters, optional
-        A dimensional set (``ss.Parameters``, ``ss.load_parameters``) for ``trailing_wheel`` or
-        ``yaw_lateral``: the model's parameters follow from it by (6.10)/(6.40), and the results carry SI
-        units (eigenvalues in 1/s, frequencies in rad/s and Hz).
+        ((6.10), (6.40); the model's declared unit for rigid_wheel and SI user models), or in ``speed_unit``
+        with ``params``.
     speed_unit : {"m/s", "km/h"}
-        Unit of ``V`` with ``parameters``.
+        Unit of ``V`` with ``params``.
     re_min : float
         Delay models: roots with ``Re p > re_min`` are tracked (``<= 0``).
     n_roots : int
         Delay models: most roots per speed (1 to 64), found in the strip ``Re p > re_min - 0.5``.
     mac_weight : float
         Weight of the mode shapes in the tracking (:func:`track`); ``0`` tracks by eigenvalues alone.
-    **params
-        The model's other parameters (non-dimensional, or SI quantities of the set with ``parameters``, as
+    **values
+        The model's other parameters (non-dimensional, or SI quantities of the set with ``params``, as
         numbers in SI or strings with a unit such as ``"0.1 m"``).
 
     Returns
@@ -784,21 +786,22 @@ def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: fl
     if not isinstance(mac_weight, (int, float)) or isinstance(mac_weight, bool) or not (0 <= mac_weight < 1e6):
         raise ValueError(f"mac_weight must be a number >= 0, got {mac_weight!r}")
     speeds = _speeds(V)
-    if "V" in params:
+    if "V" in values:
         raise ValueError("give the speeds as V=, once")
     v_unit = m.parameter_specs["V"].unit.strip("[] ") if "V" in m.parameter_specs else "-"
     unit = v_unit or "-"                                 # the model's own unit of V: "-" or m/s (rigid_wheel, SI users)
     nd_per_si = None
+    parameters = params
     if parameters is not None:
         from shimmy_sym.dimensional import si_value
         from shimmy_sym.units import Parameters
         if not isinstance(parameters, Parameters):
-            raise ValueError(f"parameters must be an ss.Parameters set, got {type(parameters).__name__}")
+            raise ValueError(f"params must be an ss.Parameters set, got {type(parameters).__name__}")
         if m.name not in ("trailing_wheel", "yaw_lateral"):
             raise ValueError(f"a dimensional set applies to trailing_wheel and yaw_lateral, not {m.name!r}")
         if speed_unit not in ("m/s", "km/h"):
             raise ValueError(f"speed_unit must be 'm/s' or 'km/h', got {speed_unit!r}")
-        over = {k: si_value(k, v) for k, v in params.items()}
+        over = {k: si_value(k, v) for k, v in values.items()}
         pset = parameters.replace(**over) if over else parameters
         unused = pset.unused(m.name)
         if unused:
@@ -814,7 +817,7 @@ def modes(model, V=None, *, parameters=None, speed_unit: str = "m/s", re_min: fl
         parameters, unit = pset, speed_unit
     else:
         Vnd = speeds
-        fixed = dict(params)
+        fixed = dict(values)
     cols, _ = m.validate(**{**fixed, "V": Vnd})
     if not (isinstance(re_min, (int, float)) and math.isfinite(re_min) and -50.0 <= re_min <= 0.0):
         raise ValueError(f"re_min must be a real number in [-50, 0], got {re_min!r}")

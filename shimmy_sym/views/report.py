@@ -223,7 +223,7 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
 
     # 2. sketch
     prog.step("sketch")
-    ax = sketch(m, parameters=P)
+    ax = sketch(m, P)
     images["sketch"] = _png(ax.figure)
     sections.append(("The system (top view to scale)", _img("sketch", images["sketch"])))
 
@@ -243,7 +243,7 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
 
     # 4. modes
     prog.step("modes")
-    sw = modes(m, V=np.linspace(lo, hi, 400), parameters=P, speed_unit="km/h")
+    sw = modes(m, P, V=np.linspace(lo, hi, 400), speed_unit="km/h")
     axes = sw.plot()
     for a_ in axes:
         a_.axvline(V0, color="k", linewidth=1.2, linestyle="--")

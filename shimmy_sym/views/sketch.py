@@ -128,21 +128,22 @@ def _zigzag(x0, y0, x1, y1, n=6, width=0.08):
     return xs, ys
 
 
-def sketch(model, ax=None, *, parameters=None, geometry=None, **params):
+def sketch(model, params=None, *, ax=None, geometry=None, **values):
     """Top view of the configuration to scale (Figs 6.1 and 6.5), labelled with values and units.
 
     Parameters
     ----------
     model : LinearModel
         A book model (trailing_wheel, yaw_lateral, rigid_wheel, any tyre) or a user model with ``geometry``.
+    params : Parameters, optional
+        A dimensional set (``params=P`` or the argument after the model): lengths in m, stiffnesses and
+        dampings in SI.
     ax : matplotlib Axes, optional
         Where to draw (default: a new figure).
-    parameters : Parameters, optional
-        A dimensional set: lengths in m, stiffnesses and dampings in SI.
     geometry : dict, optional
         User models: role -> parameter name (roles :data:`ROLES`; at least ``"e"``).
-    **params
-        Parameter values (non-dimensional, the model's own units, or SI quantities with ``parameters``);
+    **values
+        Parameter values (non-dimensional, the model's own units, or SI quantities with ``params``);
         defaults from the model.
 
     Returns
@@ -156,11 +157,12 @@ def sketch(model, ax=None, *, parameters=None, geometry=None, **params):
         A user model without ``geometry``, an unknown role or parameter, a missing caster.
     """
     m = require_model(model)
+    parameters = params
     if parameters is not None:
         from shimmy_sym.units import Parameters
         if not isinstance(parameters, Parameters):
-            raise ValueError(f"parameters must be an ss.Parameters set, got {type(parameters).__name__}")
-    roles, length_unit = _roles(m, geometry, params, parameters)
+            raise ValueError(f"params must be an ss.Parameters set, got {type(parameters).__name__}")
+    roles, length_unit = _roles(m, geometry, values, parameters)
     if ax is None:
         import matplotlib.pyplot as plt
         _, ax = plt.subplots(figsize=(10.0, 5.2), layout="constrained")
