@@ -42,6 +42,7 @@ mutants: $(STAMP)
 figures: $(STAMP)
 	MPLBACKEND=Agg $(PY) -m book.figures --out docs/figures --gallery docs/figures.md
 	MPLBACKEND=Agg $(PY) examples/landing_gear_study.py --out docs
+	MPLBACKEND=Agg $(PY) examples/modes_gallery.py --out docs
 
 ## make docs: the API reference docs/api.md from the docstrings, and the parameter-file key table of docs/user_guide.md
 docs: $(STAMP)
@@ -58,6 +59,7 @@ bench: $(STAMP)
 	$(PY) benchmarks/bench_cycles.py
 	$(PY) benchmarks/bench_sweep.py
 	$(PY) benchmarks/bench_kernel.py
+	$(PY) benchmarks/bench_modes.py
 	$(PY) benchmarks/bench_app.py
 	$(PY) benchmarks/bench_api.py
 

@@ -108,6 +108,39 @@ def _state_name(unknown: str, order: int, wrt: str) -> str:
     return f"d{unknown}/d{wrt}" if order == 1 else f"d{order}{unknown}/d{wrt}{order}"
 
 
+def _parse_state_name(name: str):
+    """Inverse of :func:`_state_name`: ``"d2psi/dt2"`` -> ``("psi", 2)``, ``"v_1"`` -> ``("v_1", 0)``."""
+    m = re.match(r"^d(\d*)(.+)/d[ts]\d*$", name)
+    return (m.group(2), int(m.group(1) or 1)) if m else (name, 0)
+
+
+def _null_vectors(M):
+    """Unit null vectors (..., U) of matrices M (..., U, U) singular to rounding (at characteristic roots).
+
+    One step of inverse iteration (a batched LU solve, ten times faster than SVDs), accepted where the
+    residual ``|M v| <= 1e-10 |M| |v|`` shows it is the null vector; elsewhere (an exactly zero pivot, a double
+    root) the last right singular vector.
+    """
+    U = M.shape[-1]
+    b = np.exp(1j * np.arange(1, U + 1))[:, None] * np.ones(M.shape[:-2] + (U, 1))   # not orthogonal to it
+    scale = np.linalg.norm(M, axis=(-2, -1))
+    # a shift of 1e-13 |M| keeps an exactly singular LU pivot (which would stop the whole batch) finite; it moves
+    # the null vector by about 1e-13 / (second smallest singular value), which the residual test below bounds
+    shifted = M + (1e-13 * scale)[..., None, None] * np.eye(U)
+    try:
+        with np.errstate(all="ignore"):
+            v = np.linalg.solve(shifted, b)[..., 0]
+    except np.linalg.LinAlgError:
+        v = np.full(M.shape[:-1], np.nan + 0j)
+    with np.errstate(all="ignore"):
+        v = v / np.linalg.norm(v, axis=-1, keepdims=True)
+        res = np.linalg.norm(np.einsum("...ij,...j->...i", M, v), axis=-1)
+    bad = ~(np.all(np.isfinite(v), axis=-1) & (res <= 1e-10 * scale))
+    if np.any(bad):
+        v[bad] = np.linalg.svd(M[bad])[2][..., -1, :].conj()
+    return v
+
+
 def _minimal_realisation(mats, degrees, unknowns, input_rows):
     """A realisation with physical states of ``sum_k M_k x^k X = E_inputs U`` (``X``: the unknowns).
 
@@ -665,6 +698,49 @@ class Model(LinearModel):
             big = v[motion][np.argmax(np.abs(v[motion]))]
             v = v / big
             out.append({"root": complex(x), "shape": {info["unknowns"][j]: complex(v[j]) for j in range(len(v))}})
+        return out
+
+    def modal_roots(self, re_min: float = -1.0, n_roots: int = 16, **params) -> dict:
+        """Every root at many parameter points, with the null vectors of the Laplace matrix (batched).
+
+        The roots are those of :meth:`eigenvalues` (the characteristic polynomial); for each root ``x`` the null
+        vector of ``M(x) = sum_k M_k x^k`` (the equations of motion before the determinant, as in
+        :meth:`mode_shapes`) gives the amplitudes of the unknowns.  The Laplace matrices of all points come
+        from one mapped call of the generated function, the null vectors from one stacked SVD.
+
+        Parameters
+        ----------
+        re_min : float
+            Not used (every root is returned); accepted for the common interface of delay models.
+        n_roots : int
+            Not used (all n roots).
+        **params
+            Parameter values by name; arrays broadcast (flattened to N points).
+
+        Returns
+        -------
+        dict
+            ``roots`` (N, n) in :attr:`variable`; ``amplitudes`` (N, n, U) over ``unknowns`` or ``None``
+            (rigid_wheel: no Laplace matrix); ``states`` ``[(unknown, order), ...]`` and ``state_names`` of
+            :meth:`state_space_names` (time derivatives); ``strip`` ``None`` (every root).
+        """
+        cols, _ = self.validate(**params)
+        roots = np.asarray(self.eigenvalues(**dict(zip(self.parameter_specs, cols))))
+        info = self._meta.get("laplace")
+        out = {"roots": roots, "amplitudes": None, "unknowns": [], "states": [], "state_names": [], "strip": None}
+        if not info:
+            return out
+        fn = load_function(self.key, "laplace")
+        N = len(cols[0])
+        mats = []
+        for M in fn.map(N)(np.stack(cols, axis=0)):
+            arr = np.array(M.full(), dtype=float)
+            mats.append(arr.reshape(arr.shape[0], N, -1).transpose(1, 0, 2))
+        x = roots[..., None, None]
+        Mx = sum(Mk[:, None, :, :] * x ** k for k, Mk in enumerate(mats))       # (N, n, U, U)
+        names = self.state_space_names(time=True)["states"]
+        out.update(amplitudes=_null_vectors(Mx), unknowns=list(info["unknowns"]), state_names=names,
+                   states=[_parse_state_name(n) for n in names])
         return out
 
     def state_space_names(self, time: bool = True) -> dict:
