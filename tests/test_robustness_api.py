@@ -146,3 +146,93 @@ def test_results_print_readably():
     assert all(type(v) is float for v in nd.values()) and "np.float64" not in repr(nd)
     smap = ss.stability_map(TW, x=("V", 0.1, 20), y=("e", -1, 5), k=[0.1, 0.3])
     assert repr(smap).startswith("<StabilityMap trailing_wheel") and "2 levels" in repr(smap)
+
+
+# --- issue 30, item 1: the SIMD kernel's columns are checked before any C call --------------------------------
+
+_KERNEL_KEY = "trailing_wheel-straight_tangent"
+
+
+def _run_isolated(code: str, timeout: float = 240):
+    """Run ``code`` in a fresh interpreter: a crash (a signal) fails the test instead of killing the run."""
+    import os
+    import subprocess
+    import sys
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=timeout,
+                          env=dict(os.environ))
+    assert proc.returncode >= 0, f"killed by signal {-proc.returncode}: {proc.stderr[-2000:]}"
+    return proc
+
+
+@pytest.mark.parametrize("long_first", [False, True])
+def test_kernel_columns_of_different_lengths_are_refused_not_read_out_of_bounds(long_first):
+    """The issue's reproducer (2e6-point columns with one of length 1 or 2, either way round) in a subprocess:
+    before the fix the C kernel read past the short column (SIGSEGV)."""
+    code = f"""
+import numpy as np
+from shimmy_sym.numeric.kernel import kernel_for
+kern = kernel_for({_KERNEL_KEY!r})
+if kern is None:
+    print("NO KERNEL"); raise SystemExit(0)
+short, long = np.array([3.0, 4.0]), np.ones(2_000_000)
+cols = [short] * 9 if {long_first} else [long] * 9
+cols[4 if not {long_first} else 0] = long if {long_first} else short
+try:
+    kern.hurwitz(cols)
+except ValueError as exc:
+    print("REFUSED", exc)
+else:
+    print("ACCEPTED")
+"""
+    proc = _run_isolated(code)
+    if "NO KERNEL" in proc.stdout:
+        pytest.skip("no compiled kernel on this machine")
+    assert proc.returncode == 0, proc.stderr[-2000:]
+    assert "REFUSED" in proc.stdout and "2000000" in proc.stdout and "one length" in proc.stdout, proc.stdout
+
+
+_layouts = st.sampled_from(["contiguous", "reversed", "strided", "scalar", "list"])
+
+
+@settings(max_examples=40, deadline=None)
+@given(lengths=st.lists(st.sampled_from([1, 2, 3, 7, 300]), min_size=9, max_size=9),
+       layouts=st.lists(_layouts, min_size=9, max_size=9), seed=st.integers(0, 2**16))
+def test_kernel_columns_any_layout_and_length(lengths, layouts, seed):
+    """Hypothesis over column layouts (views with negative or non-unit strides, 0-d, lists) and lengths: one
+    common length (length-1 columns broadcast) gives the casadi evaluator's numbers (an independent evaluation
+    of the same graph), any other mix a ValueError naming a column - never an out-of-bounds read."""
+    from shimmy_sym.numeric.kernel import NumpyKernel, kernel_for
+    from shimmy_sym.numeric.loader import evaluator
+    rng = np.random.default_rng(seed)
+    cols = []
+    for n, layout in zip(lengths, layouts):
+        base = rng.uniform(0.5, 2.0, size=3 * n)
+        col = {"contiguous": base[:n], "reversed": base[:n][::-1], "strided": base[::3][:n],
+               "scalar": np.asarray(base[0]), "list": list(base[:n])}[layout]
+        cols.append(col)
+    sizes = [np.asarray(c).size for c in cols]
+    kernels = [k for k in (kernel_for(_KERNEL_KEY), NumpyKernel(_KERNEL_KEY)) if k is not None]
+    if len({s for s in sizes if s != 1}) > 1:
+        for kern in kernels:
+            with pytest.raises(ValueError, match="one length N"):
+                kern.hurwitz(cols)
+        return
+    N = max(sizes)
+    flat = [np.broadcast_to(np.asarray(c, dtype=float).reshape(-1), (N,)).copy() for c in cols]
+    ref_a, ref_h = evaluator(_KERNEL_KEY)(flat)
+    for kern in kernels:
+        a, h = kern.hurwitz(cols)
+        np.testing.assert_array_equal(a, ref_a)
+        np.testing.assert_array_equal(h, ref_h)
+
+
+@pytest.mark.parametrize("bad, match", [(np.ones((2, 3)), "1-D"), (np.ones(3) + 1j, "real"),
+                                        (np.ma.array(np.ones(3), mask=[0, 1, 0]), "unmasked")])
+def test_kernel_column_of_the_wrong_kind_is_refused(bad, match):
+    from shimmy_sym.numeric.kernel import NumpyKernel, kernel_for
+    cols = [np.ones(3)] * 9
+    cols[2] = bad
+    for kern in (kernel_for(_KERNEL_KEY), NumpyKernel(_KERNEL_KEY)):
+        if kern is not None:
+            with pytest.raises(ValueError, match=match):
+                kern.hurwitz(cols)

@@ -269,6 +269,52 @@ def _pointers(arrays):
     return (ctypes.c_void_p * len(arrays))(*[a.ctypes.data for a in arrays])
 
 
+def _check_columns(columns, n_inputs: int, key: str, names=None) -> list:
+    """The kernel's input columns as contiguous float64 arrays of one length ``N``, checked before any C call.
+
+    The C entry points trust the pointers they get (``N`` values behind each): a column of another length
+    would be read out of bounds (a crash or garbage), so every column must be a real 1-D array of the
+    common length ``N``; a column of length 1 (or a scalar) is broadcast to ``N``.
+
+    Parameters
+    ----------
+    columns : sequence of array_like
+        One column per parameter.
+    n_inputs : int
+        Columns the kernel takes.
+    key : str
+        Model variant key (for the message).
+    names : sequence of str, optional
+        The parameters' names (for the message).
+
+    Raises
+    ------
+    ValueError
+        Wrong number of columns, a column not 1-D, not real, or of a length other than ``N`` (or 1).
+    """
+    columns = list(columns)
+    if len(columns) != n_inputs:
+        raise ValueError(f"the kernel of {key!r} takes {n_inputs} columns, got {len(columns)}")
+    names = list(names) if names is not None and len(names) == n_inputs else [f"#{i}" for i in range(n_inputs)]
+    arrays = []
+    for name, c in zip(names, columns):
+        a = np.asarray(c)
+        if a.dtype.kind not in "biuf" or isinstance(c, np.ma.MaskedArray):
+            raise ValueError(f"kernel column {name} of {key!r} must be a real (unmasked) float array, "
+                             f"got dtype {a.dtype}")
+        if a.ndim > 1:
+            raise ValueError(f"kernel column {name} of {key!r} must be 1-D, got shape {a.shape}")
+        arrays.append(a.reshape(-1))
+    lengths = [a.size for a in arrays if a.size != 1]
+    N = max(set(lengths), key=lengths.count) if lengths else (arrays[0].size if arrays else 0)
+    odd = [f"{nm} has {a.size}" for nm, a in zip(names, arrays) if a.size not in (1, N)]
+    if odd:
+        raise ValueError(f"the kernel columns of {key!r} must all have one length N (or 1): "
+                         f"{', '.join(odd)} where the others have {N}")
+    return [np.ascontiguousarray(np.broadcast_to(a, (N,)) if a.size != N else a, dtype=np.float64)
+            for a in arrays]
+
+
 class Kernel:
     """The compiled SIMD kernel of one polynomial model variant (thread safe: no state between calls).
 
@@ -297,6 +343,7 @@ class Kernel:
         name = meta["kernel_name"]
         self.key = key
         self.n_inputs = len(meta["parameters"])
+        self.parameters = [p["name"] if isinstance(p, dict) else str(p) for p in meta["parameters"]]
         self.order = int(meta["order"])
         self._hurwitz = getattr(lib, name + "_hurwitz")
         self._hurwitz.restype = None
@@ -319,7 +366,7 @@ class Kernel:
         Parameters
         ----------
         columns : list of ndarray
-            One contiguous float64 array of length ``N`` per parameter (``LinearModel.validate``).
+            One real 1-D array of length ``N`` (or 1, broadcast) per parameter (``LinearModel.validate``).
         threads : int, optional
             Threads over blocks (1..MAX_THREADS; default :func:`default_threads`).
 
@@ -328,11 +375,14 @@ class Kernel:
         coefficients : ndarray, shape (N, n+1)
         hurwitz : ndarray, shape (N, n)
             Views of structure-of-arrays storage (``(n+1, N)``, ``(n, N)``).
+
+        Raises
+        ------
+        ValueError
+            Columns of different lengths, not 1-D or not real (checked before the C call, which trusts them).
         """
         threads = check_threads(threads)
-        cols = [np.ascontiguousarray(c, dtype=float) for c in columns]
-        if len(cols) != self.n_inputs:
-            raise ValueError(f"the kernel of {self.key!r} takes {self.n_inputs} columns, got {len(cols)}")
+        cols = _check_columns(columns, self.n_inputs, self.key, self.parameters)
         N = cols[0].size if cols else 0
         a = np.empty((self.order + 1, N))
         h = np.empty((self.order, N))
@@ -469,9 +519,7 @@ class NumpyKernel:
         columns : list of ndarray
             One float64 array of length ``N`` per parameter.
         """
-        cols = [np.asarray(c, dtype=float).reshape(-1) for c in columns]
-        if len(cols) != self.n_inputs:
-            raise ValueError(f"the evaluator of {self.key!r} takes {self.n_inputs} columns, got {len(cols)}")
+        cols = _check_columns(columns, self.n_inputs, self.key)
         N = cols[0].size if cols else 0
         outs = [np.empty((k, N)) for k in self.sizes]
         work = np.empty((self.registers, min(self.block, max(N, 1))))
