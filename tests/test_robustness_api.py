@@ -236,3 +236,48 @@ def test_kernel_column_of_the_wrong_kind_is_refused(bad, match):
         if kern is not None:
             with pytest.raises(ValueError, match=match):
                 kern.hurwitz(cols)
+
+
+# --- issue 30, item 2: a cached library overwritten in place while loaded -------------------------------------
+
+_OVERWRITE_CHILD = """
+import glob, os
+import numpy as np
+import shimmy_sym as ss
+m = ss.model("yaw_lateral")
+grid = dict(e=np.linspace(-1, 5, 300)[:, None], V=np.linspace(0.1, 20, 200), c_y=2.0, beta=0.2, k=0.25, kappa=1.0)
+first, c1 = m.is_stable(**grid), m.coefficients(**grid)
+libs = [p for p in glob.glob(os.path.join(os.environ["SHIMMY_SYM_CACHE"], "*.so"))]
+assert libs, "nothing compiled"
+for lib in libs:                       # write into every cached library in place (same inode: cp, truncation)
+    with open(lib, "r+b") as f:
+        f.truncate(0)
+        f.write(b"\\0" * 4096)
+second, c2 = m.is_stable(**grid), m.coefficients(**grid)
+assert (first == second).all() and (c1 == c2).all()
+print("SAME", int(first.sum()))
+"""
+
+
+def test_cached_library_overwritten_in_place_while_loaded_does_not_crash(tmp_path):
+    """Before the fix the next is_stable died of SIGBUS (the process ran code mapped from the cache file).  Now
+    the process runs an unlinked private copy of the verified bytes; the next process finds the digest
+    mismatch and rebuilds the library (replaced by rename)."""
+    from shimmy_sym.numeric.loader import compiler
+    if compiler() is None:
+        pytest.skip("no C compiler: nothing is cached")
+    import os
+    env_cache = str(tmp_path / "cache")
+    old = os.environ.get("SHIMMY_SYM_CACHE")
+    os.environ["SHIMMY_SYM_CACHE"] = env_cache
+    try:
+        proc = _run_isolated(_OVERWRITE_CHILD, timeout=600)
+        assert proc.returncode == 0 and "SAME" in proc.stdout, proc.stderr[-2000:]
+        again = _run_isolated(_OVERWRITE_CHILD, timeout=600)       # heals: rebuilt, then overwritten again
+        assert again.returncode == 0 and again.stdout == proc.stdout, again.stderr[-2000:]
+        assert not list((tmp_path / "cache").glob(".loaded-*")), "a private copy was left behind"
+    finally:
+        if old is None:
+            os.environ.pop("SHIMMY_SYM_CACHE", None)
+        else:
+            os.environ["SHIMMY_SYM_CACHE"] = old

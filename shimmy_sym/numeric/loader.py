@@ -16,6 +16,12 @@ owned by another user or writable by others; every library is test-loaded in a c
 compilation (a broken library crashes the child, never the caller), and its SHA-256 digest is recorded
 beside it; a library is loaded only when its recorded digest matches, else it is removed and compiled
 again once.  Any OS error on the cache path means "virtual machine and one warning", never a traceback.
+Files are written under a temporary name and replaced by an atomic rename only (never written into a file
+that may be mapped), and a process runs an unlinked private copy of the bytes it checked
+(:func:`_load_private`): a library overwritten in place while loaded cannot crash the process.  Threat
+model: the digest detects damage, not an attacker - whoever can write the owner-only folder can write a
+matching digest next to a planted library, which is then loaded; the folder's ownership and mode are the
+protection against other users.
 
 The SIMD kernels (``generated/c/<key>.kernel.c``, :mod:`shimmy_sym.symbolic.kernel`) are a further role of
 the same cache (:func:`kernel_library`): compiled with :data:`KERNEL_CFLAGS` (the widest instruction set of
@@ -146,6 +152,42 @@ def _trusted(library: Path) -> bool:
         return False
 
 
+#: library path -> what its private copy loaded into (a ctypes.CDLL or a casadi.Importer), per process
+_LOADED: dict = {}
+
+
+def _load_private(library: Path, load):
+    """``load(copy)`` of a private, unlinked copy of a cached library whose bytes match its recorded digest.
+
+    The bytes are read once, checked against the digest and written to a new file in the (0700) cache folder
+    that is loaded and unlinked at once: the mapping the process runs from is a file nobody can open by name,
+    so a writer into the cache file (``cp`` over it, a truncation) cannot change code that is running (an
+    in-place overwrite of a mapped library is a SIGBUS or garbage), and what is checked is what is loaded.
+    One copy per library and process (cached).
+
+    Raises
+    ------
+    OSError
+        The library or its record cannot be read, or the digest does not match (the caller heals).
+    """
+    with _LOCK:
+        if library in _LOADED:
+            return _LOADED[library]
+    record = library.with_name(library.name + ".sha256")
+    data = library.read_bytes()
+    if record.read_text().strip() != hashlib.sha256(data).hexdigest():
+        raise OSError(f"{library.name} does not match its recorded digest")
+    fd, name = tempfile.mkstemp(prefix=".loaded-", suffix=".so", dir=library.parent)
+    try:
+        with os.fdopen(fd, "wb") as f:
+            f.write(data)
+        loaded = load(Path(name))
+    finally:
+        _remove(Path(name))
+    with _LOCK:
+        return _LOADED.setdefault(library, loaded)
+
+
 def _remove(*paths: Path) -> None:
     for p in paths:
         try:
@@ -194,11 +236,11 @@ def _cached_library(source_path: Path, fname: str, flags, child: str, load):
     library = folder / f"{source_path.stem}-{key}.so"   # one library per source, any of its functions
     record = library.with_name(library.name + ".sha256")
     for attempt in range(2):
-        if library.is_file() and _trusted(library):
+        if library.is_file():
             try:
-                return load(library)
+                return _load_private(library, load)
             except (RuntimeError, OSError):
-                pass                                   # loads no more: heal below, once
+                pass                                   # damaged, planted or loads no more: heal below, once
         try:
             _build(cc, source_path, library, record, fname, heal=attempt == 0, flags=flags, child=child)
         except OSError as exc:
@@ -211,10 +253,14 @@ def _compiled(source_path: Path, fname: str) -> ca.Function | None:
     if compiler() is None:
         return None
     try:
-        return _cached_library(source_path, fname, CFLAGS, _CASADI_CHILD, lambda lib: ca.external(fname, str(lib)))
+        importer = _cached_library(source_path, fname, CFLAGS, _CASADI_CHILD, lambda lib: ca.Importer(str(lib), "dll"))
+        return ca.external(fname, importer)
     except _CacheUnusable as exc:
         if str(exc) != _NO_CACHE:
             _warn_once(str(exc))
+        return None
+    except RuntimeError as exc:                        # the library lacks the function
+        _warn_once(f"the compiled library of {source_path.name} has no function {fname} ({exc})")
         return None
 
 
