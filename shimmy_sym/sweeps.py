@@ -817,8 +817,9 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         Parameter name -> distribution (``ppf`` and ``rvs``, e.g. ``scipy.stats.uniform(0.85, 0.3)``).
     n : int
         Monte Carlo draws (1 to :data:`MAX_POINTS`).
-    seed : int, optional
-        Seed of both samples.
+    seed : int or numpy.random.Generator, optional
+        Seed of both samples (a Generator gives one integer seed; ``None`` draws one); the integer used is
+        the attribute ``seed``.
     level : float
         Confidence level of the bands.
     n_sobol : int or None
@@ -830,7 +831,7 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     block : int
         Points evaluated at once.
     **fixed
-        Fixed values of other parameters (passed through ``transform`` when given).
+        Fixed values of other parameters (passed through ``transform`` when given); not ``V``.
 
     Returns
     -------
@@ -838,6 +839,11 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ``probability``, ``lower``, ``upper`` over ``V``; ``first_order`` (parameter, V) and
         ``first_order_total`` (parameter) - the aggregated index - with the attribute ``ranking`` (names by
         decreasing aggregated index).
+
+    Raises
+    ------
+    ValueError
+        Bad speeds, distributions, sizes or seed; ``V`` sampled or fixed (it is the axis).
     """
     xr = _xarray()
     model = require_model(model)
@@ -852,6 +858,12 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         if transform is None and name not in model.parameter_specs:
             raise ValueError(f"unknown parameter {name!r} for model {model.key!r}; parameters are "
                              f"{list(model.parameter_specs)}")
+    if "V" in distributions:      # it would be replaced by the speeds, yet recorded and ranked
+        raise ValueError("distributions['V']: V is the axis of shimmy_probability (the speeds), it cannot be "
+                         "sampled; give the speeds to cover instead")
+    if "V" in fixed:
+        raise ValueError("V= : V is the axis of shimmy_probability (the speeds); do not also pass V=")
+    seed = _seed_int(seed)
     for name, val in (("n", n), ("n_sobol", 1 if n_sobol is None else n_sobol)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or not 1 <= val <= MAX_POINTS:
             raise ValueError(f"{name} must be an integer in [1, {MAX_POINTS}], got {val!r}")
@@ -891,8 +903,7 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ds.attrs["ranking"] = ", ".join(names[i] for i in np.argsort(-np.nan_to_num(total, nan=-np.inf)))
     ds.attrs.update({"model": model.key, "n": int(n), "level": level,
                      "distributions": "; ".join(f"{k}: {_describe(v)}" for k, v in distributions.items())})
-    if seed is not None:
-        ds.attrs["seed"] = int(seed)
+    ds.attrs["seed"] = seed                 # the integer seed actually used (drawn if none was given)
     return ds
 
 

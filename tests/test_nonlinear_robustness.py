@@ -303,3 +303,28 @@ def test_fifth_order_robust(args):
     except ALLOWED:
         return
     _check_cycles(cycles, 1e-4, 1.0)
+
+
+# ----------------------------------------------------------------------------- issue 30
+@pytest.mark.parametrize("call", [
+    lambda: nl.continue_cycles(TW, ("k", 0.02, 0.32), V=6.66, e=0.0),
+    lambda: nl.continue_cycles(TW, ("k", 0.02, 0.32), start=0.27544, V=6.66, e=0.0),
+    lambda: nl.continue_cycles(TW, ("V", 1.0, 10.0), e=0.0, k=0.1, K=0.0),
+    lambda: nl.cycle_folds(TW, ("k", 0.02, 0.32), ("V", 5.0, 8.0), e=0.0),
+], ids=["hopf-start", "value-start", "K=0", "folds"])
+def test_cycles_of_the_linear_model_are_refused(call):
+    """Item 5: without alpha_sl or K > 0 the equations are linear: no isolated cycle (limit_cycles finds none);
+    the continuation used to return 57 'cycles' at k = 0.27544 with >= 5 'folds' and random stability flags."""
+    assert nl.limit_cycles(TW, V=6.66, e=0.0, k=0.27544) == []          # the independent verdict
+    with pytest.raises(ValueError, match="non-linear element"):
+        call()
+
+
+def test_cycles_with_a_continued_nonlinear_element_are_not_refused_up_front():
+    """Continuing K itself (from 0) or giving alpha_sl passes the check (the message is not over-eager)."""
+    from shimmy_sym.nonlinear.cycles import _refuse_linear
+    _refuse_linear({"V": 6.66}, ("K", "k"))
+    _refuse_linear({"alpha_sl": 0.3}, ("k", "V"))
+    _refuse_linear({"K": 0.01}, ("k", "V"))
+    with pytest.raises(ValueError, match="non-linear element"):
+        _refuse_linear({"K": 0}, ("k", "V"))

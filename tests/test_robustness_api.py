@@ -281,3 +281,31 @@ def test_cached_library_overwritten_in_place_while_loaded_does_not_crash(tmp_pat
             os.environ.pop("SHIMMY_SYM_CACHE", None)
         else:
             os.environ["SHIMMY_SYM_CACHE"] = old
+
+
+# --- issue 30, item 6 and 13: shimmy_probability -------------------------------------------------------------
+
+def test_shimmy_probability_refuses_to_sample_or_fix_the_speed_axis():
+    """Item 6: a distribution for V was silently replaced by the speeds, yet recorded and ranked."""
+    from scipy import stats
+    from shimmy_sym.sweeps import shimmy_probability
+    dists = {"k": stats.uniform(0.0, 0.2), "V": stats.uniform(10, 10)}
+    with pytest.raises(ValueError, match=r"distributions\['V'\].*axis"):
+        shimmy_probability(TW, [1.0, 2.0], dists, n=8, n_sobol=None, e=0.5)
+    with pytest.raises(ValueError, match="V= .*axis"):
+        shimmy_probability(TW, [1.0, 2.0], {"k": stats.uniform(0.0, 0.2)}, n=8, n_sobol=None, e=0.5, V=3.0)
+
+
+def test_shimmy_probability_takes_a_generator_seed_and_records_the_seed_used():
+    """Item 13: seed=np.random.default_rng(1) raised TypeError after all the work; now it gives one integer
+    seed, recorded, and that integer reproduces the Dataset."""
+    from scipy import stats
+    from shimmy_sym.sweeps import shimmy_probability
+    dists = {"k": stats.uniform(0.0, 0.2), "e": stats.uniform(0.0, 1.0)}
+    ds = shimmy_probability(TW, [1.0, 5.0], dists, n=64, n_sobol=16, seed=np.random.default_rng(1))
+    again = shimmy_probability(TW, [1.0, 5.0], dists, n=64, n_sobol=16, seed=ds.attrs["seed"])
+    assert isinstance(ds.attrs["seed"], int)
+    np.testing.assert_array_equal(ds.probability, again.probability)
+    np.testing.assert_array_equal(ds.first_order, again.first_order)
+    with pytest.raises(ValueError, match="seed"):
+        shimmy_probability(TW, [1.0], dists, n=8, n_sobol=None, seed="x")

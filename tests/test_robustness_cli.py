@@ -315,3 +315,10 @@ def test_one_missing_generated_file(tmp_path):
     for argv in (BOUNDARY, ["latex", "yaw_lateral"]):
         r = subprocess.run(run + argv, capture_output=True, text=True, env=env, cwd=ROOT)
         assert r.returncode in (1, 2) and r.stderr.count("\n") == 1 and r.stderr.startswith("shimmy: error: ")
+
+
+# ----------------------------------------------------------------------------- issue 30
+def test_cycles_of_the_linear_model_are_a_one_line_error(capsys):
+    """Item 5: `shimmy cycles` without a non-linear element (it returned 57 'cycles' with folds)."""
+    line = fails(["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "e=0"], capsys)
+    assert "non-linear element" in line

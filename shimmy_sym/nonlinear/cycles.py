@@ -334,6 +334,8 @@ class _Shooting:
                              "(use limit_cycles or simulate)")
         self.tyre = "nonlinear" if alpha_sl is not None else "linear"
         self.friction = any(s.K > 0 for s in splits) or name == "K"
+        if self.tyre == "linear" and not self.friction:
+            raise ValueError(_LINEAR_ONLY)
         self.characteristic = ch
         vecs = [parameter_vector(model, s.linear, s.alpha_sl, s.K, epsilon) for s in splits]
         self.par_lo = vecs[0]
@@ -606,6 +608,21 @@ def _run(sh, start, S, direction, max_steps, h0, h_max, amp_min):
 
 #: the status of a branch that returned to its start (a closed curve, an isola of cycles)
 CLOSED = "closed branch (returned to its start: an isola of cycles)"
+
+
+# the linear equations have no isolated cycle (at a Hopf point a continuum of periodic orbits of every amplitude,
+# elsewhere none): a 'branch' would be noise of the shooting, where limit_cycles rightly finds none
+_LINEAR_ONLY = ("cycles need a non-linear element: give alpha_sl (tyre characteristic) and/or K > 0 (dry "
+                "friction); the linear model has no limit cycles")
+
+
+def _refuse_linear(params, continued) -> None:
+    """``ValueError`` when no non-linear element is given nor continued (a bad K is left to the validation)."""
+    if set(continued) & {"alpha_sl", "K"} or params.get("alpha_sl") is not None:
+        return
+    K = params.get("K", 0.0)
+    if isinstance(K, (int, float, np.integer, np.floating)) and not isinstance(K, bool) and not K > 0:
+        raise ValueError(_LINEAR_ONLY)
 
 
 def _check_parameter(model, parameter):
@@ -1167,6 +1184,7 @@ def cycle_folds(model, x, y, epsilon=1e-4, max_points=60, rtol=RTOL, **params) -
     epsilon = real("epsilon", epsilon, lo=EPSILON_RANGE[0], hi=EPSILON_RANGE[1],
                    what="regularisation of the tanh friction law [rad per a_o]")
     rtol = real("rtol", rtol, lo=RTOL_RANGE[0], hi=RTOL_RANGE[1], what="relative integrator tolerance")
+    _refuse_linear(params, (xn, yn))
     params = dict(params)
     y0 = real(yn, params.pop(yn, 0.5 * (ylo + yhi)), lo=ylo, hi=yhi, what=f"seed value of y within [{ylo:g}, {yhi:g}]")
     seed, errors = None, []
