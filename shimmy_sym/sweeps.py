@@ -26,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shimmy_sym.numeric.base import require_model
+from shimmy_sym.numeric.base import real_values, require_model
 from shimmy_sym.numeric.factory import model as _builtin_model
 from shimmy_sym.numeric.kernel import kernel_for
 from shimmy_sym.numeric.loader import boundary_evaluator, evaluator
@@ -108,6 +108,14 @@ def _describe(dist) -> str:
     return f"{name}({', '.join(s for s in (args, kwds) if s)})"
 
 
+def _real_scalar(name, v, whole) -> float:
+    """An end of a range as a float, by the rule of :func:`~shimmy_sym.numeric.base.real_values`."""
+    arr = real_values(name, v)
+    if arr.ndim != 0:
+        raise ValueError(f"parameter {name!r}: the ends of a range are numbers, got {whole!r}")
+    return float(arr)
+
+
 def _parse(name, value, method):
     """('grid', values) | ('sample', distribution-like with ppf, description) | ('fixed', value)."""
     if _is_distribution(value):
@@ -122,24 +130,25 @@ def _parse(name, value, method):
                 raise ValueError(f"parameter {name!r}: a range is (lo, hi, n) with an integer n >= 1, got {value!r}")
             if n > MAX_POINTS:
                 raise ValueError(f"parameter {name!r}: n = {n} exceeds {MAX_POINTS}")
-            return "grid", np.linspace(float(lo), float(hi), int(n))
+            lo, hi = (_real_scalar(name, v, value) for v in (lo, hi))
+            return "grid", np.linspace(lo, hi, int(n))
         if len(value) == 2:
             if method == "grid":
                 raise ValueError(f"parameter {name!r}: (lo, hi) is a sampling range (method='monte_carlo' or "
                                  f"'sobol'); a grid needs (lo, hi, n), got {value!r}")
             from scipy import stats
-            lo, hi = float(value[0]), float(value[1])
+            lo, hi = (_real_scalar(name, v, value) for v in value)
             if not (math.isfinite(lo) and math.isfinite(hi) and hi > lo):
                 raise ValueError(f"parameter {name!r}: a sampling range (lo, hi) needs finite lo < hi, got {value!r}")
             return "sample", stats.uniform(lo, hi - lo), f"uniform({lo:g}, {hi:g})"
         raise ValueError(f"parameter {name!r}: a tuple is a (lo, hi, n) range or a (lo, hi) sampling range, "
                          f"got {value!r}")
     if isinstance(value, (list, np.ndarray)) and np.ndim(value) >= 1:
-        arr = np.asarray(value, dtype=float) if not isinstance(value, np.ma.MaskedArray) else value
+        arr = real_values(name, value)          # the rule of Model.is_stable: no masked, complex, None, string
         if np.ndim(arr) != 1 or np.size(arr) == 0:
             raise ValueError(f"parameter {name!r}: swept values must be a non-empty 1-D array, got shape "
                              f"{np.shape(arr)}")
-        return "grid", np.asarray(arr, dtype=float)
+        return "grid", arr
     return "fixed", value
 
 

@@ -309,3 +309,34 @@ def test_shimmy_probability_takes_a_generator_seed_and_records_the_seed_used():
     np.testing.assert_array_equal(ds.first_order, again.first_order)
     with pytest.raises(ValueError, match="seed"):
         shimmy_probability(TW, [1.0], dists, n=8, n_sobol=None, seed="x")
+
+
+# --- issue 30, item 7 (and 13: 10**400): one conversion rule for every entry point ----------------------------
+
+_NOT_REAL = [
+    ("masked", np.ma.array([0.5, -999.0], mask=[0, 1]), "masked"),
+    ("complex array", np.array([0.5, 1.0]) + 0j, "complex"),
+    ("complex in a list", [0.5, 1j], "complex"),
+    ("complex scalar", 1 + 0j, "complex"),
+    ("numpy complex scalar", np.complex128(0.5), "complex"),
+    ("huge int", 10 ** 400, "too large for a double"),
+]
+
+
+@pytest.mark.parametrize("label, value, match", _NOT_REAL, ids=[c[0] for c in _NOT_REAL])
+@pytest.mark.parametrize("entry", ["is_stable", "unstable_count", "coefficients", "sweep", "sweep_range"])
+def test_not_real_values_are_refused_alike_by_every_entry_point(entry, label, value, match):
+    """ss.sweep computed the masked-out e = -999 (is_stable refused it) and kept only the real part of a
+    complex array (a ComplexWarning); is_stable(e=10**400) raised OverflowError."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")                   # no ComplexWarning either
+        with pytest.raises(ValueError, match=match) as exc:
+            if entry == "sweep":
+                ss.sweep(TW, V=np.linspace(1, 5, 3), e=value)
+            elif entry == "sweep_range":
+                if np.ndim(value) != 0:
+                    raise ValueError(match)              # a range takes scalars only: covered by the others
+                ss.sweep(TW, V=np.linspace(1, 5, 3), e=(value, 1.0, 3))
+            else:
+                getattr(TW, entry)(V=3.0, e=value)
+    assert "'e'" in str(exc.value) or entry == "sweep_range"

@@ -12,7 +12,70 @@ import numpy as np
 
 from shimmy_sym.numeric.parameters import ParameterSpec
 
-__all__ = ["LinearModel", "require_model"]
+__all__ = ["LinearModel", "require_model", "real_values"]
+
+
+def _is_complex(value) -> bool:
+    """A complex scalar, a complex array, or a (nested) list holding a complex number."""
+    if isinstance(value, (complex, np.complexfloating)):
+        return True
+    dtype = getattr(value, "dtype", None)
+    if isinstance(dtype, np.dtype) and dtype != object:
+        return dtype.kind == "c"
+    if isinstance(value, (list, tuple, np.ndarray)):
+        try:
+            items = np.asarray(value, dtype=object).ravel()
+        except (TypeError, ValueError):
+            return False
+        return any(isinstance(v, (complex, np.complexfloating)) or getattr(getattr(v, "dtype", None), "kind", "") == "c"
+                   for v in items)
+    return False
+
+
+def real_values(name: str, value, required_note: str = "") -> np.ndarray:
+    """The one conversion of a parameter value to a float array, shared by every entry point.
+
+    ``Model.is_stable`` and the other evaluations, and the axes of :func:`shimmy_sym.sweep`, apply the same
+    rule: a masked array is refused (its masked entries would be evaluated), so is a complex value (array or
+    scalar: numpy would drop the imaginary part), a string, ``None``, a value too large for a double.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name (for the message).
+    value : array_like
+        Its value.
+    required_note : str
+        Appended to the message for ``None``.
+
+    Returns
+    -------
+    ndarray of float64
+
+    Raises
+    ------
+    ValueError
+        Not a real number or array (naming the parameter).
+    """
+    if isinstance(value, np.ma.MaskedArray):
+        raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
+                         "value.compressed() or value.filled(x) instead")
+    if value is None or (isinstance(value, (list, tuple)) or
+                         (isinstance(value, np.ndarray) and value.dtype == object)) and \
+            any(v is None for v in np.asarray(value, dtype=object).ravel()):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got None{required_note}")
+    if isinstance(value, (str, bytes)):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got the string {value!r}")
+    if _is_complex(value):
+        raise ValueError(f"parameter {name!r} must be real, got a complex value (its imaginary part would be "
+                         "dropped); pass value.real if that is meant")
+    try:
+        return np.asarray(value, dtype=float)
+    except OverflowError:
+        raise ValueError(f"parameter {name!r} is too large for a double (|value| > 1.8e308), got "
+                         f"{str(value)[:40]}") from None
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
 
 
 def require_model(model, argument: str = "model") -> "LinearModel":
@@ -131,20 +194,7 @@ class LinearModel(abc.ABC):
             else:
                 raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
                                  f"{self.key!r}; allowed range: {spec.allowed}")
-            if isinstance(value, np.ma.MaskedArray):
-                raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
-                                 "value.compressed() or value.filled(x) instead")
-            if value is None or (isinstance(value, (list, tuple)) or
-                                 (isinstance(value, np.ndarray) and value.dtype == object)) and \
-                    any(v is None for v in np.asarray(value, dtype=object).ravel()):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got None"
-                                 f"{'' if spec.default is not None else ' (it is required: no book default)'}")
-            if isinstance(value, (str, bytes)):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got the string {value!r}")
-            try:
-                arr = np.asarray(value, dtype=float)
-            except (TypeError, ValueError):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
+            arr = real_values(name, value, "" if spec.default is not None else " (it is required: no book default)")
             # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)
             lo, hi = (float(arr.min()), float(arr.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
             if not (np.isfinite(lo) and np.isfinite(hi)):
