@@ -54,7 +54,7 @@ def test_messages_say_what_is_wrong():
         TW.is_stable(V=np.ma.array([1.0, 2.0], mask=[0, 1]))
     with pytest.raises(ValueError, match="overflow at .*V=1e\\+300"):
         TW.coefficients(V=1e300)
-    with pytest.raises(ValueError, match="overflow"):
+    with pytest.raises(ValueError, match="'V' = 1e\\+300 is outside the speed range"):   # issue 30 items 3, 8
         VS.unstable_count(e=0.5, V=1e300)
     assert TW.coefficients(V=[]).shape == (0, 4) and VS.unstable_count(e=0.5, V=[]).shape == (0,)
 
@@ -340,3 +340,39 @@ def test_not_real_values_are_refused_alike_by_every_entry_point(entry, label, va
             else:
                 getattr(TW, entry)(V=3.0, e=value)
     assert "'e'" in str(exc.value) or entry == "sweep_range"
+
+
+# --- issue 30, items 3 and 8: speeds beyond the verified range are refused -------------------------------------
+
+@pytest.mark.parametrize("model, V", [(TW, 1e-170), (TW, 1e-163), (TW, 1e12), (VS, 1e12), (VS, 1e50), (VS, 1e-170)],
+                         ids=["tw-1e-170", "tw-1e-163", "tw-1e12", "vs-1e12", "vs-1e50", "vs-1e-170"])
+@pytest.mark.parametrize("method", ["is_stable", "unstable_count", "eigenvalues_or_spectral"])
+def test_speeds_beyond_the_verified_range_are_refused(model, V, method):
+    """V < 1e-162 made a_0 = sigma V^2 underflow to 0 ('not stable'); at V = 1e12 the Von Schlippe count was 0
+    with a spectral count of 1, at 1e50 'unstable, 2 roots' where the tangent limit is stable."""
+    from shimmy_sym.numeric.base import SPEED_RANGE
+    if method == "eigenvalues_or_spectral":
+        method = "spectral_unstable_count" if model.kind == "delay" else "eigenvalues"
+    with pytest.raises(ValueError, match=r"'V' = .* outside the speed range \[1e-06, 1e\+06\]") as exc:
+        getattr(model, method)(V=[1.0, V], e=0.5, k=0.1)
+    assert f"{V:g}" in str(exc.value) and SPEED_RANGE == (1e-6, 1e6)
+
+
+_VERIFY = [(0.5, 0.0), (0.5, 0.1), (2.0, 0.3), (-0.3, 0.05)]
+
+
+@pytest.mark.parametrize("tyre", [None, "single_point", pytest.param("von_schlippe", marks=pytest.mark.slow),
+                                  pytest.param("exact_string", marks=pytest.mark.slow)])
+def test_verdicts_and_counts_agree_over_the_verified_speed_range(tyre):
+    """The claim behind SPEED_RANGE: over a log grid of the range the verdict is 'no root in the closed right
+    half plane' of the count, and for tyre memory the argument-principle count equals the spectral one (an
+    independent discretisation).  (Below V ~ 1e-2 the delay models refuse by their own root bound.)"""
+    from shimmy_sym.numeric.base import SPEED_RANGE
+    m = ss.model("trailing_wheel", **({"tyre": tyre} if tyre else {}))
+    lo = SPEED_RANGE[0] if m.kind == "polynomial" else 1e-2
+    V = np.logspace(np.log10(lo), np.log10(SPEED_RANGE[1]), 9 if m.kind == "polynomial" else 5)
+    for e, k in _VERIFY:
+        count = m.unstable_count(V=V, e=e, k=k)
+        np.testing.assert_array_equal(m.is_stable(V=V, e=e, k=k), count == 0)
+        if m.kind == "delay":
+            np.testing.assert_array_equal(m.spectral_unstable_count(V=V, e=e, k=k), count)

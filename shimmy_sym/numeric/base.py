@@ -12,7 +12,15 @@ import numpy as np
 
 from shimmy_sym.numeric.parameters import ParameterSpec
 
-__all__ = ["LinearModel", "require_model", "real_values"]
+__all__ = ["LinearModel", "require_model", "real_values", "SPEED_RANGE"]
+
+
+#: speeds V (non-dimensional, (6.10)/(6.40)) of the book's models at which their stability verdicts and root
+#: counts are verified (tests/test_robustness_api.py: the verdict, the count and, for tyre memory, the spectral
+#: count agree on a log grid over the range).  Beyond it the characteristic coefficients span more than a
+#: double resolves: a_0 = sigma V^2 of the trailing wheel underflows to 0 below V ~ 1e-162 (read as "not
+#: stable"), and at V = 1e12 the Von Schlippe counts disagree.  Realistic speeds are 0.01..100.
+SPEED_RANGE = (1e-6, 1e6)
 
 
 def _is_complex(value) -> bool:
@@ -121,6 +129,33 @@ class LinearModel(abc.ABC):
     """
 
     kind: str = ""
+
+    def _check_speeds(self, values) -> None:
+        """Refuse speeds outside :data:`SPEED_RANGE` for the verdicts and counts of a book model (a user model
+        chooses its own units: not checked).
+
+        Parameters
+        ----------
+        values : list of ndarray
+            The validated values in :attr:`parameter_specs` order (:meth:`validated_values`).
+
+        Raises
+        ------
+        ValueError
+            A speed outside the range, naming it.
+        """
+        if "@" in self.key or "V" not in self.parameter_specs:
+            return
+        V = values[list(self.parameter_specs).index("V")]
+        if not V.size:
+            return
+        lo, hi = float(V.min()), float(V.max())
+        if lo < SPEED_RANGE[0] or hi > SPEED_RANGE[1]:
+            bad = lo if lo < SPEED_RANGE[0] else hi
+            raise ValueError(f"parameter 'V' = {bad:g} is outside the speed range [{SPEED_RANGE[0]:g}, "
+                             f"{SPEED_RANGE[1]:g}] where the stability verdicts and root counts of {self.key!r} are "
+                             "verified (beyond it the characteristic coefficients leave what a double resolves)")
+
     #: whether the boundary plane can be mapped onto a plane of SI quantities (:meth:`mapped_boundary_plane`)
     si_tracing: bool = False
 

@@ -111,8 +111,12 @@ class DelayModel(LinearModel):
             return c
         return c, dc.transpose(0, 2, 1).reshape(N, J1, K1, n_par)
 
-    def _params_matrix(self, params):
+    def _params_matrix(self, params, speeds: bool = True):
+        """(points x parameters matrix, shape); ``speeds``: refuse speeds outside the verified range (verdicts,
+        counts, roots; not for plain evaluations of the coefficients)."""
         cols, shape = self.validate(**params)
+        if speeds:
+            self._check_speeds(cols)
         return np.stack(cols, axis=-1), shape
 
     def coefficients(self, **params) -> np.ndarray:
@@ -123,7 +127,7 @@ class DelayModel(LinearModel):
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
-        P, shape = self._params_matrix(params)
+        P, shape = self._params_matrix(params, speeds=False)
         return self.coefficient_arrays(P).reshape(shape + self.shape)
 
     # ------------------------------------------------------------------ the characteristic function
@@ -179,7 +183,7 @@ class DelayModel(LinearModel):
         **params
             Scalar parameter values.
         """
-        P, shape = self._params_matrix(params)
+        P, shape = self._params_matrix(params, speeds=False)
         if shape != ():
             raise ValueError("characteristic_function takes scalar parameters")
         c = self.coefficient_arrays(P)
@@ -722,7 +726,7 @@ class DelayModel(LinearModel):
         **params
             Scalar parameter values.
         """
-        P, shape = self._params_matrix(params)
+        P, shape = self._params_matrix(params, speeds=False)
         if shape != ():
             raise ValueError("laplace_matrix takes scalar parameters")
         pc = complex(p)

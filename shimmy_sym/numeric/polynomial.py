@@ -307,6 +307,7 @@ class Model(LinearModel):
         """
         threads = check_threads(threads)
         values, shape = self.validated_values(**params)
+        self._check_speeds(values)
         source = StreamedColumns(values, shape)
         kern = kernel_for(self.key)
         if kern is None:
@@ -448,6 +449,7 @@ class Model(LinearModel):
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
+        self._check_speeds(self.validated_values(**params)[0])
         coeffs = self.coefficients(**params)
         shape = coeffs.shape[:-1]
         c = coeffs.reshape(-1, self.order + 1)
