@@ -376,3 +376,27 @@ def test_verdicts_and_counts_agree_over_the_verified_speed_range(tyre):
         np.testing.assert_array_equal(m.is_stable(V=V, e=e, k=k), count == 0)
         if m.kind == "delay":
             np.testing.assert_array_equal(m.spectral_unstable_count(V=V, e=e, k=k), count)
+
+
+# --- issue 30, item 9: one undefined node does not fail a chart -------------------------------------------------
+
+def test_chart_with_an_order_drop_node_draws_the_rest():
+    """rigid_wheel with m_B = 0 has a_0 = 0 at I_star = 0 (a root at infinity): the whole chart used to fail.
+    Now those nodes are NaN (marked, counted in one warning) and every other node has its own count."""
+    import matplotlib.pyplot as plt
+    m = ss.model("rigid_wheel")
+    p = dict(m_B=0.0, e=0.5, c_y=2.0)
+    with pytest.warns(RuntimeWarning, match=r"21 of 441 chart grid nodes are undefined \(a_0 = 0"):
+        sm = ss.stability_map(m, x=("I_star", -1, 1), y=("V", 0.5, 20), resolution=21, **p)
+    pairs, real = sm.unstable[0]
+    undefined = np.isnan(pairs)
+    assert np.array_equal(undefined, sm.X == 0) and np.array_equal(undefined, np.isnan(real))
+    assert np.all(m.coefficients(I_star=sm.X[undefined], V=sm.Y[undefined], **p)[:, 0] == 0)
+    ok = ~undefined
+    p_ok, r_ok = m.unstable_modes(I_star=sm.X[ok], V=sm.Y[ok], **p)
+    np.testing.assert_array_equal(pairs[ok], p_ok)
+    np.testing.assert_array_equal(real[ok], r_ok)
+    with pytest.warns(RuntimeWarning, match="undefined"):
+        ax = ss.stability_chart(m, x=("I_star", -1, 1), y=("V", 0.5, 20), resolution=21, **p)
+    assert "undefined: a_0 = 0 (order drop)" in [t.get_text() for t in ax.get_legend().get_texts()]
+    plt.close("all")

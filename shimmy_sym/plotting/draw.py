@@ -28,6 +28,9 @@ SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
 """Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
 SEPARATING_LABEL = "separates unstable regions only"
 DIVERGENT_LABEL = "divergent boundary"
+#: grid nodes of a chart where the count is undefined (a_0 = 0: the polynomial drops order)
+UNDEFINED_COLOR = "k"
+UNDEFINED_LABEL = "undefined: a_0 = 0 (order drop)"
 OSCILLATORY_AREA_LABEL = "unstable: oscillatory modes only (shimmy)"
 DIVERGENT_AREA_LABEL = "unstable: a real root (divergent)"
 LEVEL_CMAP = "viridis"
@@ -94,7 +97,16 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
         Which areas were shaded: ``{"oscillatory": bool, "divergent": bool}``.
     """
     color = OSCILLATORY_COLOR if color is None else color
+    pairs, real = np.asarray(pairs, dtype=float), np.asarray(real, dtype=float)
+    undefined = np.isnan(pairs) | np.isnan(real)         # a_0 = 0 nodes (maps._modes_where_defined)
+    if undefined.any():
+        ax.plot(np.asarray(X)[undefined], np.asarray(Y)[undefined], linestyle="none", marker="x", ms=3,
+                color=UNDEFINED_COLOR, label=UNDEFINED_LABEL)
+        pairs, real = np.where(undefined, 0.0, pairs), np.where(undefined, 0.0, real)
     osc_only = np.where((pairs > 0) & (real == 0), pairs, 0)
+    if undefined.any():                                  # blank there, not 'stable'
+        osc_only = np.ma.array(osc_only, mask=undefined)
+        real = np.ma.array(real, mask=undefined)
     if osc_only.max() > 0:
         ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
                     alpha=alpha, antialiased=True)

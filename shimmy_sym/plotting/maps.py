@@ -8,6 +8,7 @@ no matplotlib; :func:`~shimmy_sym.plotting.charts.stability_chart` is ``stabilit
 from __future__ import annotations
 
 import re
+import warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -370,7 +371,7 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     levels, curves, unstable = [], [], [] if shade else None
     for cfg in _bar(configs, progress, f"levels of {swept}"):
         if shade:
-            unstable.append(unstable_modes(model, **{xn: X, yn: Y}, **cfg))
+            unstable.append(_modes_where_defined(model, {xn: X, yn: Y}, cfg))
         curves.append(trace(model, x=x, y=y, seed_grid=seed_grid, **cfg))
         levels.append(cfg.get(swept) if swept else None)
     sides = [[_stable_side(model, b, x_axis, y_axis, cfg) for b in level_curves]
@@ -384,6 +385,30 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
         texts, legend = [""], [""]
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
                         curves, X, Y, unstable, sides=sides, legend_labels=legend)
+
+
+def _modes_where_defined(model, grid: dict, cfg: dict):
+    """``unstable_modes`` on the chart grid; nodes where the polynomial drops order (``a_0 = 0``: a root at
+    infinity, the count undefined) are NaN (left blank and marked by the shading) and counted in one warning,
+    instead of failing the whole chart."""
+    try:
+        return unstable_modes(model, **grid, **cfg)
+    except ValueError as exc:
+        if "drops order" not in str(exc) or not callable(getattr(model, "coefficients", None)):
+            raise
+    coeffs = np.asarray(model.coefficients(**grid, **cfg))
+    undefined = coeffs[..., 0] == 0
+    shape = undefined.shape
+    pairs, real = np.full(shape, np.nan), np.full(shape, np.nan)
+    ok = ~undefined
+    flat = {k: np.broadcast_to(v, shape)[ok] for k, v in grid.items()}
+    p, r = unstable_modes(model, **flat, **cfg)
+    pairs[ok], real[ok] = p, r
+    n = int(undefined.sum())
+    warnings.warn(f"shimmy_sym: {n} of {undefined.size} chart grid nodes are undefined (a_0 = 0: the "
+                  "characteristic polynomial drops order, a root at infinity); they are left unshaded and "
+                  "marked", RuntimeWarning, stacklevel=3)
+    return pairs, real
 
 
 SIDE_STEP = 4e-3
