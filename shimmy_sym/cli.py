@@ -178,7 +178,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 #: suffixes of the ``-o`` files each subcommand writes (images: every format matplotlib can save)
-_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": (".csv", ".json")}
+_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": (".csv", ".json"), "sweep": (".nc", ".csv")}
 
 
 def _output_suffixes(command: str) -> tuple:

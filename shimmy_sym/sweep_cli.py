@@ -13,9 +13,8 @@ carry ``sweep_command`` as ``args.command_function``.
 """
 from __future__ import annotations
 
-import os
+import argparse
 import re
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -155,18 +154,11 @@ def add_sweep_parser(subparsers):
 
 
 def _write_atomic(path: Path, write) -> None:
-    target = Path(os.path.realpath(path))
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
-    os.close(fd)
-    try:
+    """``write(tmp)`` then replace ``path`` by rename: the CLI's one writer (``shimmy_sym.cli._atomic``: the
+    user's umask for a new file, the old file's mode kept, fsync, nothing left on failure)."""
+    from shimmy_sym.cli import _atomic
+    with _atomic(path) as tmp:
         write(tmp)
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 def sweep_command(args) -> int:
@@ -192,13 +184,9 @@ def sweep_command(args) -> int:
         raise ValueError("--sample needs --method monte_carlo or sobol")
     if method != "grid" and args.n is None:
         raise ValueError(f"--method {method} needs -n (the number of samples)")
-    output = args.output
-    if output is not None:
-        suffix = output.suffix.lower()
-        if suffix not in (".nc", ".csv"):
-            raise ValueError(f"-o {output}: the result is written as .nc (NetCDF) or .csv, got {suffix or 'no suffix'!r}")
-        if not Path(os.path.realpath(output)).parent.is_dir():
-            raise ValueError(f"-o {output}: the folder {output.parent} does not exist")
+    from shimmy_sym.cli import _check_output      # the one output check of every subcommand (lazy: cli imports us)
+    text = None if args.output is None else str(args.output)
+    output = _check_output(argparse.Namespace(command="sweep", output=text, model=args.model))
     m = build_model(args.model, args.tyre, args.tyre_forces)
     kwargs = {"n": args.n, "seed": args.seed} if method != "grid" else {}
     ds = sweep(m, method=method, variables=args.variables, **kwargs, **axes, **samples, **fixed)

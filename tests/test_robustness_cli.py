@@ -322,3 +322,42 @@ def test_cycles_of_the_linear_model_are_a_one_line_error(capsys):
     """Item 5: `shimmy cycles` without a non-linear element (it returned 57 'cycles' with folds)."""
     line = fails(["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "e=0"], capsys)
     assert "non-linear element" in line
+
+
+_SUBCOMMANDS = {
+    "sweep": (["sweep", "trailing_wheel", "--axis", "V=1:2:3"], ".nc"),
+    "boundary": (BOUNDARY, ".csv"),
+    "chart": (CHART, ".png"),
+    "latex": (["latex", "trailing_wheel"], ".tex"),
+}
+
+
+@pytest.mark.parametrize("kind", ["fifo", "symlink-to-fifo"])
+@pytest.mark.parametrize("command", list(_SUBCOMMANDS))
+def test_output_that_is_a_fifo_or_a_link_to_one_is_refused_by_every_subcommand(tmp_path, capsys, no_computation,
+                                                                              command, kind):
+    """Item 10: `shimmy sweep -o LINK` replaced a FIFO (or, as root, a device node behind a link) with a
+    regular file; every subcommand now runs the one output check (the others already refused)."""
+    argv, suffix = _SUBCOMMANDS[command]
+    fifo = tmp_path / f"pipe{suffix}"
+    os.mkfifo(fifo)
+    target = fifo
+    if kind == "symlink-to-fifo":
+        target = tmp_path / f"link{suffix}"
+        target.symlink_to(fifo)
+    line = fails(argv + ["-o", str(target)], capsys)
+    assert "exists and is not a regular file" in line
+    assert fifo.exists() and not fifo.is_file() and os.path.islink(target) == (kind == "symlink-to-fifo")
+
+
+def test_sweep_output_gets_the_users_umask(tmp_path):
+    """Item 10: a new sweep output had mode 0600 (mkstemp's); now 0666 & ~umask, as every other output."""
+    out = tmp_path / "s.nc"
+    old = os.umask(0o022)
+    try:
+        assert main(["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5", "-o", str(out),
+                     "--quiet"]) == 0
+    finally:
+        os.umask(old)
+    assert (out.stat().st_mode & 0o777) == 0o644
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]          # no temporary left
