@@ -26,7 +26,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -34,6 +33,7 @@ import numpy as np
 from shimmy_sym.dimensional import dimensional_model
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
+from shimmy_sym.outputs import atomic_output as _atomic, check_output_path, same_file as _same_file
 from shimmy_sym.sweep_cli import add_sweep_parser
 
 __all__ = ["main", "build_parser", "latex_document"]
@@ -178,7 +178,7 @@ def _one_line(exc: BaseException) -> str:
 
 
 #: suffixes of the ``-o`` files each subcommand writes (images: every format matplotlib can save)
-_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": (".csv", ".json"), "sweep": (".nc", ".csv")}
+_TEXT_OUTPUTS = {"boundary": (".csv", ".json"), "latex": (".tex",), "cycles": (".csv", ".json")}
 
 
 def _output_suffixes(command: str) -> tuple:
@@ -186,15 +186,6 @@ def _output_suffixes(command: str) -> tuple:
         return _TEXT_OUTPUTS[command]
     from matplotlib.backend_bases import FigureCanvasBase
     return tuple(sorted("." + k for k in FigureCanvasBase.get_supported_filetypes()))
-
-
-def _same_file(a: Path, b: Path) -> bool:
-    try:
-        if a.exists() and b.exists():
-            return os.path.samefile(a, b)
-    except OSError:
-        pass
-    return a.resolve() == b.resolve()
 
 
 def _input_files(args) -> list:
@@ -209,63 +200,13 @@ def _input_files(args) -> list:
 
 
 def _check_output(args) -> Path | None:
-    """Check ``-o FILE`` before anything is computed: a file (not a folder) in an existing folder, with a
-    suffix the subcommand writes, and not one of the input files."""
+    """Check ``-o FILE`` before anything is computed (:func:`shimmy_sym.outputs.check_output_path`, the one check
+    of every subcommand): a file (not a folder, FIFO or device) in an existing folder, with a suffix the
+    subcommand writes, and not one of the input files."""
     text = getattr(args, "output", None)
     if text is None:
         return None
-    allowed = _output_suffixes(args.command)
-    listing = ", ".join(allowed)
-    path = Path(text)
-    for source in _input_files(args):
-        if _same_file(path, Path(source)):
-            raise ValueError(f"-o {text}: is the input file {source}; refusing to overwrite it")
-    if text.endswith(("/", os.sep)) or path.is_dir():
-        raise ValueError(f"-o {text}: is a folder; give a file name ending in {listing}")
-    suffix = path.suffix.lower()
-    if suffix not in allowed:
-        found = f"suffix {path.suffix!r}" if suffix else "a name without suffix"
-        raise ValueError(f"-o {text}: {args.command} writes {listing} files, got {found}")
-    parent = path.parent
-    if not parent.exists():
-        raise ValueError(f"-o {text}: folder {str(parent)!r} does not exist")
-    if not parent.is_dir():
-        raise ValueError(f"-o {text}: {str(parent)!r} is not a folder")
-    if path.exists() and not path.is_file():
-        raise ValueError(f"-o {text}: exists and is not a regular file")
-    return path
-
-
-@contextlib.contextmanager
-def _atomic(path: Path):
-    """Yield a temporary path in the folder of ``path``; on success it replaces ``path`` (``os.replace``), on
-    any error it is removed and ``path`` is left as it was."""
-    target = Path(os.path.realpath(path))          # through a symlink: replace the file it points to
-    try:
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
-        os.close(fd)
-    except OSError as exc:
-        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
-    tmp = Path(tmp)
-    try:
-        yield tmp
-        if target.exists():
-            os.chmod(tmp, target.stat().st_mode & 0o7777)
-        else:
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, target)
-    except OSError as exc:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
+    return check_output_path(str(text), _output_suffixes(args.command), args.command, _input_files(args))
 
 
 def _write_text(path: Path, text: str) -> None:

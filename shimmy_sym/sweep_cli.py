@@ -13,13 +13,14 @@ carry ``sweep_command`` as ``args.command_function``.
 """
 from __future__ import annotations
 
-import argparse
 import re
 from pathlib import Path
 
 import numpy as np
 
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric import model as build_model
+from shimmy_sym.outputs import atomic_output, check_output_path
 from shimmy_sym.sweeps import VARIABLES, sweep
 
 __all__ = ["add_sweep_parser", "sweep_command", "parse_axis", "parse_sample", "DISTRIBUTIONS", "MAX_CSV_ROWS"]
@@ -57,11 +58,13 @@ def parse_axis(text: str):
             lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
             if n < 1:
                 raise ValueError
-            return name, np.linspace(lo, hi, n)
-        return name, np.array([float(v) for v in spec.split(",")])
+        else:
+            return name, np.array([float(v) for v in spec.split(",")])
     except ValueError:
         raise ValueError(f"--axis {text!r}: expected NAME=lo:hi:n (n an integer >= 1) or NAME=v1,v2,... "
                          "with numbers") from None
+    check_memory(f"--axis {text!r} ({n} values)", 8 * n)     # before linspace allocates them
+    return name, np.linspace(lo, hi, n)
 
 
 def parse_sample(text: str):
@@ -154,10 +157,9 @@ def add_sweep_parser(subparsers):
 
 
 def _write_atomic(path: Path, write) -> None:
-    """``write(tmp)`` then replace ``path`` by rename: the CLI's one writer (``shimmy_sym.cli._atomic``: the
+    """``write(tmp)`` then replace ``path`` by rename: the CLI's one writer (:func:`shimmy_sym.outputs.atomic_output`: the
     user's umask for a new file, the old file's mode kept, fsync, nothing left on failure)."""
-    from shimmy_sym.cli import _atomic
-    with _atomic(path) as tmp:
+    with atomic_output(path) as tmp:
         write(tmp)
 
 
@@ -184,9 +186,8 @@ def sweep_command(args) -> int:
         raise ValueError("--sample needs --method monte_carlo or sobol")
     if method != "grid" and args.n is None:
         raise ValueError(f"--method {method} needs -n (the number of samples)")
-    from shimmy_sym.cli import _check_output      # the one output check of every subcommand (lazy: cli imports us)
-    text = None if args.output is None else str(args.output)
-    output = _check_output(argparse.Namespace(command="sweep", output=text, model=args.model))
+    # the one output check of every subcommand (shimmy_sym.outputs), before anything is computed
+    output = None if args.output is None else check_output_path(str(args.output), (".nc", ".csv"), "sweep")
     m = build_model(args.model, args.tyre, args.tyre_forces)
     kwargs = {"n": args.n, "seed": args.seed} if method != "grid" else {}
     ds = sweep(m, method=method, variables=args.variables, **kwargs, **axes, **samples, **fixed)

@@ -26,6 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric.base import real_values, require_model
 from shimmy_sym.numeric.factory import model as _builtin_model
 from shimmy_sym.numeric.kernel import kernel_for
@@ -130,6 +131,7 @@ def _parse(name, value, method):
                 raise ValueError(f"parameter {name!r}: a range is (lo, hi, n) with an integer n >= 1, got {value!r}")
             if n > MAX_POINTS:
                 raise ValueError(f"parameter {name!r}: n = {n} exceeds {MAX_POINTS}")
+            check_memory(f"parameter {name!r}: a range of {n} values", 8 * int(n))
             lo, hi = (_real_scalar(name, v, value) for v in (lo, hi))
             return "grid", np.linspace(lo, hi, int(n))
         if len(value) == 2:
@@ -396,6 +398,10 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         if not sampled:
             raise ValueError(f"method={method!r} needs at least one sampled parameter (a distribution or a "
                              "(lo, hi) range)")
+        if chunks is None:      # the sample columns and the answers, before anything is drawn
+            grid_points = int(np.prod([len(v) for v in grid.values()], dtype=np.int64))
+            check_memory(f"the sweep of {int(n)} samples x {grid_points} grid points",
+                         int(n) * (8 * len(sampled) + grid_points * _point_bytes(variables)))
         sampler = _Sampler(method, int(n), _seed_int(seed), [(name, p[1]) for name, p in sampled.items()])
         if chunks is None:
             samples = sampler.values(0, int(n))
@@ -420,6 +426,10 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
     total = int(np.prod(sizes, dtype=np.int64))
     if total > MAX_POINTS:
         raise ValueError(f"the sweep has {total} points, more than MAX_POINTS = {MAX_POINTS}")
+    if chunks is None:
+        check_memory(f"the sweep of {total} points", total * _point_bytes(variables))
+    else:
+        chunks = _check_chunks(chunks)
     for name, value in fixed_all.items():
         if name not in grid and name not in sampled:
             coords[name] = xr.Variable((), value, attrs=_spec_attrs(model, name))
@@ -462,6 +472,27 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         ds.attrs["n"] = int(n)
         ds.attrs["seed"] = keys[0][1].seed            # the integer seed actually used (drawn if none was given)
     return ds
+
+
+def _point_bytes(variables) -> int:
+    """Bytes per point of a sweep held at once: its answers, plus the block's temporaries (O(block), not counted)."""
+    return sum(np.dtype(_DTYPES[v]).itemsize for v in variables)
+
+
+def _check_chunks(chunks):
+    """``chunks`` as dask takes them, each size a positive integer (or -1: the whole dimension); a dict's
+    names are checked against the dimensions later.  (``chunks=0`` used to be dask's ZeroDivisionError.)"""
+    def one(c):
+        if c is None or c == "auto":
+            return c
+        if isinstance(c, bool) or not isinstance(c, (int, np.integer)) or not (c >= 1 or c == -1):
+            raise ValueError(f"chunks must be positive integers (or -1: a whole dimension), got {chunks!r}")
+        return int(c)
+    if isinstance(chunks, dict):
+        return {k: one(v) for k, v in chunks.items()}
+    if isinstance(chunks, (tuple, list)):
+        return tuple(one(c) for c in chunks)
+    return one(chunks)
 
 
 def _without(fixed_all, *swept):
@@ -876,6 +907,12 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
     for name, val in (("n", n), ("n_sobol", 1 if n_sobol is None else n_sobol)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or not 1 <= val <= MAX_POINTS:
             raise ValueError(f"{name} must be an integer in [1, {MAX_POINTS}], got {val!r}")
+    d = len(distributions)
+    check_memory(f"shimmy_probability with n = {int(n)} draws at {speeds.size} speeds",
+                 int(n) * (8 * d + 2 * speeds.size))
+    if n_sobol is not None:
+        check_memory(f"shimmy_probability with n_sobol = {int(n_sobol)} ({(d + 2) * int(n_sobol)} points) at "
+                     f"{speeds.size} speeds", (d + 2) * int(n_sobol) * (16 * d + 9 * speeds.size))
     names = list(distributions)
     d = len(names)
     u = np.random.default_rng(seed).random((int(n), d))

@@ -400,3 +400,50 @@ def test_chart_with_an_order_drop_node_draws_the_rest():
         ax = ss.stability_chart(m, x=("I_star", -1, 1), y=("V", 0.5, 20), resolution=21, **p)
     assert "undefined: a_0 = 0 (order drop)" in [t.get_text() for t in ax.get_legend().get_texts()]
     plt.close("all")
+
+
+# --- issue 30, item 11 (API) and 13 (chunks=0) ------------------------------------------------------------------
+
+@pytest.mark.parametrize("call, size", [
+    (lambda: ss.sweep(TW, e=(0, 1, 2 ** 33), V=3.0), "a range of 8589934592 values"),
+    (lambda: ss.sweep(TW, method="monte_carlo", n=2 ** 33, e=(0.0, 1.0), V=3.0), "8589934592 samples"),
+    (lambda: ss.sweep(TW, e=(0, 1, 2 ** 16), V=(1, 2, 2 ** 16)), "4294967296 points"),
+    (lambda: __import__("shimmy_sym.sweeps").sweeps.shimmy_probability(
+        TW, [1.0, 2.0], {"k": __import__("scipy.stats").stats.uniform(0, 1)}, n=2 ** 33, n_sobol=None, e=0.5),
+     "n = 8589934592"),
+    (lambda: __import__("shimmy_sym.sweeps").sweeps.shimmy_probability(
+        TW, [1.0, 2.0], {"k": __import__("scipy.stats").stats.uniform(0, 1)}, n=8, n_sobol=2 ** 33, e=0.5),
+     "n_sobol = 8589934592"),
+    (lambda: TW.is_stable(e=np.broadcast_to(0.5, (2 ** 20, 2 ** 20)), V=3.0), "1099511627776 points"),
+], ids=["range", "samples", "grid", "probability-n", "probability-sobol", "broadcast-2^40"])
+def test_sizes_beyond_the_memory_limit_are_refused_before_the_work(monkeypatch, call, size):
+    """MemoryError tracebacks before (is_stable on a 2^40 broadcast view spent minutes validating first): the
+    memory is estimated first and refused above SHIMMY_SYM_MAX_MEMORY, naming the size."""
+    import time
+    monkeypatch.setenv("SHIMMY_SYM_MAX_MEMORY", "2G")
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match="more than the limit 2 GiB") as exc:
+        call()
+    assert size in str(exc.value)
+    assert time.perf_counter() - t0 < 30          # refused up front (a generous bound on a shared machine)
+
+
+def test_the_memory_limit_is_configurable_and_checked(monkeypatch):
+    from shimmy_sym.limits import DEFAULT_MAX_MEMORY, max_memory
+    monkeypatch.delenv("SHIMMY_SYM_MAX_MEMORY", raising=False)
+    assert max_memory() == DEFAULT_MAX_MEMORY > 0
+    monkeypatch.setenv("SHIMMY_SYM_MAX_MEMORY", "1.5M")
+    assert max_memory() == 1572864
+    with pytest.raises(ValueError, match="more than the limit 1.5 MiB"):
+        TW.is_stable(e=np.linspace(0, 1, 10 ** 6)[:, None], V=np.linspace(1, 2, 3))
+    for bad in ("lots", "-1G", "0"):
+        monkeypatch.setenv("SHIMMY_SYM_MAX_MEMORY", bad)
+        with pytest.raises(ValueError, match="SHIMMY_SYM_MAX_MEMORY must be a positive size"):
+            max_memory()
+
+
+@pytest.mark.parametrize("chunks", [0, -2, (0,), {"e": 0}, 1.5, "x"])
+def test_sweep_refuses_bad_chunks(chunks):
+    pytest.importorskip("dask")
+    with pytest.raises(ValueError, match="chunks must be positive integers"):
+        ss.sweep(TW, e=np.linspace(0, 1, 5), V=3.0, chunks=chunks)

@@ -361,3 +361,17 @@ def test_sweep_output_gets_the_users_umask(tmp_path):
         os.umask(old)
     assert (out.stat().st_mode & 0o777) == 0o644
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]          # no temporary left
+
+
+# ----------------------------------------------------------------------------- issue 30, item 11 (CLI)
+@pytest.mark.parametrize("argv, size", [
+    (["sweep", "trailing_wheel", "--axis", "e=-1:5:2000000000", "--set", "V=3"], "2000000000 values"),
+    (["sweep", "trailing_wheel", "--sample", "e=uniform(0,1)", "-n", "8589934592", "--set", "V=3"], "8589934592"),
+    (CHART[:-1] + ["100000", "-o", "OUT.png"], "resolution 100000"),
+], ids=["axis", "samples", "chart"])
+def test_requests_beyond_the_memory_limit_are_one_line_errors(tmp_path, capsys, monkeypatch, argv, size):
+    """Each of these was a MemoryError traceback (after the allocation was tried)."""
+    monkeypatch.setenv("SHIMMY_SYM_MAX_MEMORY", "4G")
+    argv = [str(tmp_path / a) if a == "OUT.png" else a for a in argv]
+    line = fails(argv, capsys)
+    assert size in line and "more than the limit 4 GiB (SHIMMY_SYM_MAX_MEMORY)" in line

@@ -10,6 +10,7 @@ import abc
 
 import numpy as np
 
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric.parameters import ParameterSpec
 
 __all__ = ["LinearModel", "require_model", "real_values", "SPEED_RANGE"]
@@ -196,6 +197,8 @@ class LinearModel(abc.ABC):
             NaN or inf, a non-numeric value, arrays that do not broadcast.
         """
         values, shape = self.validated_values(**params)
+        points = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        check_memory(f"{points} points of {self.key!r} (shape {shape})", 8 * points * (len(values) + 1))
         cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
         return cols, shape
 
@@ -230,8 +233,10 @@ class LinearModel(abc.ABC):
                 raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
                                  f"{self.key!r}; allowed range: {spec.allowed}")
             arr = real_values(name, value, "" if spec.default is not None else " (it is required: no book default)")
-            # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)
-            lo, hi = (float(arr.min()), float(arr.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
+            # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN), over the
+            # distinct elements only: a broadcast view (stride 0) is reduced over its base, not its size
+            distinct = arr[tuple(slice(0, 1) if st == 0 else slice(None) for st in arr.strides)] if arr.ndim else arr
+            lo, hi = (float(distinct.min()), float(distinct.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
             if not (np.isfinite(lo) and np.isfinite(hi)):
                 raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
             if spec.domain == "positive" and lo <= 0:
@@ -244,6 +249,8 @@ class LinearModel(abc.ABC):
         except ValueError:
             raise ValueError("parameter arrays do not broadcast: shapes "
                              + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
+        points = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        check_memory(f"{points} points of {self.key!r} (shape {shape})", points)     # the answer: >= 1 byte each
         return values, shape
 
     # ------------------------------------------------------------------ stability

@@ -14,6 +14,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from shimmy_sym.dimensional import FREQUENCY_UNITS, SPEED_UNITS, check_units
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
@@ -319,9 +320,16 @@ def _levels(fixed: dict):
     return name, [{**fixed, name: v} for v in values]
 
 
+#: bytes per node of a chart's shading grid held at once (the grids, the counts, the roots and companion
+#: matrices of the counting): an estimate for the memory check
+NODE_BYTES = 512
+
+
 def _check_resolution(resolution):
-    if not isinstance(resolution, (int, np.integer)) or resolution < 2:
+    if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 2:
         raise ValueError(f"resolution must be an integer >= 2, got {resolution!r}")
+    check_memory(f"a chart of resolution {int(resolution)} ({int(resolution) ** 2} nodes)",
+                 float(resolution) ** 2 * NODE_BYTES)
 
 
 def _grid(x, y, resolution):
