@@ -547,9 +547,10 @@ def load_parameters(path) -> tuple[dict, Parameters]:
         names the file.
     """
     import tomllib
+    from shimmy_sym.numeric.paths import read_bounded
     path = Path(path)
     try:
-        raw = path.read_bytes()
+        raw = read_bounded(path, "parameter file")       # bounded: --params /dev/zero read without end
     except FileNotFoundError:
         raise ValueError(f"parameter file {str(path)!r} not found") from None
     except IsADirectoryError:

@@ -375,3 +375,26 @@ def test_requests_beyond_the_memory_limit_are_one_line_errors(tmp_path, capsys, 
     argv = [str(tmp_path / a) if a == "OUT.png" else a for a in argv]
     line = fails(argv, capsys)
     assert size in line and "more than the limit 4 GiB (SHIMMY_SYM_MAX_MEMORY)" in line
+
+
+# ----------------------------------------------------------------------------- issue 30, item 12
+def test_params_from_an_endless_file_is_a_bounded_read(capsys):
+    """`--params /dev/zero` read without limit (memory grew until killed); now at most MAX_FILE_BYTES + 1.
+    In a subprocess with a memory cap, so a regression fails instead of exhausting the machine."""
+    code = ("import resource, sys; resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30)); "
+            "from shimmy_sym.cli import main; sys.exit(main(['boundary', 'trailing_wheel', '--x', 'V=0.05:20', "
+            "'--y', 'e=-1:5', '--params', '/dev/zero']))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr[-2000:]
+    assert proc.stderr.strip().splitlines() == [
+        "shimmy: error: parameter file '/dev/zero' is larger than 1048576 bytes (MAX_FILE_BYTES): not a file this "
+        "program reads"]
+
+
+def test_oversized_model_file_is_refused(tmp_path):
+    from shimmy_sym.numeric.paths import MAX_FILE_BYTES
+    from shimmy_sym.symbolic.define import load_factory
+    big = tmp_path / "big.py"
+    big.write_text("#" * (MAX_FILE_BYTES + 1) + "\n")
+    with pytest.raises(ValueError, match="larger than 1048576 bytes"):
+        load_factory(f"{big}:model")

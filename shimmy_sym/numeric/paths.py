@@ -4,7 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
-__all__ = ["generated_dir", "cache_dir", "read_generated_text"]
+__all__ = ["generated_dir", "cache_dir", "read_generated_text", "read_bounded", "MAX_FILE_BYTES"]
 
 
 def generated_dir() -> Path:
@@ -46,3 +46,34 @@ def read_generated_text(path: Path) -> str:
     """
     lines = path.read_text().splitlines(keepends=True)
     return "".join(line for line in lines if not line.startswith("#"))
+
+
+#: largest user file read (a parameter file, a model file): far above any real one, a bound on ``/dev/zero``
+MAX_FILE_BYTES = 1 << 20
+
+
+def read_bounded(path, what: str, limit: int = MAX_FILE_BYTES) -> bytes:
+    """The bytes of a user file, read at most ``limit`` (+1, to tell a larger file): never an unbounded read.
+
+    Parameters
+    ----------
+    path : str or Path
+        The file (a pipe or a device is read up to the limit too).
+    what : str
+        What the file is, for the message (``"parameter file"``).
+    limit : int
+        Largest accepted size in bytes.
+
+    Raises
+    ------
+    OSError
+        The file cannot be opened or read (the caller words the message).
+    ValueError
+        The file holds more than ``limit`` bytes.
+    """
+    with open(path, "rb") as fh:
+        data = fh.read(limit + 1)
+    if len(data) > limit:
+        raise ValueError(f"{what} {str(path)!r} is larger than {limit} bytes (MAX_FILE_BYTES): not a file "
+                         "this program reads")
+    return data

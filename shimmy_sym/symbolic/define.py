@@ -29,6 +29,7 @@ import importlib.util
 import sys
 from pathlib import Path
 
+from shimmy_sym.numeric.paths import MAX_FILE_BYTES
 from shimmy_sym.numeric.polynomial import Model
 from shimmy_sym.symbolic.build import build
 from shimmy_sym.symbolic.definitions import TIME, TyreBlock, define_model, parameter, state, tyre
@@ -69,6 +70,9 @@ def load_factory(spec: str):
         raise ValueError(f"model file {path!r} is not a file")
     if file.suffix != ".py":
         raise ValueError(f"model file {path!r} is not a Python file (.py)")
+    if file.stat().st_size > MAX_FILE_BYTES:
+        raise ValueError(f"model file {path!r} is larger than {MAX_FILE_BYTES} bytes (MAX_FILE_BYTES): not a "
+                         "model file this program reads")
     mod_name = f"shimmy_user_{hashlib.sha256(str(file.resolve()).encode()).hexdigest()[:8]}"
     module_spec = importlib.util.spec_from_file_location(mod_name, file)
     if module_spec is None or module_spec.loader is None:
