@@ -21,6 +21,7 @@ import numpy as np
 from scipy import stats
 
 import shimmy_sym as ss
+from shimmy_sym.outputs import atomic_output, check_output_path
 
 HERE = Path(__file__).resolve().parent
 
@@ -64,6 +65,14 @@ def main(argv=None) -> int:
     parser.add_argument("--out", type=Path, default=None, help="folder of the figure (default: no figure)")
     parser.add_argument("-n", type=int, default=4000)
     args = parser.parse_args(argv)
+    if args.out is not None:                 # checked before the work (a file there was a FileExistsError after it)
+        if args.out.exists() and not args.out.is_dir():
+            parser.error(f"--out {args.out}: exists and is not a folder (give the folder of the figure)")
+        if args.out.is_dir():
+            try:
+                check_output_path(str(args.out / "shimmy_probability.png"), (".png",), "the example")
+            except ValueError as exc:
+                parser.error(str(exc).replace("-o ", "--out: ", 1))
     ds = study(n=args.n)
     V = ds.V.values
     nominal = nominal_range(V)
@@ -91,7 +100,8 @@ def main(argv=None) -> int:
         bx.set_ylabel("first-order Sobol index")
         fig.tight_layout()
         args.out.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.out / "shimmy_probability.png", dpi=120)
+        with atomic_output(args.out / "shimmy_probability.png") as tmp:
+            fig.savefig(tmp, format="png", dpi=120)
         print(f"wrote {args.out / 'shimmy_probability.png'}")
     return 0
 

@@ -221,6 +221,8 @@ def _save_figure(fig, path: Path, **kwargs) -> None:
 
 
 def _stdout_error(exc: OSError) -> OSError:
+    if isinstance(exc.strerror, str) and exc.strerror.startswith("cannot write to standard output"):
+        return exc                       # already says so (_ClosedStdout)
     return OSError(exc.errno, f"cannot write to standard output: {exc.strerror or _one_line(exc)}")
 
 
@@ -1142,6 +1144,8 @@ def main(argv=None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if sys.stdout is None:               # started with stdout closed (>&-): printing must fail, not vanish
+        sys.stdout = _ClosedStdout()
     try:
         code = _run(args)
         try:
@@ -1163,6 +1167,17 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         _settle_stdout()
         parser.exit(130, "shimmy: interrupted\n")
+
+
+class _ClosedStdout:
+    """Stands for a standard output that was closed at start (``sys.stdout is None``): a write is an OSError
+    (one line from :func:`main`), where ``print`` would silently drop the result."""
+
+    def write(self, text):
+        raise OSError(9, "cannot write to standard output: it is closed")
+
+    def flush(self):
+        pass
 
 
 def _silence_stdout() -> None:

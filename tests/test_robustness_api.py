@@ -447,3 +447,16 @@ def test_sweep_refuses_bad_chunks(chunks):
     pytest.importorskip("dask")
     with pytest.raises(ValueError, match="chunks must be positive integers"):
         ss.sweep(TW, e=np.linspace(0, 1, 5), V=3.0, chunks=chunks)
+
+
+def test_delay_state_space_for_python_control_is_a_result_or_a_named_error():
+    """Item 13: DelayModel.state_space(control=True) raised python-control's ControlDimension (0.10 has no
+    system without inputs); now a StateSpace, or a ValueError saying why and what to use instead."""
+    ct = pytest.importorskip("control")
+    try:
+        sys_ = VS.state_space(control=True, V=3.0, e=0.5)
+    except ValueError as exc:
+        assert "python-control" in str(exc) and "DelayStateSpace" in str(exc)
+    else:
+        assert isinstance(sys_, ct.StateSpace) and sys_.ninputs == 0
+    assert VS.state_space(V=3.0, e=0.5).A.shape[0] > 0            # the documented alternative works

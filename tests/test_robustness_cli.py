@@ -398,3 +398,25 @@ def test_oversized_model_file_is_refused(tmp_path):
     big.write_text("#" * (MAX_FILE_BYTES + 1) + "\n")
     with pytest.raises(ValueError, match="larger than 1048576 bytes"):
         load_factory(f"{big}:model")
+
+
+# ----------------------------------------------------------------------------- issue 30, item 13 (CLI)
+@pytest.mark.parametrize("argv", [BOUNDARY, ["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5"]],
+                         ids=["boundary", "sweep"])
+def test_closed_stdout_is_a_one_line_error(argv):
+    """`shimmy boundary ... >&-` was an AttributeError traceback (sys.stdout is None); print() would also
+    drop the result silently.  Now exit 1 and one line on stderr."""
+    cmd = " ".join([f"'{sys.executable}'", "-m", "shimmy_sym.cli", *argv]) + " >&-"
+    proc = subprocess.run(["sh", "-c", cmd], capture_output=True, text=True, timeout=300, env=dict(os.environ))
+    assert proc.returncode == 1, proc.stderr[-2000:]
+    assert proc.stderr.strip().splitlines() == ["shimmy: error: cannot write to standard output: it is closed"]
+
+
+def test_example_out_that_is_a_file_is_refused_before_the_work(tmp_path):
+    """`examples/shimmy_probability.py --out FILE` raised FileExistsError after the whole study."""
+    target = tmp_path / "a_file"
+    target.write_text("keep me")
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / "shimmy_probability.py"), "--out", str(target),
+                           "-n", "10"], capture_output=True, text=True, timeout=120, env=dict(os.environ))
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "exists and is not a folder" in proc.stderr and target.read_text() == "keep me"

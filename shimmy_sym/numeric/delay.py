@@ -681,7 +681,8 @@ class DelayModel(LinearModel):
             ``True``: derivatives in non-dimensional time (6.40) (``A`` scaled by V, roots ``s_ = V p``);
             ``False``: in the path ``s/a_o`` (roots p, (6.12)).
         control : bool
-            Return a python-control ``StateSpace`` (no inputs, output ``x``).
+            Return a python-control ``StateSpace`` (no inputs, output ``x``); a ``ValueError`` where the
+            installed python-control cannot represent a system without inputs (0.10).
         n_nodes : int, optional
             Collocation degree N.
         **params
@@ -708,7 +709,13 @@ class DelayModel(LinearModel):
             n = A.shape[0]
             C = np.zeros((1, n))
             C[0, 0] = 1.0
-            return ct.ss(A, np.zeros((n, 0)), C, np.zeros((1, 0)))
+            try:
+                return ct.ss(A, np.zeros((n, 0)), C, np.zeros((1, 0)))
+            except Exception as exc:      # python-control 0.10 has no system without inputs (ControlDimension)
+                raise ValueError(f"control=True: python-control {getattr(ct, '__version__', '?')} cannot represent "
+                                 "a system without inputs (the approximation's state has none); use the returned "
+                                 f"DelayStateSpace (control=False) and its A ({type(exc).__name__}: "
+                                 f"{str(exc).splitlines()[0] if str(exc) else ''})") from None
         return result
 
     def laplace_matrix(self, p, **params) -> np.ndarray:
