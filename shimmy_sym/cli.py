@@ -279,7 +279,7 @@ def build_parser() -> argparse.ArgumentParser:
                             "I_z for yaw_lateral, (6.40))")
         p.add_argument("--y", type=_axis, required=True, metavar="NAME=LO:HI",
                        help="ordinate parameter and range, e.g. e=-1:5 (caster e_ = e/a, (6.10))")
-        p.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+        p.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE",
                        help="values of the other parameters, e.g. k=0.25 kappa=1 (steer damping k_, tread-width "
                             "damping kappa*_, steer stiffness c_psi_, lateral stiffness c_y_, gyroscopic beta_gyr ...);"
                             " unset ones take the book defaults listed below (or the --params file)")
@@ -342,7 +342,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="trailing_wheel or yaw_lateral: print every oscillatory mode's phasor (eta, xi), "
                              "wavelength and whether it lies inside its zero-energy circle")
     energy.add_argument("--tyre", default=None, help="tyre model of trailing_wheel")
-    energy.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+    energy.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE",
                         help="model parameters (V is required), e.g. V=6 c_y=4 beta=0.2")
     energy.add_argument("--circle", metavar="TYRE", default=None,
                         help="instead of a model: the circle of straight_tangent, single_point, von_schlippe or "
@@ -376,7 +376,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "harmonic balance (6.84)-(6.91)", formatter_class=fmt)
     lc.add_argument("model", metavar="MODEL", help=nl_models)
     lc.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
-    lc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    lc.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     lc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"],
                     help="degressive tyre characteristic: brush (Pacejka ch. 3, parabolic pressure; "
                          "docs/nonlinear.md) or smooth (tanh side force, rational aligning torque)")
@@ -388,7 +388,7 @@ def build_parser() -> argparse.ArgumentParser:
                          "the trajectory", formatter_class=fmt)
     sim.add_argument("model", metavar="MODEL", help=nl_models)
     sim.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
-    sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    sim.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     sim.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
     sim.add_argument("--psi0", type=_finite, required=True, help="initial yaw angle [rad]")
     sim.add_argument("--distance", type=_finite, default=3000.0, help="distance travelled s/a_o (default 3000)")
@@ -404,7 +404,7 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--tyre", default=None, help="tyre: straight_tangent (default) or single_point")
     cyc.add_argument("--continue", dest="parameter", type=_axis, required=True, metavar="NAME=LO:HI",
                      help="the continued parameter and its range, e.g. k=0:0.3 (a model parameter, alpha_sl or K)")
-    cyc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    cyc.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     cyc.add_argument("--characteristic", default="brush", choices=["brush", "smooth"], help="tyre characteristic")
     cyc.add_argument("--start", type=_finite, default=None, metavar="VALUE",
                      help="start at this value of the continued parameter (largest harmonic-balance cycle there); "

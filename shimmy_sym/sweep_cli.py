@@ -105,17 +105,27 @@ def parse_sample(text: str):
     return name, stats.triang((mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
 
 
+def _unique(option: str, pairs) -> dict:
+    """``{name: value}`` of repeated options, refusing a name given twice (the last one used to win silently)."""
+    out = {}
+    for name, value in pairs:
+        if name in out:
+            raise ValueError(f"parameter {name!r} is given twice with {option}")
+        out[name] = value
+    return out
+
+
 def _parse_set(items):
-    fixed = {}
+    pairs = []
     for text in items or []:
         m = re.fullmatch(rf"\s*({_NAME})\s*=\s*(\S+)\s*", text)
         try:
             if not m:
                 raise ValueError
-            fixed[m.group(1)] = float(m.group(2))
+            pairs.append((m.group(1), float(m.group(2))))
         except ValueError:
             raise ValueError(f"--set {text!r}: expected NAME=number") from None
-    return fixed
+    return _unique("--set", pairs)
 
 
 def add_sweep_parser(subparsers):
@@ -143,7 +153,7 @@ def add_sweep_parser(subparsers):
                    help="a grid dimension: NAME=lo:hi:n or NAME=v1,v2,... (repeat for more)")
     p.add_argument("--sample", action="append", default=[], metavar="NAME=law(args)",
                    help="a sampled parameter: " + ", ".join(v[1] for v in DISTRIBUTIONS.values()))
-    p.add_argument("--set", nargs="+", default=[], metavar="NAME=VALUE", help="fixed parameter values")
+    p.add_argument("--set", nargs="+", action="extend", default=[], metavar="NAME=VALUE", help="fixed parameter values")
     p.add_argument("--method", choices=["grid", "monte_carlo", "sobol"], default=None,
                    help="default: grid without --sample, monte_carlo with it")
     p.add_argument("-n", type=int, default=None, help="number of samples (monte_carlo, sobol)")
@@ -175,8 +185,8 @@ def sweep_command(args) -> int:
     int
         Exit status 0; bad input raises ``ValueError`` (the CLI's usage error), a failed write ``OSError``.
     """
-    axes = dict(parse_axis(a) for a in args.axis)
-    samples = dict(parse_sample(s) for s in args.sample)
+    axes = _unique("--axis", [parse_axis(a) for a in args.axis])
+    samples = _unique("--sample", [parse_sample(s) for s in args.sample])
     fixed = _parse_set(args.set)
     twice = sorted((set(axes) & set(samples)) | (set(axes) & set(fixed)) | (set(samples) & set(fixed)))
     if twice:

@@ -420,3 +420,30 @@ def test_example_out_that_is_a_file_is_refused_before_the_work(tmp_path):
                            "-n", "10"], capture_output=True, text=True, timeout=120, env=dict(os.environ))
     assert proc.returncode == 2 and "Traceback" not in proc.stderr
     assert "exists and is not a folder" in proc.stderr and target.read_text() == "keep me"
+
+
+# ----------------------------------------------------------------------------- issue 30, item 14
+@pytest.mark.parametrize("argv, match", [
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--axis", "V=4:5:3"], "'V' is given twice with --axis"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--sample", "k=uniform(0,1)", "--sample", "k=uniform(0,2)",
+      "-n", "4"], "'k' is given twice with --sample"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "--set", "k=0.2"], "'k' is given twice with --set"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "k=0.2"], "'k' is given twice with --set"),
+    (BOUNDARY + ["--set", "k=0.1", "--set", "k=0.2"], "'k' is set twice in --set"),
+    (["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "--set", "V=5"],
+     "'V' is set twice in --set"),
+], ids=["axis", "sample", "set-repeated", "set-one", "boundary-set-repeated", "cycles-set-repeated"])
+def test_a_parameter_given_twice_is_refused(capsys, argv, match):
+    """Repeated --axis/--sample/--set of one name took the last silently (and a second --set replaced the
+    whole first one)."""
+    assert match in fails(argv, capsys)
+
+
+def test_repeated_set_options_add_up(capsys, tmp_path):
+    """Two --set options are both used (the second used to replace the first): the sweep records k and e."""
+    out = tmp_path / "s.nc"
+    assert main(["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "--set", "e=0.7", "-o", str(out),
+                 "--quiet"]) == 0
+    import xarray as xr
+    with xr.open_dataset(out) as ds:
+        assert float(ds.k) == 0.1 and float(ds.e) == 0.7
