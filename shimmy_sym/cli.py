@@ -770,6 +770,7 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
         if tyre is not None or tyre_forces is not None:
             raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
         from shimmy_sym.symbolic import define
+        from shimmy_sym.symbolic.pipeline import MAX_MODEL_ORDER
         if quiet:
             return define.load_factory(spec)
         import threading
@@ -777,7 +778,8 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
 
         def notice():
             with contextlib.suppress(OSError, ValueError):
-                print(f"building user model {factory} (first use, ~30 s; later runs use the cache)...",
+                print(f"building user model {factory} (first use: ~15 s at order 5 up to several minutes at order "
+                      f"{MAX_MODEL_ORDER}, the most allowed; later runs use the cache)...",
                       file=sys.stderr, flush=True)
         timer = threading.Timer(BUILD_NOTICE_AFTER, notice)
         timer.daemon = True

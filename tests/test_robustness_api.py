@@ -460,3 +460,89 @@ def test_delay_state_space_for_python_control_is_a_result_or_a_named_error():
     else:
         assert isinstance(sys_, ct.StateSpace) and sys_.ninputs == 0
     assert VS.state_space(V=3.0, e=0.5).A.shape[0] > 0            # the documented alternative works
+
+
+# --- issue 30, item 4: the removable singularity of F at p = 0, and a root on the contour -----------------------
+
+ES = ss.model("trailing_wheel", tyre="exact_string")
+
+
+def test_characteristic_function_near_zero_is_its_series():
+    """F = Q / p^m was NaN at 0 and wrong in the first digit at p = 1e-8 (0.971 where F(1e-4) = 0.99995).  The
+    oracle: Q(p) / p^m from the same coefficients in 80-digit arithmetic (mpmath; at 0 by sympy's limit), with
+    the rounding residues of Q's p^0 .. p^(m-1) Taylor terms (zero in exact arithmetic: the singularity is
+    removable) subtracted, as the pipeline's exact Q has none."""
+    import mpmath
+    import sympy as sp
+    kw = dict(V=3.0, e=0.5, t=-0.49)
+    c = ES.coefficients(**kw)
+    m = ES.p_power
+
+    def F_exact(x):
+        with mpmath.workdps(80):
+            x = mpmath.mpf(x)
+            Q = sum(mpmath.mpf(float(c[j, k])) * x ** k * mpmath.exp(-2 * x * j)
+                    for j in range(c.shape[0]) for k in range(c.shape[1]))
+            # the Taylor terms q_n x^n, n < m, of Q: sum_jk c_jk (-2 j)^(n-k) / (n-k)!
+            low = sum(mpmath.mpf(float(c[j, k])) * mpmath.mpf(-2 * j) ** (n - k) / mpmath.factorial(n - k) * x ** n
+                      for n in range(m) for j in range(c.shape[0]) for k in range(min(n, c.shape[1] - 1) + 1))
+            return complex((Q - low) / x ** m)
+
+    p = sp.Symbol("p")
+    Q = sum(sp.Rational(float(c[j, k])) * p ** k * sp.exp(-2 * p * j) for j in range(c.shape[0])
+            for k in range(c.shape[1]))
+    F0 = sp.series(Q, p, 0, m + 1).removeO().coeff(p, m)
+    for x in (0.0, 1e-12, 1e-8, 1e-6, 1e-4, 0.3, 0.6, 2.0):
+        exact = complex(F0) if x == 0 else F_exact(x)
+        got = complex(ES.characteristic_function(x, **kw))
+        assert abs(got - exact) <= 1e-12 * max(1.0, abs(exact)), (x, got, exact)
+
+
+def test_a_root_at_zero_makes_the_count_undefined_not_29():
+    """unstable_count(V=3, e=0.5, t=-0.5) (a double root at p = 0) returned 29 (t = -0.49 gives 2, -0.51 gives
+    1): the root sits on the contour, so the count is not defined there - a ValueError naming the point - and
+    the point is not stable.  The neighbours agree with the spectral count (an independent discretisation)."""
+    with pytest.raises(ValueError, match=r"root count .* is not defined at .*t=-0\.5.*p = 0"):
+        ES.unstable_count(V=3.0, e=0.5, t=-0.5)
+    np.testing.assert_array_equal(ES.is_stable(V=3.0, e=0.5, t=[-0.5, -0.49, -0.51]), [False, False, False])
+    for t in (-0.49, -0.51):
+        assert int(ES.unstable_count(V=3.0, e=0.5, t=t)) == int(ES.spectral_unstable_count(V=3.0, e=0.5, t=t))
+
+
+@pytest.mark.parametrize("sigma", [4.0, 1.0])
+def test_hypothesis_example_with_a_double_root_at_zero(sigma):
+    """The example that failed test_spectral_roots_against_newton_and_count (exact string, V = 1, e = -0.5 =
+    -t, k = 0): the count is undefined (not 364); the spectral roots hold the root at 0 and no right-half-plane
+    root; the Newton-grid roots away from 0 match them."""
+    kw = dict(V=1.0, e=-0.5, k=0.0, sigma=sigma, C_gyr=0.0)
+    with pytest.raises(ValueError, match="not defined"):
+        ES.unstable_count(**kw)
+    res = ES.spectral(re_min=-0.5, **kw)
+    assert not np.any(res.roots.real > 1e-6)                          # no right-half-plane root (not 364)
+    assert np.min(np.abs(res.eigenvalues)) < 1e-6                     # the root at 0, in the discretisation
+    ref = ES.rightmost_roots(re_min=-0.5, **kw)
+    # a double root is conditioned to ~sqrt(eps): the Newton grid leaves a cluster within 1e-5 of 0 (before:
+    # 7.6e-5 away with sigma = 1); the other roots match the spectral ones to 1e-8
+    near = np.abs(ref) < 1e-5
+    far = ref[~near & (ref.real > -0.45)]
+    for r in far:
+        assert np.min(np.abs(res.roots - r)) < 1e-8 * max(1.0, abs(r))
+
+
+# --- issue 30, item 15: the order of a model is bounded, refused before the minors are built ------------------
+
+@pytest.mark.slow
+def test_model_order_above_the_maximum_is_refused_at_once(tmp_path, monkeypatch):
+    """An order-12 user model did not build in 300 s (the time in generic_hurwitz_minors): now a ValueError
+    naming the order and MAX_MODEL_ORDER, within seconds (the characteristic polynomial is all it computes)."""
+    import time
+    from test_user_models import random_model
+    from shimmy_sym.symbolic.pipeline import MAX_MODEL_ORDER, generic_hurwitz_minors
+    monkeypatch.setenv("SHIMMY_SYM_CACHE", str(tmp_path))
+    t0 = time.perf_counter()
+    with pytest.raises(ValueError, match=r"order 12, more than MAX_MODEL_ORDER = 10"):
+        D.build(random_model(12, seed=1))
+    assert time.perf_counter() - t0 < 120             # generous on a shared machine; it took > 300 s before
+    with pytest.raises(ValueError, match="MAX_MODEL_ORDER"):
+        generic_hurwitz_minors(MAX_MODEL_ORDER + 1)
+    assert MAX_MODEL_ORDER == 10

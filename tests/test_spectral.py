@@ -17,7 +17,7 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from hypothesis import given, settings, strategies as st
+from hypothesis import example, given, settings, strategies as st
 
 import shimmy_sym as ss
 from shimmy_sym.numeric import spectral
@@ -99,6 +99,10 @@ def test_default_nodes_resolve_the_region(models):
 
 @pytest.mark.slow
 @settings(max_examples=12, deadline=None)
+# issue 30 item 4: a double root at p = 0 (e = -t, k = 0); the argument principle counted 364 where the spectral
+# discretisation finds none (F = Q / p^m evaluated directly near 0).  The sigma = 1 variant (a cluster of Newton
+# roots within 1e-5 of the double root) is tests/test_robustness_api.py::test_hypothesis_example_with_a_double_root_at_zero
+@example(tyre="exact_string", V=1.0, e=-0.5, k=0.0, sigma=4.0, C_gyr=0.0)
 @given(tyre=st.sampled_from(TYRES), V=st.floats(0.05, 5.0), e=st.floats(-1.0, 5.0),
        k=st.one_of(st.just(0.0), st.floats(0.0, 1.0)), sigma=st.floats(0.5, 5.0), C_gyr=st.floats(0.0, 0.5))
 def test_spectral_roots_against_newton_and_count(models, tyre, V, e, k, sigma, C_gyr):
@@ -110,7 +114,7 @@ def test_spectral_roots_against_newton_and_count(models, tyre, V, e, k, sigma, C
     for r in ref[ref.real > -0.45]:
         assert np.min(np.abs(res.roots - r)) < 1e-8 * max(1.0, abs(r))
     n_rhp = int(np.sum(np.where(res.roots.imag > 0, 2, 1)[res.roots.real > 0]))
-    if not np.any(np.abs(res.roots.real) < 1e-6):
+    if not np.any(np.abs(res.roots.real) < 1e-6):   # else a root on the axis: the count is not defined
         assert n_rhp == int(m.unstable_count(**kw))
 
 

@@ -131,8 +131,59 @@ class DelayModel(LinearModel):
         return self.coefficient_arrays(P).reshape(shape + self.shape)
 
     # ------------------------------------------------------------------ the characteristic function
+    #: terms of F's Taylor series at p = 0, used where |2 a J p| <= 1 (remainder below 1/SERIES_TERMS!)
+    SERIES_TERMS = 28
+
+    def _series(self, c, a, n_terms=None):
+        """Taylor coefficients ``f_n`` (N, n_terms) of ``F = Q / p^m`` at 0: the coefficient of ``p^(m+n)`` of
+        ``Q = sum_jk c_jk p^k E^j``, ``E^j = sum_r (-2 a j p)^r / r!`` (the singularity at 0 is removable)."""
+        n_terms = self.SERIES_TERMS if n_terms is None else n_terms
+        J1, K1 = self.shape
+        m = self.p_power
+        out = np.zeros((c.shape[0], n_terms))
+        for n in range(n_terms):
+            q = m + n
+            for j in range(J1):
+                x = -2.0 * a * j
+                for k in range(min(q, K1 - 1) + 1):
+                    r = q - k
+                    out[:, n] += c[:, j, k] * (x ** r if j else float(r == 0)) / math.factorial(r)
+        return out
+
+    def _near_zero(self, a, p):
+        """Where ``F`` is evaluated by its series: ``|2 a J p| <= 1`` (direct evaluation cancels there:
+        ``Q(p) ~ F(0) p^m`` is a sum of much larger terms)."""
+        J = max(self.shape[0] - 1, 1)
+        return np.abs(p) * (2.0 * J * np.maximum(a, 1e-300))[:, None] <= 1.0
+
+    def _F_small(self, c, a, p, mask):
+        """``F(p)`` by its series at the entries ``mask`` of ``p`` (N, W); other entries 0."""
+        out = np.zeros(p.shape, dtype=complex)
+        rows = np.flatnonzero(mask.any(axis=1))
+        if not len(rows):
+            return out
+        f = self._series(c[rows], a[rows])
+        pr = np.where(mask[rows], p[rows], 0.0)
+        acc = np.zeros(pr.shape, dtype=complex)
+        for n in range(f.shape[1] - 1, -1, -1):             # Horner
+            acc = acc * pr + f[:, n][:, None]
+        out[rows] = np.where(mask[rows], acc, 0.0)
+        return out
+
     def _F(self, c, a, p):
-        """F(p) = Q(p) / p^m for coefficient sets c (N, J+1, K+1), half lengths a (N,), points p (N, W)."""
+        """F(p) = Q(p) / p^m for coefficient sets c (N, J+1, K+1), half lengths a (N,), points p (N, W).
+
+        Near ``p = 0`` (:meth:`_near_zero`) by its Taylor series: the singularity of ``Q / p^m`` is removable
+        and the direct quotient loses all precision there (``F(0)`` was NaN, ``F(1e-8)`` wrong in the first
+        digit)."""
+        p = np.asarray(p, dtype=complex)
+        small = self._near_zero(a, p)
+        with np.errstate(all="ignore"):
+            direct = self._F_direct(c, a, p)
+        return np.where(small, self._F_small(c, a, p, small), direct) if small.any() else direct
+
+    def _F_direct(self, c, a, p):
+        """``Q(p) / p^m`` as written (exact away from 0)."""
         J1, K1 = self.shape
         p = np.asarray(p, dtype=complex)
         out = np.zeros(p.shape, dtype=complex)
@@ -147,7 +198,25 @@ class DelayModel(LinearModel):
         return out / p ** self.p_power if self.p_power else out
 
     def _dF(self, c, a, p):
-        """dF/dp (same shapes as :meth:`_F`)."""
+        """dF/dp (same shapes as :meth:`_F`); near 0 from the series (:meth:`_F`)."""
+        p = np.asarray(p, dtype=complex)
+        small = self._near_zero(a, p)
+        with np.errstate(all="ignore"):
+            direct = self._dF_direct(c, a, p)
+        if not small.any():
+            return direct
+        out = np.zeros(p.shape, dtype=complex)
+        rows = np.flatnonzero(small.any(axis=1))
+        f = self._series(c[rows], a[rows])
+        pr = np.where(small[rows], p[rows], 0.0)
+        acc = np.zeros(pr.shape, dtype=complex)
+        for n in range(f.shape[1] - 1, 0, -1):              # Horner on sum n f_n p^(n-1)
+            acc = acc * pr + n * f[:, n][:, None]
+        out[rows] = acc
+        return np.where(small, out, direct)
+
+    def _dF_direct(self, c, a, p):
+        """dF/dp as written (exact away from 0)."""
         J1, K1 = self.shape
         p = np.asarray(p, dtype=complex)
         m = self.p_power
@@ -207,7 +276,7 @@ class DelayModel(LinearModel):
     #: fewest phase steps per interval where the delayed terms may dominate
     MIN_STEPS = 3
 
-    def _counts(self, P):
+    def _counts(self, P, mark: bool = False):
         """Right-half-plane zero counts and the real-root parity for parameter vectors P (N, n).
 
         The argument principle along the imaginary axis, vectorised over points and intervals.  With the
@@ -221,16 +290,30 @@ class DelayModel(LinearModel):
         ``P_0`` (exact, from its roots) plus the principal change of ``F/P_0`` between the interval's ends;
         elsewhere the phase of F is followed on 16 samples per turn of the delay term (at least
         :attr:`MIN_STEPS` per interval), steps above 0.3 rad bisected.  ``N = d/2 - (1/pi) [arg F]_0^inf`` must come out an integer.
+
+        A root on the contour leaves the count undefined (``F(0) = 0`` to rounding, or ``N`` more than 1/4
+        from an integer): a ``ValueError`` naming the point, or with ``mark`` a negative count there
+        (-1: a root at p = 0, -2: elsewhere on the axis).
         """
         P = np.ascontiguousarray(np.atleast_2d(np.asarray(P, dtype=float)))
         if not len(P):
             return np.zeros(0, dtype=int), np.zeros(0, dtype=bool)
         counts = np.empty(len(P), dtype=int)
         odd = np.empty(len(P), dtype=bool)
+        reason = np.empty(len(P), dtype=int)
         step = 20000
         for s in range(0, len(P), step):
             sl = slice(s, s + step)
-            counts[sl], odd[sl] = self._counts_block(P[sl])
+            counts[sl], odd[sl], reason[sl] = self._counts_block(P[sl])
+        if np.any(reason):
+            if not mark:
+                i = int(np.argmax(reason != 0))
+                at = ", ".join(f"{n}={v:.6g}" for n, v in zip(self.parameter_specs, P[i]))
+                where = "at p = 0 (F(0) = 0)" if reason[i] == 1 else "on or next to the imaginary axis"
+                raise ValueError(f"the root count of {self.key!r} is not defined at {at}: a characteristic root lies "
+                                 f"{where}, on the contour of the argument principle (the point is not "
+                                 "asymptotically stable: is_stable is False there)")
+            counts = np.where(reason != 0, -reason, counts)
         return counts, odd
 
     def _check_dde(self, P, b, R):
@@ -276,6 +359,10 @@ class DelayModel(LinearModel):
             re, im = -re, -im
         elif m == 3:
             re, im = -im, re
+        small = self._near_zero(0.5 * tau, w)
+        if self.p_power and small.any():     # G = w^m F(i w): F from its series where Q cancels
+            G = self._F_small(c, 0.5 * tau, 1j * w, small) * np.where(small, w, 1.0) ** self.p_power
+            re, im = np.where(small, G.real, re), np.where(small, G.imag, im)
         return re, im
 
     def _counts_block(self, P):
@@ -389,7 +476,16 @@ class DelayModel(LinearModel):
                              "overflows there (parameter values outside the range a double can evaluate)")
         counts = np.rint(Nr).astype(int)
         odd_real = np.sign(F0) != np.sign(lead.real)   # odd number of real positive roots
-        return counts, odd_real
+        # a root on the contour (the imaginary axis) leaves the count undefined: at p = 0 (F(0) = 0 to
+        # rounding, against the size of the terms that make it), or anywhere (N far from an integer)
+        m = self.p_power
+        scale0 = np.zeros(N)
+        for j in range(J1):
+            for k in range(min(m, c.shape[2] - 1) + 1):
+                r = m - k
+                scale0 += np.abs(c[:, j, k]) * (np.abs(2.0 * a * j) ** r if j else float(r == 0)) / math.factorial(r)
+        reason = np.where(np.abs(F0) <= 1e-12 * scale0, 1, np.where(np.abs(Nr - counts) > 0.25, 2, 0))
+        return counts, odd_real, reason
 
     def unstable_count(self, **params) -> np.ndarray:
         """Number of characteristic roots with positive real part, int [...] (argument principle).
@@ -421,12 +517,19 @@ class DelayModel(LinearModel):
     def is_stable(self, **params) -> np.ndarray:
         """True where no characteristic root lies in the closed right half plane, bool [...].
 
+        A root at ``p = 0`` (``F(0) = 0``, e.g. ``e = -t``) is on the boundary: not stable, although the
+        count of roots with ``Re p > 0`` is not defined there.
+
         Parameters
         ----------
         **params
             Parameter values by name; arrays broadcast.
         """
-        return self.unstable_count(**params) == 0
+        P, shape = self._params_matrix(params)
+        counts = self._counts(P, mark=True)[0]
+        if np.any(counts == -2):
+            self._counts(P[counts == -2])          # raises, naming the point
+        return (counts == 0).reshape(shape)
 
     def boundary_plane(self, x, y, fixed: dict, **options):
         """The D-subdivision plane (``F(0) = 0``; ``Re F(i w) = Im F(i w) = 0``) of two parameters, for the tracer.
@@ -553,8 +656,8 @@ class DelayModel(LinearModel):
         approx, roots = approx[uniq], roots[uniq]
         scale = np.maximum(1.0, np.abs(roots))
         n_rhp = int(np.sum(np.where(roots.imag > 0, 2, 1)[roots.real > 1e-9 * scale]))
-        expected = int(self._counts(P)[0][0])
-        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale))
+        expected = int(self._counts(P, mark=True)[0][0])        # < 0: a root on the axis, not defined
+        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale)) or expected < 0
         if n_rhp != expected and not near_axis:
             raise RuntimeError(f"the spectral discretisation (N = {n_nodes}) finds {n_rhp} right-half-plane roots, "
                                f"the argument principle counts {expected}: increase n_nodes")
@@ -888,8 +991,8 @@ class DelayModel(LinearModel):
             return roots
         scale = np.maximum(1.0, np.abs(roots))
         n_rhp = int(np.sum(np.where(roots.imag > 0, 2, 1)[roots.real > 1e-9 * scale]))
-        expected = int(self._counts(P)[0][0])
-        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale))   # the count is ambiguous there
+        expected = int(self._counts(P, mark=True)[0][0])        # < 0: a root on the axis, not defined
+        near_axis = bool(np.any(np.abs(roots.real) < 1e-6 * scale)) or expected < 0   # the count is ambiguous there
         if n_rhp != expected and not near_axis:
             raise RuntimeError(f"rightmost_roots found {n_rhp} right-half-plane roots, the argument principle "
                                f"counts {expected}: increase starts or im_max")

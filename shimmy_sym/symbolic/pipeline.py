@@ -28,6 +28,7 @@ import sympy as sp
 from shimmy_sym.symbolic.symbols import TIME, ModelDefinition
 
 __all__ = [
+    "MAX_MODEL_ORDER",
     "DerivedModel",
     "laplace_matrix",
     "characteristic_polynomial",
@@ -183,6 +184,35 @@ def hurwitz_matrix(coefficients):
     return sp.Matrix(n, n, el)
 
 
+#: the largest order of a characteristic polynomial the pipeline derives (the book's models are of order 3-6, the
+#: landing gear example 7).  Why: the generic Hurwitz minors H_1..H_(n-1) in a_0..a_n are expanded polynomials
+#: whose size grows about 2.5x per order (H_(n-1): 76 terms at n = 8, 219 at 9, 549 at 10) and their exact
+#: generation about 5-10x per order (0.4 s at n = 8, 2 s at 9, 10-25 s at 10 on one core; an order-12 model did
+#: not build in 300 s), with the generated and compiled code growing alike.  Above it the build is refused at once.
+MAX_MODEL_ORDER = 10
+
+
+def check_model_order(name: str, n: int) -> None:
+    """Refuse a characteristic polynomial of order above :data:`MAX_MODEL_ORDER` (before the minors are built).
+
+    Parameters
+    ----------
+    name : str
+        The model (for the message).
+    n : int
+        Its order.
+
+    Raises
+    ------
+    ValueError
+        ``n > MAX_MODEL_ORDER``, naming the order, the limit and why.
+    """
+    if n > MAX_MODEL_ORDER:
+        raise ValueError(f"model {name!r}: its characteristic polynomial has order {n}, more than MAX_MODEL_ORDER = "
+                         f"{MAX_MODEL_ORDER}: the Hurwitz minors of that order grow beyond what builds in minutes "
+                         "(reduce the model: fewer states or lower derivative orders)")
+
+
 @functools.lru_cache(maxsize=None)
 def generic_hurwitz_minors(n: int):
     """Leading principal minors H_1..H_n in terms of ``a_0..a_n`` (computed once per order).
@@ -200,6 +230,7 @@ def generic_hurwitz_minors(n: int):
     """
     if int(n) != n or n < 1:
         raise ValueError(f"order must be a positive integer, got {n!r}")
+    check_model_order(f"order {n}", n)
     syms = coefficient_symbols(n)
     ring, *gens = sp.ring([str(x) for x in syms], sp.ZZ)
 
@@ -444,6 +475,7 @@ def derive_definition(defn: ModelDefinition) -> DerivedModel:
     coeffs, var = characteristic_polynomial(defn)
     if len(coeffs) < 2:
         raise ValueError(f"model {defn.name!r}: the characteristic polynomial has degree 0 (no dynamics)")
+    check_model_order(defn.name, len(coeffs) - 1)
     return DerivedModel(defn, coeffs, var, hurwitz_minors(coeffs), reduced_conditions(coeffs))
 
 
