@@ -546,3 +546,18 @@ def test_model_order_above_the_maximum_is_refused_at_once(tmp_path, monkeypatch)
     with pytest.raises(ValueError, match="MAX_MODEL_ORDER"):
         generic_hurwitz_minors(MAX_MODEL_ORDER + 1)
     assert MAX_MODEL_ORDER == 10
+
+
+def test_delay_chart_through_a_root_at_zero_draws_the_rest():
+    """A grid row at e = -t (a root at p = 0 for tyre memory) used to get arbitrary counts (29 for one such
+    point); now its nodes are NaN (one warning) and every other node keeps its count; the tracer still runs."""
+    kw = dict(k=0.1)
+    with pytest.warns(RuntimeWarning, match=r"9 of 81 chart grid nodes are undefined \(a characteristic root on"):
+        sm = ss.stability_map(ES, x=("V", 1, 5), y=("e", -1, 1), resolution=9, **kw)
+    pairs, real = sm.unstable[0]
+    undefined = np.isnan(pairs)
+    assert np.array_equal(undefined, np.isclose(sm.Y, -0.5, atol=1e-12))
+    p_ok, r_ok = ES.unstable_modes(V=sm.X[~undefined], e=sm.Y[~undefined], **kw)
+    np.testing.assert_array_equal(pairs[~undefined], p_ok)
+    np.testing.assert_array_equal(real[~undefined], r_ok)
+    assert len(sm.curves[0]) >= 1

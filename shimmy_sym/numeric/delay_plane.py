@@ -356,8 +356,14 @@ class DelayPlane:
         return np.array(seeds) if seeds else np.zeros((0, 3))
 
     def _count(self, pts2):
-        P = self.params(pts2)
-        return self.model.unstable_count(**{name: P[:, i] for i, name in enumerate(self.names)})
+        """Counts at box points; -1 where a root sits at p = 0, -2 elsewhere on the axis (undefined there:
+        on a boundary, which the seed search only needs to tell apart from its neighbours)."""
+        return self._marked_counts(self.params(pts2))
+
+    def _marked_counts(self, P):
+        P = np.asarray(P, dtype=float)
+        full = self.model.validate(**{name: P[:, i] for i, name in enumerate(self.names)})[0]
+        return self.model._counts(np.stack(full, axis=-1), mark=True)[0]
 
     def _frequency_guesses(self, pt, most=4):
         """Local minima of ``|F(i w)| / scale`` on ``(0, omega_max]`` at a box point (16 samples per delay turn)."""
@@ -414,8 +420,7 @@ class DelayPlane:
         n /= np.maximum(np.linalg.norm(n, axis=1, keepdims=True), 1e-300)
         sides = np.concatenate([pts2 + delta * n, pts2 - delta * n])
         sides = np.clip(sides, 0.0, 1.0)
-        P = self.params(sides)
-        counts = self.model.unstable_count(**{name: P[:, i] for i, name in enumerate(self.names)})
+        counts = self._marked_counts(self.params(sides))
         plus, minus = counts[:len(pts2)], counts[len(pts2):]
         return (np.minimum(plus, minus) == 0) & (np.maximum(plus, minus) > 0)
 

@@ -402,6 +402,8 @@ def _modes_where_defined(model, grid: dict, cfg: dict):
     try:
         return unstable_modes(model, **grid, **cfg)
     except ValueError as exc:
+        if "is not defined at" in str(exc):          # a root on the contour (tyre memory): node by node
+            return _modes_node_by_node(model, grid, cfg)
         if "drops order" not in str(exc) or not callable(getattr(model, "coefficients", None)):
             raise
     coeffs = np.asarray(model.coefficients(**grid, **cfg))
@@ -417,6 +419,35 @@ def _modes_where_defined(model, grid: dict, cfg: dict):
                   "characteristic polynomial drops order, a root at infinity); they are left unshaded and "
                   "marked", RuntimeWarning, stacklevel=3)
     return pairs, real
+
+
+def _modes_node_by_node(model, grid: dict, cfg: dict):
+    """``unstable_modes`` row by row of the grid, and node by node in the rows where the count is not defined
+    (a characteristic root on the imaginary axis, e.g. at p = 0 where e = -t): those nodes are NaN, counted in
+    one warning."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in grid.values()))
+    flat = {k: np.broadcast_to(v, shape).reshape(-1) for k, v in grid.items()}
+    pairs, real = np.full(int(np.prod(shape)), np.nan), np.full(int(np.prod(shape)), np.nan)
+    row = shape[-1] if shape else 1
+    for s in range(0, pairs.size, row):
+        part = {k: v[s:s + row] for k, v in flat.items()}
+        try:
+            pairs[s:s + row], real[s:s + row] = unstable_modes(model, **part, **cfg)
+            continue
+        except ValueError as exc:
+            if "is not defined at" not in str(exc):
+                raise
+        for i in range(s, min(s + row, pairs.size)):
+            try:
+                pairs[i], real[i] = unstable_modes(model, **{k: v[i] for k, v in flat.items()}, **cfg)
+            except ValueError as exc:
+                if "is not defined at" not in str(exc):
+                    raise
+    n = int(np.isnan(pairs).sum())
+    warnings.warn(f"shimmy_sym: {n} of {pairs.size} chart grid nodes are undefined (a characteristic root on "
+                  "the imaginary axis, where the root count is not defined); they are left unshaded and marked",
+                  RuntimeWarning, stacklevel=4)
+    return pairs.reshape(shape), real.reshape(shape)
 
 
 SIDE_STEP = 4e-3
