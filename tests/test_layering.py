@@ -2,7 +2,7 @@
 
 Layers, lowest first (a module may import from its own layer's package and from lower layers only):
 
-    numeric, progress, version          models, registry, loader (no sympy)
+    numeric, progress, version, tyres   models, registry, loader, .tir files (no sympy)
     stability, nonlinear, energy, units root counts and boundaries, Sec. 6.5, Sec. 6.4, SI quantities
     sweep                               parameter sweeps, critical speeds, probability of shimmy (numeric only)
     dimensional                         SI tracing (stability + units)
@@ -22,8 +22,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-LAYER = {"numeric": 0, "progress": 0, "version": 0, "limits": 0,
-         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4,
+LAYER = {"numeric": 0, "progress": 0, "version": 0, "tyres": 0, "limits": 0,
+         "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4, "si": 3,
          "dimensional": 2, "plotting": 3, "cli": 4, "sweep_cli": 4, "outputs": 4, "_apidoc": 4, "": 4, "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 
@@ -80,7 +80,7 @@ def test_layers_are_respected():
                 if other not in ("numeric", "version"):
                     bad.append(f"{me}:{line} imports {target} (symbolic may import the numeric layer only)")
             elif other == "symbolic":
-                if mine not in ("cli", ""):
+                if mine not in ("cli", "", "sweep_cli"):      # the CLI and its sweep subcommand load user models
                     bad.append(f"{me}:{line} imports {target} (the numeric side does not import sympy code)")
             elif LAYER[other] > LAYER[mine]:
                 bad.append(f"{me}:{line} imports {target} (layer {other} is above {mine})")
