@@ -366,7 +366,8 @@ def test_sweep_output_gets_the_users_umask(tmp_path):
 # ----------------------------------------------------------------------------- issue 30, item 11 (CLI)
 @pytest.mark.parametrize("argv, size", [
     (["sweep", "trailing_wheel", "--axis", "e=-1:5:2000000000", "--set", "V=3"], "2000000000 values"),
-    (["sweep", "trailing_wheel", "--sample", "e=uniform(0,1)", "-n", "8589934592", "--set", "V=3"], "8589934592"),
+    (["sweep", "trailing_wheel", "--sample", "e=uniform(0,1)", "-n", "8589934592", "--set", "V=3", "--quiet"],
+     "8589934592"),
     (CHART[:-1] + ["100000", "-o", "OUT.png"], "resolution 100000"),
 ], ids=["axis", "samples", "chart"])
 def test_requests_beyond_the_memory_limit_are_one_line_errors(tmp_path, capsys, monkeypatch, argv, size):
@@ -401,8 +402,8 @@ def test_oversized_model_file_is_refused(tmp_path):
 
 
 # ----------------------------------------------------------------------------- issue 30, item 13 (CLI)
-@pytest.mark.parametrize("argv", [BOUNDARY, ["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5"]],
-                         ids=["boundary", "sweep"])
+@pytest.mark.parametrize("argv", [BOUNDARY, ["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5",
+                                            "--quiet"]], ids=["boundary", "sweep"])
 def test_closed_stdout_is_a_one_line_error(argv):
     """`shimmy boundary ... >&-` was an AttributeError traceback (sys.stdout is None); print() would also
     drop the result silently.  Now exit 1 and one line on stderr."""
