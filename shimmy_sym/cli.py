@@ -26,7 +26,6 @@ import math
 import os
 import re
 import sys
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -35,6 +34,7 @@ from shimmy_sym.dimensional import SPEED_UNITS, dimensional_model
 from shimmy_sym.nonlinear.parameters import SMALL_ANGLE_LIMIT
 from shimmy_sym.numeric import model, models
 from shimmy_sym.numeric.registry import load_metadata, resolve_key
+from shimmy_sym.outputs import atomic_output as _atomic, check_output_path, same_file as _same_file
 from shimmy_sym.sweep_cli import add_sweep_parser
 
 __all__ = ["main", "build_parser", "latex_document"]
@@ -191,15 +191,6 @@ def _output_suffixes(command: str) -> tuple:
     return tuple(sorted("." + k for k in FigureCanvasBase.get_supported_filetypes()))
 
 
-def _same_file(a: Path, b: Path) -> bool:
-    try:
-        if a.exists() and b.exists():
-            return os.path.samefile(a, b)
-    except OSError:
-        pass
-    return a.resolve() == b.resolve()
-
-
 def _input_files(args) -> list:
     """The files a request reads: --params and a user model's .py file."""
     files = []
@@ -212,63 +203,13 @@ def _input_files(args) -> list:
 
 
 def _check_output(args) -> Path | None:
-    """Check ``-o FILE`` before anything is computed: a file (not a folder) in an existing folder, with a
-    suffix the subcommand writes, and not one of the input files."""
+    """Check ``-o FILE`` before anything is computed (:func:`shimmy_sym.outputs.check_output_path`, the one check
+    of every subcommand): a file (not a folder, FIFO or device) in an existing folder, with a suffix the
+    subcommand writes, and not one of the input files."""
     text = getattr(args, "output", None)
     if text is None:
         return None
-    allowed = _output_suffixes(args.command)
-    listing = ", ".join(allowed)
-    path = Path(text)
-    for source in _input_files(args):
-        if _same_file(path, Path(source)):
-            raise ValueError(f"-o {text}: is the input file {source}; refusing to overwrite it")
-    if text.endswith(("/", os.sep)) or path.is_dir():
-        raise ValueError(f"-o {text}: is a folder; give a file name ending in {listing}")
-    suffix = path.suffix.lower()
-    if suffix not in allowed:
-        found = f"suffix {path.suffix!r}" if suffix else "a name without suffix"
-        raise ValueError(f"-o {text}: {args.command} writes {listing} files, got {found}")
-    parent = path.parent
-    if not parent.exists():
-        raise ValueError(f"-o {text}: folder {str(parent)!r} does not exist")
-    if not parent.is_dir():
-        raise ValueError(f"-o {text}: {str(parent)!r} is not a folder")
-    if path.exists() and not path.is_file():
-        raise ValueError(f"-o {text}: exists and is not a regular file")
-    return path
-
-
-@contextlib.contextmanager
-def _atomic(path: Path):
-    """Yield a temporary path in the folder of ``path``; on success it replaces ``path`` (``os.replace``), on
-    any error it is removed and ``path`` is left as it was."""
-    target = Path(os.path.realpath(path))          # through a symlink: replace the file it points to
-    try:
-        fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
-        os.close(fd)
-    except OSError as exc:
-        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
-    tmp = Path(tmp)
-    try:
-        yield tmp
-        if target.exists():
-            os.chmod(tmp, target.stat().st_mode & 0o7777)
-        else:
-            umask = os.umask(0)
-            os.umask(umask)
-            os.chmod(tmp, 0o666 & ~umask)
-        with open(tmp, "rb") as fh:
-            os.fsync(fh.fileno())
-        os.replace(tmp, target)
-    except OSError as exc:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise OSError(exc.errno, f"cannot write {path}: {exc.strerror or exc}") from exc
-    except BaseException:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise
+    return check_output_path(str(text), _output_suffixes(args.command), args.command, _input_files(args))
 
 
 def _write_text(path: Path, text: str) -> None:
@@ -283,6 +224,8 @@ def _save_figure(fig, path: Path, **kwargs) -> None:
 
 
 def _stdout_error(exc: OSError) -> OSError:
+    if isinstance(exc.strerror, str) and exc.strerror.startswith("cannot write to standard output"):
+        return exc                       # already says so (_ClosedStdout)
     return OSError(exc.errno, f"cannot write to standard output: {exc.strerror or _one_line(exc)}")
 
 
@@ -339,7 +282,7 @@ def build_parser() -> argparse.ArgumentParser:
                             "I_z for yaw_lateral, (6.40))")
         p.add_argument("--y", type=_axis, required=True, metavar="NAME=LO:HI",
                        help="ordinate parameter and range, e.g. e=-1:5 (caster e_ = e/a, (6.10))")
-        p.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+        p.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE",
                        help="values of the other parameters, e.g. k=0.25 kappa=1 (steer damping k_, tread-width "
                             "damping kappa*_, steer stiffness c_psi_, lateral stiffness c_y_, gyroscopic beta_gyr ...);"
                             " unset ones take the book defaults listed below (or the --params file)")
@@ -402,7 +345,7 @@ def build_parser() -> argparse.ArgumentParser:
                         help="trailing_wheel or yaw_lateral: print every oscillatory mode's phasor (eta, xi), "
                              "wavelength and whether it lies inside its zero-energy circle")
     energy.add_argument("--tyre", default=None, help="tyre model of trailing_wheel")
-    energy.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE",
+    energy.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE",
                         help="model parameters (V is required), e.g. V=6 c_y=4 beta=0.2")
     energy.add_argument("--circle", metavar="TYRE", default=None,
                         help="instead of a model: the circle of straight_tangent, single_point, von_schlippe or "
@@ -436,7 +379,7 @@ def build_parser() -> argparse.ArgumentParser:
                         "harmonic balance (6.84)-(6.91)", formatter_class=fmt)
     lc.add_argument("model", metavar="MODEL", help=nl_models)
     lc.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
-    lc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    lc.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     lc.add_argument("--params", metavar="FILE", default=None,
                        help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
                             "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
@@ -453,7 +396,7 @@ def build_parser() -> argparse.ArgumentParser:
                          "the trajectory", formatter_class=fmt)
     sim.add_argument("model", metavar="MODEL", help=nl_models)
     sim.add_argument("--tyre", default=None, help="tyre of trailing_wheel: straight_tangent (default) or single_point")
-    sim.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    sim.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     sim.add_argument("--params", metavar="FILE", default=None,
                        help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
                             "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
@@ -475,7 +418,7 @@ def build_parser() -> argparse.ArgumentParser:
     cyc.add_argument("--tyre", default=None, help="tyre: straight_tangent (default) or single_point")
     cyc.add_argument("--continue", dest="parameter", type=_axis, required=True, metavar="NAME=LO:HI",
                      help="the continued parameter and its range, e.g. k=0:0.3 (a model parameter, alpha_sl or K)")
-    cyc.add_argument("--set", type=_setting, nargs="+", default=[], metavar="NAME=VALUE", help=nl_help)
+    cyc.add_argument("--set", type=_setting, nargs="+", action="extend", default=[], metavar="NAME=VALUE", help=nl_help)
     cyc.add_argument("--params", metavar="FILE", default=None,
                        help="a dimensional configuration (TOML, docs/user_guide.md): --set values are then physical "
                             "quantities (SI numbers or value+unit, e.g. K='4 N m' alpha_sl='0.3 rad' V='30 km/h')"
@@ -883,6 +826,7 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
         if tyre is not None or tyre_forces is not None:
             raise ValueError("--tyre/--tyre-forces apply to built-in models; choose the tyre inside the factory")
         from shimmy_sym.symbolic import define
+        from shimmy_sym.symbolic.pipeline import MAX_MODEL_ORDER
         if quiet:
             return define.load_factory(spec)
         import threading
@@ -890,7 +834,8 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
 
         def notice():
             with contextlib.suppress(OSError, ValueError):
-                print(f"building user model {factory} (first use, ~30 s; later runs use the cache)...",
+                print(f"building user model {factory} (first use: ~15 s at order 5 up to several minutes at order "
+                      f"{MAX_MODEL_ORDER}, the most allowed; later runs use the cache)...",
                       file=sys.stderr, flush=True)
         timer = threading.Timer(BUILD_NOTICE_AFTER, notice)
         timer.daemon = True
@@ -1567,6 +1512,8 @@ def main(argv=None) -> int:
     """
     parser = build_parser()
     args = parser.parse_args(argv)
+    if sys.stdout is None:               # started with stdout closed (>&-): printing must fail, not vanish
+        sys.stdout = _ClosedStdout()
     try:
         code = _run(args)
         try:
@@ -1588,6 +1535,17 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         _settle_stdout()
         parser.exit(130, "shimmy: interrupted\n")
+
+
+class _ClosedStdout:
+    """Stands for a standard output that was closed at start (``sys.stdout is None``): a write is an OSError
+    (one line from :func:`main`), where ``print`` would silently drop the result."""
+
+    def write(self, text):
+        raise OSError(9, "cannot write to standard output: it is closed")
+
+    def flush(self):
+        pass
 
 
 def _silence_stdout() -> None:

@@ -13,16 +13,16 @@ carry ``sweep_command`` as ``args.command_function``.
 """
 from __future__ import annotations
 
-import os
 import re
 import sys
-import tempfile
 import time
 from pathlib import Path
 
 import numpy as np
 
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric import model as build_model
+from shimmy_sym.outputs import atomic_output, check_output_path
 from shimmy_sym.sweeps import VARIABLES
 
 __all__ = ["add_sweep_parser", "sweep_command", "parse_axis", "parse_sample", "DISTRIBUTIONS", "MAX_CSV_ROWS"]
@@ -60,11 +60,13 @@ def parse_axis(text: str):
             lo, hi, n = float(parts[0]), float(parts[1]), int(parts[2])
             if n < 1:
                 raise ValueError
-            return name, np.linspace(lo, hi, n)
-        return name, np.array([float(v) for v in spec.split(",")])
+        else:
+            return name, np.array([float(v) for v in spec.split(",")])
     except ValueError:
         raise ValueError(f"--axis {text!r}: expected NAME=lo:hi:n (n an integer >= 1) or NAME=v1,v2,... "
                          "with numbers") from None
+    check_memory(f"--axis {text!r} ({n} values)", 8 * n)     # before linspace allocates them
+    return name, np.linspace(lo, hi, n)
 
 
 def parse_sample(text: str):
@@ -105,23 +107,33 @@ def parse_sample(text: str):
     return name, stats.triang((mode - lo) / (hi - lo), loc=lo, scale=hi - lo)
 
 
+def _unique(option: str, pairs) -> dict:
+    """``{name: value}`` of repeated options, refusing a name given twice (the last one used to win silently)."""
+    out = {}
+    for name, value in pairs:
+        if name in out:
+            raise ValueError(f"parameter {name!r} is given twice with {option}")
+        out[name] = value
+    return out
+
+
 def _parse_set(items, units=False):
-    fixed = {}
+    pairs = []
     for text in items or []:
         m = re.fullmatch(rf"\s*({_NAME})\s*=\s*(\S+)\s*" if not units else rf"\s*({_NAME})\s*=\s*(.+?)\s*", text)
         try:
             if not m:
                 raise ValueError
             try:
-                fixed[m.group(1)] = float(m.group(2))
+                pairs.append((m.group(1), float(m.group(2))))
             except ValueError:
                 if not units:
                     raise
-                fixed[m.group(1)] = m.group(2)            # a value with its unit (--params, user models)
+                pairs.append((m.group(1), m.group(2)))     # a value with its unit (--params, user models)
         except ValueError:
             raise ValueError(f"--set {text!r}: expected NAME=number" + (" or NAME='value unit'" if units else "")) \
                 from None
-    return fixed
+    return _unique("--set", pairs)
 
 
 def _parse_axis_units(text: str):
@@ -183,7 +195,7 @@ def add_sweep_parser(subparsers):
                    help="a grid dimension: NAME=lo:hi:n or NAME=v1,v2,... (repeat for more)")
     p.add_argument("--sample", action="append", default=[], metavar="NAME=law(args)",
                    help="a sampled parameter: " + ", ".join(v[1] for v in DISTRIBUTIONS.values()))
-    p.add_argument("--set", nargs="+", default=[], metavar="NAME=VALUE", help="fixed parameter values")
+    p.add_argument("--set", nargs="+", action="extend", default=[], metavar="NAME=VALUE", help="fixed parameter values")
     p.add_argument("--method", choices=["grid", "monte_carlo", "sobol"], default=None,
                    help="default: grid without --sample, monte_carlo with it")
     p.add_argument("-n", type=int, default=None, help="number of samples (monte_carlo, sobol)")
@@ -197,18 +209,10 @@ def add_sweep_parser(subparsers):
 
 
 def _write_atomic(path: Path, write) -> None:
-    target = Path(os.path.realpath(path))
-    fd, tmp = tempfile.mkstemp(dir=target.parent, prefix=f".{target.name}.", suffix=target.suffix)
-    os.close(fd)
-    try:
+    """``write(tmp)`` then replace ``path`` by rename: the CLI's one writer (:func:`shimmy_sym.outputs.atomic_output`: the
+    user's umask for a new file, the old file's mode kept, fsync, nothing left on failure)."""
+    with atomic_output(path) as tmp:
         write(tmp)
-        os.replace(tmp, target)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
 
 
 def sweep_command(args) -> int:
@@ -229,8 +233,8 @@ def sweep_command(args) -> int:
         header, params = load_parameters(args.params)
     user = ":" in args.model and ".py" in args.model
     physical = params is not None or user
-    axes = dict((_parse_axis_units if physical else parse_axis)(a) for a in args.axis)
-    samples = dict((_parse_sample_units if physical else parse_sample)(s) for s in args.sample)
+    axes = _unique("--axis", [(_parse_axis_units if physical else parse_axis)(a) for a in args.axis])
+    samples = _unique("--sample", [(_parse_sample_units if physical else parse_sample)(s) for s in args.sample])
     fixed = _parse_set(args.set, units=physical)
     twice = sorted((set(axes) & set(samples)) | (set(axes) & set(fixed)) | (set(samples) & set(fixed)))
     if twice:
@@ -240,13 +244,9 @@ def sweep_command(args) -> int:
         raise ValueError("--sample needs --method monte_carlo or sobol")
     if method != "grid" and args.n is None:
         raise ValueError(f"--method {method} needs -n (the number of samples)")
-    output = args.output
-    if output is not None:
-        suffix = output.suffix.lower()
-        if suffix not in (".nc", ".csv"):
-            raise ValueError(f"-o {output}: the result is written as .nc (NetCDF) or .csv, got {suffix or 'no suffix'!r}")
-        if not Path(os.path.realpath(output)).parent.is_dir():
-            raise ValueError(f"-o {output}: the folder {output.parent} does not exist")
+    # the one output check of every subcommand (shimmy_sym.outputs), before anything is computed; never over an input
+    inputs = [f for f in (getattr(args, "params", None), args.model.rsplit(":", 1)[0] if user else None) if f]
+    output = None if args.output is None else check_output_path(str(args.output), (".nc", ".csv"), "sweep", inputs)
     if user:
         if args.tyre or args.tyre_forces:
             raise ValueError("--tyre/--tyre-forces apply to the built-in models; a user model chooses its tyre "

@@ -26,7 +26,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shimmy_sym.numeric.base import require_model
+from shimmy_sym.limits import check_memory
+from shimmy_sym.numeric.base import real_values, require_model
 from shimmy_sym.numeric.factory import model as _builtin_model
 from shimmy_sym.numeric.kernel import kernel_for
 from shimmy_sym.numeric.loader import boundary_evaluator, evaluator
@@ -108,6 +109,14 @@ def _describe(dist) -> str:
     return f"{name}({', '.join(s for s in (args, kwds) if s)})"
 
 
+def _real_scalar(name, v, whole) -> float:
+    """An end of a range as a float, by the rule of :func:`~shimmy_sym.numeric.base.real_values`."""
+    arr = real_values(name, v)
+    if arr.ndim != 0:
+        raise ValueError(f"parameter {name!r}: the ends of a range are numbers, got {whole!r}")
+    return float(arr)
+
+
 def _parse(name, value, method):
     """('grid', values) | ('sample', distribution-like with ppf, description) | ('fixed', value)."""
     if _is_distribution(value):
@@ -122,24 +131,26 @@ def _parse(name, value, method):
                 raise ValueError(f"parameter {name!r}: a range is (lo, hi, n) with an integer n >= 1, got {value!r}")
             if n > MAX_POINTS:
                 raise ValueError(f"parameter {name!r}: n = {n} exceeds {MAX_POINTS}")
-            return "grid", np.linspace(float(lo), float(hi), int(n))
+            check_memory(f"parameter {name!r}: a range of {n} values", 8 * int(n))
+            lo, hi = (_real_scalar(name, v, value) for v in (lo, hi))
+            return "grid", np.linspace(lo, hi, int(n))
         if len(value) == 2:
             if method == "grid":
                 raise ValueError(f"parameter {name!r}: (lo, hi) is a sampling range (method='monte_carlo' or "
                                  f"'sobol'); a grid needs (lo, hi, n), got {value!r}")
             from scipy import stats
-            lo, hi = float(value[0]), float(value[1])
+            lo, hi = (_real_scalar(name, v, value) for v in value)
             if not (math.isfinite(lo) and math.isfinite(hi) and hi > lo):
                 raise ValueError(f"parameter {name!r}: a sampling range (lo, hi) needs finite lo < hi, got {value!r}")
             return "sample", stats.uniform(lo, hi - lo), f"uniform({lo:g}, {hi:g})"
         raise ValueError(f"parameter {name!r}: a tuple is a (lo, hi, n) range or a (lo, hi) sampling range, "
                          f"got {value!r}")
     if isinstance(value, (list, np.ndarray)) and np.ndim(value) >= 1:
-        arr = np.asarray(value, dtype=float) if not isinstance(value, np.ma.MaskedArray) else value
+        arr = real_values(name, value)          # the rule of Model.is_stable: no masked, complex, None, string
         if np.ndim(arr) != 1 or np.size(arr) == 0:
             raise ValueError(f"parameter {name!r}: swept values must be a non-empty 1-D array, got shape "
                              f"{np.shape(arr)}")
-        return "grid", np.asarray(arr, dtype=float)
+        return "grid", arr
     return "fixed", value
 
 
@@ -418,6 +429,10 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         if not sampled:
             raise ValueError(f"method={method!r} needs at least one sampled parameter (a distribution or a "
                              "(lo, hi) range)")
+        if chunks is None:      # the sample columns and the answers, before anything is drawn
+            grid_points = int(np.prod([len(v) for v in grid.values()], dtype=np.int64))
+            check_memory(f"the sweep of {int(n)} samples x {grid_points} grid points",
+                         int(n) * (8 * len(sampled) + grid_points * _point_bytes(variables)))
         sampler = _Sampler(method, int(n), _seed_int(seed), [(name, p[1]) for name, p in sampled.items()])
         if chunks is None:
             samples = sampler.values(0, int(n))
@@ -442,6 +457,10 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
     total = int(np.prod(sizes, dtype=np.int64))
     if total > MAX_POINTS:
         raise ValueError(f"the sweep has {total} points, more than MAX_POINTS = {MAX_POINTS}")
+    if chunks is None:
+        check_memory(f"the sweep of {total} points", total * _point_bytes(variables))
+    else:
+        chunks = _check_chunks(chunks)
     for name, value in fixed_all.items():
         if name not in grid and name not in sampled:
             coords[name] = xr.Variable((), value, attrs=_spec_attrs(model, name))
@@ -486,6 +505,27 @@ def sweep(model, *, method: str = "grid", n: int | None = None, seed=None, chunk
         ds.attrs["n"] = int(n)
         ds.attrs["seed"] = keys[0][1].seed            # the integer seed actually used (drawn if none was given)
     return ds
+
+
+def _point_bytes(variables) -> int:
+    """Bytes per point of a sweep held at once: its answers, plus the block's temporaries (O(block), not counted)."""
+    return sum(np.dtype(_DTYPES[v]).itemsize for v in variables)
+
+
+def _check_chunks(chunks):
+    """``chunks`` as dask takes them, each size a positive integer (or -1: the whole dimension); a dict's
+    names are checked against the dimensions later.  (``chunks=0`` used to be dask's ZeroDivisionError.)"""
+    def one(c):
+        if c is None or c == "auto":
+            return c
+        if isinstance(c, bool) or not isinstance(c, (int, np.integer)) or not (c >= 1 or c == -1):
+            raise ValueError(f"chunks must be positive integers (or -1: a whole dimension), got {chunks!r}")
+        return int(c)
+    if isinstance(chunks, dict):
+        return {k: one(v) for k, v in chunks.items()}
+    if isinstance(chunks, (tuple, list)):
+        return tuple(one(c) for c in chunks)
+    return one(chunks)
 
 
 def _without(fixed_all, *swept):
@@ -898,8 +938,9 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         Parameter name -> distribution (``ppf`` and ``rvs``, e.g. ``scipy.stats.uniform(0.85, 0.3)``).
     n : int
         Monte Carlo draws (1 to :data:`MAX_POINTS`).
-    seed : int, optional
-        Seed of both samples.
+    seed : int or numpy.random.Generator, optional
+        Seed of both samples (a Generator gives one integer seed; ``None`` draws one); the integer used is
+        the attribute ``seed``.
     level : float
         Confidence level of the bands.
     n_sobol : int or None
@@ -912,7 +953,7 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         Points evaluated at once by ``transform`` and by a model without a SIMD kernel (a polynomial model's
         kernel streams every point of the draws x speeds grid in one call, in memory of its own block).
     **fixed
-        Fixed values of other parameters (passed through ``transform`` when given).
+        Fixed values of other parameters (passed through ``transform`` when given); not ``V``.
 
     Returns
     -------
@@ -922,6 +963,11 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         index; estimates scatter by about 1/sqrt(n_sobol), so a small negative value means no measurable
         effect - with the attribute ``ranking`` (names by
         decreasing aggregated index).
+
+    Raises
+    ------
+    ValueError
+        Bad speeds, distributions, sizes or seed; ``V`` sampled or fixed (it is the axis).
     """
     xr = _xarray()
     model = require_model(model)
@@ -936,9 +982,21 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         if transform is None and name not in model.parameter_specs:
             raise ValueError(f"unknown parameter {name!r} for model {model.key!r}; parameters are "
                              f"{list(model.parameter_specs)}")
+    if "V" in distributions:      # it would be replaced by the speeds, yet recorded and ranked
+        raise ValueError("distributions['V']: V is the axis of shimmy_probability (the speeds), it cannot be "
+                         "sampled; give the speeds to cover instead")
+    if "V" in fixed:
+        raise ValueError("V= : V is the axis of shimmy_probability (the speeds); do not also pass V=")
+    seed = _seed_int(seed)
     for name, val in (("n", n), ("n_sobol", 1 if n_sobol is None else n_sobol)):
         if isinstance(val, bool) or not isinstance(val, (int, np.integer)) or not 1 <= val <= MAX_POINTS:
             raise ValueError(f"{name} must be an integer in [1, {MAX_POINTS}], got {val!r}")
+    d = len(distributions)
+    check_memory(f"shimmy_probability with n = {int(n)} draws at {speeds.size} speeds",
+                 int(n) * (8 * d + 2 * speeds.size))
+    if n_sobol is not None:
+        check_memory(f"shimmy_probability with n_sobol = {int(n_sobol)} ({(d + 2) * int(n_sobol)} points) at "
+                     f"{speeds.size} speeds", (d + 2) * int(n_sobol) * (16 * d + 9 * speeds.size))
     names = list(distributions)
     d = len(names)
     u = np.random.default_rng(seed).random((int(n), d))
@@ -977,8 +1035,7 @@ def shimmy_probability(model, speeds, distributions: dict, n: int = 4096, seed=N
         ds.attrs["ranking"] = ", ".join(names[i] for i in np.argsort(-np.nan_to_num(total, nan=-np.inf)))
     ds.attrs.update({"model": model.key, "n": int(n), "level": level,
                      "distributions": "; ".join(f"{k}: {_describe(v)}" for k, v in distributions.items())})
-    if seed is not None:
-        ds.attrs["seed"] = int(seed)
+    ds.attrs["seed"] = seed                 # the integer seed actually used (drawn if none was given)
     return ds
 
 

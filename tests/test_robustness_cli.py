@@ -315,3 +315,136 @@ def test_one_missing_generated_file(tmp_path):
     for argv in (BOUNDARY, ["latex", "yaw_lateral"]):
         r = subprocess.run(run + argv, capture_output=True, text=True, env=env, cwd=ROOT)
         assert r.returncode in (1, 2) and r.stderr.count("\n") == 1 and r.stderr.startswith("shimmy: error: ")
+
+
+# ----------------------------------------------------------------------------- issue 30
+def test_cycles_of_the_linear_model_are_a_one_line_error(capsys):
+    """Item 5: `shimmy cycles` without a non-linear element (it returned 57 'cycles' with folds)."""
+    line = fails(["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "e=0"], capsys)
+    assert "non-linear element" in line
+
+
+_SUBCOMMANDS = {
+    "sweep": (["sweep", "trailing_wheel", "--axis", "V=1:2:3"], ".nc"),
+    "boundary": (BOUNDARY, ".csv"),
+    "chart": (CHART, ".png"),
+    "latex": (["latex", "trailing_wheel"], ".tex"),
+}
+
+
+@pytest.mark.parametrize("kind", ["fifo", "symlink-to-fifo"])
+@pytest.mark.parametrize("command", list(_SUBCOMMANDS))
+def test_output_that_is_a_fifo_or_a_link_to_one_is_refused_by_every_subcommand(tmp_path, capsys, no_computation,
+                                                                              command, kind):
+    """Item 10: `shimmy sweep -o LINK` replaced a FIFO (or, as root, a device node behind a link) with a
+    regular file; every subcommand now runs the one output check (the others already refused)."""
+    argv, suffix = _SUBCOMMANDS[command]
+    fifo = tmp_path / f"pipe{suffix}"
+    os.mkfifo(fifo)
+    target = fifo
+    if kind == "symlink-to-fifo":
+        target = tmp_path / f"link{suffix}"
+        target.symlink_to(fifo)
+    line = fails(argv + ["-o", str(target)], capsys)
+    assert "exists and is not a regular file" in line
+    assert fifo.exists() and not fifo.is_file() and os.path.islink(target) == (kind == "symlink-to-fifo")
+
+
+def test_sweep_output_gets_the_users_umask(tmp_path):
+    """Item 10: a new sweep output had mode 0600 (mkstemp's); now 0666 & ~umask, as every other output."""
+    out = tmp_path / "s.nc"
+    old = os.umask(0o022)
+    try:
+        assert main(["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5", "-o", str(out),
+                     "--quiet"]) == 0
+    finally:
+        os.umask(old)
+    assert (out.stat().st_mode & 0o777) == 0o644
+    assert not [p for p in tmp_path.iterdir() if p.name.startswith(".")]          # no temporary left
+
+
+# ----------------------------------------------------------------------------- issue 30, item 11 (CLI)
+@pytest.mark.parametrize("argv, size", [
+    (["sweep", "trailing_wheel", "--axis", "e=-1:5:2000000000", "--set", "V=3"], "2000000000 values"),
+    (["sweep", "trailing_wheel", "--sample", "e=uniform(0,1)", "-n", "8589934592", "--set", "V=3", "--quiet"],
+     "8589934592"),
+    (CHART[:-1] + ["100000", "-o", "OUT.png"], "resolution 100000"),
+], ids=["axis", "samples", "chart"])
+def test_requests_beyond_the_memory_limit_are_one_line_errors(tmp_path, capsys, monkeypatch, argv, size):
+    """Each of these was a MemoryError traceback (after the allocation was tried)."""
+    monkeypatch.setenv("SHIMMY_SYM_MAX_MEMORY", "4G")
+    argv = [str(tmp_path / a) if a == "OUT.png" else a for a in argv]
+    line = fails(argv, capsys)
+    assert size in line and "more than the limit 4 GiB (SHIMMY_SYM_MAX_MEMORY)" in line
+
+
+# ----------------------------------------------------------------------------- issue 30, item 12
+def test_params_from_an_endless_file_is_a_bounded_read(capsys):
+    """`--params /dev/zero` read without limit (memory grew until killed); now at most MAX_FILE_BYTES + 1.
+    In a subprocess with a memory cap, so a regression fails instead of exhausting the machine."""
+    code = ("import resource, sys; resource.setrlimit(resource.RLIMIT_AS, (2 << 30, 2 << 30)); "
+            "from shimmy_sym.cli import main; sys.exit(main(['boundary', 'trailing_wheel', '--x', 'V=0.05:20', "
+            "'--y', 'e=-1:5', '--params', '/dev/zero']))")
+    proc = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert proc.returncode == 2, proc.stderr[-2000:]
+    assert proc.stderr.strip().splitlines() == [
+        "shimmy: error: parameter file '/dev/zero' is larger than 1048576 bytes (MAX_FILE_BYTES): not a file this "
+        "program reads"]
+
+
+def test_oversized_model_file_is_refused(tmp_path):
+    from shimmy_sym.numeric.paths import MAX_FILE_BYTES
+    from shimmy_sym.symbolic.define import load_factory
+    big = tmp_path / "big.py"
+    big.write_text("#" * (MAX_FILE_BYTES + 1) + "\n")
+    with pytest.raises(ValueError, match="larger than 1048576 bytes"):
+        load_factory(f"{big}:model")
+
+
+# ----------------------------------------------------------------------------- issue 30, item 13 (CLI)
+@pytest.mark.parametrize("argv", [BOUNDARY, ["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "e=0.5",
+                                            "--quiet"]], ids=["boundary", "sweep"])
+def test_closed_stdout_is_a_one_line_error(argv):
+    """`shimmy boundary ... >&-` was an AttributeError traceback (sys.stdout is None); print() would also
+    drop the result silently.  Now exit 1 and one line on stderr."""
+    cmd = " ".join([f"'{sys.executable}'", "-m", "shimmy_sym.cli", *argv]) + " >&-"
+    proc = subprocess.run(["sh", "-c", cmd], capture_output=True, text=True, timeout=300, env=dict(os.environ))
+    assert proc.returncode == 1, proc.stderr[-2000:]
+    assert proc.stderr.strip().splitlines() == ["shimmy: error: cannot write to standard output: it is closed"]
+
+
+def test_example_out_that_is_a_file_is_refused_before_the_work(tmp_path):
+    """`examples/shimmy_probability.py --out FILE` raised FileExistsError after the whole study."""
+    target = tmp_path / "a_file"
+    target.write_text("keep me")
+    proc = subprocess.run([sys.executable, str(ROOT / "examples" / "shimmy_probability.py"), "--out", str(target),
+                           "-n", "10"], capture_output=True, text=True, timeout=120, env=dict(os.environ))
+    assert proc.returncode == 2 and "Traceback" not in proc.stderr
+    assert "exists and is not a folder" in proc.stderr and target.read_text() == "keep me"
+
+
+# ----------------------------------------------------------------------------- issue 30, item 14
+@pytest.mark.parametrize("argv, match", [
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--axis", "V=4:5:3"], "'V' is given twice with --axis"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--sample", "k=uniform(0,1)", "--sample", "k=uniform(0,2)",
+      "-n", "4"], "'k' is given twice with --sample"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "--set", "k=0.2"], "'k' is given twice with --set"),
+    (["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "k=0.2"], "'k' is given twice with --set"),
+    (BOUNDARY + ["--set", "k=0.1", "--set", "k=0.2"], "'k' is set twice in --set"),
+    (["cycles", "trailing_wheel", "--continue", "k=0.02:0.32", "--set", "V=6.66", "--set", "V=5"],
+     "'V' is set twice in --set"),
+], ids=["axis", "sample", "set-repeated", "set-one", "boundary-set-repeated", "cycles-set-repeated"])
+def test_a_parameter_given_twice_is_refused(capsys, argv, match):
+    """Repeated --axis/--sample/--set of one name took the last silently (and a second --set replaced the
+    whole first one)."""
+    assert match in fails(argv, capsys)
+
+
+def test_repeated_set_options_add_up(capsys, tmp_path):
+    """Two --set options are both used (the second used to replace the first): the sweep records k and e."""
+    out = tmp_path / "s.nc"
+    assert main(["sweep", "trailing_wheel", "--axis", "V=1:2:3", "--set", "k=0.1", "--set", "e=0.7", "-o", str(out),
+                 "--quiet"]) == 0
+    import xarray as xr
+    with xr.open_dataset(out) as ds:
+        assert float(ds.k) == 0.1 and float(ds.e) == 0.7

@@ -10,9 +10,81 @@ import abc
 
 import numpy as np
 
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric.parameters import ParameterSpec
 
-__all__ = ["LinearModel", "require_model"]
+__all__ = ["LinearModel", "require_model", "real_values", "SPEED_RANGE"]
+
+
+#: speeds V (non-dimensional, (6.10)/(6.40)) of the book's models at which their stability verdicts and root
+#: counts are verified (tests/test_robustness_api.py: the verdict, the count and, for tyre memory, the spectral
+#: count agree on a log grid over the range).  Beyond it the characteristic coefficients span more than a
+#: double resolves: a_0 = sigma V^2 of the trailing wheel underflows to 0 below V ~ 1e-162 (read as "not
+#: stable"), and at V = 1e12 the Von Schlippe counts disagree.  Realistic speeds are 0.01..100.
+SPEED_RANGE = (1e-6, 1e6)
+
+
+def _is_complex(value) -> bool:
+    """A complex scalar, a complex array, or a (nested) list holding a complex number."""
+    if isinstance(value, (complex, np.complexfloating)):
+        return True
+    dtype = getattr(value, "dtype", None)
+    if isinstance(dtype, np.dtype) and dtype != object:
+        return dtype.kind == "c"
+    if isinstance(value, (list, tuple, np.ndarray)):
+        try:
+            items = np.asarray(value, dtype=object).ravel()
+        except (TypeError, ValueError):
+            return False
+        return any(isinstance(v, (complex, np.complexfloating)) or getattr(getattr(v, "dtype", None), "kind", "") == "c"
+                   for v in items)
+    return False
+
+
+def real_values(name: str, value, required_note: str = "") -> np.ndarray:
+    """The one conversion of a parameter value to a float array, shared by every entry point.
+
+    ``Model.is_stable`` and the other evaluations, and the axes of :func:`shimmy_sym.sweep`, apply the same
+    rule: a masked array is refused (its masked entries would be evaluated), so is a complex value (array or
+    scalar: numpy would drop the imaginary part), a string, ``None``, a value too large for a double.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name (for the message).
+    value : array_like
+        Its value.
+    required_note : str
+        Appended to the message for ``None``.
+
+    Returns
+    -------
+    ndarray of float64
+
+    Raises
+    ------
+    ValueError
+        Not a real number or array (naming the parameter).
+    """
+    if isinstance(value, np.ma.MaskedArray):
+        raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
+                         "value.compressed() or value.filled(x) instead")
+    if value is None or (isinstance(value, (list, tuple)) or
+                         (isinstance(value, np.ndarray) and value.dtype == object)) and \
+            any(v is None for v in np.asarray(value, dtype=object).ravel()):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got None{required_note}")
+    if isinstance(value, (str, bytes)):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got the string {value!r}")
+    if _is_complex(value):
+        raise ValueError(f"parameter {name!r} must be real, got a complex value (its imaginary part would be "
+                         "dropped); pass value.real if that is meant")
+    try:
+        return np.asarray(value, dtype=float)
+    except OverflowError:
+        raise ValueError(f"parameter {name!r} is too large for a double (|value| > 1.8e308), got "
+                         f"{str(value)[:40]}") from None
+    except (TypeError, ValueError):
+        raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
 
 
 def require_model(model, argument: str = "model") -> "LinearModel":
@@ -58,6 +130,35 @@ class LinearModel(abc.ABC):
     """
 
     kind: str = ""
+
+    def _check_speeds(self, values) -> None:
+        """Refuse speeds outside :data:`SPEED_RANGE` for the verdicts and counts of a book model (a user model
+        chooses its own units: not checked).
+
+        Parameters
+        ----------
+        values : list of ndarray
+            The validated values in :attr:`parameter_specs` order (:meth:`validated_values`).
+
+        Raises
+        ------
+        ValueError
+            A speed outside the range, naming it.
+        """
+        if "@" in self.key or "V" not in self.parameter_specs:
+            return
+        V = values[list(self.parameter_specs).index("V")]
+        if not V.size:
+            return
+        lo, hi = float(V.min()), float(V.max())
+        if not (np.isfinite(lo) and np.isfinite(hi)) or lo <= 0:
+            return      # outside V's domain: the validation (in Python or fused in the kernel's walk) names it
+        if lo < SPEED_RANGE[0] or hi > SPEED_RANGE[1]:
+            bad = lo if lo < SPEED_RANGE[0] else hi
+            raise ValueError(f"parameter 'V' = {bad:g} is outside the speed range [{SPEED_RANGE[0]:g}, "
+                             f"{SPEED_RANGE[1]:g}] where the stability verdicts and root counts of {self.key!r} are "
+                             "verified (beyond it the characteristic coefficients leave what a double resolves)")
+
     #: whether the boundary plane can be mapped onto a plane of SI quantities (:meth:`mapped_boundary_plane`)
     si_tracing: bool = False
 
@@ -98,6 +199,8 @@ class LinearModel(abc.ABC):
             NaN or inf, a non-numeric value, arrays that do not broadcast.
         """
         values, shape = self.validated_values(**params)
+        points = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        check_memory(f"{points} points of {self.key!r} (shape {shape})", 8 * points * (len(values) + 1))
         cols = [np.ascontiguousarray(np.broadcast_to(v, shape), dtype=float).ravel() for v in values]
         return cols, shape
 
@@ -136,25 +239,14 @@ class LinearModel(abc.ABC):
             else:
                 raise ValueError(f"parameter {name!r} ({spec.description}) is required for model "
                                  f"{self.key!r}; allowed range: {spec.allowed}")
-            if isinstance(value, np.ma.MaskedArray):
-                raise ValueError(f"parameter {name!r} is a masked array: masked values cannot be evaluated; pass "
-                                 "value.compressed() or value.filled(x) instead")
-            if value is None or (isinstance(value, (list, tuple)) or
-                                 (isinstance(value, np.ndarray) and value.dtype == object)) and \
-                    any(v is None for v in np.asarray(value, dtype=object).ravel()):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got None"
-                                 f"{'' if spec.default is not None else ' (it is required: no book default)'}")
-            if isinstance(value, (str, bytes)):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got the string {value!r}")
-            try:
-                arr = np.asarray(value, dtype=float)
-            except (TypeError, ValueError):
-                raise ValueError(f"parameter {name!r} must be a real number or array, got {value!r}") from None
+            arr = real_values(name, value, "" if spec.default is not None else " (it is required: no book default)")
             if name in fused:
                 values.append(arr)
                 continue
-            # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN)
-            lo, hi = (float(arr.min()), float(arr.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
+            # two reductions instead of element-wise masks (no temporaries; min/max propagate NaN), over the
+            # distinct elements only: a broadcast view (stride 0) is reduced over its base, not its size
+            distinct = arr[tuple(slice(0, 1) if st == 0 else slice(None) for st in arr.strides)] if arr.ndim else arr
+            lo, hi = (float(distinct.min()), float(distinct.max())) if arr.size else (1.0, 1.0)   # empty: nothing to refuse
             if not (np.isfinite(lo) and np.isfinite(hi)):
                 raise ValueError(f"parameter {name!r} must be finite (got NaN or inf); allowed range: {spec.allowed}")
             if spec.domain == "positive" and lo <= 0:
@@ -167,6 +259,8 @@ class LinearModel(abc.ABC):
         except ValueError:
             raise ValueError("parameter arrays do not broadcast: shapes "
                              + ", ".join(f"{n}{v.shape}" for n, v in zip(self.parameter_specs, values))) from None
+        points = int(np.prod(shape, dtype=np.int64)) if shape else 1
+        check_memory(f"{points} points of {self.key!r} (shape {shape})", points)     # the answer: >= 1 byte each
         return values, shape
 
     # ------------------------------------------------------------------ stability

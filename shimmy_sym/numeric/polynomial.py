@@ -363,6 +363,7 @@ class Model(LinearModel):
         kern = kernel_for(self.key)
         if kern is None:
             values, shape = self.validated_values(**params)
+            self._check_speeds(values)
             source = StreamedColumns(values, shape)
             out = np.empty(source.size, dtype=bool)
             for s, e, index in source.blocks():
@@ -387,6 +388,7 @@ class Model(LinearModel):
         values, shape = self._validated(params, fused=fused)
         if 0 in shape:                      # no point is walked: every value is checked here
             values, shape = self.validated_values(**params)
+        self._check_speeds(values)          # (values outside V's domain are left to the fused validation)
         domains = [spec.domain for spec in self.parameter_specs.values()]
         try:
             out, flagged = kern.walk(mode, values, shape, domains, threads)
@@ -556,6 +558,7 @@ class Model(LinearModel):
         **params
             Parameter values by name (defaults from :attr:`parameters`); arrays broadcast.
         """
+        self._check_speeds(self.validated_values(**params)[0])
         coeffs = self.coefficients(**params)
         shape = coeffs.shape[:-1]
         c = coeffs.reshape(-1, self.order + 1)

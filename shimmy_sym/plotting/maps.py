@@ -8,11 +8,13 @@ no matplotlib; :func:`~shimmy_sym.plotting.charts.stability_chart` is ``stabilit
 from __future__ import annotations
 
 import re
+import warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from shimmy_sym.dimensional import FREQUENCY_UNITS, SPEED_UNITS, check_units
+from shimmy_sym.limits import check_memory
 from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
@@ -318,9 +320,16 @@ def _levels(fixed: dict):
     return name, [{**fixed, name: v} for v in values]
 
 
+#: bytes per node of a chart's shading grid held at once (the grids, the counts, the roots and companion
+#: matrices of the counting): an estimate for the memory check
+NODE_BYTES = 512
+
+
 def _check_resolution(resolution):
-    if not isinstance(resolution, (int, np.integer)) or resolution < 2:
+    if isinstance(resolution, bool) or not isinstance(resolution, (int, np.integer)) or resolution < 2:
         raise ValueError(f"resolution must be an integer >= 2, got {resolution!r}")
+    check_memory(f"a chart of resolution {int(resolution)} ({int(resolution) ** 2} nodes)",
+                 float(resolution) ** 2 * NODE_BYTES)
 
 
 def _grid(x, y, resolution):
@@ -370,7 +379,7 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     levels, curves, unstable = [], [], [] if shade else None
     for cfg in _bar(configs, progress, f"levels of {swept}"):
         if shade:
-            unstable.append(unstable_modes(model, **{xn: X, yn: Y}, **cfg))
+            unstable.append(_modes_where_defined(model, {xn: X, yn: Y}, cfg))
         curves.append(trace(model, x=x, y=y, seed_grid=seed_grid, **cfg))
         levels.append(cfg.get(swept) if swept else None)
     sides = [[_stable_side(model, b, x_axis, y_axis, cfg) for b in level_curves]
@@ -384,6 +393,61 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
         texts, legend = [""], [""]
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
                         curves, X, Y, unstable, sides=sides, legend_labels=legend)
+
+
+def _modes_where_defined(model, grid: dict, cfg: dict):
+    """``unstable_modes`` on the chart grid; nodes where the polynomial drops order (``a_0 = 0``: a root at
+    infinity, the count undefined) are NaN (left blank and marked by the shading) and counted in one warning,
+    instead of failing the whole chart."""
+    try:
+        return unstable_modes(model, **grid, **cfg)
+    except ValueError as exc:
+        if "is not defined at" in str(exc):          # a root on the contour (tyre memory): node by node
+            return _modes_node_by_node(model, grid, cfg)
+        if "drops order" not in str(exc) or not callable(getattr(model, "coefficients", None)):
+            raise
+    coeffs = np.asarray(model.coefficients(**grid, **cfg))
+    undefined = coeffs[..., 0] == 0
+    shape = undefined.shape
+    pairs, real = np.full(shape, np.nan), np.full(shape, np.nan)
+    ok = ~undefined
+    flat = {k: np.broadcast_to(v, shape)[ok] for k, v in grid.items()}
+    p, r = unstable_modes(model, **flat, **cfg)
+    pairs[ok], real[ok] = p, r
+    n = int(undefined.sum())
+    warnings.warn(f"shimmy_sym: {n} of {undefined.size} chart grid nodes are undefined (a_0 = 0: the "
+                  "characteristic polynomial drops order, a root at infinity); they are left unshaded and "
+                  "marked", RuntimeWarning, stacklevel=3)
+    return pairs, real
+
+
+def _modes_node_by_node(model, grid: dict, cfg: dict):
+    """``unstable_modes`` row by row of the grid, and node by node in the rows where the count is not defined
+    (a characteristic root on the imaginary axis, e.g. at p = 0 where e = -t): those nodes are NaN, counted in
+    one warning."""
+    shape = np.broadcast_shapes(*(np.shape(v) for v in grid.values()))
+    flat = {k: np.broadcast_to(v, shape).reshape(-1) for k, v in grid.items()}
+    pairs, real = np.full(int(np.prod(shape)), np.nan), np.full(int(np.prod(shape)), np.nan)
+    row = shape[-1] if shape else 1
+    for s in range(0, pairs.size, row):
+        part = {k: v[s:s + row] for k, v in flat.items()}
+        try:
+            pairs[s:s + row], real[s:s + row] = unstable_modes(model, **part, **cfg)
+            continue
+        except ValueError as exc:
+            if "is not defined at" not in str(exc):
+                raise
+        for i in range(s, min(s + row, pairs.size)):
+            try:
+                pairs[i], real[i] = unstable_modes(model, **{k: v[i] for k, v in flat.items()}, **cfg)
+            except ValueError as exc:
+                if "is not defined at" not in str(exc):
+                    raise
+    n = int(np.isnan(pairs).sum())
+    warnings.warn(f"shimmy_sym: {n} of {pairs.size} chart grid nodes are undefined (a characteristic root on "
+                  "the imaginary axis, where the root count is not defined); they are left unshaded and marked",
+                  RuntimeWarning, stacklevel=4)
+    return pairs.reshape(shape), real.reshape(shape)
 
 
 SIDE_STEP = 4e-3
