@@ -357,9 +357,11 @@ def build_parser() -> argparse.ArgumentParser:
     chart.add_argument("-o", "--output", required=True, metavar="FILE",
                        help="image file; the format follows the suffix (.png, .svg, .pdf, ...; see the error "
                             "message for the full list)")
-    chart.add_argument("--frequency", choices=["path", "time"], default="path",
+    chart.add_argument("--frequency", choices=["path", "time"], default=None,
                        help="frequency written along oscillatory boundaries: path frequency omega_s_ = a omega_s "
-                            "((6.22), Figs 6.2-6.3) or time frequency omega_ (Table 6.1); Hz with --dimensional")
+                            "((6.22), Figs 6.2-6.3; the default of the book's models) or time frequency omega_ "
+                            "(Table 6.1); time in Hz (or --frequency-unit) by default with --dimensional and for "
+                            "user models in SI units")
     chart.add_argument("--no-shade", action="store_true", help="do not shade unstable areas")
     chart.add_argument("--cycles", action="store_true",
                        help="non-linear trailing wheel (--set alpha_sl=... and/or K=...): also shade the bistable "
@@ -1130,11 +1132,17 @@ def _run(args) -> int:
             ax = dimensional_chart(params, m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                    seed_grid=args.seed_grid, progress=not args.quiet, **unit_options(args), **fixed)
         else:
-            if args.speed_unit or args.frequency_unit:
-                raise ValueError("--speed-unit and --frequency-unit apply to --dimensional charts only")
+            from shimmy_sym.plotting.maps import si_model
+            if args.speed_unit:
+                raise ValueError("--speed-unit applies to --dimensional charts only (a user model's axes are in "
+                                 "the units of its parameters)")
+            if args.frequency_unit and not si_model(m):
+                raise ValueError("--frequency-unit applies to --dimensional charts and to user models in SI units; "
+                                 f"{m.key}'s frequencies are non-dimensional")
             ax = stability_chart(m, x=args.x, y=args.y, shade=not args.no_shade, resolution=args.resolution,
                                  frequency=args.frequency, seed_grid=args.seed_grid, progress=not args.quiet,
-                                 **_criticality_options(args), cycles=args.cycles, **fixed)
+                                 frequency_unit=args.frequency_unit, **_criticality_options(args),
+                                 cycles=args.cycles, **fixed)
         if args.title:
             ax.set_title(args.title)
         try:

@@ -19,8 +19,9 @@ __all__ = ["stability_chart", "dimensional_chart", "stability_map", "dimensional
 
 
 def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=None, linestyle="-",
-                    label=None, frequency_labels=True, frequency="path", n_labels=3, seed_grid=(41, 41),
-                    progress=False, level_labels=True, legend=True, criticality=False, cycles=False, **fixed):
+                    label=None, frequency_labels=True, frequency=None, n_labels=3, seed_grid=(41, 41),
+                    progress=False, level_labels=True, legend=True, criticality=False, cycles=False,
+                    frequency_unit=None, **fixed):
     """Draw the stability chart of ``model`` in the (x, y) plane; return the matplotlib Axes.
 
     The one-call form of ``stability_map(model, x, y, ...).plot(ax, ...)``
@@ -54,9 +55,12 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
     frequency_labels : bool
         Write the frequency of the crossing pair at a few points along each
         oscillatory boundary, as in Figs 6.2-6.3.
-    frequency : {"path", "time"}
-        Which frequency to write: path frequency ``ω_s`` ((6.22), default)
-        or time frequency ``ω`` (Table 6.1).
+    frequency : {"path", "time"}, optional
+        Which frequency to write: path frequency ``ω_s`` ((6.22), the default for the book's non-dimensional
+        models) or time frequency ``ω`` (Table 6.1; the default for a model in SI, e.g. a user model with
+        physical units, whose labels are in ``frequency_unit``).
+    frequency_unit : {"Hz", "rad/s"}, optional
+        Unit of the time-frequency labels of a model in SI (default Hz); refused for non-dimensional models.
     n_labels : int
         Frequency labels per curve.
     seed_grid : (int, int)
@@ -89,7 +93,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         With attribute ``boundaries``: dict level value (or None) -> list of
         :class:`~shimmy_sym.stability.tracing.Boundary`.
     """
-    if frequency not in ("path", "time"):   # before the (long) computation
+    if frequency not in (None, "path", "time"):   # before the (long) computation
         raise ValueError(f"frequency must be 'path' or 'time', got {frequency!r}")
     if not isinstance(criticality, bool):
         raise ValueError(f"criticality must be True or False, got {criticality!r}")
@@ -110,7 +114,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         if listed:
             raise ValueError(f"cycles=True draws one level; {listed[0]!r} has several values")
     result = stability_map(model, x, y, shade=shade, resolution=resolution, seed_grid=seed_grid, progress=progress,
-                           **fixed)
+                           frequency_unit=frequency_unit, **fixed)
     if criticality:
         from shimmy_sym.nonlinear.criticality import annotate
         options = {k: v for k, v in nonlinear.items() if k in NONLINEAR_NAMES}

@@ -9,7 +9,9 @@ with their own legend entry.
 
 Labels never collide: frequency and level labels are placed when the figure is drawn (the layout is then
 final) by :class:`LabelLayout`, each at the first candidate position along its curve whose box is free of
-other labels, texts and curves; a label without a free position is not shown.
+other labels, texts and curves; a label without a free position is not shown.  A frequency label is
+written where it is drawn: the layout chooses the anchor (a traced point of the curve) first, and the text
+is the curve's frequency at that point (``text.shimmy_anchor`` records it).
 
 Only Axes methods are used here; :mod:`matplotlib.pyplot` is imported by :func:`new_axes` alone, when no
 Axes is given.  The computation is in :mod:`shimmy_sym.plotting.maps`.
@@ -34,8 +36,15 @@ LEVEL_CMAP = "viridis"
 LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
 
 
+FIGSIZE = (9.0, 5.4)
+"""Default chart size [in]: room for the legend on the right and for the labels along the curves."""
+DPI = 150
+"""Default resolution of a new chart's figure (``savefig`` without ``dpi`` writes 1350 x 810 px)."""
+
+
 def new_axes():
-    """A new figure with one Axes of the charts' default size (constrained layout: room for the legend).
+    """A new figure with one Axes of the charts' default size and resolution (:data:`FIGSIZE`, :data:`DPI`;
+    constrained layout: room for the legend).
 
     Returns
     -------
@@ -43,7 +52,7 @@ def new_axes():
     """
     import matplotlib.pyplot as plt
 
-    _, ax = plt.subplots(figsize=(7.5, 4.5), layout="constrained")
+    _, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI, layout="constrained")
     return ax
 
 
@@ -183,7 +192,7 @@ class LabelLayout:
                 self.place(renderer)
 
         self.ax = ax
-        self.entries = []   # (priority, order, text, candidates (k, 2) data coords, group)
+        self.entries = []   # (priority, order, text, candidates (k, 2) data coords, group, texts or None)
         self.hook = _Hook()
         self.hook.set_zorder(-10)
         ax.add_artist(self.hook)
@@ -206,7 +215,7 @@ class LabelLayout:
             ax._shimmy_label_layout = layout
         return layout
 
-    def add(self, text, candidates, priority=1, group=None):
+    def add(self, text, candidates, priority=1, group=None, texts=None):
         """Manage a text: it is moved to the first free candidate anchor (data coordinates) when drawn.
 
         Parameters
@@ -219,8 +228,14 @@ class LabelLayout:
             Lower is placed first (level labels 0, frequency labels 1).
         group : hashable, optional
             Labels of one group keep a distance of a few label heights from each other.
+        texts : sequence of str, optional
+            The text at each candidate (a frequency label states the value at its anchor): the anchor is
+            chosen first, then the text is the one of that anchor.  Default: the text does not depend on it.
         """
-        self.entries.append((priority, len(self.entries), text, np.asarray(candidates, float), group))
+        if texts is not None and len(texts) != len(candidates):
+            raise ValueError(f"texts: one per candidate ({len(candidates)}), got {len(texts)}")
+        self.entries.append((priority, len(self.entries), text, np.asarray(candidates, float), group,
+                             None if texts is None else list(texts)))
 
     def place(self, renderer):
         """Run the layout with ``renderer`` (called by the hook artist when the axes are drawn).
@@ -242,18 +257,24 @@ class LabelLayout:
             boxes.append(leg.get_window_extent(renderer).padded(self.PAD))
         group_pts = {}
         to_data = ax.transData.inverted()
-        for _, _, text, cands, group in sorted(self.entries, key=lambda e: e[:2]):
+        for _, _, text, cands, group, texts in sorted(self.entries, key=lambda e: e[:2]):
             text.set_visible(True)
             text.set_horizontalalignment("left")
             text.set_verticalalignment("bottom")
             text.set_position(tuple(cands[0]))
-            ext = text.get_window_extent(renderer)
-            w, h = ext.width, ext.height
             disp = ax.transData.transform(cands)
             chosen = None
-            for px, py in disp:
+            size = None
+            for k, (px, py) in enumerate(disp):
                 if not (np.isfinite(px) and np.isfinite(py)):
                     continue
+                if texts is not None:        # the text of this anchor (its width may differ)
+                    text.set_text(texts[k])
+                    size = None
+                if size is None:
+                    ext = text.get_window_extent(renderer)
+                    size = (ext.width, ext.height)
+                w, h = size
                 if group is not None and any(np.hypot(px - gx, py - gy) < 4 * h for gx, gy in group_pts.get(group, [])):
                     continue
                 for dx, dy in ((3, 3), (3, -3 - h), (-3 - w, 3), (-3 - w, -3 - h)):
@@ -266,15 +287,17 @@ class LabelLayout:
                         continue
                     if any(b.x0 < x1 + p and b.x1 > x0 - p and b.y0 < y1 + p and b.y1 > y0 - p for b in boxes):
                         continue
-                    chosen = (x0, y0, px, py)
+                    chosen = (x0, y0, px, py, k)
                     break
                 if chosen:
                     break
             if chosen is None:
                 text.set_visible(False)
+                text.shimmy_anchor = None
                 continue
-            x0, y0, px, py = chosen
+            x0, y0, px, py, k = chosen
             text.set_position(tuple(to_data.transform((x0, y0))))
+            text.shimmy_anchor = tuple(cands[k])   # the curve point the label states (its corner is 3 px off)
             from matplotlib.transforms import Bbox
             boxes.append(Bbox([[x0, y0], [x0 + w, y0 + h]]).padded(self.PAD))
             if group is not None:
@@ -370,15 +393,20 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
             ax.plot(b.x, b.y, color=color, **SEPARATING_STYLE)
             ax.plot(b.x, np.where(mask, b.y, np.nan), color=color, linestyle=style, linewidth=1.6)
         if b.kind == "oscillatory" and frequency_labels:
-            freq = values(b)
+            freq = np.asarray(values(b), float)
             for r in range(n_labels):
                 idx = _candidates(b, x, y, (r + 0.5) / n_labels)
                 if idx is None:
                     break
-                j = idx[0]
-                t = ax.text(b.x[j], b.y[j], fmt.format(freq[j]), fontsize=7, color=color)
+                idx = idx[np.isfinite(freq[idx])]
+                if not len(idx):
+                    break
+                # the layout picks the anchor (a traced point); the text is the frequency at that point
+                texts = [fmt.format(freq[j]) for j in idx]
+                t = ax.text(b.x[idx[0]], b.y[idx[0]], texts[0], fontsize=7, color=color)
+                t.shimmy_curve = b
                 layout.add(t, np.column_stack([np.asarray(b.x)[idx], np.asarray(b.y)[idx]]), priority=1,
-                           group=("freq", id(ax), id(b)))
+                           group=("freq", id(ax), id(b)), texts=texts)
     if label:
         _handles(ax)[label] = dict(color=color, linestyle=linestyle, linewidth=1.3)
     return drawn

@@ -17,7 +17,7 @@ from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
 
-__all__ = ["StabilityMap", "stability_map", "dimensional_map", "axis_label", "format_levels", "si_symbol",
+__all__ = ["StabilityMap", "stability_map", "dimensional_map", "si_model", "axis_label", "format_levels", "si_symbol",
            "tex_unit", "tex_symbol", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
 
 FREQUENCIES = ("path", "time")
@@ -163,7 +163,7 @@ class StabilityMap:
         Per level ``(oscillatory_pairs, real_roots)`` int arrays on the grid; None when computed with
         ``shade=False``.
     units : {"nondimensional", "SI"}
-        Units of the axes and frequencies.
+        Units of the axes and frequencies ("SI": a dimensional map, or a model in SI, :func:`si_model`).
     sides : list of list or None
         Per level, per curve: bool array, True where the curve bounds a stable region (the unstable-mode count
         is zero on one side), False where it only separates unstable regions; None where not computed (a
@@ -173,7 +173,7 @@ class StabilityMap:
     speed_unit : {"m/s", "km/h"}
         Unit of a speed axis of a dimensional map (its data too).
     frequency_unit : {"Hz", "rad/s"}
-        Unit of the time frequencies of a dimensional map.
+        Unit of the time frequencies of an SI map.
     """
 
     model: object
@@ -247,10 +247,11 @@ class StabilityMap:
         ndarray
         """
         frequency = self.check_frequency(frequency)
-        if self.units == "SI":
+        if self.units == "SI":   # omega [rad/s], omega_s [rad/m] (dimensional curves, models in SI)
             if frequency == "path":
                 return curve.omega_s
-            return curve.frequency if self.frequency_unit == "Hz" else curve.omega
+            omega = np.asarray(curve.omega)
+            return omega / (2 * np.pi) if self.frequency_unit == "Hz" else omega
         return curve.omega_s if frequency == "path" else curve.omega
 
     def __repr__(self):
@@ -327,8 +328,28 @@ def _grid(x, y, resolution):
     return np.meshgrid(np.linspace(x[1], x[2], resolution), np.linspace(y[1], y[2], resolution))
 
 
+def si_model(model) -> bool:
+    """True when a model's parameters are physical quantities in SI (time in s: a user model such as the
+    landing gear, or ``rigid_wheel``), False for the book's non-dimensional groups (units ``[-]``).
+
+    The speed ``V`` decides when the model has one (``[m/s]``); otherwise any parameter with a unit.
+
+    Parameters
+    ----------
+    model : Model or DelayModel
+
+    Returns
+    -------
+    bool
+    """
+    specs = getattr(model, "parameter_specs", {}) or {}
+    if "V" in specs:
+        return specs["V"].unit.strip("[] ") == "m/s"
+    return any(spec.unit.strip("[] ") not in ("", "-") for spec in specs.values())
+
+
 def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41), progress=False,
-                  **fixed) -> StabilityMap:
+                  frequency_unit=None, **fixed) -> StabilityMap:
     """Compute the stability map of ``model`` in the (x, y) plane: traced boundaries and unstable-mode counts.
 
     Parameters
@@ -346,6 +367,10 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
         Seed grid of the tracer.
     progress : bool
         Show a progress bar (tqdm) over the levels.
+    frequency_unit : {"Hz", "rad/s"}, optional
+        Unit of the time frequencies of a model in SI (:func:`si_model`: a user model with physical units);
+        default Hz.  Its map has ``units="SI"`` (frequencies labelled in Hz, rad/s or rad/m, not in the book's
+        non-dimensional notation).  Refused for the non-dimensional models.
     **fixed
         Other parameters.  One of them may be a list of levels, e.g. ``k=[0, 0.1, 0.2]``: one set of
         boundaries (and counts) per level.
@@ -362,6 +387,12 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     >>> ax = sm.plot()                                                     # doctest: +SKIP
     """
     _check_resolution(resolution)
+    si = si_model(model)
+    if frequency_unit is not None and not si:
+        raise ValueError(f"frequency_unit={frequency_unit!r} applies to models in SI (a user model with physical "
+                         "units) or to dimensional maps; this model's frequencies are non-dimensional")
+    if si:
+        check_units(frequency_unit=frequency_unit or "Hz")
     swept, configs = _levels(fixed)
     for cfg in configs:
         x_axis, y_axis, _ = validate_plane(model, x, y, cfg)
@@ -382,8 +413,9 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
         legend = [f"${tex_symbol(spec.latex)}$ = ${v}$ {tex_unit(spec.unit)}" for v in values]
     else:
         texts, legend = [""], [""]
+    units = dict(units="SI", frequency_unit=frequency_unit or "Hz") if si else {}
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
-                        curves, X, Y, unstable, sides=sides, legend_labels=legend)
+                        curves, X, Y, unstable, sides=sides, legend_labels=legend, **units)
 
 
 SIDE_STEP = 4e-3
