@@ -66,9 +66,9 @@ def test_readme_chart_levels_have_their_colours_and_legend():
 
 
 def test_shaded_areas_are_named_in_the_legend():
-    """A red (divergent) area has its own legend entry in its colour, as dark as the overlaid levels draw it
-    (Fig. 6.7: four levels at alpha 0.125 each); a one-level chart names its grey oscillatory area too; the
-    hard band of the criticality overlay is not the red of a divergent area."""
+    """A red (divergent) area has its own legend entry in its colour, drawn once for all levels (Fig. 6.7: four
+    levels, one red area at alpha 0.35, not four stacked tints); a one-level chart names its grey oscillatory
+    area too; the hard band of the criticality overlay is not the red of a divergent area."""
     from shimmy_sym.plotting.criticality import HARD_STYLE
     from shimmy_sym.plotting.draw import (DIVERGENT_AREA_LABEL, DIVERGENT_COLOR, OSCILLATORY_AREA_LABEL,
                                           OSCILLATORY_COLOR)
@@ -77,7 +77,10 @@ def test_shaded_areas_are_named_in_the_legend():
     entries = dict(zip([t.get_text() for t in leg.get_texts()], leg.legend_handles))
     patch = entries[DIVERGENT_AREA_LABEL]
     assert matplotlib.colors.to_hex(patch.get_facecolor()) == DIVERGENT_COLOR
-    assert patch.get_alpha() == pytest.approx(1 - (1 - 0.125) ** 4)
+    assert patch.get_alpha() == pytest.approx(0.35)
+    reds = [c for c in ax.collections if getattr(c, "get_facecolor", None) is not None and len(c.get_facecolor())
+            and matplotlib.colors.to_hex(c.get_facecolor()[0]) == DIVERGENT_COLOR]
+    assert len(reds) == 1                                  # one red area, not one per level
     assert OSCILLATORY_AREA_LABEL not in entries          # several levels: the level colours name those areas
     plt.close(ax.figure)
     one = ss.stability_chart(ss.model("yaw_lateral"), x=("V", 0.2, 30), y=("e", -1, 6), beta=0.2, c_y=2, k=0.25,
@@ -163,3 +166,52 @@ def test_gallery_figures_build_without_warnings(tmp_path):
     assert all(r.checks for r in results)
     for r in results:
         assert (tmp_path / f"fig_{r.number.replace('.', '_')}.png").is_file()
+
+
+# ----------------------------------------------------------------------------- levels a reader can decode
+def _lightness(color):
+    """CIE L* (0 black ... 100 white) of a colour: sRGB linearised, relative luminance Y (BT.709 weights),
+    L* = 116 f(Y) - 16 -- what a greyscale print keeps of it."""
+    rgb = np.asarray(matplotlib.colors.to_rgb(color))
+    lin = np.where(rgb <= 0.04045, rgb / 12.92, ((rgb + 0.055) / 1.055) ** 2.4)
+    Y = float(lin @ [0.2126, 0.7152, 0.0722])
+    f = Y ** (1 / 3) if Y > (6 / 29) ** 3 else Y / (3 * (6 / 29) ** 2) + 4 / 29
+    return 116 * f - 16
+
+
+@pytest.mark.parametrize("n", [2, 4, 7, 10])
+def test_level_colours_separate_in_greyscale(n):
+    """Level colours come from a perceptually ordered map (viridis): their luminance increases monotonically,
+    so a greyscale print still orders and separates them (each step at least 5 units of CIE L*, for up to
+    ten levels), and each level has its own marker shape as the second channel."""
+    from shimmy_sym.plotting.draw import LEVEL_HATCHES, LEVEL_MARKERS, level_colors
+    lum = [_lightness(c) for c in level_colors(n)]
+    assert np.all(np.diff(lum) > 5.0), lum
+    assert len(set(LEVEL_MARKERS[:n])) == n and len(set(LEVEL_HATCHES[:n])) == n
+
+
+def test_every_level_and_shaded_area_is_in_the_legend():
+    """A multi-level chart: one legend entry per level with its own colour, marker and (where it has an
+    oscillatory area) the hatch of that area as drawn; the drawn hatch bands are those of the legend; the
+    legend entries' greyscale luminances differ; no tinted oscillatory fill is stacked."""
+    from shimmy_sym.plotting.draw import LEVEL_HATCHES, LEVEL_MARKERS, level_colors
+    ax = ss.stability_chart(ss.model("trailing_wheel"), x=("V", 0.05, 20), y=("e", -2, 5), c_psi=1,
+                            k=[0, 0.1, 0.2, 0.3], resolution=60, frequency_labels=False)
+    leg = ax.get_legend()
+    handles = ax._shimmy_handles
+    colors = level_colors(4)
+    bands = [c for c in ax.collections if getattr(c, "shimmy_band", False)]
+    assert sorted(c.hatches[0] for c in bands) == sorted(LEVEL_HATCHES[:4])
+    for i, k in enumerate(["0", "0.1", "0.2", "0.3"]):
+        label = rf"$\underline{{k}}$ = ${k}$ [-]"
+        assert label in [t.get_text() for t in leg.get_texts()]
+        line, area = handles[label]
+        assert matplotlib.colors.to_hex(line.get_color()) == colors[i] and line.get_marker() == LEVEL_MARKERS[i]
+        assert area.get_hatch() == LEVEL_HATCHES[i]
+        band = next(c for c in bands if c.hatches[0] == LEVEL_HATCHES[i])
+        assert matplotlib.colors.to_hex(band.get_hatchcolor()) == colors[i]
+    lum = sorted(_lightness(c) for c in colors)
+    assert min(np.diff(lum)) > 5.0
+    fills = [c for c in ax.collections if getattr(c, "filled", False) and not getattr(c, "shimmy_band", False)]
+    assert all(matplotlib.colors.to_hex(c.get_facecolor()[0]) == "#d62728" for c in fills if len(c.get_facecolor()))
+    plt.close(ax.figure)

@@ -2,8 +2,12 @@
 level labels, the legend.
 
 One level is drawn in black over grey (oscillatory) and red (divergent) shading.  Several levels each get
-their own colour from one perceptually ordered colormap (:func:`level_colors`), their unstable areas tinted
-and outlined in that colour, and a legend entry naming the parameter with its symbol and unit.  Curves that
+their own colour from one perceptually ordered, colour-blind-safe colormap (:func:`level_colors`, viridis)
+and their own marker along the boundaries (:data:`LEVEL_MARKERS`: the second channel, legible in greyscale);
+each level's oscillatory unstable area is marked by a hatched band (its colour, its own hatch
+:data:`LEVEL_HATCHES`) along the inside of the area's edge (no stacked tints), the divergent area is one red area for all levels, and every level has a legend entry
+(line, marker and hatch) naming the parameter with its symbol and unit.  The colour language of all charts
+is the table in docs/stability_charts.md.  Curves that
 only separate unstable regions (the unstable-mode count is positive on both sides) are drawn thin dotted,
 with their own legend entry.
 
@@ -22,7 +26,7 @@ import numpy as np
 
 __all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
            "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
-           "DIVERGENT_AREA_LABEL"]
+           "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
 OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
 DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
@@ -34,6 +38,16 @@ OSCILLATORY_AREA_LABEL = "unstable: oscillatory modes only (shimmy)"
 DIVERGENT_AREA_LABEL = "unstable: a real root (divergent)"
 LEVEL_CMAP = "viridis"
 LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
+LEVEL_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*", "<", ">")
+"""Second channel of the levels (after the colour): a marker shape along each level's boundaries and in its
+legend entry.  Line styles already carry other meanings (the tyre model of an overlay, divergent dashed,
+separating dotted), so the level's second channel is its marker; colour and marker survive greyscale."""
+LEVEL_HATCHES = ("////", "\\\\", "||||", "----", "++", "xx", "..", "oo", "//\\\\", "|-")
+"""Hatch of each level's oscillatory unstable area on a multi-level chart (in the level's colour, no fill)."""
+DIVERGENT_SOME_LABEL = "unstable: a real root (divergent) at one level or more"
+BAND_NODES = 45.0
+"""A level's hatched band runs along the inside of its unstable area's edge, about 1/45 of the box wide
+(the smoothing of the grid's unstable mask, in grid nodes per box)."""
 
 
 FIGSIZE = (9.0, 5.4)
@@ -80,9 +94,13 @@ def level_colors(n, cmap=LEVEL_CMAP):
     return [to_hex(cm(v)) for v in np.linspace(*LEVEL_RANGE, n)]
 
 
-def shade(ax, X, Y, pairs, real, alpha, color=None):
+def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True):
     """Shade unstable areas: grey (or ``color``) where only oscillatory modes are unstable (darker with two or
     more pairs), red where a real root is in the right half plane.
+
+    With ``hatch`` (a level of a multi-level chart) the oscillatory area is not tinted: a band along the inside
+    of its edge is hatched in ``color`` (as the book hatches the unstable side of a boundary), so nested levels
+    stay distinct instead of stacking tints that cannot be told apart.
 
     Parameters
     ----------
@@ -96,6 +114,10 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
         Transparency of each shaded layer.
     color : str, optional
         Colour of the oscillatory areas (a level's colour on a multi-level chart); default grey.
+    hatch : str, optional
+        Hatch the oscillatory area in ``color`` (no fill; :data:`LEVEL_HATCHES`).
+    divergent : bool
+        Shade the divergent area too (a multi-level chart shades it once, for all levels).
 
     Returns
     -------
@@ -105,11 +127,21 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
     color = OSCILLATORY_COLOR if color is None else color
     osc_only = np.where((pairs > 0) & (real == 0), pairs, 0)
     if osc_only.max() > 0:
-        ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
-                    alpha=alpha, antialiased=True)
-        if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
-            ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
-    if real.max() > 0:
+        if hatch is not None:   # a hatched band along the inside of the area's edge, as the book hatches
+            from scipy.ndimage import gaussian_filter
+            blur = gaussian_filter((osc_only > 0).astype(float), sigma=max(1.0, X.shape[0] / BAND_NODES),
+                                   mode="nearest")
+            cs = ax.contourf(X, Y, blur, levels=[0.5, 0.88], colors="none", hatches=[hatch])
+            cs.set_hatchcolor(color)
+            cs.shimmy_band = True      # an obstacle of the label layout (no label over a hatched band)
+            cs.set_hatch_linewidth(0.6)
+            cs.set_linewidth(0)
+        else:
+            ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
+                        alpha=alpha, antialiased=True)
+            if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
+                ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
+    if divergent and real.max() > 0:
         ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
     return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
 
@@ -142,7 +174,8 @@ class _Occupancy:
 
 
 def _line_pixels(ax):
-    """Display points (densified to ~1 px) of every visible line and contour path of the axes."""
+    """Display points (densified to ~1 px) of every visible line and contour path of the axes, and of the
+    interior of the hatched level bands (every 2 px)."""
     out = []
     paths = []
     for line in ax.lines:
@@ -157,6 +190,17 @@ def _line_pixels(ax):
         for p in coll.get_paths():
             if len(p.vertices) > 1:
                 paths.append(coll.get_transform().transform(p.vertices))
+    band = [c for c in ax.collections if getattr(c, "shimmy_band", False) and c.get_visible()]
+    if band:   # interiors of hatched bands, sampled every 2 px
+        box = ax.get_window_extent()
+        gx, gy = np.meshgrid(np.arange(box.x0, box.x1, 2.0), np.arange(box.y0, box.y1, 2.0))
+        grid = np.column_stack([gx.ravel(), gy.ravel()])
+        for coll in band:
+            trans = coll.get_transform()
+            for p in coll.get_paths():
+                if len(p.vertices) > 2:
+                    inside = trans.transform_path(p).contains_points(grid)
+                    out.append(grid[inside])
     for d in paths:
         finite = np.all(np.isfinite(d), axis=1)
         out.append(d[finite])
@@ -348,7 +392,7 @@ def _stable_mask(b, sides):
 
 
 def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=None, frequency_labels=True,
-                n_labels=3, fmt="{:.2g}", sides=None):
+                n_labels=3, fmt="{:.2g}", sides=None, marker=None):
     """Draw traced boundaries; write the frequency at a few points along each oscillatory one.
 
     Parameters
@@ -373,6 +417,8 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
         Format of a frequency label (with its symbol or unit).
     sides : list of (ndarray of bool or None), optional
         Per curve: True where it bounds a stable region (the map's unstable counts on both sides).
+    marker : str, optional
+        A level's marker, repeated along its boundaries (:data:`LEVEL_MARKERS`).
 
     Returns
     -------
@@ -386,12 +432,19 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
         style = "--" if divergent and linestyle == "-" else linestyle
         drawn["divergent"] |= divergent and style == "--"
         mask = _stable_mask(b, sides[i] if sides is not None else None)
+        marks = {} if marker is None else dict(marker=marker, markevery=0.12, markersize=3.6,
+                                                markerfacecolor="white", markeredgecolor=color,
+                                                markeredgewidth=0.9)
+        if np.isfinite(np.asarray(b.y, float)).sum() < 2:
+            marks = {}
         if mask is None or mask.all():
-            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3)
+            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3, **marks)
         else:   # solid where the curve bounds a stable region, thin dotted elsewhere
             drawn["separating"] = True
             ax.plot(b.x, b.y, color=color, **SEPARATING_STYLE)
-            ax.plot(b.x, np.where(mask, b.y, np.nan), color=color, linestyle=style, linewidth=1.6)
+            yb = np.where(mask, b.y, np.nan)
+            ax.plot(b.x, yb, color=color, linestyle=style, linewidth=1.6,
+                    **(marks if np.isfinite(yb).sum() > 1 else {}))   # markevery needs finite points
         if b.kind == "oscillatory" and frequency_labels:
             freq = np.asarray(values(b), float)
             for r in range(n_labels):
@@ -515,21 +568,42 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     drawn = {"divergent": False, "separating": False}
     handles = _handles(ax)
     shaded = {"oscillatory": 0, "divergent": 0}        # levels that shaded each kind of area
+    levels_coded = n > 1 and color is None              # colour + marker per level, hatched areas
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    real_levels = []
     for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
+        hatch = LEVEL_HATCHES[i % len(LEVEL_HATCHES)] if levels_coded else None
+        marker = LEVEL_MARKERS[i % len(LEVEL_MARKERS)] if levels_coded else None
+        got = {"oscillatory": False}
         if shade_areas:
-            got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i])
+            got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i],
+                        hatch=hatch, divergent=n == 1)
             shaded = {k: shaded[k] + got[k] for k in shaded}
+            real_levels.append(result.unstable[i][1] > 0)
         found[level] = curves
         sides = result.sides[i] if result.sides is not None else None
         d = draw_curves(ax, curves, lambda b: result.frequencies(b, frequency), x=result.x, y=result.y,
                         color=colors[i], linestyle=linestyle, label=None, frequency_labels=frequency_labels,
-                        n_labels=n_labels, fmt=fmt, sides=sides)
+                        n_labels=n_labels, fmt=fmt, sides=sides, marker=marker)
         drawn = {k: drawn[k] or d[k] for k in drawn}
         if result.swept:
-            if color is None:
+            if levels_coded:    # the level's line (colour, marker) over its hatched area, if it has one
+                line = Line2D([], [], color=colors[i], linestyle="-", linewidth=2.0, marker=marker, markersize=5,
+                              markerfacecolor="white", markeredgecolor=colors[i], markeredgewidth=1.0)
+                area = Patch(facecolor="none", edgecolor=colors[i], hatch=hatch, linewidth=0)
+                handles.setdefault(result.legend_labels[i], (line, area) if got["oscillatory"] else line)
+            elif color is None:
                 handles.setdefault(result.legend_labels[i], dict(color=colors[i], linestyle="-", linewidth=2.0))
             if level_labels:
                 draw_level_label(ax, curves, result.level_labels[i], colors[i], frequency_labels)
+    divergent_label = DIVERGENT_AREA_LABEL
+    if shade_areas and n > 1 and shaded["divergent"]:   # one red area for all levels (no stacked tints)
+        union = np.any(real_levels, axis=0)
+        ax.contourf(result.X, result.Y, union.astype(int), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR],
+                    alpha=0.35)
+        if not all(np.array_equal(r, union) for r in real_levels):
+            divergent_label = DIVERGENT_SOME_LABEL
     if label:
         handles[label] = dict(color="0.3" if color is None and n > 1 else (color or "k"), linestyle=linestyle,
                               linewidth=1.3)
@@ -537,15 +611,14 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
         handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", linestyle="--", linewidth=1.3))
     if drawn["separating"]:
         handles.setdefault(SEPARATING_LABEL, dict(color="0.3", **SEPARATING_STYLE))
-    # the shaded areas are named too (a red area is read, not guessed); several levels tint their oscillatory
-    # areas in the level's colour, named by the level's entry.  The patch shows the layers overlaid, as the
-    # area where every level shades it looks.
-    from matplotlib.patches import Patch
+    # the shaded areas are named too (a red area is read, not guessed); several levels hatch their oscillatory
+    # areas in the level's colour, named by the level's entry (line and hatch).
     if shaded["oscillatory"] and n == 1:
         handles.setdefault(OSCILLATORY_AREA_LABEL, Patch(facecolor=OSCILLATORY_COLOR, alpha=alpha))
+    if shaded["oscillatory"] and n > 1 and not levels_coded:
+        handles.setdefault(OSCILLATORY_AREA_LABEL + ", tinted per level", Patch(facecolor=colors[0], alpha=alpha))
     if shaded["divergent"]:
-        handles.setdefault(DIVERGENT_AREA_LABEL, Patch(facecolor=DIVERGENT_COLOR,
-                                                       alpha=1 - (1 - alpha) ** shaded["divergent"]))
+        handles.setdefault(divergent_label, Patch(facecolor=DIVERGENT_COLOR, alpha=alpha if n == 1 else 0.35))
     ax.boundaries = found
     ax.set_xlim(result.x[1], result.x[2])
     ax.set_ylim(result.y[1], result.y[2])
