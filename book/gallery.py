@@ -122,7 +122,12 @@ def _page(sections) -> str:
                 total, failed, known = total + 1, failed + bad, known + reported
             elif table:
                 table = False
-    head = HEADER + [_TOTALS.format(total=total, failed=failed, known=known), ""]
+    from book.findings import BEGIN, END, markdown
+    head = HEADER + [_TOTALS.format(total=total, failed=failed, known=known), "",
+                     "## Findings", "",
+                     "Each finding is one record (`book/findings.py`), quoted identically in README.md, "
+                     "docs/stability_charts.md and generated/ERRATA.md; the tables below hold the checks.", "",
+                     BEGIN, markdown().rstrip("\n"), END, ""]
     return "\n".join(head + [line for lines in sections for line in lines])
 
 

@@ -6,12 +6,14 @@ import math
 import numpy as np
 
 from book.checks import quote
+from book.findings import KAPPA_THRESHOLD_6_2
 from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import TW_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import chart_legend, stability_chart
-from shimmy_sym.plotting.draw import shade
+from shimmy_sym.plotting.draw import level_colors, shade
+from shimmy_sym.plotting.style import AUXILIARY_STYLE, COLOUR_NAMES, DIVERGENT_COLOR, OSCILLATORY_COLOR, TYRE_COLORS
 from shimmy_sym.stability.tracing import trace, unstable_count
 
 __all__ = ["fig_6_2", "fig_6_3", "fig_6_4", "fig_6_2_low_speed"]
@@ -25,14 +27,15 @@ def fig_6_2():
     fig, ax = plt.subplots(figsize=(7, 5))
     levels = [0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
     # as in the book: the Von Schlippe areas shaded, the approximations as lines
-    # one colour per damping level (legend), one line style per tyre model; the Von Schlippe areas tinted
-    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision), areas tinted", resolution=90,
+    # one colour per damping level (legend), one line style per tyre model; the Von Schlippe areas hatched
+    stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision), areas hatched", resolution=90,
                     frequency_labels=False, level_labels=False, **TW_BOX)
     stability_chart(st, ax=ax, k=levels, shade=False, linestyle="--", label="straight tangent", n_labels=2,
                     level_labels=False, **TW_BOX)
     stability_chart(sp, ax=ax, k=levels, shade=False, linestyle="-.", frequency_labels=False, level_labels=False,
                     label="single point", **TW_BOX)
-    stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color="C3", linestyle=(0, (6, 1.5, 1, 1.5, 1, 1.5)),
+    stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color=level_colors(len(levels))[levels.index(0.5)],
+                    linestyle=(0, (6, 1.5, 1, 1.5, 1, 1.5)),
                     frequency_labels=False,
                     label=r"straight tangent, $\underline{k}=0.5$, $\underline{\kappa}^*=0.3$", **TW_BOX)
     # iso path-frequency lines (text under Fig. 6.2): through each (V, e) passes the boundary of one damping
@@ -49,9 +52,10 @@ def fig_6_2():
     a = st.coefficients(V=V, e=e, k=np.where(np.isfinite(kstar), kstar, 0.0))
     w = np.where(np.isfinite(kstar), np.sqrt(np.clip(a[..., 3] / a[..., 1], 0, None)), np.nan)
     special = 1 / math.sqrt(3 * (1 + 0.5))
-    cs = ax.contour(V, e, w, levels=[0.1, 0.2, 0.3, special, 0.7], colors="C1", linewidths=0.6, linestyles="--")
+    cs = ax.contour(V, e, w, levels=[0.1, 0.2, 0.3, special, 0.7], colors=AUXILIARY_STYLE["color"],
+                    linewidths=AUXILIARY_STYLE["linewidth"], linestyles=[AUXILIARY_STYLE["linestyle"]])
     ax.clabel(cs, fmt=lambda v: f"{v:.2f}", fontsize=6)
-    ax.plot([], [], color="C1", lw=0.6, ls="--", label=r"iso path frequency $\underline{\omega}_s$ [-] (6.22)")
+    ax.plot([], [], **AUXILIARY_STYLE, label=r"iso path frequency $\underline{\omega}_s$ [-] (6.22)")
     chart_legend(ax)
     ax.set_title(r"Fig. 6.2: trailing wheel, $\underline{c}_\psi = 0$, levels of $\underline{k}$; frequencies: "
                  r"$\underline{\omega}_s$ of the straight tangent")
@@ -60,9 +64,9 @@ def fig_6_2():
     vmax = max((b.x.max() for b in sp6), default=0.0)
     checks.append(quote("single point, k = 0.6: unstable area", "vanishes all together",
                         f"{len(sp6)} oscillatory boundary, area up to V = {vmax:.2f}", len(sp6) == 0,
-                        "not reproduced with kappa* = 0 (text under (6.13): a = 0, sigma = 4): the area shrinks "
-                        "to the V -> 0 sliver -t < e < 0 of (6.21) only at k = 0.66 (V < 0.4); with kappa* >= about "
-                        "0.075 it does vanish (next row): the statement holds conditionally",
+                        "not with kappa* = 0 (text under (6.13): a = 0, sigma = 4): the area shrinks to the "
+                        "V -> 0 sliver -t < e < 0 of (6.21) only at k = 0.66 (V < 0.4); it vanishes for kappa* >= "
+                        f"{KAPPA_THRESHOLD_6_2} (next row; finding fig6.2-single-point-k0.6: holds conditionally)",
                         known_disagreement=True))
     checks.append(_single_point_kappa_range(sp))
     st6 = [b for b in trace(st, k=0.6, **TW_BOX) if b.kind == "oscillatory"]
@@ -82,11 +86,14 @@ def fig_6_2():
         "6.2", "Trailing wheel: tyre models and steer damping",
         "Areas of instability for the trailing wheel system of Fig.6.1 without steer stiffness at different "
         "levels of viscous steer damping. Consequences of using different tyre models can be observed.",
-        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the dash-dot curve), "
-        "k = 0 ... 0.6; grey areas and black lines: Von Schlippe model (normalised forces, D-subdivision; thin "
-        "dotted where a curve only separates unstable regions), red: straight tangent with its path "
-        "frequencies, dotted blue: single point; orange dashed: iso path-frequency curves omega_s = sqrt(a2/a0) "
-        "(damping free, (6.22)).",
+        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the dash-dot-dot curve), "
+        f"k = {', '.join(f'{v:g}' for v in levels)}, each level in its colour (viridis, dark to light) with its "
+        "marker; Von Schlippe model (normalised forces, D-subdivision): solid lines and a hatched band along the "
+        "inside of each level's unstable area (thin dotted where a curve only separates unstable regions); "
+        "straight tangent: dashed, with its path frequencies; single point: dash-dot; straight tangent with "
+        "kappa* = 0.3 at k = 0.5: dash-dot-dot in the k = 0.5 colour; "
+        f"{COLOUR_NAMES[DIVERGENT_COLOR]}: divergent area; thin {COLOUR_NAMES[AUXILIARY_STYLE['color']]} long "
+        "dashes: iso path-frequency curves omega_s = sqrt(a2/a0) (damping free, (6.22)).",
         "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6); Von Schlippe with the normalised "
         "force law (C_Falpha, t = 0.5 as the approximations).",
         checks)
@@ -110,7 +117,8 @@ def _single_point_kappa_range(sp):
                  "vanishes all together (kappa* not stated for this sentence)",
                  f"vanishes for kappa* >= {hi:.3f} (traced at {hi + 0.005:.3f}: {len(above)} oscillatory boundaries); "
                  f"remains for 0 <= kappa* < {hi:.3f} (at {max(lo - 0.005, 0):.3f}: {len(below)}; at 0: area up to "
-                 "V = 3.3)", not above and bool(below),
+                 f"V = 3.3); the finding's threshold {KAPPA_THRESHOLD_6_2}",
+                 not above and bool(below) and abs(hi - KAPPA_THRESHOLD_6_2) < 0.002,
                  "the statement holds with some tread-width damping: the Example's kappa* = 0.125 and 0.3 both give "
                  "no unstable area; without it (kappa* = 0, the text under (6.13)) a small area remains (finding above)")
 
@@ -133,8 +141,9 @@ def _von_schlippe_checks(st, sp, vs):
         ok = A_vs > A_sp
         checks.append(quote(f"unstable area at k = {k}: single point vs Von Schlippe", "single point 'too stable'",
                             f"box fractions {A_sp:.3f} / {A_vs:.3f}", ok,
-                            "" if ok else "not at this light damping: the single point's area is larger (it "
-                            "reaches further right, e 0.4-2.3); 'too stable' holds from k = 0.3 on",
+                            "" if ok else f"not at this light damping: the single point's area is larger by "
+                            f"{A_sp - A_vs:.3f} of the box; 'too stable' holds from k = 0.3 on (finding "
+                            "fig6.2-single-point-too-stable-k0.1)",
                             known_disagreement=not ok))
     # deviations are appreciable at low speed (high path frequency), small at high speed
     dev = {}
@@ -161,13 +170,16 @@ def fig_6_3():
     fig, ax = plt.subplots(figsize=(7, 5))
     stability_chart(st, ax=ax, k=0, shade=False, color="0.5", linestyle=(0, (1, 1)), frequency_labels=False,
                     label=r"straight tangent, $\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
-    stability_chart(st, ax=ax, kappa=0.3, k=[0, 0.1, 0.2, 0.25, 0.3],
-                    label=r"straight tangent, $\underline{\kappa}^*=0.3$ (tinted areas, $\underline{\omega}_s$ [-])",
+    st_levels = [0, 0.1, 0.2, 0.25, 0.3]
+    stability_chart(st, ax=ax, kappa=0.3, k=st_levels,
+                    label=r"straight tangent, $\underline{\kappa}^*=0.3$ (hatched areas, $\underline{\omega}_s$ [-])",
                     n_labels=2, **TW_BOX)
     vs = model("trailing_wheel", tyre="von_schlippe")
-    stability_chart(vs, ax=ax, k=[0.1, 0.2, 0.3], shade=False, color="C3", linestyle="-.", frequency_labels=False,
-                    level_labels=False, label=r"Von Schlippe, $\underline{\kappa}^*=0$, $\underline{k}$ = 0.1, 0.2, 0.3",
-                    **TW_BOX)
+    for k in (0.1, 0.2, 0.3):     # each in the colour of its level (the straight tangent's levels above)
+        stability_chart(vs, ax=ax, k=k, shade=False, color=level_colors(len(st_levels))[st_levels.index(k)],
+                        linestyle="-.", frequency_labels=False, level_labels=False,
+                        label=(r"Von Schlippe, $\underline{\kappa}^*=0$, $\underline{k}$ = 0.1, 0.2, 0.3 "
+                               "(colour of the level)") if k == 0.1 else None, **TW_BOX)
     ax.plot([5.6], [0.0], "k*", ms=8, ls="none", label=r"Example: $\underline{V}$ = 5.6, $\underline{e}$ = 0")
     chart_legend(ax)
     ax.set_title(r"Fig. 6.3: tread-width damping $\underline{\kappa}^* = 0.3$, levels of $\underline{k}$")
@@ -188,8 +200,10 @@ def fig_6_3():
         "6.3", "Trailing wheel: tread-width damping",
         "Areas of instability for the trailing wheel system of Fig. 6.1 without steer stiffness. Influence of "
         "tread width damping at different levels of viscous steer damping.",
-        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = 0 ... 0.3 (grey line: kappa* = k = 0); "
-        "blue dashed: Von Schlippe model (kappa* = 0) at k = 0.1, 0.2, 0.3.",
+        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = "
+        f"{', '.join(f'{v:g}' for v in st_levels)} (each level in its colour and marker, hatched bands inside "
+        "its unstable area; thin grey dotted line: kappa* = k = 0); dash-dot: Von Schlippe model (kappa* = 0) "
+        "at k = 0.1, 0.2, 0.3 in the colour of the same level.",
         "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
         "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "
         "the tangent model) is " + ", ".join(found) + ": at these light damping levels kappa* = 0.3 does not "
@@ -271,13 +285,14 @@ def fig_6_2_low_speed():
         shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
         curves = trace_delay(ex, **box, k=k)        # frequency range from the box, count-grid second seeding
         for b in curves:
-            ax.plot(b.x, b.y, color="C3", lw=0.4, ls=":")
-            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color="C3", lw=1.0)
+            ax.plot(b.x, b.y, color=TYRE_COLORS["exact_string"], lw=0.4, ls=":")
+            ax.plot(b.x, np.where(b.stability, b.y, np.nan), color=TYRE_COLORS["exact_string"], lw=1.0)
         ax.set_xlim(0.1, 2.0)
         ax.set_ylim(-1, 5)
         ax.set_xlabel(r"$\underline{V}$ [-]")
         ax.set_ylabel(r"$\underline{e}$ [-]")
-        ax.set_title(rf"exact string, $\underline{{k}}$ = {k:g} (grey: unstable)", fontsize=9)
+        ax.set_title(rf"exact string, $\underline{{k}}$ = {k:g} ({COLOUR_NAMES[OSCILLATORY_COLOR]}: unstable)",
+                     fontsize=9)
         V = np.linspace(0.1, 2.0, 4000)
         stable = {name: unstable_count(m, V=V, e=3.0, k=k) == 0 for name, m in (("exact", ex), ("VS", vs), ("tangent", st))}
         windows = {n: int(np.sum(np.diff(s.astype(int)) == 1) + int(s[0])) for n, s in stable.items()}
@@ -305,7 +320,9 @@ def fig_6_2_low_speed():
         "The text under Fig. 6.2: at small values of V (< ca. 2), at very low damping, alternative stable and "
         "unstable ranges appear to arise when the exact theory is applied (Stepan 1997).", fig,
         "a = 1, sigma = 3, t = 0.5 (exact string with the moment normalised to t), c_psi = kappa* = 0; "
-        "k = 0 and 0.02; shading by the argument-principle root count, red: D-subdivision stability boundaries.",
+        f"k = 0 and 0.02; shading by the argument-principle root count ({COLOUR_NAMES[OSCILLATORY_COLOR]}: "
+        f"oscillatory, {COLOUR_NAMES[DIVERGENT_COLOR]}: divergent), {COLOUR_NAMES[TYRE_COLORS['exact_string']]} "
+        "lines: D-subdivision stability boundaries (thin dotted where they only separate unstable regions).",
         "Damping levels and the line e = 3 chosen; the window counts extend to V = 0.02 (below the chart).", checks)
 
 

@@ -11,6 +11,8 @@ from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, level_colors, stability_chart
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, MEMORY_ONLY_COLOR,
+                                     REFERENCE_COLOR, TANGENT_ONLY_COLOR)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -64,16 +66,17 @@ def fig_6_7():
     yl = model("yaw_lateral")
     fig, ax = plt.subplots(figsize=(7, 5))
     stability_chart(yl, ax=ax, beta=0.2, c_y=[1, 2, 4, 8], frequency="time", **TABLE_DAMPING, **YL_BOX)
-    ax.axhline(0.5, color="C3", lw=0.6)
+    ax.axhline(0.5, **AUXILIARY_STYLE, label=r"Table 6.1: $\underline{e}$ = 0.5")
+    chart_legend(ax)
     curves = trace(yl, beta=0.2, c_y=2, **TABLE_DAMPING, **YL_BOX)
     speeds = crossings(curves, "e", 0.5)
     a = yl.coefficients(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)
     omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
     for V, w in zip(speeds, omega):
-        ax.plot([V], [0.5], "o", color="C3", ms=4)
+        ax.plot([V], [0.5], "o", color=REFERENCE_COLOR, ms=4)
         ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2 if V < 25 else -40, -11),
                     textcoords="offset points",
-                    fontsize=7, color="C3", bbox=dict(fc="white", ec="none", pad=0.3))
+                    fontsize=7, color=REFERENCE_COLOR, bbox=dict(fc="white", ec="none", pad=0.3))
     ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
     table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
     checks = []
@@ -403,7 +406,9 @@ def _cpsi_figure(number, beta, damping, title, caption):
     box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
     speeds = [3.0] if (not damping and beta == 0) else [2.0, 5.0, 10.0]
     stability_chart(yl, ax=ax, c_y=1.0, beta=beta, V=speeds, frequency_labels=False, **damping, **box)
-    ax.axvline(2.0, color="C0", lw=0.6, ls=":")
+    ax.axvline(2.0, **AUXILIARY_STYLE, label=r"$\underline{c}_\psi = \underline{c}_y/\underline{m}$ = 2 "
+               "(H4 factor, not a boundary)")
+    chart_legend(ax)
     ax.set_title(title)
     d = ", ".join(f"{k} = {v:g}" for k, v in damping.items()) or "no damping"
     checks = []
@@ -742,7 +747,10 @@ def _memory_figure(number):
         st, vs, ex = mk["tangent"], mk["Von Schlippe"], mk["exact string"]
         # 0 stable in both, 1 unstable in both, 2 tangent only (conservative), 3 memory tyre only (unsafe)
         code = np.where(st & vs, 1, np.where(st & ~vs, 2, np.where(vs & ~st, 3, 0)))
-        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", "0.72", "#9ecae1", "#de2d26"]), vmin=-0.5, vmax=3.5,
+        # 4: a real root (divergent, the same for every tyre model: checked below) in the language's red
+        code = np.where(model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0, 4, code)
+        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", BOTH_UNSTABLE_COLOR, TANGENT_ONLY_COLOR,
+                                                      MEMORY_ONLY_COLOR, DIVERGENT_COLOR]), vmin=-0.5, vmax=4.5,
                       shading="nearest", rasterized=True)
         ax.contour(V, E, ex.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
@@ -766,10 +774,12 @@ def _memory_figure(number):
         div_vs = model("yaw_lateral", tyre="von_schlippe").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
         checks.append(quote(f"memory tyres, c_y = {cy}: divergent area", "the same for every tyre model (F(0) = a_5)",
                             f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))
-    fig.legend([Patch(color="0.72"), Patch(color="#9ecae1"), Patch(color="#de2d26"),
+    fig.legend([Patch(color=BOTH_UNSTABLE_COLOR), Patch(facecolor=TANGENT_ONLY_COLOR, edgecolor="0.6", lw=0.5),
+                Patch(color=MEMORY_ONLY_COLOR), Patch(color=DIVERGENT_COLOR),
                 Line2D([], [], color="k", ls="--", lw=0.6)],
                ["unstable with both", "unstable with the straight tangent only (conservative)",
-                "unstable with Von Schlippe only (tangent unsafe)", "exact string: stability boundary"],
+                "unstable with Von Schlippe only (tangent unsafe)", "unstable: a real root (divergent), every model",
+                "exact string: stability boundary"],
                loc="lower center", ncol=2, fontsize=7, frameon=False)
     for ax in axs[-1]:
         ax.set_xlabel(r"$\underline{V}$ [-]", fontsize=9)

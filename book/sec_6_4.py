@@ -12,6 +12,9 @@ from book.registry import figure
 from book.sec_6_3 import points_a_b
 from book.settings import F_E
 from shimmy_sym.numeric import model
+from shimmy_sym.plotting.style import TYRE_COLORS
+
+TYRE_STYLES = {"straight_tangent": "-", "single_point": ":", "von_schlippe": "--", "exact_string": "-."}
 
 __all__ = ["fig_6_20", "fig_6_21", "fig_6_22", "fig_6_23", "fig_tyre_responses"]
 
@@ -23,8 +26,7 @@ def fig_6_20():
     fig, ax = plt.subplots(figsize=(7, 6))
     th = np.linspace(0, 2 * np.pi, 400)
     lams = (6.0, 12.0, 24.0, 60.0)
-    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
-              "exact_string": ("C2", "-.")}
+    styles = {tyre: (TYRE_COLORS[tyre], ls) for tyre, ls in TYRE_STYLES.items()}
     checks = []
     through = []
     for tyre, (col, ls) in styles.items():
@@ -149,8 +151,7 @@ def fig_tyre_responses():
     plt = pyplot()
     lam = np.geomspace(3, 300, 1500)
     w = 2 * np.pi / lam
-    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
-              "exact_string": ("C2", "-.")}
+    styles = {tyre: (TYRE_COLORS[tyre], ls) for tyre, ls in TYRE_STYLES.items()}
     fig, axs = plt.subplots(2, 3, figsize=(12, 7))
     resp = {tyre: tyre_response(tyre, w) for tyre in styles}
     st_kappa = resp["straight_tangent"][2] - 0.3 * 1j * w          # + M_z* of (6.5) with kappa* = 0.3

@@ -13,6 +13,7 @@ from book.common import FigureResult, equivalent_h2, pyplot
 from book.registry import figure
 from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
+from shimmy_sym.plotting.style import STABLE_COLOR, TYRE_COLORS, UNSTABLE_CYCLE_COLOR
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
@@ -123,7 +124,7 @@ def fig_6_26():
             for stable, style in ((True, "o"), (False, "x")):
                 sel = rows[:, 2] == stable if len(rows) else []
                 if len(rows):
-                    ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else "C3", ms=3,
+                    ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else UNSTABLE_CYCLE_COLOR, ms=3,
                             label=f"harmonic balance, {'stable' if stable else 'unstable'}")
         else:
             join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
@@ -137,7 +138,7 @@ def fig_6_26():
         ax.set_ylabel("")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
-            ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
+            ax.plot(*zip(*sims), "s", mfc="none", mec=STABLE_COLOR, ms=6, label="simulation (settled)")
         if not extra.get("K"):
             sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
                        if any(abs(r[0] - k) < 1e-9 for r in rows)]
@@ -228,7 +229,8 @@ def fig_6_27():
 
     small = float(branch.amplitude[at["unstable"]])
     ends = []
-    for n, (psi0, col) in enumerate(((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3"))):
+    for n, (psi0, col) in enumerate(((0.7 * small, STABLE_COLOR), (0.9 * small, STABLE_COLOR), (1.2 * small, UNSTABLE_CYCLE_COLOR),
+                                     (2.0 * small, UNSTABLE_CYCLE_COLOR))):
         tr = simulate(m, psi0, 3000, n_out=6001, **p)
         lab = (r"start inside the tube $\rightarrow$ rest" if n == 0 else
                r"start outside the tube $\rightarrow$ stable cycle" if n == 2 else None)
@@ -292,7 +294,7 @@ def fig_6_28():
     cyc = limit_cycles(m, **p)
     fig, ax = plt.subplots(figsize=(7, 5))
     amps = []
-    for psi0, col in ((0.004, "C0"), (0.008, "C0"), (0.012, "C3"), (0.1, "C3")):
+    for psi0, col in ((0.004, STABLE_COLOR), (0.008, STABLE_COLOR), (0.012, UNSTABLE_CYCLE_COLOR), (0.1, UNSTABLE_CYCLE_COLOR)):
         tr = simulate(m, psi0, 5000, n_out=20001, **p)
         ax.plot(tr.psi, tr.dpsi, color=col, lw=0.4)
         amps.append(tr.amplitude(0.1))
@@ -329,7 +331,7 @@ def fig_6_29():
     for ax, e in zip(axs, (0.0, 3.0)):
         curves = trace(m, x=("V", 0.05, 25), y=("e", -1, 5), k=0.1, kappa=0.3)
         bounds = np.sort(np.concatenate([b.crossings("e", e) for b in curves if b.kind == "oscillatory"]))
-        for K, col in ((0.0, "k"), (0.002, "C3")):
+        for K, col in ((0.0, "k"), (0.002, TYRE_COLORS["von_schlippe"])):
             rows = [(V, c["psi_amplitude"], c["stable"]) for V in speeds
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
@@ -443,7 +445,7 @@ def fig_6_30():
                         label="area of self-excitation (autonomous system, harmonic balance)")
         ax.plot(Va, hi_a, "k-", lw=0.8, label="stable free limit cycle")
         ax.plot(Va, lo_a, "k--", lw=0.8, label="unstable free limit cycle")
-    for rows, col, lab, dx in ((up, "C3", "speed up", -0.02), (down, "C0", "speed down", 0.02)):
+    for rows, col, lab, dx in ((up, "0.0", "speed up", -0.02), (down, "0.55", "speed down", 0.02)):
         beat = [r for r in rows if not r["synchronous"]]
         sync = [r for r in rows if r["synchronous"]]
         # a vertical bar per speed: the beat envelope (largest and smallest peak) at that speed

@@ -61,5 +61,11 @@ def write_checks_and_errata(out: Path, results) -> list[Path]:
                               f"- printed: `{c.printed}`\n- derived: `{c.derived}`\n"
                               f"- evidence: {c.evidence or 'no published number depends on it'}\n\n")
     if n_err == 0:
-        errata.append("No disagreement found.\n")
+        errata.append("No disagreement of a formula found.\n\n")
+    # the disagreements with the print that the figures show (not formulas): the one record of each
+    from book.findings import BEGIN, END, markdown
+    errata.append("## Findings of the figures (book/findings.py)\n\n"
+                  "Statements of the text that the models reproduce only under a condition or not at all, and new "
+                  "results, each with its condition and evidence (the same records as README.md and the gallery):"
+                  f"\n\n{BEGIN}\n{markdown()}{END}\n")
     return [write_text(out / "CHECKS.md", "".join(tables)), write_text(out / "ERRATA.md", "".join(errata))]

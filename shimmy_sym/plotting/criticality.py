@@ -9,15 +9,17 @@ from __future__ import annotations
 
 import numpy as np
 
+from shimmy_sym.plotting.style import HARD_COLOR, SOFT_COLOR  # the colour language
+
 __all__ = ["draw_criticality", "SOFT_STYLE", "HARD_STYLE", "MARKERS", "SOFT_LABEL", "HARD_LABEL"]
 
 SOFT_LABEL = "soft (supercritical)"
 HARD_LABEL = "hard (subcritical)"
 #: line style of the soft segments: a wide translucent band under the boundary line (whose colour keeps naming
 #: its level)
-SOFT_STYLE = dict(color="tab:blue", linestyle="-", linewidth=5.0, alpha=0.45, zorder=1.9, solid_capstyle="butt")
+SOFT_STYLE = dict(color=SOFT_COLOR, linestyle="-", linewidth=5.0, alpha=0.45, zorder=1.9, solid_capstyle="butt")
 #: line style of the hard segments: a dashed band in another colour (not the red of a divergent area)
-HARD_STYLE = dict(color="tab:orange", linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
+HARD_STYLE = dict(color=HARD_COLOR, linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
                   dash_capstyle="butt")
 #: marker and legend label per kind of special point
 MARKERS = {"bautin": dict(marker="o", color="k", label="Bautin point (criticality changes)"),

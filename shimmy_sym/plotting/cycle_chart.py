@@ -17,8 +17,7 @@ from shimmy_sym.nonlinear import cycle_folds, limit_cycles
 
 __all__ = ["overlay_bistable", "BISTABLE_COLOR", "MAX_RESOLUTION", "NONLINEAR_KEYWORDS"]
 
-#: fill colour of the bistable region
-BISTABLE_COLOR = "#e6a700"
+from shimmy_sym.plotting.style import BISTABLE_COLOR, FOLD_COLOR  # noqa: E402 (the colour language)
 #: largest raster of the region classification
 MAX_RESOLUTION = 400
 #: keywords of the non-linear elements a chart with ``cycles=True`` takes (the linear chart does not)
@@ -103,6 +102,6 @@ def overlay_bistable(ax, model, x, y, nonlinear, fixed, resolution=120, max_poin
         ax.contourf(xs, ys, region.astype(float), levels=[0.5, 1.5], colors=[BISTABLE_COLOR], alpha=0.35, zorder=0)
         ax.fill_between([], [], color=BISTABLE_COLOR, alpha=0.35,
                         label="shimmy after a large disturbance (locally stable + stable cycle)")
-    folds.plot(ax, color="#b35900", label="fold of cycles")
+    folds.plot(ax, color=FOLD_COLOR, label="fold of cycles")
     ax.cycle_folds = folds
     return folds

@@ -28,8 +28,7 @@ __all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "
            "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
            "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
-OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
-DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
+from shimmy_sym.plotting.style import DIVERGENT_COLOR, OSCILLATORY_COLOR  # the colour language (style.py)
 SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
 """Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
 SEPARATING_LABEL = "separates unstable regions only"

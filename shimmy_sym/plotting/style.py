@@ -1,0 +1,84 @@
+"""The colour language of every chart and gallery figure: one meaning, one colour (and style).
+
+:data:`COLOUR_LANGUAGE` is the table; docs/stability_charts.md prints it (:func:`markdown_table`, checked by
+tests/test_colour_language.py), the drawing code (:mod:`shimmy_sym.plotting.draw`, ``criticality``,
+``cycle_chart``) and the book's figures (:mod:`book`) take their colours from the names below, so the same
+meaning has the same colour everywhere.  Red is reserved for divergent instability (a real root in the right
+half plane); grey areas are oscillatory instability (shimmy); levels of a swept parameter take the
+perceptually ordered viridis map; auxiliary lines (asymptotes, reference values, iso-lines, shifted axes) are
+thin, grey, long-dashed and labelled, never in a boundary's style.
+"""
+from __future__ import annotations
+
+__all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "BOUNDARY_COLOR", "SOFT_COLOR", "HARD_COLOR",
+           "BISTABLE_COLOR", "FOLD_COLOR", "AUXILIARY_STYLE", "AUXILIARY_COLOR", "REFERENCE_COLOR", "TYRE_COLORS",
+           "STABLE_COLOR", "UNSTABLE_CYCLE_COLOR", "BOTH_UNSTABLE_COLOR", "TANGENT_ONLY_COLOR",
+           "MEMORY_ONLY_COLOR", "COLOUR_NAMES", "markdown_table"]
+
+OSCILLATORY_COLOR = "#7f7f7f"     # grey: oscillatory instability (shimmy), an area
+DIVERGENT_COLOR = "#d62728"       # red: divergent instability (a real root), an area; reserved
+BOUNDARY_COLOR = "#000000"        # black: the boundary of a one-level chart
+SOFT_COLOR = "#1f77b4"            # blue band: soft (supercritical) onset
+HARD_COLOR = "#ff7f0e"            # orange dashed band: hard (subcritical) onset
+BISTABLE_COLOR = "#e6a700"        # amber area: bistable (stable straight running and a stable cycle)
+FOLD_COLOR = "#b35900"            # brown line: fold of cycles (the bistable region's edge)
+AUXILIARY_COLOR = "#737373"       # grey thin long-dashed line: asymptotes, reference values, iso-lines
+AUXILIARY_STYLE = dict(color=AUXILIARY_COLOR, linewidth=0.7, linestyle=(0, (6, 3)))
+REFERENCE_COLOR = "#000000"       # black markers: the book's printed values, the points checked
+STABLE_COLOR = "#0072b2"          # blue: a stable cycle / a decaying motion (Sec. 6.5)
+UNSTABLE_CYCLE_COLOR = "#cc79a7"  # reddish purple: an unstable cycle / a growing motion (Sec. 6.5; not red)
+TYRE_COLORS = {"straight_tangent": "#000000", "single_point": "#0072b2", "von_schlippe": "#009e73",
+               "exact_string": "#cc79a7"}
+"""One hue per tyre model where models are compared by colour (Okabe-Ito, colour-blind safe)."""
+BOTH_UNSTABLE_COLOR = "#999999"   # tyre-model comparison maps: unstable with both models (grey: oscillatory)
+TANGENT_ONLY_COLOR = "#dddddd"    # unstable with the straight tangent only (conservative): light grey
+MEMORY_ONLY_COLOR = "#00664a"     # unstable with the memory tyre only (tangent unsafe): dark Von Schlippe green
+
+COLOUR_NAMES = {OSCILLATORY_COLOR: "grey", DIVERGENT_COLOR: "red", BOUNDARY_COLOR: "black", SOFT_COLOR: "blue",
+                HARD_COLOR: "orange", BISTABLE_COLOR: "amber", FOLD_COLOR: "brown", AUXILIARY_COLOR: "grey",
+                STABLE_COLOR: "blue", UNSTABLE_CYCLE_COLOR: "purple", TYRE_COLORS["von_schlippe"]: "green",
+                BOTH_UNSTABLE_COLOR: "grey", TANGENT_ONLY_COLOR: "light grey", MEMORY_ONLY_COLOR: "dark green"}
+"""The word a description uses for each colour of the language."""
+
+COLOUR_LANGUAGE = [
+    # (meaning, colour, how it is drawn)
+    ("oscillatory instability (shimmy): unstable area, one level", "grey #7f7f7f", "fill, alpha 0.35"),
+    ("divergent instability (a real root > 0): unstable area", "red #d62728 (reserved)",
+     "fill, alpha 0.35; one area for all levels"),
+    ("stability boundary, one level", "black", "solid 1.3 pt; divergent part dashed"),
+    ("levels of a swept parameter", "viridis 0 ... 0.82 (dark to light)",
+     "line + marker (o s ^ D v ...) + hatched band inside the level's unstable area"),
+    ("curve that only separates unstable regions", "its level's colour", "thin dotted"),
+    ("tyre models in one chart", "line style: Von Schlippe solid, straight tangent dashed, single point dash-dot",
+     "colour by model (straight tangent black, single point blue #0072b2, Von Schlippe green #009e73, exact "
+     "string purple #cc79a7) where models are compared by colour"),
+    ("tyre-model comparison maps (6.6m-6.8m)", "grey #999999 both, light grey #dddddd tangent only, "
+     "dark green #00664a memory tyre only", "cells"),
+    ("soft (supercritical) onset", "blue #1f77b4", "wide band under the boundary"),
+    ("hard (subcritical) onset", "orange #ff7f0e", "wide dashed band under the boundary"),
+    ("bistable region (stable straight running and a stable cycle)", "amber #e6a700",
+     "fill, alpha 0.35; its edge, the fold of cycles, brown #b35900"),
+    ("stable cycle / decaying motion (Sec. 6.5)", "blue #0072b2", "line or marker"),
+    ("unstable cycle / growing motion (Sec. 6.5)", "purple #cc79a7", "line or marker (not red)"),
+    ("auxiliary line: asymptote, reference value, iso-line, shifted axis", "grey #737373",
+     "thin (0.7 pt) long dashes, always labelled"),
+    ("the book's printed values, the points checked", "black", "markers (star, circle)"),
+    ("frequency and level labels", "the colour of their curve", "text at the curve point it states"),
+]
+"""The colour language: (meaning, colour, how it is drawn), the table of docs/stability_charts.md."""
+
+
+def markdown_table() -> str:
+    """The colour language as the Markdown table printed in docs/stability_charts.md.
+
+    Returns
+    -------
+    str
+    """
+    rows = ["| meaning | colour | drawn as |", "|---|---|---|"]
+    rows += [f"| {m} | {c} | {d} |" for m, c, d in COLOUR_LANGUAGE]
+    return "\n".join(rows) + "\n"
+
+
+if __name__ == "__main__":   # python -m shimmy_sym.plotting.style: print the table
+    print(markdown_table(), end="")
