@@ -278,7 +278,7 @@ def fig_6_2_low_speed():
     ex, vs, st = model("trailing_wheel", tyre="exact_string"), model("trailing_wheel", tyre="von_schlippe"), \
         model("trailing_wheel")
     box = dict(x=("V", 0.1, 2.0), y=("e", -1, 5))
-    fig, axs = plt.subplots(1, 2, figsize=(11, 4.5), sharey=True)
+    fig, axs = plt.subplots(2, 1, figsize=(8, 8.5), sharex=True)   # rows: readable at page width
     checks = []
     for ax, k in zip(axs, (0.0, 0.02)):
         X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))

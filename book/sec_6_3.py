@@ -10,8 +10,8 @@ from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, level_colors, stability_chart
-from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, MEMORY_ONLY_COLOR,
+from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, COLOUR_NAMES, MEMORY_ONLY_COLOR,
                                      REFERENCE_COLOR, TANGENT_ONLY_COLOR)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
@@ -24,7 +24,7 @@ __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "
 def fig_6_6():
     plt = pyplot()
     yl = model("yaw_lateral")
-    fig, (ax, inset) = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw=dict(width_ratios=[2, 1]),
+    fig, (ax, inset) = plt.subplots(2, 1, figsize=(8.5, 9.5), gridspec_kw=dict(height_ratios=[3, 2]),
                                     layout="constrained")
     stability_chart(yl, ax=ax, c_y=[1, 2, 4, 8], **TABLE_DAMPING, **YL_BOX)
     ax.set_title(r"Fig. 6.6: lateral compliance, $\beta_{gyr} = 0$, levels of $\underline{c}_y$"
@@ -430,12 +430,12 @@ def _cpsi_figure(number, beta, damping, title, caption):
         agree = float(np.mean(st == printed))
         edge = np.zeros_like(printed)          # grid points next to a change of the printed verdict
         for ax_, sl in ((0, (slice(1, None), slice(None))), (1, (slice(None), slice(1, None)))):
-            d = np.diff(printed.astype(int), axis=ax_) != 0
+            change = np.diff(printed.astype(int), axis=ax_) != 0    # (not ``d``: that names the damping)
             pad = [(0, 0), (0, 0)]
             pad[ax_] = (1, 0)
-            edge |= np.pad(d, pad)
+            edge |= np.pad(change, pad)
             pad[ax_] = (0, 1)
-            edge |= np.pad(d, pad)
+            edge |= np.pad(change, pad)
         from scipy.ndimage import binary_dilation
         edge = binary_dilation(edge, iterations=1)   # within two grid steps of a boundary
         away = int(np.sum((st != printed) & ~edge))
@@ -462,7 +462,9 @@ def _cpsi_figure(number, beta, damping, title, caption):
                             pos == sorted(pos) and neg[-1] < neg[0], "50 x 50 grids"))
     return FigureResult(number, title.split(":")[1].strip() if ":" in title else title, caption, fig,
                         f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; speeds V = "
-                        + ", ".join(f"{v:g}" for v in speeds) + ".",
+                        + ", ".join(f"{v:g}" for v in speeds) + " (levels: colour and marker each); thin "
+                        f"{COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the line c_psi = c_y/m = 2 (a "
+                        "factor of H4, not a stability boundary).",
                         "c_y and the damping levels are not printed; chosen.", checks)
 
 

@@ -55,10 +55,10 @@ def fig_6_20():
     ax.axvline(0, color="0.7", lw=0.5)
     ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
     ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)   # outside the circles
     ax.set_title("Fig. 6.20: zero-energy circles (inside: energy flows in)")
     return FigureResult(
-        "6.20", "Zero-energy circles of three tyre models",
+        "6.20", f"Zero-energy circles of {len(styles)} tyre models",
         "Mode shape plot (amplitude ratio eta, phase xi) with Besselink's zero energy circles for different "
         "wavelengths and tyre model approximations, indicating mode shapes for which shimmy begins to show up "
         "(instability occurs if at a particular value of the motion wavelength lambda the phasor end point gets "
@@ -152,7 +152,8 @@ def fig_tyre_responses():
     lam = np.geomspace(3, 300, 1500)
     w = 2 * np.pi / lam
     styles = {tyre: (TYRE_COLORS[tyre], ls) for tyre, ls in TYRE_STYLES.items()}
-    fig, axs = plt.subplots(2, 3, figsize=(12, 7))
+    fig, axs = plt.subplots(3, 2, figsize=(9, 10))
+    axs = axs.T                       # axs[row, col] as before: 2 rows of 3 panels, drawn as 3 x 2
     resp = {tyre: tyre_response(tyre, w) for tyre in styles}
     st_kappa = resp["straight_tangent"][2] - 0.3 * 1j * w          # + M_z* of (6.5) with kappa* = 0.3
     for row, (label, idx) in enumerate(((r"$F_y/(C_{F\alpha}\psi)$", 0), (r"$M_z/(C_{F\alpha} a\psi)$", 2))):

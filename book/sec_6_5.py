@@ -110,7 +110,7 @@ def fig_6_26():
     ks = np.linspace(0.02, 0.32, 31)
     panels = [("non-linear tyre", dict(alpha_sl=ALPHA_SL)), ("+ dry friction K = 0.001", dict(alpha_sl=ALPHA_SL, K=0.001)),
               ("+ play delta = 0.002", dict(alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
-    fig, axs = plt.subplots(1, 3, figsize=(12, 4), sharey=True)
+    fig, axs = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
@@ -512,13 +512,13 @@ def fig_6_2_criticality():
     from shimmy_sym.stability.tracing import trace
     tw, yl = model("trailing_wheel"), model("yaw_lateral")
     nl = dict(alpha_sl=ALPHA_SL, characteristic="brush")
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(15, 5.2), layout="constrained")
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 10.5), layout="constrained")
     stability_chart(tw, ax=a1, k=[0.1, 0.3], criticality=True, resolution=90, n_labels=2, **nl, **TW_BOX)
     a1.set_title(r"trailing wheel (Fig. 6.2), brush tyre: soft everywhere", fontsize=9)
     gyro = dict(k=0.0, kappa=0.0, beta=0.2, c_y=1.0)
     stability_chart(yl, ax=a2, criticality=True, resolution=90, n_labels=2, **gyro, **nl, **YL_BOX)
-    a2.set_title(r"yaw + lateral (Fig. 6.7 type, $\beta_{gyr}$ = 0.2, $\underline{c}_y$ = 1, "
-                 r"$\underline{k} = \underline{\kappa}^* = 0$), brush tyre", fontsize=9)
+    a2.set_title(r"yaw + lateral, undamped ($\underline{k} = \underline{\kappa}^* = 0$; Fig. 6.7's "
+                 r"$\beta_{gyr}$ = 0.2; $\underline{c}_y$ = 1), brush tyre", fontsize=9)
     fig.suptitle("Fig. 6.2c: soft (supercritical) and hard (subcritical) onset of shimmy along the oscillatory "
                  "boundaries; Bautin, double-Hopf and zero-Hopf points", fontsize=9)
     checks = []

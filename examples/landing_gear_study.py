@@ -32,6 +32,7 @@ from landing_gear import landing_gear  # noqa: E402
 from shimmy_sym.symbolic.define import build  # noqa: E402
 
 V_HIGH = 80.0          # "high forward velocity" [m/s]
+DPI = 200              # as the gallery (book/gallery.py)
 SPEEDS = np.linspace(5, 100, 96)
 
 
@@ -73,7 +74,28 @@ def fmt_intervals(intervals):
 
 
 def verdict(ok):
+    if isinstance(ok, str):          # "partly ..." / "not decided ...": the reason is the verdict
+        return f"**{ok}**"
     return "**reproduced**" if ok else "**not reproduced**"
+
+
+HIGH_SPEEDS = (60.0, 80.0, 100.0)   # "high speed": the verdict must hold over this range, not at one speed
+MARGIN = 0.005                      # smallest difference in zeta_min read as an effect (the charts' resolution)
+
+
+def speed_verdict(m, base, variant):
+    """Does ``variant`` raise zeta_min over ``base`` at high speed?  Reproduced: by more than MARGIN at V_HIGH
+    and at every speed of HIGH_SPEEDS; not reproduced: lower by more than MARGIN at V_HIGH; otherwise not
+    decided (a difference below the margin, or one that reverses within HIGH_SPEEDS)."""
+    diff = [zeta_min(m, V=V, **variant) - zeta_min(m, V=V, **base) for V in HIGH_SPEEDS]
+    at = diff[HIGH_SPEEDS.index(V_HIGH)]
+    spread = ", ".join(f"{V:g}: {d:+.4f}" for V, d in zip(HIGH_SPEEDS, diff))
+    if at > MARGIN and all(d > 0 for d in diff):
+        return True, spread
+    if at < -MARGIN:
+        return False, spread
+    return (f"not decided: difference {at:+.4f} at {V_HIGH:g} m/s (margin {MARGIN}); "
+            f"{'reverses' if min(diff) < 0 < max(diff) else 'small'} over {HIGH_SPEEDS[0]:g}-{HIGH_SPEEDS[-1]:g} m/s"), spread
 
 
 def main(argv=None):
@@ -100,14 +122,14 @@ def main(argv=None):
             if max(abs(lo), abs(hi)) >= 1e4:   # engineering ticks (500k, 1M): no offset text over the title
                 axis.set_major_formatter(EngFormatter(sep=""))
         ax.set_title(title, fontsize=9)
-        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=150, metadata={"Software": None})
+        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=DPI, metadata={"Software": None})
         plt.close(fig)
         charts.append((name, title))
         return f"landing_gear_{name}.png"
 
     def damping_chart(name, title, variations):
         """zeta_min against speed per variation (the verdict table's measure), the baseline marked."""
-        fig, ax = plt.subplots(figsize=(7.5, 4.4), layout="constrained")
+        fig, ax = plt.subplots(figsize=(7.0, 5.0), layout="constrained")
         colors = ss.plotting.draw.level_colors(max(len(variations) - 1, 2))
         for i, (label, p) in enumerate(variations):
             z = np.array([zeta_min(m, V=V, **p) for V in SPEEDS])
@@ -122,8 +144,8 @@ def main(argv=None):
         ax.set_xlabel(r"$V$ [m/s]")
         ax.set_ylabel(r"minimum damping ratio $\zeta_{min}$ [-] (< 0: unstable)")
         ax.set_title(title, fontsize=9)
-        ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)
-        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=150, metadata={"Software": None})
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.16), ncol=3, frameon=False)  # below
+        fig.savefig(figdir / f"landing_gear_{name}.png", dpi=DPI, metadata={"Software": None})
         plt.close(fig)
         charts.append((name, title))
         return f"landing_gear_{name}.png"
@@ -133,14 +155,16 @@ def main(argv=None):
     c0 = chart("e_V", "baseline: caster e against speed (grey: unstable)", x=("V", 5, 100), y=("e", -0.3, 0.5))
     z_e = [zeta_min(m, V=V_HIGH, e=e) for e in (E_POS, 1.5 * E_POS)]
     z_cy = [zeta_min(m, V=V_HIGH, e=E_POS, c_y=base["c_y"] * f) for f in (1.0, 0.5)]
+    ok, spread = speed_verdict(m, dict(e=E_POS), dict(e=1.5 * E_POS))
     rows.append(("More mechanical trail improves stability at high speed",
-                 f"zeta_min(80 m/s): e = {E_POS} m: {z_e[0]:.4f}, e = {1.5 * E_POS:.2f} m: {z_e[1]:.4f}",
-                 z_e[1] > z_e[0], c0))
+                 f"zeta_min(80 m/s): e = {E_POS} m: {z_e[0]:.4f}, e = {1.5 * E_POS:.2f} m: {z_e[1]:.4f} "
+                 f"(difference at V = {spread})", ok, c0))
     c1 = chart("cy_V", f"e = {E_POS} m: lateral stiffness c_y against speed", x=("V", 5, 100), y=("c_y", 2e5, 5e6),
                e=E_POS)
+    ok, spread = speed_verdict(m, dict(e=E_POS), dict(e=E_POS, c_y=base["c_y"] / 2))
     rows.append(("Less lateral stiffness improves stability at high speed",
-                 f"zeta_min(80 m/s): c_y = {base['c_y']:.2g}: {z_cy[0]:.4f}, c_y / 2: {z_cy[1]:.4f}",
-                 z_cy[1] > z_cy[0], c1))
+                 f"zeta_min(80 m/s): c_y = {base['c_y']:.2g}: {z_cy[0]:.4f}, c_y / 2: {z_cy[1]:.4f} "
+                 f"(difference at V = {spread})", ok, c1))
     damp = dict(k_y=base["k_y"], k_psi=base["k_psi"], k_phi=base["k_phi"])
     nodamp = dict(k_y=0.0, k_psi=0.0, k_phi=0.0)
     z_cp = [zeta_min(m, V=V_HIGH, e=E_POS, c_psi=base["c_psi"] * f, **damp) for f in (1.0, 4.0)]
@@ -152,19 +176,21 @@ def main(argv=None):
     rows.append(("More yaw stiffness improves stability provided some structural damping is present",
                  f"zeta_min(80 m/s), c_psi x1 -> x4: with damping {z_cp[0]:.4f} -> {z_cp[1]:.4f}; "
                  f"without {z_cp0[0]:.4f} -> {z_cp0[1]:.4f}",
-                 z_cp[1] > z_cp[0], f"{c2}, {c2b}"))
+                 speed_verdict(m, dict(e=E_POS, **damp), dict(e=E_POS, c_psi=4 * base["c_psi"], **damp))[0],
+                 f"{c2}, {c2b}"))
     z_phi = [zeta_min(m, V=V_HIGH, e=E_POS, c_phi=base["c_phi"] * f) for f in (1.0, 0.7, 0.3)]
     c3 = chart("cphi_V", f"e = {E_POS} m: roll stiffness against speed", x=("V", 5, 100), y=("c_phi", 3e5, 6e6),
                e=E_POS)
     rows.append(("A limited reduction of the roll stiffness improves stability at high speed",
                  f"zeta_min(80 m/s): c_phi x1 {z_phi[0]:.4f}, x0.7 {z_phi[1]:.4f}, x0.3 {z_phi[2]:.4f}",
-                 z_phi[1] > z_phi[0], c3))
+                 speed_verdict(m, dict(e=E_POS), dict(e=E_POS, c_phi=0.7 * base["c_phi"]))[0], c3))
     z_iz = [zeta_min(m, V=V_HIGH, e=E_POS, I_z=base["I_z"] * f) for f in (1.0, 0.5)]
     c4 = chart("Iz_V", f"e = {E_POS} m: yaw moment of inertia against speed", x=("V", 5, 100), y=("I_z", 10, 200),
                e=E_POS)
+    ok, spread = speed_verdict(m, dict(e=E_POS), dict(e=E_POS, I_z=base["I_z"] / 2))
     rows.append(("Small yaw moment of inertia at large positive trail",
-                 f"zeta_min(80 m/s): I_z = {base['I_z']:g}: {z_iz[0]:.4f}, I_z / 2: {z_iz[1]:.4f}",
-                 z_iz[1] > z_iz[0], c4))
+                 f"zeta_min(80 m/s): I_z = {base['I_z']:g}: {z_iz[0]:.4f}, I_z / 2: {z_iz[1]:.4f} "
+                 f"(difference at V = {spread})", ok, c4))
 
     # ---------------------------------------------------------------- small negative trail
     E_NEG = -0.05
@@ -188,15 +214,24 @@ def main(argv=None):
                  f"b x1.3: stable set {fmt_intervals(s0)} -> {fmt_intervals(s_b)} "
                  f"(log10 measure {log_measure(s0):.2f} -> {log_measure(s_b):.2f})",
                  log_measure(s_b) > log_measure(s0) + 0.1, c5))
+    c6t = chart("cpsi_V_t", f"e = -t = {-t_pneu:.2f} m: yaw stiffness against speed", x=("V", 5, 100),
+                y=("c_psi", 1e3, 1e6), e=-t_pneu)
     rows.append(("|e| = pneumatic trail: no lower limit of the yaw stiffness",
                  f"e = -t = {-t_pneu:.2f} m: stable c_psi {fmt_intervals(s_t)} (grid from 1e3)",
-                 bool(s_t) and s_t[0][0] <= CPSI_GRID[0] * 1.0001, c6))
+                 bool(s_t) and s_t[0][0] <= CPSI_GRID[0] * 1.0001, c6t))
     c7 = chart("cpsi_cy", f"e = {E_NEG} m, V = {V_NEG:g} m/s: yaw stiffness against lateral stiffness",
                x=("c_y", 2e5, 8e6), y=("c_psi", 1e3, 1e6), e=E_NEG, V=V_NEG)
+    widens = log_measure(s_c) > log_measure(s0) + 0.1 and log_measure(s_b) > log_measure(s0) + 0.1
+    lower = [zeta_min(m, V=V, e=E_NEG, c_y=2 * base["c_y"]) < zeta_min(m, V=V, e=E_NEG) for V in SPEEDS]
+    cy_ok = widens and not all(lower)
+    if widens and all(lower):      # the two measures disagree: say so (the zeta_neg chart shows the second)
+        cy_ok = ("partly: the stable c_psi set widens, but zeta_min with c_y x 2 is below the baseline's at every "
+                 "speed 5-100 m/s (landing_gear_zeta_neg.png)")
     rows.append(("More lateral stiffness acts like more track width (negative trail)",
                  f"c_y x2: stable set {fmt_intervals(s_c)} (log10 measure {log_measure(s0):.2f} -> "
-                 f"{log_measure(s_c):.2f}; track width x1.3: {log_measure(s_b):.2f})",
-                 log_measure(s_c) > log_measure(s0) + 0.1 and log_measure(s_b) > log_measure(s0) + 0.1, c7))
+                 f"{log_measure(s_c):.2f}; track width x1.3: {log_measure(s_b):.2f}); zeta_min below the "
+                 f"baseline's at {sum(lower)} of {len(SPEEDS)} speeds",
+                 cy_ok, f"{c7}, landing_gear_zeta_neg.png"))
 
     damping_chart("zeta_pos", f"large positive trail e = {E_POS} m: minimum damping ratio against speed",
                   [(f"$e$ = {E_POS} m", dict(e=E_POS)), (f"$e$ = {1.5 * E_POS:.2f} m", dict(e=1.5 * E_POS)),
@@ -230,13 +265,13 @@ def main(argv=None):
     for what, measured, ok, ch in rows:
         links = ", ".join(f"[{c.strip()}](figures/{c.strip()})" for c in ch.split(","))
         lines.append(f"| {what} | {measured} | {verdict(ok)} | {links} |")
-    n_ok = sum(r[2] for r in rows)
+    n_ok = sum(r[2] is True for r in rows)
     lines += ["", f"{n_ok} of {len(rows)} conclusions reproduce with this parameter set.", ""]
     for name, title in charts:
         lines += [f"### {title}", "", f"![{name}](figures/landing_gear_{name}.png)", ""]
     (args.out / "landing_gear.md").write_text("\n".join(lines))
     for what, measured, ok, _ in rows:
-        print(f"{'OK ' if ok else 'NO '} {what}: {measured}")
+        print(f"{'OK ' if ok is True else 'NO ' if ok is False else '?? '} {what}: {measured}")
     return 0
 
 

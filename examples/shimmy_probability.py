@@ -91,7 +91,7 @@ def main(argv=None) -> int:
         bx.set_ylabel("first-order Sobol index")
         fig.tight_layout()
         args.out.mkdir(parents=True, exist_ok=True)
-        fig.savefig(args.out / "shimmy_probability.png", dpi=120)
+        fig.savefig(args.out / "shimmy_probability.png", dpi=200)
         print(f"wrote {args.out / 'shimmy_probability.png'}")
     return 0
 
