@@ -168,7 +168,8 @@ def fig_6_3():
     plt = pyplot()
     st = model("trailing_wheel")
     fig, ax = plt.subplots(figsize=(7, 5))
-    stability_chart(st, ax=ax, k=0, shade=False, color="0.5", linestyle=(0, (1, 1)), frequency_labels=False,
+    stability_chart(st, ax=ax, k=0, shade=False, color=AUXILIARY_STYLE["color"],
+                    linestyle=AUXILIARY_STYLE["linestyle"], frequency_labels=False,
                     label=r"straight tangent, $\underline{\kappa}^*=0$, $\underline{k}=0$", **TW_BOX)
     st_levels = [0, 0.1, 0.2, 0.25, 0.3]
     stability_chart(st, ax=ax, kappa=0.3, k=st_levels,
@@ -202,7 +203,8 @@ def fig_6_3():
         "tread width damping at different levels of viscous steer damping.",
         fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = "
         f"{', '.join(f'{v:g}' for v in st_levels)} (each level in its colour and marker, hatched bands inside "
-        "its unstable area; thin grey dotted line: kappa* = k = 0); dash-dot: Von Schlippe model (kappa* = 0) "
+        f"its unstable area; thin {COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the reference kappa* = "
+        "k = 0); dash-dot: Von Schlippe model (kappa* = 0) "
         "at k = 0.1, 0.2, 0.3 in the colour of the same level.",
         "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
         "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "

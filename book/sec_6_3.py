@@ -257,7 +257,7 @@ def fig_6_9():
     V = 3.0
     H = yl.hurwitz(e=e, V=V)
     parabola = H[:, 1] / (_M ** 2 * V)  # (6.47): H2 / (m^2 V), from the derived model
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    fig, ax = plt.subplots(figsize=(6.8, 5.5))
     ax.plot(e, parabola, "k", lw=1.6, label=r"$\underline{H}_2/(\underline{m}^2\underline{V})$ (6.47), from the model")
     checks = [quote("parabola (6.47) vs the model's H2/(m^2 V)", "(e + t)(e - a - sigma) + 1/m",
                     f"max difference {np.max(np.abs(parabola - _h2_parabola(e))):.1e}",

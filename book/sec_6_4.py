@@ -12,6 +12,7 @@ from book.registry import figure
 from book.sec_6_3 import points_a_b
 from book.settings import F_E
 from shimmy_sym.numeric import model
+from shimmy_sym.plotting.draw import level_colors
 from shimmy_sym.plotting.style import TYRE_COLORS
 
 TYRE_STYLES = {"straight_tangent": "-", "single_point": ":", "von_schlippe": "--", "exact_string": "-."}
@@ -86,7 +87,7 @@ def fig_6_21():
             for idx, md in enumerate(modes, start=1):
                 xc, yc, r = md["circle"]
                 x, y = md["eta"] * math.cos(md["xi"]), md["eta"] * math.sin(md["xi"])
-                col = f"C{n}"
+                col = level_colors(len(speeds))[n]        # speeds are levels: viridis, never red
                 if idx == boundary_mode:
                     ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, lw=0.8,
                             label=rf"$\underline{{V}}$ = {V:g}, $\lambda$ = {md['wavelength']:.1f} $a$")

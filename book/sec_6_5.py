@@ -215,7 +215,7 @@ def fig_6_27():
     # the branch in k from the stable cycle at k = 0 through its fold back to k = 0: the unstable (separatrix) cycle
     branch = continue_cycles(m, ("k", 0.0, 0.06), start=0.0, **{n: v for n, v in p.items() if n != "k"})
     at = {"stable": 0, "unstable": len(branch) - 1}
-    fig = plt.figure(figsize=(12, 9))
+    fig = plt.figure(figsize=(9.5, 8))   # readable at page width (<= 2000 px at 200 dpi)
     ax = fig.add_subplot(2, 2, 1, projection="3d")
     proj = [fig.add_subplot(2, 2, i) for i in (2, 3, 4)]
     pairs = ((0, 1), (0, 2), (1, 2))            # (psi, dpsi/ds), (psi, alpha'), (dpsi/ds, alpha')

@@ -265,13 +265,15 @@ def main(argv=None):
     for what, measured, ok, ch in rows:
         links = ", ".join(f"[{c.strip()}](figures/{c.strip()})" for c in ch.split(","))
         lines.append(f"| {what} | {measured} | {verdict(ok)} | {links} |")
-    n_ok = sum(r[2] is True for r in rows)
-    lines += ["", f"{n_ok} of {len(rows)} conclusions reproduce with this parameter set.", ""]
+    n_ok = sum(not isinstance(r[2], str) and bool(r[2]) for r in rows)
+    n_open = sum(isinstance(r[2], str) for r in rows)
+    lines += ["", f"{n_ok} of {len(rows)} conclusions reproduce with this parameter set, {n_open} only partly or "
+              "not decided by the evidence (the verdict column says why).", ""]
     for name, title in charts:
         lines += [f"### {title}", "", f"![{name}](figures/landing_gear_{name}.png)", ""]
     (args.out / "landing_gear.md").write_text("\n".join(lines))
     for what, measured, ok, _ in rows:
-        print(f"{'OK ' if ok is True else 'NO ' if ok is False else '?? '} {what}: {measured}")
+        print(f"{'?? ' if isinstance(ok, str) else 'OK ' if ok else 'NO '} {what}: {measured}")
     return 0
 
 

@@ -573,7 +573,9 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     real_levels = []
     for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
         hatch = LEVEL_HATCHES[i % len(LEVEL_HATCHES)] if levels_coded else None
-        marker = LEVEL_MARKERS[i % len(LEVEL_MARKERS)] if levels_coded else None
+        # markers on the solid (first) model's curves only: an overlay in its own line style (another tyre
+        # model, Fig. 6.2) keeps the level colours without a second set of markers
+        marker = LEVEL_MARKERS[i % len(LEVEL_MARKERS)] if levels_coded and linestyle == "-" else None
         got = {"oscillatory": False}
         if shade_areas:
             got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i],
