@@ -565,11 +565,20 @@ def fig_6_17():
     fig, ax = plt.subplots(figsize=(7, 5))
     # f = e ties two model parameters together, which is not a plane of two independent parameters;
     # the chart is the model's stability verdict on a grid along e = f, compared with the printed functions.
-    E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))
+    E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))   # the check's grid
     st = yl.is_stable(e=E, f=E, c_psi=C, V=3.0, **F_E)
-    div = yl.unstable_modes(e=E, f=E, c_psi=C, V=3.0, **F_E)[1] > 0
-    ax.contourf(E, C, (~st & ~div).astype(float), levels=[0.5, 1.5], colors=[OSCILLATORY_COLOR], alpha=0.35)
-    ax.contourf(E, C, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
+    Ef, Cf = np.meshgrid(np.linspace(-1.5, 6, 700), np.linspace(-2, 8, 700))  # the drawing's: no visible staircase
+    real = yl.unstable_modes(e=Ef, f=Ef, c_psi=Cf, V=3.0, **F_E)[1]
+    div = real > 0
+    ax.contourf(Ef, Cf, (~yl.is_stable(e=Ef, f=Ef, c_psi=Cf, V=3.0, **F_E) & ~div).astype(float), levels=[0.5, 1.5],
+                colors=[OSCILLATORY_COLOR], alpha=0.35)
+    ax.contourf(Ef, Cf, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
+    # above c_psi1 (a5 > 0) the red area continues where two real roots are > 0 (e.g. e = 1, c_psi = -1.3:
+    # 0.669 and 0.127): an even number of positive real roots leaves a5's sign unchanged, so that part is not
+    # bounded by a5 = 0 but by the two roots merging into a complex pair; hatched to tell it apart
+    hatched = ax.contourf(Ef, Cf, (real >= 2).astype(float), levels=[0.5, 1.5], colors="none", hatches=["...."])
+    hatched.set_hatchcolor(DIVERGENT_COLOR)
+    hatched.set_linewidth(0)
     e = np.linspace(-1.5, 6, 400)
     c1, c2, c3 = _cpsi_functions(e, **F_E)
     for c, lab, col in ((c1, r"$\underline{c}_{\psi1}$ (6.55)", "k"), (c2, r"$\underline{c}_{\psi2}$ (6.58)", "C0"),
@@ -590,15 +599,17 @@ def fig_6_17():
     ax.set_ylabel(r"$\underline{c}_\psi$ [-]")
     from matplotlib.patches import Patch
     h, lab = ax.get_legend_handles_labels()
-    ax.legend(h + [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35)],
-              lab + ["unstable (oscillatory), model", "divergent, model"], fontsize=7, loc="upper left",
+    ax.legend(h + [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35),
+                   Patch(facecolor="none", edgecolor=DIVERGENT_COLOR, hatch="....", lw=0)],
+              lab + ["unstable (oscillatory), model", "divergent (a real root > 0), model",
+                     "two real roots > 0 (a5 > 0: above c_psi1)"], fontsize=7, loc="upper left",
               bbox_to_anchor=(1.01, 1.0), frameon=False)
     ax.set_title(r"Fig. 6.17: $\underline{f} = \underline{e}$, no damping or gyro")
     # checks: the model's stability verdict equals the printed conditions (6.55)-(6.57) on the grid
     C1, C2, C3 = _cpsi_functions(E, **F_E)
     printed = (C > C1) & (C > np.minimum(C2, C3)) & (C < np.maximum(C2, C3))
     agree = float(np.mean(printed == st))
-    checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of 90 000 grid points agree",
+    checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of {st.size} grid points agree",
                     agree == 1.0)]
     m1, m2, m3 = characteristic_points(yl)
     checks.append(quote("(6.60) e1 = -i_z^2/(sigma + a)", f"{e1:.4f}",

@@ -164,8 +164,10 @@ def fig_tyre_responses():
             axs[row, 1].semilogx(lam, _phase_deg(H), color=col, ls=ls)
             axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
         if idx == 2:
-            axs[row, 0].semilogx(lam, np.abs(st_kappa), color="C1", lw=0.8, label=r"tangent + $\kappa^*=0.3$")
-            axs[row, 2].plot(st_kappa.real, st_kappa.imag, color="C1", lw=0.8)
+            variant = dict(color=TYRE_COLORS["straight_tangent"], lw=0.8, ls=(0, (3, 1, 1, 1)))  # its model's colour
+            axs[row, 0].semilogx(lam, np.abs(st_kappa), **variant, label=r"tangent + $\kappa^*=0.3$")
+            axs[row, 1].semilogx(lam, _phase_deg(st_kappa), **variant)       # in every panel of its row
+            axs[row, 2].plot(st_kappa.real, st_kappa.imag, **variant)
         axs[row, 0].set_ylabel("amplitude " + label + " [-]")
         axs[row, 1].set_ylabel("phase [deg]")
         axs[row, 2].set_xlabel("Re [-]")

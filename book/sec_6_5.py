@@ -31,7 +31,8 @@ def _hb_branches(m, ks, **p):
 def join_branches(ax, rows, color, lw=0.9, grid=None):
     """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
     with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
-    levels (a fold), the adjacent stable/unstable pair is joined at the last level (the nose of the fold).
+    levels (a fold), the adjacent stable/unstable pair is joined at the last level by a thin dotted connector
+    (the nose of the fold lies somewhere in the step: a jump, not a traced branch).
     Solid: stable branch, dashed: unstable."""
     if not len(rows):
         return
@@ -49,7 +50,10 @@ def join_branches(ax, rows, color, lw=0.9, grid=None):
             big, small, forward = (A, B, True) if len(A) > len(B) else (B, A, False)
             best = min(range(len(big) - 1), key=lambda i: np.sum(np.abs(np.delete(big[:, 1], [i, i + 1]) - small[:, 1]))
                        if len(small) else 0.0)
-            seg(big[best], big[best + 1])                  # the fold's nose
+            # the fold's nose lies between the two levels, not on a vertical line at one of them: a thin dotted
+            # connector says "these two cycles meet somewhere in this step" (a jump, not a traced branch)
+            ax.plot([big[best][0], big[best + 1][0]], [big[best][1], big[best + 1][1]], color=color, lw=0.5 * lw,
+                    ls=":")
             rest = np.delete(big, [best, best + 1], axis=0)
             pairs = list(zip(rest, small)) if forward else list(zip(small, rest))
         else:
@@ -256,10 +260,11 @@ def fig_6_27():
         pa.set_xlabel(names[i])
         pa.set_ylabel(names[j])
         pa.set_title("projection", fontsize=8)
-    proj[0].legend(fontsize=7, loc="upper right")
+    handles, labels = proj[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=3, frameon=False)   # off the data
     fig.suptitle(r"Fig. 6.27: trajectories with dry friction ($K$ = 0.0035, $\underline{k}$ = 0): inside the "
                  "tube of the unstable cycle to rest, outside to the stable cycle", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
@@ -311,6 +316,13 @@ def fig_6_28():
               quote("simulation from inside / outside the unstable cycle", "small cycle reached automatically; a "
                     "disturbance over the 'nose' reaches the large one", ", ".join(f"{a:.4f}" for a in amps),
                     amps[0] < cyc[1]["psi_amplitude"] < amps[3] and abs(amps[0] - amps[1]) < 0.1 * amps[0])]
+    hb, sim = cyc[2]["psi_amplitude"], amps[3]
+    checks.append(quote("large cycle: harmonic balance inside the simulated one", "(not in the text)",
+                        f"harmonic balance {hb:.4f}, simulation (peak of the settled cycle) {sim:.4f}: "
+                        f"{(sim - hb) / sim:+.1%}", 0 < sim - hb < 0.1 * sim,
+                        "harmonic balance keeps the first harmonic only; the play and friction make the simulated "
+                        "cycle non-sinusoidal, and its peak includes the higher harmonics: the drawn ellipse lies "
+                        "inside the simulated orbit by this much (expected, not an error)"))
     return FigureResult("6.28", "Three limit cycles with play",
                         "Limit-cycles and trajectories for the system with non-linear tyre, dry friction and play in "
                         "the wheel bearings (Case 2 of Fig.6.26).", fig,
@@ -456,7 +468,7 @@ def fig_6_30():
     ax.set_xlabel(r"$\underline{V}$ [-]")
     ax.set_ylabel(r"yaw amplitude $\psi$ [rad]")
     ax.set_xlim(0.0, 6.2)
-    ax.legend(fontsize=6.5, loc="upper left", ncol=2)
+    ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)  # below the frame
     ax.set_ylim(0.0, 0.3)
     ax.set_title("Fig. 6.30 (analogue): third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
