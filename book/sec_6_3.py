@@ -11,8 +11,8 @@ from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
-from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, COLOUR_NAMES, MEMORY_ONLY_COLOR,
-                                     REFERENCE_COLOR, TANGENT_ONLY_COLOR)
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, COLOUR_NAMES, DIVERGENT_TINT,
+                                     MEMORY_ONLY_COLOR, REFERENCE_COLOR, TANGENT_ONLY_COLOR)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -763,7 +763,7 @@ def _memory_figure(number):
         # 4: a real root (divergent, the same for every tyre model: checked below) in the language's red
         code = np.where(model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0, 4, code)
         ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", BOTH_UNSTABLE_COLOR, TANGENT_ONLY_COLOR,
-                                                      MEMORY_ONLY_COLOR, DIVERGENT_COLOR]), vmin=-0.5, vmax=4.5,
+                                                      MEMORY_ONLY_COLOR, DIVERGENT_TINT]), vmin=-0.5, vmax=4.5,
                       shading="nearest", rasterized=True)
         ax.contour(V, E, ex.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
@@ -788,7 +788,7 @@ def _memory_figure(number):
         checks.append(quote(f"memory tyres, c_y = {cy}: divergent area", "the same for every tyre model (F(0) = a_5)",
                             f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))
     fig.legend([Patch(color=BOTH_UNSTABLE_COLOR), Patch(facecolor=TANGENT_ONLY_COLOR, edgecolor="0.6", lw=0.5),
-                Patch(color=MEMORY_ONLY_COLOR), Patch(color=DIVERGENT_COLOR),
+                Patch(color=MEMORY_ONLY_COLOR), Patch(color=DIVERGENT_TINT),
                 Line2D([], [], color="k", ls="--", lw=0.6)],
                ["unstable with both", "unstable with the straight tangent only (conservative)",
                 "unstable with Von Schlippe only (tangent unsafe)", "unstable: a real root (divergent), every model",

@@ -10,13 +10,15 @@ thin, grey, long-dashed and labelled, never in a boundary's style.
 """
 from __future__ import annotations
 
-__all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "BOUNDARY_COLOR", "SOFT_COLOR", "HARD_COLOR",
+__all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "DIVERGENT_TINT", "BOUNDARY_COLOR", "SOFT_COLOR",
+           "HARD_COLOR",
            "BISTABLE_COLOR", "FOLD_COLOR", "AUXILIARY_STYLE", "AUXILIARY_COLOR", "REFERENCE_COLOR", "TYRE_COLORS",
            "STABLE_COLOR", "UNSTABLE_CYCLE_COLOR", "BOTH_UNSTABLE_COLOR", "TANGENT_ONLY_COLOR",
            "MEMORY_ONLY_COLOR", "COLOUR_NAMES", "markdown_table"]
 
 OSCILLATORY_COLOR = "#7f7f7f"     # grey: oscillatory instability (shimmy), an area
 DIVERGENT_COLOR = "#d62728"       # red: divergent instability (a real root), an area; reserved
+DIVERGENT_TINT = "#f1b3b4"        # the same red as drawn at alpha 0.35 on white (for opaque cells, e.g. 6.6m)
 BOUNDARY_COLOR = "#000000"        # black: the boundary of a one-level chart
 SOFT_COLOR = "#1f77b4"            # blue band: soft (supercritical) onset
 HARD_COLOR = "#ff7f0e"            # orange dashed band: hard (subcritical) onset
@@ -36,7 +38,8 @@ MEMORY_ONLY_COLOR = "#00664a"     # unstable with the memory tyre only (tangent 
 
 COLOUR_NAMES = {OSCILLATORY_COLOR: "grey", DIVERGENT_COLOR: "red", BOUNDARY_COLOR: "black", SOFT_COLOR: "blue",
                 HARD_COLOR: "orange", BISTABLE_COLOR: "amber", FOLD_COLOR: "brown", AUXILIARY_COLOR: "grey",
-                STABLE_COLOR: "blue", UNSTABLE_CYCLE_COLOR: "purple", TYRE_COLORS["von_schlippe"]: "green",
+                DIVERGENT_TINT: "red", STABLE_COLOR: "blue", UNSTABLE_CYCLE_COLOR: "purple",
+                TYRE_COLORS["von_schlippe"]: "green",
                 BOTH_UNSTABLE_COLOR: "grey", TANGENT_ONLY_COLOR: "light grey", MEMORY_ONLY_COLOR: "dark green"}
 """The word a description uses for each colour of the language."""
 
@@ -53,7 +56,7 @@ COLOUR_LANGUAGE = [
      "colour by model (straight tangent black, single point blue #0072b2, Von Schlippe green #009e73, exact "
      "string purple #cc79a7) where models are compared by colour"),
     ("tyre-model comparison maps (6.6m-6.8m)", "grey #999999 both, light grey #dddddd tangent only, "
-     "dark green #00664a memory tyre only", "cells"),
+     "dark green #00664a memory tyre only; divergent cells red #f1b3b4 (the red at alpha 0.35)", "cells"),
     ("soft (supercritical) onset", "blue #1f77b4", "wide band under the boundary"),
     ("hard (subcritical) onset", "orange #ff7f0e", "wide dashed band under the boundary"),
     ("bistable region (stable straight running and a stable cycle)", "amber #e6a700",
