@@ -25,8 +25,10 @@ def test_the_table_is_in_the_charts_page():
     assert block == markdown_table()
     meanings = [m for m, _, _ in COLOUR_LANGUAGE]
     assert len(set(meanings)) == len(meanings)
-    # red is named for one meaning only
-    assert [m for m, c, _ in COLOUR_LANGUAGE if "red #" in c] == [COLOUR_LANGUAGE[1][0]]
+    # red is named for one meaning only: divergent (an area, or the divergent cells of a comparison map)
+    reds = [(m, c) for m, c, _ in COLOUR_LANGUAGE if "red #" in c]
+    assert reds[0][0] == COLOUR_LANGUAGE[1][0]
+    assert all(m.startswith("divergent") or "divergent cells red" in c for m, c in reds), reds
 
 
 @pytest.mark.parametrize("svg", SVGS, ids=[p.stem for p in SVGS])
