@@ -13,7 +13,8 @@ from book.common import FigureResult, equivalent_h2, pyplot
 from book.registry import figure
 from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.style import STABLE_COLOR, TYRE_COLORS, UNSTABLE_CYCLE_COLOR
+from shimmy_sym.plotting.draw import level_colors   # K levels: the level colours
+from shimmy_sym.plotting.style import FOLD_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
@@ -124,7 +125,7 @@ def fig_6_26():
             join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             play_branch = continue_cycles(m, ("k", 0.02, 0.32), start=0.02, method="hybrid", max_step=0.15,
                                           **BASE, **extra)
-            play_branch.plot(ax, color="C1", label="hybrid continuation")
+            play_branch.plot(ax, color=FOLD_COLOR, label="hybrid continuation")
             for stable, style in ((True, "o"), (False, "x")):
                 sel = rows[:, 2] == stable if len(rows) else []
                 if len(rows):
@@ -135,7 +136,7 @@ def fig_6_26():
             ax.plot([], [], color="0.65", lw=0.7, label="harmonic balance (31 levels)")
             branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, max_step=0.15,
                                      **BASE, **extra)
-            branch.plot(ax, color="C1", label="continuation")
+            branch.plot(ax, color=FOLD_COLOR, label="continuation")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
@@ -343,7 +344,7 @@ def fig_6_29():
     for ax, e in zip(axs, (0.0, 3.0)):
         curves = trace(m, x=("V", 0.05, 25), y=("e", -1, 5), k=0.1, kappa=0.3)
         bounds = np.sort(np.concatenate([b.crossings("e", e) for b in curves if b.kind == "oscillatory"]))
-        for K, col in ((0.0, "k"), (0.002, TYRE_COLORS["von_schlippe"])):
+        for K, col in zip((0.0, 0.002), level_colors(2)):
             rows = [(V, c["psi_amplitude"], c["stable"]) for V in speeds
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:

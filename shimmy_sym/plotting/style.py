@@ -61,6 +61,8 @@ COLOUR_LANGUAGE = [
     ("hard (subcritical) onset", "orange #ff7f0e", "wide dashed band under the boundary"),
     ("bistable region (stable straight running and a stable cycle)", "amber #e6a700",
      "fill, alpha 0.35; its edge, the fold of cycles, brown #b35900"),
+    ("limit-cycle branch by continuation (Figs 6.26, 6.29)", "brown #b35900 (the folds' colour)",
+     "solid stable, dashed unstable, triangle: fold"),
     ("stable cycle / decaying motion (Sec. 6.5)", "blue #0072b2", "line or marker"),
     ("unstable cycle / growing motion (Sec. 6.5)", "purple #cc79a7", "line or marker (not red)"),
     ("auxiliary line: asymptote, reference value, iso-line, shifted axis", "grey #737373",
