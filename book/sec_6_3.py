@@ -10,7 +10,9 @@ from book.common import FigureResult, crossings, pyplot, within
 from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
-from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, level_colors, stability_chart
+from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, COLOUR_NAMES, DIVERGENT_TINT,
+                                     MEMORY_ONLY_COLOR, REFERENCE_COLOR, TANGENT_ONLY_COLOR)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -22,7 +24,7 @@ __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "
 def fig_6_6():
     plt = pyplot()
     yl = model("yaw_lateral")
-    fig, (ax, inset) = plt.subplots(1, 2, figsize=(13, 4.8), gridspec_kw=dict(width_ratios=[2, 1]),
+    fig, (ax, inset) = plt.subplots(2, 1, figsize=(8.5, 9.5), gridspec_kw=dict(height_ratios=[3, 2]),
                                     layout="constrained")
     stability_chart(yl, ax=ax, c_y=[1, 2, 4, 8], **TABLE_DAMPING, **YL_BOX)
     ax.set_title(r"Fig. 6.6: lateral compliance, $\beta_{gyr} = 0$, levels of $\underline{c}_y$"
@@ -64,16 +66,17 @@ def fig_6_7():
     yl = model("yaw_lateral")
     fig, ax = plt.subplots(figsize=(7, 5))
     stability_chart(yl, ax=ax, beta=0.2, c_y=[1, 2, 4, 8], frequency="time", **TABLE_DAMPING, **YL_BOX)
-    ax.axhline(0.5, color="C3", lw=0.6)
+    ax.axhline(0.5, **AUXILIARY_STYLE, label=r"Table 6.1: $\underline{e}$ = 0.5")
+    chart_legend(ax)
     curves = trace(yl, beta=0.2, c_y=2, **TABLE_DAMPING, **YL_BOX)
     speeds = crossings(curves, "e", 0.5)
     a = yl.coefficients(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)
     omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
     for V, w in zip(speeds, omega):
-        ax.plot([V], [0.5], "o", color="C3", ms=4)
+        ax.plot([V], [0.5], "o", color=REFERENCE_COLOR, ms=4)
         ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2 if V < 25 else -40, -11),
                     textcoords="offset points",
-                    fontsize=7, color="C3", bbox=dict(fc="white", ec="none", pad=0.3))
+                    fontsize=7, color=REFERENCE_COLOR, bbox=dict(fc="white", ec="none", pad=0.3))
     ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
     table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
     checks = []
@@ -254,7 +257,7 @@ def fig_6_9():
     V = 3.0
     H = yl.hurwitz(e=e, V=V)
     parabola = H[:, 1] / (_M ** 2 * V)  # (6.47): H2 / (m^2 V), from the derived model
-    fig, ax = plt.subplots(figsize=(8, 5.5))
+    fig, ax = plt.subplots(figsize=(6.8, 5.5))
     ax.plot(e, parabola, "k", lw=1.6, label=r"$\underline{H}_2/(\underline{m}^2\underline{V})$ (6.47), from the model")
     checks = [quote("parabola (6.47) vs the model's H2/(m^2 V)", "(e + t)(e - a - sigma) + 1/m",
                     f"max difference {np.max(np.abs(parabola - _h2_parabola(e))):.1e}",
@@ -403,7 +406,9 @@ def _cpsi_figure(number, beta, damping, title, caption):
     box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
     speeds = [3.0] if (not damping and beta == 0) else [2.0, 5.0, 10.0]
     stability_chart(yl, ax=ax, c_y=1.0, beta=beta, V=speeds, frequency_labels=False, **damping, **box)
-    ax.axvline(2.0, color="C0", lw=0.6, ls=":")
+    ax.axvline(2.0, **AUXILIARY_STYLE, label=r"$\underline{c}_\psi = \underline{c}_y/\underline{m}$ = 2 "
+               "(H4 factor, not a boundary)")
+    chart_legend(ax)
     ax.set_title(title)
     d = ", ".join(f"{k} = {v:g}" for k, v in damping.items()) or "no damping"
     checks = []
@@ -425,12 +430,12 @@ def _cpsi_figure(number, beta, damping, title, caption):
         agree = float(np.mean(st == printed))
         edge = np.zeros_like(printed)          # grid points next to a change of the printed verdict
         for ax_, sl in ((0, (slice(1, None), slice(None))), (1, (slice(None), slice(1, None)))):
-            d = np.diff(printed.astype(int), axis=ax_) != 0
+            change = np.diff(printed.astype(int), axis=ax_) != 0    # (not ``d``: that names the damping)
             pad = [(0, 0), (0, 0)]
             pad[ax_] = (1, 0)
-            edge |= np.pad(d, pad)
+            edge |= np.pad(change, pad)
             pad[ax_] = (0, 1)
-            edge |= np.pad(d, pad)
+            edge |= np.pad(change, pad)
         from scipy.ndimage import binary_dilation
         edge = binary_dilation(edge, iterations=1)   # within two grid steps of a boundary
         away = int(np.sum((st != printed) & ~edge))
@@ -457,7 +462,9 @@ def _cpsi_figure(number, beta, damping, title, caption):
                             pos == sorted(pos) and neg[-1] < neg[0], "50 x 50 grids"))
     return FigureResult(number, title.split(":")[1].strip() if ":" in title else title, caption, fig,
                         f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; speeds V = "
-                        + ", ".join(f"{v:g}" for v in speeds) + ".",
+                        + ", ".join(f"{v:g}" for v in speeds) + " (levels: colour and marker each); thin "
+                        f"{COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the line c_psi = c_y/m = 2 (a "
+                        "factor of H4, not a stability boundary).",
                         "c_y and the damping levels are not printed; chosen.", checks)
 
 
@@ -558,11 +565,20 @@ def fig_6_17():
     fig, ax = plt.subplots(figsize=(7, 5))
     # f = e ties two model parameters together, which is not a plane of two independent parameters;
     # the chart is the model's stability verdict on a grid along e = f, compared with the printed functions.
-    E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))
+    E, C = np.meshgrid(np.linspace(-1.5, 6, 300), np.linspace(-2, 8, 300))   # the check's grid
     st = yl.is_stable(e=E, f=E, c_psi=C, V=3.0, **F_E)
-    div = yl.unstable_modes(e=E, f=E, c_psi=C, V=3.0, **F_E)[1] > 0
-    ax.contourf(E, C, (~st & ~div).astype(float), levels=[0.5, 1.5], colors=[OSCILLATORY_COLOR], alpha=0.35)
-    ax.contourf(E, C, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
+    Ef, Cf = np.meshgrid(np.linspace(-1.5, 6, 700), np.linspace(-2, 8, 700))  # the drawing's: no visible staircase
+    real = yl.unstable_modes(e=Ef, f=Ef, c_psi=Cf, V=3.0, **F_E)[1]
+    div = real > 0
+    ax.contourf(Ef, Cf, (~yl.is_stable(e=Ef, f=Ef, c_psi=Cf, V=3.0, **F_E) & ~div).astype(float), levels=[0.5, 1.5],
+                colors=[OSCILLATORY_COLOR], alpha=0.35)
+    ax.contourf(Ef, Cf, div.astype(float), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR], alpha=0.35)
+    # above c_psi1 (a5 > 0) the red area continues where two real roots are > 0 (e.g. e = 1, c_psi = -1.3:
+    # 0.669 and 0.127): an even number of positive real roots leaves a5's sign unchanged, so that part is not
+    # bounded by a5 = 0 but by the two roots merging into a complex pair; hatched to tell it apart
+    hatched = ax.contourf(Ef, Cf, (real >= 2).astype(float), levels=[0.5, 1.5], colors="none", hatches=["...."])
+    hatched.set_hatchcolor(DIVERGENT_COLOR)
+    hatched.set_linewidth(0)
     e = np.linspace(-1.5, 6, 400)
     c1, c2, c3 = _cpsi_functions(e, **F_E)
     for c, lab, col in ((c1, r"$\underline{c}_{\psi1}$ (6.55)", "k"), (c2, r"$\underline{c}_{\psi2}$ (6.58)", "C0"),
@@ -583,15 +599,17 @@ def fig_6_17():
     ax.set_ylabel(r"$\underline{c}_\psi$ [-]")
     from matplotlib.patches import Patch
     h, lab = ax.get_legend_handles_labels()
-    ax.legend(h + [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35)],
-              lab + ["unstable (oscillatory), model", "divergent, model"], fontsize=7, loc="upper left",
+    ax.legend(h + [Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=DIVERGENT_COLOR, alpha=0.35),
+                   Patch(facecolor="none", edgecolor=DIVERGENT_COLOR, hatch="....", lw=0)],
+              lab + ["unstable (oscillatory), model", "divergent (a real root > 0), model",
+                     "two real roots > 0 (a5 > 0: above c_psi1)"], fontsize=7, loc="upper left",
               bbox_to_anchor=(1.01, 1.0), frameon=False)
     ax.set_title(r"Fig. 6.17: $\underline{f} = \underline{e}$, no damping or gyro")
     # checks: the model's stability verdict equals the printed conditions (6.55)-(6.57) on the grid
     C1, C2, C3 = _cpsi_functions(E, **F_E)
     printed = (C > C1) & (C > np.minimum(C2, C3)) & (C < np.maximum(C2, C3))
     agree = float(np.mean(printed == st))
-    checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of 90 000 grid points agree",
+    checks = [quote("stable set of the model vs (6.55)-(6.57)", "identical", f"{agree:.2%} of {st.size} grid points agree",
                     agree == 1.0)]
     m1, m2, m3 = characteristic_points(yl)
     checks.append(quote("(6.60) e1 = -i_z^2/(sigma + a)", f"{e1:.4f}",
@@ -742,7 +760,10 @@ def _memory_figure(number):
         st, vs, ex = mk["tangent"], mk["Von Schlippe"], mk["exact string"]
         # 0 stable in both, 1 unstable in both, 2 tangent only (conservative), 3 memory tyre only (unsafe)
         code = np.where(st & vs, 1, np.where(st & ~vs, 2, np.where(vs & ~st, 3, 0)))
-        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", "0.72", "#9ecae1", "#de2d26"]), vmin=-0.5, vmax=3.5,
+        # 4: a real root (divergent, the same for every tyre model: checked below) in the language's red
+        code = np.where(model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0, 4, code)
+        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", BOTH_UNSTABLE_COLOR, TANGENT_ONLY_COLOR,
+                                                      MEMORY_ONLY_COLOR, DIVERGENT_TINT]), vmin=-0.5, vmax=4.5,
                       shading="nearest", rasterized=True)
         ax.contour(V, E, ex.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
@@ -766,10 +787,12 @@ def _memory_figure(number):
         div_vs = model("yaw_lateral", tyre="von_schlippe").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
         checks.append(quote(f"memory tyres, c_y = {cy}: divergent area", "the same for every tyre model (F(0) = a_5)",
                             f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))
-    fig.legend([Patch(color="0.72"), Patch(color="#9ecae1"), Patch(color="#de2d26"),
+    fig.legend([Patch(color=BOTH_UNSTABLE_COLOR), Patch(facecolor=TANGENT_ONLY_COLOR, edgecolor="0.6", lw=0.5),
+                Patch(color=MEMORY_ONLY_COLOR), Patch(color=DIVERGENT_TINT),
                 Line2D([], [], color="k", ls="--", lw=0.6)],
                ["unstable with both", "unstable with the straight tangent only (conservative)",
-                "unstable with Von Schlippe only (tangent unsafe)", "exact string: stability boundary"],
+                "unstable with Von Schlippe only (tangent unsafe)", "unstable: a real root (divergent), every model",
+                "exact string: stability boundary"],
                loc="lower center", ncol=2, fontsize=7, frameon=False)
     for ax in axs[-1]:
         ax.set_xlabel(r"$\underline{V}$ [-]", fontsize=9)

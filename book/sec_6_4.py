@@ -12,6 +12,10 @@ from book.registry import figure
 from book.sec_6_3 import points_a_b
 from book.settings import F_E
 from shimmy_sym.numeric import model
+from shimmy_sym.plotting.draw import level_colors
+from shimmy_sym.plotting.style import TYRE_COLORS
+
+TYRE_STYLES = {"straight_tangent": "-", "single_point": ":", "von_schlippe": "--", "exact_string": "-."}
 
 __all__ = ["fig_6_20", "fig_6_21", "fig_6_22", "fig_6_23", "fig_tyre_responses"]
 
@@ -23,8 +27,7 @@ def fig_6_20():
     fig, ax = plt.subplots(figsize=(7, 6))
     th = np.linspace(0, 2 * np.pi, 400)
     lams = (6.0, 12.0, 24.0, 60.0)
-    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
-              "exact_string": ("C2", "-.")}
+    styles = {tyre: (TYRE_COLORS[tyre], ls) for tyre, ls in TYRE_STYLES.items()}
     checks = []
     through = []
     for tyre, (col, ls) in styles.items():
@@ -53,10 +56,10 @@ def fig_6_20():
     ax.axvline(0, color="0.7", lw=0.5)
     ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
     ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
-    ax.legend(fontsize=7, loc="lower right")
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.01, 1.0), frameon=False)   # outside the circles
     ax.set_title("Fig. 6.20: zero-energy circles (inside: energy flows in)")
     return FigureResult(
-        "6.20", "Zero-energy circles of three tyre models",
+        "6.20", f"Zero-energy circles of {len(styles)} tyre models",
         "Mode shape plot (amplitude ratio eta, phase xi) with Besselink's zero energy circles for different "
         "wavelengths and tyre model approximations, indicating mode shapes for which shimmy begins to show up "
         "(instability occurs if at a particular value of the motion wavelength lambda the phasor end point gets "
@@ -84,7 +87,7 @@ def fig_6_21():
             for idx, md in enumerate(modes, start=1):
                 xc, yc, r = md["circle"]
                 x, y = md["eta"] * math.cos(md["xi"]), md["eta"] * math.sin(md["xi"])
-                col = f"C{n}"
+                col = level_colors(len(speeds))[n]        # speeds are levels: viridis, never red
                 if idx == boundary_mode:
                     ax.plot(xc + r * np.cos(th), yc + r * np.sin(th), color=col, lw=0.8,
                             label=rf"$\underline{{V}}$ = {V:g}, $\lambda$ = {md['wavelength']:.1f} $a$")
@@ -149,9 +152,9 @@ def fig_tyre_responses():
     plt = pyplot()
     lam = np.geomspace(3, 300, 1500)
     w = 2 * np.pi / lam
-    styles = {"straight_tangent": ("k", "-"), "single_point": ("C0", ":"), "von_schlippe": ("C3", "--"),
-              "exact_string": ("C2", "-.")}
-    fig, axs = plt.subplots(2, 3, figsize=(12, 7))
+    styles = {tyre: (TYRE_COLORS[tyre], ls) for tyre, ls in TYRE_STYLES.items()}
+    fig, axs = plt.subplots(3, 2, figsize=(9, 10))
+    axs = axs.T                       # axs[row, col] as before: 2 rows of 3 panels, drawn as 3 x 2
     resp = {tyre: tyre_response(tyre, w) for tyre in styles}
     st_kappa = resp["straight_tangent"][2] - 0.3 * 1j * w          # + M_z* of (6.5) with kappa* = 0.3
     for row, (label, idx) in enumerate(((r"$F_y/(C_{F\alpha}\psi)$", 0), (r"$M_z/(C_{F\alpha} a\psi)$", 2))):
@@ -161,8 +164,10 @@ def fig_tyre_responses():
             axs[row, 1].semilogx(lam, _phase_deg(H), color=col, ls=ls)
             axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
         if idx == 2:
-            axs[row, 0].semilogx(lam, np.abs(st_kappa), color="C1", lw=0.8, label=r"tangent + $\kappa^*=0.3$")
-            axs[row, 2].plot(st_kappa.real, st_kappa.imag, color="C1", lw=0.8)
+            variant = dict(color=TYRE_COLORS["straight_tangent"], lw=0.8, ls=(0, (3, 1, 1, 1)))  # its model's colour
+            axs[row, 0].semilogx(lam, np.abs(st_kappa), **variant, label=r"tangent + $\kappa^*=0.3$")
+            axs[row, 1].semilogx(lam, _phase_deg(st_kappa), **variant)       # in every panel of its row
+            axs[row, 2].plot(st_kappa.real, st_kappa.imag, **variant)
         axs[row, 0].set_ylabel("amplitude " + label + " [-]")
         axs[row, 1].set_ylabel("phase [deg]")
         axs[row, 2].set_xlabel("Re [-]")

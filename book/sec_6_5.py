@@ -13,6 +13,8 @@ from book.common import FigureResult, equivalent_h2, pyplot
 from book.registry import figure
 from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
+from shimmy_sym.plotting.draw import level_colors   # K levels: the level colours
+from shimmy_sym.plotting.style import FOLD_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
@@ -30,7 +32,8 @@ def _hb_branches(m, ks, **p):
 def join_branches(ax, rows, color, lw=0.9, grid=None):
     """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
     with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
-    levels (a fold), the adjacent stable/unstable pair is joined at the last level (the nose of the fold).
+    levels (a fold), the adjacent stable/unstable pair is joined at the last level by a thin dotted connector
+    (the nose of the fold lies somewhere in the step: a jump, not a traced branch).
     Solid: stable branch, dashed: unstable."""
     if not len(rows):
         return
@@ -48,7 +51,10 @@ def join_branches(ax, rows, color, lw=0.9, grid=None):
             big, small, forward = (A, B, True) if len(A) > len(B) else (B, A, False)
             best = min(range(len(big) - 1), key=lambda i: np.sum(np.abs(np.delete(big[:, 1], [i, i + 1]) - small[:, 1]))
                        if len(small) else 0.0)
-            seg(big[best], big[best + 1])                  # the fold's nose
+            # the fold's nose lies between the two levels, not on a vertical line at one of them: a thin dotted
+            # connector says "these two cycles meet somewhere in this step" (a jump, not a traced branch)
+            ax.plot([big[best][0], big[best + 1][0]], [big[best][1], big[best + 1][1]], color=color, lw=0.5 * lw,
+                    ls=":")
             rest = np.delete(big, [best, best + 1], axis=0)
             pairs = list(zip(rest, small)) if forward else list(zip(small, rest))
         else:
@@ -109,7 +115,7 @@ def fig_6_26():
     ks = np.linspace(0.02, 0.32, 31)
     panels = [("non-linear tyre", dict(alpha_sl=ALPHA_SL)), ("+ dry friction K = 0.001", dict(alpha_sl=ALPHA_SL, K=0.001)),
               ("+ play delta = 0.002", dict(alpha_sl=ALPHA_SL, K=0.001, delta=0.002))]
-    fig, axs = plt.subplots(1, 3, figsize=(12, 4), sharey=True)
+    fig, axs = plt.subplots(3, 1, figsize=(8, 10), sharex=True)
     checks = []
     for ax, (name, extra) in zip(axs, panels):
         rows = _hb_branches(m, ks, **BASE, **extra)
@@ -119,25 +125,25 @@ def fig_6_26():
             join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             play_branch = continue_cycles(m, ("k", 0.02, 0.32), start=0.02, method="hybrid", max_step=0.15,
                                           **BASE, **extra)
-            play_branch.plot(ax, color="C1", label="hybrid continuation")
+            play_branch.plot(ax, color=FOLD_COLOR, label="hybrid continuation")
             for stable, style in ((True, "o"), (False, "x")):
                 sel = rows[:, 2] == stable if len(rows) else []
                 if len(rows):
-                    ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else "C3", ms=3,
+                    ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else UNSTABLE_CYCLE_COLOR, ms=3,
                             label=f"harmonic balance, {'stable' if stable else 'unstable'}")
         else:
             join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             ax.plot([], [], color="0.65", lw=0.7, label="harmonic balance (31 levels)")
             branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, max_step=0.15,
                                      **BASE, **extra)
-            branch.plot(ax, color="C1", label="continuation")
+            branch.plot(ax, color=FOLD_COLOR, label="continuation")
         ax.axvline(kc, color="0.5", ls=":", lw=0.8)
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
         ax.set_ylabel("")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
-            ax.plot(*zip(*sims), "s", mfc="none", mec="C0", ms=6, label="simulation (settled)")
+            ax.plot(*zip(*sims), "s", mfc="none", mec=STABLE_COLOR, ms=6, label="simulation (settled)")
         if not extra.get("K"):
             sim_err = [abs(a - next(r[1] for r in rows if abs(r[0] - k) < 1e-9)) / a for k, a in sims if k >= 0.15
                        if any(abs(r[0] - k) < 1e-9 for r in rows)]
@@ -214,7 +220,7 @@ def fig_6_27():
     # the branch in k from the stable cycle at k = 0 through its fold back to k = 0: the unstable (separatrix) cycle
     branch = continue_cycles(m, ("k", 0.0, 0.06), start=0.0, **{n: v for n, v in p.items() if n != "k"})
     at = {"stable": 0, "unstable": len(branch) - 1}
-    fig = plt.figure(figsize=(12, 9))
+    fig = plt.figure(figsize=(9.5, 8))   # readable at page width (<= 2000 px at 200 dpi)
     ax = fig.add_subplot(2, 2, 1, projection="3d")
     proj = [fig.add_subplot(2, 2, i) for i in (2, 3, 4)]
     pairs = ((0, 1), (0, 2), (1, 2))            # (psi, dpsi/ds), (psi, alpha'), (dpsi/ds, alpha')
@@ -228,7 +234,8 @@ def fig_6_27():
 
     small = float(branch.amplitude[at["unstable"]])
     ends = []
-    for n, (psi0, col) in enumerate(((0.7 * small, "C0"), (0.9 * small, "C0"), (1.2 * small, "C3"), (2.0 * small, "C3"))):
+    for n, (psi0, col) in enumerate(((0.7 * small, STABLE_COLOR), (0.9 * small, STABLE_COLOR), (1.2 * small, UNSTABLE_CYCLE_COLOR),
+                                     (2.0 * small, UNSTABLE_CYCLE_COLOR))):
         tr = simulate(m, psi0, 3000, n_out=6001, **p)
         lab = (r"start inside the tube $\rightarrow$ rest" if n == 0 else
                r"start outside the tube $\rightarrow$ stable cycle" if n == 2 else None)
@@ -254,10 +261,11 @@ def fig_6_27():
         pa.set_xlabel(names[i])
         pa.set_ylabel(names[j])
         pa.set_title("projection", fontsize=8)
-    proj[0].legend(fontsize=7, loc="upper right")
+    handles, labels = proj[0].get_legend_handles_labels()
+    fig.legend(handles, labels, fontsize=7, loc="lower center", ncol=3, frameon=False)   # off the data
     fig.suptitle(r"Fig. 6.27: trajectories with dry friction ($K$ = 0.0035, $\underline{k}$ = 0): inside the "
                  "tube of the unstable cycle to rest, outside to the stable cycle", fontsize=10)
-    fig.tight_layout()
+    fig.tight_layout(rect=(0, 0.06, 1, 1))
     checks = [quote("start inside the unstable cycle (tube)", "a rest position is attained",
                     f"psi0 = {ends[0][0]:.4f}, {ends[1][0]:.4f}: final modes {ends[0][1]}, {ends[1][1]}",
                     ends[0][1] == "stick" and ends[1][1] == "stick"),
@@ -292,7 +300,7 @@ def fig_6_28():
     cyc = limit_cycles(m, **p)
     fig, ax = plt.subplots(figsize=(7, 5))
     amps = []
-    for psi0, col in ((0.004, "C0"), (0.008, "C0"), (0.012, "C3"), (0.1, "C3")):
+    for psi0, col in ((0.004, STABLE_COLOR), (0.008, STABLE_COLOR), (0.012, UNSTABLE_CYCLE_COLOR), (0.1, UNSTABLE_CYCLE_COLOR)):
         tr = simulate(m, psi0, 5000, n_out=20001, **p)
         ax.plot(tr.psi, tr.dpsi, color=col, lw=0.4)
         amps.append(tr.amplitude(0.1))
@@ -309,6 +317,13 @@ def fig_6_28():
               quote("simulation from inside / outside the unstable cycle", "small cycle reached automatically; a "
                     "disturbance over the 'nose' reaches the large one", ", ".join(f"{a:.4f}" for a in amps),
                     amps[0] < cyc[1]["psi_amplitude"] < amps[3] and abs(amps[0] - amps[1]) < 0.1 * amps[0])]
+    hb, sim = cyc[2]["psi_amplitude"], amps[3]
+    checks.append(quote("large cycle: harmonic balance inside the simulated one", "(not in the text)",
+                        f"harmonic balance {hb:.4f}, simulation (peak of the settled cycle) {sim:.4f}: "
+                        f"{(sim - hb) / sim:+.1%}", 0 < sim - hb < 0.1 * sim,
+                        "harmonic balance keeps the first harmonic only; the play and friction make the simulated "
+                        "cycle non-sinusoidal, and its peak includes the higher harmonics: the drawn ellipse lies "
+                        "inside the simulated orbit by this much (expected, not an error)"))
     return FigureResult("6.28", "Three limit cycles with play",
                         "Limit-cycles and trajectories for the system with non-linear tyre, dry friction and play in "
                         "the wheel bearings (Case 2 of Fig.6.26).", fig,
@@ -329,7 +344,7 @@ def fig_6_29():
     for ax, e in zip(axs, (0.0, 3.0)):
         curves = trace(m, x=("V", 0.05, 25), y=("e", -1, 5), k=0.1, kappa=0.3)
         bounds = np.sort(np.concatenate([b.crossings("e", e) for b in curves if b.kind == "oscillatory"]))
-        for K, col in ((0.0, "k"), (0.002, "C3")):
+        for K, col in zip((0.0, 0.002), level_colors(2)):
             rows = [(V, c["psi_amplitude"], c["stable"]) for V in speeds
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
@@ -443,7 +458,7 @@ def fig_6_30():
                         label="area of self-excitation (autonomous system, harmonic balance)")
         ax.plot(Va, hi_a, "k-", lw=0.8, label="stable free limit cycle")
         ax.plot(Va, lo_a, "k--", lw=0.8, label="unstable free limit cycle")
-    for rows, col, lab, dx in ((up, "C3", "speed up", -0.02), (down, "C0", "speed down", 0.02)):
+    for rows, col, lab, dx in ((up, "0.0", "speed up", -0.02), (down, "0.55", "speed down", 0.02)):
         beat = [r for r in rows if not r["synchronous"]]
         sync = [r for r in rows if r["synchronous"]]
         # a vertical bar per speed: the beat envelope (largest and smallest peak) at that speed
@@ -454,7 +469,7 @@ def fig_6_30():
     ax.set_xlabel(r"$\underline{V}$ [-]")
     ax.set_ylabel(r"yaw amplitude $\psi$ [rad]")
     ax.set_xlim(0.0, 6.2)
-    ax.legend(fontsize=6.5, loc="upper left", ncol=2)
+    ax.legend(fontsize=6.5, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)  # below the frame
     ax.set_ylim(0.0, 0.3)
     ax.set_title("Fig. 6.30 (analogue): third-order wheel, non-linear tyre, dry friction, wheel unbalance", fontsize=9)
     sync = [r["V"] for r in up if r["synchronous"] and r["psi_max"] > 0.02]
@@ -510,13 +525,13 @@ def fig_6_2_criticality():
     from shimmy_sym.stability.tracing import trace
     tw, yl = model("trailing_wheel"), model("yaw_lateral")
     nl = dict(alpha_sl=ALPHA_SL, characteristic="brush")
-    fig, (a1, a2) = plt.subplots(1, 2, figsize=(15, 5.2), layout="constrained")
+    fig, (a1, a2) = plt.subplots(2, 1, figsize=(9, 10.5), layout="constrained")
     stability_chart(tw, ax=a1, k=[0.1, 0.3], criticality=True, resolution=90, n_labels=2, **nl, **TW_BOX)
     a1.set_title(r"trailing wheel (Fig. 6.2), brush tyre: soft everywhere", fontsize=9)
     gyro = dict(k=0.0, kappa=0.0, beta=0.2, c_y=1.0)
     stability_chart(yl, ax=a2, criticality=True, resolution=90, n_labels=2, **gyro, **nl, **YL_BOX)
-    a2.set_title(r"yaw + lateral (Fig. 6.7 type, $\beta_{gyr}$ = 0.2, $\underline{c}_y$ = 1, "
-                 r"$\underline{k} = \underline{\kappa}^* = 0$), brush tyre", fontsize=9)
+    a2.set_title(r"yaw + lateral, undamped ($\underline{k} = \underline{\kappa}^* = 0$; Fig. 6.7's "
+                 r"$\beta_{gyr}$ = 0.2; $\underline{c}_y$ = 1), brush tyre", fontsize=9)
     fig.suptitle("Fig. 6.2c: soft (supercritical) and hard (subcritical) onset of shimmy along the oscillatory "
                  "boundaries; Bautin, double-Hopf and zero-Hopf points", fontsize=9)
     checks = []

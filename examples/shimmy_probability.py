@@ -101,7 +101,7 @@ def main(argv=None) -> int:
         fig.tight_layout()
         args.out.mkdir(parents=True, exist_ok=True)
         with atomic_output(args.out / "shimmy_probability.png") as tmp:
-            fig.savefig(tmp, format="png", dpi=120)
+            fig.savefig(tmp, format="png", dpi=200)
         print(f"wrote {args.out / 'shimmy_probability.png'}")
     return 0
 

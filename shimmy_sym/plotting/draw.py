@@ -2,14 +2,20 @@
 level labels, the legend.
 
 One level is drawn in black over grey (oscillatory) and red (divergent) shading.  Several levels each get
-their own colour from one perceptually ordered colormap (:func:`level_colors`), their unstable areas tinted
-and outlined in that colour, and a legend entry naming the parameter with its symbol and unit.  Curves that
+their own colour from one perceptually ordered, colour-blind-safe colormap (:func:`level_colors`, viridis)
+and their own marker along the boundaries (:data:`LEVEL_MARKERS`: the second channel, legible in greyscale);
+each level's oscillatory unstable area is marked by a hatched band (its colour, its own hatch
+:data:`LEVEL_HATCHES`) along the inside of the area's edge (no stacked tints), the divergent area is one red area for all levels, and every level has a legend entry
+(line, marker and hatch) naming the parameter with its symbol and unit.  The colour language of all charts
+is the table in docs/stability_charts.md.  Curves that
 only separate unstable regions (the unstable-mode count is positive on both sides) are drawn thin dotted,
 with their own legend entry.
 
 Labels never collide: frequency and level labels are placed when the figure is drawn (the layout is then
 final) by :class:`LabelLayout`, each at the first candidate position along its curve whose box is free of
-other labels, texts and curves; a label without a free position is not shown.
+other labels, texts and curves; a label without a free position is not shown.  A frequency label is
+written where it is drawn: the layout chooses the anchor (a traced point of the curve) first, and the text
+is the curve's frequency at that point (``text.shimmy_anchor`` records it).
 
 Only Axes methods are used here; :mod:`matplotlib.pyplot` is imported by :func:`new_axes` alone, when no
 Axes is given.  The computation is in :mod:`shimmy_sym.plotting.maps`.
@@ -20,10 +26,9 @@ import numpy as np
 
 __all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
            "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
-           "DIVERGENT_AREA_LABEL"]
+           "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
-OSCILLATORY_COLOR = "#7f7f7f"   # grey: oscillatory instability (shimmy)
-DIVERGENT_COLOR = "#d62728"     # red: divergent instability (a real root in the right half plane)
+from shimmy_sym.plotting.style import DIVERGENT_COLOR, OSCILLATORY_COLOR  # the colour language (style.py)
 SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
 """Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
 SEPARATING_LABEL = "separates unstable regions only"
@@ -35,10 +40,27 @@ OSCILLATORY_AREA_LABEL = "unstable: oscillatory modes only (shimmy)"
 DIVERGENT_AREA_LABEL = "unstable: a real root (divergent)"
 LEVEL_CMAP = "viridis"
 LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
+LEVEL_MARKERS = ("o", "s", "^", "D", "v", "P", "X", "*", "<", ">")
+"""Second channel of the levels (after the colour): a marker shape along each level's boundaries and in its
+legend entry.  Line styles already carry other meanings (the tyre model of an overlay, divergent dashed,
+separating dotted), so the level's second channel is its marker; colour and marker survive greyscale."""
+LEVEL_HATCHES = ("////", "\\\\", "||||", "----", "++", "xx", "..", "oo", "//\\\\", "|-")
+"""Hatch of each level's oscillatory unstable area on a multi-level chart (in the level's colour, no fill)."""
+DIVERGENT_SOME_LABEL = "unstable: a real root (divergent) at one level or more"
+BAND_NODES = 45.0
+"""A level's hatched band runs along the inside of its unstable area's edge, about 1/45 of the box wide
+(the smoothing of the grid's unstable mask, in grid nodes per box)."""
+
+
+FIGSIZE = (9.0, 5.4)
+"""Default chart size [in]: room for the legend on the right and for the labels along the curves."""
+DPI = 150
+"""Default resolution of a new chart's figure (``savefig`` without ``dpi`` writes 1350 x 810 px)."""
 
 
 def new_axes():
-    """A new figure with one Axes of the charts' default size (constrained layout: room for the legend).
+    """A new figure with one Axes of the charts' default size and resolution (:data:`FIGSIZE`, :data:`DPI`;
+    constrained layout: room for the legend).
 
     Returns
     -------
@@ -46,7 +68,7 @@ def new_axes():
     """
     import matplotlib.pyplot as plt
 
-    _, ax = plt.subplots(figsize=(7.5, 4.5), layout="constrained")
+    _, ax = plt.subplots(figsize=FIGSIZE, dpi=DPI, layout="constrained")
     return ax
 
 
@@ -74,9 +96,13 @@ def level_colors(n, cmap=LEVEL_CMAP):
     return [to_hex(cm(v)) for v in np.linspace(*LEVEL_RANGE, n)]
 
 
-def shade(ax, X, Y, pairs, real, alpha, color=None):
+def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True):
     """Shade unstable areas: grey (or ``color``) where only oscillatory modes are unstable (darker with two or
     more pairs), red where a real root is in the right half plane.
+
+    With ``hatch`` (a level of a multi-level chart) the oscillatory area is not tinted: a band along the inside
+    of its edge is hatched in ``color`` (as the book hatches the unstable side of a boundary), so nested levels
+    stay distinct instead of stacking tints that cannot be told apart.
 
     Parameters
     ----------
@@ -90,6 +116,10 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
         Transparency of each shaded layer.
     color : str, optional
         Colour of the oscillatory areas (a level's colour on a multi-level chart); default grey.
+    hatch : str, optional
+        Hatch the oscillatory area in ``color`` (no fill; :data:`LEVEL_HATCHES`).
+    divergent : bool
+        Shade the divergent area too (a multi-level chart shades it once, for all levels).
 
     Returns
     -------
@@ -108,11 +138,21 @@ def shade(ax, X, Y, pairs, real, alpha, color=None):
         osc_only = np.ma.array(osc_only, mask=undefined)
         real = np.ma.array(real, mask=undefined)
     if osc_only.max() > 0:
-        ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
-                    alpha=alpha, antialiased=True)
-        if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
-            ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
-    if real.max() > 0:
+        if hatch is not None:   # a hatched band along the inside of the area's edge, as the book hatches
+            from scipy.ndimage import gaussian_filter
+            blur = gaussian_filter((osc_only > 0).astype(float), sigma=max(1.0, X.shape[0] / BAND_NODES),
+                                   mode="nearest")
+            cs = ax.contourf(X, Y, blur, levels=[0.5, 0.88], colors="none", hatches=[hatch])
+            cs.set_hatchcolor(color)
+            cs.shimmy_band = True      # an obstacle of the label layout (no label over a hatched band)
+            cs.set_hatch_linewidth(0.6)
+            cs.set_linewidth(0)
+        else:
+            ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
+                        alpha=alpha, antialiased=True)
+            if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
+                ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
+    if divergent and real.max() > 0:
         ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
     return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
 
@@ -145,7 +185,8 @@ class _Occupancy:
 
 
 def _line_pixels(ax):
-    """Display points (densified to ~1 px) of every visible line and contour path of the axes."""
+    """Display points (densified to ~1 px) of every visible line and contour path of the axes, and of the
+    interior of the hatched level bands (every 2 px)."""
     out = []
     paths = []
     for line in ax.lines:
@@ -160,6 +201,17 @@ def _line_pixels(ax):
         for p in coll.get_paths():
             if len(p.vertices) > 1:
                 paths.append(coll.get_transform().transform(p.vertices))
+    band = [c for c in ax.collections if getattr(c, "shimmy_band", False) and c.get_visible()]
+    if band:   # interiors of hatched bands, sampled every 2 px
+        box = ax.get_window_extent()
+        gx, gy = np.meshgrid(np.arange(box.x0, box.x1, 2.0), np.arange(box.y0, box.y1, 2.0))
+        grid = np.column_stack([gx.ravel(), gy.ravel()])
+        for coll in band:
+            trans = coll.get_transform()
+            for p in coll.get_paths():
+                if len(p.vertices) > 2:
+                    inside = trans.transform_path(p).contains_points(grid)
+                    out.append(grid[inside])
     for d in paths:
         finite = np.all(np.isfinite(d), axis=1)
         out.append(d[finite])
@@ -195,7 +247,7 @@ class LabelLayout:
                 self.place(renderer)
 
         self.ax = ax
-        self.entries = []   # (priority, order, text, candidates (k, 2) data coords, group)
+        self.entries = []   # (priority, order, text, candidates (k, 2) data coords, group, texts or None)
         self.hook = _Hook()
         self.hook.set_zorder(-10)
         ax.add_artist(self.hook)
@@ -218,7 +270,7 @@ class LabelLayout:
             ax._shimmy_label_layout = layout
         return layout
 
-    def add(self, text, candidates, priority=1, group=None):
+    def add(self, text, candidates, priority=1, group=None, texts=None):
         """Manage a text: it is moved to the first free candidate anchor (data coordinates) when drawn.
 
         Parameters
@@ -231,8 +283,14 @@ class LabelLayout:
             Lower is placed first (level labels 0, frequency labels 1).
         group : hashable, optional
             Labels of one group keep a distance of a few label heights from each other.
+        texts : sequence of str, optional
+            The text at each candidate (a frequency label states the value at its anchor): the anchor is
+            chosen first, then the text is the one of that anchor.  Default: the text does not depend on it.
         """
-        self.entries.append((priority, len(self.entries), text, np.asarray(candidates, float), group))
+        if texts is not None and len(texts) != len(candidates):
+            raise ValueError(f"texts: one per candidate ({len(candidates)}), got {len(texts)}")
+        self.entries.append((priority, len(self.entries), text, np.asarray(candidates, float), group,
+                             None if texts is None else list(texts)))
 
     def place(self, renderer):
         """Run the layout with ``renderer`` (called by the hook artist when the axes are drawn).
@@ -254,18 +312,24 @@ class LabelLayout:
             boxes.append(leg.get_window_extent(renderer).padded(self.PAD))
         group_pts = {}
         to_data = ax.transData.inverted()
-        for _, _, text, cands, group in sorted(self.entries, key=lambda e: e[:2]):
+        for _, _, text, cands, group, texts in sorted(self.entries, key=lambda e: e[:2]):
             text.set_visible(True)
             text.set_horizontalalignment("left")
             text.set_verticalalignment("bottom")
             text.set_position(tuple(cands[0]))
-            ext = text.get_window_extent(renderer)
-            w, h = ext.width, ext.height
             disp = ax.transData.transform(cands)
             chosen = None
-            for px, py in disp:
+            size = None
+            for k, (px, py) in enumerate(disp):
                 if not (np.isfinite(px) and np.isfinite(py)):
                     continue
+                if texts is not None:        # the text of this anchor (its width may differ)
+                    text.set_text(texts[k])
+                    size = None
+                if size is None:
+                    ext = text.get_window_extent(renderer)
+                    size = (ext.width, ext.height)
+                w, h = size
                 if group is not None and any(np.hypot(px - gx, py - gy) < 4 * h for gx, gy in group_pts.get(group, [])):
                     continue
                 for dx, dy in ((3, 3), (3, -3 - h), (-3 - w, 3), (-3 - w, -3 - h)):
@@ -278,15 +342,17 @@ class LabelLayout:
                         continue
                     if any(b.x0 < x1 + p and b.x1 > x0 - p and b.y0 < y1 + p and b.y1 > y0 - p for b in boxes):
                         continue
-                    chosen = (x0, y0, px, py)
+                    chosen = (x0, y0, px, py, k)
                     break
                 if chosen:
                     break
             if chosen is None:
                 text.set_visible(False)
+                text.shimmy_anchor = None
                 continue
-            x0, y0, px, py = chosen
+            x0, y0, px, py, k = chosen
             text.set_position(tuple(to_data.transform((x0, y0))))
+            text.shimmy_anchor = tuple(cands[k])   # the curve point the label states (its corner is 3 px off)
             from matplotlib.transforms import Bbox
             boxes.append(Bbox([[x0, y0], [x0 + w, y0 + h]]).padded(self.PAD))
             if group is not None:
@@ -337,7 +403,7 @@ def _stable_mask(b, sides):
 
 
 def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=None, frequency_labels=True,
-                n_labels=3, fmt="{:.2g}", sides=None):
+                n_labels=3, fmt="{:.2g}", sides=None, marker=None):
     """Draw traced boundaries; write the frequency at a few points along each oscillatory one.
 
     Parameters
@@ -362,6 +428,8 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
         Format of a frequency label (with its symbol or unit).
     sides : list of (ndarray of bool or None), optional
         Per curve: True where it bounds a stable region (the map's unstable counts on both sides).
+    marker : str, optional
+        A level's marker, repeated along its boundaries (:data:`LEVEL_MARKERS`).
 
     Returns
     -------
@@ -375,22 +443,34 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
         style = "--" if divergent and linestyle == "-" else linestyle
         drawn["divergent"] |= divergent and style == "--"
         mask = _stable_mask(b, sides[i] if sides is not None else None)
+        marks = {} if marker is None else dict(marker=marker, markevery=0.12, markersize=3.6,
+                                                markerfacecolor="white", markeredgecolor=color,
+                                                markeredgewidth=0.9)
+        if np.isfinite(np.asarray(b.y, float)).sum() < 2:
+            marks = {}
         if mask is None or mask.all():
-            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3)
+            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3, **marks)
         else:   # solid where the curve bounds a stable region, thin dotted elsewhere
             drawn["separating"] = True
             ax.plot(b.x, b.y, color=color, **SEPARATING_STYLE)
-            ax.plot(b.x, np.where(mask, b.y, np.nan), color=color, linestyle=style, linewidth=1.6)
+            yb = np.where(mask, b.y, np.nan)
+            ax.plot(b.x, yb, color=color, linestyle=style, linewidth=1.6,
+                    **(marks if np.isfinite(yb).sum() > 1 else {}))   # markevery needs finite points
         if b.kind == "oscillatory" and frequency_labels:
-            freq = values(b)
+            freq = np.asarray(values(b), float)
             for r in range(n_labels):
                 idx = _candidates(b, x, y, (r + 0.5) / n_labels)
                 if idx is None:
                     break
-                j = idx[0]
-                t = ax.text(b.x[j], b.y[j], fmt.format(freq[j]), fontsize=7, color=color)
+                idx = idx[np.isfinite(freq[idx])]
+                if not len(idx):
+                    break
+                # the layout picks the anchor (a traced point); the text is the frequency at that point
+                texts = [fmt.format(freq[j]) for j in idx]
+                t = ax.text(b.x[idx[0]], b.y[idx[0]], texts[0], fontsize=7, color=color)
+                t.shimmy_curve = b
                 layout.add(t, np.column_stack([np.asarray(b.x)[idx], np.asarray(b.y)[idx]]), priority=1,
-                           group=("freq", id(ax), id(b)))
+                           group=("freq", id(ax), id(b)), texts=texts)
     if label:
         _handles(ax)[label] = dict(color=color, linestyle=linestyle, linewidth=1.3)
     return drawn
@@ -499,21 +579,44 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     drawn = {"divergent": False, "separating": False}
     handles = _handles(ax)
     shaded = {"oscillatory": 0, "divergent": 0}        # levels that shaded each kind of area
+    levels_coded = n > 1 and color is None              # colour + marker per level, hatched areas
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    real_levels = []
     for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
+        hatch = LEVEL_HATCHES[i % len(LEVEL_HATCHES)] if levels_coded else None
+        # markers on the solid (first) model's curves only: an overlay in its own line style (another tyre
+        # model, Fig. 6.2) keeps the level colours without a second set of markers
+        marker = LEVEL_MARKERS[i % len(LEVEL_MARKERS)] if levels_coded and linestyle == "-" else None
+        got = {"oscillatory": False}
         if shade_areas:
-            got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i])
+            got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i],
+                        hatch=hatch, divergent=n == 1)
             shaded = {k: shaded[k] + got[k] for k in shaded}
+            real_levels.append(result.unstable[i][1] > 0)
         found[level] = curves
         sides = result.sides[i] if result.sides is not None else None
         d = draw_curves(ax, curves, lambda b: result.frequencies(b, frequency), x=result.x, y=result.y,
                         color=colors[i], linestyle=linestyle, label=None, frequency_labels=frequency_labels,
-                        n_labels=n_labels, fmt=fmt, sides=sides)
+                        n_labels=n_labels, fmt=fmt, sides=sides, marker=marker)
         drawn = {k: drawn[k] or d[k] for k in drawn}
         if result.swept:
-            if color is None:
+            if levels_coded:    # the level's line (colour, marker) over its hatched area, if it has one
+                line = Line2D([], [], color=colors[i], linestyle="-", linewidth=2.0, marker=marker, markersize=5,
+                              markerfacecolor="white", markeredgecolor=colors[i], markeredgewidth=1.0)
+                area = Patch(facecolor="none", edgecolor=colors[i], hatch=hatch, linewidth=0)
+                handles.setdefault(result.legend_labels[i], (line, area) if got["oscillatory"] else line)
+            elif color is None:
                 handles.setdefault(result.legend_labels[i], dict(color=colors[i], linestyle="-", linewidth=2.0))
             if level_labels:
                 draw_level_label(ax, curves, result.level_labels[i], colors[i], frequency_labels)
+    divergent_label = DIVERGENT_AREA_LABEL
+    if shade_areas and n > 1 and shaded["divergent"]:   # one red area for all levels (no stacked tints)
+        union = np.any(real_levels, axis=0)
+        ax.contourf(result.X, result.Y, union.astype(int), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR],
+                    alpha=0.35)
+        if not all(np.array_equal(r, union) for r in real_levels):
+            divergent_label = DIVERGENT_SOME_LABEL
     if label:
         handles[label] = dict(color="0.3" if color is None and n > 1 else (color or "k"), linestyle=linestyle,
                               linewidth=1.3)
@@ -521,15 +624,14 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
         handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", linestyle="--", linewidth=1.3))
     if drawn["separating"]:
         handles.setdefault(SEPARATING_LABEL, dict(color="0.3", **SEPARATING_STYLE))
-    # the shaded areas are named too (a red area is read, not guessed); several levels tint their oscillatory
-    # areas in the level's colour, named by the level's entry.  The patch shows the layers overlaid, as the
-    # area where every level shades it looks.
-    from matplotlib.patches import Patch
+    # the shaded areas are named too (a red area is read, not guessed); several levels hatch their oscillatory
+    # areas in the level's colour, named by the level's entry (line and hatch).
     if shaded["oscillatory"] and n == 1:
         handles.setdefault(OSCILLATORY_AREA_LABEL, Patch(facecolor=OSCILLATORY_COLOR, alpha=alpha))
+    if shaded["oscillatory"] and n > 1 and not levels_coded:
+        handles.setdefault(OSCILLATORY_AREA_LABEL + ", tinted per level", Patch(facecolor=colors[0], alpha=alpha))
     if shaded["divergent"]:
-        handles.setdefault(DIVERGENT_AREA_LABEL, Patch(facecolor=DIVERGENT_COLOR,
-                                                       alpha=1 - (1 - alpha) ** shaded["divergent"]))
+        handles.setdefault(divergent_label, Patch(facecolor=DIVERGENT_COLOR, alpha=alpha if n == 1 else 0.35))
     ax.boundaries = found
     ax.set_xlim(result.x[1], result.x[2])
     ax.set_ylim(result.y[1], result.y[2])
