@@ -149,7 +149,8 @@ def _von_schlippe_checks(st, sp, vs):
     dev = {}
     for V in (1.0, 15.0):
         e = np.linspace(-1, 5, 6001)
-        s_st, s_vs = unstable_count(st, V=V, e=e, k=0.3) > 0, unstable_count(vs, V=V, e=e, k=0.3) > 0
+        # verdicts, not counts: the grid holds e = -t, where a root sits at p = 0 and the count is undefined
+        s_st, s_vs = ~st.is_stable(V=V, e=e, k=0.3), ~vs.is_stable(V=V, e=e, k=0.3)
         dev[V] = float(np.mean(s_st != s_vs) * 6.0)
     checks.append(quote("tangent vs Von Schlippe, k = 0.3: e-range where the verdicts differ",
                         "appreciable deviations at low V", f"V = 1: {dev[1.0]:.3f} a, V = 15: {dev[15.0]:.3f} a",
