@@ -142,19 +142,37 @@ def test_boundaries_csv_has_every_level():
 
 
 def test_modes_against_speed_change_sign_at_the_critical_speeds():
-    """The eigenvalue scan's smallest damping ratio changes sign where the Hurwitz-based critical_speed says."""
+    """The tracked modes' smallest damping ratio changes sign where the Hurwitz-based critical_speed says."""
     cfg = S.default_configuration(ss.model("yaw_lateral"))
-    modes = S.modes_against_speed(cfg, n=400)
+    sweep = S.modes_against_speed(cfg, n=400)
     res = S.compute(cfg)
-    zmin = np.nanmin(modes["zeta"], axis=1)
-    changes = modes["V"][1:][np.diff(np.sign(zmin)) != 0]
+    V = sweep.data["V"].values
+    zmin = np.nanmin(sweep.data["damping_ratio"].values, axis=1)
+    changes = V[1:][np.diff(np.sign(zmin)) != 0]
     lo, hi = cfg.V_range
     crossings = [c for r in res.critical[0]["ranges"] for c in r if not (math.isclose(c, lo) or math.isclose(c, hi))]
-    step = modes["V"][1] - modes["V"][0]
+    step = V[1] - V[0]
     assert len(changes) == len(crossings) and np.all(np.abs(np.sort(changes) - np.sort(crossings)) <= step)
-    assert S.render_modes(cfg, modes, res.critical[0]).startswith(b"\x89PNG")
+    assert S.render_modes(cfg, sweep, res.critical[0]).startswith(b"\x89PNG")
     with pytest.raises(ValueError, match="2, 2000"):
         S.modes_against_speed(cfg, n=10**6)
+
+
+def test_sketch_and_report_of_a_dimensional_configuration(tmp_path):
+    """The sketch pane's picture and the report download (ss.sketch, ss.report) of the configuration shown; a
+    non-dimensional session gets the report's one-line reason."""
+    header, params = ss.load_parameters(ROOT / "examples" / "caster_wheel.toml")
+    cfg = S.default_configuration(ss.model("trailing_wheel"), params, header)
+    assert S.render_sketch(cfg).startswith(b"\x89PNG")
+    out = S.configuration_report(cfg, tmp_path / "r.html")
+    text = (tmp_path / "r.html").read_text()
+    assert "<html" in text.lower() and "data:image/png;base64" in text
+    # the report's critical speed is the critical-speed scan of the same configuration (km/h vs the app's m/s)
+    assert out["critical_speeds"], out
+    nd = S.default_configuration(ss.model("trailing_wheel"))
+    assert S.render_sketch(nd).startswith(b"\x89PNG")
+    with pytest.raises(ValueError, match="--params"):
+        S.configuration_report(nd, tmp_path / "x.html")
 
 
 def test_chart_renders_png_and_svg():

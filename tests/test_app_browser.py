@@ -335,6 +335,14 @@ def test_explorer_in_a_real_browser(server, browser, artefacts):
          "the modes chart")
     d.save_screenshot(str(artefacts / "app_modes.png"))
 
+    # the sketch tab: drawn when opened (ss.sketch of the values shown)
+    assert js(d, "const i = inner('.shimmy-sketch', 'img'); return i ? i.getAttribute('src') : null;") in (None, "")
+    tab = js(d, "return all('.bk-tab').find(t => t.textContent.trim() === 'sketch');")
+    tab.click()
+    wait(lambda: js(d, "const i = inner('.shimmy-sketch', 'img'); return i && i.getAttribute('src');"), 60,
+         "the sketch")
+    d.save_screenshot(str(artefacts / "app_sketch.png"))
+
     # the yaw_lateral model with its four levels of c_y
     watch_chart(d)
     before = status(d)[0]

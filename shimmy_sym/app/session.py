@@ -25,7 +25,7 @@ import numpy as np
 
 __all__ = ["Configuration", "ViewResult", "Control", "controls", "default_configuration", "compute", "render_chart",
            "configuration_toml", "boundaries_csv", "parse_number", "parse_levels", "check_configuration",
-           "damping_margin", "with_values", "tyre_quantities", "modes_against_speed", "render_modes", "MODE_SPEEDS", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
+           "damping_margin", "with_values", "tyre_quantities", "modes_against_speed", "render_modes", "render_sketch", "configuration_report", "MODE_SPEEDS", "LIVE_RESOLUTION", "SEED_GRID", "MAX_LEVELS", "CRITICAL_SPEEDS", "BOXES"]
 
 #: nodes per axis of the shading grid of a live update, by characteristic-polynomial order (boundaries are traced,
 #: not gridded: the grid only tints the unstable areas)
@@ -131,6 +131,8 @@ class ViewResult:
         Wall time of the computation.
     modes_png : bytes or None
         The modes pane's chart (:func:`render_modes`) when the page asked for it.
+    sketch_png : bytes or None
+        The sketch pane's picture (:func:`render_sketch`) when the page asked for it.
     """
 
     map: object
@@ -138,6 +140,7 @@ class ViewResult:
     margin: list
     seconds: float
     modes_png: bytes | None = None
+    sketch_png: bytes | None = None
 
 
 def _model_name(model) -> str:
@@ -542,12 +545,11 @@ def _figure(size, dpi):
 MODE_SPEEDS = 160
 
 
-def modes_against_speed(config: Configuration, n: int = MODE_SPEEDS) -> dict:
-    """The roots at ``n`` speeds over the critical-speed range, at the operating point of the first level.
+def modes_against_speed(config: Configuration, n: int = MODE_SPEEDS):
+    """The modes tracked across ``n`` speeds of the critical-speed range, at the operating point of the first level.
 
-    A plain eigenvalue scan (``model.eigenvalues``), not tracked: at each speed every oscillatory root (one of
-    each conjugate pair) gives a damping ratio ``zeta = -Re/|root|``.  Modes tracked across speed with their names
-    are ``ss.modes`` (issue 26), not in this build.
+    :func:`shimmy_sym.views.modes.modes` (eigenvalue continuity and mode shapes, named from the dominant
+    state), on the SI set in m/s for a dimensional configuration.
 
     Parameters
     ----------
@@ -557,39 +559,39 @@ def modes_against_speed(config: Configuration, n: int = MODE_SPEEDS) -> dict:
 
     Returns
     -------
-    dict
-        ``V`` (n,), ``zeta`` (n, order) with NaN for real roots and the lower root of each pair, ``level``.
+    ModalSweep
+        With ``level`` (the first level's value, or None) as an attribute.
     """
     if not isinstance(n, int) or not 2 <= n <= 2000:
         raise ValueError(f"the number of speeds must be an integer in [2, 2000], got {n!r}")
     check_configuration(config)
+    from shimmy_sym.views.modes import modes
     m = config.model
     if "V" not in m.parameter_specs:
         raise ValueError(f"{m.key} has no speed parameter V")
     level, point = _point_configs(config)[0]
     V = np.linspace(*config.V_range, n)
+    point = {k: v for k, v in point.items() if k != "V"}
     if config.dimensional:
-        p = config.params.replace(**point)
-        nd = {k: np.asarray(v, dtype=float) for k, v in p.nondimensional(_model_name(m), {"V": V}).items()}
+        sweep = modes(m, config.params.replace(**point), V=V, speed_unit="m/s")
     else:
-        nd = {**point, "V": V}
-    roots = np.asarray(m.eigenvalues(**nd)).reshape(n, -1)
-    upper = roots.imag > 1e-9 * np.maximum(1.0, np.abs(roots))
-    with np.errstate(all="ignore"):
-        zeta = np.where(upper, -roots.real / np.abs(roots), np.nan)
-    return {"V": V, "zeta": zeta, "level": level}
+        sweep = modes(m, V=V, **point)
+    sweep.level = level
+    return sweep
 
 
-def render_modes(config: Configuration, modes: dict, critical: dict, dpi: int = 100, size=(7.5, 3.0)) -> bytes:
-    """PNG of the damping ratios against speed, the critical speeds marked and labelled, the operating speed.
+def render_modes(config: Configuration, sweep, critical: dict, dpi: int = 100, size=(7.5, 3.0)) -> bytes:
+    """PNG of the tracked modes' damping ratios against speed (:meth:`ModalSweep.plot`: the modes' critical
+    speeds marked and labelled) and the operating speed.
 
     Parameters
     ----------
     config : Configuration
-    modes : dict
+    sweep : ModalSweep
         Of :func:`modes_against_speed`.
     critical : dict
-        The critical speeds of the same level (an entry of :attr:`ViewResult.critical`).
+        The critical speeds of the same level (an entry of :attr:`ViewResult.critical`; unused: the sweep
+        refines its own, and tests compare the two).
     dpi : int
     size : (float, float)
 
@@ -600,29 +602,71 @@ def render_modes(config: Configuration, modes: dict, critical: dict, dpi: int = 
     fig = _figure(tuple(size), dpi)
     fig.subplots_adjust(left=0.11, right=0.66, bottom=0.17, top=0.9)
     ax = fig.add_subplot()
-    V = modes["V"]
-    for j in range(modes["zeta"].shape[1]):
-        ax.plot(V, modes["zeta"][:, j], linestyle="none", marker=".", markersize=2.5, color="k",
-                label="oscillatory roots (one per pair, not tracked)" if j == 0 else None)
-    ax.axhline(0.0, color="0.5", linewidth=0.8)
+    sweep.plot(ax=ax)                 # marks and labels the modes' critical speeds itself
     lo, hi = config.V_range
-    for i, c in enumerate(_crossings(critical["ranges"], lo, hi)):
-        ax.axvline(c, color="k", linestyle=":", linewidth=1.0, label="stability changes" if i == 0 else None)
-        ax.annotate(f"{c:.4g}", (c, 1.0), xycoords=("data", "axes fraction"), xytext=(2, -10),
-                    textcoords="offset points", fontsize=7)
     Vop = config.values.get("V")
     if Vop is not None and lo <= Vop <= hi:
         ax.axvline(Vop, color="k", linewidth=1.2, alpha=0.5, label=f"operating speed V = {Vop:.4g}")
     unit = "[m/s]" if config.dimensional else config.model.parameter_specs["V"].unit
     ax.set_xlabel(f"V {unit}")
-    ax.set_ylabel(r"damping ratio $\zeta$ [-]")
     ax.set_xlim(lo, hi)
-    level = "" if modes["level"] is None else f" ({config.levels[0]} = {modes['level']:g})"
-    ax.set_title(f"damping ratio of the roots against speed{level}", fontsize=9)
+    level = "" if sweep.level is None else f" ({config.levels[0]} = {sweep.level:g})"
+    ax.set_title(f"damping ratio of the tracked modes against speed{level}", fontsize=9)
     ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0), fontsize=7, frameon=False, borderaxespad=0.0)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
     return buf.getvalue()
+
+
+def render_sketch(config: Configuration, dpi: int = 100, size=(7.5, 4.2)) -> bytes:
+    """PNG of the top view of the configuration to scale (:func:`shimmy_sym.views.sketch.sketch`), at the
+    operating point of the first level.
+
+    Parameters
+    ----------
+    config : Configuration
+    dpi : int
+    size : (float, float)
+
+    Returns
+    -------
+    bytes
+    """
+    check_configuration(config)
+    from shimmy_sym.views.sketch import sketch
+    _, point = _point_configs(config)[0]
+    fig = _figure(tuple(size), dpi)
+    ax = fig.add_subplot()
+    if config.dimensional:
+        sketch(config.model, config.params.replace(**point), ax=ax)
+    else:
+        sketch(config.model, ax=ax, **point)
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=dpi, bbox_inches="tight")     # the sketch's notes stand beside it
+    return buf.getvalue()
+
+
+def configuration_report(config: Configuration, path) -> dict:
+    """The one-page HTML report (:func:`shimmy_sym.views.report.report`) of a dimensional configuration.
+
+    Parameters
+    ----------
+    config : Configuration
+        A dimensional one (``--params``), at the operating point of its first level.
+    path : path-like
+        Where the report is written (``.html``).
+
+    Returns
+    -------
+    dict
+        What :func:`~shimmy_sym.views.report.report` returns.
+    """
+    check_configuration(config)
+    if not config.dimensional:
+        raise ValueError("the report needs a dimensional configuration: start the app with --params file.toml")
+    from shimmy_sym.views.report import report
+    _, point = _point_configs(config)[0]
+    return report(config.params.replace(**point), path, model=_model_name(config.model), progress=False)
 
 
 def tyre_quantities(data: bytes, name: str, load: str, pressure: str = "") -> tuple:

@@ -16,6 +16,8 @@ from __future__ import annotations
 import asyncio
 import html
 import io
+import tempfile
+from pathlib import Path
 import json
 import math
 import time
@@ -26,7 +28,7 @@ import panel as pn
 from shimmy_sym.app import session as S
 
 __all__ = ["Explorer", "book_models", "chart_pane", "readouts_pane", "status_pane", "busy_pane", "error_pane", "downloads_pane",
-           "modes_pane", "sketch_pane", "THROTTLE", "WORKERS", "MAX_SECONDS"]
+           "modes_pane", "sketch_pane", "SKETCH_TAB", "THROTTLE", "WORKERS", "MAX_SECONDS"]
 
 #: seconds an input must stay unchanged before its update starts (a dragged slider sends many values)
 THROTTLE = 0.03
@@ -37,6 +39,8 @@ MAX_SECONDS = 20.0
 
 #: index of the modes tab (its chart is computed and drawn only while it is open)
 MODES_TAB = 1
+#: index of the sketch tab (drawn only while it is open)
+SKETCH_TAB = 2
 ABOUT = ("<p style='font-size:smaller'>Drag a slider or type a value: the chart, the critical speeds and the damping "
          "margin follow.  The white dot is the operating point (the values of the two axis parameters).  Grey: "
          "unstable, oscillatory (shimmy); red: a real root diverges.  The downloads are of the chart shown.  "
@@ -182,7 +186,7 @@ def error_pane(message: str) -> str:
 
 def downloads_pane(explorer) -> pn.Row:
     """Download buttons: the configuration as TOML, the chart as PNG and SVG, the boundaries as CSV (of the chart
-    shown).
+    shown), and the one-page report (HTML; dimensional configurations).
 
     Parameters
     ----------
@@ -198,12 +202,14 @@ def downloads_pane(explorer) -> pn.Row:
         pn.widgets.FileDownload(callback=lambda: explorer.download_chart("svg"), filename="shimmy_chart.svg",
                                 label="chart (SVG)", css_classes=["shimmy-dl-svg"]),
         pn.widgets.FileDownload(callback=explorer.download_csv, filename="shimmy_boundaries.csv",
-                                label="boundaries (CSV)", css_classes=["shimmy-dl-csv"]))
+                                label="boundaries (CSV)", css_classes=["shimmy-dl-csv"]),
+        pn.widgets.FileDownload(callback=explorer.download_report, filename="shimmy_report.html",
+                                label="report (HTML)", css_classes=["shimmy-dl-report"]))
 
 
 def modes_pane(png: bytes | None):
-    """Damping ratio of the roots against speed (:func:`~shimmy_sym.app.session.render_modes`), drawn while its tab
-    is open.  A plain eigenvalue scan: modes tracked and named across speed are ``ss.modes`` (issue 26).
+    """Damping ratio of the tracked, named modes against speed (``ss.modes``,
+    :func:`~shimmy_sym.app.session.render_modes`), drawn while its tab is open.
 
     Parameters
     ----------
@@ -212,15 +218,15 @@ def modes_pane(png: bytes | None):
     return pn.pane.PNG(png, width=750, css_classes=["shimmy-modes"], name="modes against speed")
 
 
-def sketch_pane(config):
-    """The sketch of the configuration: not in this build (``ss.sketch``, issue 26).
+def sketch_pane(png: bytes | None):
+    """The top view of the configuration to scale (``ss.sketch``, :func:`~shimmy_sym.app.session.render_sketch`),
+    drawn while its tab is open.
 
     Parameters
     ----------
-    config : Configuration or None
+    png : bytes or None
     """
-    return pn.pane.HTML("<p><i>Sketch of the configuration: needs <code>ss.sketch</code> (issue 26), not in this "
-                        "build.</i></p>", name="sketch")
+    return pn.pane.PNG(png, width=750, css_classes=["shimmy-sketch"], name="sketch")
 
 
 # ---------------------------------------------------------------------------------------------- the page
@@ -284,7 +290,7 @@ class Explorer:
         self.sketch = sketch_pane(None)
         self.tabs = pn.Tabs(("about", pn.pane.HTML(ABOUT, width=750)), ("modes against speed", self.modes),
                             ("sketch", self.sketch), width=760)
-        self.tabs.param.watch(lambda ev: ev.new == MODES_TAB and self.request(), "active")
+        self.tabs.param.watch(lambda ev: ev.new in (MODES_TAB, SKETCH_TAB) and self.request(), "active")
         self.tyre_file = pn.widgets.FileInput(accept=".tir", width=300, css_classes=["shimmy-tir"])
         self.tyre_load = pn.widgets.TextInput(label="wheel load", placeholder="e.g. 4.2 kN", max_length=64,
                                               width=140, css_classes=["shimmy-tir-load"])
@@ -478,12 +484,14 @@ class Explorer:
             return
         asyncio.ensure_future(coro)
 
-    def _work(self, cfg, modes=False):
+    def _work(self, cfg, tab=0):
         result = S.compute(cfg)
         t = time.perf_counter()
         png = S.render_chart(cfg, result)
-        if modes and "V" in cfg.model.parameter_specs:
+        if tab == MODES_TAB and "V" in cfg.model.parameter_specs:
             result.modes_png = S.render_modes(cfg, S.modes_against_speed(cfg), result.critical[0])
+        if tab == SKETCH_TAB:
+            result.sketch_png = S.render_sketch(cfg)
         return result, png, time.perf_counter() - t
 
     async def _update(self, gen):
@@ -503,8 +511,8 @@ class Explorer:
                 return
             loop = asyncio.get_running_loop()
             try:
-                modes = self.tabs.active == MODES_TAB          # the modes are drawn only while they are seen
-                result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg, modes),
+                tab = self.tabs.active           # the modes and the sketch are drawn only while they are seen
+                result, png, render = await asyncio.wait_for(loop.run_in_executor(_POOL, self._work, cfg, tab),
                                                              MAX_SECONDS)
             except TimeoutError:
                 self._show_error(f"the update took longer than {MAX_SECONDS:g} s and was abandoned; choose a "
@@ -522,6 +530,8 @@ class Explorer:
         self.chart.object = png
         if result.modes_png is not None:
             self.modes.object = result.modes_png
+        if result.sketch_png is not None:
+            self.sketch.object = result.sketch_png
         self.readouts.object = readouts_pane(cfg, result)
         self.status.object = status_pane(gen, result, render, time.perf_counter() - t0, cfg)
         if gen == self._gen:
@@ -563,6 +573,19 @@ class Explorer:
         except ValueError as exc:
             self._show_error(exc)
             return io.StringIO("")
+
+    def download_report(self):
+        """The one-page HTML report of the configuration shown (file-like; dimensional sessions only: a
+        non-dimensional one shows the one-line reason and downloads nothing)."""
+        try:
+            cfg = self._need_shown()
+            with tempfile.TemporaryDirectory(prefix="shimmy-report-") as tmp:
+                path = Path(tmp) / "report.html"
+                S.configuration_report(cfg, path)
+                return io.BytesIO(path.read_bytes())
+        except ValueError as exc:
+            self._show_error(exc)
+            return io.BytesIO(b"")
 
     def servable(self):
         """The page (Panel layout) with its first update scheduled."""
