@@ -219,6 +219,52 @@ def test_continue_cycles_and_its_plot(caster):
     matplotlib.pyplot.close(ax.figure)
 
 
+def test_modes(caster):
+    """ss.modes (issue 26) through the layer: speeds in the set's unit, time roots in 1/s, rad/s and Hz."""
+    P, m = caster
+    speeds = np.linspace(10.0, 250.0, 97)                                     # km/h
+    sw = ss.modes(m, P, V=speeds / KMH, k="150 N m s/rad", e="0.2 m")        # V in m/s (the call's default)
+    g = nd(k=150.0, e=0.2)
+    ref = ss.modes(m, V=speeds / KMH / SPEED, **{k: v for k, v in g.items() if k != "V"})
+    assert sw.units.speed_unit == "km/h"                                      # the set's unit: V = "120 km/h"
+    assert ref.units is None and ref.si is None                               # the model-unit call: no units
+    assert np.allclose(sw.si["V_km_h"], speeds, rtol=1e-13)
+    assert sw.names == ref.names and sw.si["names"] == sw.names
+    # time root s = s_ / T = p V_ / T ((6.12), (6.40)): the path roots of the model-unit call, by hand
+    lam_hand = ref.data["eigenvalue"].values * (speeds / KMH / SPEED)[:, None] / TIME
+    ok = np.isfinite(lam_hand)
+    assert np.array_equal(ok, np.isfinite(sw.si["eigenvalue_1_s"]))
+    assert np.allclose(sw.si["eigenvalue_1_s"][ok], lam_hand[ok], rtol=1e-12, atol=0)
+    j, k = sw.names.index("yaw (shimmy)"), 47                                 # 127.5 km/h
+    assert row("modes", "yaw-mode frequency at 127.5 km/h", sw.si["frequency_hz"][k, j],
+               abs(lam_hand[k, j].imag) / (2 * np.pi), "Hz") < 1e-12
+    assert row("modes", "yaw-mode decay rate at 127.5 km/h", sw.si["eigenvalue_1_s"][k, j].real,
+               lam_hand[k, j].real, "1/s") < 1e-12
+    assert np.allclose(sw.si["omega_rad_s"], 2 * np.pi * sw.si["frequency_hz"], rtol=1e-15, equal_nan=True)
+    assert np.allclose(sw.si["damping_ratio"], ref.data["damping_ratio"].values, rtol=1e-12, equal_nan=True)
+    crit, crit_ref = sw.critical_speeds(), ref.critical_speeds()
+    assert len(crit) == len(crit_ref) >= 1
+    assert row("modes", "critical speed of the yaw mode", crit[0]["V"] * KMH, crit_ref[0]["V"] * SPEED * KMH,
+               "km/h") < 1e-8                                                  # two secant refinements, 1e-10
+    # a speed unit given for V is also the unit of the reported speeds
+    kmh = ss.modes(m, P, V=speeds, speed_unit="km/h", k="150 N m s/rad", e="0.2 m")
+    assert kmh.units.speed_unit == "km/h" and np.allclose(kmh.si["V_km_h"], speeds, rtol=1e-13)
+    assert np.allclose(kmh.si["eigenvalue_1_s"][ok], lam_hand[ok], rtol=1e-12)
+
+
+def test_user_model_modes(gear):
+    speeds = np.linspace(5.0, 100.0, 40)                                      # m/s, the model's declared unit
+    sw = ss.modes(gear, V=speeds, c_psi="50 kN m/rad")
+    ref = ss.modes(gear, V=speeds, c_psi=5.0e4)
+    assert sw.units.dimensional_model and ref.units is None
+    assert np.array_equal(sw.data["eigenvalue"].values, ref.data["eigenvalue"].values, equal_nan=True)
+    lam = ref.data["eigenvalue_time"].values                                  # [1/s]: the model's time is s
+    j = int(np.nanargmax(np.nanmax(np.abs(lam.imag), axis=0)))
+    assert row("modes (landing gear)", "frequency of the fastest mode at 100 m/s", sw.si["frequency_hz"][-1, j],
+               abs(lam[-1, j].imag) / (2 * np.pi), "Hz") < 1e-12
+    assert np.array_equal(sw.si["V_m_s"], speeds)
+
+
 @pytest.mark.slow
 def test_cycle_folds(caster):
     P, m = caster

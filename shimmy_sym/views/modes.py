@@ -30,6 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from shimmy_sym import si as _si
 from shimmy_sym.numeric.base import require_model
 
 __all__ = ["MODE_NAMES", "MAX_SPEEDS", "BLOCK", "MODE_COLORS", "ModalSweep", "Margin", "modes", "track", "mac"]
@@ -244,7 +245,14 @@ class ModalSweep:
         The dimensional set, if one was given.
     speed_unit : str
         ``"-"`` (non-dimensional V_ of (6.10)/(6.40)), ``"m/s"`` or ``"km/h"``.
+    units : Units or None
+        The scales of a dimensional call (:mod:`shimmy_sym.si`); None for a call in the model's units.
+    si : dict or None
+        The physical values of a dimensional call (see :func:`modes`); None otherwise.
     """
+
+    units = None
+    si = None
 
     def __init__(self, data, model, fixed, parameters, speed_unit, conjugate, re_min):
         self.data = data
@@ -737,7 +745,7 @@ def _name_modes(lam, shapes, spec, a=1.0):
     return out, conjugate
 
 
-def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float = -1.0, n_roots: int = 16,
+def modes(model, params=None, *, V=None, speed_unit: str | None = None, re_min: float = -1.0, n_roots: int = 16,
           mac_weight: float = 1.0, **values) -> ModalSweep:
     """Eigenvalues, frequencies, damping ratios and mode shapes of every mode against speed, tracked.
 
@@ -754,8 +762,10 @@ def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float 
         Strictly increasing speeds (at least 2, at most :data:`MAX_SPEEDS`): the model's non-dimensional V
         ((6.10), (6.40); the model's declared unit for rigid_wheel and SI user models), or in ``speed_unit``
         with ``params``.
-    speed_unit : {"m/s", "km/h"}
-        Unit of ``V`` with ``params``.
+    speed_unit : {"m/s", "km/h"}, optional
+        Unit of ``V`` (and of the sweep's ``V`` coordinate) with ``params``; default m/s.  The physical view
+        ``result.si`` reports speeds in this unit when it is given, else in the set's speed unit
+        (:attr:`~shimmy_sym.units.Parameters.speed_unit`, the convention of :mod:`shimmy_sym.si`).
     re_min : float
         Delay models: roots with ``Re p > re_min`` are tracked (``<= 0``).
     n_roots : int
@@ -769,6 +779,10 @@ def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float 
     Returns
     -------
     ModalSweep
+        With a dimensional set (or values with units for a user model) it also carries ``.units`` (a
+        :class:`~shimmy_sym.si.Units`) and ``.si``, like every analysis of :mod:`shimmy_sym.si`: ``V_<unit>``
+        (the speeds), ``eigenvalue_1_s`` (time roots [1/s]), ``omega_rad_s`` and ``frequency_hz`` (|Im| of
+        the time root), ``damping_ratio`` (arrays ``(V, mode)``) and ``names``.
 
     Raises
     ------
@@ -791,6 +805,7 @@ def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float 
     v_unit = m.parameter_specs["V"].unit.strip("[] ") if "V" in m.parameter_specs else "-"
     unit = v_unit or "-"                                 # the model's own unit of V: "-" or m/s (rigid_wheel, SI users)
     nd_per_si = None
+    units = None
     parameters = params
     if parameters is not None:
         from shimmy_sym.dimensional import si_value
@@ -799,22 +814,29 @@ def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float 
             raise ValueError(f"params must be an ss.Parameters set, got {type(parameters).__name__}")
         if m.name not in ("trailing_wheel", "yaw_lateral"):
             raise ValueError(f"a dimensional set applies to trailing_wheel and yaw_lateral, not {m.name!r}")
-        if speed_unit not in ("m/s", "km/h"):
+        if speed_unit not in (None, "m/s", "km/h"):
             raise ValueError(f"speed_unit must be 'm/s' or 'km/h', got {speed_unit!r}")
+        given_unit, speed_unit = speed_unit, speed_unit or "m/s"
         over = {k: si_value(k, v) for k, v in values.items()}
         pset = parameters.replace(**over) if over else parameters
         unused = pset.unused(m.name)
         if unused:
             raise ValueError(f"quantities {unused} of the parameter set are not used by {m.name!r}; remove them")
-        v_si = speeds / 3.6 if speed_unit == "km/h" else speeds
-        nd = pset.nondimensional(m.name, {"V": v_si})
-        extra = sorted(k for k in nd if k not in m.parameter_specs)
+        # the one conversion layer (issue 29): the groups (6.10)/(6.40) and the scales of this call
+        kw, units = _si.prepare(m, parameters, over, given_unit or parameters.speed_unit)
+        kw.pop("V", None)                                   # the grid replaces the set's operating speed
+        extra = sorted(k for k in kw if k not in m.parameter_specs)
         if extra:
             raise ValueError(f"the set gives {extra}, which {m.key!r} does not take")
-        Vnd = np.asarray(nd.pop("V"), dtype=float)
-        nd_per_si = float(Vnd[0] / v_si[0])
-        fixed = {k: float(np.asarray(v)) for k, v in nd.items()}
+        v_si = speeds / 3.6 if speed_unit == "km/h" else speeds
+        Vnd = np.asarray(units.to_model("V", v_si), dtype=float)
+        nd_per_si = 1.0 / units.speed
+        fixed = {k: float(np.asarray(v)) for k, v in kw.items()}
         parameters, unit = pset, speed_unit
+    elif _si._has_units(values):
+        # a dimensional (user) model with values carrying units: converted to its declared units (scales 1)
+        Vnd = speeds
+        fixed, units = _si.prepare(m, None, values, speed_unit or "m/s")
     else:
         Vnd = speeds
         fixed = dict(values)
@@ -876,4 +898,22 @@ def modes(model, params=None, *, V=None, speed_unit: str = "m/s", re_min: float 
              "nd_speed_per_si": nd_per_si if nd_per_si is not None else float("nan"),
              "fixed": repr(fixed), "tracking": f"eigenvalue continuity + MAC (weight {mac_weight})"}
     ds = xr.Dataset(data, coords=coords, attrs=attrs)
-    return ModalSweep(ds, m, fixed, parameters, unit, conjugate, re_min)
+    sweep = ModalSweep(ds, m, fixed, parameters, unit, conjugate, re_min)
+    if units is None:
+        return sweep                        # the model's own units in, the model's own units out
+    return _si.CONVERTERS["modes"](sweep, units)
+
+
+def _modes_si(sweep, units):
+    """The physical view of a sweep (the converter registered with :func:`shimmy_sym.si.register`): speeds in
+    ``units.speed_unit``, time roots in 1/s, frequencies in rad/s and Hz, from the model-unit values."""
+    lam_t = sweep.data["eigenvalue_time"].values          # roots in the model's time (6.40) (1 s for SI models)
+    with np.errstate(all="ignore"):
+        zeta = -lam_t.real / np.abs(lam_t)
+    si = {_si.si_key("V", units.speed_unit): units.speed_of(sweep.data["V_nd"].values),
+          "eigenvalue_1_s": lam_t / units.time, **units.frequencies("omega", np.abs(lam_t.imag)),
+          "damping_ratio": zeta, "names": sweep.names}
+    return _si.attach(sweep, units, si)
+
+
+_si.register("modes", _modes_si)
