@@ -1,5 +1,7 @@
 """ss.report and the CLI subcommands modes, sketch, animate, report (issue 26)."""
 import re
+import shutil
+import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -9,6 +11,9 @@ import shimmy_sym as ss
 from shimmy_sym.cli import main
 
 CASTER = Path(__file__).resolve().parent.parent / "examples" / "caster_wheel.toml"
+needs_pdflatex = pytest.mark.skipif(shutil.which("pdflatex") is None, reason="pdflatex not installed (Debian: "
+                                    "apt-get install texlive-latex-base; .ci/run installs it): the PDF report is "
+                                    "not compiled")
 
 
 @pytest.fixture(scope="module")
@@ -123,3 +128,53 @@ def test_report_names_the_tyre_file_as_source(tmp_path):
     for key in ("sigma", "t", "C_Falpha"):
         row = re.search(rf"<tr><td>{key}</td>.*?</tr>", text).group(0)
         assert "tyres/nose_gear_5.00-5.tir" in row
+
+
+# ---------------------------------------------------------------------- the PDF report through pdflatex
+@pytest.fixture(scope="module")
+def caster_pdf(tmp_path_factory):
+    """``shimmy report examples/caster_wheel.toml -o report.pdf``, the command of the docs."""
+    out = tmp_path_factory.mktemp("pdf") / "report.pdf"
+    assert main(["report", str(CASTER), "-o", str(out), "--quiet"]) == 0
+    return out
+
+
+@needs_pdflatex
+def test_pdf_report_compiles_and_fits(caster_pdf, tmp_path):
+    data = caster_pdf.read_bytes()
+    assert data.startswith(b"%PDF-") and data.rstrip().endswith(b"%%EOF")
+    assert len(re.findall(rb"/Subtype\s*/Image", data)) >= 3             # sketch, chart, modes (and their masks)
+    # the API says what pdflatex reported: no line more than 1 pt too wide (as tests/test_latex_export.py)
+    facts = ss.report(CASTER, tmp_path / "r.pdf", nonlinear={"alpha_sl": 0.1}, progress=False)
+    assert all(w <= 1.0 for w in facts["pdf_overfull_pt"]), facts["pdf_overfull_pt"]
+
+
+@needs_pdflatex
+@pytest.mark.skipif(shutil.which("pdftotext") is None, reason="pdftotext not installed (Debian: apt-get install "
+                    "poppler-utils; .ci/run installs it): the PDF's text is not read back")
+def test_pdf_report_text_is_the_reports(caster_pdf, caster_report):
+    """Read back from the PDF: the tables' cells, the critical speed and the derived conditions, no markup."""
+    text = subprocess.run(["pdftotext", "-layout", str(caster_pdf), "-"], capture_output=True, text=True,
+                          timeout=60, check=True).stdout
+    _, html_text, facts = caster_report
+    for heading in ("Parameters", "The system (top view to scale)", "Stability chart around the operating point",
+                    "Modes against speed", "Soft or hard onset", "Derived stability conditions", "Versions"):
+        assert heading in text
+    lines = CASTER.read_text().splitlines()
+    n = next(i for i, line in enumerate(lines, 1) if re.match(r"C_Falpha\s*=", line))
+    assert re.search(rf"C_Falpha\s+70000 N/rad\s+70000 N/rad\s+cornering stiffness C_Falpha\s+caster_wheel\.toml, "
+                     rf"line {n}\b", text)                              # one table row, its cells in order
+    assert re.search(rf"{facts['critical_speeds'][0]:.4g}\s+yaw \(shimmy\)\s+becomes stable", text)
+    assert "Margin at the operating speed: V = 120 km/h: UNSTABLE" in text
+    assert "H2" in text and "-3.36169" in text                          # the value printed in the HTML too
+    assert "-3.36169" in html_text
+    for leak in ("<td>", "<p>", "&gt;", "textbackslash", "\\{", "[U+", "\\quad", "\\textbf"):
+        assert leak not in text, leak
+
+
+def test_latex_text_escapes_once_and_keeps_every_character():
+    from shimmy_sym.views.report import _latex_text
+    assert _latex_text("a_o & 5 % {x} #1 ^ ~ \\ <b>bold</b> &gt;") == \
+        r"a{\ttfamily\char95}o \& 5 \% \{x\} \#1 \^{} \~{} $\backslash$ bold $>$"
+    assert _latex_text("ζ = −Re λ/|λ| ×2 °") == r"$\zeta$ = $-$Re $\lambda$/|$\lambda$| $\times$2 $^\circ$"
+    assert _latex_text("Ж") == "[U+0416]"                                # shown, not dropped

@@ -143,7 +143,8 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
     -------
     dict
         What the report states: ``critical_speeds`` [km/h], ``margin`` (:class:`~shimmy_sym.views.modes.Margin`),
-        ``onset`` (list), ``path``.
+        ``onset`` (list), ``path``; for a PDF also ``pdf_overfull_pt`` (the widths [pt] of the lines pdflatex
+        reported too wide; empty when everything fits).
 
     Raises
     ------
@@ -304,7 +305,7 @@ def report(source, path, *, model=None, tyre=None, nonlinear=None, speeds=None, 
         if fmt == "html":
             tmp.write_text(_html(title, m, sections), encoding="utf-8")
         else:
-            _pdf(tmp, title, m, sections, images)
+            facts["pdf_overfull_pt"] = _pdf(tmp, title, m, sections, images)
     prog.done(out)
     plt.close("all")
     facts["path"] = out
@@ -335,36 +336,107 @@ def _html(title, m, sections):
             f"(Pacejka, <i>Tyre and Vehicle Dynamics</i>, ch. 6).</p>{body}</body></html>\n")
 
 
+#: characters of the report's text outside ASCII, in LaTeX (pdflatex's utf8 input has no Greek)
+_TEX_CHARS = {"ζ": r"$\zeta$", "λ": r"$\lambda$", "ψ": r"$\psi$", "σ": r"$\sigma$", "α": r"$\alpha$",
+              "κ": r"$\kappa$", "β": r"$\beta$", "ω": r"$\omega$", "η": r"$\eta$", "μ": r"$\mu$",
+              "µ": r"$\mu$", "π": r"$\pi$", "Δ": r"$\Delta$", "−": "$-$", "×": r"$\times$",
+              "°": r"$^\circ$", "≤": r"$\le$", "≥": r"$\ge$", "²": r"$^2$", "³": r"$^3$", "–": "--",
+              "—": "---", "’": "'", "‘": "`", "“": "``", "”": "''", "…": r"\ldots{}", "\u2003": r"\quad{}",
+              "\u00a0": "~"}
+_TEX_SPECIAL = {"\\": r"$\backslash$", "&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#",
+                "_": r"{\ttfamily\char95}",   # a real underscore glyph (OT1's \_ is a rule: copied text lost it)
+                "{": r"\{", "}": r"\}", "^": r"\^{}", "~": r"\~{}", "<": "$<$", ">": "$>$"}
+
+
 def _latex_text(s):
-    s = re.sub(r"<[^>]+>", " ", s)
-    s = html.unescape(s)
-    for a, b in (("\\", r"\textbackslash{}"), ("&", r"\&"), ("%", r"\%"), ("$", r"\$"), ("#", r"\#"),
-                 ("_", r"\_"), ("{", r"\{"), ("}", r"\}"), ("^", r"\^{}"), ("~", r"\~{}")):
-        s = s.replace(a, b)
-    return s
+    """HTML text (tags dropped, entities decoded) as LaTeX text: specials escaped in one pass, the non-ASCII
+    characters of :data:`_TEX_CHARS` spelled in LaTeX, any other shown as its code point (never dropped)."""
+    s = html.unescape(re.sub(r"<[^>]+>", "", s))
+
+    def one(m):
+        c = m.group(0)
+        if c in _TEX_SPECIAL:
+            return _TEX_SPECIAL[c]
+        return _TEX_CHARS.get(c, f"[U+{ord(c):04X}]")
+    return re.sub(r"[\\&%$#_{}^~<>]|[^\x00-\x7f]", one, s)
+
+
+def _latex_table(table_html):
+    """One ``<table>`` of :func:`_table` as a ``longtable`` (breaks across pages) with wrapping columns sized
+    by their longest cell."""
+    rows = [re.findall(r"<t([dh])>(.*?)</t[dh]>", r, flags=re.S) for r in re.findall(r"<tr>(.*?)</tr>", table_html, re.S)]
+    rows = [[_latex_text(c) if kind == "d" else r"\textbf{" + _latex_text(c) + "}" for kind, c in r] for r in rows if r]
+    if not rows:
+        return ""
+    n = max(len(r) for r in rows)
+
+    def plain(cell):                                   # the printed text of a cell, roughly
+        return re.sub(r"\\textbf\{|\\[a-zA-Z]+(\{\})?|\\|[{}$]", "", cell)
+    longest = [max(len(plain(r[j])) for r in rows if j < len(r)) for j in range(n)]
+    word = [max(len(w) for r in rows if j < len(r) for w in plain(r[j]).split() or [""]) for j in range(n)]
+    # every column at least its longest word (bold headers ~15 % wider), the rest of the line shared by the
+    # length of the cells beyond that: no word runs into the next column
+    floor = [1.15 * w + 1 for w in word]
+    line = max(100.0, sum(floor) + 1)                   # characters of \small on the text width, about 100
+    extra = [max(min(L, 60) - f, 0.0) for L, f in zip(longest, floor)]
+    spare = line - sum(floor)
+    width = [f + (spare * x / sum(extra) if sum(extra) > 0 else spare / n) for f, x in zip(floor, extra)]
+    if sum(width) > line * 1.001:
+        width = [w * line / sum(width) for w in width]
+    cols = "".join(r">{\raggedright\arraybackslash}p{" + f"{w / line:.3f}" + r"\dimexpr\linewidth-"
+                   + f"{2 * n}" + r"\tabcolsep\relax}" for w in width)
+    body = [" & ".join(r + [""] * (n - len(r))) + r" \\" for r in rows]
+    body[-1] += "*"                           # no page break before the closing rule
+    return ("{\\small\n\\begin{longtable}{" + cols + "}\n\\hline\n" + body[0] + "\n\\hline\n\\endhead\n"
+            + "\n".join(body[1:]) + "\n\\hline\n\\end{longtable}}\n")
+
+
+def _latex_content(content, images, d):
+    """A section's HTML (``<p>``, ``<table>``, ``<pre>`` holding the model's LaTeX, ``<img>``) as LaTeX."""
+    out = []
+    for m in re.finditer(r"<table>.*?</table>|<pre>(.*?)</pre>|<img alt=\"(\w+)\"[^>]*>|<p>(.*?)</p>", content, re.S):
+        if m.group(0).startswith("<table>"):
+            out.append(_latex_table(m.group(0)))
+        elif m.group(1) is not None:      # the generated LaTeX of the model: inline math, which breaks at + and =
+            out.append("\\begin{flushleft}$" + html.unescape(m.group(1)) + "$\\end{flushleft}\n")
+        elif m.group(2) is not None:
+            name = m.group(2)
+            (d / f"{name}.png").write_bytes(images[name])
+            out.append("\\begin{center}\\includegraphics[width=0.85\\linewidth,height=0.45\\textheight,"
+                       "keepaspectratio]{" + name + ".png}\\end{center}\n")
+        else:
+            text = re.sub(r"<b>(.*?)</b>", lambda b: "\x00" + b.group(1) + "\x01", m.group(3), flags=re.S)
+            out.append(_latex_text(text).replace("\x00", r"\textbf{").replace("\x01", "}") + "\n")
+    rest = re.sub(r"<table>.*?</table>|<pre>.*?</pre>|<img[^>]*>|<p>.*?</p>", "", content, flags=re.S).strip()
+    if rest:                                   # every part of the HTML is carried over, none dropped
+        raise RuntimeError(f"report: the PDF writer does not know this HTML: {rest[:80]!r}")
+    return "\n".join(out)
 
 
 def _pdf(target, title, m, sections, images):
-    """The same sections through pdflatex (text of the tables, the images as PNG files)."""
+    """The same sections through pdflatex: tables as longtables, the model's LaTeX as math, the images as PNG."""
     with tempfile.TemporaryDirectory() as d:
         d = Path(d)
         parts = [r"\documentclass[a4paper,10pt]{article}", r"\usepackage[margin=1.5cm]{geometry}",
-                 r"\usepackage{graphicx}", r"\usepackage[utf8]{inputenc}", r"\begin{document}",
-                 r"\section*{" + _latex_text(title) + "}", _latex_text(f"Model {m.key}: {m.title}.")]
+                 r"\usepackage{graphicx}", r"\usepackage[utf8]{inputenc}",
+                 r"\usepackage{array}", r"\usepackage{longtable}", r"\usepackage{amsmath}",
+                 r"\setlength{\parindent}{0pt}", r"\setlength{\parskip}{0.4em}", r"\begin{document}",
+                 r"\section*{" + _latex_text(title) + "}",
+                 _latex_text(f"Model {m.key}: {m.title}. Written by shimmy_sym (Pacejka, ") + r"\emph{Tyre and "
+                 r"Vehicle Dynamics}, ch. 6)."]
         for h, content in sections:
             parts.append(r"\subsection*{" + _latex_text(h) + "}")
-            for name in re.findall(r'<img alt="(\w+)"', content):
-                (d / f"{name}.png").write_bytes(images[name])
-                parts.append(r"\includegraphics[width=0.9\linewidth]{" + name + ".png}\n")
-            text = re.sub(r"<img[^>]*>", "", content)
-            text = re.sub(r"</tr>", r"\\\\ ", text)
-            text = re.sub(r"</t[dh]>", " \u2003 ", text)
-            parts.append(_latex_text(text).replace("\u2003", r"\quad{}").replace(r"\textbackslash{}\textbackslash{}", r"\\"))
+            parts.append(_latex_content(content, images, d))
         parts.append(r"\end{document}")
-        (d / "report.tex").write_text("\n".join(parts), encoding="utf-8")
-        proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "report.tex"], cwd=d,
-                              capture_output=True, timeout=300)
-        if proc.returncode != 0 or not (d / "report.pdf").exists():
-            tail = proc.stdout.decode(errors="replace").strip().splitlines()[-3:]
-            raise RuntimeError("pdflatex failed: " + " | ".join(tail))
+        (d / "report.tex").write_text("\n".join(parts) + "\n", encoding="utf-8")
+        for _ in range(3):          # longtable settles its column widths over at most a few runs
+            proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "report.tex"], cwd=d,
+                                  capture_output=True, timeout=300)
+            if proc.returncode != 0 or not (d / "report.pdf").exists():
+                tail = proc.stdout.decode(errors="replace").strip().splitlines()[-3:]
+                raise RuntimeError("pdflatex failed: " + " | ".join(tail))
+            if b"Rerun" not in (d / "report.log").read_bytes():
+                break
         Path(target).write_bytes((d / "report.pdf").read_bytes())
+        log = (d / "report.log").read_text(errors="replace")
+        return [float(w) for w in re.findall(r"Overfull \\hbox \(([\d.]+)pt too wide\)", log)]
