@@ -77,7 +77,29 @@ def test_mp4_without_ffmpeg_is_refused(sweep, tmp_path):
         ss.animate(sweep, tmp_path / "a.mp4", V=3.0, mode=0)
 
 
-@pytest.mark.skipif(shutil.which("ffmpeg") is None, reason="ffmpeg not on the PATH")
+@pytest.mark.skipif(shutil.which("ffmpeg") is None or shutil.which("ffprobe") is None,
+                    reason="ffmpeg/ffprobe not on the PATH (Debian: apt-get install ffmpeg; .ci/run installs it)")
 def test_mp4_with_ffmpeg(sweep, tmp_path):
-    res = ss.animate(sweep, tmp_path / "a.mp4", V=3.0, mode=0, frames=10, size=(321, 161))
-    assert res.size == (320, 160) and res.path.stat().st_size > 0
+    """The MP4 holds the frames asked for, at the size and rate asked for (read back by ffprobe), and each decoded
+    frame is the drawing of its own instant (closest to its rendered frame of all, to the codec's loss)."""
+    import json
+    import subprocess
+    from shimmy_sym.views.animation import _render
+    res = ss.animate(sweep, tmp_path / "a.mp4", V=3.0, mode="yaw (shimmy)", frames=30, fps=15, size=(321, 161))
+    assert res.size == (320, 160) and res.frames == 30 and res.format == "mp4"     # even sizes for yuv420p
+    probe = json.loads(subprocess.run(
+        ["ffprobe", "-v", "error", "-count_frames", "-select_streams", "v:0", "-show_entries",
+         "stream=codec_name,width,height,nb_read_frames,r_frame_rate,pix_fmt,duration", "-of", "json",
+         str(res.path)], capture_output=True, text=True, check=True, timeout=60).stdout)["streams"][0]
+    assert (probe["codec_name"], probe["pix_fmt"], probe["width"], probe["height"]) == ("h264", "yuv420p", 320, 160)
+    assert int(probe["nb_read_frames"]) == 30 and probe["r_frame_rate"] == "15/1"
+    assert float(probe["duration"]) == pytest.approx(30 / 15, abs=1e-3)
+    raw = subprocess.run(["ffmpeg", "-v", "error", "-i", str(res.path), "-f", "rawvideo", "-pix_fmt", "rgb24", "-"],
+                         capture_output=True, check=True, timeout=60).stdout
+    decoded = np.frombuffer(raw, dtype=np.uint8).reshape(-1, 160, 320, 3).astype(int)
+    drawn = _render(res.motion, res.size).astype(int)
+    assert decoded.shape == drawn.shape
+    # measured: 0.7-1.1 grey levels from its own frame, at least 1.8 from any other (frames differ by ~7)
+    distance = np.abs(decoded[:, None] - drawn[None]).mean(axis=(2, 3, 4))
+    assert np.array_equal(distance.argmin(axis=1), np.arange(30))
+    assert np.diagonal(distance).max() < 2.0
