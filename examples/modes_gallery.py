@@ -116,7 +116,10 @@ ax = sw.root_locus()                             # the complex plane, coloured b
 component 1 at phase 0).  With a dimensional set (`ss.modes(model, P, V=..., speed_unit="km/h")` or
 `params=P`, P from `ss.load_parameters`: the package's SI convention) the speeds are in m/s or km/h, the
 other keywords are SI quantities (numbers in SI or strings with a unit), and `eigenvalue_si` [1/s],
-`frequency` [rad/s] and `frequency_hz` [Hz] are added.
+`frequency` [rad/s] and `frequency_hz` [Hz] are added.  Like every analysis of the conversion layer
+(`shimmy_sym.si`, issue 29) the sweep then carries `sw.units` and `sw.si`: `V_km_h` (speeds in the set's
+speed unit, or in `speed_unit` when given), `eigenvalue_1_s`, `omega_rad_s`, `frequency_hz` and
+`damping_ratio` per speed and mode; a user model called with values carrying units gets the same.
 
 **Tracked, not sorted.** From one speed to the next every mode is assigned to the root that minimises, over all
 assignments at once, the distance to its linearly predicted eigenvalue plus the loss of modal assurance
@@ -212,7 +215,7 @@ facts = ss.report("examples/caster_wheel.toml", "report.html", nonlinear={{"alph
 ```
 
 One self-contained HTML file (images embedded, nothing fetched when viewed; `-o report.pdf` through pdflatex
-where it exists): the parameter table with units and the file line each value came from (the model's book
+where it exists: the same sections, tables as tables, the derived conditions as formulas): the parameter table with units and the file line each value came from (the model's book
 default for what the file leaves out), the sketch, the stability chart around the operating point, the modes
 with the critical speeds and the margin at the operating speed, soft or hard onset at each critical speed
 where a non-linear element is given, the derived stability conditions with their values there, and the
