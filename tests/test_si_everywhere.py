@@ -246,6 +246,9 @@ def test_modes(caster):
     assert len(crit) == len(crit_ref) >= 1
     assert row("modes", "critical speed of the yaw mode", crit[0]["V"] * KMH, crit_ref[0]["V"] * SPEED * KMH,
                "km/h") < 1e-8                                                  # two secant refinements, 1e-10
+    # and the Hurwitz scan of ss.critical_speed (an independent route) puts the onset at the same speed
+    onset = ss.critical_speed(m, P, V=("2 km/h", "300 km/h"), k="150 N m s/rad", e="0.2 m").si["speed_km_h"]
+    assert crit[0]["V"] * KMH == pytest.approx(onset, rel=1e-8) and crit[0]["direction"] == "unstable"
     # a speed unit given for V is also the unit of the reported speeds
     kmh = ss.modes(m, P, V=speeds, speed_unit="km/h", k="150 N m s/rad", e="0.2 m")
     assert kmh.units.speed_unit == "km/h" and np.allclose(kmh.si["V_km_h"], speeds, rtol=1e-13)
