@@ -84,6 +84,7 @@ def test_mp4_with_ffmpeg(sweep, tmp_path):
     frame is the drawing of its own instant (closest to its rendered frame of all, to the codec's loss)."""
     import json
     import subprocess
+
     from shimmy_sym.views.animation import _render
     res = ss.animate(sweep, tmp_path / "a.mp4", V=3.0, mode="yaw (shimmy)", frames=30, fps=15, size=(321, 161))
     assert res.size == (320, 160) and res.frames == 30 and res.format == "mp4"     # even sizes for yuv420p

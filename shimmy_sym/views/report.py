@@ -364,7 +364,7 @@ def _latex_text(s):
 def _latex_table(table_html):
     """One ``<table>`` of :func:`_table` as a ``longtable`` (breaks across pages) with wrapping columns sized
     by their longest cell."""
-    rows = [re.findall(r"<t([dh])>(.*?)</t[dh]>", r, flags=re.S) for r in re.findall(r"<tr>(.*?)</tr>", table_html, re.S)]
+    rows = [re.findall(r"<t([dh])>(.*?)</t[dh]>", r, flags=re.DOTALL) for r in re.findall(r"<tr>(.*?)</tr>", table_html, re.DOTALL)]
     rows = [[_latex_text(c) if kind == "d" else r"\textbf{" + _latex_text(c) + "}" for kind, c in r] for r in rows if r]
     if not rows:
         return ""
@@ -394,7 +394,7 @@ def _latex_table(table_html):
 def _latex_content(content, images, d):
     """A section's HTML (``<p>``, ``<table>``, ``<pre>`` holding the model's LaTeX, ``<img>``) as LaTeX."""
     out = []
-    for m in re.finditer(r"<table>.*?</table>|<pre>(.*?)</pre>|<img alt=\"(\w+)\"[^>]*>|<p>(.*?)</p>", content, re.S):
+    for m in re.finditer(r"<table>.*?</table>|<pre>(.*?)</pre>|<img alt=\"(\w+)\"[^>]*>|<p>(.*?)</p>", content, re.DOTALL):
         if m.group(0).startswith("<table>"):
             out.append(_latex_table(m.group(0)))
         elif m.group(1) is not None:      # the generated LaTeX of the model: inline math, which breaks at + and =
@@ -405,9 +405,9 @@ def _latex_content(content, images, d):
             out.append("\\begin{center}\\includegraphics[width=0.85\\linewidth,height=0.45\\textheight,"
                        "keepaspectratio]{" + name + ".png}\\end{center}\n")
         else:
-            text = re.sub(r"<b>(.*?)</b>", lambda b: "\x00" + b.group(1) + "\x01", m.group(3), flags=re.S)
+            text = re.sub(r"<b>(.*?)</b>", lambda b: "\x00" + b.group(1) + "\x01", m.group(3), flags=re.DOTALL)
             out.append(_latex_text(text).replace("\x00", r"\textbf{").replace("\x01", "}") + "\n")
-    rest = re.sub(r"<table>.*?</table>|<pre>.*?</pre>|<img[^>]*>|<p>.*?</p>", "", content, flags=re.S).strip()
+    rest = re.sub(r"<table>.*?</table>|<pre>.*?</pre>|<img[^>]*>|<p>.*?</p>", "", content, flags=re.DOTALL).strip()
     if rest:                                   # every part of the HTML is carried over, none dropped
         raise RuntimeError(f"report: the PDF writer does not know this HTML: {rest[:80]!r}")
     return "\n".join(out)
