@@ -431,7 +431,7 @@ def _pdf(target, title, m, sections, images):
         (d / "report.tex").write_text("\n".join(parts) + "\n", encoding="utf-8")
         for _ in range(3):          # longtable settles its column widths over at most a few runs
             proc = subprocess.run(["pdflatex", "-interaction=nonstopmode", "-halt-on-error", "report.tex"], cwd=d,
-                                  capture_output=True, timeout=300)
+                                  capture_output=True, timeout=300, check=False)
             if proc.returncode != 0 or not (d / "report.pdf").exists():
                 tail = proc.stdout.decode(errors="replace").strip().splitlines()[-3:]
                 raise RuntimeError("pdflatex failed: " + " | ".join(tail))
