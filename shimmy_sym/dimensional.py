@@ -20,12 +20,16 @@ from shimmy_sym.stability.tracing import Boundary, check_h_max, trace_plane
 from shimmy_sym.units import QUANTITIES, Parameters, parse_quantity
 
 __all__ = ["DimensionalBoundary", "trace_dimensional", "operating_point", "si_value", "parse_si_axis",
-           "dimensional_model", "check_units", "SPEED_UNITS", "FREQUENCY_UNITS"]
+           "dimensional_model", "check_units", "model_values", "axis_unit", "SPEED_UNITS", "FREQUENCY_UNITS",
+           "TYRE_AXIS_UNITS"]
 
 SPEED_UNITS = {"m/s": 1.0, "km/h": 3.6, "mph": 1 / 0.44704, "kn": 3600 / 1852}
 """Speed units of dimensional results (axes, labels, CSV, JSON): unit -> factor from m/s."""
 FREQUENCY_UNITS = {"Hz": 1.0 / (2 * np.pi), "rad/s": 1.0}
 """Time-frequency units of dimensional results: unit -> factor from rad/s."""
+
+TYRE_AXIS_UNITS = {"load": ("kN", 1e-3), "pressure": ("bar", 1e-5)}
+"""The tyre-file axes of a chart (a set with a ``[tir]`` table): name -> (display unit, factor from SI: N, Pa)."""
 
 #: the per-point keys of :meth:`DimensionalBoundary.to_dict` for each unit
 _SPEED_KEYS = {"m/s": "speed_m_s", "km/h": "speed_km_h", "mph": "speed_mph", "kn": "speed_kn"}
@@ -137,8 +141,8 @@ class DimensionalBoundary:
         speed_unit = speed_unit or "m/s"
         out = {"kind": self.kind, "closed": bool(self.closed), "x_name": self.x_name, "y_name": self.y_name}
         for axis, name, values in (("x", self.x_name, self.x), ("y", self.y_name, self.y)):
-            unit, factor = QUANTITIES[name].unit, 1.0
-            if QUANTITIES[name].dimension == "speed":
+            unit, factor = _si_unit(name), 1.0
+            if name == "V":
                 unit, factor = speed_unit, SPEED_UNITS[speed_unit]
             out[f"{axis}_unit"] = unit
             out[f"{axis}_values"] = (np.asarray(values) * factor).tolist()
@@ -161,12 +165,83 @@ def si_value(name, value):
         Quantity name (a key of :data:`~shimmy_sym.units.QUANTITIES`).
     value : float, str or tuple
     """
+    if name in TYRE_AXIS_UNITS:               # a tyre file's load [N] / pressure [Pa] ("4 kN", "2.3 bar")
+        from shimmy_sym.tyres.setting import parse_load, parse_pressure
+        if isinstance(value, str):
+            return (parse_load if name == "load" else parse_pressure)(value)
+        value = float(value)
+        if not np.isfinite(value):
+            raise ValueError(f"{name}: must be finite, got {value!r}")
+        return value
     if isinstance(value, str) or isinstance(value, (tuple, dict)):
         return parse_quantity(name, value)
     return float(value)
 
 
-def parse_si_axis(axis, label):
+def axis_unit(name: str, speed_unit: str = "m/s") -> str:
+    """The unit of a quantity as written on a dimensional chart (``V`` in ``speed_unit``, load in kN,
+    pressure in bar, every other quantity in SI).
+
+    Parameters
+    ----------
+    name : str
+        A quantity of :data:`~shimmy_sym.units.QUANTITIES` or a tyre axis (:data:`TYRE_AXIS_UNITS`).
+    speed_unit : str
+        Unit of the speed.
+
+    Returns
+    -------
+    str
+    """
+    if name == "V":
+        return speed_unit
+    if name in TYRE_AXIS_UNITS:
+        return TYRE_AXIS_UNITS[name][0]
+    return QUANTITIES[name].unit
+
+
+def _si_unit(name: str) -> str:
+    return {"load": "N", "pressure": "Pa"}.get(name) or QUANTITIES[name].unit
+
+
+def _need_tyre(params, name, label):
+    if getattr(params, "tyre", None) is None:
+        raise ValueError(f"{label} {name!r} is an axis of a tyre file: the parameter set needs a [tir] table "
+                         "(file = ..., load = ...; docs/tyre_files.md)")
+
+
+def model_values(params: Parameters, m, values: dict) -> dict:
+    """The model's non-dimensional parameters at SI ``values`` (arrays broadcast), through the tyre file.
+
+    ``values`` may hold a ``[tir]`` set's wheel ``load`` [N] and ``pressure`` [Pa]: a, sigma, t and C_Falpha
+    then come from :meth:`~shimmy_sym.tyres.setting.TyreSetting.quantities` there (the tyre's
+    :meth:`~shimmy_sym.tyres.tir.TirFile.linear`) before (6.10)/(6.40) maps them.
+
+    Parameters
+    ----------
+    params : Parameters
+    m : Model
+    values : dict
+        SI quantities replacing those of ``params``.
+
+    Returns
+    -------
+    dict
+        Parameter name -> value (those of ``params`` and ``values``; the model's defaults are not added).
+    """
+    return params.nondimensional(m.name, _si_quantities(params, values))
+
+
+def _si_quantities(params: Parameters, values: dict) -> dict:
+    """``values`` with a tyre's ``load`` / ``pressure`` replaced by the quantities the tyre gives there."""
+    if "load" not in values and "pressure" not in values:
+        return values
+    out = {k: v for k, v in values.items() if k not in TYRE_AXIS_UNITS}
+    out.update(params.tyre.quantities(values.get("load"), values.get("pressure")))
+    return out
+
+
+def parse_si_axis(axis, label, params=None):
     """``(quantity, lo, hi)`` with SI bounds, checked: known quantity, ``lo < hi``, positive where required.
 
     Parameters
@@ -175,12 +250,22 @@ def parse_si_axis(axis, label):
         Bounds as numbers (SI) or strings with units.
     label : str
         ``"x"`` or ``"y"`` (for messages).
+    params : Parameters, optional
+        The set charted: a tyre axis ``load`` / ``pressure`` needs its ``[tir]`` table.
     """
     if not (isinstance(axis, (tuple, list)) and len(axis) == 3):
         raise ValueError(f"{label} must be (quantity, lo, hi), got {axis!r}")
     name, lo, hi = axis
+    if name in TYRE_AXIS_UNITS:
+        _need_tyre(params, name, f"{label} axis")
+        lo, hi = si_value(name, lo), si_value(name, hi)
+        if not 0 < lo < hi:
+            raise ValueError(f"{label} range of {name!r} must have 0 < lo < hi, got [{lo}, {hi}] "
+                             f"({_si_unit(name)})")
+        return name, lo, hi
     if name not in QUANTITIES:
-        raise ValueError(f"unknown quantity {name!r} for {label}; known: {sorted(QUANTITIES)}")
+        raise ValueError(f"unknown quantity {name!r} for {label}; known: {sorted(QUANTITIES)} and, for a set "
+                         f"with a [tir] tyre file, {list(TYRE_AXIS_UNITS)}")
     lo, hi = si_value(name, lo), si_value(name, hi)
     if not lo < hi:
         raise ValueError(f"{label} range of {name!r} must have lo < hi, got [{lo}, {hi}] (SI)")
@@ -212,7 +297,7 @@ def _transform(params: Parameters, m: Model, xname, yname, overrides):
     defaults = m.parameters
 
     def transform(X, Y):
-        nd = params.nondimensional(m.name, {**overrides, xname: X, yname: Y})
+        nd = model_values(params, m, {**overrides, xname: X, yname: Y})
         cols = []
         for n in names:
             value = nd.get(n, defaults[n])
@@ -249,16 +334,11 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
     list of DimensionalBoundary
     """
     m = dimensional_model(model, tyre)
-    x = parse_si_axis(x, "x")
-    y = parse_si_axis(y, "y")
+    x = parse_si_axis(x, "x", params)
+    y = parse_si_axis(y, "y", params)
     if x[0] == y[0]:
         raise ValueError(f"x and y must be different quantities, both are {x[0]!r}")
-    over = {k: si_value(k, v) for k, v in overrides.items()}
-    for k in over:
-        if k not in QUANTITIES:
-            raise ValueError(f"unknown quantity {k!r}; known: {sorted(QUANTITIES)}")
-        if k in (x[0], y[0]):
-            raise ValueError(f"quantity {k!r} is given twice: as an axis and as a fixed value")
+    over = _check_fixed(params, overrides, (x[0], y[0]))
     transform = _transform(params, m, x[0], y[0], over)
     corners = transform(np.array([x[1], x[2], x[1], x[2]]), np.array([y[1], y[1], y[2], y[2]]))
     if x[0] not in _used(m, params, over, x[0]) or y[0] not in _used(m, params, over, y[0]):
@@ -272,23 +352,63 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
     return [_to_si(b, params, m, plane, over) for b in curves]
 
 
+def _check_fixed(params, fixed: dict, axes=()) -> dict:
+    """SI values of the fixed quantities of a dimensional request (a tyre's ``load`` / ``pressure`` too), checked:
+    known, not also an axis, not a quantity the tyre gives when the tyre is on an axis or fixed."""
+    over = {}
+    for k, v in fixed.items():
+        if k not in QUANTITIES and k not in TYRE_AXIS_UNITS:
+            raise ValueError(f"unknown quantity {k!r}; known: {sorted(QUANTITIES)} and, for a set with a [tir] "
+                             f"tyre file, {list(TYRE_AXIS_UNITS)}")
+        if k in TYRE_AXIS_UNITS:
+            _need_tyre(params, k, "fixed value")
+        over[k] = si_value(k, v)
+        if k in axes:
+            raise ValueError(f"quantity {k!r} is given twice: as an axis and as a fixed value")
+    tyre_axes = [k for k in (*axes, *over) if k in TYRE_AXIS_UNITS]
+    if tyre_axes:
+        given = set(params.tyre.quantities())
+        clash = sorted(given & (set(over) | set(axes)))
+        if clash:
+            raise ValueError(f"{', '.join(clash)} {'is' if len(clash) == 1 else 'are'} given by the tyre at each "
+                             f"{' and '.join(tyre_axes)}; do not chart or fix {'it' if len(clash) == 1 else 'them'} "
+                             "as well")
+    return over
+
+
 def _used(m, params, over, quantity):
     """Quantities that change the model's parameters (perturbation test)."""
-    base = params.nondimensional(m.name, over)
-    value = over.get(quantity, params.values.get(quantity, 1.0))
-    bumped = params.nondimensional(m.name, {**over, quantity: value * 1.01 + 1e-3})
+    base = model_values(params, m, over)
+    if quantity in TYRE_AXIS_UNITS:
+        lin = params.tyre.linear()
+        default = lin.Fz if quantity == "load" else lin.pressure
+        value = over.get(quantity, float(default) if default is not None else 1.0)
+    else:
+        value = over.get(quantity, params.values.get(quantity, 1.0))
+    bumped = model_values(params, m, {**over, quantity: value * 1.01 + 1e-3})
     changed = set(k for k in set(base) | set(bumped)
                   if not np.allclose(np.asarray(base.get(k, np.nan)), np.asarray(bumped.get(k, np.nan)),
                                      equal_nan=True))
     return {quantity} if changed else set()
 
 
+def _time_scale(params: Parameters, m, values: dict):
+    """The time scale ``T = sqrt(I / (C_Falpha a_o))`` [s] of (6.10)/(6.40) at SI ``values`` (arrays broadcast;
+    a tyre's load and pressure give C_Falpha and a there)."""
+    q = {**params.values, **_si_quantities(params, values)}
+    if "C_Falpha" not in q:
+        raise ValueError("missing quantity 'C_Falpha' (cornering stiffness C_Falpha) [N/rad]")
+    a_o = q.get("a_ref", q.get("a"))
+    if a_o is None:
+        raise ValueError("missing quantity 'a' (half contact length) [m]")
+    I = params.inertia(m.name, q.get("e", 0.0))
+    return np.sqrt(I / (np.asarray(q["C_Falpha"]) * np.asarray(a_o)))
+
+
 def _to_si(b: Boundary, params: Parameters, m: Model, plane, over) -> DimensionalBoundary:
     quantities = {**params.values, **over, b.x_name: b.x, b.y_name: b.y}
-    e = quantities.get("e", 0.0)
-    scales = params.replace(**over).scales(m.name, e)
     speed = np.asarray(quantities["V"], dtype=float) * np.ones_like(b.x)
-    omega = b.omega / scales["time"]
+    omega = b.omega / _time_scale(params, m, {**over, b.x_name: b.x, b.y_name: b.y})
     with np.errstate(divide="ignore", invalid="ignore"):
         omega_s = np.where(speed > 0, omega / speed, 0.0)
     return DimensionalBoundary(kind=b.kind, closed=b.closed, x_name=b.x_name, y_name=b.y_name, x=b.x, y=b.y,

@@ -514,6 +514,12 @@ def _stable_side(model, b, x, y, cfg):
     return stable
 
 
+#: mathtext symbols of a tyre file's axes (the MF notation: F_z the vertical load, p_i the inflation pressure)
+TYRE_AXIS_SYMBOLS = {"load": "$F_z$", "pressure": "$p_i$"}
+#: axis labels of a tyre file's axes (what the symbol is, as the MF notation is not the chapter's)
+TYRE_AXIS_LABELS = {"load": "wheel load $F_z$", "pressure": "inflation pressure $p_i$"}
+
+
 def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=160, seed_grid=(41, 41),
                     progress=False, speed_unit="m/s", frequency_unit="Hz", **fixed) -> StabilityMap:
     """The stability map of a dimensional configuration in a plane of two physical quantities (SI).
@@ -540,13 +546,18 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
     **fixed
         Quantities replacing those of ``params``; one may be a list of levels.
 
+    An axis (or a fixed value, or the list of levels) may be a ``[tir]`` set's wheel ``load`` [N] or
+    ``pressure`` [Pa] (strings with unit: ``"4 kN"``, ``"2.3 bar"``): a, sigma, t and C_Falpha then come from
+    the tyre file at every grid node and traced point (:func:`~shimmy_sym.dimensional.model_values`), so the
+    boundaries are traced in that plane as in any other.  The chart shows load in kN and pressure in bar (the
+    map's axes, grid and curve points are in those units, as a speed axis is in ``speed_unit``).
+
     Returns
     -------
     StabilityMap
         With ``units="SI"``; its curves are :class:`~shimmy_sym.dimensional.DimensionalBoundary`.
     """
-    from shimmy_sym.dimensional import si_value, trace_dimensional
-    from shimmy_sym.units import QUANTITIES
+    from shimmy_sym.dimensional import TYRE_AXIS_UNITS, axis_unit, model_values, si_value, trace_dimensional
 
     _check_resolution(resolution)
     check_units(speed_unit, frequency_unit)
@@ -558,23 +569,29 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
         if not levels:
             x_axis, y_axis = ((a[0], si_value(a[0], a[1]), si_value(a[0], a[2])) for a in (x, y))
             X, Y = _grid(x_axis, y_axis, resolution)
-        if shade:
-            nd = params.nondimensional(m.name, {**{k: si_value(k, v) for k, v in cfg.items()}, x_axis[0]: X, y_axis[0]: Y})
+        if shade:   # the grid through the same map as the tracer (a tyre's load/pressure: through the tyre)
+            nd = model_values(params, m, {**{k: si_value(k, v) for k, v in cfg.items()}, x_axis[0]: X, y_axis[0]: Y})
             unstable.append(unstable_modes(m, **{k: v for k, v in nd.items() if k in m.parameter_specs}))
         levels.append(cfg.get(swept) if swept else None)
-    def unit(name):
-        return speed_unit if name == "V" else QUANTITIES[name].unit
+
+    def factor(name):     # SI -> the unit on the chart: speed in speed_unit, a tyre's load in kN, pressure in bar
+        if name == "V":
+            return SPEED_UNITS[speed_unit]
+        return TYRE_AXIS_UNITS[name][1] if name in TYRE_AXIS_UNITS else 1.0
+
+    def symbol(name):
+        return TYRE_AXIS_SYMBOLS.get(name) or f"${si_symbol(name)}$"
 
     if swept:
-        values = format_levels([v * (SPEED_UNITS[speed_unit] if swept == "V" else 1.0) for v in levels])
-        texts = [f"${si_symbol(swept)}={v}$" for v in values]
-        legend = [f"${si_symbol(swept)}$ = ${v}$ [{tex_unit(unit(swept))}]" for v in values]
+        values = format_levels([si_value(swept, v) * factor(swept) for v in levels])
+        texts = [f"{symbol(swept)[:-1]}={v}$" for v in values]
+        legend = [f"{symbol(swept)} = ${v}$ [{tex_unit(axis_unit(swept, speed_unit))}]" for v in values]
     else:
         texts, legend = [""], [""]
-    labels = [f"${si_symbol(a[0])}$ [{tex_unit(unit(a[0]))}]" for a in (x_axis, y_axis)]
-    if speed_unit != "m/s":   # the speed axis in its unit: limits, grid and curve points
-        fx = SPEED_UNITS[speed_unit] if x_axis[0] == "V" else 1.0
-        fy = SPEED_UNITS[speed_unit] if y_axis[0] == "V" else 1.0
+    labels = [f"{TYRE_AXIS_LABELS.get(a[0], symbol(a[0]))} [{tex_unit(axis_unit(a[0], speed_unit))}]"
+              for a in (x_axis, y_axis)]
+    fx, fy = factor(x_axis[0]), factor(y_axis[0])
+    if (fx, fy) != (1.0, 1.0):   # axes in their chart units: limits, grid and curve points
         x_axis, y_axis = (x_axis[0], x_axis[1] * fx, x_axis[2] * fx), (y_axis[0], y_axis[1] * fy, y_axis[2] * fy)
         X, Y = X * fx, Y * fy
         curves = [[replace(b, x=b.x * fx, y=b.y * fy) for b in level] for level in curves]
