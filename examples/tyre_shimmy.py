@@ -6,9 +6,14 @@ examples/tyres/passenger_205_55R16.tir ([tir] table) at every load and pressure.
 pressures the critical speed and the end of the unstable speed range are computed by
 ``ss.critical_speed(m, V=(lo, hi), si=params, load=..., pressure=...)`` (speeds in m/s).
 
-Run ``python examples/tyre_shimmy.py --out docs``: writes ``tyre_critical_speed.png`` (200 dpi) there and
-rewrites the generated block of docs/tyre_files.md (the tables quoted in the text), so the page quotes the
-numbers of this run.
+The same wheel load is also an axis of a dimensional stability chart: ``chart`` draws
+``ss.dimensional_chart(params, m, x=("load", "1 kN", "8 kN"), y=("V", "5 km/h", "250 km/h"))`` - the boundaries
+traced in the (load, V) plane with a, sigma, t and C_Falpha from the tyre at every point, the unstable area
+shaded on the same mapping, the frequency of the crossing pair along the boundaries - at the file's pressure.
+
+Run ``python examples/tyre_shimmy.py --out docs``: writes ``tyre_critical_speed.png`` and
+``tyre_load_chart.png`` (200 dpi) there and rewrites the generated block of docs/tyre_files.md (the tables
+quoted in the text), so the page quotes the numbers of this run.
 """
 from __future__ import annotations
 
@@ -69,6 +74,20 @@ def figure(path: Path, crit, ranges, loads_kn=LOADS_KN, pressures_bar=PRESSURES_
     ax.set_title("Caster wheel on the 205/55 R16 example tyre: unstable (shimmy) speed range, shaded", fontsize=10)
     ax.legend(fontsize=8, loc="upper left", bbox_to_anchor=(1.01, 1.0), borderaxespad=0.0)
     ax.grid(alpha=0.3)
+    fig.savefig(path, dpi=200)
+    plt.close(fig)
+
+
+def chart(path: Path, x=("load", "1 kN", "8 kN"), y=("V", "5 km/h", "250 km/h")):
+    """The dimensional stability chart over wheel load and speed (what ``shimmy chart --x load=1kN:8kN`` draws)."""
+    import matplotlib.pyplot as plt
+
+    _, params = ss.load_parameters(CASE)
+    m = ss.model("trailing_wheel", tyre="straight_tangent")
+    fig, ax = plt.subplots(figsize=(9.0, 4.6), layout="constrained")
+    ss.dimensional_chart(params, m, x=x, y=y, ax=ax, speed_unit="km/h")
+    ax.set_title(f"Caster wheel on the 205/55 R16 example tyre at {params.tyre.linear().pressure / 1e5:g} bar: "
+                 "stability chart over wheel load", fontsize=10)
     fig.savefig(path, dpi=200)
     plt.close(fig)
 
@@ -138,12 +157,13 @@ def main(argv=None):
     print(text)
     if args.out is not None:
         figure(args.out / "tyre_critical_speed.png", crit, ranges)
+        chart(args.out / "tyre_load_chart.png")
         doc = HERE.parent / "docs" / "tyre_files.md"
         page = doc.read_text()
         head, rest = page.split(BEGIN, 1)
         _, tail = rest.split(END, 1)
         doc.write_text(f"{head}{BEGIN}\n{text}\n{END}{tail}")
-        print(f"wrote {args.out / 'tyre_critical_speed.png'} and {doc}")
+        print(f"wrote {args.out / 'tyre_critical_speed.png'}, {args.out / 'tyre_load_chart.png'} and {doc}")
 
 
 if __name__ == "__main__":

@@ -45,7 +45,8 @@ model parameters (non-dimensional as in (6.10) and (6.40); rigid_wheel is dimens
 """
 DIMENSIONAL = """
 with --dimensional, --x/--y/--set take physical quantities instead (SI, or a number with its
-unit such as 120km/h): {quantities}
+unit such as 120km/h): {quantities}; with a [tir] tyre file in --params also load (e.g.
+--x load=1kN:8kN) and pressure (--x pressure=1.6bar:3bar): a, sigma, t, C_Falpha then follow the tyre
 """
 
 #: the models the non-linear commands (limit-cycles, simulate) take, Sec. 6.5

@@ -150,6 +150,21 @@ def test_bad_tyre_axes_are_refused(params, model, kwargs, message):
         trace_dimensional(params, model, **kwargs)
 
 
+def test_mf52_pressure_axis_is_refused_and_its_load_axis_works():
+    """The MF 5.2 nose-gear file has no pressure dependence: a pressure axis is refused by the tyre (one line)."""
+    nose = ss.load_parameters(ROOT / "examples" / "nose_gear_tyre.toml")[1]
+    with pytest.raises(ValueError, match=r"pressure: .*nose_gear_5\.00-5\.tir is an MF 5\.2 file") as exc:
+        trace_dimensional(nose, "yaw_lateral", x=("pressure", "1.6 bar", "3 bar"), y=V_RANGE)
+    assert "\n" not in str(exc.value)
+    curves = trace_dimensional(nose, "yaw_lateral", x=("load", "1 kN", "6 kN"), y=V_RANGE)
+    m = ss.model("yaw_lateral")
+    cs = ss.critical_speed(m, V=(5 / KMH, 250 / KMH), si=nose, load=np.array([2000.0, 4000.0]))
+    for i, value in enumerate((2000.0, 4000.0)):
+        traced = _crossings(curves, "load", value)
+        assert traced.size >= 1
+        np.testing.assert_allclose(traced, _interior_ends(cs, i), rtol=TRACE_RTOL)
+
+
 def test_cli_chart_and_boundary_over_load(tmp_path, capsys):
     from shimmy_sym.cli import main
     out = tmp_path / "load.png"
