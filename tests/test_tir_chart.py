@@ -181,3 +181,20 @@ def test_cli_chart_and_boundary_over_load(tmp_path, capsys):
               "--y", "V=5km/h:250km/h", "--quiet"])
     assert exc.value.code == 2
     assert "x axis 'load' is an axis of a tyre file" in capsys.readouterr().err
+
+
+def test_boundary_frequencies_follow_the_tyre(params, model):
+    """The time frequency along a (load, V) boundary: at each traced point, the frequency of the crossing pair
+    of the set with the tyre's quantities at that load written in (``operating_point``: no tyre mapping, its
+    own scales) - the time scale sqrt(I / (C_Falpha a)) changes with the load along the curve."""
+    from shimmy_sym.dimensional import operating_point
+    curves = trace_dimensional(params, model, x=("load", "1 kN", "8 kN"), y=V_RANGE)
+    b = max(curves, key=len)
+    picks = np.linspace(0, len(b) - 1, 6).astype(int)
+    for k in picks:
+        load, speed = float(b.x[k]), float(b.y[k])
+        fixed = {q: float(v) for q, v in params.tyre.quantities(load).items()}
+        op = operating_point(params.replace(**fixed), model, V=speed)
+        assert abs(op["growth"]) < 1e-6 * op["omega"]              # on the boundary: a pair on the axis
+        assert float(b.frequency[k]) == pytest.approx(op["frequency"], rel=1e-6)
+    assert np.ptp(b.frequency) > 1.0                               # Hz: the comparison spans a range
