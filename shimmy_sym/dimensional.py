@@ -321,13 +321,21 @@ def trace_dimensional(params: Parameters, model, x, y, tyre=None, seed_grid=(41,
         ``"trailing_wheel"`` or ``"yaw_lateral"``.
     x, y : tuple (quantity, lo, hi)
         Axes: quantity names of :data:`~shimmy_sym.units.QUANTITIES`, limits in SI or as strings with
-        unit (``("V", "10 km/h", "150 km/h")``).
+        unit (``("V", "10 km/h", "150 km/h")``); for a set with a ``[tir]`` table also the tyre's ``load``
+        [N] and ``pressure`` [Pa] (``("load", "1 kN", "8 kN")``): a, sigma, t and C_Falpha then come from the
+        tyre file at every traced point (:func:`model_values`), and so do the speed and time scales.
     tyre : str, optional
         Tyre model of ``trailing_wheel``.
     seed_grid, h_max
         As for :func:`~shimmy_sym.stability.tracing.trace`.
     **overrides
-        Quantities replacing those of ``params`` (SI or strings with unit).
+        Quantities replacing those of ``params`` (SI or strings with unit); ``load`` / ``pressure`` too.
+
+    Raises
+    ------
+    ValueError
+        An unknown quantity, a bad range, a tyre axis without a ``[tir]`` table, an axis or fixed value of a
+        quantity the tyre gives while the tyre is on an axis or fixed, a quantity that does not enter the model.
 
     Returns
     -------

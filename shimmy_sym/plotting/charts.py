@@ -148,7 +148,8 @@ def dimensional_chart(params, model, x, y, ax=None, *, tyre=None, shade=True, re
     params, model, x, y, tyre, **fixed
         The configuration, ``"trailing_wheel"`` or ``"yaw_lateral"``, the axes in physical quantities (SI, or
         strings with unit such as ``"120 km/h"``), the tyre model and the replaced quantities (one may be a
-        list of levels), as for :func:`~shimmy_sym.plotting.maps.dimensional_map`.
+        list of levels), as for :func:`~shimmy_sym.plotting.maps.dimensional_map`; with a ``[tir]`` set an axis,
+        fixed value or level list may be the tyre's ``load`` or ``pressure`` (drawn in kN and bar).
     ax, shade, resolution, color, linestyle, label, frequency_labels, n_labels, seed_grid, progress
         As for :func:`stability_chart`.
     frequency : {"time", "path"}
