@@ -38,23 +38,23 @@ def main(out: Path):
     sw = ss.modes(yl, V=SPEEDS, **TABLE_6_1)
     crit = sw.critical_speeds()
     axes = sw.plot()
-    axes[0].figure.savefig(fig_dir / "modes_table_6_1.png", dpi=110)
+    axes[0].figure.savefig(fig_dir / "modes_table_6_1.png", dpi=200)
     ax = sw.root_locus()
-    ax.figure.savefig(fig_dir / "modes_root_locus.png", dpi=110)
+    ax.figure.savefig(fig_dir / "modes_root_locus.png", dpi=200)
     margin = sw.margin(V=6.0)
 
     vs = ss.model("trailing_wheel", tyre="von_schlippe")
     sv = ss.modes(vs, V=np.linspace(1.0, 20.0, 400), e=0.0, k=0.1)
     st = ss.modes(ss.model("trailing_wheel"), V=np.linspace(1.0, 20.0, 400), e=0.0, k=0.1)
     axes = sv.plot()
-    axes[0].figure.savefig(fig_dir / "modes_von_schlippe.png", dpi=110)
+    axes[0].figure.savefig(fig_dir / "modes_von_schlippe.png", dpi=200)
     crit_vs, crit_st = sv.critical_speeds(), st.critical_speeds()
 
     ax = ss.sketch(yl, **TABLE_6_1)
-    ax.figure.savefig(fig_dir / "sketch_yaw_lateral.png", dpi=110, bbox_inches="tight")
+    ax.figure.savefig(fig_dir / "sketch_yaw_lateral.png", dpi=200, bbox_inches="tight")
     _, P = ss.load_parameters(HERE / "caster_wheel.toml")
     ax = ss.sketch(ss.model("trailing_wheel"), P)
-    ax.figure.savefig(fig_dir / "sketch_caster_wheel.png", dpi=110, bbox_inches="tight")
+    ax.figure.savefig(fig_dir / "sketch_caster_wheel.png", dpi=200, bbox_inches="tight")
     plt.close("all")
 
     anim = ss.animate(sw, fig_dir / "yaw_mode.gif", V=3.0, mode="yaw (shimmy)", frames=61, cycles=3,
@@ -69,7 +69,7 @@ def main(out: Path):
     strip = Image.new("RGB", (w * 2, h * 3), "white")
     for i, tile in enumerate(tiles):
         strip.paste(tile, ((i % 2) * w, (i // 2) * h))
-    strip.save(fig_dir / "yaw_mode_strip.png")
+    strip.save(fig_dir / "yaw_mode_strip.png", dpi=(200, 200))
 
     facts = ss.report(HERE / "caster_wheel.toml", out / "caster_wheel_report.html", nonlinear={"alpha_sl": 0.1},
                       progress=False)
