@@ -76,7 +76,7 @@ def casadi_ops():
                            sign=ca.sign, min1=lambda x: ca.fmin(x, 1.0))
 
 
-def pure_side_slip(c: dict, version: str, alpha, Fz, dpi, gamma, ops=NUMPY_OPS) -> dict:
+def pure_side_slip(c: dict, version: str, alpha, Fz, dpi, gamma, ops=None) -> dict:
     """F_y0, M_z0 and their parts for pure side slip (equation numbers of Pacejka sec. 4.3.2).
 
     Parameters
@@ -94,8 +94,8 @@ def pure_side_slip(c: dict, version: str, alpha, Fz, dpi, gamma, ops=NUMPY_OPS) 
         Normalised pressure increment (p - NOMPRES)/NOMPRES (4.E2b); ignored by MF 5.2.
     gamma : float, array or SX
         Inclination angle [rad].
-    ops : namespace
-        :data:`NUMPY_OPS` or :func:`casadi_ops`.
+    ops : namespace, optional
+        :data:`NUMPY_OPS` (default) or :func:`casadi_ops`.
 
     Returns
     -------
@@ -103,7 +103,7 @@ def pure_side_slip(c: dict, version: str, alpha, Fz, dpi, gamma, ops=NUMPY_OPS) 
         ``Fy0``, ``Mz0``, ``Kya`` (cornering stiffness B C D, (4.E25)), ``By``, ``Cy``, ``Dy``, ``Ey``,
         ``SHy``, ``SVy``, ``t0`` (pneumatic trail, (4.E32)), ``Mzr0`` (residual torque, (4.E34)).
     """
-    o = ops
+    o = NUMPY_OPS if ops is None else ops
     Fz0p = c["FNOMIN"] * c["LFZO"]                                     # (4.E1)
     dfz = (Fz - Fz0p) / Fz0p                                           # (4.E2a)
     R0 = c["UNLOADED_RADIUS"]

@@ -30,7 +30,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shimmy_sym import si as _si
+import shimmy_sym.si as _si
 from shimmy_sym.numeric.base import require_model
 
 __all__ = ["MODE_NAMES", "MAX_SPEEDS", "BLOCK", "MODE_COLORS", "ModalSweep", "Margin", "modes", "track", "mac"]
