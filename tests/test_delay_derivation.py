@@ -41,6 +41,10 @@ def test_quasi_polynomial_equals_the_dimensional_determinant(tyre, forces):
 
 
 def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
+    """Laplace expansion with memoised minors (the code under test) against sympy's fraction-free Bareiss
+    elimination (``ddm_idet``, a different algorithm), run on the polynomial ring itself: the same oracle as
+    ``Matrix.det(method="bareiss")``, which spent ~90 s of the suite simplifying Expr entries."""
+    from sympy.polys.matrices import DomainMatrix
     x, y, z = sp.symbols("x y z")
     ring = sp.QQ[x, y, z]
     rng = random.Random(5)
@@ -49,4 +53,6 @@ def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
             M = sp.Matrix(n, n, lambda i, j: 0 if rng.random() < 0.5 else
                           rng.randint(-3, 3) * x**rng.randint(0, 2) + rng.randint(-2, 2) * y * z + sp.Rational(1, rng.randint(1, 3)))
             got = delay._sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
-            assert sp.expand(ring.to_sympy(got) - M.det(method="bareiss")) == 0
+            bareiss = DomainMatrix([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], (n, n),
+                                   ring).to_dense().rep.det()          # DDM.det: ddm_idet, Bareiss
+            assert sp.expand(ring.to_sympy(got) - ring.to_sympy(bareiss)) == 0

@@ -138,16 +138,43 @@ class DelayModel(LinearModel):
         """Taylor coefficients ``f_n`` (N, n_terms) of ``F = Q / p^m`` at 0: the coefficient of ``p^(m+n)`` of
         ``Q = sum_jk c_jk p^k E^j``, ``E^j = sum_r (-2 a j p)^r / r!`` (the singularity at 0 is removable)."""
         n_terms = self.SERIES_TERMS if n_terms is None else n_terms
+        # the Newton steps of rightmost_roots ask for the same few rows again and again: remember the last
+        # small request of this thread (per-thread, so evaluators stay thread-safe; read-only result)
+        key = None
+        if c.shape[0] <= 16:
+            key = (n_terms, c.shape, c.dtype.str, c.tobytes(), a.dtype.str, np.asarray(a).tobytes())
+            last = getattr(self._local, "series", None)
+            if last is not None and last[0] == key:
+                return last[1]
+        out = self._series_terms(c, a, n_terms)
+        if key is not None:
+            out.setflags(write=False)
+            self._local.series = (key, out)
+        return out
+
+    def _series_terms(self, c, a, n_terms):
+        """The Taylor coefficients of :meth:`_series`, computed."""
         J1, K1 = self.shape
         m = self.p_power
         out = np.zeros((c.shape[0], n_terms))
-        for n in range(n_terms):
-            q = m + n
-            for j in range(J1):
-                x = -2.0 * a * j
-                for k in range(min(q, K1 - 1) + 1):
-                    r = q - k
-                    out[:, n] += c[:, j, k] * (x ** r if j else float(r == 0)) / math.factorial(r)
+        # all n at once for each (j, k), in the same (j, k) order and with the same operations per entry as
+        # the scalar recurrence out[:, n] += c_jk * x^r / r!  (r = m + n - k): bit-identical, n_terms x fewer
+        # numpy calls (this sat inside every Newton step of rightmost_roots)
+        r_max = m + n_terms - 1
+        fact = np.array([math.factorial(r) for r in range(r_max + 1)], dtype=float)
+        for j in range(J1):
+            x = -2.0 * a * j
+            if j:
+                powers = np.stack([x ** r for r in range(r_max + 1)], axis=1)          # (N, r_max + 1)
+            else:
+                powers = np.broadcast_to(np.array([float(r == 0) for r in range(r_max + 1)]),
+                                         (c.shape[0], r_max + 1))
+            for k in range(K1):
+                n0 = max(k - m, 0)                     # k <= m + n
+                if n0 >= n_terms:
+                    continue
+                r = np.arange(m + n0 - k, m + n_terms - k)
+                out[:, n0:] += c[:, j, k][:, None] * powers[:, r] / fact[r]
         return out
 
     def _near_zero(self, a, p):
