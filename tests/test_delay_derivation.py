@@ -43,7 +43,7 @@ def test_quasi_polynomial_equals_the_dimensional_determinant(tyre, forces):
 def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
     """Laplace expansion with memoised minors (the code under test) against sympy's fraction-free Bareiss
     elimination (``ddm_idet``, a different algorithm), run on the polynomial ring itself: the same oracle as
-    ``Matrix.det(method="bareiss")``, which spent ~90 s of the suite simplifying Expr entries."""
+    ``Matrix.det(method="bareiss")``, which spent 31 s of the suite (93 s on a loaded machine) on Expr entries."""
     from sympy.polys.matrices import DomainMatrix
     x, y, z = sp.symbols("x y z")
     ring = sp.QQ[x, y, z]
