@@ -27,7 +27,7 @@ derive: $(STAMP)
 TEST_WORKERS ?= 2
 test: $(STAMP)
 	@command -v pdflatex >/dev/null 2>&1 || echo "== note: pdflatex is not installed, so the LaTeX compilation tests will be skipped; for the full run install it (Debian/Ubuntu: sudo apt-get install texlive-latex-base, as .ci/run does) and run make test again"
-	$(PY) -m pytest -v --durations=15 -n $(TEST_WORKERS) --dist loadfile
+	$(PY) -m pytest -v --durations=15 -n $(TEST_WORKERS) --dist loadfile --no-loadscope-reorder
 	@command -v pdflatex >/dev/null 2>&1 || echo "== note: LaTeX compilation tests were skipped (no pdflatex): sudo apt-get install texlive-latex-base for the full run"
 
 ## make check: the quick tier for day-to-day work (everything not marked slow)

@@ -37,3 +37,15 @@ def derivation_checks():
 def check_script():
     """``check_script(name)``: the records of one script, cached for the session."""
     return run_check_script
+
+
+#: files whose module fixtures dominate a worker's time (test_figures.py builds the whole gallery, minutes):
+#: collected first, so that with ``-n 2 --dist loadfile --no-loadscope-reorder`` (make test) one worker starts
+#: them at once while the other runs the rest (xdist's default reorder sends the files with most tests first,
+#: which left the gallery's few tests to the end: the wall time was the rest + the gallery). Only the order
+#: changes: every test and its module fixture stay as they are.
+HEAVY_FIRST = ("test_figures.py",)
+
+
+def pytest_collection_modifyitems(session, config, items):
+    items.sort(key=lambda item: 0 if item.path.name in HEAVY_FIRST else 1)      # stable: files stay whole
