@@ -822,7 +822,8 @@ BUILD_NOTICE_AFTER = 2.0
 def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
     """A built-in model name, or ``path/to/file.py:factory`` for a user model.
 
-    The first use of a user model derives and generates it (12-40 s); unless ``quiet``, one line on stderr
+    The first use of a user model derives, generates and compiles it (~2 s at order 5, ~25 s at order 10);
+    unless ``quiet``, one line on stderr
     says so when loading takes longer than :data:`BUILD_NOTICE_AFTER` seconds.
     """
     if _is_user_model(spec):
@@ -837,8 +838,9 @@ def _model_of(spec: str, tyre, tyre_forces=None, quiet: bool = False):
 
         def notice():
             with contextlib.suppress(OSError, ValueError):
-                print(f"building user model {factory} (first use: ~15 s at order 5 up to several minutes at order "
-                      f"{MAX_MODEL_ORDER}, the most allowed; later runs use the cache)...",
+                print(f"building user model {factory} (first use, derivation and C compilation: ~2 s at order 5, "
+                      f"~4 s at order 7, ~25 s at order {MAX_MODEL_ORDER}, the most allowed; later runs use the "
+                      "cache)...",
                       file=sys.stderr, flush=True)
         timer = threading.Timer(BUILD_NOTICE_AFTER, notice)
         timer.daemon = True

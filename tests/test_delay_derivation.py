@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 
 from shimmy_sym.symbolic import delay
+from shimmy_sym.symbolic.ringdet import sparse_det
 from shimmy_sym.symbolic.symbols import a_o, p_dist, s_time, V_d
 
 
@@ -48,5 +49,5 @@ def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
         for _ in range(4):
             M = sp.Matrix(n, n, lambda i, j: 0 if rng.random() < 0.5 else
                           rng.randint(-3, 3) * x**rng.randint(0, 2) + rng.randint(-2, 2) * y * z + sp.Rational(1, rng.randint(1, 3)))
-            got = delay._sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
+            got = sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
             assert sp.expand(ring.to_sympy(got) - M.det(method="bareiss")) == 0

@@ -38,6 +38,7 @@ import sympy as sp
 
 from shimmy_sym.numeric.parameters import ParameterSpec
 from shimmy_sym.numeric.registry import DELAY_TYRES, TYRE_FORCES
+from shimmy_sym.symbolic.ringdet import sparse_det
 from shimmy_sym.symbolic.symbols import (
     CFa, CMa, Cgyr_d, I_d, Iz_d, LATEX_NAMES, P_A, P_BETA, P_CGYR, P_CPSI, P_CY, P_E, P_F, P_K, P_KAPPA, P_KY, P_M,
     P_SIGMA, P_T, P_V, P_ZETA, TIME, V_d, a_d, a_o, cpsi_d, cy_d, e_d, f_d, k_d, kappa_d, ky_d, m_d,
@@ -384,51 +385,12 @@ def derive_quasi_polynomial(tyre: str = "von_schlippe", tyre_forces: str = "norm
     return _quasi_polynomial(*_variant_forms(tyre, tyre_forces, model))
 
 
-def _sparse_det(rows, ring):
-    """Determinant of a square matrix of ring elements by Laplace expansion with memoised minors.
-
-    Division-free, and cheap for the sparse Laplace matrices here (most rows are algebraic relations with
-    two or three entries): rows are expanded sparsest first, and each minor is identified by its set of
-    remaining columns, so at most ``2^n`` minors are formed (Bareiss' exact divisions of large multivariate
-    polynomials cost far more on these matrices).
-    """
-    n = len(rows)
-    order = sorted(range(n), key=lambda i: sum(1 for x in rows[i] if x))
-    sign = 1   # parity of the row permutation
-    perm = list(order)
-    for i in range(n):
-        while perm[i] != i:
-            j = perm[i]
-            perm[i], perm[j] = perm[j], perm[i]
-            sign = -sign
-    rows = [rows[i] for i in order]
-    memo = {}
-
-    def minor(i, cols):
-        if i == n:
-            return ring.one
-        if cols in memo:
-            return memo[cols]
-        total = ring.zero
-        for pos, c in enumerate(cols):
-            x = rows[i][c]
-            if x:
-                sub = minor(i + 1, cols[:pos] + cols[pos + 1:])
-                if sub:
-                    total = total + x * sub if pos % 2 == 0 else total - x * sub
-        memo[cols] = total
-        return total
-
-    det = minor(0, tuple(range(n)))
-    return det if sign > 0 else -det
-
-
 def quasi_polynomial_of(defn: DelayDefinition) -> QuasiPolynomial:
     """The pipeline of :func:`derive_quasi_polynomial` for any :class:`DelayDefinition` (e.g. a modified one).
 
     The determinant is taken of the non-dimensional Laplace matrix (:func:`_path_matrix`: ``s = p V / a_o``
     (6.12), (6.10)/(6.40) substituted, reference quantities 1), each row made polynomial by ``p^{m_i}`` and
-    the parameter denominators of its entries, division-free (:func:`_sparse_det`) in the sparse polynomial
+    the parameter denominators of its entries, division-free (:func:`~shimmy_sym.symbolic.ringdet.sparse_det`) in the sparse polynomial
     ring of the parameters, p and E; ``p^m`` of the entire function ``Q / p^m`` is what the row powers leave after the
     determinant's own power of p.  Row scalings multiply the determinant by a parameter-only factor that the
     normalisation (undelayed leading coefficient = ``defn.leading_coefficient``) removes.
@@ -451,7 +413,7 @@ def _quasi_polynomial(defn, forms, row_powers) -> QuasiPolynomial:
         rows.append([sp.expand(sp.cancel(x * den)) for x in entries])
     gens = sorted(set().union(*(x.free_symbols for r in rows for x in r)) - {p_dist, delay_symbol}, key=str)
     ring = sp.QQ[tuple(gens) + (p_dist, delay_symbol)]
-    det = _sparse_det([[ring.from_sympy(x) for x in r] for r in rows], ring)
+    det = sparse_det([[ring.from_sympy(x) for x in r] for r in rows], ring)
     if det == ring.zero:
         raise ValueError(f"{defn.key}: the characteristic determinant vanishes identically")
     n = len(gens)

@@ -25,6 +25,8 @@ from dataclasses import dataclass
 
 import sympy as sp
 
+from shimmy_sym.symbolic.ringdet import leading_principal_minors, polynomial_det
+
 from shimmy_sym.symbolic.symbols import TIME, ModelDefinition
 
 __all__ = [
@@ -122,7 +124,9 @@ def characteristic_polynomial(defn: ModelDefinition, nondimensional: bool = True
     M, s = laplace_matrix(defn.equations, defn.unknowns, s=s_time)
     # The determinant is taken on the dimensional matrix (polynomial entries, fast);
     # only its coefficients see the square roots of the non-dimensional substitution.
-    num, _ = sp.fraction(sp.together(sp.expand(M.det(method="berkowitz"))))
+    # sparse rows (algebraic relations): the memoised expansion in the polynomial ring, Berkowitz otherwise
+    det = polynomial_det(M)
+    num, _ = sp.fraction(sp.together(sp.expand(M.det(method="berkowitz") if det is None else det)))
     dim_coeffs = sp.Poly(sp.expand(num), s).all_coeffs()
     if not nondimensional:
         return dim_coeffs, s
@@ -186,9 +190,10 @@ def hurwitz_matrix(coefficients):
 
 #: the largest order of a characteristic polynomial the pipeline derives (the book's models are of order 3-6, the
 #: landing gear example 7).  Why: the generic Hurwitz minors H_1..H_(n-1) in a_0..a_n are expanded polynomials
-#: whose size grows about 2.5x per order (H_(n-1): 76 terms at n = 8, 219 at 9, 549 at 10) and their exact
-#: generation about 5-10x per order (0.4 s at n = 8, 2 s at 9, 10-25 s at 10 on one core; an order-12 model did
-#: not build in 300 s), with the generated and compiled code growing alike.  Above it the build is refused at once.
+#: growing about 8x per two orders (H_(n-1): 549 terms at n = 10, 4605 at 12, 43166 at 14).  Their derivation
+#: scales (the memoised expansion of :mod:`shimmy_sym.symbolic.ringdet`: 0.4 s at n = 12), the generated C does
+#: not: a first use takes ~25 s at n = 10 (22 s compiling), and at n = 12 the C compilation did not finish in
+#: 4 minutes (docs/user_models.md).  Above it the build is refused at once.
 MAX_MODEL_ORDER = 10
 
 
@@ -217,11 +222,10 @@ def check_model_order(name: str, n: int) -> None:
 def generic_hurwitz_minors(n: int):
     """Leading principal minors H_1..H_n in terms of ``a_0..a_n`` (computed once per order).
 
-    Fraction-free (Bareiss) elimination of the Hurwitz matrix over the
-    polynomial ring ZZ[a_0..a_n]: after step k the pivot *is* the k-th leading
-    principal minor, so one elimination gives all of them, with exact
-    polynomial divisions (n = 10 in ~3 s; cofactor/Berkowitz expansion takes
-    minutes).
+    Division-free Laplace expansion of the (banded) Hurwitz matrix over the polynomial ring ZZ[a_0..a_n] with
+    memoised sub-minors, shared by all the leading minors
+    (:func:`~shimmy_sym.symbolic.ringdet.leading_principal_minors`): n = 10 in 0.04 s, 12 in 0.4 s
+    (fraction-free Bareiss took 3.6 s at n = 10, its exact multivariate divisions dominating).
 
     Parameters
     ----------
@@ -238,23 +242,7 @@ def generic_hurwitz_minors(n: int):
         idx = 2 * (i + 1) - (j + 1)
         return gens[idx] if 0 <= idx <= n else ring(0)
 
-    M = [[el(i, j) for j in range(n)] for i in range(n)]
-    minors = []
-    previous = ring(1)
-    for k in range(n):
-        pivot = M[k][k]
-        minors.append(pivot)
-        if k == n - 1:
-            break
-        if pivot == 0:  # cannot happen: H_k is a non-zero polynomial for every k
-            raise ArithmeticError(f"zero pivot at step {k} of the generic Hurwitz matrix")
-        for i in range(k + 1, n):
-            for j in range(k + 1, n):
-                numerator = M[i][j] * pivot - M[i][k] * M[k][j]
-                quotient, remainder = divmod(numerator, previous)
-                assert remainder == 0, "Bareiss division must be exact"
-                M[i][j] = quotient
-        previous = pivot
+    minors = leading_principal_minors([[el(i, j) for j in range(n)] for i in range(n)], ring)
     return tuple(p.as_expr(*syms) for p in minors)
 
 
