@@ -8,6 +8,7 @@ import pytest
 import sympy as sp
 
 from shimmy_sym.symbolic import delay
+from shimmy_sym.symbolic.ringdet import sparse_det
 from shimmy_sym.symbolic.symbols import a_o, p_dist, s_time, V_d
 
 
@@ -52,7 +53,23 @@ def test_sparse_determinant_equals_bareiss_on_random_sparse_matrices():
         for _ in range(4):
             M = sp.Matrix(n, n, lambda i, j: 0 if rng.random() < 0.5 else
                           rng.randint(-3, 3) * x**rng.randint(0, 2) + rng.randint(-2, 2) * y * z + sp.Rational(1, rng.randint(1, 3)))
-            got = delay._sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
+            got = sparse_det([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], ring)
             bareiss = DomainMatrix([[ring.from_sympy(M[i, j]) for j in range(n)] for i in range(n)], (n, n),
                                    ring).to_dense().rep.det()          # DDM.det: ddm_idet, Bareiss
             assert sp.expand(ring.to_sympy(got) - ring.to_sympy(bareiss)) == 0
+
+
+def test_generic_hurwitz_minors_equal_numeric_determinants():
+    """The memoised expansion's H_k in a_0..a_n (orders 3-10) against numpy determinants of the Hurwitz matrix of
+    random coefficients (an independent oracle: LU in floating point)."""
+    import numpy as np
+    from shimmy_sym.symbolic.pipeline import coefficient_symbols, generic_hurwitz_minors
+    rng = np.random.default_rng(3)
+    for n in range(3, 11):
+        a = rng.uniform(0.5, 2.0, n + 1)
+        Hm = np.array([[a[2 * (i + 1) - (j + 1)] if 0 <= 2 * (i + 1) - (j + 1) <= n else 0.0 for j in range(n)]
+                       for i in range(n)])
+        values = dict(zip(coefficient_symbols(n), a))
+        for k, h in enumerate(generic_hurwitz_minors(n), start=1):
+            want = np.linalg.det(Hm[:k, :k])
+            assert float(h.xreplace(values)) == pytest.approx(want, rel=1e-9, abs=1e-12), (n, k)
