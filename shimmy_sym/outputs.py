@@ -32,7 +32,7 @@ def same_file(a: Path, b: Path) -> bool:
     return a.resolve() == b.resolve()
 
 
-def check_output_path(text: str, allowed, command: str, inputs=()) -> Path:
+def check_output_path(text: str, allowed, command: str | None, inputs=(), label: str = "-o") -> Path:
     """``-o text`` checked before any work (see the module docstring).
 
     Parameters
@@ -41,10 +41,12 @@ def check_output_path(text: str, allowed, command: str, inputs=()) -> Path:
         The path as given.
     allowed : sequence of str
         Suffixes the subcommand writes (lower case, with the dot).
-    command : str
-        The subcommand (for the message).
+    command : str or None
+        The subcommand (for the message); None for an API call.
     inputs : sequence of path-like
         The files the request reads (never overwritten).
+    label : str
+        How the path is named in messages: ``"-o"`` for the CLI, the argument's name for an API call.
 
     Returns
     -------
@@ -59,20 +61,20 @@ def check_output_path(text: str, allowed, command: str, inputs=()) -> Path:
     path = Path(text)
     for source in inputs:
         if same_file(path, Path(source)):
-            raise ValueError(f"-o {text}: is the input file {source}; refusing to overwrite it")
+            raise ValueError(f"{label} {text}: is the input file {source}; refusing to overwrite it")
     if text.endswith(("/", os.sep)) or path.is_dir():
-        raise ValueError(f"-o {text}: is a folder; give a file name ending in {listing}")
+        raise ValueError(f"{label} {text}: is a folder; give a file name ending in {listing}")
     suffix = path.suffix.lower()
     if suffix not in allowed:
         found = f"suffix {path.suffix!r}" if suffix else "a name without suffix"
-        raise ValueError(f"-o {text}: {command} writes {listing} files, got {found}")
+        raise ValueError(f"{label} {text}: {command + ' ' if command else ''}writes {listing} files, got {found}")
     parent = path.parent
     if not parent.exists():
-        raise ValueError(f"-o {text}: folder {str(parent)!r} does not exist")
+        raise ValueError(f"{label} {text}: folder {str(parent)!r} does not exist")
     if not parent.is_dir():
-        raise ValueError(f"-o {text}: {str(parent)!r} is not a folder")
+        raise ValueError(f"{label} {text}: {str(parent)!r} is not a folder")
     if path.exists() and not path.is_file():
-        raise ValueError(f"-o {text}: exists and is not a regular file")
+        raise ValueError(f"{label} {text}: exists and is not a regular file")
     return path
 
 

@@ -22,9 +22,9 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 
-LAYER = {"numeric": 0, "progress": 0, "version": 0, "tyres": 0, "limits": 0,
+LAYER = {"numeric": 0, "progress": 0, "version": 0, "tyres": 0, "limits": 0, "outputs": 0,
          "stability": 1, "nonlinear": 1, "energy": 1, "units": 1, "sweeps": 1, "sweep_cli": 4, "si": 3,
-         "dimensional": 2, "plotting": 3, "views": 3, "app": 4, "cli": 4, "sweep_cli": 4, "outputs": 4, "_apidoc": 4, "": 4,
+         "dimensional": 2, "plotting": 3, "views": 3, "app": 4, "cli": 4, "sweep_cli": 4, "_apidoc": 4, "": 4,
          "symbolic": None}
 ALLOWED_UPWARD = {("shimmy_sym.numeric.polynomial", "shimmy_sym.symbolic.pipeline")}
 
