@@ -285,7 +285,9 @@ def fig_6_2_low_speed():
     checks = []
     for ax, k in zip(axs, (0.0, 0.02)):
         X, Y = np.meshgrid(np.linspace(0.1, 2.0, 120), np.linspace(-1, 5, 120))
-        shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35)
+        # area edges at the root count's own changes along the grid edges (not the grid's staircase)
+        shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35,
+              modes=lambda x, y, k=k: ex.unstable_modes(V=x, e=y, k=k))
         curves = trace_delay(ex, **box, k=k)        # frequency range from the box, count-grid second seeding
         for b in curves:
             ax.plot(b.x, b.y, color=TYRE_COLORS["exact_string"], lw=0.4, ls=":")

@@ -11,8 +11,12 @@ from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
-from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, COLOUR_NAMES, DIVERGENT_TINT,
-                                     MEMORY_ONLY_COLOR, REFERENCE_COLOR, TANGENT_ONLY_COLOR)
+from shimmy_sym.plotting.draw import fill_area
+from shimmy_sym.plotting.edges import refine_edges
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, BOUNDARY_COLOR, COLOUR_NAMES,
+                                     CONDITION_COLORS,
+                                     DIVERGENT_TINT, MEMORY_ONLY_COLOR, MODE_COLORS, REFERENCE_COLOR,
+                                     TANGENT_ONLY_COLOR)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -328,15 +332,16 @@ def fig_6_10():
     # the boundaries of (6.46)-(6.48)
     P = _h2_parabola(e)
     r2 = np.sort(np.roots([1, -(_SA - _T), -_SA * _T + 1 / _M]).real)
+    c_h2, c_et, c_cs, c_48 = CONDITION_COLORS      # the printed conditions, in the language's order
     for r in r2:
-        ax.axhline(r, color="C0", lw=1.0)
-    ax.plot([], [], color="C0", lw=1.0, label=r"$\underline{H}_2 = 0$ (6.47)")
-    ax.axhline(-_T, color="C1", lw=1.0, label=r"$\underline{e} + \underline{t} = 0$ (factor of $\underline{H}_4$)")
-    ax.axvline(0.0, color="C2", lw=1.0, label=r"$\underline{c}^*_\psi = 0$ (factor of $\underline{H}_4$)")
+        ax.axhline(r, color=c_h2, lw=1.0)
+    ax.plot([], [], color=c_h2, lw=1.0, label=r"$\underline{H}_2 = 0$ (6.47)")
+    ax.axhline(-_T, color=c_et, lw=1.0, label=r"$\underline{e} + \underline{t} = 0$ (factor of $\underline{H}_4$)")
+    ax.axvline(0.0, color=c_cs, lw=1.0, label=r"$\underline{c}^*_\psi = 0$ (factor of $\underline{H}_4$)")
     with np.errstate(divide="ignore", invalid="ignore"):
         cline = np.where(np.abs(_SA - e) > 1e-9, P / (_SA - e), np.nan)
     cline = np.where(np.abs(cline) < 40, cline, np.nan)
-    ax.plot(cline, e, color="C4", lw=1.0, label=r"$\underline{H}_2/(\underline{m}^2\underline{V}) = \underline{c}^*_\psi"
+    ax.plot(cline, e, color=c_48, lw=1.0, label=r"$\underline{H}_2/(\underline{m}^2\underline{V}) = \underline{c}^*_\psi"
             r"(\underline{\sigma}+\underline{a}-\underline{e})$ (6.48)")
     ca = cs[cs >= -_CY_M]
     ax.plot(ca, -_T - (ca + _CY_M), color="k", ls="--", lw=1.0,
@@ -395,7 +400,11 @@ def fig_6_10():
         "The diagram hold in general, the case with c_y/m = 2 is an example, note: m = 0.5.",
         fig, "(6.43), no damping, beta_gyr = 0, m = 0.5; abscissa c*_psi (6.54) to the right, c*_y/m = -c*_psi to the "
         "left; for a5 the example c_y/m = 2: right of the shifted axis c_y = 1, c_psi = c*_psi + 2, left of it "
-        "c_psi = 0, c_y = m c*_y/m. Shading: the model's verdict (V = 3); lines: the printed conditions.",
+        "c_psi = 0, c_y = m c*_y/m. Shading: the model's verdict (V = 3; "
+        f"{COLOUR_NAMES[OSCILLATORY_COLOR]}: oscillatory, {COLOUR_NAMES[DIVERGENT_COLOR]}: divergent); lines: the "
+        "printed conditions in the condition colours, in legend order: "
+        + ", ".join(COLOUR_NAMES[c] for c in CONDITION_COLORS)
+        + f"; {COLOUR_NAMES[BOUNDARY_COLOR]} dashed: a5 = 0 (6.46), the divergent boundary.",
         "Cases A-E at the c*_psi of Fig. 6.9 (chosen).", checks)
 
 
@@ -581,9 +590,11 @@ def fig_6_17():
     hatched.set_linewidth(0)
     e = np.linspace(-1.5, 6, 400)
     c1, c2, c3 = _cpsi_functions(e, **F_E)
-    for c, lab, col in ((c1, r"$\underline{c}_{\psi1}$ (6.55)", "k"), (c2, r"$\underline{c}_{\psi2}$ (6.58)", "C0"),
-                         (c3, r"$\underline{c}_{\psi3}$ (6.59)", "C1")):
-        ax.plot(e, c, color=col, lw=1, label=lab)
+    # c_psi1 is a_5 = 0, the divergent boundary (black dashed); c_psi2, c_psi3 are printed conditions
+    for c, lab, style in ((c1, r"$\underline{c}_{\psi1}$ (6.55): $\underline{a}_5 = 0$", dict(color="k", ls="--")),
+                          (c2, r"$\underline{c}_{\psi2}$ (6.58)", dict(color=CONDITION_COLORS[0])),
+                          (c3, r"$\underline{c}_{\psi3}$ (6.59)", dict(color=CONDITION_COLORS[1]))):
+        ax.plot(e, c, lw=1, label=lab, **style)
     iz2 = 1 / 0.4
     e1, e2, e3 = -iz2 / 4, 0.5 / (1.0 * 4.5), iz2 / 0.5
     for name, x in ((r"$\underline{e}_1$", e1), (r"$\underline{e}_2$", e2), (r"$\underline{e}_3$", e3)):
@@ -628,7 +639,11 @@ def fig_6_17():
         "6.58, 6.59). Eigenvalues and eigenvectors of points A and B are analysed in Figs. 6.18, 6.19. (From: "
         "Besselink 2000).",
         fig, "(6.43) with f = e, m = 0.4, c_y = 1, k = kappa* = beta_gyr = 0; V = 3 (the conditions are speed "
-        "independent). Grey: unstable by the model; lines: the printed functions.",
+        f"independent). {COLOUR_NAMES[OSCILLATORY_COLOR]}: oscillatory instability by the model, "
+        f"{COLOUR_NAMES[DIVERGENT_COLOR]}: divergent (dotted {COLOUR_NAMES[DIVERGENT_COLOR]}: two real roots > 0); "
+        f"lines: the printed functions, c_psi1 (6.55) {COLOUR_NAMES[BOUNDARY_COLOR]} dashed (a5 = 0, the divergent "
+        f"boundary), c_psi2 (6.58) {COLOUR_NAMES[CONDITION_COLORS[0]]}, c_psi3 (6.59) "
+        f"{COLOUR_NAMES[CONDITION_COLORS[1]]}.",
         "m = 0.4 and c_y = 1 are chosen (Besselink's values are not in the text; (6.56) requires m < 0.5). "
         "A and B are taken at e = 1 on the two boundaries.", checks)
 
@@ -652,7 +667,7 @@ def _modes_figure(number, name, point):
     speeds = np.linspace(0.5, 10, 40)
     rows = _modes_along_speed(point, speeds)
     fig, axs = plt.subplots(2, 2, figsize=(9, 6), sharex=True)
-    for mode, style in ((1, "C0"), (2, "C1")):
+    for mode, style in ((1, MODE_COLORS[0]), (2, MODE_COLORS[1])):
         r = rows[rows[:, 1] == mode]
         axs[0, 0].plot(r[:, 0], -r[:, 2] / np.hypot(r[:, 2], r[:, 3]), color=style, label=f"mode {mode}")
         axs[0, 1].plot(r[:, 0], r[:, 3], color=style)
@@ -746,10 +761,36 @@ def _memory_masks(fixed, c_y):
     return V, E, masks
 
 
+def _draw_memory_areas(ax, V, E, masks, p):
+    """The comparison map of one panel as opaque areas, later ones over earlier: unstable with the tangent
+    (light grey), with Von Schlippe (dark green), with both (grey), a real root (red tint, every model); the
+    exact string's boundary dashed.  Each area's edge is placed where its model's root count changes along
+    the grid edge (:func:`~shimmy_sym.plotting.edges.refine_edges`), not on the grid's staircase."""
+    models = {"tangent": model("yaw_lateral"), "Von Schlippe": model("yaw_lateral", tyre="von_schlippe"),
+              "exact string": model("yaw_lateral", tyre="exact_string")}
+
+    def unstable(name):
+        return lambda x, y: models[name].unstable_count(V=x, e=y, **p) > 0
+
+    st, vs = unstable("tangent"), unstable("Von Schlippe")
+    fill_area(ax, V, E, masks["tangent"], TANGENT_ONLY_COLOR, 1.0, st)
+    fill_area(ax, V, E, masks["Von Schlippe"], MEMORY_ONLY_COLOR, 1.0, vs)
+    fill_area(ax, V, E, masks["tangent"] & masks["Von Schlippe"], BOTH_UNSTABLE_COLOR, 1.0,
+              lambda x, y: st(x, y) & vs(x, y))
+    # a real root: divergent, the same for every tyre model (checked in _memory_figure)
+    divergent = models["tangent"].unstable_modes(V=V, e=E, **p)[1] > 0
+    if divergent.any():
+        fill_area(ax, V, E, divergent, DIVERGENT_TINT, 1.0,
+                  lambda x, y: models["tangent"].unstable_modes(V=x, e=y, **p)[1] > 0)
+    exact = masks["exact string"]
+    if exact.any() and not exact.all():
+        line = ax.contour(V, E, exact.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
+        refine_edges(line, V, E, exact, unstable("exact string"))
+
+
 def _memory_figure(number):
     base, fixed, title, params = _MEMORY_CASES[number]
     plt = pyplot()
-    from matplotlib.colors import ListedColormap
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     fig, axs = plt.subplots(2, 2, figsize=(10, 7.5), sharex=True, sharey=True)
@@ -757,15 +798,8 @@ def _memory_figure(number):
     rows = []
     for ax, cy in zip(axs.flat, (1, 2, 4, 8)):
         V, E, mk = _memory_masks(fixed, cy)
-        st, vs, ex = mk["tangent"], mk["Von Schlippe"], mk["exact string"]
-        # 0 stable in both, 1 unstable in both, 2 tangent only (conservative), 3 memory tyre only (unsafe)
-        code = np.where(st & vs, 1, np.where(st & ~vs, 2, np.where(vs & ~st, 3, 0)))
-        # 4: a real root (divergent, the same for every tyre model: checked below) in the language's red
-        code = np.where(model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0, 4, code)
-        ax.pcolormesh(V, E, code, cmap=ListedColormap(["white", BOTH_UNSTABLE_COLOR, TANGENT_ONLY_COLOR,
-                                                      MEMORY_ONLY_COLOR, DIVERGENT_TINT]), vmin=-0.5, vmax=4.5,
-                      shading="nearest", rasterized=True)
-        ax.contour(V, E, ex.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
+        st, vs = mk["tangent"], mk["Von Schlippe"]
+        _draw_memory_areas(ax, V, E, mk, dict(c_y=cy, **fixed))
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
         ax.label_outer()
         frac = {n: float(np.mean(m)) for n, m in mk.items()}

@@ -86,7 +86,8 @@ def fig_6_25():
         ax.axhline(0, color="0.6", lw=0.6)
         cyc = limit_cycles(m, **BASE, **extra)
         for c in cyc:
-            ax.plot(c["psi_amplitude"], 0, "o", mfc="C2" if c["stable"] else "white", mec="C2", ms=7)
+            col = STABLE_COLOR if c["stable"] else UNSTABLE_CYCLE_COLOR      # the language's cycle colours
+            ax.plot(c["psi_amplitude"], 0, "o", mfc=col if c["stable"] else "white", mec=col, ms=7)
         ax.set_title(f"{name}: " + (", ".join(("stable" if c["stable"] else "unstable") + f" {c['psi_amplitude']:.3g}"
                                               for c in cyc) or "no limit cycle"), fontsize=8)
         ax.set_ylabel(r"sign$(H_2)\,\log_{10}(1+|H_2|)$ [-]")

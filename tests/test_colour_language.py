@@ -47,10 +47,13 @@ def test_red_is_only_the_divergent_area(svg):
 
 
 def test_figure_code_takes_its_colours_from_the_language():
-    literal = re.compile(r'''(color|colors|mec|mfc)\s*=\s*["'](red|r)["']|["'](C3|tab:red|#d62728|#de2d26)["']''')
+    """No red literal, and no colour of matplotlib's cycle ("C0" ... "C9", "tab:...") whose meaning the language
+    does not fix: conditions, modes and special points take theirs from style.py too."""
+    literal = re.compile(r'''(color|colors|mec|mfc)\s*=\s*["'](red|r)["']|["'](C[0-9]|tab:[a-z]+|#d62728|#de2d26)["']''')
     offenders = []
     for path in [*sorted((ROOT / "book").glob("*.py")), ROOT / "examples" / "landing_gear_study.py",
-                 *sorted((ROOT / "shimmy_sym" / "plotting").glob("*.py"))]:
+                 *sorted((ROOT / "shimmy_sym" / "plotting").glob("*.py")),
+                 *sorted((ROOT / "shimmy_sym" / "views").glob("*.py"))]:
         if path.name == "style.py":
             continue
         for n, line in enumerate(path.read_text().splitlines(), 1):

@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from shimmy_sym.plotting.style import HARD_COLOR, SOFT_COLOR  # the colour language
+from shimmy_sym.plotting.style import HARD_COLOR, SOFT_COLOR, SPECIAL_POINT_COLORS  # the colour language
 
 __all__ = ["draw_criticality", "SOFT_STYLE", "HARD_STYLE", "MARKERS", "SOFT_LABEL", "HARD_LABEL"]
 
@@ -22,10 +22,11 @@ SOFT_STYLE = dict(color=SOFT_COLOR, linestyle="-", linewidth=5.0, alpha=0.45, zo
 HARD_STYLE = dict(color=HARD_COLOR, linestyle=(0, (2.0, 1.2)), linewidth=5.0, alpha=0.6, zorder=1.9,
                   dash_capstyle="butt")
 #: marker and legend label per kind of special point
-MARKERS = {"bautin": dict(marker="o", color="k", label="Bautin point (criticality changes)"),
-           "double_hopf": dict(marker="s", color="tab:purple", label="double-Hopf point"),
-           "zero_hopf": dict(marker="D", color="tab:cyan", label="zero-Hopf point"),
-           "bogdanov_takens": dict(marker="^", color="tab:green", label="Bogdanov-Takens point")}
+MARKERS = {"bautin": dict(marker="o", color=SPECIAL_POINT_COLORS["bautin"], label="Bautin point (criticality changes)"),
+           "double_hopf": dict(marker="s", color=SPECIAL_POINT_COLORS["double_hopf"], label="double-Hopf point"),
+           "zero_hopf": dict(marker="D", color=SPECIAL_POINT_COLORS["zero_hopf"], label="zero-Hopf point"),
+           "bogdanov_takens": dict(marker="^", color=SPECIAL_POINT_COLORS["bogdanov_takens"],
+                                   label="Bogdanov-Takens point")}
 
 
 def _runs(soft):

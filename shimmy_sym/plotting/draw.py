@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["shade", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
+__all__ = ["shade", "fill_area", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
            "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
            "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
@@ -96,7 +96,7 @@ def level_colors(n, cmap=LEVEL_CMAP):
     return [to_hex(cm(v)) for v in np.linspace(*LEVEL_RANGE, n)]
 
 
-def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True):
+def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True, modes=None):
     """Shade unstable areas: grey (or ``color``) where only oscillatory modes are unstable (darker with two or
     more pairs), red where a real root is in the right half plane.
 
@@ -120,6 +120,11 @@ def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True):
         Hatch the oscillatory area in ``color`` (no fill; :data:`LEVEL_HATCHES`).
     divergent : bool
         Shade the divergent area too (a multi-level chart shades it once, for all levels).
+    modes : callable, optional
+        ``modes(x, y) -> (pairs, real)``: the counts at points of the chart (1-d arrays), the verdict that
+        made ``pairs`` and ``real``.  Given, each filled area's edge is placed where the count changes along
+        each grid edge (:func:`~shimmy_sym.plotting.edges.refine_edges`, bisection), not half way between
+        the grid nodes: the edge follows the traced boundary instead of the grid's staircase.
 
     Returns
     -------
@@ -147,14 +152,46 @@ def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True):
             cs.shimmy_band = True      # an obstacle of the label layout (no label over a hatched band)
             cs.set_hatch_linewidth(0.6)
             cs.set_linewidth(0)
-        else:
-            ax.contourf(X, Y, osc_only, levels=np.arange(0.5, osc_only.max() + 1), colors=[color],
-                        alpha=alpha, antialiased=True)
-            if osc_only.max() > 1:  # two or more unstable oscillatory modes: darker again
-                ax.contourf(X, Y, osc_only, levels=[1.5, osc_only.max() + 0.5], colors=[color], alpha=alpha)
+        else:   # one layer per count: one oscillatory mode, two or more (darker again)
+            for count in (1, 2) if osc_only.max() > 1 else (1,):
+                fill_area(ax, X, Y, osc_only >= count, color, alpha, modes and (
+                    lambda x, y, c=count: _oscillatory_only(*modes(x, y)) >= c))
     if divergent and real.max() > 0:
-        ax.contourf(X, Y, real, levels=[0.5, real.max() + 0.5], colors=[DIVERGENT_COLOR], alpha=alpha)
+        fill_area(ax, X, Y, real > 0, DIVERGENT_COLOR, alpha, modes and (lambda x, y: modes(x, y)[1] > 0))
     return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
+
+
+def _oscillatory_only(pairs, real):
+    """Unstable oscillatory pairs where no real root is unstable (the grey area's count), else 0."""
+    pairs, real = np.asarray(pairs), np.asarray(real)
+    return np.where(real == 0, pairs, 0)
+
+
+def fill_area(ax, X, Y, area, color, alpha, inside=None):
+    """Fill the grid area ``area`` (bool, possibly masked) in ``color``; with ``inside`` (the verdict at
+    points) its edge is placed at the crossing points (:func:`~shimmy_sym.plotting.edges.refine_edges`).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    X, Y : ndarray
+        The chart grid.
+    area : ndarray of bool
+    color : str
+    alpha : float
+    inside : callable, optional
+        ``inside(x, y) -> bool array`` at points of the chart.
+
+    Returns
+    -------
+    matplotlib.contour.ContourSet
+    """
+    from shimmy_sym.plotting.edges import refine_edges
+    field = np.ma.array(np.ma.getdata(area).astype(float), mask=np.ma.getmaskarray(area))
+    cs = ax.contourf(X, Y, field, levels=[0.5, 1.5], colors=[color], alpha=alpha, antialiased=True)
+    if inside is not None:
+        refine_edges(cs, X, Y, area, inside)
+    return cs
 
 
 # ----------------------------------------------------------------------------- label layout
@@ -583,6 +620,7 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     real_levels = []
+    modes_at = result.modes_at or [None] * n     # the counts at points: area edges at the crossings
     for i, (level, curves) in enumerate(zip(result.levels, result.curves)):
         hatch = LEVEL_HATCHES[i % len(LEVEL_HATCHES)] if levels_coded else None
         # markers on the solid (first) model's curves only: an overlay in its own line style (another tyre
@@ -591,7 +629,7 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
         got = {"oscillatory": False}
         if shade_areas:
             got = shade(ax, result.X, result.Y, *result.unstable[i], alpha, color=None if n == 1 else colors[i],
-                        hatch=hatch, divergent=n == 1)
+                        hatch=hatch, divergent=n == 1, modes=modes_at[i])
             shaded = {k: shaded[k] + got[k] for k in shaded}
             real_levels.append(result.unstable[i][1] > 0)
         found[level] = curves
@@ -613,8 +651,8 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     divergent_label = DIVERGENT_AREA_LABEL
     if shade_areas and n > 1 and shaded["divergent"]:   # one red area for all levels (no stacked tints)
         union = np.any(real_levels, axis=0)
-        ax.contourf(result.X, result.Y, union.astype(int), levels=[0.5, 1.5], colors=[DIVERGENT_COLOR],
-                    alpha=0.35)
+        fill_area(ax, result.X, result.Y, union, DIVERGENT_COLOR, 0.35, None if None in modes_at else (
+            lambda x, y: np.any([m(x, y)[1] > 0 for m in modes_at], axis=0)))
         if not all(np.array_equal(r, union) for r in real_levels):
             divergent_label = DIVERGENT_SOME_LABEL
     if label:

@@ -9,7 +9,8 @@ from __future__ import annotations
 
 import re
 import warnings
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
+from functools import partial
 
 import numpy as np
 
@@ -176,6 +177,10 @@ class StabilityMap:
         Unit of a speed axis of a dimensional map (its data too).
     frequency_unit : {"Hz", "rad/s"}
         Unit of the time frequencies of an SI map.
+    modes_at : list of callable or None
+        Per level: ``modes_at[i](x, y) -> (pairs, real)``, the counts at points of the chart (chart units), so
+        that the shading's edges are drawn at the crossing points (:mod:`~shimmy_sym.plotting.edges`); None:
+        the shading's edges lie half way between grid nodes.
     """
 
     model: object
@@ -195,6 +200,7 @@ class StabilityMap:
     legend_labels: list | None = None
     speed_unit: str = "m/s"
     frequency_unit: str = "Hz"
+    modes_at: list | None = field(default=None, repr=False, compare=False)
 
     @property
     def boundaries(self) -> dict:
@@ -423,8 +429,14 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     else:
         texts, legend = [""], [""]
     units = dict(units="SI", frequency_unit=frequency_unit or "Hz") if si else {}
+    modes_at = [partial(_modes_at_points, model, xn, yn, cfg) for cfg in configs] if shade else None
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
-                        curves, X, Y, unstable, sides=sides, legend_labels=legend, **units)
+                        curves, X, Y, unstable, sides=sides, legend_labels=legend, modes_at=modes_at, **units)
+
+
+def _modes_at_points(model, xn, yn, cfg, x, y):
+    """The unstable-mode counts at points ``(x, y)`` of a chart (the shading's verdict, for its edges)."""
+    return unstable_modes(model, **{xn: x, yn: y}, **cfg)
 
 
 def _modes_where_defined(model, grid: dict, cfg: dict):
@@ -595,5 +607,11 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
         x_axis, y_axis = (x_axis[0], x_axis[1] * fx, x_axis[2] * fx), (y_axis[0], y_axis[1] * fy, y_axis[2] * fy)
         X, Y = X * fx, Y * fy
         curves = [[replace(b, x=b.x * fx, y=b.y * fy) for b in level] for level in curves]
+    def modes_at(cfg, x, y):   # chart units -> SI -> the model's parameters, as the grid above
+        nd = model_values(params, m, {**{k: si_value(k, v) for k, v in cfg.items()}, x_axis[0]: x / fx,
+                                      y_axis[0]: y / fy})
+        return unstable_modes(m, **{k: v for k, v in nd.items() if k in m.parameter_specs})
+
     return StabilityMap(m, x_axis, y_axis, *labels, swept, levels, texts, curves, X, Y, unstable, units="SI",
-                        legend_labels=legend, speed_unit=speed_unit, frequency_unit=frequency_unit)
+                        legend_labels=legend, speed_unit=speed_unit, frequency_unit=frequency_unit,
+                        modes_at=[partial(modes_at, cfg) for cfg in configs] if shade else None)

@@ -14,7 +14,8 @@ __all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "DIVERGENT
            "HARD_COLOR",
            "BISTABLE_COLOR", "FOLD_COLOR", "AUXILIARY_STYLE", "AUXILIARY_COLOR", "REFERENCE_COLOR", "TYRE_COLORS",
            "STABLE_COLOR", "UNSTABLE_CYCLE_COLOR", "BOTH_UNSTABLE_COLOR", "TANGENT_ONLY_COLOR",
-           "MEMORY_ONLY_COLOR", "COLOUR_NAMES", "markdown_table"]
+           "MEMORY_ONLY_COLOR", "CONDITION_COLORS", "MODE_COLORS", "SPECIAL_POINT_COLORS", "COLOUR_NAMES",
+           "markdown_table"]
 
 OSCILLATORY_COLOR = "#7f7f7f"     # grey: oscillatory instability (shimmy), an area
 DIVERGENT_COLOR = "#d62728"       # red: divergent instability (a real root), an area; reserved
@@ -35,12 +36,25 @@ TYRE_COLORS = {"straight_tangent": "#000000", "single_point": "#0072b2", "von_sc
 BOTH_UNSTABLE_COLOR = "#999999"   # tyre-model comparison maps: unstable with both models (grey: oscillatory)
 TANGENT_ONLY_COLOR = "#dddddd"    # unstable with the straight tangent only (conservative): light grey
 MEMORY_ONLY_COLOR = "#00664a"     # unstable with the memory tyre only (tangent unsafe): dark Von Schlippe green
+CONDITION_COLORS = ("#332288", "#44aa99", "#999933", "#aa4499")
+"""Lines of closed-form conditions the text prints (e.g. H_2 = 0 (6.47), c_psi2 (6.58)), in the order a figure
+draws them: indigo, teal, olive, purple (Paul Tol's muted scheme, colour-blind safe); none is a colour with
+another meaning here (no red, no grey, no viridis level).  A printed condition that is the divergent boundary
+(a_n = 0) is drawn as that boundary: black, dashed."""
+MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
+"""One colour per tracked mode, in mode order (matplotlib's tab10 without its grey and red, which mean the
+oscillatory and divergent areas): modes along speed, mode shapes, root loci, animations."""
+SPECIAL_POINT_COLORS = {"bautin": "#000000", "double_hopf": "#9467bd", "zero_hopf": "#17becf",
+                        "bogdanov_takens": "#2ca02c"}
+"""Markers of the special points of the criticality (circle, square, diamond, triangle)."""
 
 COLOUR_NAMES = {OSCILLATORY_COLOR: "grey", DIVERGENT_COLOR: "red", BOUNDARY_COLOR: "black", SOFT_COLOR: "blue",
                 HARD_COLOR: "orange", BISTABLE_COLOR: "amber", FOLD_COLOR: "brown", AUXILIARY_COLOR: "grey",
                 DIVERGENT_TINT: "red", STABLE_COLOR: "blue", UNSTABLE_CYCLE_COLOR: "purple",
                 TYRE_COLORS["von_schlippe"]: "green",
-                BOTH_UNSTABLE_COLOR: "grey", TANGENT_ONLY_COLOR: "light grey", MEMORY_ONLY_COLOR: "dark green"}
+                BOTH_UNSTABLE_COLOR: "grey", TANGENT_ONLY_COLOR: "light grey", MEMORY_ONLY_COLOR: "dark green",
+                CONDITION_COLORS[0]: "indigo", CONDITION_COLORS[1]: "teal", CONDITION_COLORS[2]: "olive",
+                CONDITION_COLORS[3]: "magenta"}
 """The word a description uses for each colour of the language."""
 
 COLOUR_LANGUAGE = [
@@ -56,7 +70,8 @@ COLOUR_LANGUAGE = [
      "colour by model (straight tangent black, single point blue #0072b2, Von Schlippe green #009e73, exact "
      "string purple #cc79a7) where models are compared by colour"),
     ("tyre-model comparison maps (6.6m-6.8m)", "grey #999999 both, light grey #dddddd tangent only, "
-     "dark green #00664a memory tyre only; divergent cells red #f1b3b4 (the red at alpha 0.35)", "cells"),
+     "dark green #00664a memory tyre only; divergent cells red #f1b3b4 (the red at alpha 0.35)",
+     "opaque areas, edges where each model's root count changes"),
     ("soft (supercritical) onset", "blue #1f77b4", "wide band under the boundary"),
     ("hard (subcritical) onset", "orange #ff7f0e", "wide dashed band under the boundary"),
     ("bistable region (stable straight running and a stable cycle)", "amber #e6a700",
@@ -67,6 +82,13 @@ COLOUR_LANGUAGE = [
     ("unstable cycle / growing motion (Sec. 6.5)", "purple #cc79a7", "line or marker (not red)"),
     ("auxiliary line: asymptote, reference value, iso-line, shifted axis", "grey #737373",
      "thin (0.7 pt) long dashes, always labelled"),
+    ("closed-form conditions printed in the text (H_2 = 0, c_psi2, ...)",
+     "indigo #332288, teal #44aa99, olive #999933, magenta #aa4499, in drawing order",
+     "thin solid line, named with its equation; a printed a_n = 0 is the divergent boundary: black dashed"),
+    ("modes (along speed, shapes, root loci, animations)", "mode 1 #1f77b4, 2 #ff7f0e, 3 #2ca02c, 4 #9467bd, "
+     "5 #8c564b, 6 #e377c2, 7 #17becf, 8 #bcbd22", "line per tracked mode, the same colour in every panel"),
+    ("special points of the criticality", "Bautin black, double-Hopf #9467bd, zero-Hopf #17becf, "
+     "Bogdanov-Takens #2ca02c", "markers: circle, square, diamond, triangle"),
     ("the book's printed values, the points checked", "black", "markers (star, circle)"),
     ("frequency and level labels", "the colour of their curve", "text at the curve point it states"),
 ]

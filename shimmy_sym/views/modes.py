@@ -32,6 +32,7 @@ import numpy as np
 
 import shimmy_sym.si as _si
 from shimmy_sym.numeric.base import require_model
+from shimmy_sym.plotting.style import MODE_COLORS  # the colour language: one colour per tracked mode
 
 __all__ = ["MODE_NAMES", "MAX_SPEEDS", "BLOCK", "MODE_COLORS", "ModalSweep", "Margin", "modes", "track", "mac"]
 
@@ -41,9 +42,6 @@ MODE_NAMES = {"psi": "yaw (shimmy)", "y": "lateral", "ybar": "lateral", "v_1": "
 MAX_SPEEDS = 100_000
 #: speeds evaluated at once (the memory of a block is O(BLOCK n U^2))
 BLOCK = 2048
-#: one colour per tracked mode, in mode order (matplotlib's tab10 without its grey and red, which the stability
-#: charts use for the oscillatory and divergent areas, :mod:`shimmy_sym.plotting.draw`)
-MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
 #: mechanical displacement states that name an oscillatory mode (the tyre deflection v_1 rides along)
 _MECHANICAL = ("psi", "y", "ybar")
 
