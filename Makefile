@@ -48,6 +48,7 @@ figures: $(STAMP)
 docs: $(STAMP)
 	$(PY) -m shimmy_sym._apidoc docs/api.md
 	$(PY) -c "from shimmy_sym.units import write_key_table; write_key_table('docs/user_guide.md')"
+	$(PY) -c "from shimmy_sym.plotting.style import write_colour_table; write_colour_table('docs/stability_charts.md')"
 
 ## make bench: benchmarks, ratios measured against baselines in the same run
 bench: $(STAMP)

@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["FigureResult", "pyplot", "within", "crossings", "equivalent_h2"]
+__all__ = ["FigureResult", "pyplot", "within", "crossings", "equivalent_h2", "drawn_parameters", "record_chart", "TEXT_NAMES"]
 
 
 @dataclass
@@ -27,6 +27,9 @@ class FigureResult:
     checks : list of Check
         :class:`~book.checks.Check` records (made with :func:`~book.checks.quote`).
     notes : str
+    drawn : str
+        What the figure's stability maps are drawn at, read from its Axes (:func:`drawn_parameters`; set by
+        :func:`book.gallery.build`).
     """
 
     number: str
@@ -37,6 +40,7 @@ class FigureResult:
     chosen: str = ""
     checks: list = field(default_factory=list)
     notes: str = ""
+    drawn: str = ""
 
 
 def pyplot():
@@ -120,3 +124,57 @@ def equivalent_h2(model, psi_amplitudes, params: dict):
     from shimmy_sym.nonlinear.parameters import split_parameters
     p, alpha_sl, K, delta, characteristic = split_parameters(model, params)
     return harmonic_balance_H2(model, p, alpha_sl, K, delta, characteristic, psi_amplitudes)[0]
+
+
+TEXT_NAMES = {"kappa": "kappa*", "beta": "beta_gyr", "zeta": "zeta_h"}
+"""The gallery's ASCII name of a model parameter where it is not the parameter's own name."""
+
+
+def drawn_parameters(fig) -> str:
+    """What the figure's charts are drawn at, read from the Axes (``ax.shimmy_maps``, recorded by every map
+    drawn, :func:`~shimmy_sym.plotting.draw.record_map`): per model, every parameter's values (the union over
+    the panels and levels) and the axis ranges.  Empty when the figure has no stability map.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+
+    Returns
+    -------
+    str
+    """
+    by_model, axes = {}, {}
+    for ax in fig.axes:
+        for rec in getattr(ax, "shimmy_maps", []):
+            vals = by_model.setdefault(rec["model"], {})
+            for name, v in rec["values"].items():
+                vals.setdefault(name, set()).update(v)
+            axes.setdefault(rec["model"], set()).update(rec["axes"])
+    parts = []
+    for key, vals in by_model.items():
+        fixed = ", ".join(f"{TEXT_NAMES.get(n, n)} = " + ", ".join(f"{v:.4g}" for v in sorted(vs))
+                          for n, vs in vals.items() if n not in axes[key])
+        ranges = ", ".join(f"{TEXT_NAMES.get(n, n)} = {min(vals[n]):.4g} ... {max(vals[n]):.4g}"
+                           for n in vals if n in axes[key])
+        parts.append(f"{key.replace('-', ' / ')}: {fixed}; axes {ranges}")
+    return " | ".join(parts)
+
+
+def record_chart(ax, model, x, y, **fixed):
+    """Record on ``ax`` a chart drawn without :func:`~shimmy_sym.plotting.charts.stability_chart` (the memory
+    maps, Fig. 6.2b): the model, its parameter values (defaults and ``fixed``) and the axes, as every stability
+    map records itself (:func:`~shimmy_sym.plotting.draw.record_map`).
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    model : LinearModel
+    x, y : tuple (name, lo, hi)
+    **fixed
+        The values the chart is drawn at.
+    """
+    from shimmy_sym.plotting.draw import record_map
+    values = {k: [float(v)] for k, v in {**model.parameters, **fixed}.items()
+              if v is not None and k not in (x[0], y[0]) and np.ndim(v) == 0}
+    values.update({x[0]: [float(x[1]), float(x[2])], y[0]: [float(y[1]), float(y[2])]})
+    record_map(ax, model.key, values, axes=(x[0], y[0]))

@@ -7,7 +7,7 @@ import numpy as np
 
 from book.checks import quote
 from book.findings import KAPPA_THRESHOLD_6_2
-from book.common import FigureResult, crossings, pyplot, within
+from book.common import FigureResult, crossings, pyplot, record_chart, within
 from book.registry import figure
 from book.settings import TW_BOX
 from shimmy_sym.numeric import model
@@ -288,6 +288,7 @@ def fig_6_2_low_speed():
         # area edges at the root count's own changes along the grid edges (not the grid's staircase)
         shade(ax, X, Y, *ex.unstable_modes(V=X, e=Y, k=k), 0.35,
               modes=lambda x, y, k=k: ex.unstable_modes(V=x, e=y, k=k))
+        record_chart(ax, ex, box["x"], box["y"], k=k)
         curves = trace_delay(ex, **box, k=k)        # frequency range from the box, count-grid second seeding
         for b in curves:
             ax.plot(b.x, b.y, color=TYRE_COLORS["exact_string"], lw=0.4, ls=":")

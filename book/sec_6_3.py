@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from book.checks import quote
-from book.common import FigureResult, crossings, pyplot, within
+from book.common import FigureResult, crossings, pyplot, record_chart, within
 from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
@@ -772,6 +772,9 @@ def _draw_memory_areas(ax, V, E, masks, p):
     def unstable(name):
         return lambda x, y: models[name].unstable_count(V=x, e=y, **p) > 0
 
+    (_, v0, v1), (_, e0, e1) = YL_BOX["x"], YL_BOX["y"]
+    for m in models.values():
+        record_chart(ax, m, ("V", v0, v1), ("e", e0, e1), **p)
     st, vs = unstable("tangent"), unstable("Von Schlippe")
     fill_area(ax, V, E, masks["tangent"], TANGENT_ONLY_COLOR, 1.0, st)
     fill_area(ax, V, E, masks["Von Schlippe"], MEMORY_ONLY_COLOR, 1.0, vs)

@@ -14,7 +14,7 @@ from book.registry import figure
 from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.draw import level_colors   # K levels: the level colours
-from shimmy_sym.plotting.style import FOLD_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
+from shimmy_sym.plotting.style import FOLD_COLOR, REST_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
@@ -252,7 +252,7 @@ def fig_6_27():
     psi = np.linspace(-0.05, 0.05, 2001)
     fstar = -(aligning_torque(psi, ALPHA_SL, 0.5))
     rest = psi[np.abs(fstar) <= K_627]
-    draw((rest, 0 * rest, rest), color="g", lw=3, label=r"rest positions ($|f^*(\psi)| \leq K$)")
+    draw((rest, 0 * rest, rest), color=REST_COLOR, lw=3, label=r"rest positions ($|f^*(\psi)| \leq K$)")
     ax.view_init(elev=22, azim=-58)
     ax.set_xlabel(names[0])
     ax.set_ylabel(names[1])

@@ -47,9 +47,10 @@ def test_red_is_only_the_divergent_area(svg):
 
 
 def test_figure_code_takes_its_colours_from_the_language():
-    """No red literal, and no colour of matplotlib's cycle ("C0" ... "C9", "tab:...") whose meaning the language
-    does not fix: conditions, modes and special points take theirs from style.py too."""
-    literal = re.compile(r'''(color|colors|mec|mfc)\s*=\s*["'](red|r)["']|["'](C[0-9]|tab:[a-z]+|#d62728|#de2d26)["']''')
+    """No red literal, no colour of matplotlib's cycle ("C0" ... "C9", "tab:...") and no named hue ("g", "blue")
+    whose meaning the language does not fix: conditions, modes, special points and rest positions take theirs
+    from style.py too (black, white and greys are neutral)."""
+    literal = re.compile(r'''(color|colors|mec|mfc|facecolor|edgecolor)\s*=\s*["'](red|r|g|b|c|m|y|green|blue|orange|purple|cyan|magenta)["']|["'](C[0-9]|tab:[a-z]+|#d62728|#de2d26)["']''')
     offenders = []
     for path in [*sorted((ROOT / "book").glob("*.py")), ROOT / "examples" / "landing_gear_study.py",
                  *sorted((ROOT / "shimmy_sym" / "plotting").glob("*.py")),

@@ -3,6 +3,7 @@ figure draws (read from its SVG), the Parameters lines carry no Python reprs, an
 import re
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 from shimmy_sym.plotting.style import COLOUR_NAMES
@@ -65,3 +66,79 @@ def test_landing_gear_verdicts_are_no_stronger_than_the_evidence():
     assert "**reproduced**" not in iz and "not decided" in iz
     cy = _row("More lateral stiffness acts like more track width")
     assert "**reproduced**" not in cy and "landing_gear_zeta_neg.png" in cy
+
+
+# ----------------------------------------------------------------------------- Parameters vs the drawn data
+DRAWN = "**Drawn at (read from the figure's charts):** "
+TEXT_ALIASES = {"kappa": "kappa*", "beta": "beta_gyr"}
+NUMBER = r"-?\d+(?:\.\d+)?"
+
+
+def _drawn_values(section):
+    """The Drawn line of a section (generated from the charts' recorded parameters): name -> set of values,
+    the union over its models, axis names -> (lo, hi)."""
+    line = next((ln for ln in section.splitlines() if ln.startswith(DRAWN)), None)
+    if line is None:
+        return None, None
+    values, axes = {}, {}
+    for part in line[len(DRAWN):].split(" | "):
+        fixed, ranges = part.split(": ", 1)[1].rsplit("; axes ", 1)
+        for name, vals in re.findall(rf"([A-Za-z_*]+) = ((?:{NUMBER}(?:e[-+]\d+)?(?:, )?)+)(?=, [A-Za-z_*]+ = |$)",
+                                     fixed):
+            values.setdefault(name, set()).update(float(v) for v in vals.rstrip(", ").split(", "))
+        for name, lo, hi in re.findall(rf"([A-Za-z_*]+) = ({NUMBER}) \.\.\. ({NUMBER})", ranges):
+            axes[name] = (min(float(lo), axes.get(name, (np.inf,))[0]), max(float(hi), axes.get(name, (0, -np.inf))[1]))
+    return values, axes
+
+
+def _printed_values(line, names):
+    """``name = v1, v2 ... vn`` statements of a Parameters line for the given names (chains ``k = kappa* = 0``
+    give every name the values; ``c_y/m = 2`` is not ``m = 2``)."""
+    pattern = "|".join(sorted((re.escape(n) for n in names), key=len, reverse=True))
+    chain = rf"(?<![\w*/])((?:(?:{pattern})\s*=\s*)+)({NUMBER}(?:\s*(?:,|and|\.\.\.)\s*{NUMBER}(?!\d|\.\d))*)"
+    out = []
+    for names_part, nums in re.findall(chain, line):
+        for name in re.findall(rf"({pattern})\s*=", names_part):
+            out += [(TEXT_ALIASES.get(name, name), v) for v in re.findall(NUMBER, nums)]
+    return out
+
+
+def _agrees(printed: str, drawn) -> bool:
+    decimals = len(printed.split(".")[1]) if "." in printed else 0
+    return any(abs(float(printed) - v) <= 0.5 * 10 ** -decimals + 1e-12 for v in drawn)
+
+
+CHARTED = sorted(n for n, s in SECTIONS.items() if DRAWN in s)
+
+
+def test_chart_figures_record_what_they_draw():
+    """Every stability-chart figure of the gallery has its Drawn line (read from the charts' Axes)."""
+    assert {"6.2", "6.3", "6.4", "6.6", "6.7", "6.8", "6.11", "6.12", "6.16"} <= set(CHARTED), CHARTED
+
+
+@pytest.mark.parametrize("number", CHARTED)
+def test_parameters_line_states_the_values_drawn(number):
+    """Every value the hand-written Parameters line gives a chart parameter is a value the figure's charts are
+    drawn at (to the printed digits): a level, a fixed value, a model default or an axis end."""
+    values, axes = _drawn_values(SECTIONS[number])
+    line = next(ln for ln in SECTIONS[number].splitlines() if ln.startswith("**Parameters:**"))
+    names = set(values) | set(axes) | {k for k, v in TEXT_ALIASES.items() if v in values}
+    bad = []
+    for name, v in _printed_values(line, names):
+        drawn = values.get(name, set()) | set(axes.get(name, ()))
+        if not _agrees(v, drawn):
+            bad.append(f"{name} = {v} (drawn: {sorted(drawn)})")
+    assert not bad, f"Fig. {number}: " + "; ".join(bad)
+
+
+def test_parameters_check_reads_lists_ranges_and_chains():
+    """The reader of the Parameters lines itself: lists, '...' ranges, chains, 'c_y/m' and a wrong value."""
+    section = ("**Parameters:** a = 1, sigma = 4, k = 0 ... 0.4. k = kappa* = 0; c_y = 1 (c_y/m = 2).\n\n"
+               + DRAWN + "m-x: a = 1, sigma = 3, k = 0, 0.2, 0.4, kappa = 0, c_y = 1, m = 0.5; axes V = 0.05 ... 20")
+    values, axes = _drawn_values(section)
+    assert values["sigma"] == {3.0} and values["k"] == {0.0, 0.2, 0.4} and axes == {"V": (0.05, 20.0)}
+    line = section.splitlines()[0]
+    printed = _printed_values(line, set(values) | set(axes) | {"kappa*"})
+    assert printed == [("a", "1"), ("sigma", "4"), ("k", "0"), ("k", "0.4"), ("k", "0"), ("kappa*", "0"),
+                       ("c_y", "1")]
+    assert not _agrees("4", values["sigma"]) and _agrees("0.4", values["k"]) and _agrees("0.50", {0.5})

@@ -24,7 +24,7 @@ from __future__ import annotations
 
 import numpy as np
 
-__all__ = ["shade", "fill_area", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
+__all__ = ["shade", "fill_area", "record_map", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
            "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
            "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
@@ -159,6 +159,25 @@ def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True, 
     if divergent and real.max() > 0:
         fill_area(ax, X, Y, real > 0, DIVERGENT_COLOR, alpha, modes and (lambda x, y: modes(x, y)[1] > 0))
     return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
+
+
+def record_map(ax, model_key, values, axes=()):
+    """Record on ``ax`` (``ax.shimmy_maps``, a list) that a map of ``model_key`` is drawn there at ``values``
+    (parameter name -> list of values, :meth:`StabilityMap.drawn_values
+    <shimmy_sym.plotting.maps.StabilityMap.drawn_values>`): the data a text about the figure is made from.
+
+    Parameters
+    ----------
+    ax : matplotlib.axes.Axes
+    model_key : str
+    values : dict
+    axes : tuple of str
+        The chart's axis parameters (their values are the axis ranges).
+    """
+    if not hasattr(ax, "shimmy_maps"):
+        ax.shimmy_maps = []
+    ax.shimmy_maps.append({"model": model_key, "values": {k: [float(x) for x in v] for k, v in values.items()},
+                           "axes": tuple(axes)})
 
 
 def _oscillatory_only(pairs, real):
@@ -671,6 +690,8 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     if shaded["divergent"]:
         handles.setdefault(divergent_label, Patch(facecolor=DIVERGENT_COLOR, alpha=alpha if n == 1 else 0.35))
     ax.boundaries = found
+    record_map(ax, getattr(result.model, "key", str(result.model)), result.drawn_values(),
+               axes=(result.x[0], result.y[0]))
     ax.set_xlim(result.x[1], result.x[2])
     ax.set_ylim(result.y[1], result.y[2])
     ax.set_xlabel(result.x_label)

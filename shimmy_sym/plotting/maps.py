@@ -181,6 +181,9 @@ class StabilityMap:
         Per level: ``modes_at[i](x, y) -> (pairs, real)``, the counts at points of the chart (chart units), so
         that the shading's edges are drawn at the crossing points (:mod:`~shimmy_sym.plotting.edges`); None:
         the shading's edges lie half way between grid nodes.
+    fixed : dict
+        The scalar parameter values the map is computed at (the levels' parameter excluded; SI quantities on
+        a dimensional map); with the model's defaults and the levels, :meth:`drawn_values`.
     """
 
     model: object
@@ -201,6 +204,25 @@ class StabilityMap:
     speed_unit: str = "m/s"
     frequency_unit: str = "Hz"
     modes_at: list | None = field(default=None, repr=False, compare=False)
+    fixed: dict = field(default_factory=dict, repr=False)
+
+    def drawn_values(self) -> dict:
+        """Every parameter value this map is drawn at: the model's defaults, the fixed values, the levels and
+        the axis ranges (name -> list of values), as recorded on the Axes it is drawn into
+        (``ax.shimmy_maps``), so that text about a figure can be generated from, or checked against, the data
+        it is drawn from.
+
+        Returns
+        -------
+        dict
+        """
+        axes = {self.x[0]: [self.x[1], self.x[2]], self.y[0]: [self.y[1], self.y[2]]}
+        base = {} if self.units == "SI" and not si_model(self.model) else dict(getattr(self.model, "parameters", {}))
+        values = {k: [float(v)] for k, v in {**base, **self.fixed}.items()
+                  if v is not None and k not in axes and np.ndim(v) == 0 and not isinstance(v, str)}
+        if self.swept:
+            values[self.swept] = [float(v) for v in self.levels]
+        return {**values, **{k: [float(v) for v in r] for k, r in axes.items()}}
 
     @property
     def boundaries(self) -> dict:
@@ -431,7 +453,8 @@ def stability_map(model, x, y, *, shade=True, resolution=160, seed_grid=(41, 41)
     units = dict(units="SI", frequency_unit=frequency_unit or "Hz") if si else {}
     modes_at = [partial(_modes_at_points, model, xn, yn, cfg) for cfg in configs] if shade else None
     return StabilityMap(model, x_axis, y_axis, axis_label(model, xn), axis_label(model, yn), swept, levels, texts,
-                        curves, X, Y, unstable, sides=sides, legend_labels=legend, modes_at=modes_at, **units)
+                        curves, X, Y, unstable, sides=sides, legend_labels=legend, modes_at=modes_at,
+                        fixed={k: v for k, v in configs[0].items() if k != swept}, **units)
 
 
 def _modes_at_points(model, xn, yn, cfg, x, y):
@@ -614,4 +637,5 @@ def dimensional_map(params, model, x, y, *, tyre=None, shade=True, resolution=16
 
     return StabilityMap(m, x_axis, y_axis, *labels, swept, levels, texts, curves, X, Y, unstable, units="SI",
                         legend_labels=legend, speed_unit=speed_unit, frequency_unit=frequency_unit,
-                        modes_at=[partial(modes_at, cfg) for cfg in configs] if shade else None)
+                        modes_at=[partial(modes_at, cfg) for cfg in configs] if shade else None,
+                        fixed={k: v for k, v in configs[0].items() if k != swept})

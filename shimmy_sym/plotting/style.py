@@ -14,8 +14,8 @@ __all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "DIVERGENT
            "HARD_COLOR",
            "BISTABLE_COLOR", "FOLD_COLOR", "AUXILIARY_STYLE", "AUXILIARY_COLOR", "REFERENCE_COLOR", "TYRE_COLORS",
            "STABLE_COLOR", "UNSTABLE_CYCLE_COLOR", "BOTH_UNSTABLE_COLOR", "TANGENT_ONLY_COLOR",
-           "MEMORY_ONLY_COLOR", "CONDITION_COLORS", "MODE_COLORS", "SPECIAL_POINT_COLORS", "COLOUR_NAMES",
-           "markdown_table"]
+           "MEMORY_ONLY_COLOR", "CONDITION_COLORS", "MODE_COLORS", "SPECIAL_POINT_COLORS", "REST_COLOR", "COLOUR_NAMES",
+           "markdown_table", "write_colour_table"]
 
 OSCILLATORY_COLOR = "#7f7f7f"     # grey: oscillatory instability (shimmy), an area
 DIVERGENT_COLOR = "#d62728"       # red: divergent instability (a real root), an area; reserved
@@ -38,12 +38,13 @@ TANGENT_ONLY_COLOR = "#dddddd"    # unstable with the straight tangent only (con
 MEMORY_ONLY_COLOR = "#00664a"     # unstable with the memory tyre only (tangent unsafe): dark Von Schlippe green
 CONDITION_COLORS = ("#332288", "#44aa99", "#999933", "#aa4499")
 """Lines of closed-form conditions the text prints (e.g. H_2 = 0 (6.47), c_psi2 (6.58)), in the order a figure
-draws them: indigo, teal, olive, purple (Paul Tol's muted scheme, colour-blind safe); none is a colour with
+draws them: indigo, teal, olive, magenta (Paul Tol's muted scheme, colour-blind safe); none is a colour with
 another meaning here (no red, no grey, no viridis level).  A printed condition that is the divergent boundary
 (a_n = 0) is drawn as that boundary: black, dashed."""
 MODE_COLORS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#17becf", "#bcbd22")
 """One colour per tracked mode, in mode order (matplotlib's tab10 without its grey and red, which mean the
 oscillatory and divergent areas): modes along speed, mode shapes, root loci, animations."""
+REST_COLOR = "#117733"           # dark green thick line: rest positions with dry friction (Sec. 6.5, Fig. 6.27)
 SPECIAL_POINT_COLORS = {"bautin": "#000000", "double_hopf": "#9467bd", "zero_hopf": "#17becf",
                         "bogdanov_takens": "#2ca02c"}
 """Markers of the special points of the criticality (circle, square, diamond, triangle)."""
@@ -54,7 +55,7 @@ COLOUR_NAMES = {OSCILLATORY_COLOR: "grey", DIVERGENT_COLOR: "red", BOUNDARY_COLO
                 TYRE_COLORS["von_schlippe"]: "green",
                 BOTH_UNSTABLE_COLOR: "grey", TANGENT_ONLY_COLOR: "light grey", MEMORY_ONLY_COLOR: "dark green",
                 CONDITION_COLORS[0]: "indigo", CONDITION_COLORS[1]: "teal", CONDITION_COLORS[2]: "olive",
-                CONDITION_COLORS[3]: "magenta"}
+                CONDITION_COLORS[3]: "magenta", REST_COLOR: "dark green"}
 """The word a description uses for each colour of the language."""
 
 COLOUR_LANGUAGE = [
@@ -89,6 +90,7 @@ COLOUR_LANGUAGE = [
      "5 #8c564b, 6 #e377c2, 7 #17becf, 8 #bcbd22", "line per tracked mode, the same colour in every panel"),
     ("special points of the criticality", "Bautin black, double-Hopf #9467bd, zero-Hopf #17becf, "
      "Bogdanov-Takens #2ca02c", "markers: circle, square, diamond, triangle"),
+    ("rest positions with dry friction (abs(f*(psi)) <= K, Sec. 6.5)", "dark green #117733", "thick line"),
     ("the book's printed values, the points checked", "black", "markers (star, circle)"),
     ("frequency and level labels", "the colour of their curve", "text at the curve point it states"),
 ]
@@ -105,6 +107,34 @@ def markdown_table() -> str:
     rows = ["| meaning | colour | drawn as |", "|---|---|---|"]
     rows += [f"| {m} | {c} | {d} |" for m, c, d in COLOUR_LANGUAGE]
     return "\n".join(rows) + "\n"
+
+
+BEGIN, END = "<!-- colour-language: begin -->\n", "<!-- colour-language: end -->"
+
+
+def write_colour_table(path):
+    """Replace the colour-language table of a Markdown page (between ``<!-- colour-language: begin -->`` and
+    ``<!-- colour-language: end -->``) by :func:`markdown_table` (``make docs``: docs/stability_charts.md).
+
+    Parameters
+    ----------
+    path : str or Path
+
+    Raises
+    ------
+    ValueError
+        If the page lacks the two markers.
+    """
+    from pathlib import Path
+    path = Path(path)
+    text = path.read_text()
+    if text.count(BEGIN) != 1 or text.count(END) != 1 or text.index(BEGIN) > text.index(END):
+        raise ValueError(f"{path}: needs one {BEGIN.strip()!r} line followed by one {END!r} line")
+    head, rest = text.split(BEGIN)
+    tail = rest.split(END, 1)[1]
+    new = head + BEGIN + markdown_table() + END + tail
+    if new != text:
+        path.write_text(new)
 
 
 if __name__ == "__main__":   # python -m shimmy_sym.plotting.style: print the table
