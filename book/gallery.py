@@ -91,6 +91,11 @@ _TOTALS = "Checks: {total}; disagreements with the text: {failed} ({known} repor
 _VERDICTS = {"yes": (False, False), "**no** (reported finding)": (True, True), "**no**": (True, False)}
 
 
+def _cell(text) -> str:
+    """A table cell: a '|' in the text (|F|, |Re|) is escaped, so it does not split the row."""
+    return str(text).replace("|", "\\|")
+
+
 def _section(r, figdir: str) -> list:
     """The gallery lines of one figure (heading to its file links)."""
     stem = f"fig_{r.number.replace('.', '_')}"
@@ -105,7 +110,8 @@ def _section(r, figdir: str) -> list:
         for c in r.checks:
             note = f" ({c.note})" if c.note else ""
             verdict = "yes" if c.ok else ("**no** (reported finding)" if c.known_disagreement else "**no**")
-            lines.append(f"| {c.equation} | {c.printed} | {c.derived}{note} | {verdict} |")
+            cells = (_cell(c.equation), _cell(c.printed), _cell(f"{c.derived}{note}"), verdict)
+            lines.append("| " + " | ".join(cells) + " |")
         lines.append("")
     if r.notes:
         lines += [r.notes, ""]

@@ -250,7 +250,8 @@ def fig_6_4():
     box = dict(x=("V", 0.05, 20), y=("e", -2, 5))
     fig, ax = plt.subplots(figsize=(7, 5))
     stability_chart(st, ax=ax, c_psi=1, k=[0, 0.1, 0.2, 0.25, 0.3, 0.4], **box)
-    ax.plot([5.6], [0.0], "k*", ms=8)
+    ax.plot([5.6], [0.0], "k*", ms=8, ls="none", label=r"Example: $\underline{V}$ = 5.6, $\underline{e}$ = 0")
+    chart_legend(ax)
     ax.set_title(r"Fig. 6.4: steer stiffness $\underline{c}_\psi = 1$, levels of $\underline{k}$")
     checks = []
     a = st.coefficients(V=5.6, e=0.0, k=0.25, c_psi=1)
@@ -320,7 +321,17 @@ def fig_6_2_low_speed():
                                 f"{len(cr)} traced, {len(ch)} count changes", ok))
     fig.suptitle(r"Fig. 6.2b: low speed ($\underline{V}$ < 2): exact stretched string, unstable areas and "
                  "D-subdivision boundaries")
-    fig.tight_layout()
+    from matplotlib.lines import Line2D
+    from matplotlib.patches import Patch
+    from shimmy_sym.plotting.draw import DIVERGENT_AREA_LABEL, OSCILLATORY_AREA_LABEL, TWO_MODES_AREA_LABEL
+    fig.legend([Patch(facecolor=OSCILLATORY_COLOR, alpha=0.35), Patch(facecolor=OSCILLATORY_COLOR, alpha=1 - 0.65 ** 2),
+                Patch(facecolor=DIVERGENT_COLOR, alpha=0.35),
+                Line2D([], [], color=TYRE_COLORS["exact_string"], lw=1.0),
+                Line2D([], [], color=TYRE_COLORS["exact_string"], lw=0.7, ls=":")],
+               [OSCILLATORY_AREA_LABEL, TWO_MODES_AREA_LABEL, DIVERGENT_AREA_LABEL,
+                "stability boundary (D-subdivision, exact string)", "separates unstable regions only"],
+               loc="lower center", ncol=3, fontsize=7, frameon=False)
+    fig.tight_layout(rect=(0, 0.05, 1, 1))
     return FigureResult(
         "6.2b", "Low-speed detail of Fig. 6.2 with the exact string",
         "The text under Fig. 6.2: at small values of V (< ca. 2), at very low damping, alternative stable and "
@@ -328,7 +339,10 @@ def fig_6_2_low_speed():
         "a = 1, sigma = 3, t = 0.5 (exact string with the moment normalised to t), c_psi = kappa* = 0; "
         f"k = 0 and 0.02; shading by the argument-principle root count ({COLOUR_NAMES[OSCILLATORY_COLOR]}: "
         f"oscillatory, {COLOUR_NAMES[DIVERGENT_COLOR]}: divergent), {COLOUR_NAMES[TYRE_COLORS['exact_string']]} "
-        "lines: D-subdivision stability boundaries (thin dotted where they only separate unstable regions).",
+        "lines: D-subdivision stability boundaries (thin dotted where they only separate unstable regions); area "
+        "edges where the root count changes along each edge of the 120 x 120 shading grid, so a strip narrower than "
+        "a grid cell (below V = 0.13, near crossings) shows white gaps: the traced boundaries are the figure's "
+        "evidence there.",
         "Damping levels and the line e = 3 chosen; the window counts extend to V = 0.02 (below the chart).", checks)
 
 

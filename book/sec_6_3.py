@@ -11,7 +11,7 @@ from book.registry import figure
 from book.settings import F_E, TABLE_DAMPING, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import DIVERGENT_COLOR, OSCILLATORY_COLOR, chart_legend, level_colors, stability_chart
-from shimmy_sym.plotting.draw import fill_area
+from shimmy_sym.plotting.draw import DIVERGENT_STYLE, fill_area
 from shimmy_sym.plotting.edges import refine_edges
 from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, BOUNDARY_COLOR, COLOUR_NAMES,
                                      CONDITION_COLORS,
@@ -76,11 +76,13 @@ def fig_6_7():
     speeds = crossings(curves, "e", 0.5)
     a = yl.coefficients(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)
     omega = np.sqrt(crossing_frequency(a, yl.hurwitz(e=0.5, V=speeds, beta=0.2, c_y=2, **TABLE_DAMPING)))
-    for V, w in zip(speeds, omega):
-        ax.plot([V], [0.5], "o", color=REFERENCE_COLOR, ms=4)
+    for n, (V, w) in enumerate(zip(speeds, omega)):
+        ax.plot([V], [0.5], "o", color=REFERENCE_COLOR, ms=4, ls="none",
+                label=r"Table 6.1 speeds (traced, $\underline{c}_y$ = 2) and $\underline{\omega}$" if n == 0 else None)
         ax.annotate(f"$\\underline{{\\omega}}$={w:.2f}", (V, 0.5), xytext=(2 if V < 25 else -40, -11),
                     textcoords="offset points",
                     fontsize=7, color=REFERENCE_COLOR, bbox=dict(fc="white", ec="none", pad=0.3))
+    chart_legend(ax)
     ax.set_title(r"Fig. 6.7: gyroscopic coupling $\beta_{gyr} = 0.2$ (time frequencies $\underline{\omega}$)")
     table = [(1.24, 0.50), (4.45, 0.84), (9.60, 2.40), (28.50, 4.50)]
     checks = []
@@ -144,23 +146,24 @@ def fig_6_8():
     for ax, cy, col in zip(axs.flat, (1, 2, 4, 8), colors):
         stability_chart(yl, ax=ax, beta=0.2, c_y=cy, color=col, frequency_labels=False, legend=False, **box)
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9, color=col)
-        ax.axhline(0.0, color="0.4", lw=0.4, ls=(0, (4, 3)))
+        ax.axhline(0.0, **AUXILIARY_STYLE)                 # the line of A and B (labelled in the legend)
         ax.label_outer()
     curves = trace(yl, beta=0.2, c_y=4, **box)
     speeds = crossings(curves, "e", 0.0)
     ax4 = axs.flat[2]
     for name, V in zip("AB", speeds):
         ax4.plot([V], [0], "ko", ms=4)
-        ax4.annotate(f"{name}: $\\underline{{V}}$ = {V:.2f}", (V, 0), xytext=(-20 if name == "A" else 4, 6),
-                     textcoords="offset points", fontsize=7, bbox=dict(fc="white", ec="none", pad=0.5))
+        # below the points, in the stable window: the boundary above A and B stays visible
+        ax4.annotate(f"{name}: $\\underline{{V}}$ = {V:.2f}", (V, 0), xytext=(-4 if name == "A" else 4, -12),
+                     textcoords="offset points", fontsize=7, ha="right" if name == "A" else "left")
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
     fig.legend([Patch(color=OSCILLATORY_COLOR, alpha=0.35), Patch(color=OSCILLATORY_COLOR, alpha=0.6),
-                Patch(color=DIVERGENT_COLOR, alpha=0.35), Line2D([], [], color="0.3", ls="--"),
-                Line2D([], [], color="0.3", ls=":", lw=0.7)],
+                Patch(color=DIVERGENT_COLOR, alpha=0.35), Line2D([], [], color="0.3", **DIVERGENT_STYLE),
+                Line2D([], [], color="0.3", ls=":", lw=0.7), Line2D([], [], **AUXILIARY_STYLE)],
                ["unstable: one oscillatory mode", "unstable: two oscillatory modes", "divergent",
-                "divergent boundary", "separates unstable regions only"], loc="lower center", ncol=5, fontsize=7,
-               frameon=False)
+                "divergent boundary", "separates unstable regions only", r"$\underline{e}$ = 0 (points A, B)"],
+               loc="lower center", ncol=6, fontsize=7, frameon=False)
     fig.suptitle(r"Fig. 6.8: no damping, $\beta_{gyr} = 0.2$, one panel per $\underline{c}_y$; "
                  r"A, B at $\underline{e} = 0$, $\underline{c}_y = 4$ (stable speed window between them)")
     fig.tight_layout(rect=(0, 0.05, 1, 0.96))
@@ -291,9 +294,9 @@ def fig_6_9():
         ax.annotate(name, (xe, cstar * (_SA - xe)), xytext=(0, 5), textcoords="offset points", fontsize=10,
                     color=col, fontweight="bold", ha="center")
     checks += _case_checks(yl, e)
-    ax.axhline(0, color="0.6", lw=0.5)
+    ax.axhline(0, **AUXILIARY_STYLE)
     for v, lab in ((-_T, r"$-\underline{t}$"), (_SA, r"$\underline{\sigma}+\underline{a}$")):
-        ax.axvline(v, color="0.6", lw=0.5, ls=":")
+        ax.axvline(v, **AUXILIARY_STYLE)
         ax.annotate(lab, (v, -7.6), xytext=(2, 0), textcoords="offset points", fontsize=8)
     ax.set_xlim(-3, 7)
     ax.set_ylim(-8, 25)
@@ -347,12 +350,13 @@ def fig_6_10():
     ax.plot(ca, -_T - (ca + _CY_M), color="k", ls="--", lw=1.0,
             label=r"$\underline{a}_5 = 0$ (6.46): $\underline{e} = -(\underline{c}_\psi + \underline{t})$")
     ax.plot([cs[0], -_CY_M], [-_T, -_T], color="k", ls="--", lw=1.0)
-    ax.axvline(-_CY_M, color="0.3", lw=0.8, ls=(0, (1, 2)))
-    ax.annotate(r"shifted axis $\underline{c}_\psi = 0$" "\n" r"($\underline{c}_y/\underline{m} = 2$);" "\n"
-                r"left: $\underline{c}^*_y = \underline{c}_y$", (-_CY_M, 5.2), xytext=(-4, 0),
-                textcoords="offset points", ha="right", fontsize=7, bbox=dict(fc="white", ec="none", pad=0.5))
+    ax.axvline(-_CY_M, **AUXILIARY_STYLE)
+    # the note stands left of case B's line (between A and B no line runs), so it hides none
+    ax.annotate(r"shifted axis $\underline{c}_\psi = 0$ at $-\underline{c}_y/\underline{m} = -2$;" "\n"
+                r"left of it: $\underline{c}^*_y = \underline{c}_y$", (CASES["B"], 2.2), xytext=(-6, 0),
+                textcoords="offset points", ha="right", fontsize=7)
     for name, cstar in CASES.items():
-        ax.axvline(cstar, color="0.2", lw=0.5, ls=(0, (4, 3)))
+        ax.axvline(cstar, **AUXILIARY_STYLE)
         ax.annotate(name, (cstar, 6.4), xytext=(3, 0), textcoords="offset points", fontsize=10, fontweight="bold")
     top = ax.secondary_xaxis("top", functions=(lambda c: c + _CY_M, lambda c: c - _CY_M))
     top.set_xticks([0, 2, 4, 6, 8])   # c_psi >= 0 only: left of the shifted axis c_psi = 0
@@ -415,8 +419,9 @@ def _cpsi_figure(number, beta, damping, title, caption):
     box = dict(x=("c_psi", 0.0, 6.0), y=("e", -3, 7))
     speeds = [3.0] if (not damping and beta == 0) else [2.0, 5.0, 10.0]
     stability_chart(yl, ax=ax, c_y=1.0, beta=beta, V=speeds, frequency_labels=False, **damping, **box)
+    # c*_psi = 0: a factor of the undamped H4 (Fig. 6.10); where it is a boundary, the traced curve lies on it
     ax.axvline(2.0, **AUXILIARY_STYLE, label=r"$\underline{c}_\psi = \underline{c}_y/\underline{m}$ = 2 "
-               "(H4 factor, not a boundary)")
+               r"($\underline{c}^*_\psi = 0$)")
     chart_legend(ax)
     ax.set_title(title)
     d = ", ".join(f"{k} = {v:g}" for k, v in damping.items()) or "no damping"
@@ -470,10 +475,12 @@ def _cpsi_figure(number, beta, damping, title, caption):
                             + " -> ".join(f"{f:.1%}" for f in neg),
                             pos == sorted(pos) and neg[-1] < neg[0], "50 x 50 grids"))
     return FigureResult(number, title.split(":")[1].strip() if ":" in title else title, caption, fig,
-                        f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; speeds V = "
-                        + ", ".join(f"{v:g}" for v in speeds) + " (levels: colour and marker each); thin "
-                        f"{COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the line c_psi = c_y/m = 2 (a "
-                        "factor of H4, not a stability boundary).",
+                        f"(6.43), c_y = 1 (c_y/m = 2), f = 0, beta_gyr = {beta:g}, {d}; "
+                        + (f"speeds V = {', '.join(f'{v:g}' for v in speeds)} (levels: colour and marker each)"
+                           if len(speeds) > 1 else f"speed V = {speeds[0]:g} (one level: black boundaries)")
+                        + f"; thin {COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the line c_psi = c_y/m = 2 "
+                        "(c*_psi = 0, a factor of the undamped H4, Fig. 6.10; where it is a stability boundary "
+                        "the traced boundary lies on it).",
                         "c_y and the damping levels are not printed; chosen.", checks)
 
 
@@ -598,7 +605,7 @@ def fig_6_17():
     iz2 = 1 / 0.4
     e1, e2, e3 = -iz2 / 4, 0.5 / (1.0 * 4.5), iz2 / 0.5
     for name, x in ((r"$\underline{e}_1$", e1), (r"$\underline{e}_2$", e2), (r"$\underline{e}_3$", e3)):
-        ax.axvline(x, color="0.5", lw=0.5, ls=":")
+        ax.axvline(x, **AUXILIARY_STYLE)
         ax.annotate(name, (x, -1.9), fontsize=7)
     A, B = points_a_b()
     for name, p in (("A", A), ("B", B)):
@@ -761,6 +768,26 @@ def _memory_masks(fixed, c_y):
     return V, E, masks
 
 
+MEMORY_ROOT_SAMPLES = 12
+"""Memory-only cells per panel whose Von Schlippe rightmost root is computed (evenly spaced; a bound on the
+work: Newton from many starts, ~0.06 s each)."""
+
+
+def _memory_only_roots(V, E, only, p):
+    """What the memory-only cells are: the Von Schlippe rightmost root (growth rate per unit path, path
+    wavelength) at up to :data:`MEMORY_ROOT_SAMPLES` of them; '' without such cells."""
+    idx = np.flatnonzero(only)
+    if not idx.size:
+        return ""
+    vs = model("yaw_lateral", tyre="von_schlippe")
+    pick = idx[np.linspace(0, idx.size - 1, min(MEMORY_ROOT_SAMPLES, idx.size)).round().astype(int)]
+    roots = np.array([vs.rightmost_roots(V=float(V.flat[i]), e=float(E.flat[i]), **p)[0] for i in pick])
+    lam = 2 * math.pi / np.abs(roots.imag)
+    return (f"; at {len(pick)} of the {idx.size} memory-only cells Von Schlippe's rightmost root has Re = "
+            f"{roots.real.min():.1e} ... {roots.real.max():.1e} (per unit path a), path wavelength "
+            f"{lam.min():.2f} ... {lam.max():.2f} a")
+
+
 def _draw_memory_areas(ax, V, E, masks, p):
     """The comparison map of one panel as opaque areas, later ones over earlier: unstable with the tangent
     (light grey), with Von Schlippe (dark green), with both (grey), a real root (red tint, every model); the
@@ -815,7 +842,8 @@ def _memory_figure(number):
             "Sec. 6.2 (trailing wheel): the straight-tangent approximation is on the safe side",
             f"unstable box fractions tangent {frac['tangent']:.3f}, Von Schlippe {frac['Von Schlippe']:.3f}, exact "
             f"string {frac['exact string']:.3f}; unstable only with the memory tyre: VS {unsafe['Von Schlippe']:.4f}, "
-            f"exact {unsafe['exact string']:.4f}; only with the tangent: {conservative:.4f}", ok,
+            f"exact {unsafe['exact string']:.4f}; only with the tangent: {conservative:.4f}"
+            + _memory_only_roots(V, E, vs & ~st, dict(c_y=cy, **fixed)), ok,
             f"safe: memory-only area < {UNSAFE_TOLERANCE} of the box ({MEMORY_GRID['n']}^2 grid)"
             + ("" if ok else "; finding: the fifth-order system is NOT on the safe side here"),
             known_disagreement=not ok))

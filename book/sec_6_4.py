@@ -114,7 +114,7 @@ def fig_6_21():
         ax.set_xlabel(r"$x_p = \eta\cos\xi$ [$a$]")
         ax.set_ylabel(r"$y_p = \eta\sin\xi$ [$a$]")
         ax.set_title(rf"case {name} ($\underline{{c}}_\psi$ = {pt['c_psi']:.3f}): mode {boundary_mode} (o), other mode (x)", fontsize=9)
-        ax.legend(fontsize=7, loc="lower left")
+        ax.legend(fontsize=7, loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=2, frameon=False)  # off the circles
         if name == "B":   # the phasor end points of mode 2 sit close together: a zoom on them
             ends = np.array(shapes)
             cx, cy = float(np.mean(ends.real)), float(np.mean(ends.imag))
@@ -146,6 +146,14 @@ def _phase_deg(H):
     return np.degrees(np.unwrap(np.angle(H[::-1]))[::-1])
 
 
+def _phase_curve(lam, H):
+    """(wavelengths, phase [deg]) with a gap (NaN) at each 180 deg step where the response passes through zero:
+    the step is no part of the curve, so it is not drawn as a vertical line."""
+    ph = _phase_deg(H)
+    j = np.nonzero(np.abs(np.diff(ph)) > 90.0)[0] + 1
+    return np.insert(lam, j, np.nan), np.insert(ph, j, np.nan)
+
+
 @figure("5.27")
 def fig_tyre_responses():
     from shimmy_sym.energy import tyre_response
@@ -161,12 +169,12 @@ def fig_tyre_responses():
         for tyre, (col, ls) in styles.items():
             H = resp[tyre][idx]
             axs[row, 0].semilogx(lam, np.abs(H), color=col, ls=ls, label=tyre.replace("_", " "))
-            axs[row, 1].semilogx(lam, _phase_deg(H), color=col, ls=ls)
+            axs[row, 1].semilogx(*_phase_curve(lam, H), color=col, ls=ls)
             axs[row, 2].plot(H.real, H.imag, color=col, ls=ls)
         if idx == 2:
             variant = dict(color=TYRE_COLORS["straight_tangent"], lw=0.8, ls=(0, (3, 1, 1, 1)))  # its model's colour
             axs[row, 0].semilogx(lam, np.abs(st_kappa), **variant, label=r"tangent + $\kappa^*=0.3$")
-            axs[row, 1].semilogx(lam, _phase_deg(st_kappa), **variant)       # in every panel of its row
+            axs[row, 1].semilogx(*_phase_curve(lam, st_kappa), **variant)     # in every panel of its row
             axs[row, 2].plot(st_kappa.real, st_kappa.imag, **variant)
         axs[row, 0].set_ylabel("amplitude " + label + " [-]")
         axs[row, 1].set_ylabel("phase [deg]")
@@ -191,7 +199,7 @@ def fig_tyre_responses():
                         "response passes through zero", "; ".join(f"{t.replace('_', ' ')}: {d:.0f} deg at lambda = "
                                                                   f"{L:.2f} a (|F| = {a:.3f})" for t, L, d, a in steps)
                         or "no steps", ok, "F_y of Von Schlippe vanishes at lambda = 4a exactly, of the exact string at "
-                        "3.57a: there the phase is undefined and changes by 180 deg"))
+                        "3.57a: there the phase is undefined and changes by 180 deg (drawn as a gap, not a line)"))
     long = max(abs(resp[t][i][-1] - resp["straight_tangent"][i][-1]) for t in styles for i in (0, 2))
     checks.append(quote("long wavelengths (lambda = 300 a)", "all thin-tyre models agree",
                         f"max difference {long:.1e} (per C_Falpha)", long < 5e-3))

@@ -14,7 +14,7 @@ from book.registry import figure
 from book.settings import ALPHA_SL, BASE, K_627, TW_BOX, YL_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.draw import level_colors   # K levels: the level colours
-from shimmy_sym.plotting.style import FOLD_COLOR, REST_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
+from shimmy_sym.plotting.style import AUXILIARY_STYLE, FOLD_COLOR, REST_COLOR, STABLE_COLOR, UNSTABLE_CYCLE_COLOR
 from shimmy_sym.nonlinear import aligning_torque, limit_cycles, simulate, unbalance_sweep
 
 __all__ = ["fig_6_25", "fig_6_26", "fig_6_27", "fig_6_28", "fig_6_29", "fig_6_30", "fig_6_2_criticality"]
@@ -29,14 +29,21 @@ def _hb_branches(m, ks, **p):
     return np.array(rows) if rows else np.zeros((0, 3))
 
 
+CONNECTOR_STYLE = dict(lw=0.6, ls=(0, (3, 1, 1, 1, 1, 1)))
+"""A fold between two harmonic-balance levels: thin dash-dot-dot (not dotted: dotted is a separating curve)."""
+CONNECTOR_LABEL = "harmonic balance: fold within this step (connector, not a branch)"
+
+
 def join_branches(ax, rows, color, lw=0.9, grid=None):
     """Join limit-cycle points (x, amplitude, stable) along the parameter x into branches: neighbouring levels
     with the same number of cycles are joined rank by rank (by amplitude); where two cycles disappear between
-    levels (a fold), the adjacent stable/unstable pair is joined at the last level by a thin dotted connector
-    (the nose of the fold lies somewhere in the step: a jump, not a traced branch).
-    Solid: stable branch, dashed: unstable."""
+    levels (a fold), the adjacent stable/unstable pair is joined at the last level by a thin dash-dot-dot
+    connector (:data:`CONNECTOR_STYLE`: the nose of the fold lies somewhere in the step, a jump, not a traced
+    branch).  Solid: stable branch, dashed: unstable.  Returns True if a connector was drawn (the caller names
+    it in the legend)."""
+    drew = False
     if not len(rows):
-        return
+        return drew
     xs = np.unique(rows[:, 0]) if grid is None else np.asarray(grid, float)   # grid: levels without cycles too
     sets = [rows[rows[:, 0] == x][np.argsort(rows[rows[:, 0] == x][:, 1])] for x in xs]
 
@@ -53,14 +60,15 @@ def join_branches(ax, rows, color, lw=0.9, grid=None):
                        if len(small) else 0.0)
             # the fold's nose lies between the two levels, not on a vertical line at one of them: a thin dotted
             # connector says "these two cycles meet somewhere in this step" (a jump, not a traced branch)
-            ax.plot([big[best][0], big[best + 1][0]], [big[best][1], big[best + 1][1]], color=color, lw=0.5 * lw,
-                    ls=":")
+            ax.plot([big[best][0], big[best + 1][0]], [big[best][1], big[best + 1][1]], color=color, **CONNECTOR_STYLE)
+            drew = True
             rest = np.delete(big, [best, best + 1], axis=0)
             pairs = list(zip(rest, small)) if forward else list(zip(small, rest))
         else:
             continue
         for p, q in pairs:
             seg(p, q)
+    return drew
 
 
 def _k_crit(m, V, e, **fixed):
@@ -123,7 +131,7 @@ def fig_6_26():
         if extra.get("delta"):
             # play: harmonic balance sampled and joined; the branch by hybrid (event-segmented) shooting with exact
             # stick/slip/gap switching from the large cycle at k = 0.02 through both folds
-            join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
+            joined = join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             play_branch = continue_cycles(m, ("k", 0.02, 0.32), start=0.02, method="hybrid", max_step=0.15,
                                           **BASE, **extra)
             play_branch.plot(ax, color=FOLD_COLOR, label="hybrid continuation")
@@ -133,15 +141,17 @@ def fig_6_26():
                     ax.plot(rows[sel, 0], rows[sel, 1], style, color="k" if stable else UNSTABLE_CYCLE_COLOR, ms=3,
                             label=f"harmonic balance, {'stable' if stable else 'unstable'}")
         else:
-            join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
+            joined = join_branches(ax, rows, "0.65", lw=0.7, grid=ks)
             ax.plot([], [], color="0.65", lw=0.7, label="harmonic balance (31 levels)")
             branch = continue_cycles(m, ("k", 0.02, 0.32), start=None if not extra.get("K") else 0.02, max_step=0.15,
                                      **BASE, **extra)
             branch.plot(ax, color=FOLD_COLOR, label="continuation")
-        ax.axvline(kc, color="0.5", ls=":", lw=0.8)
+        if joined:
+            ax.plot([], [], color="0.65", **CONNECTOR_STYLE, label=CONNECTOR_LABEL)
+        ax.axvline(kc, **AUXILIARY_STYLE, label=r"linear $\underline{k}_{crit}$")
         ax.set_title(name, fontsize=9)
         ax.set_xlabel(r"steer damping $\underline{k}$ [-]")
-        ax.set_ylabel("")
+        ax.set_ylabel(r"limit amplitude $\psi_o$ [rad]")
         if "play" not in name:
             sims = [(k, simulate(m, 0.15, 6000, k=k, **BASE, **extra).amplitude(0.1)) for k in (0.05, 0.1, 0.15, 0.2, 0.25)]
             ax.plot(*zip(*sims), "s", mfc="none", mec=STABLE_COLOR, ms=6, label="simulation (settled)")
@@ -193,12 +203,11 @@ def fig_6_26():
                                 + f"; the branch ends at k = {play_branch.parameter[-1]:.4f}, psi_o = "
                                 f"{play_branch.amplitude[-1]:.4f} ~ 2 delta ({play_branch.status})",
                                 len(pf) == 2 and bool(play_branch.stable[0]) and bool(play_branch.stable[-1])))
-    axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     for ax in axs:
-        ax.legend(fontsize=6)
+        ax.legend(fontsize=7)
     fig.suptitle(r"Fig. 6.26: limit amplitudes vs damping ($\underline{V}$ = 6.66, $\underline{\sigma}$ = 3, $\underline{e}$ = 0, "
-                 r"$\underline{\kappa}^*$ = 0; dotted: linear $\underline{k}_{crit}$; continued branches: solid stable, "
-                 "dashed unstable, triangle: fold)", fontsize=9)
+                 r"$\underline{\kappa}^*$ = 0)" "\n" r"grey long dashes: linear $\underline{k}_{crit}$; continued branches: solid stable, "
+                 "dashed unstable, triangle: fold", fontsize=9)
     fig.tight_layout()
     return FigureResult("6.26", "Limit amplitude vs damping",
                         "Limit amplitudes as a function of damping for increasing number of non-linear elements: "
@@ -301,7 +310,8 @@ def fig_6_28():
     cyc = limit_cycles(m, **p)
     fig, ax = plt.subplots(figsize=(7, 5))
     amps = []
-    for psi0, col in ((0.004, STABLE_COLOR), (0.008, STABLE_COLOR), (0.012, UNSTABLE_CYCLE_COLOR), (0.1, UNSTABLE_CYCLE_COLOR)):
+    starts = ((0.004, STABLE_COLOR), (0.008, STABLE_COLOR), (0.012, UNSTABLE_CYCLE_COLOR), (0.1, UNSTABLE_CYCLE_COLOR))
+    for psi0, col in starts:
         tr = simulate(m, psi0, 5000, n_out=20001, **p)
         ax.plot(tr.psi, tr.dpsi, color=col, lw=0.4)
         amps.append(tr.amplitude(0.1))
@@ -309,6 +319,15 @@ def fig_6_28():
     for c in cyc:
         ax.plot(c["psi_amplitude"] * np.sin(th), c["psi_amplitude"] * c["omega"] * np.cos(th), "k--" if not c["stable"]
                 else "k-", lw=1)
+    from matplotlib.lines import Line2D
+    ax.legend([Line2D([], [], color=STABLE_COLOR, lw=0.8), Line2D([], [], color=UNSTABLE_CYCLE_COLOR, lw=0.8),
+               Line2D([], [], color="k", lw=1), Line2D([], [], color="k", lw=1, ls="--")],
+              ["simulated from inside the unstable cycle (psi_0 = "
+               + ", ".join(f"{p0:g}" for p0, c in starts if c == STABLE_COLOR) + "): to the small cycle",
+               "simulated from outside it (psi_0 = " + ", ".join(f"{p0:g}" for p0, c in starts if c != STABLE_COLOR)
+               + "): to the large cycle",
+               "stable cycle (harmonic balance)", "unstable cycle (harmonic balance)"],
+              loc="upper center", bbox_to_anchor=(0.5, -0.12), ncol=1, fontsize=7, frameon=False)
     ax.set_xlabel(r"$\psi$ [rad]")
     ax.set_ylabel(r"$d\psi/d\underline{s}$ [rad]")
     ax.set_title("Fig. 6.28: three limit cycles with play (black: harmonic balance, dashed unstable)", fontsize=9)
@@ -340,6 +359,7 @@ def fig_6_29():
     m = model("trailing_wheel")
     speeds = np.linspace(0.3, 20, 28)
     branches = {}
+    connectors = False
     fig, axs = plt.subplots(1, 2, figsize=(10, 4), sharey=True)
     checks = []
     for ax, e in zip(axs, (0.0, 3.0)):
@@ -350,7 +370,7 @@ def fig_6_29():
                     for c in limit_cycles(m, V=float(V), e=e, k=0.1, kappa=0.3, alpha_sl=ALPHA_SL, K=K)]
             if rows:
                 R = np.array(rows)
-                join_branches(ax, R, col, lw=0.5, grid=speeds)     # harmonic balance, thin, for comparison
+                connectors |= join_branches(ax, R, col, lw=0.5, grid=speeds)   # harmonic balance, thin
             # the continued branch: from the Hopf point (viscous); with friction (no Hopf point: the centre is
             # linearly stable) from the largest harmonic-balance cycle at V = 0.3 (e = 0) or V = 10 (e = 3)
             br = continue_cycles(m, ("V", 0.3, 20.0), start=None if K == 0 else (0.3 if e == 0 else 10.0), e=e, k=0.1,
@@ -361,9 +381,9 @@ def fig_6_29():
                 visc = np.array(rows) if rows else np.zeros((0, 3))
             else:
                 fric = np.array(rows) if rows else np.zeros((0, 3))
-        for b in bounds:
-            ax.axvline(b, color="0.5", ls=":", lw=0.8)
-        ax.set_title(rf"$\underline{{e}}$ = {e:g}, $\underline{{k}}$ = 0.1, $\underline{{\kappa}}^*$ = 0.3 (dotted: linear boundaries)", fontsize=9)
+        for n, b in enumerate(bounds):
+            ax.axvline(b, **AUXILIARY_STYLE, label="linear boundaries" if n == 0 and e == 3.0 else None)
+        ax.set_title(rf"$\underline{{e}}$ = {e:g}, $\underline{{k}}$ = 0.1, $\underline{{\kappa}}^*$ = 0.3", fontsize=9)
         ax.set_xlabel(r"$\underline{V}$ [-]")
         # just inside each linear boundary (1e-3 of V) the harmonic-balance amplitude is small
         inside = []
@@ -392,6 +412,8 @@ def fig_6_29():
                                 np.ptp(bf.parameter[bf.stable]) < np.ptp(bv.parameter[bv.stable])))
     axs[0].set_ylabel(r"limit amplitude $\psi_o$ [rad]")
     axs[1].plot([], [], color="0.3", lw=0.5, label="harmonic balance (thin)")
+    if connectors:
+        axs[1].plot([], [], color="0.3", **CONNECTOR_STYLE, label=CONNECTOR_LABEL)
     axs[1].legend(fontsize=7)
     fig.suptitle(r"Fig. 6.29: limit amplitudes vs speed, viscous damping and dry friction ($\underline{\sigma}$ = 3, cf. Fig. 6.3)",
                  fontsize=9)
@@ -496,8 +518,9 @@ def fig_6_30():
     if edges:
         checks.append(quote("area of self-excitation", "shown in the figure (free shimmy without unbalance)",
                             f"stable free limit cycle from V = {edges[0]:g} (grid start) to {edges[1]:.3f}; "
-                            f"synchronous response inside it: {sum(edges[0] <= v <= edges[1] for v in sync)} of "
-                            f"{len(sync)} synchronous speeds", bool(sync) and edges[0] <= min(sync) <= edges[1]))
+                            f"synchronous response within its speed range: "
+                            f"{sum(edges[0] <= v <= edges[1] for v in sync)} of {len(sync)} synchronous speeds (the speeds, "
+                            "not the amplitudes: the synchronous amplitudes are drawn where they are)", bool(sync) and edges[0] <= min(sync) <= edges[1]))
     return FigureResult("6.30", "Response to wheel unbalance (third-order analogue)",
                         "The response of the tenth-order system, representing a light truck with non-linear tyre and "
                         "dry friction, to wheel unbalance moment. The area of self-excitation of the autonomous "

@@ -264,7 +264,8 @@ def main(argv=None):
               "| conclusion (Besselink, quoted in the text) | model | verdict | chart |", "|---|---|---|---|"]
     for what, measured, ok, ch in rows:
         links = ", ".join(f"[{c.strip()}](figures/{c.strip()})" for c in ch.split(","))
-        lines.append(f"| {what} | {measured} | {verdict(ok)} | {links} |")
+        cell = (lambda text: str(text).replace("|", "\\|"))     # |e| must not split the row
+        lines.append(f"| {cell(what)} | {cell(measured)} | {verdict(ok)} | {links} |")
     n_ok = sum(not isinstance(r[2], str) and bool(r[2]) for r in rows)
     n_open = sum(isinstance(r[2], str) for r in rows)
     lines += ["", f"{n_ok} of {len(rows)} conclusions reproduce with this parameter set, {n_open} only partly or "

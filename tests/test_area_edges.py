@@ -126,3 +126,21 @@ def test_gallery_areas_are_vector_areas(number):
     """The committed gallery SVGs of the staircase figures hold no raster image (no pcolormesh cells)."""
     svg = (ROOT / "docs" / "figures" / f"fig_{number.replace('.', '_')}.svg").read_text()
     assert not re.search(r"<image\b", svg)
+
+
+def test_a_chart_records_what_it_is_drawn_at():
+    """Text about a figure is generated from the data it is drawn from (issue 24, item 4): every map drawn
+    records its model, the levels, the fixed values, the model's defaults (the book's a = 1, sigma = 3,
+    t = 0.5) and the axes on its Axes; the gallery's Drawn line is made from that record."""
+    from book.common import drawn_parameters
+    m = ss.model("trailing_wheel")
+    ax = ss.stability_chart(m, x=("V", 0.05, 20), y=("e", -1, 5), k=[0.1, 0.3], c_psi=1, resolution=20,
+                            frequency_labels=False)
+    rec = ax.shimmy_maps[-1]
+    v = rec["values"]
+    assert rec["model"] == m.key and set(rec["axes"]) == {"V", "e"}
+    assert v["k"] == [0.1, 0.3] and v["c_psi"] == [1.0] and v["V"] == [0.05, 20.0] and v["e"] == [-1.0, 5.0]
+    assert (v["a"], v["sigma"], v["t"], v["kappa"]) == ([1.0], [3.0], [0.5], [0.0])
+    text = drawn_parameters(ax.figure)
+    assert "k = 0.1, 0.3" in text and "c_psi = 1" in text and "kappa* = 0" in text and "V = 0.05 ... 20" in text
+    plt.close(ax.figure)

@@ -61,7 +61,9 @@ def test_readme_chart_levels_have_their_colours_and_legend():
     # the c_y = 1 curve crossing the divergent area only separates unstable regions: dotted, with its entry
     assert "separates unstable regions only" in labels and "divergent boundary" in labels
     styles = {lab: h.get_linestyle() for h, lab in zip(leg.legend_handles, labels)}
+    widths = {lab: h.get_linewidth() for h, lab in zip(leg.legend_handles, labels)}
     assert styles["separates unstable regions only"] == ":" and styles["divergent boundary"] == "--"
+    assert widths["divergent boundary"] >= 2.0 > widths["separates unstable regions only"]   # bold dashes
     plt.close(ax.figure)
 
 
@@ -214,4 +216,23 @@ def test_every_level_and_shaded_area_is_in_the_legend():
     assert min(np.diff(lum)) > 5.0
     fills = [c for c in ax.collections if getattr(c, "filled", False) and not getattr(c, "shimmy_band", False)]
     assert all(matplotlib.colors.to_hex(c.get_facecolor()[0]) == "#d62728" for c in fills if len(c.get_facecolor()))
+    plt.close(ax.figure)
+
+
+def test_divergent_boundary_and_a_dashed_overlay_model_look_different():
+    """Issue 24, item 2: on Fig. 6.2 the 'divergent boundary' and the dashed 'straight tangent' legend handles
+    were identical.  The divergent boundary is drawn in bold dashes; an overlay keeps its own thin style."""
+    box = dict(x=("V", 0.05, 20), y=("e", -1, 5))
+    ax = ss.stability_chart(ss.model("trailing_wheel", "single_point"), k=[0.1, 0.3], resolution=30,
+                            frequency_labels=False, label="single point", **box)
+    ss.stability_chart(ss.model("trailing_wheel"), ax=ax, k=[0.1, 0.3], shade=False, linestyle="--",
+                       frequency_labels=False, label="straight tangent", **box)
+    leg = ax.get_legend()
+    handles = {t.get_text(): h for h, t in zip(leg.legend_handles, leg.get_texts())}
+    div, st = handles["divergent boundary"], handles["straight tangent"]
+    assert div.get_linewidth() - st.get_linewidth() >= 0.8
+    # and as drawn: the overlay's curve along e = -t keeps the overlay's width, the base's is bold
+    widths = sorted({round(ln.get_linewidth(), 2) for ln in ax.lines
+                     if len(ln.get_ydata()) > 2 and np.allclose(np.asarray(ln.get_ydata(), float), -0.5)})
+    assert widths[0] < 2.0 <= widths[-1], widths
     plt.close(ax.figure)

@@ -50,7 +50,7 @@ LANDING = (ROOT / "docs" / "landing_gear.md").read_text()
 
 
 def _row(start):
-    return next(line for line in LANDING.splitlines() if line.startswith("| " + start))
+    return next(line for line in LANDING.splitlines() if line.startswith("| " + start.replace("|", "\\|")))
 
 
 def test_landing_gear_rows_cite_the_chart_of_their_case():
@@ -119,13 +119,19 @@ def test_chart_figures_record_what_they_draw():
 @pytest.mark.parametrize("number", CHARTED)
 def test_parameters_line_states_the_values_drawn(number):
     """Every value the hand-written Parameters line gives a chart parameter is a value the figure's charts are
-    drawn at (to the printed digits): a level, a fixed value, a model default or an axis end."""
+    drawn at (to the printed digits): a level, a fixed value or a model default; a value of an axis parameter
+    (a place on the chart, e.g. 'below V = 0.13') lies on the axis."""
     values, axes = _drawn_values(SECTIONS[number])
     line = next(ln for ln in SECTIONS[number].splitlines() if ln.startswith("**Parameters:**"))
     names = set(values) | set(axes) | {k for k, v in TEXT_ALIASES.items() if v in values}
     bad = []
     for name, v in _printed_values(line, names):
-        drawn = values.get(name, set()) | set(axes.get(name, ()))
+        if name in axes:
+            lo, hi = axes[name]
+            if not _agrees(v, {min(max(float(v), lo), hi)}):
+                bad.append(f"{name} = {v} (axis {lo} ... {hi})")
+            continue
+        drawn = values.get(name, set())
         if not _agrees(v, drawn):
             bad.append(f"{name} = {v} (drawn: {sorted(drawn)})")
     assert not bad, f"Fig. {number}: " + "; ".join(bad)
@@ -142,3 +148,11 @@ def test_parameters_check_reads_lists_ranges_and_chains():
     assert printed == [("a", "1"), ("sigma", "4"), ("k", "0"), ("k", "0.4"), ("k", "0"), ("kappa*", "0"),
                        ("c_y", "1")]
     assert not _agrees("4", values["sigma"]) and _agrees("0.4", values["k"]) and _agrees("0.50", {0.5})
+
+
+def test_every_check_row_has_four_cells():
+    """A '|' inside a cell (|F|, |Re|) is escaped: every row of the check tables has its four cells."""
+    bad = [ln[:80] for ln in GALLERY.splitlines()
+           if ln.startswith("| ") and not ln.startswith("| checked |")
+           and len(re.split(r"(?<!\\)\|", ln)) - 2 != 4]
+    assert not bad, bad

@@ -48,7 +48,7 @@ def stability_chart(model, x, y, ax=None, *, shade=True, resolution=160, color=N
         Matplotlib colour of all boundary lines; default black for one level, one colour per level (from a
         perceptually ordered colormap, each with a legend entry) for several.
     linestyle : str
-        Line style of the oscillatory boundaries (divergent ones are dashed when this is solid; curves that only
+        Line style of the oscillatory boundaries (divergent ones in bold dashes when this is solid; curves that only
         separate unstable regions are thin dotted).
     label : str, optional
         Legend label of the boundary lines (e.g. the tyre model), with a handle in their line style.

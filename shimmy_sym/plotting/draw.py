@@ -25,10 +25,14 @@ from __future__ import annotations
 import numpy as np
 
 __all__ = ["shade", "fill_area", "record_map", "draw_curves", "draw_level_label", "draw_map", "new_axes", "level_colors", "chart_legend",
-           "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "OSCILLATORY_AREA_LABEL",
+           "LabelLayout", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "SEPARATING_STYLE", "DIVERGENT_STYLE",
+           "OSCILLATORY_AREA_LABEL", "TWO_MODES_AREA_LABEL",
            "DIVERGENT_AREA_LABEL", "DIVERGENT_SOME_LABEL", "LEVEL_MARKERS", "LEVEL_HATCHES", "FIGSIZE", "DPI"]
 
 from shimmy_sym.plotting.style import DIVERGENT_COLOR, OSCILLATORY_COLOR  # the colour language (style.py)
+DIVERGENT_STYLE = dict(linestyle=(0, (3.0, 1.6)), linewidth=2.4)
+"""Line style of divergent boundaries (a real root crosses 0) on a chart drawn in solid lines: bold dashes, so
+that they differ from a dashed overlay model (e.g. the straight tangent over Von Schlippe, Fig. 6.2)."""
 SEPARATING_STYLE = dict(linestyle=":", linewidth=0.7)
 """Line style of curves (or parts) that only separate unstable regions (not stability boundaries)."""
 SEPARATING_LABEL = "separates unstable regions only"
@@ -37,6 +41,7 @@ DIVERGENT_LABEL = "divergent boundary"
 UNDEFINED_COLOR = "k"
 UNDEFINED_LABEL = "undefined: a_0 = 0 (order drop)"
 OSCILLATORY_AREA_LABEL = "unstable: oscillatory modes only (shimmy)"
+TWO_MODES_AREA_LABEL = "unstable: two or more oscillatory modes (darker)"
 DIVERGENT_AREA_LABEL = "unstable: a real root (divergent)"
 LEVEL_CMAP = "viridis"
 LEVEL_RANGE = (0.0, 0.82)  # the colormap's light (yellow) end is not legible on white
@@ -145,8 +150,11 @@ def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True, 
     if osc_only.max() > 0:
         if hatch is not None:   # a hatched band along the inside of the area's edge, as the book hatches
             from scipy.ndimage import gaussian_filter
-            blur = gaussian_filter((osc_only > 0).astype(float), sigma=max(1.0, X.shape[0] / BAND_NODES),
-                                   mode="nearest")
+            # the band runs along the edge of the unstable area (any unstable root), on its oscillatory part:
+            # where the area meets a divergent one (a real root, no boundary crossed) there is no band
+            unstable = np.ma.filled((osc_only > 0) | (real > 0), False).astype(float)
+            blur = gaussian_filter(unstable, sigma=max(1.0, X.shape[0] / BAND_NODES), mode="nearest")
+            blur = np.where(np.ma.filled(real > 0, False), 0.0, blur)
             cs = ax.contourf(X, Y, blur, levels=[0.5, 0.88], colors="none", hatches=[hatch])
             cs.set_hatchcolor(color)
             cs.shimmy_band = True      # an obstacle of the label layout (no label over a hatched band)
@@ -158,7 +166,8 @@ def shade(ax, X, Y, pairs, real, alpha, color=None, hatch=None, divergent=True, 
                     lambda x, y, c=count: _oscillatory_only(*modes(x, y)) >= c))
     if divergent and real.max() > 0:
         fill_area(ax, X, Y, real > 0, DIVERGENT_COLOR, alpha, modes and (lambda x, y: modes(x, y)[1] > 0))
-    return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0)}
+    return {"oscillatory": bool(osc_only.max() > 0), "divergent": bool(real.max() > 0),
+            "two_modes": bool(hatch is None and osc_only.max() > 1)}
 
 
 def record_map(ax, model_key, values, axes=()):
@@ -473,7 +482,7 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
     x, y : tuple (name, lo, hi)
         The chart box (label positions are spread by arc length in box units).
     color, linestyle : str
-        Line colour and style of the oscillatory boundaries (divergent ones are dashed when solid).
+        Line colour and style of the oscillatory boundaries (divergent ones in bold dashes when solid).
     label : str, optional
         Legend label of these curves (a legend handle in the oscillatory style, see :func:`chart_legend`).
     frequency_labels : bool
@@ -496,8 +505,10 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
     layout = LabelLayout.of(ax)
     for i, b in enumerate(curves):
         divergent = b.kind == "divergent"
-        style = "--" if divergent and linestyle == "-" else linestyle
-        drawn["divergent"] |= divergent and style == "--"
+        bold = divergent and linestyle == "-"      # an overlay keeps its own style for every curve
+        style = DIVERGENT_STYLE["linestyle"] if bold else linestyle
+        width = DIVERGENT_STYLE["linewidth"] if bold else None
+        drawn["divergent"] |= bold
         mask = _stable_mask(b, sides[i] if sides is not None else None)
         marks = {} if marker is None else dict(marker=marker, markevery=0.12, markersize=3.6,
                                                 markerfacecolor="white", markeredgecolor=color,
@@ -505,12 +516,12 @@ def draw_curves(ax, curves, values, *, x, y, color="k", linestyle="-", label=Non
         if np.isfinite(np.asarray(b.y, float)).sum() < 2:
             marks = {}
         if mask is None or mask.all():
-            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=1.3, **marks)
+            ax.plot(b.x, b.y, color=color, linestyle=style, linewidth=width or 1.3, **marks)
         else:   # solid where the curve bounds a stable region, thin dotted elsewhere
             drawn["separating"] = True
             ax.plot(b.x, b.y, color=color, **SEPARATING_STYLE)
             yb = np.where(mask, b.y, np.nan)
-            ax.plot(b.x, yb, color=color, linestyle=style, linewidth=1.6,
+            ax.plot(b.x, yb, color=color, linestyle=style, linewidth=width or 1.6,
                     **(marks if np.isfinite(yb).sum() > 1 else {}))   # markevery needs finite points
         if b.kind == "oscillatory" and frequency_labels:
             freq = np.asarray(values(b), float)
@@ -634,7 +645,7 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
     fmt = result.frequency_formats[frequency]
     drawn = {"divergent": False, "separating": False}
     handles = _handles(ax)
-    shaded = {"oscillatory": 0, "divergent": 0}        # levels that shaded each kind of area
+    shaded = {"oscillatory": 0, "divergent": 0, "two_modes": 0}   # levels that shaded each kind of area
     levels_coded = n > 1 and color is None              # colour + marker per level, hatched areas
     from matplotlib.lines import Line2D
     from matplotlib.patches import Patch
@@ -678,13 +689,15 @@ def draw_map(result, ax=None, *, shade_areas=None, color=None, linestyle="-", la
         handles[label] = dict(color="0.3" if color is None and n > 1 else (color or "k"), linestyle=linestyle,
                               linewidth=1.3)
     if drawn["divergent"]:
-        handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", linestyle="--", linewidth=1.3))
+        handles.setdefault(DIVERGENT_LABEL, dict(color="0.3", **DIVERGENT_STYLE))
     if drawn["separating"]:
         handles.setdefault(SEPARATING_LABEL, dict(color="0.3", **SEPARATING_STYLE))
     # the shaded areas are named too (a red area is read, not guessed); several levels hatch their oscillatory
     # areas in the level's colour, named by the level's entry (line and hatch).
     if shaded["oscillatory"] and n == 1:
         handles.setdefault(OSCILLATORY_AREA_LABEL, Patch(facecolor=OSCILLATORY_COLOR, alpha=alpha))
+    if shaded["two_modes"] and n == 1:        # the darker layer: its own entry, as dark as drawn
+        handles.setdefault(TWO_MODES_AREA_LABEL, Patch(facecolor=OSCILLATORY_COLOR, alpha=1 - (1 - alpha) ** 2))
     if shaded["oscillatory"] and n > 1 and not levels_coded:
         handles.setdefault(OSCILLATORY_AREA_LABEL + ", tinted per level", Patch(facecolor=colors[0], alpha=alpha))
     if shaded["divergent"]:

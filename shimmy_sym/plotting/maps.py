@@ -305,7 +305,7 @@ class StabilityMap:
             Matplotlib colour of all boundary lines; default: black for one level, one colour per level from a
             perceptually ordered colormap for several (with a legend entry each).
         linestyle : str
-            Line style of the oscillatory boundaries (divergent ones are dashed when this is solid).
+            Line style of the oscillatory boundaries (divergent ones are drawn in bold dashes when this is solid).
         label : str, optional
             Legend label of the boundary lines.
         frequency_labels : bool

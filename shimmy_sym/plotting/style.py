@@ -63,7 +63,7 @@ COLOUR_LANGUAGE = [
     ("oscillatory instability (shimmy): unstable area, one level", "grey #7f7f7f", "fill, alpha 0.35"),
     ("divergent instability (a real root > 0): unstable area", "red #d62728 (reserved)",
      "fill, alpha 0.35; one area for all levels"),
-    ("stability boundary, one level", "black", "solid 1.3 pt; divergent part dashed"),
+    ("stability boundary, one level", "black", "solid 1.3 pt; divergent part bold dashes (2.4 pt)"),
     ("levels of a swept parameter", "viridis 0 ... 0.82 (dark to light)",
      "line + marker (o s ^ D v ...) + hatched band inside the level's unstable area"),
     ("curve that only separates unstable regions", "its level's colour", "thin dotted"),
