@@ -13,10 +13,18 @@ from book.settings import TW_BOX
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.charts import chart_legend, stability_chart
 from shimmy_sym.plotting.draw import level_colors, shade
-from shimmy_sym.plotting.style import AUXILIARY_STYLE, COLOUR_NAMES, DIVERGENT_COLOR, OSCILLATORY_COLOR, TYRE_COLORS
+from shimmy_sym.plotting.style import (AUXILIARY_STYLE, COLOUR_NAMES, DIVERGENT_COLOR, LINESTYLE_NAMES,
+                                     OSCILLATORY_COLOR, TYRE_COLORS, TYRE_LINESTYLES)
 from shimmy_sym.stability.tracing import trace, unstable_count
 
 __all__ = ["fig_6_2", "fig_6_3", "fig_6_4", "fig_6_2_low_speed"]
+
+
+KAPPA_STYLE = (0, (4, 1, 4, 4))
+"""The straight tangent with tread-width damping kappa* = 0.3 (Fig. 6.2): dashes in pairs, of the tangent's dashed
+family, in its level's colour."""
+STYLE_NAMES = {**LINESTYLE_NAMES, KAPPA_STYLE: "double-dashed"}
+"""The language's line-style words and this figure's own."""
 
 
 @figure("6.2")
@@ -30,12 +38,14 @@ def fig_6_2():
     # one colour per damping level (legend), one line style per tyre model; the Von Schlippe areas hatched
     stability_chart(vs, ax=ax, k=levels, label="Von Schlippe (D-subdivision), areas hatched", resolution=90,
                     frequency_labels=False, level_labels=False, **TW_BOX)
-    stability_chart(st, ax=ax, k=levels, shade=False, linestyle="--", label="straight tangent", n_labels=2,
+    stability_chart(st, ax=ax, k=levels, shade=False, linestyle=TYRE_LINESTYLES["straight_tangent"],
+                    label="straight tangent", n_labels=2,
                     level_labels=False, **TW_BOX)
-    stability_chart(sp, ax=ax, k=levels, shade=False, linestyle="-.", frequency_labels=False, level_labels=False,
+    stability_chart(sp, ax=ax, k=levels, shade=False, linestyle=TYRE_LINESTYLES["single_point"],
+                    frequency_labels=False, level_labels=False,
                     label="single point", **TW_BOX)
     stability_chart(st, ax=ax, k=0.5, kappa=0.3, shade=False, color=level_colors(len(levels))[levels.index(0.5)],
-                    linestyle=(0, (6, 1.5, 1, 1.5, 1, 1.5)),
+                    linestyle=KAPPA_STYLE,
                     frequency_labels=False,
                     label=r"straight tangent, $\underline{k}=0.5$, $\underline{\kappa}^*=0.3$", **TW_BOX)
     # iso path-frequency lines (text under Fig. 6.2): through each (V, e) passes the boundary of one damping
@@ -86,12 +96,14 @@ def fig_6_2():
         "6.2", "Trailing wheel: tyre models and steer damping",
         "Areas of instability for the trailing wheel system of Fig.6.1 without steer stiffness at different "
         "levels of viscous steer damping. Consequences of using different tyre models can be observed.",
-        fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the dash-dot-dot curve), "
+        fig, f"a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0 (and 0.3 for the {STYLE_NAMES[KAPPA_STYLE]} "
+        "curve), "
         f"k = {', '.join(f'{v:g}' for v in levels)}, each level in its colour (viridis, dark to light) with its "
         "marker; Von Schlippe model (normalised forces, D-subdivision): solid lines and a hatched band along the "
         "inside of each level's unstable area (thin dotted where a curve only separates unstable regions); "
-        "straight tangent: dashed, with its path frequencies; single point: dash-dot; straight tangent with "
-        "kappa* = 0.3 at k = 0.5: dash-dot-dot in the k = 0.5 colour; "
+        f"straight tangent: {LINESTYLE_NAMES[TYRE_LINESTYLES['straight_tangent']]}, with its path frequencies; "
+        f"single point: {LINESTYLE_NAMES[TYRE_LINESTYLES['single_point']]}; straight tangent with "
+        f"kappa* = 0.3 at k = 0.5: {STYLE_NAMES[KAPPA_STYLE]} in the k = 0.5 colour; "
         f"{COLOUR_NAMES[DIVERGENT_COLOR]}: divergent area; thin {COLOUR_NAMES[AUXILIARY_STYLE['color']]} long "
         "dashes: iso path-frequency curves omega_s = sqrt(a2/a0) (damping free, (6.22)).",
         "Damping levels k = 0, 0.1, ..., 0.6 (the text names 0.5 and 0.6); Von Schlippe with the normalised "
@@ -179,7 +191,7 @@ def fig_6_3():
     vs = model("trailing_wheel", tyre="von_schlippe")
     for k in (0.1, 0.2, 0.3):     # each in the colour of its level (the straight tangent's levels above)
         stability_chart(vs, ax=ax, k=k, shade=False, color=level_colors(len(st_levels))[st_levels.index(k)],
-                        linestyle="-.", frequency_labels=False, level_labels=False,
+                        linestyle=TYRE_LINESTYLES["von_schlippe"], frequency_labels=False, level_labels=False,
                         label=(r"Von Schlippe, $\underline{\kappa}^*=0$, $\underline{k}$ = 0.1, 0.2, 0.3 "
                                "(colour of the level)") if k == 0.1 else None, **TW_BOX)
     ax.plot([5.6], [0.0], "k*", ms=8, ls="none", label=r"Example: $\underline{V}$ = 5.6, $\underline{e}$ = 0")
@@ -205,7 +217,7 @@ def fig_6_3():
         fig, "a = 1, sigma = 3, t = 0.5, c_psi = 0, kappa* = 0.3, k = "
         f"{', '.join(f'{v:g}' for v in st_levels)} (each level in its colour and marker, hatched bands inside "
         f"its unstable area; thin {COLOUR_NAMES[AUXILIARY_STYLE['color']]} long dashes: the reference kappa* = "
-        "k = 0); dash-dot: Von Schlippe model (kappa* = 0) "
+        f"k = 0); {LINESTYLE_NAMES[TYRE_LINESTYLES['von_schlippe']]}: Von Schlippe model (kappa* = 0) "
         "at k = 0.1, 0.2, 0.3 in the colour of the same level.",
         "kappa* = 0.3 (the value of the Example and of Fig. 6.2's improved curve); k levels chosen. Measured: "
         "the box fraction where the straight tangent's verdict differs from Von Schlippe's (kappa* = 0 -> 0.3 in "

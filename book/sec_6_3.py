@@ -15,8 +15,8 @@ from shimmy_sym.plotting.draw import DIVERGENT_STYLE, fill_area
 from shimmy_sym.plotting.edges import refine_edges
 from shimmy_sym.plotting.style import (AUXILIARY_STYLE, BOTH_UNSTABLE_COLOR, BOUNDARY_COLOR, COLOUR_NAMES,
                                      CONDITION_COLORS,
-                                     DIVERGENT_TINT, MEMORY_ONLY_COLOR, MODE_COLORS, REFERENCE_COLOR,
-                                     TANGENT_ONLY_COLOR)
+                                     DIVERGENT_TINT, LINESTYLE_NAMES, MEMORY_ONLY_COLOR, MODE_COLORS,
+                                     REFERENCE_COLOR, TANGENT_ONLY_COLOR, TYRE_LINESTYLES)
 from shimmy_sym.stability.tracing import crossing_frequency, trace
 
 __all__ = ["fig_6_6", "fig_6_7", "fig_6_8", "fig_6_9", "fig_6_10", "fig_6_11", "fig_6_12", "fig_6_13", "fig_6_14",
@@ -347,9 +347,9 @@ def fig_6_10():
     ax.plot(cline, e, color=c_48, lw=1.0, label=r"$\underline{H}_2/(\underline{m}^2\underline{V}) = \underline{c}^*_\psi"
             r"(\underline{\sigma}+\underline{a}-\underline{e})$ (6.48)")
     ca = cs[cs >= -_CY_M]
-    ax.plot(ca, -_T - (ca + _CY_M), color="k", ls="--", lw=1.0,
+    ax.plot(ca, -_T - (ca + _CY_M), color="k", **DIVERGENT_STYLE,
             label=r"$\underline{a}_5 = 0$ (6.46): $\underline{e} = -(\underline{c}_\psi + \underline{t})$")
-    ax.plot([cs[0], -_CY_M], [-_T, -_T], color="k", ls="--", lw=1.0)
+    ax.plot([cs[0], -_CY_M], [-_T, -_T], color="k", **DIVERGENT_STYLE)
     ax.axvline(-_CY_M, **AUXILIARY_STYLE)
     # the note stands left of case B's line (between A and B no line runs), so it hides none
     ax.annotate(r"shifted axis $\underline{c}_\psi = 0$ at $-\underline{c}_y/\underline{m} = -2$;" "\n"
@@ -408,7 +408,7 @@ def fig_6_10():
         f"{COLOUR_NAMES[OSCILLATORY_COLOR]}: oscillatory, {COLOUR_NAMES[DIVERGENT_COLOR]}: divergent); lines: the "
         "printed conditions in the condition colours, in legend order: "
         + ", ".join(COLOUR_NAMES[c] for c in CONDITION_COLORS)
-        + f"; {COLOUR_NAMES[BOUNDARY_COLOR]} dashed: a5 = 0 (6.46), the divergent boundary.",
+        + f"; {COLOUR_NAMES[BOUNDARY_COLOR]} bold dashes: a5 = 0 (6.46), the divergent boundary.",
         "Cases A-E at the c*_psi of Fig. 6.9 (chosen).", checks)
 
 
@@ -597,11 +597,11 @@ def fig_6_17():
     hatched.set_linewidth(0)
     e = np.linspace(-1.5, 6, 400)
     c1, c2, c3 = _cpsi_functions(e, **F_E)
-    # c_psi1 is a_5 = 0, the divergent boundary (black dashed); c_psi2, c_psi3 are printed conditions
-    for c, lab, style in ((c1, r"$\underline{c}_{\psi1}$ (6.55): $\underline{a}_5 = 0$", dict(color="k", ls="--")),
+    # c_psi1 is a_5 = 0, the divergent boundary (black, bold dashes); c_psi2, c_psi3 are printed conditions
+    for c, lab, style in ((c1, r"$\underline{c}_{\psi1}$ (6.55): $\underline{a}_5 = 0$", dict(color="k", **DIVERGENT_STYLE)),
                           (c2, r"$\underline{c}_{\psi2}$ (6.58)", dict(color=CONDITION_COLORS[0])),
                           (c3, r"$\underline{c}_{\psi3}$ (6.59)", dict(color=CONDITION_COLORS[1]))):
-        ax.plot(e, c, lw=1, label=lab, **style)
+        ax.plot(e, c, label=lab, **{"linewidth": 1.0, **style})
     iz2 = 1 / 0.4
     e1, e2, e3 = -iz2 / 4, 0.5 / (1.0 * 4.5), iz2 / 0.5
     for name, x in ((r"$\underline{e}_1$", e1), (r"$\underline{e}_2$", e2), (r"$\underline{e}_3$", e3)):
@@ -648,7 +648,7 @@ def fig_6_17():
         fig, "(6.43) with f = e, m = 0.4, c_y = 1, k = kappa* = beta_gyr = 0; V = 3 (the conditions are speed "
         f"independent). {COLOUR_NAMES[OSCILLATORY_COLOR]}: oscillatory instability by the model, "
         f"{COLOUR_NAMES[DIVERGENT_COLOR]}: divergent (dotted {COLOUR_NAMES[DIVERGENT_COLOR]}: two real roots > 0); "
-        f"lines: the printed functions, c_psi1 (6.55) {COLOUR_NAMES[BOUNDARY_COLOR]} dashed (a5 = 0, the divergent "
+        f"lines: the printed functions, c_psi1 (6.55) {COLOUR_NAMES[BOUNDARY_COLOR]} bold dashes (a5 = 0, the divergent "
         f"boundary), c_psi2 (6.58) {COLOUR_NAMES[CONDITION_COLORS[0]]}, c_psi3 (6.59) "
         f"{COLOUR_NAMES[CONDITION_COLORS[1]]}.",
         "m = 0.4 and c_y = 1 are chosen (Besselink's values are not in the text; (6.56) requires m < 0.5). "
@@ -814,7 +814,8 @@ def _draw_memory_areas(ax, V, E, masks, p):
                   lambda x, y: models["tangent"].unstable_modes(V=x, e=y, **p)[1] > 0)
     exact = masks["exact string"]
     if exact.any() and not exact.all():
-        line = ax.contour(V, E, exact.astype(float), levels=[0.5], colors="k", linewidths=0.6, linestyles="--")
+        line = ax.contour(V, E, exact.astype(float), levels=[0.5], colors="k", linewidths=0.7,
+                          linestyles=[TYRE_LINESTYLES["exact_string"]])
         refine_edges(line, V, E, exact, unstable("exact string"))
 
 
@@ -854,7 +855,7 @@ def _memory_figure(number):
                             f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))
     fig.legend([Patch(color=BOTH_UNSTABLE_COLOR), Patch(facecolor=TANGENT_ONLY_COLOR, edgecolor="0.6", lw=0.5),
                 Patch(color=MEMORY_ONLY_COLOR), Patch(color=DIVERGENT_TINT),
-                Line2D([], [], color="k", ls="--", lw=0.6)],
+                Line2D([], [], color="k", ls=TYRE_LINESTYLES["exact_string"], lw=0.7)],
                ["unstable with both", "unstable with the straight tangent only (conservative)",
                 "unstable with Von Schlippe only (tangent unsafe)", "unstable: a real root (divergent), every model",
                 "exact string: stability boundary"],
@@ -863,7 +864,8 @@ def _memory_figure(number):
         ax.set_xlabel(r"$\underline{V}$ [-]", fontsize=9)
     for ax in axs[:, 0]:
         ax.set_ylabel(r"$\underline{e}$ [-]", fontsize=9)
-    fig.suptitle(f"Fig. {base} with the tyre memory: {title}; straight tangent vs Von Schlippe (exact string dashed)",
+    fig.suptitle(f"Fig. {base} with the tyre memory: {title}; straight tangent vs Von Schlippe (exact string "
+                 f"{LINESTYLE_NAMES[TYRE_LINESTYLES['exact_string']]})",
                  fontsize=10)
     fig.tight_layout(rect=(0, 0.07, 1, 0.95))
     if number == "6.7m":

@@ -13,9 +13,9 @@ from book.sec_6_3 import points_a_b
 from book.settings import F_E
 from shimmy_sym.numeric import model
 from shimmy_sym.plotting.draw import level_colors
-from shimmy_sym.plotting.style import TYRE_COLORS
+from shimmy_sym.plotting.style import TYRE_COLORS, TYRE_LINESTYLES
 
-TYRE_STYLES = {"straight_tangent": "-", "single_point": ":", "von_schlippe": "--", "exact_string": "-."}
+TYRE_STYLES = TYRE_LINESTYLES      # the language's one line style per model (shimmy_sym.plotting.style)
 
 __all__ = ["fig_6_20", "fig_6_21", "fig_6_22", "fig_6_23", "fig_tyre_responses"]
 

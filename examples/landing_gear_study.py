@@ -28,6 +28,7 @@ from matplotlib.ticker import EngFormatter  # noqa: E402
 
 import shimmy_sym as ss  # noqa: E402
 import shimmy_sym.plotting.draw  # noqa: E402,F401
+from shimmy_sym.plotting.style import AUXILIARY_STYLE  # noqa: E402
 from landing_gear import landing_gear  # noqa: E402
 from shimmy_sym.symbolic.define import build  # noqa: E402
 
@@ -135,10 +136,12 @@ def main(argv=None):
             z = np.array([zeta_min(m, V=V, **p) for V in SPEEDS])
             if i == 0:
                 ax.plot(SPEEDS, z, color="k", lw=2.2, label=label + " (baseline)")
-            else:
-                ax.plot(SPEEDS, z, color=colors[i - 1], lw=1.2, label=label)
-        ax.axhline(0.0, color="0.5", lw=0.6)
-        ax.axvline(V_HIGH, color="0.5", lw=0.6, ls=":")
+            else:   # colour and marker per variation (the levels' two channels, legible in greyscale)
+                markers = ss.plotting.draw.LEVEL_MARKERS
+                ax.plot(SPEEDS, z, color=colors[i - 1], lw=1.2, label=label, marker=markers[(i - 1) % len(markers)],
+                        markevery=(i % 8, 8), markersize=4, markerfacecolor="white")
+        ax.axhline(0.0, **AUXILIARY_STYLE, label=r"$\zeta_{min}$ = 0 (stability limit)")
+        ax.axvline(V_HIGH, **AUXILIARY_STYLE)
         ax.annotate(f"'high speed' {V_HIGH:g} m/s", (V_HIGH, 1), xycoords=("data", "axes fraction"),
                     xytext=(-3, -12), textcoords="offset points", ha="right", fontsize=7)
         ax.set_xlabel(r"$V$ [m/s]")

@@ -14,7 +14,7 @@ __all__ = ["COLOUR_LANGUAGE", "OSCILLATORY_COLOR", "DIVERGENT_COLOR", "DIVERGENT
            "HARD_COLOR",
            "BISTABLE_COLOR", "FOLD_COLOR", "AUXILIARY_STYLE", "AUXILIARY_COLOR", "REFERENCE_COLOR", "TYRE_COLORS",
            "STABLE_COLOR", "UNSTABLE_CYCLE_COLOR", "BOTH_UNSTABLE_COLOR", "TANGENT_ONLY_COLOR",
-           "MEMORY_ONLY_COLOR", "CONDITION_COLORS", "MODE_COLORS", "SPECIAL_POINT_COLORS", "REST_COLOR", "COLOUR_NAMES",
+           "MEMORY_ONLY_COLOR", "CONDITION_COLORS", "MODE_COLORS", "SPECIAL_POINT_COLORS", "REST_COLOR", "TYRE_LINESTYLES", "LINESTYLE_NAMES", "COLOUR_NAMES",
            "markdown_table", "write_colour_table"]
 
 OSCILLATORY_COLOR = "#7f7f7f"     # grey: oscillatory instability (shimmy), an area
@@ -33,6 +33,15 @@ UNSTABLE_CYCLE_COLOR = "#cc79a7"  # reddish purple: an unstable cycle / a growin
 TYRE_COLORS = {"straight_tangent": "#000000", "single_point": "#0072b2", "von_schlippe": "#009e73",
                "exact_string": "#cc79a7"}
 """One hue per tyre model where models are compared by colour (Okabe-Ito, colour-blind safe)."""
+TYRE_LINESTYLES = {"straight_tangent": "--", "single_point": "-.", "von_schlippe": (0, (6, 1.5, 1, 1.5, 1, 1.5)),
+                   "exact_string": (0, (9, 2.5))}
+"""One line style per tyre model wherever a model is drawn beside another: over a chart's base model (which
+is solid, with its levels' markers and hatched areas) and in the model comparisons (Figs 5.27, 6.20, with the
+model's colour).  Solid is the base model's, bold dashes the divergent boundary's, dotted a separating
+curve's, thin grey long dashes an auxiliary line's."""
+LINESTYLE_NAMES = {"-": "solid", "--": "dashed", "-.": "dash-dot", ":": "dotted",
+                   TYRE_LINESTYLES["von_schlippe"]: "dash-dot-dot", TYRE_LINESTYLES["exact_string"]: "long-dashed"}
+"""The word a description uses for each line style."""
 BOTH_UNSTABLE_COLOR = "#999999"   # tyre-model comparison maps: unstable with both models (grey: oscillatory)
 TANGENT_ONLY_COLOR = "#dddddd"    # unstable with the straight tangent only (conservative): light grey
 MEMORY_ONLY_COLOR = "#00664a"     # unstable with the memory tyre only (tangent unsafe): dark Von Schlippe green
@@ -67,9 +76,10 @@ COLOUR_LANGUAGE = [
     ("levels of a swept parameter", "viridis 0 ... 0.82 (dark to light)",
      "line + marker (o s ^ D v ...) + hatched band inside the level's unstable area"),
     ("curve that only separates unstable regions", "its level's colour", "thin dotted"),
-    ("tyre models in one chart", "line style: Von Schlippe solid, straight tangent dashed, single point dash-dot",
+    ("tyre models drawn together", "line style per model: the chart's base model solid; straight tangent dashed, "
+     "single point dash-dot, Von Schlippe dash-dot-dot, exact string long-dashed",
      "colour by model (straight tangent black, single point blue #0072b2, Von Schlippe green #009e73, exact "
-     "string purple #cc79a7) where models are compared by colour"),
+     "string purple #cc79a7) where models are compared by colour (Figs 5.27, 6.20)"),
     ("tyre-model comparison maps (6.6m-6.8m)", "grey #999999 both, light grey #dddddd tangent only, "
      "dark green #00664a memory tyre only; divergent cells red #f1b3b4 (the red at alpha 0.35)",
      "opaque areas, edges where each model's root count changes"),
@@ -85,7 +95,7 @@ COLOUR_LANGUAGE = [
      "thin (0.7 pt) long dashes, always labelled"),
     ("closed-form conditions printed in the text (H_2 = 0, c_psi2, ...)",
      "indigo #332288, teal #44aa99, olive #999933, magenta #aa4499, in drawing order",
-     "thin solid line, named with its equation; a printed a_n = 0 is the divergent boundary: black dashed"),
+     "thin solid line, named with its equation; a printed a_n = 0 is the divergent boundary: black bold dashes"),
     ("modes (along speed, shapes, root loci, animations)", "mode 1 #1f77b4, 2 #ff7f0e, 3 #2ca02c, 4 #9467bd, "
      "5 #8c564b, 6 #e377c2, 7 #17becf, 8 #bcbd22", "line per tracked mode, the same colour in every panel"),
     ("special points of the criticality", "Bautin black, double-Hopf #9467bd, zero-Hopf #17becf, "
