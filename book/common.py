@@ -174,7 +174,5 @@ def record_chart(ax, model, x, y, **fixed):
         The values the chart is drawn at.
     """
     from shimmy_sym.plotting.draw import record_map
-    values = {k: [float(v)] for k, v in {**model.parameters, **fixed}.items()
-              if v is not None and k not in (x[0], y[0]) and np.ndim(v) == 0}
-    values.update({x[0]: [float(x[1]), float(x[2])], y[0]: [float(y[1]), float(y[2])]})
-    record_map(ax, model.key, values, axes=(x[0], y[0]))
+    from shimmy_sym.plotting.maps import drawn_values
+    record_map(ax, model.key, drawn_values(model, x, y, fixed), axes=(x[0], y[0]))

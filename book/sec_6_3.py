@@ -791,7 +791,8 @@ def _memory_only_roots(V, E, only, p):
 def _draw_memory_areas(ax, V, E, masks, p):
     """The comparison map of one panel as opaque areas, later ones over earlier: unstable with the tangent
     (light grey), with Von Schlippe (dark green), with both (grey), a real root (red tint, every model); the
-    exact string's boundary dashed.  Each area's edge is placed where its model's root count changes along
+    exact string's boundary long-dashed; returns the tangent's real-root cells.  Each area's edge is placed where
+    its model's root count changes along
     the grid edge (:func:`~shimmy_sym.plotting.edges.refine_edges`), not on the grid's staircase."""
     models = {"tangent": model("yaw_lateral"), "Von Schlippe": model("yaw_lateral", tyre="von_schlippe"),
               "exact string": model("yaw_lateral", tyre="exact_string")}
@@ -817,6 +818,7 @@ def _draw_memory_areas(ax, V, E, masks, p):
         line = ax.contour(V, E, exact.astype(float), levels=[0.5], colors="k", linewidths=0.7,
                           linestyles=[TYRE_LINESTYLES["exact_string"]])
         refine_edges(line, V, E, exact, unstable("exact string"))
+    return divergent
 
 
 def _memory_figure(number):
@@ -830,7 +832,7 @@ def _memory_figure(number):
     for ax, cy in zip(axs.flat, (1, 2, 4, 8)):
         V, E, mk = _memory_masks(fixed, cy)
         st, vs = mk["tangent"], mk["Von Schlippe"]
-        _draw_memory_areas(ax, V, E, mk, dict(c_y=cy, **fixed))
+        div_st = _draw_memory_areas(ax, V, E, mk, dict(c_y=cy, **fixed))   # the tangent's real-root cells
         ax.set_title(rf"$\underline{{c}}_y$ = {cy} [-]", fontsize=9)
         ax.label_outer()
         frac = {n: float(np.mean(m)) for n, m in mk.items()}
@@ -849,7 +851,6 @@ def _memory_figure(number):
             + ("" if ok else "; finding: the fifth-order system is NOT on the safe side here"),
             known_disagreement=not ok))
         # divergence is a steady-state property: all three models share a_5 (derivations/check_delay.py)
-        div_st = model("yaw_lateral").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
         div_vs = model("yaw_lateral", tyre="von_schlippe").unstable_modes(V=V, e=E, c_y=cy, **fixed)[1] > 0
         checks.append(quote(f"memory tyres, c_y = {cy}: divergent area", "the same for every tyre model (F(0) = a_5)",
                             f"cells differing: {int(np.sum(div_st != div_vs))}", bool(np.all(div_st == div_vs))))

@@ -20,7 +20,7 @@ from shimmy_sym.numeric import LinearModel, model as get_model
 from shimmy_sym.progress import progress as _bar
 from shimmy_sym.stability.tracing import trace, unstable_modes, validate_plane
 
-__all__ = ["StabilityMap", "stability_map", "dimensional_map", "si_model", "axis_label", "format_levels", "si_symbol",
+__all__ = ["StabilityMap", "stability_map", "dimensional_map", "drawn_values", "si_model", "axis_label", "format_levels", "si_symbol",
            "tex_unit", "tex_symbol", "check_units", "FREQUENCIES", "SPEED_UNITS", "FREQUENCY_UNITS", "SI_SYMBOLS"]
 
 FREQUENCIES = ("path", "time")
@@ -216,13 +216,8 @@ class StabilityMap:
         -------
         dict
         """
-        axes = {self.x[0]: [self.x[1], self.x[2]], self.y[0]: [self.y[1], self.y[2]]}
-        base = {} if self.units == "SI" and not si_model(self.model) else dict(getattr(self.model, "parameters", {}))
-        values = {k: [float(v)] for k, v in {**base, **self.fixed}.items()
-                  if v is not None and k not in axes and np.ndim(v) == 0 and not isinstance(v, str)}
-        if self.swept:
-            values[self.swept] = [float(v) for v in self.levels]
-        return {**values, **{k: [float(v) for v in r] for k, r in axes.items()}}
+        defaults = self.units != "SI" or si_model(self.model)   # a dimensional map's fixed values are SI
+        return drawn_values(self.model, self.x, self.y, self.fixed, self.swept, self.levels, defaults=defaults)
 
     @property
     def boundaries(self) -> dict:
@@ -330,6 +325,34 @@ class StabilityMap:
         return draw_map(self, ax, shade_areas=shade, color=color, linestyle=linestyle, label=label,
                         frequency_labels=frequency_labels, frequency=frequency, n_labels=n_labels,
                         level_labels=level_labels, legend=legend)
+
+
+def drawn_values(model, x, y, fixed, swept=None, levels=(), defaults=True) -> dict:
+    """The parameter values a chart of ``model`` is drawn at (name -> list of values): the model's defaults
+    (with ``defaults``), the scalar ``fixed`` values, the levels of ``swept`` and the axis ranges ``x``, ``y``
+    (``(name, lo, hi)``); what :func:`~shimmy_sym.plotting.draw.record_map` records on the Axes.
+
+    Parameters
+    ----------
+    model : LinearModel
+    x, y : tuple (name, lo, hi)
+    fixed : dict
+    swept : str, optional
+    levels : sequence of float
+    defaults : bool
+        Include ``model.parameters`` (not for a dimensional map, whose fixed values are SI quantities).
+
+    Returns
+    -------
+    dict
+    """
+    axes = {x[0]: [float(x[1]), float(x[2])], y[0]: [float(y[1]), float(y[2])]}
+    base = dict(getattr(model, "parameters", {})) if defaults else {}
+    values = {k: [float(v)] for k, v in {**base, **fixed}.items()
+              if v is not None and k not in axes and np.ndim(v) == 0 and not isinstance(v, str)}
+    if swept:
+        values[swept] = [float(v) for v in levels]
+    return {**values, **axes}
 
 
 def _levels(fixed: dict):
